@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.20)
+project(vmsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VMSIM_WERROR "Treat compiler warnings as errors" ON)
+option(VMSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(mujoco REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PNG REQUIRED)
+
+# Warnings for every target of this project (not for the dependencies).
+add_library(vmsim_warnings INTERFACE)
+target_compile_options(vmsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion)
+if(VMSIM_WERROR)
+  target_compile_options(vmsim_warnings INTERFACE -Werror)
+endif()
+
+# Where the shipped models and configs live, so tests and the app can find them.
+set(VMSIM_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_subdirectory(core)
+add_subdirectory(sim)
+add_subdirectory(render)
+add_subdirectory(app)
+add_subdirectory(bench)
+
+if(VMSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

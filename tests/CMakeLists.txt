@@ -1,0 +1,20 @@
+# One test binary per layer; each *_test.cc under tests/<layer>/ mirrors <layer>/<file>.cc.
+set(VMSIM_TEST_DEFS VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VMSIM_BINARY="$<TARGET_FILE:vmsim>")
+
+function(vmsim_add_test_binary layer)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cc)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${layer}_tests ${sources} ${ARGN})
+  target_link_libraries(${layer}_tests PRIVATE vmsim_${layer} GTest::gtest_main vmsim_warnings)
+  target_compile_definitions(${layer}_tests PRIVATE ${VMSIM_TEST_DEFS})
+  add_dependencies(${layer}_tests vmsim)
+  gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+vmsim_add_test_binary(core)
+vmsim_add_test_binary(sim)
+vmsim_add_test_binary(render)
+vmsim_add_test_binary(app)
