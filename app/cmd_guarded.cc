@@ -1,0 +1,24 @@
+#include <iostream>
+#include <stdexcept>
+
+#include "app/commands.h"
+#include "core/config_schema.h"
+
+namespace vmsim::app {
+
+int guarded(const std::string& command, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const ConfigError& e) {
+    std::cerr << "vmsim " << command << ": error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "vmsim " << command << ": error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "vmsim " << command << ": error: " << e.what() << "\n";
+    return kExitRunFailed;
+  }
+}
+
+}  // namespace vmsim::app

@@ -1,0 +1,93 @@
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <Eigen/SVD>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "core/config.h"
+#include "core/jacobian_measures.h"
+#include "core/rotation.h"
+#include "sim/plant.h"
+
+namespace vmsim::app {
+
+CommandRunner addInspectCommand(CLI::App& app) {
+  struct Args {
+    std::string config;
+    std::vector<std::string> sets;
+    std::vector<double> q;
+    bool json = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("inspect", "Show DOFs, end-effector pose, the 6 x n Jacobian (world frame, linear rows first), "
+                                                "singular values and manipulability at a configuration");
+  cmd->add_option("config", a->config, "Experiment config (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--set", a->sets, "Override a config key (as for run)");
+  cmd->add_option("--q", a->q, "Configuration, comma-separated (one value per controlled DOF; default: model.q0)")->delimiter(',');
+  cmd->add_flag("--json", a->json, "Print JSON instead of text");
+  return [a] {
+    return guarded("inspect", [a] {
+      const Config c = loadConfigFile(a->config, a->sets);
+      Plant plant(c);
+      if (!a->q.empty()) {
+        if (static_cast<int>(a->q.size()) != plant.armDof()) {
+          throw std::invalid_argument("--q has " + std::to_string(a->q.size()) + " values; the model has " +
+                                      std::to_string(plant.armDof()) + " controlled DOFs");
+        }
+        plant.setArmPositions(Eigen::Map<const Eigen::VectorXd>(a->q.data(), static_cast<Eigen::Index>(a->q.size())));
+      }
+      plant.refreshKinematics();
+      Matrix6Xd J;
+      plant.jacobian(&J);
+      const Frame ee = plant.endEffector();
+      const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
+      const JacobianMeasures jm = measureJacobian(sv);
+      const Eigen::Vector3d rv = rotationVector(ee.R);
+      const Eigen::VectorXd q = plant.armPositions();
+      if (a->json) {
+        nlohmann::json j;
+        j["dofs"] = plant.dofNames();
+        j["q"] = std::vector<double>(q.data(), q.data() + q.size());
+        j["ee_position"] = {ee.p.x(), ee.p.y(), ee.p.z()};
+        j["ee_rotation"] = {{ee.R(0, 0), ee.R(0, 1), ee.R(0, 2)}, {ee.R(1, 0), ee.R(1, 1), ee.R(1, 2)}, {ee.R(2, 0), ee.R(2, 1), ee.R(2, 2)}};
+        nlohmann::json rows = nlohmann::json::array();
+        for (int r = 0; r < 6; ++r) {
+          std::vector<double> row(static_cast<size_t>(J.cols()));
+          for (Eigen::Index k = 0; k < J.cols(); ++k) row[static_cast<size_t>(k)] = J(r, k);
+          rows.push_back(row);
+        }
+        j["jacobian"] = rows;
+        j["jacobian_rows"] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+        j["singular_values"] = std::vector<double>(sv.data(), sv.data() + sv.size());
+        j["manipulability"] = jm.manipulability;
+        j["sigma_min"] = jm.sigma_min;
+        j["condition"] = std::isfinite(jm.condition) ? nlohmann::json(jm.condition) : nlohmann::json(nullptr);
+        std::cout << j.dump(2) << "\n";
+        return kExitOk;
+      }
+      std::cout << std::fixed << std::setprecision(5);
+      std::cout << "config   " << a->config << "\nDOFs     ";
+      for (int i = 0; i < plant.nzeta(); ++i) std::cout << plant.dofNames()[static_cast<size_t>(i)] << "=" << q[i] << " ";
+      std::cout << "\nee pos   [" << ee.p.transpose() << "] m   (site '" << c.model.site << "', world frame)\n";
+      std::cout << "ee rot   rotation vector [" << rv.transpose() << "] rad\n";
+      std::cout << "Jacobian 6 x " << J.cols() << " (rows vx vy vz [m/s] wx wy wz [rad/s]; columns:";
+      for (const auto& n : plant.dofNames()) std::cout << " " << n;
+      std::cout << ")\n";
+      const char* names[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+      for (int r = 0; r < 6; ++r) {
+        std::cout << "  " << names[r] << " ";
+        for (Eigen::Index k = 0; k < J.cols(); ++k) std::cout << std::setw(10) << J(r, k);
+        std::cout << "\n";
+      }
+      std::cout << "singular values [" << sv.transpose() << "]\n";
+      std::cout << "manipulability " << jm.manipulability << "   sigma_min " << jm.sigma_min << "   condition "
+                << std::setprecision(2) << jm.condition << "\n";
+      return kExitOk;
+    });
+  };
+}
+
+}  // namespace vmsim::app

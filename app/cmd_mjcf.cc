@@ -1,0 +1,43 @@
+#include <iostream>
+#include <memory>
+
+#include <yaml-cpp/yaml.h>
+
+#include "app/commands.h"
+#include "core/config.h"
+#include "sim/atomic_file.h"
+#include "sim/mjcf_from_dh.h"
+#include "sim/mujoco_model.h"
+
+namespace vmsim::app {
+
+CommandRunner addMjcfCommand(CLI::App& app) {
+  struct Args {
+    std::string table, out, name = "dh_arm";
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("mjcf", "Turn a DH table (YAML file with a 'joints:' list) into an MJCF model");
+  cmd->add_option("dh_table", a->table, "DH table YAML")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--out", a->out, "Write the MJCF here (default: stdout)");
+  cmd->add_option("--name", a->name, "Model name")->capture_default_str();
+  return [a] {
+    return guarded("mjcf", [a] {
+      YAML::Node file;
+      try {
+        file = YAML::LoadFile(a->table);
+      } catch (const YAML::Exception& e) {
+        throw ConfigError(a->table + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+      }
+      if (!file.IsMap() || !file["joints"]) throw ConfigError(a->table + ": a DH table file needs a 'joints:' list");
+      DhMjcfOptions o;
+      o.model_name = a->name;
+      const std::string xml = mjcfFromDh(parseDhRows(file["joints"], a->table), o);
+      loadMjcfString(xml, a->table);  // MuJoCo must accept what we write
+      if (a->out.empty()) std::cout << xml;
+      else writeFileAtomically(a->out, xml);
+      return kExitOk;
+    });
+  };
+}
+
+}  // namespace vmsim::app

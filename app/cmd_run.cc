@@ -1,0 +1,39 @@
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "app/commands.h"
+#include "app/run_report.h"
+#include "core/config.h"
+#include "sim/experiment.h"
+
+namespace vmsim::app {
+
+CommandRunner addRunCommand(CLI::App& app) {
+  struct Args {
+    std::string config;
+    std::vector<std::string> sets;
+    std::string out = "out/run";
+    bool quiet = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("run", "Run an experiment: writes OUT/log.csv (one row per control tick) and OUT/summary.json");
+  cmd->add_option("config", a->config, "Experiment config (YAML); default: the shipped default experiment")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--set", a->sets, "Override a config key, e.g. --set controller.gain=10 (repeatable)");
+  cmd->add_option("--out", a->out, "Output directory")->capture_default_str();
+  cmd->add_flag("-q,--quiet", a->quiet, "Print nothing on success");
+  return [a] {
+    return guarded("run", [a] {
+      const std::string path = a->config.empty() ? defaultConfigPath() : a->config;
+      const Config config = loadConfigFile(path, a->sets);
+      RunOptions options;
+      options.out_dir = a->out;
+      const RunResult r = runExperiment(config, options);
+      if (!a->quiet || r.status != RunStatus::Ok) printRunReport(std::cout, config, r, a->out);
+      return r.status == RunStatus::Ok ? kExitOk : kExitRunFailed;
+    });
+  };
+}
+
+}  // namespace vmsim::app

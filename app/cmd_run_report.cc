@@ -1,0 +1,30 @@
+#include <cmath>
+#include <iomanip>
+
+#include "app/run_report.h"
+
+namespace vmsim::app {
+
+void printRunReport(std::ostream& out, const Config& c, const RunResult& r, const std::string& out_dir) {
+  const TrackingSummary& m = r.metrics;
+  out << std::fixed;
+  out << "vmsim: " << c.source << "  [" << toString(c.sim.mode) << ", " << toString(c.task) << " task, "
+      << c.controller.method << ", K=";
+  for (size_t i = 0; i < c.controller.gain.size(); ++i) out << (i ? "/" : "") << std::setprecision(3) << c.controller.gain[i];
+  out << (c.controller.open_loop ? ", open loop" : c.controller.feedforward ? ", feedforward" : ", no feedforward") << "]\n";
+  out << "  status        " << toString(r.status) << (r.reason.empty() ? "" : ": " + r.reason) << "\n";
+  out << std::setprecision(6);
+  out << "  position err  rms " << m.rms_position_error << " m, max " << m.max_position_error << " m, final "
+      << m.final_position_error << " m\n";
+  out << "  settle time   ";
+  if (std::isnan(m.settle_time)) out << "not settled (threshold " << c.settle_threshold << " m)\n";
+  else out << std::setprecision(3) << m.settle_time << " s (threshold " << std::setprecision(4) << c.settle_threshold << " m)\n";
+  out << std::setprecision(4);
+  out << "  peak speed    " << m.peak_speed << "   min sigma_min " << m.min_sigma_min << "   saturated ticks "
+      << m.saturated_ticks << "   degraded ticks " << m.degraded_ticks << "\n";
+  out << "  " << m.ticks << " control ticks, " << r.physics_steps << " physics steps, " << std::setprecision(2)
+      << r.sim_time << " s simulated in " << std::setprecision(3) << r.wall_time << " s\n";
+  if (!out_dir.empty()) out << "  wrote " << out_dir << "/log.csv, " << out_dir << "/summary.json\n";
+}
+
+}  // namespace vmsim::app

@@ -1,0 +1,29 @@
+// The vmsim commands. Each adds its subcommand to the parser and returns the exit code:
+// 0 success, 1 the run failed (diverged, or an output could not be written), 2 bad input.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace vmsim::app {
+
+enum ExitCode { kExitOk = 0, kExitRunFailed = 1, kExitBadInput = 2 };
+
+// A registered command: run() is called when its subcommand was given.
+using CommandRunner = std::function<int()>;
+
+CommandRunner addRunCommand(CLI::App& app);
+CommandRunner addCheckCommand(CLI::App& app);
+CommandRunner addInspectCommand(CLI::App& app);
+CommandRunner addBenchCommand(CLI::App& app);
+CommandRunner addSchemaCommand(CLI::App& app);
+CommandRunner addMjcfCommand(CLI::App& app);
+
+// Runs `body`, mapping ConfigError / invalid input to exit 2 and other errors to exit 1,
+// with the message on stderr prefixed "vmsim <command>: error: ".
+int guarded(const std::string& command, const std::function<int()>& body);
+
+}  // namespace vmsim::app

@@ -1,0 +1,41 @@
+// vmsim: resolved-rate motion control of vehicle-manipulator systems in MuJoCo.
+#include <iostream>
+#include <vector>
+
+#include "app/commands.h"
+
+int main(int argc, char** argv) {
+  using namespace vmsim::app;
+  CLI::App app{"vmsim: resolved-rate motion control of vehicle-manipulator systems, simulated in MuJoCo.\n"
+               "Exit codes: 0 success, 1 the run failed (diverged / output not written), 2 bad input."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "vmsim 0.1.0");
+  std::vector<std::pair<CLI::App*, CommandRunner>> commands;
+  auto add = [&](CommandRunner (*adder)(CLI::App&)) {
+    const size_t before = app.get_subcommands({}).size();
+    CommandRunner r = adder(app);
+    commands.emplace_back(app.get_subcommands({})[before], r);
+  };
+  add(addRunCommand);
+  add(addCheckCommand);
+  add(addInspectCommand);
+  add(addBenchCommand);
+  add(addSchemaCommand);
+  add(addMjcfCommand);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+  for (auto& [sub, run] : commands) {
+    if (sub->parsed()) return run();
+  }
+  return kExitBadInput;
+}

@@ -1,0 +1,247 @@
+#include "core/config.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace vmsim {
+namespace fs = std::filesystem;
+
+const char* toString(SimMode m) { return m == SimMode::Kinematic ? "kinematic" : "dynamic"; }
+
+namespace {
+
+// Value at a dotted key, or the schema default.
+YAML::Node valueOf(const YAML::Node& root, const std::string& key) {
+  YAML::Node n = YAML::Clone(root);
+  std::stringstream ss(key);
+  std::string part;
+  bool found = true;
+  while (std::getline(ss, part, '.')) {
+    if (!n.IsMap() || !n[part]) {
+      found = false;
+      break;
+    }
+    n = n[part];
+  }
+  if (found) return n;
+  const SchemaEntry* e = findSchemaEntry(key);
+  if (!e) throw std::logic_error("config key not in schema: " + key);
+  return std::string(e->default_yaml).empty() ? YAML::Node() : YAML::Load(e->default_yaml);
+}
+
+double num(const YAML::Node& r, const std::string& k) { return valueOf(r, k).as<double>(); }
+bool flag(const YAML::Node& r, const std::string& k) { return valueOf(r, k).as<bool>(); }
+std::string text(const YAML::Node& r, const std::string& k) {
+  YAML::Node n = valueOf(r, k);
+  return n ? n.as<std::string>() : std::string();
+}
+std::vector<double> numbers(const YAML::Node& r, const std::string& k) {
+  YAML::Node n = valueOf(r, k);
+  if (!n) return {};
+  if (n.IsScalar()) return {n.as<double>()};
+  return n.as<std::vector<double>>();
+}
+Eigen::Vector3d vec3(const YAML::Node& r, const std::string& k) {
+  const std::vector<double> v = numbers(r, k);
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+std::string resolvePath(const std::string& base_dir, const std::string& p) {
+  fs::path path(p);
+  if (path.is_relative()) path = fs::path(base_dir) / path;
+  return path.lexically_normal().string();
+}
+
+double dhNumber(const YAML::Node& row, const char* key, const std::string& where, size_t i) {
+  if (!row[key]) return 0.0;
+  try {
+    return row[key].as<double>();
+  } catch (const YAML::Exception&) {
+    const YAML::Mark m = row[key].Mark();
+    throw ConfigError(where + ":" + std::to_string(m.line + 1) + ": DH row " + std::to_string(i + 1) +
+                      ": '" + key + "' is not a number (m or rad)");
+  }
+}
+
+Config build(YAML::Node root, const ValueOrigins& origins, const std::string& base_dir) {
+  validateConfigTree(root, origins);
+  Config c;
+  c.source = origins.file;
+  c.base_dir = base_dir;
+  c.tree = root;
+
+  // model
+  const bool has_mjcf = root["model"] && root["model"]["mjcf"];
+  const bool has_dh = root["model"] && root["model"]["dh"];
+  if (has_mjcf == has_dh) {
+    throw ConfigError(origins.file + ": key 'model': give exactly one of 'model.mjcf' (an MJCF file) or 'model.dh' (a DH table)");
+  }
+  if (has_mjcf) {
+    c.model.mjcf_path = resolvePath(base_dir, text(root, "model.mjcf"));
+    if (!fs::exists(c.model.mjcf_path)) {
+      throw ConfigError(origins.describe("model.mjcf", root["model"]["mjcf"]) + ": file '" +
+                        c.model.mjcf_path + "' does not exist");
+    }
+  } else {
+    YAML::Node dh = root["model"]["dh"];
+    if (dh.IsScalar()) {
+      const std::string path = resolvePath(base_dir, dh.Scalar());
+      if (!fs::exists(path)) {
+        throw ConfigError(origins.describe("model.dh", dh) + ": DH table file '" + path + "' does not exist");
+      }
+      YAML::Node file;
+      try {
+        file = YAML::LoadFile(path);
+      } catch (const YAML::Exception& ex) {
+        throw ConfigError(path + ":" + std::to_string(ex.mark.line + 1) + ": " + ex.msg);
+      }
+      if (!file.IsMap() || !file["joints"]) throw ConfigError(path + ": a DH table file needs a 'joints:' list");
+      c.model.dh = parseDhRows(file["joints"], path);
+      c.model.dh_source = path;
+    } else {
+      c.model.dh = parseDhRows(dh, origins.file);
+      c.model.dh_source = origins.file;
+    }
+  }
+  c.model.site = text(root, "model.site");
+  c.model.joints = valueOf(root, "model.joints").as<std::vector<std::string>>();
+  c.model.q0 = numbers(root, "model.q0");
+
+  // sim
+  c.sim.mode = text(root, "sim.mode") == "dynamic" ? SimMode::Dynamic : SimMode::Kinematic;
+  c.sim.duration = num(root, "sim.duration");
+  c.sim.timestep = num(root, "sim.timestep");
+  c.sim.control_every = valueOf(root, "sim.control_every").as<int>();
+  c.sim.divergence_error = num(root, "sim.divergence_error");
+  c.low_level.kv = num(root, "low_level.kv");
+  c.low_level.ki = num(root, "low_level.ki");
+  c.low_level.gravity_compensation = flag(root, "low_level.gravity_compensation");
+  c.low_level.torque_limit = num(root, "low_level.torque_limit");
+
+  // task and target
+  parseTaskSpace(text(root, "task.space"), &c.task);
+  TargetSpec& t = c.target;
+  parseTargetPath(text(root, "target.path"), &t.path);
+  t.point = vec3(root, "target.point");
+  t.velocity = vec3(root, "target.velocity");
+  t.radius = num(root, "target.radius");
+  const std::vector<double> amp = numbers(root, "target.amplitude");
+  if (amp.size() != 2) {
+    throw ConfigError(origins.describe("target.amplitude", valueOf(root, "target.amplitude")) +
+                      ": expected 2 numbers [along u, along v] in m, got " + std::to_string(amp.size()));
+  }
+  t.amplitude = Eigen::Vector2d(amp[0], amp[1]);
+  t.normal = vec3(root, "target.normal");
+  if (t.normal.norm() < 1e-12) {
+    throw ConfigError(origins.describe("target.normal", valueOf(root, "target.normal")) + ": the normal must be non-zero");
+  }
+  t.period = num(root, "target.period");
+  t.phase = num(root, "target.phase");
+  for (const auto& w : valueOf(root, "target.waypoints")) {
+    const auto p = w["p"].as<std::vector<double>>();
+    t.waypoints.push_back({w["t"].as<double>(), Eigen::Vector3d(p[0], p[1], p[2])});
+  }
+  if (t.path == TargetPath::Waypoints && t.waypoints.empty()) {
+    throw ConfigError(origins.file + ": key 'target.waypoints': path 'waypoints' needs at least one waypoint {t, p}");
+  }
+  t.orientation = text(root, "target.orientation") == "follow" ? OrientationMode::Follow : OrientationMode::Fixed;
+  t.rpy = vec3(root, "target.rpy");
+  try {
+    Target check(t);
+  } catch (const std::invalid_argument& ex) {
+    throw ConfigError(origins.file + ": section 'target': " + ex.what());
+  }
+
+  // controller
+  ControllerConfig& k = c.controller;
+  k.method = text(root, "controller.method");
+  k.gain = numbers(root, "controller.gain");
+  const int m = taskDimension(c.task);
+  if (k.gain.size() != 1 && static_cast<int>(k.gain.size()) != m) {
+    throw ConfigError(origins.describe("controller.gain", valueOf(root, "controller.gain")) + ": " +
+                      std::to_string(k.gain.size()) + " gains given; task '" + toString(c.task) +
+                      "' needs a scalar or " + std::to_string(m));
+  }
+  k.feedforward = flag(root, "controller.feedforward");
+  k.open_loop = flag(root, "controller.open_loop");
+  k.solver.damping = num(root, "controller.damping");
+  k.solver.pinv_tolerance = num(root, "controller.pinv_tolerance");
+  k.solver.singular_threshold = num(root, "controller.singular_threshold");
+  k.solver.transpose_gain = num(root, "controller.transpose_gain");
+  const std::vector<double> w = numbers(root, "controller.weights");
+  k.solver.weights = Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
+  k.speed_limit = numbers(root, "controller.speed_limit");
+  c.settle_threshold = num(root, "metrics.settle_threshold");
+  c.log_every = valueOf(root, "output.log_every").as<int>();
+  return c;
+}
+
+}  // namespace
+
+std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where) {
+  if (!rows.IsSequence() || rows.size() == 0) throw ConfigError(where + ": a DH table must be a non-empty list of rows");
+  std::vector<DhRow> out;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const YAML::Node& r = rows[i];
+    const std::string at = where + ":" + std::to_string(r.Mark().line + 1);
+    if (!r.IsMap()) throw ConfigError(at + ": DH row " + std::to_string(i + 1) + " must be a mapping {type, d, a, alpha, theta}");
+    for (const auto& kv : r) {
+      const std::string key = kv.first.as<std::string>();
+      if (key != "type" && key != "d" && key != "a" && key != "alpha" && key != "theta" && key != "name") {
+        const std::string near = nearestWord(key, {"type", "d", "a", "alpha", "theta", "name"});
+        throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": unknown key '" + key + "'" +
+                          (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                          "; valid keys are: type, d, a, alpha, theta, name");
+      }
+    }
+    DhRow row;
+    const std::string type = r["type"] ? r["type"].as<std::string>() : "revolute";
+    if (type == "revolute") row.type = JointType::Revolute;
+    else if (type == "prismatic") row.type = JointType::Prismatic;
+    else throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": type '" + type + "' is not valid; choices are: revolute, prismatic");
+    row.d = dhNumber(r, "d", where, i);
+    row.a = dhNumber(r, "a", where, i);
+    row.alpha = dhNumber(r, "alpha", where, i);
+    row.theta = dhNumber(r, "theta", where, i);
+    if (r["name"]) row.name = r["name"].as<std::string>();
+    out.push_back(row);
+  }
+  return out;
+}
+
+Config loadConfigString(const std::string& text_in, const std::string& source_name,
+                        const std::string& base_dir, const std::vector<std::string>& overrides) {
+  ValueOrigins origins;
+  origins.file = source_name;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text_in);
+  } catch (const YAML::Exception& ex) {
+    throw ConfigError(source_name + ":" + std::to_string(ex.mark.line + 1) + ":" +
+                      std::to_string(ex.mark.column + 1) + ": YAML syntax error: " + ex.msg);
+  }
+  if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) throw ConfigError(source_name + ": the config must be a mapping of sections (model, sim, task, target, controller, ...)");
+  for (const std::string& o : overrides) applyOverride(root, o, &origins);
+  return build(root, origins, base_dir);
+}
+
+Config loadConfigFile(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the config file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string dir = fs::absolute(fs::path(path)).parent_path().string();
+  return loadConfigString(ss.str(), path, dir, overrides);
+}
+
+std::string defaultConfigPath() {
+#ifdef VMSIM_DEFAULT_CONFIG
+  return VMSIM_DEFAULT_CONFIG;
+#else
+  return "configs/default.yaml";
+#endif
+}
+
+}  // namespace vmsim

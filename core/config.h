@@ -1,0 +1,82 @@
+// The typed experiment config, built from YAML validated against config_schema.h.
+// Paths are resolved relative to the config file's directory.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+#include "core/config_schema.h"
+#include "core/dh.h"
+#include "core/solver.h"
+#include "core/target.h"
+#include "core/task_space.h"
+
+namespace vmsim {
+
+enum class SimMode { Kinematic, Dynamic };
+const char* toString(SimMode m);
+
+struct ModelConfig {
+  std::string mjcf_path;           // absolute/resolved; empty when built from a DH table
+  std::vector<DhRow> dh;           // non-empty when the arm comes from a DH table
+  std::string dh_source;           // where the DH table came from (for messages)
+  std::string site = "ee";
+  std::vector<std::string> joints; // empty = all hinge/slide joints
+  std::vector<double> q0;          // empty = qpos0
+};
+
+struct SimConfig {
+  SimMode mode = SimMode::Kinematic;
+  double duration = 10.0;       // [s]
+  double timestep = 0.002;      // [s]
+  int control_every = 5;        // physics steps per control tick
+  double divergence_error = 10; // [m]
+};
+
+struct LowLevelConfig {
+  double kv = 80.0;   // [1/s]
+  double ki = 400.0;  // [1/s^2]
+  bool gravity_compensation = true;
+  double torque_limit = 1e9;
+};
+
+struct ControllerConfig {
+  std::string method = "dls";
+  std::vector<double> gain{2.0};         // size 1 (scalar) or task dimension
+  bool feedforward = true;
+  bool open_loop = false;
+  SolverOptions solver;
+  std::vector<double> speed_limit{1e9};  // size 1 (scalar) or number of DOFs
+};
+
+struct Config {
+  std::string source;    // the config file as given (or "<string>")
+  std::string base_dir;  // directory that relative paths resolve against
+  ModelConfig model;
+  SimConfig sim;
+  LowLevelConfig low_level;
+  TaskSpace task = TaskSpace::Position;
+  TargetSpec target;
+  ControllerConfig controller;
+  double settle_threshold = 0.01;  // [m]
+  int log_every = 1;
+  YAML::Node tree;  // the validated YAML tree, overrides applied
+};
+
+// Loads, applies `overrides` ("key=value"), validates, and builds the typed config.
+// Throws ConfigError with file:line, key, value and what is expected.
+Config loadConfigFile(const std::string& path, const std::vector<std::string>& overrides = {});
+Config loadConfigString(const std::string& yaml_text, const std::string& source_name,
+                        const std::string& base_dir,
+                        const std::vector<std::string>& overrides = {});
+
+// Reads a DH table file ({joints: [...]}) or an inline list of rows.
+std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where);
+
+// The path of the config shipped as the default experiment (configs/default.yaml).
+std::string defaultConfigPath();
+
+}  // namespace vmsim

@@ -1,0 +1,401 @@
+#include "core/config_schema.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace vmsim {
+namespace {
+
+using VT = ValueType;
+constexpr double kInf = 1e300;
+
+// clang-format off
+const std::vector<SchemaEntry> kSchema = {
+  // model
+  {"model.mjcf", VT::Path, "", "", "MJCF file of the robot (relative to the config file). Exactly one of model.mjcf and model.dh."},
+  {"model.dh", VT::DhTable, "", "", "DH table: a path to a YAML file with a `joints:` list, or an inline list of {type: revolute|prismatic, d, a, alpha, theta[, name]} (m, rad). vmsim builds the MJCF from it."},
+  {"model.site", VT::String, "ee", "", "End-effector site name in the MJCF."},
+  {"model.joints", VT::StringList, "[]", "", "Controlled arm joints, in order; empty = every hinge and slide joint of the model."},
+  {"model.q0", VT::NumberList, "[]", "rad | m", "Initial arm joint positions (one per controlled joint); empty = the MJCF's qpos0."},
+  // sim
+  {"sim.mode", VT::Choice, "kinematic", "", "kinematic: commanded velocities integrated exactly (ideal velocity-controlled robot); dynamic: full mj_step physics with a low-level velocity controller.", -kInf, kInf, false, "kinematic|dynamic"},
+  {"sim.duration", VT::Number, "10", "s", "Simulated time.", 0, 3600, true},
+  {"sim.timestep", VT::Number, "0.002", "s", "Physics time step (overrides the MJCF option).", 0, 0.1, true},
+  {"sim.control_every", VT::Integer, "5", "steps", "Physics steps per control tick: control period = timestep * control_every.", 1, 100000},
+  {"sim.divergence_error", VT::Number, "10", "m", "The run fails (exit 1) when the position error exceeds this or the state is not finite.", 0, kInf, true},
+  // low-level (dynamic mode)
+  {"low_level.kv", VT::Number, "80", "1/s", "Dynamic mode: velocity-loop gain; joint torque = qfrc_bias + M(q) (kv (qdot_cmd - qdot) + ki integral).", 0, 1e6, true},
+  {"low_level.ki", VT::Number, "400", "1/s^2", "Dynamic mode: integral gain of the velocity loop.", 0, 1e8},
+  {"low_level.gravity_compensation", VT::Bool, "true", "", "Dynamic mode: add MuJoCo's bias forces qfrc_bias (gravity, Coriolis) to the torque."},
+  {"low_level.torque_limit", VT::Number, "1e9", "N m | N", "Dynamic mode: per-joint effort limit (the torque is clipped).", 0, kInf, true},
+  // task
+  {"task.space", VT::Choice, "position", "", "Controlled task: position (3-D), pose (6-D: position and orientation), planar (x, y).", -kInf, kInf, false, "position|pose|planar"},
+  // target
+  {"target.path", VT::Choice, "circle", "", "How the target moves.", -kInf, kInf, false, "static|line|circle|figure8|waypoints"},
+  {"target.point", VT::Vector3, "[0.4, 0, 0.4]", "m", "static/line: position at t = 0; circle/figure8: centre (world frame)."},
+  {"target.velocity", VT::Vector3, "[0, 0, 0]", "m/s", "line: constant velocity."},
+  {"target.radius", VT::Number, "0.1", "m", "circle: radius.", 0, kInf, true},
+  {"target.amplitude", VT::NumberList, "[0.1, 0.1]", "m", "figure8: half-widths along the plane's u and v axes (2 numbers).", 0, kInf},
+  {"target.normal", VT::Vector3, "[0, 0, 1]", "", "circle/figure8: normal of the plane of motion."},
+  {"target.period", VT::Number, "5", "s", "circle/figure8: time per loop.", 0, kInf, true},
+  {"target.phase", VT::Number, "0", "rad", "circle/figure8: phase at t = 0."},
+  {"target.waypoints", VT::Waypoints, "[]", "s, m", "waypoints: list of {t, p: [x, y, z]}, t increasing; piecewise linear, held after the last."},
+  {"target.orientation", VT::Choice, "fixed", "", "pose task: fixed orientation (target.rpy), or follow the path tangent (x along the velocity, z along the plane normal) with target.rpy as an offset.", -kInf, kInf, false, "fixed|follow"},
+  {"target.rpy", VT::Vector3, "[0, 0, 0]", "rad", "Orientation R = Rz(yaw) Ry(pitch) Rx(roll): fixed, or the offset on follow."},
+  // controller
+  {"controller.method", VT::Choice, "dls", "", "Velocity solver J#.", -kInf, kInf, false, "inverse|pinv|transpose|dls|wdls"},
+  {"controller.gain", VT::NumberOrList, "2", "1/s", "Feedback gain K: a scalar, or the diagonal (one per task row).", 0, kInf},
+  {"controller.feedforward", VT::Bool, "true", "", "Add the target velocity sigma_d_dot (feedforward)."},
+  {"controller.open_loop", VT::Bool, "false", "", "Open-loop variant: zeta = J# sigma_d_dot with no feedback (the seeds' drifting scheme)."},
+  {"controller.damping", VT::Number, "0.05", "m", "dls/wdls: damping lambda.", 0, kInf},
+  {"controller.pinv_tolerance", VT::Number, "1e-6", "", "pinv: singular values below this are dropped.", 0, kInf},
+  {"controller.singular_threshold", VT::Number, "1e-3", "", "sigma_min below this marks a tick degraded; the inverse solver refuses (zeta = 0).", 0, kInf},
+  {"controller.transpose_gain", VT::Number, "1", "", "transpose: zeta = alpha J^T x_dot.", 0, kInf, true},
+  {"controller.weights", VT::NumberList, "[]", "", "wdls: per-DOF weights w_i > 0 (large = expensive, moves less); empty = all 1.", 0, kInf, true},
+  {"controller.speed_limit", VT::NumberOrList, "1e9", "rad/s | m/s", "Per-DOF speed limit (scalar or one per DOF); the whole command is scaled to keep its direction.", 0, kInf, true},
+  // metrics
+  {"metrics.settle_threshold", VT::Number, "0.01", "m", "Settle time = when the position error last drops below this.", 0, kInf, true},
+  // output
+  {"output.log_every", VT::Integer, "1", "ticks", "Write every N-th control tick to log.csv.", 1, 1000000},
+};
+// clang-format on
+
+std::string typeName(VT t) {
+  switch (t) {
+    case VT::Number: return "a number";
+    case VT::Integer: return "a whole number";
+    case VT::Bool: return "true or false";
+    case VT::String: return "a string";
+    case VT::Choice: return "one of";
+    case VT::Path: return "a file path";
+    case VT::Vector3: return "a list of 3 numbers [x, y, z]";
+    case VT::NumberOrList: return "a number or a list of numbers";
+    case VT::NumberList: return "a list of numbers";
+    case VT::StringList: return "a list of strings";
+    case VT::Waypoints: return "a list of {t: number, p: [x, y, z]}";
+    case VT::DhTable: return "a path or a list of DH rows";
+  }
+  return "?";
+}
+
+std::string valueText(const YAML::Node& n) {
+  YAML::Emitter e;
+  e.SetSeqFormat(YAML::Flow);
+  e.SetMapFormat(YAML::Flow);
+  e << n;
+  return e.c_str();
+}
+
+bool readNumber(const YAML::Node& n, double* out) {
+  if (!n.IsScalar()) return false;
+  try {
+    const std::string s = n.Scalar();
+    size_t pos = 0;
+    const double v = std::stod(s, &pos);
+    while (pos < s.size() && std::isspace(static_cast<unsigned char>(s[pos]))) ++pos;
+    if (pos != s.size() || !std::isfinite(v)) return false;
+    *out = v;
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, sep)) out.push_back(item);
+  return out;
+}
+
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+class Validator {
+ public:
+  explicit Validator(const ValueOrigins& o) : origins_(o) {}
+
+  void walk(const YAML::Node& node, const std::string& prefix) {
+    if (!node.IsMap()) {
+      fail(prefix, node, "expected a mapping of keys" + std::string(prefix.empty() ? "" : " under '" + prefix + "'"));
+    }
+    for (const auto& kv : node) {
+      const std::string name = kv.first.as<std::string>();
+      const std::string key = prefix.empty() ? name : prefix + "." + name;
+      if (const SchemaEntry* e = findSchemaEntry(key)) {
+        checkValue(*e, kv.second);
+      } else if (isSection(key)) {
+        walk(kv.second, key);
+      } else {
+        unknown(key, kv.first, prefix);
+      }
+    }
+  }
+
+  void checkRequired(const YAML::Node& root) {
+    for (const SchemaEntry& e : kSchema) {
+      if (e.required && !lookup(root, e.key)) {
+        throw ConfigError(origins_.file + ": missing required key '" + e.key + "' (" + e.description + ")");
+      }
+    }
+  }
+
+ private:
+  static YAML::Node lookup(YAML::Node n, const std::string& key) {
+    for (const std::string& part : split(key, '.')) {
+      if (!n.IsMap() || !n[part]) return YAML::Node();
+      n = n[part];
+    }
+    return n;
+  }
+
+  static bool isSection(const std::string& key) {
+    for (const SchemaEntry& e : kSchema) {
+      const std::string k = e.key;
+      if (k.size() > key.size() && k.compare(0, key.size(), key) == 0 && k[key.size()] == '.') return true;
+    }
+    return false;
+  }
+
+  [[noreturn]] void fail(const std::string& key, const YAML::Node& node, const std::string& what) const {
+    throw ConfigError(origins_.describe(key, node) + ": " + what);
+  }
+
+  [[noreturn]] void unknown(const std::string& key, const YAML::Node& node, const std::string& prefix) const {
+    std::vector<std::string> all, siblings;
+    for (const SchemaEntry& e : kSchema) {
+      all.push_back(e.key);
+      const std::string k = e.key;
+      const std::string sec = k.substr(0, k.find('.'));
+      if (prefix.empty()) siblings.push_back(sec);
+      else if (k.compare(0, prefix.size() + 1, prefix + ".") == 0) siblings.push_back(k.substr(prefix.size() + 1, k.find('.', prefix.size() + 1) - prefix.size() - 1));
+    }
+    std::sort(siblings.begin(), siblings.end());
+    siblings.erase(std::unique(siblings.begin(), siblings.end()), siblings.end());
+    const std::string leaf = key.substr(key.rfind('.') == std::string::npos ? 0 : key.rfind('.') + 1);
+    std::string hint;
+    std::string near = nearestWord(leaf, siblings);
+    if (!near.empty()) {
+      hint = " (did you mean '" + (prefix.empty() ? near : prefix + "." + near) + "'?)";
+    } else if (!(near = nearestWord(key, all)).empty()) {
+      hint = " (did you mean '" + near + "'?)";
+    }
+    std::string valid;
+    for (const std::string& s : siblings) valid += (valid.empty() ? "" : ", ") + s;
+    fail(key, node, "unknown key '" + key + "'" + hint + "; valid keys" +
+                        (prefix.empty() ? "" : " under '" + prefix + "'") + " are: " + valid);
+  }
+
+  void checkNumber(const SchemaEntry& e, const YAML::Node& n, bool integer) const {
+    double v = 0;
+    if (!readNumber(n, &v) || (integer && v != std::floor(v))) {
+      fail(e.key, n, "'" + valueText(n) + "' is not " + typeName(integer ? VT::Integer : VT::Number) + unitSuffix(e));
+    }
+    const bool low = e.min_exclusive ? v <= e.min : v < e.min;
+    if (low || v > e.max) fail(e.key, n, "value " + valueText(n) + " is out of range; allowed: " + rangeText(e));
+  }
+
+  static std::string unitSuffix(const SchemaEntry& e) {
+    return std::string(e.unit).empty() ? "" : std::string(" [") + e.unit + "]";
+  }
+
+  void checkNumberList(const SchemaEntry& e, const YAML::Node& n, int size) const {
+    if (!n.IsSequence()) fail(e.key, n, "'" + valueText(n) + "' is not " + typeName(e.type));
+    if (size >= 0 && static_cast<int>(n.size()) != size) {
+      fail(e.key, n, "expected " + std::to_string(size) + " numbers, got " + std::to_string(n.size()) + " in " + valueText(n));
+    }
+    for (const auto& item : n) checkNumber(e, item, false);
+  }
+
+  void checkValue(const SchemaEntry& e, const YAML::Node& n) const {
+    switch (e.type) {
+      case VT::Number: checkNumber(e, n, false); break;
+      case VT::Integer: checkNumber(e, n, true); break;
+      case VT::Bool: {
+        bool b;
+        if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b)) fail(e.key, n, "'" + valueText(n) + "' is not true or false");
+        break;
+      }
+      case VT::String:
+      case VT::Path:
+        if (!n.IsScalar() || n.Scalar().empty()) fail(e.key, n, "'" + valueText(n) + "' is not " + typeName(e.type));
+        break;
+      case VT::Choice: {
+        const std::vector<std::string> choices = split(e.choices, '|');
+        const std::string v = n.IsScalar() ? n.Scalar() : valueText(n);
+        if (!n.IsScalar() || std::find(choices.begin(), choices.end(), v) == choices.end()) {
+          std::string list;
+          for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+          const std::string near = nearestWord(v, choices);
+          fail(e.key, n, "'" + v + "' is not valid" + (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; choices are: " + list);
+        }
+        break;
+      }
+      case VT::Vector3: checkNumberList(e, n, 3); break;
+      case VT::NumberList: checkNumberList(e, n, -1); break;
+      case VT::NumberOrList:
+        if (n.IsSequence()) checkNumberList(e, n, -1);
+        else checkNumber(e, n, false);
+        break;
+      case VT::StringList:
+        if (!n.IsSequence()) fail(e.key, n, "'" + valueText(n) + "' is not a list of strings");
+        for (const auto& item : n) if (!item.IsScalar()) fail(e.key, item, "'" + valueText(item) + "' is not a string");
+        break;
+      case VT::Waypoints: {
+        if (!n.IsSequence()) fail(e.key, n, "'" + valueText(n) + "' is not " + typeName(e.type));
+        double last_t = -kInf;
+        for (const auto& w : n) {
+          if (!w.IsMap() || !w["t"] || !w["p"] || w.size() != 2) fail(e.key, w, "waypoint '" + valueText(w) + "' is not {t: number, p: [x, y, z]}");
+          double t = 0;
+          if (!readNumber(w["t"], &t)) fail(e.key, w["t"], "waypoint time '" + valueText(w["t"]) + "' is not a number [s]");
+          if (!(t > last_t)) fail(e.key, w["t"], "waypoint times must increase strictly; " + valueText(w["t"]) + " follows " + std::to_string(last_t));
+          last_t = t;
+          SchemaEntry p = e;
+          p.min = -kInf;
+          checkNumberList(p, w["p"], 3);
+        }
+        break;
+      }
+      case VT::DhTable:
+        if (n.IsScalar() && !n.Scalar().empty()) break;  // a path, checked on load
+        if (!n.IsSequence() || n.size() == 0) fail(e.key, n, "expected a path to a DH table file or a non-empty list of DH rows");
+        break;
+    }
+  }
+
+  static std::string rangeText(const SchemaEntry& e) {
+    std::ostringstream s;
+    s.precision(12);
+    if (e.min > -kInf) s << (e.min_exclusive ? "> " : ">= ") << e.min;
+    if (e.min > -kInf && e.max < kInf) s << " and ";
+    if (e.max < kInf) s << "<= " << e.max;
+    return s.str() + unitSuffix(e);
+  }
+
+  const ValueOrigins& origins_;
+};
+
+}  // namespace
+
+const std::vector<SchemaEntry>& configSchema() { return kSchema; }
+
+const SchemaEntry* findSchemaEntry(const std::string& key) {
+  for (const SchemaEntry& e : kSchema) {
+    if (key == e.key) return &e;
+  }
+  return nullptr;
+}
+
+std::string ValueOrigins::describe(const std::string& key, const YAML::Node& node) const {
+  // The nearest override that set this key or one of its parents.
+  for (std::string k = key;;) {
+    auto it = overrides.find(k);
+    if (it != overrides.end()) return it->second + ": key '" + key + "'";
+    const size_t dot = k.rfind('.');
+    if (dot == std::string::npos) break;
+    k = k.substr(0, dot);
+  }
+  const YAML::Mark m = node.Mark();
+  std::string where = file;
+  if (!m.is_null()) where += ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+  return where + ": key '" + key + "'";
+}
+
+void validateConfigTree(const YAML::Node& root, const ValueOrigins& origins) {
+  if (!root || root.IsNull()) throw ConfigError(origins.file + ": the config is empty");
+  Validator v(origins);
+  v.walk(root, "");
+  v.checkRequired(root);
+}
+
+void applyOverride(YAML::Node root, const std::string& assignment, ValueOrigins* origins) {
+  const std::string where = "--set " + assignment;
+  const size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError(where + ": expected KEY=VALUE, e.g. --set controller.gain=10");
+  }
+  const std::string key = assignment.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& ex) {
+    throw ConfigError(where + ": the value is not valid YAML: " + ex.msg);
+  }
+  std::vector<std::string> parts = split(key, '.');
+  for (const auto& p : parts) {
+    if (p.empty()) throw ConfigError(where + ": empty component in key '" + key + "'");
+  }
+  // Walk down, creating maps. yaml-cpp nodes are handles: assigning n = n[p] would re-bind,
+  // so descend with a fresh handle each level.
+  std::vector<YAML::Node> chain{root};
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node child = chain.back()[parts[i]];
+    if (child && !child.IsMap()) {
+      throw ConfigError(where + ": '" + parts[i] + "' is a value, not a section");
+    }
+    if (!child) {
+      chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      child = chain.back()[parts[i]];
+    }
+    chain.push_back(child);
+  }
+  chain.back()[parts.back()] = value;
+  origins->overrides[key] = where;
+}
+
+std::string schemaMarkdown() {
+  std::ostringstream s;
+  s << "| key | type | default | unit | meaning |\n|---|---|---|---|---|\n";
+  for (const SchemaEntry& e : kSchema) {
+    std::string type = typeName(e.type);
+    if (e.type == VT::Choice) {
+      type = std::string(e.choices);
+      std::replace(type.begin(), type.end(), '|', ' ');
+      type = "one of: " + type;
+    }
+    std::string def = e.default_yaml;
+    if (e.required) def = "(required)";
+    else if (def.empty()) def = "(none)";
+    std::string range;
+    if (e.type == VT::Number || e.type == VT::Integer || e.type == VT::NumberOrList || e.type == VT::NumberList) {
+      if (e.min > -kInf || e.max < kInf) {
+        std::ostringstream r;
+        r << " Allowed: ";
+        if (e.min > -kInf) r << (e.min_exclusive ? "> " : ">= ") << e.min;
+        if (e.min > -kInf && e.max < kInf) r << ", ";
+        if (e.max < kInf) r << "<= " << e.max;
+        r << ".";
+        range = r.str();
+      }
+    }
+    s << "| `" << e.key << "` | " << type << " | `" << def << "` | " << e.unit << " | " << e.description << range << " |\n";
+  }
+  return s.str();
+}
+
+std::string nearestWord(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t best_d = std::max<size_t>(2, word.size() / 3) + 1;
+  for (const std::string& c : candidates) {
+    const size_t d = editDistance(word, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+}  // namespace vmsim

@@ -1,0 +1,56 @@
+// Standard Denavit-Hartenberg kinematics (the seeds' convention):
+//   A_i = Trans_z(d_i) Rot_z(theta_i) Trans_x(a_i) Rot_x(alpha_i).
+// Lengths in m, angles in rad. Frame 0 is the arm's base frame.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+namespace vmsim {
+
+enum class JointType { Revolute, Prismatic };
+
+// One row of a DH table. For a revolute joint `theta` is the offset added to q_i;
+// for a prismatic joint `d` is the offset added to q_i.
+struct DhRow {
+  JointType type = JointType::Revolute;
+  double d = 0.0;
+  double a = 0.0;
+  double alpha = 0.0;
+  double theta = 0.0;
+  std::string name;  // joint name; empty -> "joint<i>" (1-based)
+};
+
+// The 4x4 homogeneous transform of one DH row.
+Eigen::Isometry3d dhTransform(double d, double theta, double a, double alpha);
+
+// A serial chain described by a DH table, with optional base and tool transforms:
+//   0T_E = base * A_1(q_1) ... A_n(q_n) * tool.
+class DhChain {
+ public:
+  explicit DhChain(std::vector<DhRow> rows,
+                   const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity(),
+                   const Eigen::Isometry3d& tool = Eigen::Isometry3d::Identity());
+
+  int dof() const { return static_cast<int>(rows_.size()); }
+  const std::vector<DhRow>& rows() const { return rows_; }
+  const Eigen::Isometry3d& base() const { return base_; }
+  const Eigen::Isometry3d& tool() const { return tool_; }
+  std::string jointName(int i) const;  // 0-based index
+
+  // Every frame 0T_i for i = 0..n (size n+1; frames[0] = base), then frames[n+1] = 0T_E
+  // (the tool frame). q has size n.
+  std::vector<Eigen::Isometry3d> frames(const Eigen::VectorXd& q) const;
+
+  // The end-effector (tool) frame 0T_E.
+  Eigen::Isometry3d forward(const Eigen::VectorXd& q) const;
+
+ private:
+  std::vector<DhRow> rows_;
+  Eigen::Isometry3d base_;
+  Eigen::Isometry3d tool_;
+};
+
+}  // namespace vmsim

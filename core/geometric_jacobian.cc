@@ -1,0 +1,23 @@
+#include "core/geometric_jacobian.h"
+
+namespace vmsim {
+
+Matrix6Xd geometricJacobian(const DhChain& chain, const Eigen::VectorXd& q) {
+  const std::vector<Eigen::Isometry3d> T = chain.frames(q);
+  const int n = chain.dof();
+  const Eigen::Vector3d o_E = T.back().translation();
+  Matrix6Xd J(6, n);
+  for (int i = 0; i < n; ++i) {
+    // Joint i+1 (1-based) moves about/along z of frame i (0-based index into T).
+    const Eigen::Vector3d z = T[static_cast<size_t>(i)].linear().col(2);
+    const Eigen::Vector3d o = T[static_cast<size_t>(i)].translation();
+    if (chain.rows()[static_cast<size_t>(i)].type == JointType::Revolute) {
+      J.col(i) << z.cross(o_E - o), z;
+    } else {
+      J.col(i) << z, Eigen::Vector3d::Zero();
+    }
+  }
+  return J;
+}
+
+}  // namespace vmsim

@@ -1,0 +1,52 @@
+// The velocity-solver interface: given a task Jacobian J (m x n) and a task velocity
+// x_dot (m), find quasi-velocities zeta (n) with J zeta ~= x_dot.
+// Status codes follow KDL: 0 ok, positive = degraded (near a singularity), negative = failed.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/SVD>
+
+namespace vmsim {
+
+enum class SolveStatus { Ok = 0, Degraded = 1, Failed = -1 };
+
+const char* toString(SolveStatus s);
+
+struct SolveResult {
+  Eigen::VectorXd zeta;             // n; zero when the solve failed (never NaN)
+  Eigen::VectorXd singular_values;  // min(m, n), descending
+  SolveStatus status = SolveStatus::Ok;
+};
+
+// Options shared by the solvers. Units follow J (m/rad per unit of zeta).
+struct SolverOptions {
+  double singular_threshold = 1e-3;  // sigma_min below this -> Degraded (or Failed for inverse)
+  double pinv_tolerance = 1e-6;      // pinv: singular values below this are dropped
+  double damping = 0.05;             // dls: lambda
+  double transpose_gain = 1.0;       // transpose: zeta = alpha J^T x_dot
+  Eigen::VectorXd weights;           // weighted dls: per-DOF weights w_i > 0 (size n), empty = 1
+};
+
+class VelocitySolver {
+ public:
+  virtual ~VelocitySolver() = default;
+  virtual const char* name() const = 0;
+  // Solves for zeta. `out` is reused between ticks (no allocation once sized).
+  virtual void solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) = 0;
+};
+
+// The valid method names, for error messages: "inverse, pinv, transpose, dls, wdls".
+const char* solverMethodList();
+bool isSolverMethod(const std::string& method);
+
+// Creates the solver for `method` (one of solverMethodList()); throws std::invalid_argument.
+std::unique_ptr<VelocitySolver> makeSolver(const std::string& method, const SolverOptions& options);
+
+// Computes the singular values of J into out->singular_values with a reused SVD.
+void computeSingularValues(const Eigen::MatrixXd& J, Eigen::JacobiSVD<Eigen::MatrixXd>* svd,
+                           SolveResult* out, bool with_uv);
+
+}  // namespace vmsim

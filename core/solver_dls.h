@@ -1,0 +1,29 @@
+// Damped least squares (seeds 4.2), optionally weighted per DOF:
+//   zeta = W^-1 J^T (J W^-1 J^T + lambda^2 I)^-1 x_dot,   W = diag(weights) (W = I unweighted).
+// A large weight makes a DOF expensive (it moves less). Always finite for lambda > 0;
+// Degraded when sigma_min < singular_threshold.
+#pragma once
+
+#include <Eigen/Cholesky>
+
+#include "core/solver.h"
+
+namespace vmsim {
+
+class DlsSolver final : public VelocitySolver {
+ public:
+  DlsSolver(const SolverOptions& o, bool weighted) : options_(o), weighted_(weighted) {}
+  const char* name() const override { return weighted_ ? "wdls" : "dls"; }
+  void solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) override;
+
+ private:
+  SolverOptions options_;
+  bool weighted_;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
+  Eigen::VectorXd w_inv_;
+  Eigen::MatrixXd j_w_inv_;  // J W^-1, m x n
+  Eigen::MatrixXd a_;        // J W^-1 J^T + lambda^2 I, m x m
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+};
+
+}  // namespace vmsim

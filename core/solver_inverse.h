@@ -1,0 +1,23 @@
+// Inverse solver: zeta = J^-1 x_dot, for a square, full-rank J (seeds 4.2).
+// Failed (zeta = 0) when J is not square or sigma_min < singular_threshold.
+#pragma once
+
+#include <Eigen/LU>
+
+#include "core/solver.h"
+
+namespace vmsim {
+
+class InverseSolver final : public VelocitySolver {
+ public:
+  explicit InverseSolver(const SolverOptions& o) : options_(o) {}
+  const char* name() const override { return "inverse"; }
+  void solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) override;
+
+ private:
+  SolverOptions options_;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+};
+
+}  // namespace vmsim

@@ -1,0 +1,20 @@
+// Jacobian transpose: zeta = alpha J^T x_dot (seeds 4.2, "no inverse, no problem").
+// Always finite; Degraded when sigma_min < singular_threshold (for the record only).
+#pragma once
+
+#include "core/solver.h"
+
+namespace vmsim {
+
+class TransposeSolver final : public VelocitySolver {
+ public:
+  explicit TransposeSolver(const SolverOptions& o) : options_(o) {}
+  const char* name() const override { return "transpose"; }
+  void solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) override;
+
+ private:
+  SolverOptions options_;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
+};
+
+}  // namespace vmsim

@@ -1,0 +1,38 @@
+#include "core/tracking_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vmsim {
+
+void TrackingMetrics::add(double t, double pos_err, double ori_err, double peak_abs_zeta,
+                          double sigma_min, bool saturated, bool degraded) {
+  ++s_.ticks;
+  sum_sq_pos_ += pos_err * pos_err;
+  sum_sq_ori_ += ori_err * ori_err;
+  s_.max_position_error = std::max(s_.max_position_error, pos_err);
+  s_.final_position_error = pos_err;
+  s_.peak_speed = std::max(s_.peak_speed, peak_abs_zeta);
+  s_.min_sigma_min = std::min(s_.min_sigma_min, sigma_min);
+  if (saturated) ++s_.saturated_ticks;
+  if (degraded) ++s_.degraded_ticks;
+  last_exceeded_ = pos_err >= settle_threshold_;
+  if (last_exceeded_) {
+    ever_exceeded_ = true;
+    last_exceed_time_ = t;
+  }
+}
+
+TrackingSummary TrackingMetrics::summary() const {
+  TrackingSummary s = s_;
+  if (s.ticks > 0) {
+    s.rms_position_error = std::sqrt(sum_sq_pos_ / static_cast<double>(s.ticks));
+    s.rms_orientation_error = std::sqrt(sum_sq_ori_ / static_cast<double>(s.ticks));
+  }
+  // Settled at the first tick after the last one above the threshold.
+  if (last_exceeded_) s.settle_time = std::nan("");
+  else s.settle_time = ever_exceeded_ ? last_exceed_time_ : 0.0;
+  return s;
+}
+
+}  // namespace vmsim

@@ -1,0 +1,37 @@
+// Run metrics accumulated once per control tick (no allocation per tick).
+#pragma once
+
+#include <limits>
+
+namespace vmsim {
+
+struct TrackingSummary {
+  double rms_position_error = 0.0;    // [m] over all ticks
+  double max_position_error = 0.0;    // [m]
+  double final_position_error = 0.0;  // [m] at the last tick
+  double rms_orientation_error = 0.0; // [rad]
+  double settle_time = 0.0;           // [s] first time after which the error stays < threshold;
+                                      // NaN if it never settles
+  double peak_speed = 0.0;            // max |zeta_i| over DOFs and ticks [rad/s or m/s]
+  double min_sigma_min = std::numeric_limits<double>::infinity();
+  long saturated_ticks = 0;           // ticks where velocity limits scaled the command
+  long degraded_ticks = 0;            // ticks where the solver reported degraded/failed
+  long ticks = 0;
+};
+
+class TrackingMetrics {
+ public:
+  explicit TrackingMetrics(double settle_threshold) : settle_threshold_(settle_threshold) {}
+  void add(double t, double pos_err, double ori_err, double peak_abs_zeta, double sigma_min,
+           bool saturated, bool degraded);
+  TrackingSummary summary() const;
+
+ private:
+  double settle_threshold_;
+  double sum_sq_pos_ = 0.0, sum_sq_ori_ = 0.0;
+  double last_exceed_time_ = 0.0;  // time of the last tick with error >= threshold
+  bool ever_exceeded_ = false, last_exceeded_ = false;
+  TrackingSummary s_;
+};
+
+}  // namespace vmsim

@@ -1,0 +1,35 @@
+#include "sim/csv_log_writer.h"
+
+#include "core/number_format.h"
+
+#include <stdexcept>
+
+namespace vmsim {
+
+CsvLogWriter::CsvLogWriter(const std::string& path, const std::vector<std::string>& columns)
+    : file_(std::make_unique<AtomicFile>(path)), columns_(columns.size()) {
+  std::string header;
+  for (size_t i = 0; i < columns.size(); ++i) header += (i ? "," : "") + columns[i];
+  file_->stream() << header << '\n';
+  line_.reserve(32 * columns_);
+}
+
+void CsvLogWriter::writeRow(const double* values, size_t n) {
+  if (n != columns_) throw std::logic_error("log row has " + std::to_string(n) + " values for " + std::to_string(columns_) + " columns");
+  line_.clear();
+  for (size_t i = 0; i < n; ++i) {
+    if (i) line_ += ',';
+    appendNumber(&line_, values[i]);
+  }
+  line_ += '\n';
+  file_->stream() << line_;
+}
+
+void CsvLogWriter::close() {
+  if (file_) {
+    file_->commit();
+    file_.reset();
+  }
+}
+
+}  // namespace vmsim

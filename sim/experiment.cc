@@ -1,0 +1,208 @@
+#include "sim/experiment.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "core/rate_controller.h"
+#include "sim/atomic_file.h"
+#include "sim/csv_log_writer.h"
+#include "sim/joint_velocity_controller.h"
+
+namespace vmsim {
+
+const char* toString(RunStatus s) {
+  switch (s) {
+    case RunStatus::Ok: return "ok";
+    case RunStatus::Diverged: return "diverged";
+    case RunStatus::Cancelled: return "cancelled";
+  }
+  return "unknown";
+}
+
+namespace {
+
+RateControllerSettings controllerSettings(const Config& c) {
+  RateControllerSettings s;
+  s.task = c.task;
+  s.method = c.controller.method;
+  s.solver = c.controller.solver;
+  s.gain = Eigen::Map<const Eigen::VectorXd>(c.controller.gain.data(), static_cast<Eigen::Index>(c.controller.gain.size()));
+  s.feedforward = c.controller.feedforward;
+  s.open_loop = c.controller.open_loop;
+  s.speed_limit = Eigen::Map<const Eigen::VectorXd>(c.controller.speed_limit.data(),
+                                                    static_cast<Eigen::Index>(c.controller.speed_limit.size()));
+  return s;
+}
+
+std::vector<std::string> logColumns(const Plant& plant) {
+  std::vector<std::string> cols = {"t", "target_x", "target_y", "target_z", "ee_x", "ee_y", "ee_z", "pos_err", "ori_err"};
+  for (const std::string& n : plant.dofNames()) cols.push_back("q_" + n);
+  for (const std::string& n : plant.dofNames()) cols.push_back("zeta_" + n);
+  for (const char* c : {"sigma_min", "manipulability", "condition", "limit_scale"}) cols.push_back(c);
+  return cols;
+}
+
+}  // namespace
+
+RunResult runExperiment(const Config& config, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  Plant plant(config);
+  const Target target(config.target);
+  RateController controller = [&] {
+    try {
+      return RateController(controllerSettings(config), plant.nzeta());
+    } catch (const std::invalid_argument& ex) {
+      throw ConfigError(config.source + ": " + ex.what());
+    }
+  }();
+  if (config.sim.mode == SimMode::Dynamic && plant.model()->opt.integrator == mjINT_RK4) {
+    throw ConfigError(config.source + ": key 'sim.mode': dynamic mode needs the MJCF integrator Euler or implicit "
+                      "(it splits mj_step into mj_step1/mj_step2); the model uses RK4");
+  }
+  JointVelocityController low_level(config.low_level, plant);
+
+  const double dt_control = config.sim.timestep * config.sim.control_every;
+  const long ticks = std::lround(config.sim.duration / dt_control);
+
+  std::unique_ptr<CsvLogWriter> log;
+  std::vector<double> row;
+  if (!options.out_dir.empty()) ensureDirectory(options.out_dir);
+  if (!options.out_dir.empty() && options.write_log) {
+    const std::vector<std::string> cols = logColumns(plant);
+    log = std::make_unique<CsvLogWriter>((std::filesystem::path(options.out_dir) / "log.csv").string(), cols);
+    row.resize(cols.size());
+  }
+
+  RunResult result;
+  result.dof_names = plant.dofNames();
+  TrackingMetrics metrics(config.settle_threshold);
+  Matrix6Xd J(6, plant.nzeta());
+  Eigen::VectorXd zeta(plant.nzeta());
+  for (RunObserver* o : options.observers) o->onStart(plant, config);
+
+  mjData* d = plant.data();
+  d->time = 0.0;
+  for (long k = 0; k <= ticks; ++k) {
+    const double t = static_cast<double>(k) * dt_control;
+    // 1. target and state at t_k
+    const TargetState ts = target.at(t);
+    plant.showTarget(ts);
+    plant.refreshKinematics();
+    const Frame ee = plant.endEffector();
+    plant.jacobian(&J);
+    // 2. the resolved-rate command
+    const RateCommand& cmd = controller.tick(J, ee, ts);
+    zeta = cmd.zeta;
+    const bool saturated = cmd.limit_scale < 1.0;
+    const bool degraded = cmd.status != SolveStatus::Ok;
+    metrics.add(t, cmd.pos_err, cmd.ori_err, zeta.cwiseAbs().maxCoeff(), cmd.measures.sigma_min, saturated, degraded);
+    // 3. log and observers
+    if (log && k % config.log_every == 0) {
+      size_t i = 0;
+      row[i++] = t;
+      for (int a = 0; a < 3; ++a) row[i++] = ts.p[a];
+      for (int a = 0; a < 3; ++a) row[i++] = ee.p[a];
+      row[i++] = cmd.pos_err;
+      row[i++] = cmd.ori_err;
+      const Eigen::VectorXd q = plant.armPositions();
+      for (Eigen::Index a = 0; a < q.size(); ++a) row[i++] = q[a];
+      for (Eigen::Index a = 0; a < zeta.size(); ++a) row[i++] = zeta[a];
+      row[i++] = cmd.measures.sigma_min;
+      row[i++] = cmd.measures.manipulability;
+      row[i++] = cmd.measures.condition;
+      row[i++] = cmd.limit_scale;
+      log->writeRow(row.data(), i);
+    }
+    TickRecord rec;
+    rec.t = t;
+    rec.target = ts;
+    rec.ee = ee;
+    rec.pos_err = cmd.pos_err;
+    rec.ori_err = cmd.ori_err;
+    rec.zeta = &zeta;
+    rec.sigma_min = cmd.measures.sigma_min;
+    rec.manipulability = cmd.measures.manipulability;
+    rec.condition = cmd.measures.condition;
+    rec.status = cmd.status;
+    rec.saturated = saturated;
+    for (RunObserver* o : options.observers) o->onTick(plant, rec);
+    result.sim_time = t;
+
+    // 4. stop conditions
+    if (!plant.stateIsFinite() || !std::isfinite(cmd.pos_err) || !zeta.allFinite()) {
+      result.status = RunStatus::Diverged;
+      result.reason = "the simulation state became non-finite at t = " + std::to_string(t) + " s";
+      break;
+    }
+    if (cmd.pos_err > config.sim.divergence_error) {
+      result.status = RunStatus::Diverged;
+      result.reason = "position error " + std::to_string(cmd.pos_err) + " m exceeded sim.divergence_error = " +
+                      std::to_string(config.sim.divergence_error) + " m at t = " + std::to_string(t) + " s";
+      break;
+    }
+    if (options.cancel && options.cancel->load()) {
+      result.status = RunStatus::Cancelled;
+      result.reason = "cancelled at t = " + std::to_string(t) + " s";
+      break;
+    }
+    if (k == ticks) break;
+
+    // 5. apply the command over one control period
+    if (config.sim.mode == SimMode::Kinematic) {
+      plant.integrateKinematic(zeta, dt_control);
+    } else {
+      for (int s = 0; s < config.sim.control_every; ++s) {
+        mj_step1(plant.model(), d);
+        low_level.apply(&plant, zeta, config.sim.timestep);
+        mj_step2(plant.model(), d);
+        ++result.physics_steps;
+      }
+    }
+  }
+  if (log) log->close();
+  result.metrics = metrics.summary();
+  result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  for (RunObserver* o : options.observers) o->onFinish(plant, result);
+  if (!options.out_dir.empty() && options.write_summary) {
+    writeFileAtomically((std::filesystem::path(options.out_dir) / "summary.json").string(), summaryJson(config, result));
+  }
+  return result;
+}
+
+std::string summaryJson(const Config& c, const RunResult& r) {
+  using json = nlohmann::ordered_json;
+  auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  const TrackingSummary& m = r.metrics;
+  json j;
+  j["status"] = toString(r.status);
+  j["reason"] = r.reason;
+  j["config"] = c.source;
+  j["mode"] = toString(c.sim.mode);
+  j["task"] = toString(c.task);
+  j["method"] = c.controller.method;
+  j["gain"] = c.controller.gain;
+  j["feedforward"] = c.controller.feedforward;
+  j["open_loop"] = c.controller.open_loop;
+  j["dofs"] = r.dof_names;
+  j["rms_position_error_m"] = num(m.rms_position_error);
+  j["max_position_error_m"] = num(m.max_position_error);
+  j["final_position_error_m"] = num(m.final_position_error);
+  j["rms_orientation_error_rad"] = num(m.rms_orientation_error);
+  j["settle_time_s"] = num(m.settle_time);
+  j["settle_threshold_m"] = c.settle_threshold;
+  j["peak_speed"] = num(m.peak_speed);
+  j["min_sigma_min"] = num(m.min_sigma_min);
+  j["saturated_ticks"] = m.saturated_ticks;
+  j["degraded_ticks"] = m.degraded_ticks;
+  j["control_ticks"] = m.ticks;
+  j["physics_steps"] = r.physics_steps;
+  j["sim_time_s"] = r.sim_time;
+  j["wall_time_s"] = r.wall_time;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace vmsim

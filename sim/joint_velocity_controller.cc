@@ -1,0 +1,36 @@
+#include "sim/joint_velocity_controller.h"
+
+#include <algorithm>
+
+namespace vmsim {
+
+JointVelocityController::JointVelocityController(const LowLevelConfig& config, const Plant& plant)
+    : config_(config),
+      integral_(Eigen::VectorXd::Zero(plant.armDof())),
+      acc_(static_cast<size_t>(plant.model()->nv), 0.0),
+      tau_(static_cast<size_t>(plant.model()->nv), 0.0) {}
+
+void JointVelocityController::reset() { integral_.setZero(); }
+
+void JointVelocityController::apply(Plant* plant, const Eigen::VectorXd& qdot_cmd, double dt) {
+  const mjModel* m = plant->model();
+  mjData* d = plant->data();
+  const std::vector<int>& dofs = plant->armDofAddresses();
+  std::fill(acc_.begin(), acc_.end(), 0.0);
+  for (size_t i = 0; i < dofs.size(); ++i) {
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    const double err = qdot_cmd[k] - d->qvel[dofs[i]];
+    integral_[k] += err * dt;
+    acc_[static_cast<size_t>(dofs[i])] = config_.kv * err + config_.ki * integral_[k];
+  }
+  // tau = M(q) acc (+ bias): the desired acceleration mapped through the mass matrix.
+  mj_mulM(m, d, tau_.data(), acc_.data());
+  for (size_t i = 0; i < dofs.size(); ++i) {
+    const int dof = dofs[i];
+    double tau = tau_[static_cast<size_t>(dof)];
+    if (config_.gravity_compensation) tau += d->qfrc_bias[dof];
+    d->qfrc_applied[dof] = std::clamp(tau, -config_.torque_limit, config_.torque_limit);
+  }
+}
+
+}  // namespace vmsim

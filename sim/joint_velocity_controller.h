@@ -1,0 +1,31 @@
+// Dynamic mode's low-level joint velocity controller, run at every physics step:
+//   tau = qfrc_bias + M(q) (kv (q_dot_cmd - q_dot) + ki * integral(q_dot_cmd - q_dot) dt)
+// applied through qfrc_applied on the controlled arm DOFs. The mass-matrix scaling makes
+// kv [1/s] and ki [1/s^2] independent of the arm's inertia (closed loop ~ first order,
+// bandwidth ~ kv). tau is clipped to +-torque_limit. Needs mj_step1 (bias and M at the
+// current state) before, and mj_step2 after.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/config.h"
+#include "sim/plant.h"
+
+namespace vmsim {
+
+class JointVelocityController {
+ public:
+  JointVelocityController(const LowLevelConfig& config, const Plant& plant);
+  void reset();
+  // Writes qfrc_applied for the arm DOFs from the command (size armDof) and the state.
+  void apply(Plant* plant, const Eigen::VectorXd& qdot_cmd, double dt);
+
+ private:
+  LowLevelConfig config_;
+  Eigen::VectorXd integral_;        // armDof
+  std::vector<mjtNum> acc_, tau_;   // nv
+};
+
+}  // namespace vmsim

@@ -1,0 +1,24 @@
+// Builds an MJCF model from a DH table (standard DH, see core/dh.h): body i carries joint i
+// (hinge or slide along its local z) and sits in DH frame i-1; the next body is placed at
+// Trans_z(d) Rot_z(theta) Trans_x(a) Rot_x(alpha) (q = 0). The end-effector site "ee" sits
+// at frame n. The scene has a floor (just below frame 0), a pedestal, a light, a camera and a
+// mocap body "target". Geoms do not collide (a kinematic study, not a contact one).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/dh.h"
+
+namespace vmsim {
+
+struct DhMjcfOptions {
+  std::string model_name = "dh_arm";
+  double link_radius = 0.03;  // [m] capsule radius of each link
+  double density = 1000;      // [kg/m^3]
+  double base_height = 0.0;   // [m] world z of frame 0
+};
+
+std::string mjcfFromDh(const std::vector<DhRow>& rows, const DhMjcfOptions& options = {});
+
+}  // namespace vmsim

@@ -1,0 +1,66 @@
+#include "sim/mujoco_model.h"
+
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <stdexcept>
+
+namespace vmsim {
+namespace {
+
+void throwingErrorHandler(const char* msg) { throw std::runtime_error(std::string("MuJoCo error: ") + msg); }
+void stderrWarningHandler(const char* msg) { std::fprintf(stderr, "MuJoCo warning: %s\n", msg); }
+
+}  // namespace
+
+void installMujocoHooks() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_error = throwingErrorHandler;
+    mju_user_warning = stderrWarningHandler;
+  });
+}
+
+ModelPtr loadMjcfFile(const std::string& path) {
+  installMujocoHooks();
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  if (!m) throw std::runtime_error(path + ": cannot load MJCF: " + error);
+  return ModelPtr(m);
+}
+
+ModelPtr loadMjcfString(const std::string& xml, const std::string& name) {
+  installMujocoHooks();
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const std::string file = "vmsim_generated.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), file.c_str(), static_cast<int>(xml.size())) != 0) {
+    throw std::runtime_error(name + ": cannot create the in-memory MJCF file");
+  }
+  const int i = mj_findFileVFS(vfs.get(), file.c_str());
+  std::memcpy(vfs->filedata[i], xml.data(), xml.size());
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(file.c_str(), vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  if (!m) throw std::runtime_error(name + ": cannot load the generated MJCF: " + error);
+  return ModelPtr(m);
+}
+
+std::string objectNames(const mjModel* m, mjtObj type) {
+  int n = 0;
+  switch (type) {
+    case mjOBJ_SITE: n = m->nsite; break;
+    case mjOBJ_JOINT: n = m->njnt; break;
+    case mjOBJ_BODY: n = m->nbody; break;
+    case mjOBJ_CAMERA: n = m->ncam; break;
+    default: return "";
+  }
+  std::string out;
+  for (int i = 0; i < n; ++i) {
+    const char* s = mj_id2name(m, type, i);
+    if (s && *s) out += (out.empty() ? "" : ", ") + std::string(s);
+  }
+  return out.empty() ? "(none)" : out;
+}
+
+}  // namespace vmsim

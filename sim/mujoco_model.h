@@ -1,0 +1,33 @@
+// Owning handles for mjModel / mjData, MJCF loading with clear errors, and MuJoCo's error
+// and warning hooks routed to C++ (errors throw, warnings go to stderr, not MUJOCO_LOG.TXT).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+namespace vmsim {
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+// Installs the error/warning hooks once per process (thread-safe).
+void installMujocoHooks();
+
+// Loads an MJCF file; throws std::runtime_error("<path>: <MuJoCo's message>").
+ModelPtr loadMjcfFile(const std::string& path);
+
+// Loads MJCF text through MuJoCo's virtual file system; `name` appears in errors.
+ModelPtr loadMjcfString(const std::string& xml, const std::string& name);
+
+// The names of all objects of a type (mjOBJ_SITE, ...), comma-separated, for error messages.
+std::string objectNames(const mjModel* m, mjtObj type);
+
+}  // namespace vmsim
