@@ -17,7 +17,7 @@ void printRunReport(std::ostream& out, const Config& c, const RunResult& r, cons
   out << "  position err  rms " << m.rms_position_error << " m, max " << m.max_position_error << " m, final "
       << m.final_position_error << " m\n";
   out << "  settle time   ";
-  if (std::isnan(m.settle_time)) out << "not settled (threshold " << c.settle_threshold << " m)\n";
+  if (std::isnan(m.settle_time)) out << "not settled (threshold " << std::setprecision(4) << c.settle_threshold << " m)\n";
   else out << std::setprecision(3) << m.settle_time << " s (threshold " << std::setprecision(4) << c.settle_threshold << " m)\n";
   out << std::setprecision(4);
   out << "  peak speed    " << m.peak_speed << "   min sigma_min " << m.min_sigma_min << "   saturated ticks "

@@ -1,7 +1,24 @@
 # render: OSMesa offscreen rendering, scene decoration, video/PNG sinks, plots.
-file(GLOB VMSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-if(VMSIM_RENDER_SOURCES)
-  add_library(vmsim_render STATIC ${VMSIM_RENDER_SOURCES})
-else()
-  add_library(vmsim_render INTERFACE)
+# Depends on MuJoCo, OSMesa, libpng, Eigen and threads only (not on vmsim_sim/vmsim_core).
+find_package(Threads REQUIRED)
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(OSMESA QUIET osmesa)
 endif()
+find_library(VMSIM_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS})
+find_path(VMSIM_OSMESA_INCLUDE_DIR GL/osmesa.h HINTS ${OSMESA_INCLUDE_DIRS})
+if(NOT VMSIM_OSMESA_LIBRARY OR NOT VMSIM_OSMESA_INCLUDE_DIR)
+  message(FATAL_ERROR "OSMesa not found (Debian: apt-get install libosmesa6-dev)")
+endif()
+
+file(GLOB VMSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(vmsim_render STATIC ${VMSIM_RENDER_SOURCES})
+target_include_directories(vmsim_render PUBLIC ${PROJECT_SOURCE_DIR}
+  PRIVATE ${VMSIM_OSMESA_INCLUDE_DIR})
+target_link_libraries(vmsim_render
+  PUBLIC mujoco::mujoco Eigen3::Eigen ${VMSIM_OSMESA_LIBRARY} PNG::PNG Threads::Threads
+  PRIVATE vmsim_warnings)
+
+# Render/encode throughput benchmark (figures in docs/render.md).
+add_executable(vmsim_render_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/render_bench_main.cc)
+target_link_libraries(vmsim_render_bench PRIVATE vmsim_render vmsim_warnings)

@@ -11,6 +11,13 @@ namespace {
 void throwingErrorHandler(const char* msg) { throw std::runtime_error(std::string("MuJoCo error: ") + msg); }
 void stderrWarningHandler(const char* msg) { std::fprintf(stderr, "MuJoCo warning: %s\n", msg); }
 
+// mj_loadXML keeps the last parsed model in a process-wide global (mj_saveLastXML), freed and
+// replaced on every load: concurrent loads (sweep worker threads) must be serialized.
+std::mutex& xmlLoadMutex() {
+  static std::mutex m;
+  return m;
+}
+
 }  // namespace
 
 void installMujocoHooks() {
@@ -24,7 +31,11 @@ void installMujocoHooks() {
 ModelPtr loadMjcfFile(const std::string& path) {
   installMujocoHooks();
   char error[1024] = "";
-  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  mjModel* m = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(xmlLoadMutex());
+    m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  }
   if (!m) throw std::runtime_error(path + ": cannot load MJCF: " + error);
   return ModelPtr(m);
 }
@@ -40,9 +51,13 @@ ModelPtr loadMjcfString(const std::string& xml, const std::string& name) {
   const int i = mj_findFileVFS(vfs.get(), file.c_str());
   std::memcpy(vfs->filedata[i], xml.data(), xml.size());
   char error[1024] = "";
-  mjModel* m = mj_loadXML(file.c_str(), vfs.get(), error, sizeof(error));
+  mjModel* m = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(xmlLoadMutex());
+    m = mj_loadXML(file.c_str(), vfs.get(), error, sizeof(error));
+  }
   mj_deleteVFS(vfs.get());
-  if (!m) throw std::runtime_error(name + ": cannot load the generated MJCF: " + error);
+  if (!m) throw std::runtime_error(name + ": cannot load MJCF: " + error);
   return ModelPtr(m);
 }
 

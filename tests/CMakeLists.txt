@@ -9,7 +9,9 @@ function(vmsim_add_test_binary layer)
   add_executable(${layer}_tests ${sources} ${ARGN})
   target_link_libraries(${layer}_tests PRIVATE vmsim_${layer} GTest::gtest_main vmsim_warnings)
   target_compile_definitions(${layer}_tests PRIVATE ${VMSIM_TEST_DEFS})
-  add_dependencies(${layer}_tests vmsim)
+  if(layer STREQUAL "app")
+    add_dependencies(${layer}_tests vmsim)  # app tests run the binary
+  endif()
   gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()

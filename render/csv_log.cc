@@ -1,0 +1,94 @@
+#include "render/csv_log.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+namespace vmsim::render {
+namespace {
+
+std::string trim(const std::string& s) {
+  const char* ws = " \t\r\n";
+  const std::size_t b = s.find_first_not_of(ws);
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(ws) - b + 1);
+}
+
+std::vector<std::string> splitCommas(const std::string& line) {
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    fields.push_back(trim(line.substr(start, comma - start)));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return fields;
+}
+
+}  // namespace
+
+bool CsvLog::has(const std::string& name) const {
+  for (const auto& n : names) {
+    if (n == name) return true;
+  }
+  return false;
+}
+
+const std::vector<double>& CsvLog::column(const std::string& name) const {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return columns[i];
+  }
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw std::runtime_error("'" + path + "': no column '" + name + "'; columns are: " + list);
+}
+
+std::vector<std::string> CsvLog::namesWithPrefix(const std::string& prefix) const {
+  std::vector<std::string> out;
+  for (const auto& n : names) {
+    if (n.rfind(prefix, 0) == 0) out.push_back(n);
+  }
+  return out;
+}
+
+CsvLog readCsvLog(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw std::runtime_error("cannot open log '" + path + "': " + std::strerror(errno));
+  }
+  CsvLog log;
+  log.path = path;
+  std::string line;
+  if (!std::getline(in, line) || trim(line).empty()) {
+    throw std::runtime_error("log '" + path + "' is empty (expected a header line)");
+  }
+  log.names = splitCommas(trim(line));
+  log.columns.assign(log.names.size(), {});
+  long line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim(line).empty()) continue;
+    const std::vector<std::string> fields = splitCommas(trim(line));
+    if (fields.size() != log.names.size()) {
+      throw std::runtime_error("log '" + path + "' line " + std::to_string(line_no) + ": " +
+                               std::to_string(fields.size()) + " fields, header has " +
+                               std::to_string(log.names.size()));
+    }
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      char* end = nullptr;
+      const double value = std::strtod(fields[i].c_str(), &end);
+      if (fields[i].empty() || end == nullptr || *end != '\0') {
+        throw std::runtime_error("log '" + path + "' line " + std::to_string(line_no) +
+                                 ", column '" + log.names[i] + "': not a number: '" +
+                                 fields[i] + "'");
+      }
+      log.columns[i].push_back(value);
+    }
+  }
+  return log;
+}
+
+}  // namespace vmsim::render

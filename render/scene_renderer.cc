@@ -1,0 +1,161 @@
+#include "render/scene_renderer.h"
+
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace vmsim::render {
+namespace {
+
+int autoFontScale(int height) {
+  if (height <= 300) return mjFONTSCALE_50;
+  if (height <= 600) return mjFONTSCALE_100;
+  if (height <= 900) return mjFONTSCALE_150;
+  return mjFONTSCALE_200;
+}
+
+int sceneCapacity(const mjModel* m, const SceneOptions& o) {
+  // model geoms + sites/decor generously, plus one geom per trail segment and the marker.
+  return 2 * (m->ngeom + m->nsite) + 100 + (o.trail_points > 0 ? o.trail_points : 0) +
+         o.extra_geoms;
+}
+
+}  // namespace
+
+SceneRenderer::SceneRenderer(const mjModel* m, const SceneOptions& options)
+    : model_(m),
+      options_(options),
+      context_(m, options.width, options.height, options.msaa_samples,
+               options.fontscale > 0 ? options.fontscale : autoFontScale(options.height)),
+      camera_(makeCamera(m, options.camera)) {
+  mjv_defaultOption(&options_vis_);
+  mjv_defaultPerturb(&perturb_);
+  mjv_defaultScene(&scene_);
+  mjv_makeScene(m, &scene_, sceneCapacity(m, options));
+  scene_.flags[mjRND_SHADOW] = options.shadows ? 1 : 0;
+  scene_.flags[mjRND_REFLECTION] = options.reflections ? 1 : 0;
+  trail_.assign(static_cast<std::size_t>(options.trail_points > 0 ? options.trail_points : 0),
+                Eigen::Vector3d::Zero());
+  overlay_labels_.reserve(256);
+  overlay_values_.reserve(256);
+  frame_.resize(static_cast<std::size_t>(width()) * static_cast<std::size_t>(height()) * 3);
+}
+
+SceneRenderer::~SceneRenderer() { mjv_freeScene(&scene_); }
+
+void SceneRenderer::pushTrailPoint(const Eigen::Vector3d& p_world) {
+  if (trail_.empty()) return;
+  const std::size_t cap = trail_.size();
+  if (trail_count_ < cap) {
+    trail_[(trail_start_ + trail_count_) % cap] = p_world;
+    ++trail_count_;
+  } else {
+    trail_[trail_start_] = p_world;
+    trail_start_ = (trail_start_ + 1) % cap;
+  }
+}
+
+void SceneRenderer::clearTrail() {
+  trail_start_ = 0;
+  trail_count_ = 0;
+}
+
+void SceneRenderer::setTarget(const Eigen::Vector3d& p_world) {
+  target_ = p_world;
+  has_target_ = true;
+}
+
+void SceneRenderer::clearTarget() { has_target_ = false; }
+
+void SceneRenderer::setOverlay(const std::vector<std::pair<std::string, std::string>>& lines) {
+  overlay_labels_.clear();
+  overlay_values_.clear();
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (i > 0) {
+      overlay_labels_ += '\n';
+      overlay_values_ += '\n';
+    }
+    overlay_labels_ += lines[i].first;
+    overlay_values_ += lines[i].second;
+  }
+}
+
+mjvGeom* SceneRenderer::nextGeom() {
+  if (scene_.ngeom >= scene_.maxgeom) return nullptr;
+  return scene_.geoms + scene_.ngeom;
+}
+
+void SceneRenderer::addTrailGeoms() {
+  const std::size_t cap = trail_.size();
+  for (std::size_t i = 1; i < trail_count_; ++i) {
+    const Eigen::Vector3d& a = trail_[(trail_start_ + i - 1) % cap];
+    const Eigen::Vector3d& b = trail_[(trail_start_ + i) % cap];
+    if ((b - a).squaredNorm() < 1e-16) continue;  // no direction for a zero-length segment
+    mjvGeom* g = nextGeom();
+    if (g == nullptr) return;
+    // Older segments fade towards grey: age 0 (oldest) .. 1 (newest).
+    const float age = static_cast<float>(i) / static_cast<float>(trail_count_ - 1);
+    const float fade = 0.35f + 0.65f * age;
+    float rgba[4];
+    for (int c = 0; c < 3; ++c) {
+      rgba[c] = options_.trail_rgba[c] * fade + 0.5f * (1.0f - fade);
+    }
+    rgba[3] = options_.trail_rgba[3];
+    mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
+    mjv_makeConnector(g, mjGEOM_CAPSULE, options_.trail_radius, a.x(), a.y(), a.z(), b.x(),
+                      b.y(), b.z());
+    g->category = mjCAT_DECOR;
+    g->emission = 0.3f;
+    ++scene_.ngeom;
+  }
+}
+
+void SceneRenderer::addTargetGeom() {
+  if (!has_target_) return;
+  mjvGeom* g = nextGeom();
+  if (g == nullptr) return;
+  const mjtNum size[3] = {options_.target_marker_radius, options_.target_marker_radius,
+                          options_.target_marker_radius};
+  const mjtNum pos[3] = {target_.x(), target_.y(), target_.z()};
+  mjv_initGeom(g, mjGEOM_SPHERE, size, pos, nullptr, options_.target_rgba);
+  g->category = mjCAT_DECOR;
+  g->emission = 0.2f;
+  ++scene_.ngeom;
+}
+
+void SceneRenderer::snapCamera(const mjData* d) {
+  // mjCAMERA_TRACKING moves lookat a fraction of the way to the body each frame (smooth
+  // but lagging); start it on the body so the first frames are already centred.
+  if (camera_.type == mjCAMERA_TRACKING && camera_.trackbodyid >= 0) {
+    for (int i = 0; i < 3; ++i) camera_.lookat[i] = d->subtree_com[3 * camera_.trackbodyid + i];
+  }
+  camera_snapped_ = true;
+}
+
+const std::uint8_t* SceneRenderer::render(mjData* d) {
+  context_.makeCurrent();
+  if (!camera_snapped_) snapCamera(d);
+  mjv_updateScene(model_, d, &options_vis_, &perturb_, &camera_, mjCAT_ALL, &scene_);
+  addTrailGeoms();
+  addTargetGeom();
+  const mjrRect viewport = context_.viewport();
+  mjr_render(viewport, &scene_, context_.mjr());
+  if (!overlay_labels_.empty()) {
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay_labels_.c_str(),
+                overlay_values_.c_str(), context_.mjr());
+  }
+  context_.readRgb(frame_.data());
+  return frame_.data();
+}
+
+std::vector<std::pair<std::string, std::string>> runOverlay(double t, double pos_err,
+                                                            const std::string& gains,
+                                                            const std::string& method) {
+  char time_text[64];
+  char err_text[64];
+  std::snprintf(time_text, sizeof(time_text), "%.3f s", t);
+  std::snprintf(err_text, sizeof(err_text), "%.4f m", pos_err);
+  return {{"time", time_text}, {"pos error", err_text}, {"gains", gains}, {"method", method}};
+}
+
+}  // namespace vmsim::render

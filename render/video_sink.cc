@@ -1,0 +1,98 @@
+#include "render/video_sink.h"
+
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "render/output_file.h"
+
+namespace vmsim::render {
+
+VideoSink::VideoSink(const std::string& path, int width, int height,
+                     const VideoOptions& options)
+    : path_(path), width_(width), height_(height) {
+  if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0) {
+    std::ostringstream msg;
+    msg << "video '" << path << "': width and height must be positive and even for "
+        << "H.264 yuv420p, got " << width << "x" << height;
+    throw std::runtime_error(msg.str());
+  }
+  if (!(options.fps > 0.0)) {
+    throw std::runtime_error("video '" + path + "': fps must be > 0, got " +
+                             std::to_string(options.fps));
+  }
+  if (findExecutable("ffmpeg").empty()) {
+    throw std::runtime_error("cannot write video '" + path +
+                             "': the 'ffmpeg' executable was not found on PATH "
+                             "(install the ffmpeg package)");
+  }
+  tmp_path_ = temporaryPathFor(path, ".mp4");
+  std::ostringstream size, fps;
+  size << width << "x" << height;
+  fps.precision(10);
+  fps << options.fps;
+  const std::vector<std::string> argv = {
+      "ffmpeg", "-y", "-loglevel", "error", "-hide_banner", "-nostats",
+      "-f", "rawvideo", "-pixel_format", "rgb24", "-video_size", size.str(),
+      "-framerate", fps.str(), "-i", "-",
+      "-c:v", "libx264", "-preset", options.preset, "-crf", std::to_string(options.crf),
+      "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", tmp_path_};
+  ffmpeg_ = std::make_unique<Subprocess>(argv, "write video '" + path + "'");
+  const std::size_t frame_bytes =
+      static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3;
+  queue_ = std::make_unique<FrameQueue>(
+      static_cast<std::size_t>(options.queue_frames < 1 ? 1 : options.queue_frames),
+      frame_bytes);
+  writer_ = std::thread([this] { writerLoop(); });
+}
+
+VideoSink::~VideoSink() {
+  if (!closed_) abandon();
+}
+
+void VideoSink::writerLoop() {
+  while (std::uint8_t* frame = queue_->pop()) {
+    if (!pipe_broken_.load() && !ffmpeg_->writeAll(frame, queue_->frameBytes())) {
+      pipe_broken_.store(true);  // keep draining so the producer never blocks forever
+    }
+    queue_->release(frame);
+  }
+}
+
+void VideoSink::write(const std::uint8_t* rgb) {
+  if (closed_) throw std::runtime_error("video '" + path_ + "': write() after close()");
+  if (pipe_broken_.load()) {
+    close();  // throws with ffmpeg's message
+    return;
+  }
+  std::uint8_t* frame = queue_->acquire();
+  std::memcpy(frame, rgb, queue_->frameBytes());
+  queue_->push(frame);
+  ++frames_;
+}
+
+void VideoSink::close() {
+  if (closed_) return;
+  closed_ = true;
+  queue_->closeInput();
+  if (writer_.joinable()) writer_.join();
+  const int status = ffmpeg_->wait();
+  if (status != 0 || pipe_broken_.load()) {
+    std::remove(tmp_path_.c_str());
+    throw std::runtime_error("ffmpeg failed writing video '" + path_ + "' (exit status " +
+                             std::to_string(status) + "): " + ffmpeg_->stderrText());
+  }
+  publishFile(tmp_path_, path_);
+}
+
+void VideoSink::abandon() noexcept {
+  closed_ = true;
+  if (queue_) queue_->closeInput();
+  if (writer_.joinable()) writer_.join();
+  ffmpeg_.reset();  // kills and reaps ffmpeg
+  std::remove(tmp_path_.c_str());
+}
+
+}  // namespace vmsim::render

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs what vmsim needs from Debian 12 packages, if missing. Idempotent: installs
+# nothing (and needs no network) when everything is present. Root, or sudo.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libmujoco-dev libqhull-dev     # MuJoCo 2.2.2; its CMake config needs libqhull_r headers
+  libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libpng-dev
+  libosmesa6-dev                 # headless OpenGL for offscreen rendering
+  libgtest-dev                   # tests
+  ffmpeg                         # H.264 encoding (vmsim render) and ffprobe (tests)
+  gnuplot-nox                    # plots (vmsim plot, sweep overlay)
+  parallel                       # GNU parallel: the sharded-sweep test
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+  SUDO=sudo
+fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,140 @@
+// The vmsim command line as a user meets it: every shipped config runs, bad input gives
+// exit code 2 and a message that names the key, and inspect prints the DH Jacobian.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "cli_test_support.h"
+#include "core/config.h"
+#include "core/geometric_jacobian.h"
+
+namespace vmsim {
+namespace {
+
+using testing::repoPath;
+using testing::runVmsim;
+namespace fs = std::filesystem;
+
+std::string tempDir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/vmsim_cli_" + name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(Cli, EveryShippedConfigRunsAndWritesItsOutputs) {
+  std::vector<fs::path> configs;
+  for (const auto& e : fs::directory_iterator(repoPath("configs"))) {
+    if (e.path().extension() == ".yaml") configs.push_back(e.path());
+  }
+  std::sort(configs.begin(), configs.end());
+  ASSERT_GE(configs.size(), 10u);
+  for (const fs::path& c : configs) {
+    const std::string out = tempDir("cfg_" + c.stem().string());
+    const auto r = runVmsim("run " + c.string() + " --out " + out + " -q");
+    EXPECT_EQ(r.exit_code, 0) << c << "\n" << r.output;
+    EXPECT_TRUE(fs::exists(out + "/log.csv")) << c;
+    std::ifstream in(out + "/summary.json");
+    const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
+    ASSERT_FALSE(s.is_discarded()) << c;
+    EXPECT_EQ(s["status"], "ok") << c;
+    EXPECT_TRUE(s["rms_position_error_m"].is_number()) << c;
+  }
+}
+
+TEST(Cli, DefaultRunNeedsNoArguments) {
+  const std::string out = tempDir("default");
+  const auto r = runVmsim("run --out " + out);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("status        ok"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("position err  rms"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BadConfigsExitWithCodeTwoAndNameTheKey) {
+  const std::string dir = tempDir("bad");
+  const std::string mjcf = repoPath("mjcf/planar2.xml");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"model:\n  mjcf: " + mjcf + "\ncontroller:\n  gian: 3\n", "bad.yaml:4:3: key 'controller.gian': unknown key 'controller.gian' (did you mean 'controller.gain'?)"},
+      {"model:\n  mjcf: " + mjcf + "\nsim:\n  mode: fast\n", "'fast' is not valid; choices are: kinematic, dynamic"},
+      {"model:\n  mjcf: " + mjcf + "\nsim:\n  duration: -1\n", "key 'sim.duration': value -1 is out of range; allowed: > 0 and <= 3600 [s]"},
+      {"model:\n  mjcf: " + mjcf + "\n  site: hand\n", "site 'hand' not found"},
+      {"model:\n  mjcf: missing.xml\n", "missing.xml' does not exist"},
+      {"model: [unclosed\n", "YAML syntax error"},
+  };
+  for (const auto& [yaml, expected] : cases) {
+    std::ofstream(dir + "/bad.yaml") << yaml;
+    const auto r = runVmsim("run " + dir + "/bad.yaml --out " + dir + "/out");
+    EXPECT_EQ(r.exit_code, 2) << yaml << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
+    const auto c = runVmsim("check " + dir + "/bad.yaml");
+    EXPECT_EQ(c.exit_code, 2) << yaml << c.output;
+  }
+  const auto s = runVmsim("run --set controller.method=magic --out " + dir + "/out");
+  EXPECT_EQ(s.exit_code, 2);
+  EXPECT_NE(s.output.find("--set controller.method=magic: key 'controller.method'"), std::string::npos) << s.output;
+  const auto missing = runVmsim("run /nonexistent.yaml");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("/nonexistent.yaml"), std::string::npos);
+  const auto unknown_cmd = runVmsim("fly");
+  EXPECT_EQ(unknown_cmd.exit_code, 2);
+}
+
+TEST(Cli, DivergedRunExitsWithCodeOne) {
+  const auto r = runVmsim("run " + repoPath("configs/planar_dls_outside.yaml") + " --set sim.divergence_error=0.3 --out " + tempDir("div"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("diverged"), std::string::npos) << r.output;
+}
+
+TEST(Cli, CheckValidatesWithoutWriting) {
+  const auto r = runVmsim("check " + repoPath("configs/default.yaml"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("ok (6 DOFs"), std::string::npos) << r.output;
+}
+
+TEST(Cli, EveryCommandHasHelp) {
+  for (const char* cmd : {"", "run ", "check ", "inspect ", "bench ", "schema ", "mjcf "}) {
+    const auto r = runVmsim(std::string(cmd) + "--help");
+    EXPECT_EQ(r.exit_code, 0) << cmd << r.output;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << cmd << r.output;
+  }
+}
+
+// inspect --json prints mj_jacSite's Jacobian; it must equal the DH Jacobian of the table.
+TEST(Cli, InspectJsonPrintsTheDhJacobian) {
+  const Eigen::VectorXd q = (Eigen::VectorXd(6) << 0.3, -0.5, 1.1, 0.2, -0.7, 0.4).finished();
+  const auto r = runVmsim("inspect " + repoPath("configs/default.yaml") + " --json --q 0.3,-0.5,1.1,0.2,-0.7,0.4");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  const DhChain chain(parseDhRows(YAML::LoadFile(repoPath("mjcf/arm6_dh.yaml"))["joints"], "arm6_dh.yaml"));
+  const Matrix6Xd J = geometricJacobian(chain, q);
+  ASSERT_EQ(j["jacobian"].size(), 6u);
+  for (int row = 0; row < 6; ++row) {
+    for (int col = 0; col < 6; ++col) EXPECT_NEAR(j["jacobian"][row][col].get<double>(), J(row, col), 1e-9);
+  }
+  EXPECT_EQ(j["dofs"][0], "shoulder_pan");
+  EXPECT_NEAR(j["manipulability"].get<double>(), std::sqrt((J * J.transpose()).determinant()), 1e-9);
+  const auto bad = runVmsim("inspect " + repoPath("configs/default.yaml") + " --q 1,2");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("--q has 2 values"), std::string::npos) << bad.output;
+}
+
+TEST(Cli, MjcfCommandWritesAModelMujocoLoads) {
+  const std::string dir = tempDir("mjcf");
+  const auto r = runVmsim("mjcf " + repoPath("mjcf/arm6_dh.yaml") + " --name arm6 -o " + dir + "/arm6.xml");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream a(dir + "/arm6.xml"), b(repoPath("mjcf/arm6.xml"));
+  const std::string generated((std::istreambuf_iterator<char>(a)), {}), shipped((std::istreambuf_iterator<char>(b)), {});
+  EXPECT_EQ(generated, shipped) << "mjcf/arm6.xml is out of date: regenerate it with vmsim mjcf";
+}
+
+TEST(Cli, SchemaPrintsTheConfigReference) {
+  const auto r = runVmsim("schema");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("| `controller.gain` |"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vmsim

@@ -1,0 +1,50 @@
+#include "core/dh.h"
+
+#include <gtest/gtest.h>
+
+namespace vmsim {
+namespace {
+
+// The seeds' DH matrix is the product Trans_z(d) Rot_z(theta) Trans_x(a) Rot_x(alpha).
+TEST(DhTransform, EqualsProductOfElementaryTransforms) {
+  const double d = 0.3, theta = 0.7, a = -0.25, alpha = 1.1;
+  const Eigen::Isometry3d expected = Eigen::Translation3d(0, 0, d) * Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) *
+                                     Eigen::Translation3d(a, 0, 0) * Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX());
+  EXPECT_TRUE(dhTransform(d, theta, a, alpha).matrix().isApprox(expected.matrix(), 1e-14));
+}
+
+TEST(DhChain, PlanarTwoLinkForwardKinematicsIsClosedForm) {
+  const double a1 = 1.0, a2 = 0.75, t1 = 0.4, t2 = -1.3;
+  DhChain chain({{JointType::Revolute, 0, a1, 0, 0, ""}, {JointType::Revolute, 0, a2, 0, 0, ""}});
+  const Eigen::Vector3d p = chain.forward(Eigen::Vector2d(t1, t2)).translation();
+  EXPECT_NEAR(p.x(), a1 * std::cos(t1) + a2 * std::cos(t1 + t2), 1e-14);
+  EXPECT_NEAR(p.y(), a1 * std::sin(t1) + a2 * std::sin(t1 + t2), 1e-14);
+  EXPECT_NEAR(p.z(), 0.0, 1e-14);
+}
+
+TEST(DhChain, PrismaticJointAddsToD) {
+  DhChain chain({{JointType::Prismatic, 0.2, 0, 0, 0, "slide"}});
+  EXPECT_NEAR(chain.forward(Eigen::VectorXd::Constant(1, 0.5)).translation().z(), 0.7, 1e-15);
+  EXPECT_EQ(chain.jointName(0), "slide");
+}
+
+TEST(DhChain, FramesHoldBaseEveryJointFrameAndTool) {
+  const Eigen::Isometry3d base(Eigen::Translation3d(1, 2, 3));
+  const Eigen::Isometry3d tool(Eigen::Translation3d(0, 0, 0.1));
+  DhChain chain({{JointType::Revolute, 0, 1, 0, 0, ""}, {JointType::Revolute, 0, 1, 0, 0, ""}}, base, tool);
+  const auto T = chain.frames(Eigen::Vector2d::Zero());
+  ASSERT_EQ(T.size(), 4u);
+  EXPECT_TRUE(T[0].isApprox(base));
+  EXPECT_TRUE(T[2].translation().isApprox(Eigen::Vector3d(3, 2, 3)));
+  EXPECT_TRUE(T[3].translation().isApprox(Eigen::Vector3d(3, 2, 3.1)));
+  EXPECT_EQ(chain.jointName(1), "joint2");
+}
+
+TEST(DhChain, WrongSizeOfQIsAnError) {
+  DhChain chain({{JointType::Revolute, 0, 1, 0, 0, ""}});
+  EXPECT_THROW(chain.frames(Eigen::Vector2d::Zero()), std::invalid_argument);
+  EXPECT_THROW(DhChain({}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vmsim

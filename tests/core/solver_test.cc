@@ -1,0 +1,165 @@
+// The velocity solvers against independent computations (Eigen's own decompositions and
+// the closed-form identities of the seeds' formulas), on fixed random matrices.
+#include "core/solver.h"
+
+#include <random>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+namespace vmsim {
+namespace {
+
+Eigen::MatrixXd randomMatrix(int m, int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  Eigen::MatrixXd A(m, n);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < n; ++j) A(i, j) = g(rng);
+  return A;
+}
+
+// The stretched planar 2-link arm (theta2 = 0): rank 1, det J = a1 a2 sin(0) = 0.
+Eigen::MatrixXd stretchedPlanarJacobian() {
+  Eigen::MatrixXd J(2, 2);
+  J << 0, 0, 1.75, 0.75;
+  return J;
+}
+
+TEST(InverseSolver, SolvesSquareFullRankExactly) {
+  const Eigen::MatrixXd J = randomMatrix(6, 6, 1);
+  const Eigen::VectorXd x = randomMatrix(6, 1, 2);
+  auto s = makeSolver("inverse", {});
+  SolveResult r;
+  s->solve(J, x, &r);
+  EXPECT_EQ(r.status, SolveStatus::Ok);
+  EXPECT_LT((J * r.zeta - x).norm(), 1e-10);
+  EXPECT_EQ(r.singular_values.size(), 6);
+}
+
+TEST(InverseSolver, ReportsSingularityInsteadOfNaN) {
+  auto s = makeSolver("inverse", {});
+  SolveResult r;
+  s->solve(stretchedPlanarJacobian(), Eigen::Vector2d(1.0, 0.0), &r);
+  EXPECT_EQ(r.status, SolveStatus::Failed);
+  EXPECT_TRUE(r.zeta.allFinite());
+  EXPECT_TRUE(r.zeta.isZero());
+  EXPECT_NEAR(r.singular_values.minCoeff(), 0.0, 1e-12);
+}
+
+TEST(InverseSolver, RefusesNonSquareJacobian) {
+  auto s = makeSolver("inverse", {});
+  SolveResult r;
+  s->solve(randomMatrix(3, 6, 3), Eigen::Vector3d(1, 2, 3), &r);
+  EXPECT_EQ(r.status, SolveStatus::Failed);
+  EXPECT_EQ(r.zeta.size(), 6);
+}
+
+TEST(PinvSolver, EqualsEigenCompleteOrthogonalDecompositionPseudoInverse) {
+  for (auto [m, n] : {std::pair{3, 6}, std::pair{6, 6}, std::pair{6, 4}}) {
+    const Eigen::MatrixXd J = randomMatrix(m, n, static_cast<unsigned>(10 * m + n));
+    const Eigen::VectorXd x = randomMatrix(m, 1, 7);
+    auto s = makeSolver("pinv", {});
+    SolveResult r;
+    s->solve(J, x, &r);
+    const Eigen::MatrixXd Jpinv = J.completeOrthogonalDecomposition().pseudoInverse();
+    EXPECT_LT((r.zeta - Jpinv * x).norm(), 1e-10) << m << "x" << n;
+    EXPECT_EQ(r.status, SolveStatus::Ok);
+  }
+}
+
+TEST(PinvSolver, DropsSingularDirectionAndReportsDegraded) {
+  auto s = makeSolver("pinv", {});
+  SolveResult r;
+  // Stretched arm: the singular direction is x (radial); motion along y is still possible.
+  s->solve(stretchedPlanarJacobian(), Eigen::Vector2d(1.0, 0.5), &r);
+  EXPECT_EQ(r.status, SolveStatus::Degraded);
+  EXPECT_TRUE(r.zeta.allFinite());
+  EXPECT_NEAR((stretchedPlanarJacobian() * r.zeta).y(), 0.5, 1e-12);
+}
+
+TEST(TransposeSolver, IsScaledTranspose) {
+  SolverOptions o;
+  o.transpose_gain = 0.5;
+  const Eigen::MatrixXd J = randomMatrix(3, 5, 4);
+  const Eigen::VectorXd x = randomMatrix(3, 1, 5);
+  auto s = makeSolver("transpose", o);
+  SolveResult r;
+  s->solve(J, x, &r);
+  EXPECT_LT((r.zeta - 0.5 * J.transpose() * x).norm(), 1e-14);
+  // J^T x is a descent direction for |x - J zeta|^2: x^T J J^T x >= 0.
+  EXPECT_GE(x.dot(J * r.zeta), 0.0);
+}
+
+TEST(DlsSolver, EqualsSeedsFormulaAndTikhonovForm) {
+  SolverOptions o;
+  o.damping = 0.3;
+  const Eigen::MatrixXd J = randomMatrix(3, 6, 6);
+  const Eigen::VectorXd x = randomMatrix(3, 1, 8);
+  auto s = makeSolver("dls", o);
+  SolveResult r;
+  s->solve(J, x, &r);
+  const double l2 = o.damping * o.damping;
+  // Seeds 4.2: zeta = J^T (J J^T + lambda^2 I)^-1 x
+  const Eigen::VectorXd seeds = J.transpose() * (J * J.transpose() + l2 * Eigen::MatrixXd::Identity(3, 3)).inverse() * x;
+  // The same as the minimiser of |J z - x|^2 + lambda^2 |z|^2: (J^T J + lambda^2 I)^-1 J^T x
+  const Eigen::VectorXd tikhonov = (J.transpose() * J + l2 * Eigen::MatrixXd::Identity(6, 6)).ldlt().solve(J.transpose() * x);
+  EXPECT_LT((r.zeta - seeds).norm(), 1e-12);
+  EXPECT_LT((r.zeta - tikhonov).norm(), 1e-12);
+}
+
+TEST(DlsSolver, StaysBoundedAtSingularity) {
+  // |zeta| <= |x| max_sigma sigma / (sigma^2 + lambda^2) <= |x| / (2 lambda).
+  for (double lambda : {0.01, 0.1, 0.5}) {
+    SolverOptions o;
+    o.damping = lambda;
+    auto s = makeSolver("dls", o);
+    SolveResult r;
+    const Eigen::Vector2d x(1.0, 0.0);
+    s->solve(stretchedPlanarJacobian(), x, &r);
+    EXPECT_TRUE(r.zeta.allFinite());
+    EXPECT_LE(r.zeta.norm(), x.norm() / (2 * lambda) + 1e-12);
+    EXPECT_EQ(r.status, SolveStatus::Degraded);
+  }
+}
+
+TEST(WeightedDlsSolver, EqualsWeightedTikhonovMinimiser) {
+  SolverOptions o;
+  o.damping = 0.2;
+  o.weights = Eigen::VectorXd(5);
+  o.weights << 10, 10, 1, 1, 0.5;
+  const Eigen::MatrixXd J = randomMatrix(3, 5, 9);
+  const Eigen::VectorXd x = randomMatrix(3, 1, 10);
+  auto s = makeSolver("wdls", o);
+  SolveResult r;
+  s->solve(J, x, &r);
+  // argmin |J z - x|^2 + lambda^2 z^T W z = (J^T J + lambda^2 W)^-1 J^T x
+  const Eigen::MatrixXd W = o.weights.asDiagonal();
+  const Eigen::VectorXd expected = (J.transpose() * J + 0.04 * W).ldlt().solve(J.transpose() * x);
+  EXPECT_LT((r.zeta - expected).norm(), 1e-12);
+}
+
+TEST(WeightedDlsSolver, HeavierWeightMovesLess) {
+  Eigen::MatrixXd J(1, 2);
+  J << 1, 1;  // two redundant DOFs doing the same thing
+  SolverOptions o;
+  o.damping = 0.01;
+  o.weights = Eigen::Vector2d(1.0, 9.0);
+  auto s = makeSolver("wdls", o);
+  SolveResult r;
+  s->solve(J, Eigen::VectorXd::Constant(1, 1.0), &r);
+  // Minimum weighted norm: z_i proportional to 1 / w_i.
+  EXPECT_NEAR(r.zeta[0] / r.zeta[1], 9.0, 1e-9);
+}
+
+TEST(MakeSolver, UnknownMethodListsTheValidOnes) {
+  try {
+    makeSolver("pseudo", {});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("inverse, pinv, transpose, dls, wdls"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace vmsim
