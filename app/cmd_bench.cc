@@ -18,7 +18,7 @@ CommandRunner addBenchCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("bench", "Measure closed-loop control ticks/s against bare mj_step steps/s, and the per-tick "
                                               "controller cost (Jacobian + solve)");
   cmd->add_option("configs", a->configs, "Configs to measure (default: the default experiment)")->check(CLI::ExistingFile);
-  cmd->add_option("--set", a->sets, "Override a config key (as for run)");
+  addSetOption(cmd, &a->sets, "Override a config key (as for run)");
   cmd->add_option("--seconds", a->seconds, "Minimum wall time per measurement")->capture_default_str()->check(CLI::Range(0.01, 600.0));
   return [a] {
     return guarded("bench", [a] {

@@ -6,6 +6,10 @@
 
 namespace vmsim::app {
 
+CLI::Option* addSetOption(CLI::App* cmd, std::vector<std::string>* sets, const std::string& help) {
+  return cmd->add_option("--set", *sets, help)->allow_extra_args(false)->type_name("KEY=VALUE");
+}
+
 int guarded(const std::string& command, const std::function<int()>& body) {
   try {
     return body();
