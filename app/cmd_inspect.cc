@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -22,11 +23,12 @@ CommandRunner addInspectCommand(CLI::App& app) {
     bool json = false;
   };
   auto a = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("inspect", "Show DOFs, end-effector pose, the 6 x n Jacobian (world frame, linear rows first), "
-                                                "singular values and manipulability at a configuration");
+  CLI::App* cmd = app.add_subcommand("inspect", "Show DOFs, vehicle pose, end-effector pose, the 6 x n Jacobian over zeta = [nu; q_arm_dot] "
+                                                "(world frame, linear rows first, named columns), singular values and manipulability");
   cmd->add_option("config", a->config, "Experiment config (YAML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--set", a->sets, "Override a config key (as for run)");
-  cmd->add_option("--q", a->q, "Configuration, comma-separated (one value per controlled DOF; default: model.q0)")->delimiter(',');
+  addSetOption(cmd, &a->sets, "Override a config key (as for run)");
+  cmd->add_option("--q", a->q, "Arm configuration, comma-separated (one value per arm joint; default: model.q0). "
+                              "The vehicle pose is set with --set vehicle.eta0=[x,y,z,roll,pitch,yaw]")->delimiter(',');
   cmd->add_flag("--json", a->json, "Print JSON instead of text");
   return [a] {
     return guarded("inspect", [a] {
@@ -35,7 +37,7 @@ CommandRunner addInspectCommand(CLI::App& app) {
       if (!a->q.empty()) {
         if (static_cast<int>(a->q.size()) != plant.armDof()) {
           throw std::invalid_argument("--q has " + std::to_string(a->q.size()) + " values; the model has " +
-                                      std::to_string(plant.armDof()) + " controlled DOFs");
+                                      std::to_string(plant.armDof()) + " arm joints");
         }
         plant.setArmPositions(Eigen::Map<const Eigen::VectorXd>(a->q.data(), static_cast<Eigen::Index>(a->q.size())));
       }
@@ -47,9 +49,17 @@ CommandRunner addInspectCommand(CLI::App& app) {
       const JacobianMeasures jm = measureJacobian(sv);
       const Eigen::Vector3d rv = rotationVector(ee.R);
       const Eigen::VectorXd q = plant.armPositions();
+      const Vehicle* veh = plant.vehicle();
+      const Vector6d eta = veh ? veh->pose(plant.data()) : Vector6d::Zero();
       if (a->json) {
         nlohmann::json j;
         j["dofs"] = plant.dofNames();
+        j["arm_joints"] = plant.armJointNames();
+        if (veh) {
+          j["vehicle"] = {{"type", toString(veh->type())}, {"body", c.vehicle.body}, {"locked", plant.vehicleLocked()},
+                          {"nu", veh->nuNames()},
+                          {"eta", std::vector<double>(eta.data(), eta.data() + 6)}};
+        }
         j["q"] = std::vector<double>(q.data(), q.data() + q.size());
         j["ee_position"] = {ee.p.x(), ee.p.y(), ee.p.z()};
         j["ee_rotation"] = {{ee.R(0, 0), ee.R(0, 1), ee.R(0, 2)}, {ee.R(1, 0), ee.R(1, 1), ee.R(1, 2)}, {ee.R(2, 0), ee.R(2, 1), ee.R(2, 2)}};
@@ -61,6 +71,7 @@ CommandRunner addInspectCommand(CLI::App& app) {
         }
         j["jacobian"] = rows;
         j["jacobian_rows"] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+        j["jacobian_columns"] = plant.dofNames();
         j["singular_values"] = std::vector<double>(sv.data(), sv.data() + sv.size());
         j["manipulability"] = jm.manipulability;
         j["sigma_min"] = jm.sigma_min;
@@ -69,17 +80,29 @@ CommandRunner addInspectCommand(CLI::App& app) {
         return kExitOk;
       }
       std::cout << std::fixed << std::setprecision(5);
-      std::cout << "config   " << a->config << "\nDOFs     ";
-      for (int i = 0; i < plant.nzeta(); ++i) std::cout << plant.dofNames()[static_cast<size_t>(i)] << "=" << q[i] << " ";
+      std::cout << "config   " << a->config << "\n";
+      if (veh) {
+        std::cout << "vehicle  " << toString(veh->type()) << " base '" << c.vehicle.body << "'"
+                  << (plant.vehicleLocked() ? " (locked: not in zeta)" : "") << ", nu = [";
+        for (size_t i = 0; i < veh->nuNames().size(); ++i) std::cout << (i ? " " : "") << veh->nuNames()[i];
+        std::cout << "]\neta      x y z = [" << eta.head<3>().transpose() << "] m, roll pitch yaw = ["
+                  << eta.tail<3>().transpose() << "] rad\n";
+      }
+      std::cout << "arm q    ";
+      for (int i = 0; i < plant.armDof(); ++i) std::cout << plant.armJointNames()[static_cast<size_t>(i)] << "=" << q[i] << " ";
       std::cout << "\nee pos   [" << ee.p.transpose() << "] m   (site '" << c.model.site << "', world frame)\n";
       std::cout << "ee rot   rotation vector [" << rv.transpose() << "] rad\n";
-      std::cout << "Jacobian 6 x " << J.cols() << " (rows vx vy vz [m/s] wx wy wz [rad/s]; columns:";
-      for (const auto& n : plant.dofNames()) std::cout << " " << n;
-      std::cout << ")\n";
+      std::cout << "Jacobian 6 x " << J.cols() << " over zeta (rows vx vy vz [m/s] wx wy wz [rad/s], world frame; "
+                << "one column per DOF of zeta)\n";
       const char* names[6] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+      size_t width = 10;
+      for (const auto& n : plant.dofNames()) width = std::max(width, n.size() + 1);
+      std::cout << "     ";
+      for (const auto& n : plant.dofNames()) std::cout << std::setw(static_cast<int>(width)) << n;
+      std::cout << "\n";
       for (int r = 0; r < 6; ++r) {
         std::cout << "  " << names[r] << " ";
-        for (Eigen::Index k = 0; k < J.cols(); ++k) std::cout << std::setw(10) << J(r, k);
+        for (Eigen::Index k = 0; k < J.cols(); ++k) std::cout << std::setw(static_cast<int>(width)) << J(r, k);
         std::cout << "\n";
       }
       std::cout << "singular values [" << sv.transpose() << "]\n";

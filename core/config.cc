@@ -9,6 +9,15 @@ namespace fs = std::filesystem;
 
 const char* toString(SimMode m) { return m == SimMode::Kinematic ? "kinematic" : "dynamic"; }
 
+const char* toString(VehicleType t) {
+  switch (t) {
+    case VehicleType::None: return "none";
+    case VehicleType::Floating: return "floating";
+    case VehicleType::Wheeled: return "wheeled";
+  }
+  return "unknown";
+}
+
 namespace {
 
 // Value at a dotted key, or the schema default.
@@ -118,6 +127,32 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   c.low_level.ki = num(root, "low_level.ki");
   c.low_level.gravity_compensation = flag(root, "low_level.gravity_compensation");
   c.low_level.torque_limit = num(root, "low_level.torque_limit");
+
+  // vehicle
+  VehicleConfig& veh = c.vehicle;
+  const std::string vtype = text(root, "vehicle.type");
+  veh.type = vtype == "floating" ? VehicleType::Floating : vtype == "wheeled" ? VehicleType::Wheeled : VehicleType::None;
+  veh.body = text(root, "vehicle.body");
+  veh.lock = flag(root, "vehicle.lock");
+  veh.eta0 = numbers(root, "vehicle.eta0");
+  if (!veh.eta0.empty() && veh.eta0.size() != 6) {
+    throw ConfigError(origins.describe("vehicle.eta0", valueOf(root, "vehicle.eta0")) + ": expected 6 numbers [x, y, z, roll, pitch, yaw] (m, rad), got " +
+                      std::to_string(veh.eta0.size()));
+  }
+  veh.wheel_joints = valueOf(root, "vehicle.wheel_joints").as<std::vector<std::string>>();
+  if (veh.type == VehicleType::Wheeled && veh.wheel_joints.size() != 2) {
+    throw ConfigError(origins.describe("vehicle.wheel_joints", valueOf(root, "vehicle.wheel_joints")) +
+                      ": vehicle.type 'wheeled' needs exactly 2 wheel joints [left, right], got " + std::to_string(veh.wheel_joints.size()));
+  }
+  if (veh.type != VehicleType::Wheeled && !veh.wheel_joints.empty()) {
+    throw ConfigError(origins.describe("vehicle.wheel_joints", valueOf(root, "vehicle.wheel_joints")) +
+                      ": wheel joints are only used with vehicle.type 'wheeled' (the type is '" + vtype + "')");
+  }
+  veh.wheel_radius = num(root, "vehicle.wheel_radius");
+  veh.track_width = num(root, "vehicle.track_width");
+  veh.wheel_ki = num(root, "vehicle.wheel_ki");
+  veh.kv = num(root, "vehicle.kv");
+  veh.ki = num(root, "vehicle.ki");
 
   // task and target
   parseTaskSpace(text(root, "task.space"), &c.task);

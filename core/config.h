@@ -43,6 +43,23 @@ struct LowLevelConfig {
   double torque_limit = 1e9;
 };
 
+enum class VehicleType { None, Floating, Wheeled };
+const char* toString(VehicleType t);
+
+// The vehicle carrying the arm (docs/vehicles.md). q = [eta; q_arm], zeta = [nu; q_arm_dot].
+struct VehicleConfig {
+  VehicleType type = VehicleType::None;
+  std::string body = "vehicle";          // body with the free joint
+  bool lock = false;                     // remove nu from zeta and hold the vehicle still
+  std::vector<double> eta0;              // [x y z roll pitch yaw] (m, rad); empty = MJCF
+  std::vector<std::string> wheel_joints; // wheeled: [left, right]
+  double wheel_radius = 0;               // wheeled [m]; 0 = from the model
+  double track_width = 0;                // wheeled [m]; 0 = from the model
+  double wheel_ki = 10;                  // wheeled, dynamic: wheel speed loop integral gain [1/s]
+  double kv = 10;                        // floating, dynamic: body-twist loop gain [1/s]
+  double ki = 25;                        // floating, dynamic: integral gain [1/s^2]
+};
+
 struct ControllerConfig {
   std::string method = "dls";
   std::vector<double> gain{2.0};         // size 1 (scalar) or task dimension
@@ -58,6 +75,7 @@ struct Config {
   ModelConfig model;
   SimConfig sim;
   LowLevelConfig low_level;
+  VehicleConfig vehicle;
   TaskSpace task = TaskSpace::Position;
   TargetSpec target;
   ControllerConfig controller;

@@ -54,6 +54,17 @@ const std::vector<SchemaEntry> kSchema = {
   {"controller.transpose_gain", VT::Number, "1", "", "transpose: zeta = alpha J^T x_dot.", 0, kInf, true},
   {"controller.weights", VT::NumberList, "[]", "", "wdls: per-DOF weights w_i > 0 (large = expensive, moves less); empty = all 1.", 0, kInf, true},
   {"controller.speed_limit", VT::NumberOrList, "1e9", "rad/s | m/s", "Per-DOF speed limit (scalar or one per DOF); the whole command is scaled to keep its direction.", 0, kInf, true},
+  // vehicle (q = [eta; q_arm], zeta = [nu; q_arm_dot]; see docs/vehicles.md)
+  {"vehicle.type", VT::Choice, "none", "", "The base carrying the arm: none (fixed), floating (a body on a free joint, e.g. an underwater vehicle; nu = body twist [u v w p q r]), wheeled (differential drive on a free joint; nu = (v, omega) of the axle midpoint). nu comes first in zeta.", -kInf, kInf, false, "none|floating|wheeled"},
+  {"vehicle.body", VT::String, "vehicle", "", "The vehicle body of the MJCF; it must have a free joint."},
+  {"vehicle.lock", VT::Bool, "false", "", "Lock the vehicle: its DOFs are removed from zeta and it is held at its initial pose (kinematic: not integrated; dynamic: its free joint is pinned after every physics step)."},
+  {"vehicle.eta0", VT::NumberList, "[]", "m, rad", "Initial vehicle pose eta = [x, y, z, roll, pitch, yaw] (R = Rz(yaw) Ry(pitch) Rx(roll)); empty = the MJCF's."},
+  {"vehicle.wheel_joints", VT::StringList, "[]", "", "wheeled: the [left, right] wheel hinge joints, each driven by a <velocity> actuator (ctrl = wheel speed, rad/s); positive speed drives forward. They are never arm joints."},
+  {"vehicle.wheel_radius", VT::Number, "0", "m", "wheeled: wheel radius r used by the controller; 0 = from the wheel's collision geom.", 0, kInf},
+  {"vehicle.track_width", VT::Number, "0", "m", "wheeled: track width b (distance between the wheels); 0 = from the wheel joint anchors.", 0, kInf},
+  {"vehicle.wheel_ki", VT::Number, "10", "1/s", "wheeled, dynamic mode: integral gain of the wheel speed loop around each <velocity> servo: ctrl = omega_des + wheel_ki integral(omega_des - omega) dt (removes the servo's steady-state error); 0 = the servo alone.", 0, 1e6},
+  {"vehicle.kv", VT::Number, "10", "1/s", "floating, dynamic mode: gain of the vehicle's body-twist loop; wrench = M_vv (kv e_nu + ki integral e_nu) through the thrusters.", 0, 1e6, true},
+  {"vehicle.ki", VT::Number, "25", "1/s^2", "floating, dynamic mode: integral gain of the body-twist loop.", 0, 1e8},
   // metrics
   {"metrics.settle_threshold", VT::Number, "0.01", "m", "Settle time = when the position error last drops below this.", 0, kInf, true},
   // output

@@ -4,6 +4,7 @@
 
 #include "core/rate_controller.h"
 #include "core/target.h"
+#include "sim/controller_setup.h"
 #include "sim/experiment.h"
 #include "sim/plant.h"
 
@@ -46,13 +47,7 @@ BenchFigures benchmarkConfig(const Config& config, double min_seconds) {
   {  // per-tick controller cost
     Plant plant(config);
     const Target target(config.target);
-    RateControllerSettings s;
-    s.task = config.task;
-    s.method = config.controller.method;
-    s.solver = config.controller.solver;
-    s.gain = Eigen::Map<const Eigen::VectorXd>(config.controller.gain.data(), static_cast<Eigen::Index>(config.controller.gain.size()));
-    s.feedforward = config.controller.feedforward;
-    RateController controller(s, plant.nzeta());
+    RateController controller = makeRateController(config, plant);
     Matrix6Xd J(6, plant.nzeta());
     const TargetState ts = target.at(0.3);
     const Frame ee = plant.endEffector();

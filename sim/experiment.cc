@@ -1,5 +1,6 @@
 #include "sim/experiment.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/rate_controller.h"
+#include "sim/controller_setup.h"
 #include "sim/atomic_file.h"
 #include "sim/csv_log_writer.h"
 #include "sim/joint_velocity_controller.h"
@@ -25,22 +27,15 @@ const char* toString(RunStatus s) {
 
 namespace {
 
-RateControllerSettings controllerSettings(const Config& c) {
-  RateControllerSettings s;
-  s.task = c.task;
-  s.method = c.controller.method;
-  s.solver = c.controller.solver;
-  s.gain = Eigen::Map<const Eigen::VectorXd>(c.controller.gain.data(), static_cast<Eigen::Index>(c.controller.gain.size()));
-  s.feedforward = c.controller.feedforward;
-  s.open_loop = c.controller.open_loop;
-  s.speed_limit = Eigen::Map<const Eigen::VectorXd>(c.controller.speed_limit.data(),
-                                                    static_cast<Eigen::Index>(c.controller.speed_limit.size()));
-  return s;
-}
-
 std::vector<std::string> logColumns(const Plant& plant) {
   std::vector<std::string> cols = {"t", "target_x", "target_y", "target_z", "ee_x", "ee_y", "ee_z", "pos_err", "ori_err"};
-  for (const std::string& n : plant.dofNames()) cols.push_back("q_" + n);
+  if (const Vehicle* veh = plant.vehicle()) {
+    // eta, then the measured nu (the commanded nu is among the zeta_ columns).
+    for (const char* c : {"vehicle_x", "vehicle_y", "vehicle_z", "vehicle_roll", "vehicle_pitch", "vehicle_yaw"}) cols.push_back(c);
+    for (const std::string& n : veh->nuNames()) cols.push_back("nu_" + n);
+    if (veh->type() == VehicleType::Wheeled) cols.push_back("vehicle_slip");
+  }
+  for (const std::string& n : plant.armJointNames()) cols.push_back("q_" + n);
   for (const std::string& n : plant.dofNames()) cols.push_back("zeta_" + n);
   for (const char* c : {"sigma_min", "manipulability", "condition", "limit_scale"}) cols.push_back(c);
   return cols;
@@ -52,17 +47,7 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   Plant plant(config);
   const Target target(config.target);
-  RateController controller = [&] {
-    try {
-      return RateController(controllerSettings(config), plant.nzeta());
-    } catch (const std::invalid_argument& ex) {
-      throw ConfigError(config.source + ": " + ex.what());
-    }
-  }();
-  if (config.sim.mode == SimMode::Dynamic && plant.model()->opt.integrator == mjINT_RK4) {
-    throw ConfigError(config.source + ": key 'sim.mode': dynamic mode needs the MJCF integrator Euler or implicit "
-                      "(it splits mj_step into mj_step1/mj_step2); the model uses RK4");
-  }
+  RateController controller = makeRateController(config, plant);
   JointVelocityController low_level(config.low_level, plant);
 
   const double dt_control = config.sim.timestep * config.sim.control_every;
@@ -82,6 +67,15 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   TrackingMetrics metrics(config.settle_threshold);
   Matrix6Xd J(6, plant.nzeta());
   Eigen::VectorXd zeta(plant.nzeta());
+  // Vehicle bookkeeping, sized once.
+  Vehicle* vehicle = plant.vehicle();
+  const int nnu = plant.nnu();
+  Eigen::VectorXd arm_cmd(plant.armDof());
+  Eigen::VectorXd nu_cmd = Eigen::VectorXd::Zero(nnu);
+  Eigen::VectorXd nu_meas = Eigen::VectorXd::Zero(vehicle ? vehicle->nnu() : 0);
+  Vector6d eta = Vector6d::Zero();
+  Eigen::Vector3d last_ref = vehicle ? vehicle->referencePoint(plant.data()) : Eigen::Vector3d::Zero();
+  double distance = 0, peak_slip = 0;
   for (RunObserver* o : options.observers) o->onStart(plant, config);
 
   mjData* d = plant.data();
@@ -100,6 +94,16 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
     const bool saturated = cmd.limit_scale < 1.0;
     const bool degraded = cmd.status != SolveStatus::Ok;
     metrics.add(t, cmd.pos_err, cmd.ori_err, zeta.cwiseAbs().maxCoeff(), cmd.measures.sigma_min, saturated, degraded);
+    double slip = 0;
+    if (vehicle) {
+      eta = vehicle->pose(d);
+      vehicle->measuredNu(d, nu_meas);
+      slip = vehicle->lateralSlip(d);
+      peak_slip = std::max(peak_slip, std::abs(slip));
+      const Eigen::Vector3d ref = vehicle->referencePoint(d);
+      distance += (ref - last_ref).norm();
+      last_ref = ref;
+    }
     // 3. log and observers
     if (log && k % config.log_every == 0) {
       size_t i = 0;
@@ -108,6 +112,11 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
       for (int a = 0; a < 3; ++a) row[i++] = ee.p[a];
       row[i++] = cmd.pos_err;
       row[i++] = cmd.ori_err;
+      if (vehicle) {
+        for (int a = 0; a < 6; ++a) row[i++] = eta[a];
+        for (Eigen::Index a = 0; a < nu_meas.size(); ++a) row[i++] = nu_meas[a];
+        if (vehicle->type() == VehicleType::Wheeled) row[i++] = slip;
+      }
       const Eigen::VectorXd q = plant.armPositions();
       for (Eigen::Index a = 0; a < q.size(); ++a) row[i++] = q[a];
       for (Eigen::Index a = 0; a < zeta.size(); ++a) row[i++] = zeta[a];
@@ -155,16 +164,30 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
     if (config.sim.mode == SimMode::Kinematic) {
       plant.integrateKinematic(zeta, dt_control);
     } else {
+      arm_cmd = zeta.tail(plant.armDof());
+      nu_cmd = zeta.head(nnu);
       for (int s = 0; s < config.sim.control_every; ++s) {
         mj_step1(plant.model(), d);
-        low_level.apply(&plant, zeta, config.sim.timestep);
+        low_level.apply(&plant, arm_cmd, config.sim.timestep);
+        if (nnu > 0) vehicle->applyDynamic(plant.model(), d, nu_cmd, config.sim.timestep);
         mj_step2(plant.model(), d);
+        plant.holdVehicle();  // locked: pin the free joint (no-op otherwise)
+        if (vehicle) peak_slip = std::max(peak_slip, std::abs(vehicle->lateralSlip(d)));
         ++result.physics_steps;
       }
     }
   }
   if (log) log->close();
   result.metrics = metrics.summary();
+  if (vehicle) {
+    VehicleSummary& vs = result.vehicle;
+    vs.present = true;
+    vs.type = toString(vehicle->type());
+    vs.locked = plant.vehicleLocked();
+    vs.final_pose = vehicle->pose(d);
+    vs.distance = distance;
+    vs.peak_lateral_slip = peak_slip;
+  }
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   for (RunObserver* o : options.observers) o->onFinish(plant, result);
   if (!options.out_dir.empty() && options.write_summary) {
@@ -202,6 +225,20 @@ std::string summaryJson(const Config& c, const RunResult& r) {
   j["physics_steps"] = r.physics_steps;
   j["sim_time_s"] = r.sim_time;
   j["wall_time_s"] = r.wall_time;
+  if (r.vehicle.present) {
+    const VehicleSummary& v = r.vehicle;
+    json veh;
+    veh["type"] = v.type;
+    veh["body"] = c.vehicle.body;
+    veh["locked"] = v.locked;
+    const char* names[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
+    json pose;
+    for (int a = 0; a < 6; ++a) pose[names[a]] = num(v.final_pose[a]);
+    veh["final_pose"] = pose;  // m, rad
+    veh["distance_m"] = num(v.distance);
+    if (v.type == "wheeled") veh["peak_lateral_slip_mps"] = num(v.peak_lateral_slip);
+    j["vehicle"] = veh;
+  }
   return j.dump(2) + "\n";
 }
 

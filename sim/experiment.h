@@ -17,6 +17,7 @@
 #include "core/target.h"
 #include "core/task_space.h"
 #include "core/tracking_metrics.h"
+#include "core/vehicle_pose.h"
 #include "sim/plant.h"
 
 namespace vmsim {
@@ -55,6 +56,18 @@ struct RunOptions {
 enum class RunStatus { Ok, Diverged, Cancelled };
 const char* toString(RunStatus s);
 
+// What the vehicle did (present only with vehicle.type != none).
+struct VehicleSummary {
+  bool present = false;
+  std::string type;               // floating | wheeled
+  bool locked = false;
+  Vector6d final_pose = Vector6d::Zero();  // eta = [x y z roll pitch yaw] (m, rad) at the end
+  double distance = 0;            // [m] path length of its reference point (origin / axle midpoint),
+                                  // summed over control ticks
+  double peak_lateral_slip = 0;   // wheeled: max |lateral speed of the axle midpoint| [m/s],
+                                  // sampled every physics step (dynamic) or tick (kinematic)
+};
+
 struct RunResult {
   RunStatus status = RunStatus::Ok;
   std::string reason;           // why it diverged / was cancelled
@@ -63,6 +76,7 @@ struct RunResult {
   double sim_time = 0;          // [s] reached
   double wall_time = 0;         // [s]
   std::vector<std::string> dof_names;
+  VehicleSummary vehicle;
 };
 
 // Runs the experiment. Throws ConfigError / std::runtime_error for bad input; a diverging

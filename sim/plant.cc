@@ -1,7 +1,11 @@
 #include "sim/plant.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "core/rotation.h"
+
+#include "sim/buoyancy.h"
 #include "sim/mjcf_from_dh.h"
 
 namespace vmsim {
@@ -16,7 +20,12 @@ Plant::Plant(const Config& c) {
   const std::string model_name = c.model.mjcf_path.empty() ? c.model.dh_source : c.model.mjcf_path;
   mjModel* m = model_.get();
   m->opt.timestep = c.sim.timestep;
+  if (c.sim.mode == SimMode::Dynamic && m->opt.integrator == mjINT_RK4) {
+    throw ConfigError(c.source + ": key 'sim.mode': dynamic mode needs the MJCF integrator Euler or implicit "
+                      "(it splits mj_step into mj_step1/mj_step2); " + model_name + " uses RK4");
+  }
   data_.reset(mj_makeData(m));
+  applyBuoyancy(m, data_.get());  // fluid models only (sim/buoyancy.h)
 
   site_id_ = mj_name2id(m, mjOBJ_SITE, c.model.site.c_str());
   if (site_id_ < 0) {
@@ -26,9 +35,16 @@ Plant::Plant(const Config& c) {
   const int target_body = mj_name2id(m, mjOBJ_BODY, "target");
   if (target_body >= 0) target_mocap_ = m->body_mocapid[target_body];
 
+  vehicle_ = makeVehicle(m, c);
+  locked_ = c.vehicle.lock;
+  auto vehicleJoint = [&](int j) {
+    if (!vehicle_) return false;
+    const std::vector<int>& own = vehicle_->ownJoints();
+    return std::find(own.begin(), own.end(), j) != own.end();
+  };
   if (c.model.joints.empty()) {
     for (int j = 0; j < m->njnt; ++j) {
-      if (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) arm_joint_ids_.push_back(j);
+      if ((m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) && !vehicleJoint(j)) arm_joint_ids_.push_back(j);
     }
     if (arm_joint_ids_.empty()) throw ConfigError(c.source + ": " + model_name + " has no hinge or slide joints to control");
   } else {
@@ -41,14 +57,26 @@ Plant::Plant(const Config& c) {
       if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) {
         throw ConfigError(c.source + ": key 'model.joints': joint '" + name + "' is not a hinge or slide joint");
       }
+      if (vehicleJoint(j)) {
+        throw ConfigError(c.source + ": key 'model.joints': joint '" + name + "' belongs to the vehicle (a wheel), not the arm");
+      }
       arm_joint_ids_.push_back(j);
     }
   }
+  if (vehicle_ && !locked_) dof_names_ = vehicle_->nuNames();
   for (int j : arm_joint_ids_) {
     arm_qposadr_.push_back(m->jnt_qposadr[j]);
     arm_dofadr_.push_back(m->jnt_dofadr[j]);
     const char* n = mj_id2name(m, mjOBJ_JOINT, j);
-    dof_names_.push_back(n && *n ? n : "joint" + std::to_string(j));
+    arm_names_.push_back(n && *n ? n : "joint" + std::to_string(j));
+    dof_names_.push_back(arm_names_.back());
+  }
+  if (vehicle_ && !c.vehicle.eta0.empty()) {
+    const std::vector<double>& e = c.vehicle.eta0;
+    vehicle_->setPose(data_.get(), Eigen::Vector3d(e[0], e[1], e[2]), rotationFromRpy(e[3], e[4], e[5]));
+  }
+  if (vehicle_) {
+    lock_qpos_.assign(data_->qpos + vehicle_->freeQposAdr(), data_->qpos + vehicle_->freeQposAdr() + 7);
   }
   if (!c.model.q0.empty()) {
     if (c.model.q0.size() != arm_qposadr_.size()) {
@@ -93,9 +121,14 @@ void Plant::jacobian(Matrix6Xd* J) {
   const mjModel* m = model_.get();
   mj_jacSite(m, data_.get(), jacp_.data(), jacr_.data(), site_id_);
   J->resize(6, nzeta());
+  const int nv_veh = nnu();
+  if (nv_veh > 0) {
+    const mjtNum* p = data_->site_xpos + 3 * site_id_;
+    vehicle_->columns(data_.get(), Eigen::Vector3d(p[0], p[1], p[2]), J->leftCols(nv_veh));
+  }
   for (int i = 0; i < armDof(); ++i) {
     const int dof = arm_dofadr_[static_cast<size_t>(i)];
-    J->col(i) << jacp_.col(dof), jacr_.col(dof);
+    J->col(nv_veh + i) << jacp_.col(dof), jacr_.col(dof);
   }
 }
 
@@ -111,12 +144,22 @@ void Plant::showTarget(const TargetState& s) {
 void Plant::integrateKinematic(const Eigen::VectorXd& zeta, double dt) {
   const mjModel* m = model_.get();
   std::fill(qvel_tmp_.begin(), qvel_tmp_.end(), 0.0);
-  for (int i = 0; i < armDof(); ++i) qvel_tmp_[static_cast<size_t>(arm_dofadr_[static_cast<size_t>(i)])] = zeta[i];
-  // Hinge and slide joints: q += q_dot dt is exact for a velocity held over dt.
+  const int nv_veh = nnu();
+  for (int i = 0; i < armDof(); ++i) qvel_tmp_[static_cast<size_t>(arm_dofadr_[static_cast<size_t>(i)])] = zeta[nv_veh + i];
+  // Hinge and slide joints: q += q_dot dt is exact for a velocity held over dt. The vehicle's
+  // joints get zero velocity here (their qpos is unchanged) ...
   mj_integratePos(m, data_->qpos, qvel_tmp_.data(), dt);
   for (int i = 0; i < m->nv; ++i) data_->qvel[i] = qvel_tmp_[static_cast<size_t>(i)];
+  // ... and then move by the vehicle's own exact model (a locked vehicle stays).
+  if (nv_veh > 0) vehicle_->integrateKinematic(m, data_.get(), zeta.head(nv_veh), dt);
   data_->time += dt;
   refreshKinematics();
+}
+
+void Plant::holdVehicle() {
+  if (!vehicleLocked()) return;
+  std::copy(lock_qpos_.begin(), lock_qpos_.end(), data_->qpos + vehicle_->freeQposAdr());
+  std::fill(data_->qvel + vehicle_->freeDofAdr(), data_->qvel + vehicle_->freeDofAdr() + 6, 0.0);
 }
 
 void Plant::refreshKinematics() {

@@ -1,0 +1,44 @@
+#include "sim/controller_setup.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace vmsim {
+
+namespace {
+
+// A per-DOF list as given in the config; with a locked vehicle, a list sized for the free
+// vehicle (nnu + arm) loses its first nnu entries.
+Eigen::VectorXd perDofList(const double* v, Eigen::Index size, const Plant& plant) {
+  Eigen::Index first = 0;
+  if (plant.vehicleLocked() && size == plant.vehicle()->nnu() + plant.armDof()) first = plant.vehicle()->nnu();
+  return Eigen::Map<const Eigen::VectorXd>(v + first, size - first);
+}
+
+}  // namespace
+
+RateControllerSettings controllerSettings(const Config& c, const Plant& plant) {
+  RateControllerSettings s;
+  s.task = c.task;
+  s.method = c.controller.method;
+  s.solver = c.controller.solver;
+  s.solver.weights = perDofList(c.controller.solver.weights.data(), c.controller.solver.weights.size(), plant);
+  s.gain = Eigen::Map<const Eigen::VectorXd>(c.controller.gain.data(), static_cast<Eigen::Index>(c.controller.gain.size()));
+  s.feedforward = c.controller.feedforward;
+  s.open_loop = c.controller.open_loop;
+  s.speed_limit = perDofList(c.controller.speed_limit.data(),
+                             static_cast<Eigen::Index>(c.controller.speed_limit.size()), plant);
+  return s;
+}
+
+RateController makeRateController(const Config& c, const Plant& plant) {
+  try {
+    return RateController(controllerSettings(c, plant), plant.nzeta());
+  } catch (const std::invalid_argument& ex) {
+    std::string dofs;
+    for (const std::string& n : plant.dofNames()) dofs += (dofs.empty() ? "" : ", ") + n;
+    throw ConfigError(c.source + ": " + ex.what() + " (zeta = [" + dofs + "])");
+  }
+}
+
+}  // namespace vmsim

@@ -1,0 +1,60 @@
+#include "sim/vehicle.h"
+
+#include <Eigen/Geometry>
+
+#include "sim/floating_base.h"
+#include "sim/mujoco_model.h"
+#include "sim/wheeled_base.h"
+
+namespace vmsim {
+
+Vehicle::Vehicle(const mjModel* m, const Config& c, VehicleType type, std::vector<std::string> nu_names)
+    : type_(type), nu_names_(std::move(nu_names)) {
+  const std::string& name = c.vehicle.body;
+  body_id_ = mj_name2id(m, mjOBJ_BODY, name.c_str());
+  if (body_id_ < 0) {
+    throw ConfigError(c.source + ": key 'vehicle.body': body '" + name + "' not found in " + c.model.mjcf_path +
+                      "; bodies are: " + objectNames(m, mjOBJ_BODY));
+  }
+  for (int k = 0; k < m->body_jntnum[body_id_]; ++k) {
+    const int j = m->body_jntadr[body_id_] + k;
+    if (m->jnt_type[j] == mjJNT_FREE) joint_id_ = j;
+  }
+  if (joint_id_ < 0 || m->body_parentid[body_id_] != 0) {
+    throw ConfigError(c.source + ": key 'vehicle.body': body '" + name +
+                      "' needs a free joint (<freejoint/>) and must be a child of the world body");
+  }
+  qposadr_ = m->jnt_qposadr[joint_id_];
+  dofadr_ = m->jnt_dofadr[joint_id_];
+  own_joints_.push_back(joint_id_);
+}
+
+Eigen::Vector3d Vehicle::position(const mjData* d) const {
+  const mjtNum* q = d->qpos + qposadr_;
+  return Eigen::Vector3d(q[0], q[1], q[2]);
+}
+
+Eigen::Matrix3d Vehicle::rotation(const mjData* d) const {
+  const mjtNum* q = d->qpos + qposadr_ + 3;
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+}
+
+Vector6d Vehicle::pose(const mjData* d) const { return vehiclePose(position(d), rotation(d)); }
+
+void Vehicle::setPose(mjData* d, const Eigen::Vector3d& p, const Eigen::Matrix3d& R) const {
+  mjtNum* q = d->qpos + qposadr_;
+  const Eigen::Quaterniond quat = Eigen::Quaterniond(R).normalized();
+  q[0] = p.x(); q[1] = p.y(); q[2] = p.z();
+  q[3] = quat.w(); q[4] = quat.x(); q[5] = quat.y(); q[6] = quat.z();
+}
+
+std::unique_ptr<Vehicle> makeVehicle(const mjModel* m, const Config& c) {
+  switch (c.vehicle.type) {
+    case VehicleType::None: return nullptr;
+    case VehicleType::Floating: return std::make_unique<FloatingBase>(m, c);
+    case VehicleType::Wheeled: return std::make_unique<WheeledBase>(m, c);
+  }
+  return nullptr;
+}
+
+}  // namespace vmsim

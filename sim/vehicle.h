@@ -1,0 +1,77 @@
+// The vehicle carrying the arm, as the plant sees it (docs/vehicles.md). The configuration is
+// q = [eta; q_arm] with eta = [x y z | roll pitch yaw] of the vehicle frame, the
+// quasi-velocities zeta = [nu; q_arm_dot]; a Vehicle supplies nu's part of everything:
+// names, the Jacobian columns, exact kinematic integration, the dynamic-mode low-level
+// command, the measured nu. The vehicle body has a MuJoCo free joint: qpos = [p; quat(w,x,y,z)]
+// of the body frame, qvel = [world-frame linear velocity of the body origin; body-frame
+// angular velocity]. Sized at construction; the per-tick calls do not allocate.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <mujoco/mujoco.h>
+
+#include "core/config.h"
+#include "core/geometric_jacobian.h"
+#include "core/vehicle_pose.h"
+
+namespace vmsim {
+
+class Vehicle {
+ public:
+  virtual ~Vehicle() = default;
+
+  VehicleType type() const { return type_; }
+  int nnu() const { return static_cast<int>(nu_names_.size()); }
+  const std::vector<std::string>& nuNames() const { return nu_names_; }
+  int bodyId() const { return body_id_; }
+  int freeQposAdr() const { return qposadr_; }
+  int freeDofAdr() const { return dofadr_; }
+  // Joints that belong to the vehicle (its free joint, wheels): never arm joints.
+  const std::vector<int>& ownJoints() const { return own_joints_; }
+
+  // Body frame in the world (from qpos; no kinematics needed).
+  Eigen::Vector3d position(const mjData* d) const;
+  Eigen::Matrix3d rotation(const mjData* d) const;
+  Vector6d pose(const mjData* d) const;  // eta
+  // Sets the body frame pose (qpos only; call mj_kinematics after).
+  void setPose(mjData* d, const Eigen::Vector3d& p, const Eigen::Matrix3d& R) const;
+
+  // The point whose motion nu describes (world): the body origin (floating), the axle
+  // midpoint (wheeled). Used for the travelled distance.
+  virtual Eigen::Vector3d referencePoint(const mjData* d) const { return position(d); }
+
+  // The 6 x nnu vehicle columns of the end-effector twist Jacobian at p_ee (world).
+  virtual void columns(const mjData* d, const Eigen::Vector3d& p_ee, Eigen::Ref<Matrix6Xd> J) const = 0;
+  // nu from the simulated state (qpos, qvel).
+  virtual void measuredNu(const mjData* d, Eigen::Ref<Eigen::VectorXd> nu) const = 0;
+  // Kinematic mode: moves the vehicle by nu held constant over dt exactly (its own motion
+  // model) and writes the matching qvel. qpos/qvel of the vehicle's joints only.
+  virtual void integrateKinematic(const mjModel* m, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu,
+                                  double dt) = 0;
+  // Dynamic mode, between mj_step1 and mj_step2: writes the actuator commands for nu_cmd.
+  virtual void applyDynamic(const mjModel* m, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu_cmd,
+                            double dt) = 0;
+  // Clears the low-level controller state (integrators).
+  virtual void reset() {}
+  // Speed of the reference point across the allowed directions [m/s] (wheeled: lateral
+  // velocity of the axle midpoint, the nonholonomic constraint's violation); 0 otherwise.
+  virtual double lateralSlip(const mjData*) const { return 0.0; }
+
+ protected:
+  // Resolves the body and its free joint; throws ConfigError naming `vehicle.body`.
+  Vehicle(const mjModel* m, const Config& c, VehicleType type, std::vector<std::string> nu_names);
+
+  VehicleType type_;
+  std::vector<std::string> nu_names_;
+  int body_id_ = -1, joint_id_ = -1, qposadr_ = -1, dofadr_ = -1;
+  std::vector<int> own_joints_;
+};
+
+// The vehicle of the config, or nullptr for vehicle.type none. Throws ConfigError.
+std::unique_ptr<Vehicle> makeVehicle(const mjModel* m, const Config& c);
+
+}  // namespace vmsim

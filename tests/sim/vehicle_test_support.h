@@ -1,0 +1,85 @@
+// Helpers for the vehicle tests: load a shipped config with overrides, run it and keep the
+// per-tick vehicle and tracking data (no files written).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/config.h"
+#include "core/rotation.h"
+#include "sim/experiment.h"
+#include "sim/plant.h"
+
+namespace vmsim::testing {
+
+inline Config shippedConfig(const std::string& name, const std::vector<std::string>& overrides = {}) {
+  return loadConfigFile(std::string(VMSIM_SOURCE_DIR) + "/configs/" + name, overrides);
+}
+
+struct TickSample {
+  double t = 0, pos_err = 0, slip = 0;
+  Vector6d eta = Vector6d::Zero();
+  Eigen::Vector3d ref = Eigen::Vector3d::Zero();  // vehicle reference point (world)
+  Eigen::VectorXd q_arm, zeta, nu;                 // arm positions, command, measured nu
+};
+
+class Recorder : public RunObserver {
+ public:
+  void onTick(const Plant& p, const TickRecord& r) override {
+    TickSample s;
+    s.t = r.t;
+    s.pos_err = r.pos_err;
+    s.zeta = *r.zeta;
+    s.q_arm = p.armPositions();
+    if (const Vehicle* v = p.vehicle()) {
+      s.eta = v->pose(p.data());
+      s.ref = v->referencePoint(p.data());
+      s.slip = v->lateralSlip(p.data());
+      s.nu.resize(v->nnu());
+      v->measuredNu(p.data(), s.nu);
+    }
+    ticks.push_back(std::move(s));
+  }
+  std::vector<TickSample> ticks;
+};
+
+inline RunResult runRecorded(const Config& c, Recorder* rec) {
+  RunOptions o;
+  o.observers.push_back(rec);
+  return runExperiment(c, o);
+}
+
+// Central finite differences of the end-effector pose (6 x nzeta) under the plant's own
+// kinematic integration of each unit quasi-velocity for +-h (the vehicle's motion model for
+// nu, q += q_dot dt for the arm). Restores the state afterwards.
+inline Matrix6Xd finiteDifferenceJacobian(Plant* plant, double h) {
+  const mjModel* m = plant->model();
+  mjData* d = plant->data();
+  const std::vector<mjtNum> qpos(d->qpos, d->qpos + m->nq), qvel(d->qvel, d->qvel + m->nv);
+  const double time = d->time;
+  auto restore = [&] {
+    std::copy(qpos.begin(), qpos.end(), d->qpos);
+    std::copy(qvel.begin(), qvel.end(), d->qvel);
+    d->time = time;
+    plant->refreshKinematics();
+  };
+  const int n = plant->nzeta();
+  Matrix6Xd J(6, n);
+  for (int i = 0; i < n; ++i) {
+    Frame f[2];
+    for (int s = 0; s < 2; ++s) {
+      restore();
+      Eigen::VectorXd zeta = Eigen::VectorXd::Zero(n);
+      zeta[i] = s == 0 ? 1.0 : -1.0;
+      plant->integrateKinematic(zeta, h);
+      f[s] = plant->endEffector();
+    }
+    J.col(i) << (f[0].p - f[1].p) / (2 * h), rotationVector(f[0].R * f[1].R.transpose()) / (2 * h);
+  }
+  restore();
+  return J;
+}
+
+}  // namespace vmsim::testing
