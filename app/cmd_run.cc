@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/render_args.h"
 #include "app/run_report.h"
 #include "core/config.h"
 #include "sim/experiment.h"
@@ -15,14 +16,16 @@ CommandRunner addRunCommand(CLI::App& app) {
     std::vector<std::string> sets;
     std::string out = "out/run";
     bool quiet = false;
+    bool plots = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("run", "Run an experiment: writes OUT/log.csv (one row per control tick) and OUT/summary.json");
   cmd->add_option("config", a->config, "Experiment config (YAML); default: the shipped default experiment")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--set", a->sets, "Override a config key, e.g. --set controller.gain=10 (repeatable)");
+  addSetOption(cmd, &a->sets, "Override a config key, e.g. --set controller.gain=10 (repeatable)");
   cmd->add_option("--out", a->out, "Output directory")->capture_default_str();
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing on success");
+  cmd->add_flag("--plots", a->plots, "At the end, write OUT/error_norm.png, velocities.png, manipulability.png");
   return [a] {
     return guarded("run", [a] {
       const std::string path = a->config.empty() ? defaultConfigPath() : a->config;
@@ -30,6 +33,7 @@ CommandRunner addRunCommand(CLI::App& app) {
       RunOptions options;
       options.out_dir = a->out;
       const RunResult r = runExperiment(config, options);
+      if (a->plots) writePlotsFor(a->out, false);
       if (!a->quiet || r.status != RunStatus::Ok) printRunReport(std::cout, config, r, a->out);
       return r.status == RunStatus::Ok ? kExitOk : kExitRunFailed;
     });

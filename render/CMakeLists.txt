@@ -1,5 +1,6 @@
 # render: OSMesa offscreen rendering, scene decoration, video/PNG sinks, plots.
-# Depends on MuJoCo, OSMesa, libpng, Eigen and threads only (not on vmsim_sim/vmsim_core).
+# Depends on MuJoCo, OSMesa, libpng, Eigen and threads; render_observer.{h,cc} (the run ->
+# frames bridge) also on vmsim_sim (layering app -> render -> sim -> core).
 find_package(Threads REQUIRED)
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
@@ -16,7 +17,7 @@ add_library(vmsim_render STATIC ${VMSIM_RENDER_SOURCES})
 target_include_directories(vmsim_render PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${VMSIM_OSMESA_INCLUDE_DIR})
 target_link_libraries(vmsim_render
-  PUBLIC mujoco::mujoco Eigen3::Eigen ${VMSIM_OSMESA_LIBRARY} PNG::PNG Threads::Threads
+  PUBLIC vmsim_sim mujoco::mujoco Eigen3::Eigen ${VMSIM_OSMESA_LIBRARY} PNG::PNG Threads::Threads
   PRIVATE vmsim_warnings)
 
 # Render/encode throughput benchmark (figures in docs/render.md).

@@ -1,0 +1,31 @@
+// Shared by `vmsim render`, `vmsim plot` and `vmsim run --plots`: checked frame size / fps
+// from the command line, and the run plots.
+#pragma once
+
+#include <string>
+
+namespace vmsim::app {
+
+struct FrameSize {
+  int width = 0;   // [px]
+  int height = 0;  // [px]
+};
+
+constexpr int kMinFrameSide = 16;       // [px]
+constexpr int kMaxFrameWidth = 7680;    // [px]
+constexpr int kMaxFrameHeight = 4320;   // [px]
+constexpr double kMaxFps = 240.0;
+constexpr long kMaxFrames = 1000000;
+
+// "WIDTHxHEIGHT", both even and within the limits above; throws std::invalid_argument
+// (exit 2) with the text and the rule.
+FrameSize parseFrameSize(const std::string& text);
+
+// fps > 0 and <= kMaxFps; throws std::invalid_argument.
+void checkFps(double fps);
+
+// <run_dir>/error_norm.png, velocities.png, manipulability.png from <run_dir>/log.csv.
+// Throws std::invalid_argument for a malformed log, std::runtime_error if gnuplot fails.
+void writePlotsFor(const std::string& run_dir, bool log_scale);
+
+}  // namespace vmsim::app

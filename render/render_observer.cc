@@ -1,0 +1,281 @@
+#include "render/render_observer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "core/target.h"
+#include "sim/mujoco_model.h"
+
+namespace vmsim::render {
+namespace {
+
+constexpr double kTimeEps = 1e-9;     // [s] tick time vs frame time comparisons
+constexpr double kFrameEps = 1e-6;    // [frames] in the frame count rule
+
+std::string formatNumbers(const std::vector<double>& v) {
+  std::string text;
+  char buf[32];
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    std::snprintf(buf, sizeof(buf), "%g", v[i]);
+    if (i > 0) text += ", ";
+    text += buf;
+  }
+  return v.size() > 1 ? "[" + text + "]" : text;
+}
+
+bool hasFreeJoint(const mjModel* m, int body) {
+  for (int j = 0; j < m->body_jntnum[body]; ++j) {
+    if (m->jnt_type[m->body_jntadr[body] + j] == mjJNT_FREE) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+long renderFrameCount(double duration, double fps) {
+  if (!(fps > 0.0) || !std::isfinite(fps)) {
+    throw std::invalid_argument("fps must be > 0, got " + std::to_string(fps));
+  }
+  if (!(duration > 0.0) || !std::isfinite(duration)) {
+    throw std::invalid_argument("sim.duration must be > 0 to render, got " +
+                                std::to_string(duration));
+  }
+  // Every i >= 0 with i / fps < duration (to a millionth of a frame).
+  const double n = std::ceil(duration * fps - kFrameEps);
+  return std::max(1L, static_cast<long>(n));
+}
+
+std::string defaultFollowBody(const mjModel* m, const Config& config, const Plant& plant) {
+  if (config.vehicle.type != VehicleType::None && plant.vehicle() != nullptr) {
+    const char* n = mj_id2name(m, mjOBJ_BODY, plant.vehicle()->bodyId());
+    if (n != nullptr && n[0] != '\0') return n;
+    return config.vehicle.body;
+  }
+  for (int b = 1; b < m->nbody; ++b) {
+    if (hasFreeJoint(m, b)) {
+      const char* n = mj_id2name(m, mjOBJ_BODY, b);
+      if (n != nullptr && n[0] != '\0') return n;
+    }
+  }
+  if (!plant.armJointNames().empty()) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, plant.armJointNames().front().c_str());
+    if (j >= 0) {
+      int b = m->jnt_bodyid[j];
+      if (m->body_parentid[b] > 0) b = m->body_parentid[b];
+      const char* n = mj_id2name(m, mjOBJ_BODY, b);
+      if (n != nullptr && n[0] != '\0') return n;
+    }
+  }
+  throw std::invalid_argument(
+      "camera 'follow': the model has no vehicle, free body or named arm base body to follow; "
+      "use 'follow:<body>', 'free' or a model camera");
+}
+
+CameraSpec resolveCamera(const std::string& text, const Plant& plant, const Config& config) {
+  const mjModel* m = plant.model();
+  CameraSpec spec;
+  try {
+    spec = parseCameraSpec(text == "follow" ? "follow:" + defaultFollowBody(m, config, plant)
+                                            : text);
+    (void)makeCamera(m, spec);  // checks the body / camera name
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw std::invalid_argument("--camera '" + text + "': " + e.what() +
+                                " (choices: free, follow, follow:<body>, <model camera>)");
+  }
+  return spec;
+}
+
+mjvCamera runFreeCamera(const Plant& plant, const Config& config, double aspect) {
+  const mjModel* m = plant.model();
+  const mjData* d = plant.data();
+  const int target_body =
+      plant.targetMocapId() >= 0
+          ? static_cast<int>(std::find(m->body_mocapid, m->body_mocapid + m->nbody,
+                                       plant.targetMocapId()) - m->body_mocapid)
+          : -1;
+  // Points to frame, with a radius each: the moving bodies' geoms at the initial pose and
+  // the target's path over the run.
+  std::vector<std::pair<Eigen::Vector3d, double>> pts;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int b = m->geom_bodyid[g];
+    if (b == 0 || b == target_body || m->geom_type[g] == mjGEOM_PLANE) continue;
+    pts.emplace_back(Eigen::Vector3d(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1],
+                                     d->geom_xpos[3 * g + 2]),
+                     std::min(static_cast<double>(m->geom_rbound[g]), 1.0));
+  }
+  const Target target(config.target);
+  const int samples = 200;
+  for (int i = 0; i <= samples; ++i) {
+    const double t = config.sim.duration * static_cast<double>(i) / samples;
+    pts.emplace_back(target.at(t).p, 0.05);
+  }
+  Eigen::Vector3d lo = pts.front().first, hi = pts.front().first;
+  for (const auto& [p, r] : pts) {
+    lo = lo.cwiseMin(p - Eigen::Vector3d::Constant(r));
+    hi = hi.cwiseMax(p + Eigen::Vector3d::Constant(r));
+  }
+  const Eigen::Vector3d center = 0.5 * (lo + hi);
+  double radius = 0.0;
+  for (const auto& [p, r] : pts) radius = std::max(radius, (p - center).norm() + r);
+  radius = std::max(radius, 0.2);
+
+  mjvCamera cam;
+  mjv_defaultFreeCamera(m, &cam);
+  for (int a = 0; a < 3; ++a) cam.lookat[a] = center[a];
+  const bool planar = config.task == TaskSpace::Planar;
+  cam.azimuth = planar ? 90.0 : 135.0;
+  cam.elevation = planar ? -65.0 : -25.0;
+  // Fit the bounding sphere in the narrower of the two fields of view, 10% margin.
+  const double half_v = 0.5 * m->vis.global.fovy * M_PI / 180.0;
+  const double half_h = std::atan(std::max(aspect, 1e-3) * std::tan(half_v));
+  cam.distance = 1.1 * radius / std::sin(std::min(half_v, half_h));
+  return cam;
+}
+
+std::vector<std::pair<std::string, std::string>> experimentOverlay(const Config& config,
+                                                                   double t, double pos_err,
+                                                                   double ori_err) {
+  const ControllerConfig& c = config.controller;
+  std::string method = c.method;
+  if (c.method.find("dls") != std::string::npos) {
+    char buf[48];
+    std::snprintf(buf, sizeof(buf), " (lambda %g)", c.solver.damping);
+    method += buf;
+  }
+  std::vector<std::pair<std::string, std::string>> lines =
+      runOverlay(t, pos_err, "K = " + formatNumbers(c.gain) + " 1/s", method);
+  if (config.task == TaskSpace::Pose) {
+    char buf[48];
+    std::snprintf(buf, sizeof(buf), "%.4f rad", ori_err);
+    lines.insert(lines.begin() + 2, {"ori error", buf});
+  }
+  lines.emplace_back("feedforward", c.open_loop ? "open loop" : (c.feedforward ? "on" : "off"));
+  return lines;
+}
+
+RenderObserver::RenderObserver(FrameSink* sink, RenderSettings settings, ProgressBar* progress)
+    : sink_(sink), settings_(std::move(settings)), progress_(progress) {
+  if (sink_ == nullptr) throw std::invalid_argument("RenderObserver: no frame sink");
+  if (sink_->width() != settings_.width || sink_->height() != settings_.height) {
+    throw std::invalid_argument("RenderObserver: sink is " + std::to_string(sink_->width()) +
+                                "x" + std::to_string(sink_->height()) + ", frames are " +
+                                std::to_string(settings_.width) + "x" +
+                                std::to_string(settings_.height));
+  }
+  if (!(settings_.fps > 0.0)) {
+    throw std::invalid_argument("fps must be > 0, got " + std::to_string(settings_.fps));
+  }
+  // mju_error must throw (not exit) before any mjr_ call.
+  installMujocoHooks();
+}
+
+RenderObserver::~RenderObserver() {
+  renderer_.reset();
+  if (data_ != nullptr) mj_deleteData(data_);
+}
+
+void RenderObserver::onStart(const Plant& plant, const Config& config) {
+  config_ = &config;
+  model_ = plant.model();
+  duration_ = config.sim.duration;
+  frames_total_ = renderFrameCount(duration_, settings_.fps);
+  frames_written_ = 0;
+  have_state_ = false;
+
+  SceneOptions so;
+  so.width = settings_.width;
+  so.height = settings_.height;
+  so.msaa_samples = settings_.msaa_samples;
+  so.shadows = settings_.shadows;
+  so.reflections = settings_.reflections;
+  so.camera = resolveCamera(settings_.camera, plant, config);
+  so.trail_points =
+      std::max(2, static_cast<int>(std::lround(settings_.trail_seconds * settings_.fps)));
+  renderer_ = std::make_unique<SceneRenderer>(model_, so);
+  if (so.camera.mode == CameraMode::kFree) {
+    renderer_->camera() = runFreeCamera(
+        plant, config, static_cast<double>(so.width) / static_cast<double>(so.height));
+  }
+  if (data_ != nullptr) mj_deleteData(data_);
+  data_ = mj_makeData(model_);
+  qpos_.assign(static_cast<std::size_t>(model_->nq), 0.0);
+  mocap_pos_.assign(static_cast<std::size_t>(3 * model_->nmocap), 0.0);
+  mocap_quat_.assign(static_cast<std::size_t>(4 * model_->nmocap), 0.0);
+  copyState(plant);
+}
+
+void RenderObserver::copyState(const Plant& plant) {
+  // Raw positions only (a few hundred bytes); the kinematics run when a frame needs them.
+  const mjModel* m = model_;
+  const mjData* src = plant.data();
+  std::copy(src->qpos, src->qpos + m->nq, qpos_.begin());
+  std::copy(src->mocap_pos, src->mocap_pos + 3 * m->nmocap, mocap_pos_.begin());
+  std::copy(src->mocap_quat, src->mocap_quat + 4 * m->nmocap, mocap_quat_.begin());
+  time_ = src->time;
+  data_stale_ = true;
+}
+
+void RenderObserver::updateDrawData() {
+  if (!data_stale_) return;
+  const mjModel* m = model_;
+  std::copy(qpos_.begin(), qpos_.end(), data_->qpos);
+  std::copy(mocap_pos_.begin(), mocap_pos_.end(), data_->mocap_pos);
+  std::copy(mocap_quat_.begin(), mocap_quat_.end(), data_->mocap_quat);
+  data_->time = time_;
+  // What mjv_updateScene reads: body/geom/site poses, subtree COMs (tracking camera),
+  // camera and light poses, tendon paths.
+  mj_kinematics(m, data_);
+  mj_comPos(m, data_);
+  mj_camlight(m, data_);
+  mj_tendon(m, data_);
+  data_stale_ = false;
+}
+
+void RenderObserver::renderOne() {
+  if (new_state_) {
+    renderer_->pushTrailPoint(state_ee_);
+    new_state_ = false;
+  }
+  updateDrawData();
+  renderer_->setTarget(state_target_);
+  renderer_->setOverlay(experimentOverlay(*config_, state_t_, state_pos_err_, state_ori_err_));
+  sink_->write(renderer_->render(data_));
+  ++frames_written_;
+  if (progress_ != nullptr) progress_->update(frames_written_);
+}
+
+void RenderObserver::renderDueFrames(double upto_t, bool inclusive) {
+  while (frames_written_ < frames_total_) {
+    const double ti = frameTime(frames_written_, settings_.fps);
+    if (inclusive ? ti > upto_t + kTimeEps : ti >= upto_t - kTimeEps) break;
+    renderOne();
+  }
+}
+
+void RenderObserver::onTick(const Plant& plant, const TickRecord& tick) {
+  if (!renderer_) return;
+  // Frames before this tick show the held (previous) tick's state.
+  if (have_state_) renderDueFrames(tick.t, false);
+  copyState(plant);
+  state_t_ = tick.t;
+  state_pos_err_ = tick.pos_err;
+  state_ori_err_ = tick.ori_err;
+  state_target_ = tick.target.p;
+  state_ee_ = tick.ee.p;
+  have_state_ = true;
+  new_state_ = true;
+  renderDueFrames(tick.t, true);
+}
+
+void RenderObserver::onFinish(const Plant&, const RunResult& result) {
+  if (!renderer_ || !have_state_ || result.status != RunStatus::Ok) return;
+  // The last tick may fall short of a frame time (duration not a multiple of the control
+  // period): hold the last state up to the end.
+  while (frames_written_ < frames_total_) renderOne();
+}
+
+}  // namespace vmsim::render

@@ -1,0 +1,250 @@
+// vmsim render / plot / run --plots as a user meets them: the MP4 is H.264 yuv420p of the
+// requested size with ceil(duration * fps) frames that are not blank and change; the run's
+// log is byte-identical to `vmsim run`; PNG frames; the target drawn at its projection; the
+// plots decode; bad arguments exit 2; a missing ffmpeg is a clear error with no video.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "../render/render_test_support.h"
+#include "cli_test_support.h"
+#include "core/config.h"
+#include "core/target.h"
+#include "render/render_observer.h"
+#include "sim/plant.h"
+
+namespace vmsim {
+namespace {
+
+using testing::repoPath;
+using testing::runVmsim;
+namespace fs = std::filesystem;
+namespace rt = vmsim::render::testing;
+
+std::string tempDir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/vmsim_render_cli_" + name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs a shell command, returning stdout as bytes.
+std::string capture(const std::string& command) {
+  std::string out;
+  FILE* p = popen(command.c_str(), "r");
+  if (p == nullptr) return out;
+  char buf[65536];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof(buf), p)) > 0) out.append(buf, n);
+  pclose(p);
+  return out;
+}
+
+// key=value lines of ffprobe's default writer.
+std::map<std::string, std::string> probe(const std::string& video) {
+  const std::string text = capture(
+      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+      "stream=codec_name,pix_fmt,width,height,nb_read_frames -of default=noprint_wrappers=1 '" +
+      video + "' 2>&1");
+  std::map<std::string, std::string> kv;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto eq = line.find('=');
+    if (eq != std::string::npos) kv[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+  return kv;
+}
+
+double stddev(const std::uint8_t* p, std::size_t n) {
+  double s = 0, s2 = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    s += p[i];
+    s2 += double(p[i]) * p[i];
+  }
+  const double mean = s / double(n);
+  return std::sqrt(std::max(0.0, s2 / double(n) - mean * mean));
+}
+
+const char* kShort = "--set sim.duration=1 --fps 10 --size 160x120";
+
+TEST(RenderCli, Mp4IsH264Yuv420pWithTheFrameCountAndTheRunLogOfVmsimRun) {
+  const std::string d = tempDir("mp4");
+  const std::string cfg = repoPath("configs/default.yaml");
+  const auto r = runVmsim("render " + cfg + " " + kShort + " --out " + d);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("frames        10 at 10 fps, 160x120"), std::string::npos) << r.output;
+  ASSERT_TRUE(fs::exists(d + "/video.mp4")) << r.output;
+  EXPECT_TRUE(fs::exists(d + "/summary.json"));
+  for (const auto& e : fs::directory_iterator(d)) {  // no temporaries left behind
+    EXPECT_EQ(e.path().filename().string().find(".part"), std::string::npos) << e.path();
+  }
+
+  auto kv = probe(d + "/video.mp4");
+  EXPECT_EQ(kv["codec_name"], "h264");
+  EXPECT_EQ(kv["pix_fmt"], "yuv420p");
+  EXPECT_EQ(kv["width"], "160");
+  EXPECT_EQ(kv["height"], "120");
+  // Frame rule: ceil(duration * fps) = ceil(1 s * 10 fps) = 10.
+  EXPECT_EQ(kv["nb_read_frames"], "10");
+
+  // Same run, same log: `vmsim run` with the same config and overrides.
+  const std::string d2 = tempDir("mp4_run");
+  const auto r2 = runVmsim("run " + cfg + " --set sim.duration=1 --out " + d2 + " -q");
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
+  const std::string log_render = readFile(d + "/log.csv");
+  ASSERT_FALSE(log_render.empty());
+  EXPECT_TRUE(log_render == readFile(d2 + "/log.csv")) << "log.csv differs between render and run";
+
+  // Decoded frames: not blank, and the picture changes over the second.
+  const std::size_t frame_bytes = 160 * 120 * 3;
+  const std::string raw =
+      capture("ffmpeg -v error -i '" + d + "/video.mp4' -f rawvideo -pix_fmt rgb24 - 2>/dev/null");
+  ASSERT_EQ(raw.size(), 10 * frame_bytes);
+  const auto* px = reinterpret_cast<const std::uint8_t*>(raw.data());
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_GT(stddev(px + i * frame_bytes, frame_bytes), 10.0) << "frame " << i << " looks blank";
+  }
+  double diff = 0;
+  for (std::size_t i = 0; i < frame_bytes; ++i) diff += std::abs(int(px[i]) - int(px[9 * frame_bytes + i]));
+  EXPECT_GT(diff / double(frame_bytes), 0.5) << "frame 9 equals frame 0";
+}
+
+TEST(RenderCli, PngFramesHaveTheCountAndSizeAndTheTargetIsRedAtItsProjection) {
+  const std::string d = tempDir("png");
+  const std::string cfg = repoPath("configs/default.yaml");
+  const auto r = runVmsim("render " + cfg + " --set sim.duration=0.5 --fps 10 --size 320x240 --png -q --out " + d);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(d + "/video.mp4"));
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(d + "/frames")) {
+    (void)e;
+    ++count;
+  }
+  EXPECT_EQ(count, 5);  // ceil(0.5 s * 10 fps)
+  for (int i = 0; i < 5; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof(name), "/frames/frame_%06d.png", i);
+    const rt::RgbImage img = rt::readPngRgb(d + name);
+    EXPECT_EQ(img.width, 320);
+    EXPECT_EQ(img.height, 240);
+  }
+
+  // Frame 0: the target at t = 0 projected with an independent pinhole model of the free
+  // camera the render uses (runFreeCamera's spherical parameters).
+  const Config config = loadConfigFile(cfg, {"sim.duration=0.5"});
+  const Plant plant(config);
+  const mjvCamera cam = render::runFreeCamera(plant, config, 320.0 / 240.0);
+  const Eigen::Vector3d p = Target(config.target).at(0.0).p;
+  const Eigen::Vector2d uv = rt::projectFreeCamera(p, cam, plant.model()->vis.global.fovy, 320, 240);
+  const rt::RgbImage img = rt::readPngRgb(d + "/frames/frame_000000.png");
+  const int x = static_cast<int>(std::lround(uv.x())), y = static_cast<int>(std::lround(uv.y()));
+  ASSERT_TRUE(x >= 0 && x < 320 && y >= 0 && y < 240) << x << "," << y;
+  EXPECT_TRUE(rt::redDominant(img.at(x, y)))
+      << "(" << x << "," << y << ") = " << int(img.at(x, y)[0]) << " " << int(img.at(x, y)[1]) << " "
+      << int(img.at(x, y)[2]);
+
+  // A shorter render into the same directory leaves no stale frames.
+  const auto r2 = runVmsim("render " + cfg + " --set sim.duration=0.2 --fps 10 --size 320x240 --png -q --out " + d);
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
+  count = 0;
+  for (const auto& e : fs::directory_iterator(d + "/frames")) {
+    (void)e;
+    ++count;
+  }
+  EXPECT_EQ(count, 2);
+}
+
+TEST(RenderCli, PlotAndRunPlotsWriteThreePngsOfTheExpectedSize) {
+  const std::string d = tempDir("plot");
+  const auto r = runVmsim("run " + repoPath("configs/default.yaml") + " --set sim.duration=1 -q --out " + d);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto p = runVmsim("plot " + d);
+  ASSERT_EQ(p.exit_code, 0) << p.output;
+  for (const char* name : {"error_norm.png", "velocities.png", "manipulability.png"}) {
+    const rt::RgbImage img = rt::readPngRgb(d + "/" + name);
+    EXPECT_EQ(img.width, 1000) << name;
+    EXPECT_EQ(img.height, 600) << name;
+  }
+  const std::string d2 = tempDir("run_plots");
+  const auto r2 = runVmsim("run " + repoPath("configs/planar_dls_inside.yaml") +
+                           " --set sim.duration=1 --plots -q --out " + d2);
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
+  for (const char* name : {"error_norm.png", "velocities.png", "manipulability.png"}) {
+    EXPECT_EQ(rt::readPngRgb(d2 + "/" + name).width, 1000) << name;
+  }
+  const auto lg = runVmsim("plot " + d2 + " --log-scale");
+  EXPECT_EQ(lg.exit_code, 0) << lg.output;
+}
+
+TEST(RenderCli, PlotOfAMissingDirOrLogExitsTwo) {
+  const auto r = runVmsim("plot /nonexistent/vmsim_dir");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("does not exist"), std::string::npos) << r.output;
+  const std::string d = tempDir("plot_empty");
+  const auto r2 = runVmsim("plot " + d);
+  EXPECT_EQ(r2.exit_code, 2) << r2.output;
+  EXPECT_NE(r2.output.find("log.csv"), std::string::npos) << r2.output;
+}
+
+TEST(RenderCli, BadSizeFpsOrCameraExitTwoWithTheMessage) {
+  const std::string d = tempDir("bad");
+  const std::string cfg = repoPath("configs/default.yaml") + " --set sim.duration=0.2 --out " + d;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--size 161x120", "must be even"},
+      {"--size 640", "expected WIDTHxHEIGHT"},
+      {"--size 8x8", "width must be in 16..7680"},
+      {"--size 100000x480", "expected WIDTHxHEIGHT"},
+      {"--fps 0", "--fps 0: must be > 0"},
+      {"--fps -5", "must be > 0"},
+      {"--fps 1000", "<= 240"},
+      {"--fps abc", "--fps"},
+      {"--camera nosuch --size 64x48", "camera 'nosuch' not found"},
+      {"--camera follow:nobody --size 64x48", "body 'nobody' not found"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = runVmsim("render " + cfg + " " + args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(d + "/video.mp4")) << args;
+    EXPECT_FALSE(fs::exists(d + "/log.csv")) << args;
+  }
+}
+
+TEST(RenderCli, FollowAndModelCamerasRender) {
+  const std::string d = tempDir("follow");
+  const auto r = runVmsim("render " + repoPath("configs/uvms_kinematic.yaml") +
+                          " --set sim.duration=0.3 --fps 10 --size 64x48 --camera follow --no-shadows -q --out " + d);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(probe(d + "/video.mp4")["nb_read_frames"], "3");
+  const auto r2 = runVmsim("render " + repoPath("configs/default.yaml") +
+                           " --set sim.duration=0.3 --fps 10 --size 64x48 --camera overview -q --out " + d);
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
+}
+
+TEST(RenderCli, WithoutFfmpegOnPathItIsAClearErrorAndNoVideo) {
+  const std::string d = tempDir("noffmpeg");
+  const std::string empty_path = tempDir("empty_path");
+  const std::string cmd = "env PATH=" + empty_path + " " + std::string(VMSIM_BINARY) + " render " +
+                          repoPath("configs/default.yaml") + " " + kShort + " --out " + d + " 2>&1; echo \"rc=$?\"";
+  const std::string out = capture(cmd);
+  EXPECT_NE(out.find("rc=1"), std::string::npos) << out;
+  EXPECT_NE(out.find("'ffmpeg' executable was not found on PATH"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(d + "/video.mp4"));
+  EXPECT_FALSE(fs::exists(d + "/log.csv"));
+  for (const auto& e : fs::directory_iterator(d)) ADD_FAILURE() << "left behind: " << e.path();
+}
+
+}  // namespace
+}  // namespace vmsim
