@@ -21,6 +21,15 @@ CommandRunner addInspectCommand(CLI::App& app);
 CommandRunner addBenchCommand(CLI::App& app);
 CommandRunner addSchemaCommand(CLI::App& app);
 CommandRunner addMjcfCommand(CLI::App& app);
+CommandRunner addSweepCommand(CLI::App& app);
+CommandRunner addMergeCommand(CLI::App& app);
+CommandRunner addBenchSweepCommand(CLI::App& app);
+CommandRunner addRenderCommand(CLI::App& app);  // app/cmd_render.cc
+CommandRunner addPlotCommand(CLI::App& app);    // app/cmd_render.cc
+
+// Adds the repeatable `--set KEY=VALUE` option: one value per occurrence, so a positional
+// argument after it is not taken as another override.
+CLI::Option* addSetOption(CLI::App* cmd, std::vector<std::string>* sets, const std::string& help);
 
 // Runs `body`, mapping ConfigError / invalid input to exit 2 and other errors to exit 1,
 // with the message on stderr prefixed "vmsim <command>: error: ".

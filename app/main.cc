@@ -22,6 +22,11 @@ int main(int argc, char** argv) {
   add(addBenchCommand);
   add(addSchemaCommand);
   add(addMjcfCommand);
+  add(addSweepCommand);
+  add(addMergeCommand);
+  add(addBenchSweepCommand);
+  add(addRenderCommand);
+  add(addPlotCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,46 @@
+// A whole sweep: expand, load and check every run's config (nothing runs if one is bad),
+// run this shard's runs in parallel, write the deterministic outputs.
+//   <out>/results.csv, report.md, sweep.json   (sweep_results.h; identical for any --jobs)
+//   <out>/timing.csv                           wall time and MuJoCo memory per run (varies)
+//   <out>/runs/<index>/log.csv, summary.json   only with write_logs
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/sweep_results.h"
+#include "sim/sweep_runner.h"
+#include "sim/sweep_spec.h"
+
+namespace vmsim {
+
+struct SweepSettings {
+  std::string out_dir;                        // "" = write nothing
+  int jobs = 0;                               // worker threads; <= 0: all cores
+  Shard shard;                                // default 0/1: every run
+  bool write_logs = false;                    // per-run log.csv and summary.json under <out>/runs/
+  bool preflight = true;                      // build each run's plant and one tick before running any
+  const std::atomic<bool>* cancel = nullptr;  // Ctrl-C: finished runs are kept, running ones recorded as cancelled
+  std::function<void(const SweepRunRecord&, std::size_t done, std::size_t total)> on_run_done;
+};
+
+struct SweepOutcome {
+  SweepTable table;
+  SweepInfo info;
+  std::vector<SweepRunRecord> records;  // this shard's runs, in index order ("" status: never started)
+  bool cancelled = false;
+  int jobs = 1;                         // worker threads used
+  double wall_time = 0;                 // [s] of the runs (without loading and writing)
+  std::string runs_dir;                 // "<out>/runs" when logs were written, else ""
+};
+
+// Throws ConfigError (bad sweep or config, nothing run or written) or std::runtime_error.
+SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings);
+
+// Writes results.csv, report.md and sweep.json into `dir` (each atomically).
+void writeSweepOutputs(const std::string& dir, const SweepTable& table, const SweepInfo& info);
+
+}  // namespace vmsim

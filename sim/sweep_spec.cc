@@ -1,0 +1,376 @@
+#include "sim/sweep_spec.h"
+
+#include <algorithm>
+#include <cinttypes>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "sim/sweep_metrics.h"
+
+namespace vmsim {
+namespace fs = std::filesystem;
+namespace {
+
+const std::vector<std::string> kTopKeys = {"base", "name", "set", "runs", "grid", "rank_by"};
+const std::vector<std::string> kRunKeys = {"label", "set"};
+
+std::string flowText(const YAML::Node& n) {
+  YAML::Emitter e;
+  e.SetSeqFormat(YAML::Flow);
+  e.SetMapFormat(YAML::Flow);
+  e << n;
+  return e.c_str();
+}
+
+std::string join(const std::vector<std::string>& v, const std::string& sep) {
+  std::string out;
+  for (const std::string& s : v) out += (out.empty() ? "" : sep) + s;
+  return out;
+}
+
+bool isSection(const std::string& key) {
+  for (const SchemaEntry& e : configSchema()) {
+    const std::string k = e.key;
+    if (k.size() > key.size() && k.compare(0, key.size(), key) == 0 && k[key.size()] == '.') return true;
+  }
+  return false;
+}
+
+std::vector<std::string> schemaKeys() {
+  std::vector<std::string> keys;
+  for (const SchemaEntry& e : configSchema()) keys.push_back(e.key);
+  return keys;
+}
+
+// 64-bit FNV-1a.
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ull;
+  void add(const std::string& s) {
+    for (unsigned char c : s) {
+      h ^= c;
+      h *= 1099511628211ull;
+    }
+    h ^= 0xff;  // separator
+    h *= 1099511628211ull;
+  }
+  std::string hex() const {
+    char buf[17];
+    std::snprintf(buf, sizeof(buf), "%016" PRIx64, h);
+    return buf;
+  }
+};
+
+class Parser {
+ public:
+  Parser(std::string source, std::string base_dir) : source_(std::move(source)), base_dir_(std::move(base_dir)) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
+    std::string where = source_;
+    const YAML::Mark m = at.Mark();
+    if (!m.is_null()) where += ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+    throw ConfigError(where + (key.empty() ? "" : ": key '" + key + "'") + ": " + what);
+  }
+
+  std::string origin(const YAML::Node& at) const {
+    const YAML::Mark m = at.Mark();
+    if (m.is_null()) return source_;
+    return source_ + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+  }
+
+  void checkKeys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& where) const {
+    for (const auto& kv : map) {
+      const std::string k = kv.first.as<std::string>();
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
+        const std::string near = nearestWord(k, allowed);
+        fail(kv.first, k, "unknown " + where + " key" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                              "; valid keys are: " + join(allowed, ", "));
+      }
+    }
+  }
+
+  // Flattens {a: {b: 1}, c.d: 2} to [(a.b, 1), (c.d, 2)], checking every key against the schema.
+  // grid: the leaves are non-empty lists of alternatives.
+  void flatten(const YAML::Node& map, const std::string& prefix, bool grid,
+               std::vector<std::pair<std::string, YAML::Node>>* out, std::vector<YAML::Node>* key_nodes) const {
+    if (!map.IsMap()) {
+      fail(map, prefix, grid ? "expected a mapping of config keys to lists of values, e.g. {controller.gain: [1, 10]}"
+                             : "expected a mapping of config keys to values, e.g. {controller.gain: 10}");
+    }
+    for (const auto& kv : map) {
+      const std::string name = kv.first.as<std::string>();
+      const std::string key = prefix.empty() ? name : prefix + "." + name;
+      if (findSchemaEntry(key)) {
+        if (grid && (!kv.second.IsSequence() || kv.second.size() == 0)) {
+          fail(kv.second, key, "a grid value is a non-empty list of alternatives, e.g. " + key + ": [a, b]; got '" +
+                                   flowText(kv.second) + "'");
+        }
+        for (const auto& done : *out) {
+          if (done.first == key) fail(kv.first, key, "given twice");
+        }
+        out->emplace_back(key, kv.second);
+        key_nodes->push_back(kv.first);
+      } else if (isSection(key) && kv.second.IsMap()) {
+        flatten(kv.second, key, grid, out, key_nodes);
+      } else {
+        std::string near = nearestWord(key, schemaKeys());
+        fail(kv.first, key, "unknown config key" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                                "; `vmsim schema` lists the keys");
+      }
+    }
+  }
+
+  SweepSpec parse(const std::string& text, const std::vector<std::string>& extra) {
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::Exception& ex) {
+      throw ConfigError(source_ + ":" + std::to_string(ex.mark.line + 1) + ":" + std::to_string(ex.mark.column + 1) +
+                        ": YAML syntax error: " + ex.msg);
+    }
+    if (!root.IsMap()) throw ConfigError(source_ + ": a sweep file is a mapping with keys: " + join(kTopKeys, ", "));
+    checkKeys(root, kTopKeys, "sweep");
+
+    SweepSpec s;
+    s.path = source_;
+    // base
+    if (!root["base"]) throw ConfigError(source_ + ": missing required key 'base' (the base config, relative to the sweep file)");
+    const YAML::Node base = root["base"];
+    if (!base.IsScalar() || base.Scalar().empty()) fail(base, "base", "expected a config file path");
+    s.base_written = base.Scalar();
+    fs::path bp(s.base_written);
+    if (bp.is_relative()) bp = fs::path(base_dir_) / bp;
+    s.base_path = bp.lexically_normal().string();
+    if (!fs::is_regular_file(s.base_path)) fail(base, "base", "config file '" + s.base_path + "' does not exist");
+    // name
+    s.name = fs::path(source_).stem().string();
+    if (root["name"]) {
+      if (!root["name"].IsScalar() || root["name"].Scalar().empty()) fail(root["name"], "name", "expected a text");
+      s.name = root["name"].Scalar();
+    }
+    // rank_by
+    if (root["rank_by"]) {
+      const YAML::Node r = root["rank_by"];
+      const std::string v = r.IsScalar() ? r.Scalar() : flowText(r);
+      if (!r.IsScalar() || findSweepMetric(v) < 0) {
+        std::vector<std::string> names;
+        for (const SweepMetric& m : sweepMetrics()) names.push_back(m.name);
+        const std::string near = nearestWord(v, names);
+        fail(r, "rank_by", "'" + v + "' is not a metric" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                               "; metrics are: " + sweepMetricNames());
+      }
+      s.rank_by = v;
+    }
+    // set
+    if (root["set"]) {
+      std::vector<std::pair<std::string, YAML::Node>> kvs;
+      std::vector<YAML::Node> keys;
+      flatten(root["set"], "", false, &kvs, &keys);
+      for (const auto& [k, v] : kvs) s.common.push_back({k, flowText(v), origin(v)});
+    }
+    // runs
+    struct Variant {
+      std::string label;
+      std::vector<SweepOverride> set;
+    };
+    std::vector<Variant> variants;
+    if (root["runs"]) {
+      const YAML::Node runs = root["runs"];
+      if (!runs.IsSequence() || runs.size() == 0) fail(runs, "runs", "expected a non-empty list of {label, set}");
+      for (size_t i = 0; i < runs.size(); ++i) {
+        const YAML::Node r = runs[i];
+        const std::string at = "runs[" + std::to_string(i) + "]";
+        if (!r.IsMap()) fail(r, at, "expected a mapping {label: text, set: {key: value, ...}}");
+        checkKeys(r, kRunKeys, "run");
+        Variant v;
+        if (r["label"]) {
+          if (!r["label"].IsScalar()) fail(r["label"], at + ".label", "expected a text");
+          v.label = r["label"].Scalar();
+        }
+        if (r["set"]) {
+          std::vector<std::pair<std::string, YAML::Node>> kvs;
+          std::vector<YAML::Node> keys;
+          flatten(r["set"], "", false, &kvs, &keys);
+          for (const auto& [k, val] : kvs) v.set.push_back({k, flowText(val), origin(val)});
+        }
+        variants.push_back(std::move(v));
+      }
+    } else {
+      variants.push_back({});
+    }
+    // grid
+    std::vector<std::pair<std::string, YAML::Node>> grid;
+    std::vector<YAML::Node> grid_key_nodes;
+    if (root["grid"]) flatten(root["grid"], "", true, &grid, &grid_key_nodes);
+    for (size_t g = 0; g < grid.size(); ++g) {
+      for (const Variant& v : variants) {
+        for (const SweepOverride& o : v.set) {
+          if (o.key == grid[g].first) {
+            fail(grid_key_nodes[g], grid[g].first, "set both by a run (" + o.origin + ") and by the grid; vary it in one place");
+          }
+        }
+      }
+    }
+
+    // The varied keys (results.csv columns): run keys in order of appearance, then grid keys.
+    for (const Variant& v : variants) {
+      for (const SweepOverride& o : v.set) {
+        if (std::find(s.varied_keys.begin(), s.varied_keys.end(), o.key) == s.varied_keys.end()) s.varied_keys.push_back(o.key);
+      }
+    }
+    for (const auto& g : grid) s.varied_keys.push_back(g.first);
+
+    // Command-line overrides: added to `common`, checked as keys here.
+    for (const std::string& a : extra) {
+      const size_t eq = a.find('=');
+      if (eq == std::string::npos || eq == 0) throw ConfigError("--set " + a + ": expected KEY=VALUE, e.g. --set sim.duration=2");
+      const std::string key = a.substr(0, eq);
+      if (!findSchemaEntry(key)) {
+        const std::string near = nearestWord(key, schemaKeys());
+        throw ConfigError("--set " + a + ": unknown config key '" + key + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+      }
+      if (std::find(s.varied_keys.begin(), s.varied_keys.end(), key) != s.varied_keys.end()) {
+        throw ConfigError("--set " + a + ": key '" + key + "' is varied by the sweep " + source_ + "; it cannot be set for all runs");
+      }
+      s.common.push_back({key, a.substr(eq + 1), "--set " + a});
+    }
+
+    // Leaf names for labels ("gain" for controller.gain), unless two varied keys share one.
+    auto shortName = [&](const std::string& key) {
+      const std::string leaf = key.substr(key.rfind('.') + 1);
+      int same = 0;
+      for (const std::string& k : s.varied_keys) same += k.substr(k.rfind('.') + 1) == leaf ? 1 : 0;
+      return same > 1 ? key : leaf;
+    };
+
+    // Expand: variants outer, grid inner (last key fastest).
+    size_t combos = 1;
+    for (const auto& g : grid) combos *= g.second.size();
+    const size_t kMaxRuns = 1000000;
+    if (combos * variants.size() > kMaxRuns) {
+      throw ConfigError(source_ + ": the sweep expands to " + std::to_string(combos * variants.size()) + " runs; the limit is " +
+                        std::to_string(kMaxRuns));
+    }
+    for (const Variant& v : variants) {
+      for (size_t c = 0; c < combos; ++c) {
+        SweepRun run;
+        run.index = s.runs.size();
+        run.overrides = s.common;
+        std::vector<std::string> parts;
+        if (!v.label.empty()) parts.push_back(v.label);
+        for (const SweepOverride& o : v.set) {
+          run.overrides.push_back(o);
+          if (v.label.empty()) parts.push_back(shortName(o.key) + "=" + o.value);
+        }
+        // Mixed radix: the last grid key is the fastest digit.
+        std::vector<size_t> digit(grid.size());
+        size_t rest = c;
+        for (size_t g = grid.size(); g-- > 0;) {
+          digit[g] = rest % grid[g].second.size();
+          rest /= grid[g].second.size();
+        }
+        for (size_t g = 0; g < grid.size(); ++g) {
+          const YAML::Node value = grid[g].second[digit[g]];
+          run.overrides.push_back({grid[g].first, flowText(value), origin(value)});
+          parts.push_back(shortName(grid[g].first) + "=" + flowText(value));
+        }
+        run.label = parts.empty() ? "base" : join(parts, ", ");
+        s.runs.push_back(std::move(run));
+      }
+    }
+
+    // Fingerprint: what determines the results (the base text, every run's overrides, rank_by).
+    Fnv f;
+    f.add("vmsim-sweep-1");
+    std::ifstream in(s.base_path, std::ios::binary);
+    std::stringstream base_text;
+    base_text << in.rdbuf();
+    f.add(base_text.str());
+    f.add(s.rank_by);
+    for (const SweepRun& r : s.runs) {
+      f.add(r.label);
+      for (const SweepOverride& o : r.overrides) f.add(o.assignment());
+    }
+    s.fingerprint = f.hex();
+    return s;
+  }
+
+ private:
+  std::string source_, base_dir_;
+};
+
+}  // namespace
+
+SweepSpec parseSweepString(const std::string& text, const std::string& source_name, const std::string& base_dir,
+                           const std::vector<std::string>& extra) {
+  return Parser(source_name, base_dir).parse(text, extra);
+}
+
+SweepSpec loadSweepFile(const std::string& path, const std::vector<std::string>& extra) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the sweep file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseSweepString(ss.str(), path, fs::absolute(fs::path(path)).parent_path().string(), extra);
+}
+
+Config loadSweepRunConfig(const SweepSpec& spec, const SweepRun& run) {
+  std::vector<std::string> assignments;
+  for (const SweepOverride& o : run.overrides) assignments.push_back(o.assignment());
+  const std::string which = "run " + std::to_string(run.index) + " (" + run.label + ")";
+  try {
+    return loadConfigFile(spec.base_path, assignments);
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    // applyOverride names an override's errors "--set <assignment>: ..."; point at the sweep file.
+    for (const SweepOverride& o : run.overrides) {
+      const std::string prefix = "--set " + o.assignment();
+      if (msg.compare(0, prefix.size(), prefix) == 0 && o.origin.compare(0, 6, "--set ") != 0) {
+        throw ConfigError(o.origin + ": " + which + msg.substr(prefix.size()));
+      }
+    }
+    throw ConfigError(spec.path + ": " + which + ": " + msg);
+  }
+}
+
+std::string configValueText(const Config& config, const std::string& key) {
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  // Descend through const handles (assigning a yaml-cpp node would re-bind the tree).
+  const std::function<std::string(const YAML::Node&, size_t)> at = [&](const YAML::Node& n, size_t i) -> std::string {
+    if (i == parts.size()) return flowText(n);
+    if (!n.IsMap() || !n[parts[i]]) {
+      const SchemaEntry* e = findSchemaEntry(key);
+      return e ? e->default_yaml : "";
+    }
+    return at(n[parts[i]], i + 1);
+  };
+  const YAML::Node& root = config.tree;
+  return at(root, 0);
+}
+
+Shard parseShard(const std::string& text) {
+  const std::string where = "--shard " + text;
+  const size_t slash = text.find('/');
+  Shard s;
+  try {
+    size_t a = 0, b = 0;
+    if (slash == std::string::npos) throw std::invalid_argument("no '/'");
+    const std::string i = text.substr(0, slash), n = text.substr(slash + 1);
+    s.index = std::stoi(i, &a);
+    s.count = std::stoi(n, &b);
+    if (a != i.size() || b != n.size()) throw std::invalid_argument("trailing text");
+  } catch (const std::exception&) {
+    throw ConfigError(where + ": expected I/N with whole numbers, e.g. --shard 0/4 (shards 0/4 .. 3/4)");
+  }
+  if (s.count < 1 || s.index < 0 || s.index >= s.count) {
+    throw ConfigError(where + ": need N >= 1 and 0 <= I < N, e.g. --shard 0/4 (shards 0/4 .. 3/4)");
+  }
+  return s;
+}
+
+}  // namespace vmsim

@@ -1,0 +1,176 @@
+// `vmsim sweep` and `vmsim merge` as a user runs them: outputs, exit codes, GNU parallel
+// shards merged byte-for-byte into the full sweep, and Ctrl-C (SIGINT) keeping finished runs.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "render/subprocess.h"
+#include "sim/sweep_results.h"
+#include "../sim/sweep_test_support.h"
+
+extern char** environ;
+
+namespace vmsim {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::readText;
+using testing::TempDir;
+using testing::writeSweep;
+
+struct Ran {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+// Runs a shell command line; the exit code is -1 if it did not exit normally.
+Ran shell(const std::string& cmd) {
+  Ran r;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+Ran vmsim(const std::string& args) { return shell(std::string(VMSIM_BINARY) + " " + args); }
+
+const char* kGrid =
+    "set: {sim.duration: 1}\n"
+    "grid:\n"
+    "  controller.feedforward: [true, false]\n"
+    "  controller.gain: [1, 4, 10]\n";
+
+TEST(SweepCli, WritesResultsReportAndOverlayPlot) {
+  TempDir dir;
+  const std::string sweep = writeSweep(dir, "grid.yaml", kGrid);
+  const Ran r = vmsim("sweep " + sweep + " --jobs 2 --out " + (dir / "out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("6 of 6 runs on 2 threads"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("best: run 2 (feedforward=true, gain=10)"), std::string::npos) << r.output;
+  const SweepTable t = readSweepCsv(dir / "out/results.csv");
+  EXPECT_EQ(t.rows.size(), 6u);
+  EXPECT_NE(readText(dir / "out/report.md").find("| **1 (best)** | 2 | **feedforward=true, gain=10** |"), std::string::npos);
+  const std::string png = readText(dir / "out/error_norm.png");
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_FALSE(fs::exists(dir / "out/runs"));  // logs only kept on request
+  EXPECT_TRUE(fs::exists(dir / "out/timing.csv"));
+}
+
+TEST(SweepCli, Jobs1AndJobs2AreByteIdentical) {
+  TempDir dir;
+  const std::string sweep = writeSweep(dir, "grid.yaml", kGrid);
+  ASSERT_EQ(vmsim("sweep " + sweep + " -q --no-plot --jobs 1 --out " + (dir / "j1")).exit_code, 0);
+  ASSERT_EQ(vmsim("sweep " + sweep + " -q --no-plot --jobs 2 --out " + (dir / "j2")).exit_code, 0);
+  EXPECT_EQ(readText(dir / "j1/results.csv"), readText(dir / "j2/results.csv"));
+  EXPECT_EQ(readText(dir / "j1/report.md"), readText(dir / "j2/report.md"));
+}
+
+TEST(SweepCli, ABadSweepIsExit2BeforeAnythingRuns) {
+  TempDir dir;
+  const std::string sweep = writeSweep(dir, "bad.yaml", "grid:\n  controller.method: [inverse, dsl]\n");
+  const Ran r = vmsim("sweep " + sweep + " --out " + (dir / "out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.yaml:3:32: run 1 (method=dsl): key 'controller.method'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("did you mean 'dls'"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_EQ(vmsim("sweep " + sweep + " --shard 2/2").exit_code, 2);
+}
+
+TEST(SweepCli, GnuParallelShardsMergeIntoTheFullSweep) {
+  if (render::findExecutable("parallel").empty()) GTEST_SKIP() << "GNU parallel is not installed (Debian package 'parallel')";
+  TempDir dir;
+  const std::string sweep = writeSweep(dir, "grid.yaml", kGrid);
+  const Ran full = vmsim("sweep " + sweep + " -q --jobs 2 --out " + (dir / "full"));
+  ASSERT_EQ(full.exit_code, 0) << full.output;
+  // One process per shard, as on several hosts (--sshlogin) or a cluster; here 3 local jobs.
+  const Ran shards = shell("cd " + dir.path() + " && HOME=" + dir.path() + " parallel --will-cite --halt now,fail=1 -j 3 " +
+                           VMSIM_BINARY + " sweep " + sweep + " -q --jobs 1 --keep-logs --shard {}/3 --out shard{} ::: 0 1 2");
+  ASSERT_EQ(shards.exit_code, 0) << shards.output;
+  const Ran merged = vmsim("merge " + (dir / "shard0") + " " + (dir / "shard1") + " " + (dir / "shard2") + " --out " + (dir / "merged"));
+  ASSERT_EQ(merged.exit_code, 0) << merged.output;
+  EXPECT_NE(merged.output.find("6 of 6 runs from 3 directories"), std::string::npos) << merged.output;
+  for (const char* f : {"results.csv", "report.md", "sweep.json"}) {
+    EXPECT_EQ(readText(dir / (std::string("merged/") + f)), readText(dir / (std::string("full/") + f))) << f;
+  }
+  EXPECT_GT(readText(dir / "merged/error_norm.png").size(), 1000u);  // from the shards' kept logs
+  EXPECT_EQ(readSweepCsv(dir / "shard1/results.csv").rows.size(), 2u);  // runs 1 and 4
+
+  // A missing shard: merged what there is, exit 1, the missing runs named.
+  const Ran partial = vmsim("merge " + (dir / "shard0") + " " + (dir / "shard2") + " --no-plot --out " + (dir / "partial"));
+  EXPECT_EQ(partial.exit_code, 1) << partial.output;
+  EXPECT_NE(partial.output.find("2 runs missing: 1 4"), std::string::npos) << partial.output;
+}
+
+TEST(SweepCli, SigintStopsCleanlyAndKeepsFinishedRuns) {
+  TempDir dir;
+  // Run 0 takes well under a second, run 1 minutes, run 2 never starts (--jobs 1).
+  const std::string sweep = writeSweep(dir, "long.yaml",
+                                       "set: {sim.duration: 3000, sim.control_every: 1, output.log_every: 1000}\n"
+                                       "runs:\n"
+                                       "  - {label: short, set: {sim.duration: 0.5}}\n"
+                                       "  - {label: long, set: {controller.gain: 2}}\n"
+                                       "  - {label: never, set: {controller.gain: 3}}\n");
+  const std::string out = dir / "out";
+  std::vector<std::string> args = {VMSIM_BINARY, "sweep", sweep, "--jobs", "1", "--keep-logs", "--no-plot", "--out", out};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  const std::string log = dir / "stderr.txt";
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  ASSERT_EQ(posix_spawn(&pid, VMSIM_BINARY, &fa, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+
+  // Wait until run 0 has finished (its summary.json appears), then Ctrl-C.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const std::string done0 = out + "/runs/0000/summary.json";
+  while (!fs::exists(done0) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_TRUE(fs::exists(done0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  int status = 0;
+  pid_t waited = 0;
+  while ((waited = waitpid(pid, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (waited == 0) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    FAIL() << "vmsim sweep did not stop after SIGINT";
+  }
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << readText(log);
+  EXPECT_NE(readText(log).find("cancelled: 2 of 3 runs recorded"), std::string::npos) << readText(log);
+
+  const SweepTable t = readSweepCsv(out + "/results.csv");  // well-formed
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.text(0, "status"), "ok");
+  EXPECT_EQ(t.text(1, "status"), "cancelled");
+  EXPECT_LT(t.number(1, "sim_time_s"), 3000.0);
+  EXPECT_FALSE(readSweepInfo(out + "/sweep.json").complete);
+  EXPECT_FALSE(fs::exists(out + "/runs/0002"));
+}
+
+}  // namespace
+}  // namespace vmsim
