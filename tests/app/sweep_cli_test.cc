@@ -8,6 +8,7 @@
 
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -170,6 +171,72 @@ TEST(SweepCli, SigintStopsCleanlyAndKeepsFinishedRuns) {
   EXPECT_LT(t.number(1, "sim_time_s"), 3000.0);
   EXPECT_FALSE(readSweepInfo(out + "/sweep.json").complete);
   EXPECT_FALSE(fs::exists(out + "/runs/0002"));
+}
+
+
+// The shipped seeds' comparison (configs/sweeps/tracking_gain.yaml): a circle of radius
+// r = 0.3 m at w = 2 pi / 5 rad/s. Without feedforward the error obeys e' = sigma_d' - K e, whose
+// steady state on a circle has |e| = r w / sqrt(K^2 + w^2) (0.2347 m at K = 1, 0.0374 m at
+// K = 10; the transient e^(-K t) is gone after 10 s). With feedforward the rms error falls as
+// K rises.
+TEST(SweepCli, ShippedGainSweepMatchesTheFirstOrderLag) {
+  TempDir dir;
+  const Ran r = vmsim("sweep " + testing::sweepRepoPath("configs/sweeps/tracking_gain.yaml") + " -q --out " + (dir / "out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const SweepTable t = readSweepCsv(dir / "out/results.csv");
+  ASSERT_EQ(t.rows.size(), 4u);
+  const double rr = 0.3, w = 2 * M_PI / 5;
+  double rms_ff[2] = {0, 0};
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    ASSERT_EQ(t.text(i, "status"), "ok");
+    const double K = t.number(i, "controller.gain");
+    if (t.text(i, "controller.feedforward") == "false") {
+      const double lag = rr * w / std::sqrt(K * K + w * w);
+      EXPECT_NEAR(t.number(i, "final_position_error_m"), lag, 0.01 * lag) << "K = " << K;
+    } else {
+      rms_ff[K > 5 ? 1 : 0] = t.number(i, "rms_position_error_m");
+    }
+  }
+  EXPECT_LT(rms_ff[1], 0.5 * rms_ff[0]);
+  EXPECT_TRUE(fs::exists(dir / "out/error_norm.png"));
+}
+
+// The shipped solver comparison (configs/sweeps/solvers.yaml), planar arm a1 = 1, a2 = 0.75.
+// Inside the workspace every solver reaches the target. Outside it (|p| = 2.309 m, reach
+// 1.75 m) none can: the error ends at least at the gap 0.559 m, and DLS with lambda >= 0.1
+// ends at the closest reachable point (the gap, to 1 mm), with every joint speed below the
+// DLS bound |x_dot| / (2 lambda) = K e0 / (2 lambda) (e0 = 1.119 m, K = 2 1/s).
+TEST(SweepCli, ShippedSolverSweepShowsTheSingularityBehaviour) {
+  TempDir dir;
+  const Ran r = vmsim("sweep " + testing::sweepRepoPath("configs/sweeps/solvers.yaml") + " -q --no-plot --out " + (dir / "out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const SweepTable t = readSweepCsv(dir / "out/results.csv");
+  ASSERT_EQ(t.rows.size(), 12u);
+  const double gap = std::hypot(2.2, 0.7) - 1.75, e0 = 1.119, K = 2;
+  int inside = 0, outside = 0;
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    SCOPED_TRACE(t.text(i, "label"));
+    ASSERT_EQ(t.text(i, "status"), "ok");
+    const double final_error = t.number(i, "final_position_error_m");
+    const bool is_outside = t.text(i, "target.point").find("2.2") != std::string::npos;
+    const std::string method = t.text(i, "controller.method");
+    if (!is_outside) {
+      ++inside;
+      EXPECT_LT(final_error, 1e-3);
+      continue;
+    }
+    ++outside;
+    EXPECT_GT(final_error, gap - 1e-3);
+    if (method == "dls") {
+      const double lambda = t.number(i, "controller.damping");
+      EXPECT_LE(t.number(i, "peak_speed"), K * e0 / (2 * lambda));
+      if (lambda >= 0.1) {
+        EXPECT_NEAR(final_error, gap, 1e-3);
+      }
+    }
+  }
+  EXPECT_EQ(inside, 6);
+  EXPECT_EQ(outside, 6);
 }
 
 }  // namespace
