@@ -2,7 +2,7 @@
   <compiler angle="radian"/>
   <default><geom contype="0" conaffinity="0"/></default>
   <option timestep="0.002" integrator="Euler"/>
-  <visual><global offwidth="1280" offheight="720"/><quality shadowsize="4096"/></visual>
+  <visual><global offwidth="1280" offheight="720"/><quality shadowsize="2048"/></visual>
   <asset>
     <texture name="grid" type="2d" builtin="checker" rgb1=".2 .3 .4" rgb2=".1 .15 .2" width="512" height="512"/>
     <material name="grid" texture="grid" texrepeat="8 8" reflectance=".1"/>

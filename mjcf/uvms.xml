@@ -15,7 +15,7 @@
   </default>
   <visual>
     <global offwidth="1280" offheight="720"/>
-    <quality shadowsize="4096"/>
+    <quality shadowsize="2048"/>
     <headlight ambient=".35 .4 .45" diffuse=".5 .5 .5"/>
   </visual>
   <asset>
@@ -30,7 +30,7 @@
   </asset>
   <worldbody>
     <light pos="0 0 6" dir="0 0 -1" directional="true" diffuse=".6 .65 .7"/>
-    <light pos="3 -3 4" dir="-1 1 -1" diffuse=".3 .3 .3"/>
+    <light pos="3 -3 4" dir="-1 1 -1" diffuse=".3 .3 .3" castshadow="false"/>
     <geom name="seabed" type="plane" pos="0 0 -2.5" size="12 12 .1" material="sand"/>
     <camera name="overview" pos="3.2 -4.2 1.6" xyaxes="0.8 0.6 0 -0.2 0.27 0.94"/>
     <body name="target" mocap="true" pos="1 0 -0.5">

@@ -15,7 +15,7 @@
   </default>
   <visual>
     <global offwidth="1280" offheight="720"/>
-    <quality shadowsize="4096"/>
+    <quality shadowsize="2048"/>
   </visual>
   <asset>
     <texture name="sky" type="skybox" builtin="gradient" rgb1=".6 .7 .8" rgb2=".2 .25 .3" width="512" height="512"/>
@@ -29,7 +29,7 @@
   </asset>
   <worldbody>
     <light pos="0 0 5" dir="0 0 -1" directional="true"/>
-    <light pos="3 -3 3" dir="-1 1 -1" diffuse=".3 .3 .3"/>
+    <light pos="3 -3 3" dir="-1 1 -1" diffuse=".3 .3 .3" castshadow="false"/>
     <geom name="floor" type="plane" size="12 12 .1" material="grid" contype="1" conaffinity="1" condim="1" friction="1 0.005 0.0001"/>
     <!-- floor condim 1: MuJoCo takes the larger condim and friction of the two geoms, so the
          wheels (condim 6) get friction and the casters (condim 1) slide frictionless -->
