@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -237,6 +238,27 @@ TEST(SweepCli, ShippedSolverSweepShowsTheSingularityBehaviour) {
   }
   EXPECT_EQ(inside, 6);
   EXPECT_EQ(outside, 6);
+}
+
+
+// Every sweep in configs/sweeps/ runs to the end with every run ok (the two seeds' sweeps are
+// checked against theory above).
+TEST(SweepCli, EveryShippedSweepRunsWithEveryRunOk) {
+  std::vector<fs::path> sweeps;
+  for (const auto& e : fs::directory_iterator(testing::sweepRepoPath("configs/sweeps"))) {
+    if (e.path().extension() == ".yaml") sweeps.push_back(e.path());
+  }
+  std::sort(sweeps.begin(), sweeps.end());
+  ASSERT_GE(sweeps.size(), 3u);
+  for (const fs::path& p : sweeps) {
+    SCOPED_TRACE(p.string());
+    TempDir dir;
+    const Ran r = vmsim("sweep " + p.string() + " -q --no-plot --out " + (dir / "out"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const SweepTable t = readSweepCsv(dir / "out/results.csv");
+    ASSERT_FALSE(t.rows.empty());
+    for (size_t i = 0; i < t.rows.size(); ++i) EXPECT_EQ(t.text(i, "status"), "ok") << t.text(i, "label");
+  }
 }
 
 }  // namespace
