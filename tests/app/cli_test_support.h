@@ -14,8 +14,9 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CommandResult runVmsim(const std::string& args) {
-  const std::string cmd = std::string(VMSIM_BINARY) + " " + args + " 2>&1";
+// Runs a shell command line, stdout and stderr together; exit code -1 if it did not exit.
+inline CommandResult runShell(const std::string& command_line) {
+  const std::string cmd = command_line + " 2>&1";
   CommandResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -26,6 +27,8 @@ inline CommandResult runVmsim(const std::string& args) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+inline CommandResult runVmsim(const std::string& args) { return runShell(std::string(VMSIM_BINARY) + " " + args); }
 
 inline std::string repoPath(const std::string& rel) { return std::string(VMSIM_SOURCE_DIR) + "/" + rel; }
 

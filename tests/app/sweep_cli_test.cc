@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_test_support.h"
 #include "render/subprocess.h"
 #include "sim/sweep_results.h"
 #include "../sim/sweep_test_support.h"
@@ -31,25 +32,9 @@ using testing::readText;
 using testing::TempDir;
 using testing::writeSweep;
 
-struct Ran {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-// Runs a shell command line; the exit code is -1 if it did not exit normally.
-Ran shell(const std::string& cmd) {
-  Ran r;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-Ran vmsim(const std::string& args) { return shell(std::string(VMSIM_BINARY) + " " + args); }
+using Ran = testing::CommandResult;
+Ran shell(const std::string& cmd) { return testing::runShell(cmd); }
+Ran vmsim(const std::string& args) { return testing::runVmsim(args); }
 
 const char* kGrid =
     "set: {sim.duration: 1}\n"
