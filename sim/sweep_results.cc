@@ -288,7 +288,8 @@ std::string reportMarkdown(const SweepTable& table, const SweepInfo& info) {
     s << "| " << (ok ? b + std::to_string(rank) + (best ? " (best)" : "") + b : std::string("-")) << " | "
       << table.text(r, "index") << " | " << b << mdCell(table.text(r, "label")) << b << " | " << table.text(r, "status") << " |";
     for (const std::string& n : metrics) {
-      const std::string v = shortNumber(table.text(r, n));
+      std::string v = shortNumber(table.text(r, n));
+      if (v == "nan" && n == "settle_time_s") v = "not settled";  // as vmsim run prints it
       s << " " << (best && n == info.rank_by ? "**" + v + "**" : v) << " |";
     }
     s << "\n";
