@@ -16,7 +16,7 @@ std::string mjcfFromDh(const std::vector<DhRow>& rows, const DhMjcfOptions& o) {
     << "  <compiler angle=\"radian\"/>\n"
     << "  <default><geom contype=\"0\" conaffinity=\"0\"/></default>\n"
     << "  <option timestep=\"0.002\" integrator=\"Euler\"/>\n"
-    << "  <visual><global offwidth=\"1280\" offheight=\"720\"/><quality shadowsize=\"4096\"/></visual>\n"
+    << "  <visual><global offwidth=\"1280\" offheight=\"720\"/><quality shadowsize=\"2048\"/></visual>\n"
     << "  <asset>\n"
     << "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\".2 .3 .4\" rgb2=\".1 .15 .2\" width=\"512\" height=\"512\"/>\n"
     << "    <material name=\"grid\" texture=\"grid\" texrepeat=\"8 8\" reflectance=\".1\"/>\n"
