@@ -33,7 +33,7 @@ CommandRunner addMergeCommand(CLI::App& app) {
   return [a] {
     return guarded("merge", [a] {
       const SweepMerge m = mergeSweepDirs(a->dirs);
-      writeSweepOutputs(a->out, m.table, m.info);
+      writeSweepOutputs(a->out, m.table, m.info, !a->no_plot);
       if (!a->no_plot && !m.table.rows.empty()) {
         const std::string note = drawSweepErrorPlot(m.table, m.info.rank_by, a->dirs,
                                                     (fs::path(a->out) / "error_norm.png").string(), a->plot_max, a->log_y);

@@ -92,13 +92,14 @@ CommandRunner addSweepCommand(CLI::App& app) {
       if (!a->shard.empty()) s.shard = parseShard(a->shard);
       const bool plot = !a->no_plot;
       s.write_logs = plot || a->keep_logs;
+      s.link_plot = plot;
       InterruptGuard interrupt;
       s.cancel = &g_sweep_cancel;
       std::size_t selected = 0;
       for (const SweepRun& r : spec.runs) selected += s.shard.contains(r.index) ? 1 : 0;
-      render::ProgressBar bar(static_cast<long>(selected), "sweep " + spec.name);
-      s.on_run_done = [&bar, &spec, quiet = a->quiet](const SweepRunRecord& r, std::size_t done, std::size_t) {
-        if (r.status != "ok" && r.status != "cancelled" && !quiet) {
+      render::ProgressBar bar(static_cast<long>(selected), "sweep " + spec.name, a->quiet ? -1 : 2);  // -1: off
+      s.on_run_done = [&bar, &spec](const SweepRunRecord& r, std::size_t done, std::size_t) {
+        if (r.status != "ok" && r.status != "cancelled") {  // problems are printed even with -q
           std::cerr << (bar.enabled() ? "\r\x1b[K" : "") << "vmsim sweep: run " << r.index << " (" << spec.runs[r.index].label
                     << "): " << r.status << ": " << r.reason << "\n";
         }

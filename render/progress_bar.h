@@ -8,7 +8,8 @@ namespace vmsim::render {
 
 class ProgressBar {
  public:
-  // `total` work units (frames, runs, ...). Draws to `fd` (default stderr) only if isatty(fd).
+  // `total` work units (frames, runs, ...). Draws to `fd` (default stderr) only if isatty(fd)
+  // (so fd = -1 turns it off).
   ProgressBar(long total, std::string label, int fd = 2);
   ~ProgressBar();
   // `done` units finished so far (0..total); redraws at most every 100 ms.

@@ -1,5 +1,6 @@
 #include "sim/sweep.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <sstream>
@@ -11,10 +12,10 @@
 namespace vmsim {
 namespace fs = std::filesystem;
 
-void writeSweepOutputs(const std::string& dir, const SweepTable& table, const SweepInfo& info) {
+void writeSweepOutputs(const std::string& dir, const SweepTable& table, const SweepInfo& info, bool link_plot) {
   ensureDirectory(dir);
   writeFileAtomically((fs::path(dir) / "results.csv").string(), sweepCsv(table));
-  writeFileAtomically((fs::path(dir) / "report.md").string(), reportMarkdown(table, info));
+  writeFileAtomically((fs::path(dir) / "report.md").string(), reportMarkdown(table, info, link_plot));
   writeFileAtomically((fs::path(dir) / "sweep.json").string(), sweepInfoJson(info));
 }
 
@@ -31,7 +32,7 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
     jobs.push_back({run.index, std::move(c)});
   }
   SweepOutcome out;
-  out.jobs = effectiveJobs(settings.jobs);
+  out.jobs = std::max(1, std::min(effectiveJobs(settings.jobs), static_cast<int>(jobs.size())));
 
   // 2. Preflight: the plant, the solver and one control tick of each run, so a bad site,
   //    joint or solver setting is an error before any run (the runs would fail the same way).
@@ -56,11 +57,18 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
   ro.jobs = out.jobs;
   ro.cancel = settings.cancel;
   ro.on_run_done = settings.on_run_done;
-  if (!settings.out_dir.empty()) ensureDirectory(settings.out_dir);
+  if (!settings.out_dir.empty()) {
+    // An earlier sweep's outputs in the same directory must not pass for this one's (if this
+    // sweep is killed before it writes, or writes no plot or logs).
+    ensureDirectory(settings.out_dir);
+    std::error_code ec;
+    for (const char* f : {"results.csv", "report.md", "sweep.json", "timing.csv", "error_norm.png"}) {
+      fs::remove(fs::path(settings.out_dir) / f, ec);
+    }
+    fs::remove_all(fs::path(settings.out_dir) / "runs", ec);
+  }
   if (!settings.out_dir.empty() && settings.write_logs) {
     out.runs_dir = (fs::path(settings.out_dir) / "runs").string();
-    std::error_code ec;
-    fs::remove_all(out.runs_dir, ec);  // logs of an earlier sweep into the same directory
     ensureDirectory(out.runs_dir);
     ro.runs_dir = out.runs_dir;
   }
@@ -87,7 +95,7 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
   for (const SweepRunRecord& r : out.records) any_cancelled = any_cancelled || r.status == "cancelled";
   info.complete = info.runs_recorded == info.runs_selected && !any_cancelled;
   if (!settings.out_dir.empty()) {
-    writeSweepOutputs(settings.out_dir, out.table, info);
+    writeSweepOutputs(settings.out_dir, out.table, info, settings.link_plot);
     std::string timing = "index,status,wall_time_s,model_bytes\n";
     for (const SweepRunRecord& r : out.records) {
       if (!r.started()) continue;

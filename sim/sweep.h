@@ -22,6 +22,7 @@ struct SweepSettings {
   int jobs = 0;                               // worker threads; <= 0: all cores
   Shard shard;                                // default 0/1: every run
   bool write_logs = false;                    // per-run log.csv and summary.json under <out>/runs/
+  bool link_plot = true;                      // report.md links error_norm.png (the caller draws it)
   bool preflight = true;                      // build each run's plant and one tick before running any
   const std::atomic<bool>* cancel = nullptr;  // Ctrl-C: finished runs are kept, running ones recorded as cancelled
   std::function<void(const SweepRunRecord&, std::size_t done, std::size_t total)> on_run_done;
@@ -41,6 +42,7 @@ struct SweepOutcome {
 SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings);
 
 // Writes results.csv, report.md and sweep.json into `dir` (each atomically).
-void writeSweepOutputs(const std::string& dir, const SweepTable& table, const SweepInfo& info);
+void writeSweepOutputs(const std::string& dir, const SweepTable& table, const SweepInfo& info,
+                       bool link_plot = true);
 
 }  // namespace vmsim

@@ -242,7 +242,7 @@ std::vector<std::size_t> plotRows(const SweepTable& table, const std::string& ra
   return ranked;
 }
 
-std::string reportMarkdown(const SweepTable& table, const SweepInfo& info) {
+std::string reportMarkdown(const SweepTable& table, const SweepInfo& info, bool link_plot) {
   const int m = findSweepMetric(info.rank_by);
   const bool lower = m >= 0 && sweepMetrics()[static_cast<size_t>(m)].lower_is_better;
   std::map<std::string, size_t> by_status;
@@ -303,7 +303,8 @@ std::string reportMarkdown(const SweepTable& table, const SweepInfo& info) {
       << table.text(r, "reason") << "\n";
   }
   s << "\nColumns: see docs/sweep.md. Every run's parameters and metrics: `results.csv`; fingerprint `" << info.fingerprint
-    << "`.\n\n![Position error norm of the runs against time](error_norm.png)\n";
+    << "`.\n";
+  if (link_plot) s << "\n![Position error norm of the runs against time](error_norm.png)\n";
   return s.str();
 }
 

@@ -64,7 +64,8 @@ std::vector<std::size_t> rankRows(const SweepTable& table, const std::string& ra
 // `max_curves`, else the best `max_curves` in rank order.
 std::vector<std::size_t> plotRows(const SweepTable& table, const std::string& rank_by, std::size_t max_curves);
 
-std::string reportMarkdown(const SweepTable& table, const SweepInfo& info);
+// link_plot: end with a link to error_norm.png (the caller draws it next to report.md).
+std::string reportMarkdown(const SweepTable& table, const SweepInfo& info, bool link_plot = true);
 
 std::string sweepInfoJson(const SweepInfo& info);
 SweepInfo readSweepInfo(const std::string& path);  // throws std::runtime_error naming the file

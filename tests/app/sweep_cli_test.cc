@@ -246,5 +246,21 @@ TEST(SweepCli, EveryShippedSweepRunsWithEveryRunOk) {
   }
 }
 
+
+// A second sweep into the same directory leaves nothing of the first that could pass for its
+// own: with --no-plot there is no old error_norm.png or runs/, and report.md does not link one.
+TEST(SweepCli, ASweepIntoAnEarlierSweepsDirectoryLeavesNoStaleOutputs) {
+  TempDir dir;
+  const std::string sweep = writeSweep(dir, "grid.yaml", kGrid);
+  ASSERT_EQ(vmsim("sweep " + sweep + " -q --keep-logs --out " + (dir / "out")).exit_code, 0);
+  ASSERT_TRUE(fs::exists(dir / "out/error_norm.png"));
+  ASSERT_TRUE(fs::exists(dir / "out/runs"));
+  ASSERT_EQ(vmsim("sweep " + sweep + " -q --no-plot --out " + (dir / "out")).exit_code, 0);
+  EXPECT_FALSE(fs::exists(dir / "out/error_norm.png"));
+  EXPECT_FALSE(fs::exists(dir / "out/runs"));
+  EXPECT_EQ(readText(dir / "out/report.md").find("error_norm.png"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "out/results.csv"));
+}
+
 }  // namespace
 }  // namespace vmsim
