@@ -16,11 +16,9 @@ void TrackingMetrics::add(double t, double pos_err, double ori_err, double peak_
   s_.min_sigma_min = std::min(s_.min_sigma_min, sigma_min);
   if (saturated) ++s_.saturated_ticks;
   if (degraded) ++s_.degraded_ticks;
-  last_exceeded_ = pos_err >= settle_threshold_;
-  if (last_exceeded_) {
-    ever_exceeded_ = true;
-    last_exceed_time_ = t;
-  }
+  const bool exceeded = pos_err >= settle_threshold_;
+  if (!exceeded && (last_exceeded_ || s_.ticks == 1)) settle_time_ = t;  // first tick below since
+  last_exceeded_ = exceeded;
 }
 
 TrackingSummary TrackingMetrics::summary() const {
@@ -29,9 +27,8 @@ TrackingSummary TrackingMetrics::summary() const {
     s.rms_position_error = std::sqrt(sum_sq_pos_ / static_cast<double>(s.ticks));
     s.rms_orientation_error = std::sqrt(sum_sq_ori_ / static_cast<double>(s.ticks));
   }
-  // Settled at the first tick after the last one above the threshold.
-  if (last_exceeded_) s.settle_time = std::nan("");
-  else s.settle_time = ever_exceeded_ ? last_exceed_time_ : 0.0;
+  // Settled at the first tick below the threshold after the last one at or above it.
+  s.settle_time = (last_exceeded_ || s.ticks == 0) ? std::nan("") : settle_time_;
   return s;
 }
 

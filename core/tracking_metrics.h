@@ -10,8 +10,8 @@ struct TrackingSummary {
   double max_position_error = 0.0;    // [m]
   double final_position_error = 0.0;  // [m] at the last tick
   double rms_orientation_error = 0.0; // [rad]
-  double settle_time = 0.0;           // [s] first time after which the error stays < threshold;
-                                      // NaN if it never settles
+  double settle_time = 0.0;           // [s] first tick from which on the error stays < threshold
+                                      // (the first tick's time if it always was); NaN if never
   double peak_speed = 0.0;            // max |zeta_i| over DOFs and ticks [rad/s or m/s]
   double min_sigma_min = std::numeric_limits<double>::infinity();
   long saturated_ticks = 0;           // ticks where velocity limits scaled the command
@@ -29,8 +29,8 @@ class TrackingMetrics {
  private:
   double settle_threshold_;
   double sum_sq_pos_ = 0.0, sum_sq_ori_ = 0.0;
-  double last_exceed_time_ = 0.0;  // time of the last tick with error >= threshold
-  bool ever_exceeded_ = false, last_exceeded_ = false;
+  double settle_time_ = 0.0;  // [s] first tick below the threshold after the last one at or above
+  bool last_exceeded_ = false;
   TrackingSummary s_;
 };
 
