@@ -11,6 +11,7 @@
 #include "core/config.h"
 #include "core/jacobian_measures.h"
 #include "core/rotation.h"
+#include "core/task_space.h"
 #include "sim/plant.h"
 
 namespace vmsim::app {
@@ -47,6 +48,11 @@ CommandRunner addInspectCommand(CLI::App& app) {
       const Frame ee = plant.endEffector();
       const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
       const JacobianMeasures jm = measureJacobian(sv);
+      // The measures the controller sees (and the run logs): of the task rows of J.
+      Eigen::MatrixXd J_task;
+      taskJacobian(c.task, J, &J_task);
+      const Eigen::VectorXd sv_task = Eigen::JacobiSVD<Eigen::MatrixXd>(J_task).singularValues();
+      const JacobianMeasures jm_task = measureJacobian(sv_task);
       const Eigen::Vector3d rv = rotationVector(ee.R);
       const Eigen::VectorXd q = plant.armPositions();
       const Vehicle* veh = plant.vehicle();
@@ -76,6 +82,13 @@ CommandRunner addInspectCommand(CLI::App& app) {
         j["manipulability"] = jm.manipulability;
         j["sigma_min"] = jm.sigma_min;
         j["condition"] = std::isfinite(jm.condition) ? nlohmann::json(jm.condition) : nlohmann::json(nullptr);
+        j["task"] = {{"space", toString(c.task)},
+                     {"rows", J_task.rows()},
+                     {"singular_values", std::vector<double>(sv_task.data(), sv_task.data() + sv_task.size())},
+                     {"manipulability", jm_task.manipulability},
+                     {"sigma_min", jm_task.sigma_min},
+                     {"condition", std::isfinite(jm_task.condition) ? nlohmann::json(jm_task.condition)
+                                                                    : nlohmann::json(nullptr)}};
         std::cout << j.dump(2) << "\n";
         return kExitOk;
       }
@@ -107,7 +120,11 @@ CommandRunner addInspectCommand(CLI::App& app) {
       }
       std::cout << "singular values [" << sv.transpose() << "]\n";
       std::cout << "manipulability " << jm.manipulability << "   sigma_min " << jm.sigma_min << "   condition "
-                << std::setprecision(2) << jm.condition << "\n";
+                << std::defaultfloat << std::setprecision(3) << jm.condition << std::fixed << std::setprecision(5) << "\n";
+      std::cout << "task     " << toString(c.task) << " (" << J_task.rows() << " x " << J_task.cols()
+                << ", what the controller solves and log.csv reports): singular values [" << sv_task.transpose()
+                << "]\n         manipulability " << jm_task.manipulability << "   sigma_min " << jm_task.sigma_min
+                << "   condition " << std::defaultfloat << std::setprecision(3) << jm_task.condition << "\n";
       return kExitOk;
     });
   };

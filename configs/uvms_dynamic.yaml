@@ -1,8 +1,11 @@
-# Floating base, dynamic mode.
-# a 240 kg hull on a free joint with a 5-DOF arm) tracks a target on a tilted circle of
-# radius 1.2 m whose far side is 2.4 m ahead of the arm's start: beyond the arm's reach
-# (~1 m), so the vehicle must swim. zeta = [u v w p q r | 5 arm joint rates]: the vehicle's
-# body-frame twist first. Kinematic mode integrates the body twist exactly on SE(3).
+# Floating base, dynamic mode: an underwater vehicle-manipulator system (mjcf/uvms.xml:
+# a 240 kg neutrally buoyant hull on a free joint with a 6-D thruster wrench and a 5-DOF arm)
+# tracks a target on a tilted circle of radius 1.2 m whose far side is 2.4 m ahead of the
+# arm's start: beyond the arm's reach (~1 m), so the vehicle must swim.
+# zeta = [u v w p q r | 5 arm joint rates]: the vehicle's body-frame twist first.
+# Dynamic mode: mj_step physics with gravity, buoyancy and fluid drag; the commanded twist is
+# tracked by the vehicle's velocity loop through the thrusters (vehicle.kv, vehicle.ki), the
+# arm by the joint velocity loop, and the arm's motion pushes the hull.
 model:
   mjcf: ../mjcf/uvms.xml
   site: ee

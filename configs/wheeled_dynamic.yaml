@@ -1,9 +1,11 @@
-# Wheeled base, kinematic mode: a differential-drive mobile manipulator (mjcf/wheeled_arm.xml:
+# Wheeled base, dynamic mode: a differential-drive mobile manipulator (mjcf/wheeled_arm.xml:
 # chassis on a free joint, two driven wheels r = 0.1 m, track 0.48 m, casters, 4-DOF arm)
 # follows a target on a horizontal figure-8 3.6 m long and 1.2 m wide: it has to drive,
-# turn left and right and reverse, far beyond the arm's reach (~0.8 m).
+# and turn left and right, far beyond the arm's reach (~0.8 m).
 # zeta = [v omega | 4 arm joint rates]: forward speed and yaw rate of the axle midpoint first.
-# Kinematic mode integrates the unicycle model exactly (no lateral slip by construction).
+# Dynamic mode: mj_step physics; nu is commanded as wheel speeds (v -/+ omega b/2) / r to the
+# wheels' velocity servos, so the base really drives through contact and friction (it may
+# slip a little sideways: summary.json vehicle.peak_lateral_slip_mps).
 model:
   mjcf: ../mjcf/wheeled_arm.xml
   site: ee

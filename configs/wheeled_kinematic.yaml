@@ -1,7 +1,7 @@
 # Wheeled base, kinematic mode: a differential-drive mobile manipulator (mjcf/wheeled_arm.xml:
 # chassis on a free joint, two driven wheels r = 0.1 m, track 0.48 m, casters, 4-DOF arm)
 # follows a target on a horizontal figure-8 3.6 m long and 1.2 m wide: it has to drive,
-# turn left and right and reverse, far beyond the arm's reach (~0.8 m).
+# and turn left and right, far beyond the arm's reach (~0.8 m).
 # zeta = [v omega | 4 arm joint rates]: forward speed and yaw rate of the axle midpoint first.
 # Kinematic mode integrates the unicycle model exactly (no lateral slip by construction).
 model:

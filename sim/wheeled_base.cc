@@ -1,5 +1,6 @@
 #include "sim/wheeled_base.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -151,8 +152,15 @@ void WheeledBase::applyDynamic(const mjModel* m, mjData* d, const Eigen::Ref<con
     const bool at_limit = m->actuator_forcelimited[a] &&
                           (d->actuator_force[a] >= m->actuator_forcerange[2 * a + 1] - 1e-9 ||
                            d->actuator_force[a] <= m->actuator_forcerange[2 * a] + 1e-9);
-    if (!at_limit) integral_[i] += (speeds[i] - measured) * dt;
-    d->ctrl[a] = w.gear * w.sign * (speeds[i] + wheel_ki_ * integral_[i]);
+    // ... and while the command would leave the actuator's ctrlrange (MuJoCo clips it there):
+    // no integrator wind-up in either case.
+    const double lo = m->actuator_ctrlrange[2 * a], hi = m->actuator_ctrlrange[2 * a + 1];
+    const bool limited = m->actuator_ctrllimited[a];
+    const double err = speeds[i] - measured;
+    const double next = w.gear * w.sign * (speeds[i] + wheel_ki_ * (integral_[i] + err * dt));
+    if (!at_limit && !(limited && (next > hi || next < lo))) integral_[i] += err * dt;
+    const double u = w.gear * w.sign * (speeds[i] + wheel_ki_ * integral_[i]);
+    d->ctrl[a] = limited ? std::clamp(u, lo, hi) : u;
   }
 }
 

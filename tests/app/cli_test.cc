@@ -121,6 +121,17 @@ TEST(Cli, InspectJsonPrintsTheDhJacobian) {
   EXPECT_NE(bad.output.find("--q has 2 values"), std::string::npos) << bad.output;
 }
 
+// The task measures are those of the task rows: for the planar 2-link arm the 2 x 2 Jacobian
+// has |det J| = a1 a2 |sin theta2| (a1 = 1.0 m, a2 = 0.75 m).
+TEST(Cli, InspectReportsTheTaskJacobianMeasures) {
+  const auto r = runVmsim("inspect " + repoPath("configs/planar_dls_inside.yaml") + " --json --q 0.3,1.0");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["task"]["space"], "planar");
+  EXPECT_EQ(j["task"]["rows"], 2);
+  EXPECT_NEAR(j["task"]["manipulability"].get<double>(), 1.0 * 0.75 * std::sin(1.0), 1e-9);
+}
+
 TEST(Cli, MjcfCommandWritesAModelMujocoLoads) {
   const std::string dir = tempDir("mjcf");
   const auto r = runVmsim("mjcf " + repoPath("mjcf/arm6_dh.yaml") + " --name arm6 -o " + dir + "/arm6.xml");

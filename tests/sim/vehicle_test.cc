@@ -169,7 +169,7 @@ TEST(Vehicle, WeightsShiftMotionBetweenWheeledBaseAndArm) {
 // Stated tracking bounds of the shipped runs (docs/vehicles.md). Kinematic: rms < 2 mm.
 // Dynamic (mj_step physics, vehicle and arm through their low-level loops): floating base
 // rms < 1 cm and max < 4 cm; wheeled base rms < 2 cm and max < 10 cm (the base starts at
-// rest while the target starts at 0.56 m/s, so the peak is at the start); after the first
+// rest while the target starts at 0.68 m/s, so the peak is at the start); after the first
 // 3 s both stay below 3 cm.
 TEST(Vehicle, ShippedConfigsTrackWithinTheStatedBounds) {
   struct Case {
