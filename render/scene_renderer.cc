@@ -101,9 +101,8 @@ void SceneRenderer::addTrailGeoms() {
       rgba[c] = options_.trail_rgba[c] * fade + 0.5f * (1.0f - fade);
     }
     rgba[3] = options_.trail_rgba[3];
-    mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
-    mjv_makeConnector(g, mjGEOM_CAPSULE, options_.trail_radius, a.x(), a.y(), a.z(), b.x(),
-                      b.y(), b.z());
+    mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, rgba);
+    mjv_makeConnector(g, mjGEOM_LINE, options_.trail_width, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
     g->category = mjCAT_DECOR;
     g->emission = 0.3f;
     ++scene_.ngeom;

@@ -23,7 +23,8 @@ struct SceneOptions {
   bool reflections = true;
   CameraSpec camera;          // free / follow:<body> / model camera
   int trail_points = 300;     // how many recent end-effector positions the trail keeps
-  double trail_radius = 0.006;          // [m] capsule radius of trail segments
+  double trail_width = 3.0;             // [px] line width of trail segments (lines, not capsules:
+                                        // 300 capsules in every pass halved the frame rate)
   double target_marker_radius = 0.03;   // [m] sphere drawn at the caller's target
   float trail_rgba[4] = {0.1f, 0.8f, 1.0f, 1.0f};    // newest segment colour
   float target_rgba[4] = {1.0f, 0.1f, 0.05f, 0.45f};  // translucent red marker

@@ -141,7 +141,7 @@ TEST_F(SceneRendererTest, FollowCameraKeepsMovingVehicleInTheCentre) {
 
 TEST_F(SceneRendererTest, TrailIsDrawnAlongPushedEndEffectorPositions) {
   SceneOptions o = options();
-  o.trail_radius = 0.02;
+  o.trail_width = 7;
   o.trail_points = 50;
   SceneRenderer r(m_, o);
   const Eigen::Vector3d a(0.3, -0.7, 0.35), b(0.9, -0.7, 0.35);
@@ -160,7 +160,7 @@ TEST_F(SceneRendererTest, TrailIsDrawnAlongPushedEndEffectorPositions) {
 TEST_F(SceneRendererTest, TrailKeepsOnlyTheLastNPoints) {
   SceneOptions o = options();
   o.trail_points = 10;
-  o.trail_radius = 0.02;
+  o.trail_width = 7;
   SceneRenderer r(m_, o);
   // 30 points along a line: only the newest 10 (last third) are drawn.
   const Eigen::Vector3d a(0.3, -0.7, 0.35), b(0.9, -0.7, 0.35);
