@@ -12,6 +12,11 @@ SweepMerge mergeSweepDirs(const std::vector<std::string>& dirs) {
   std::vector<SweepTable> tables;
   std::vector<SweepInfo> infos;
   for (const std::string& d : dirs) {
+    for (const char* f : {"sweep.json", "results.csv"}) {
+      if (!fs::exists(fs::path(d) / f)) {
+        throw ConfigError(d + ": no " + f + " (is this the --out directory of a `vmsim sweep --shard I/N` run?)");
+      }
+    }
     infos.push_back(readSweepInfo((fs::path(d) / "sweep.json").string()));
     tables.push_back(readSweepCsv((fs::path(d) / "results.csv").string()));
     const SweepInfo& first = infos.front();

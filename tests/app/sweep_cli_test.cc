@@ -77,6 +77,9 @@ TEST(SweepCli, ABadSweepIsExit2BeforeAnythingRuns) {
   EXPECT_NE(r.output.find("did you mean 'dls'"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
   EXPECT_EQ(vmsim("sweep " + sweep + " --shard 2/2").exit_code, 2);
+  const Ran not_a_sweep = vmsim("merge " + dir.path());  // a directory without sweep outputs
+  EXPECT_EQ(not_a_sweep.exit_code, 2) << not_a_sweep.output;
+  EXPECT_NE(not_a_sweep.output.find("no sweep.json"), std::string::npos) << not_a_sweep.output;
 }
 
 TEST(SweepCli, GnuParallelShardsMergeIntoTheFullSweep) {
