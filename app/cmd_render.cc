@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "app/commands.h"
+#include "app/interrupt_guard.h"
 #include "app/render_args.h"
 #include "app/run_report.h"
 #include "core/config.h"
@@ -153,6 +154,9 @@ CommandRunner addRenderCommand(CLI::App& app) {
       RunOptions options;
       options.out_dir = a->out;
       options.observers.push_back(&observer);
+      InterruptGuard interrupt(
+          "\nvmsim render: interrupted; finishing the video of the frames so far (Ctrl-C again to abort)\n");
+      options.cancel = interrupt.flag();
       const RunResult r = runExperiment(config, options);
       sink->close();  // waits for ffmpeg; throws (and leaves no video.mp4) if it failed
       bar.finish();
@@ -163,7 +167,8 @@ CommandRunner addRenderCommand(CLI::App& app) {
                   << "x" << size.height << " -> " << written << "\n";
         if (a->plots) std::cout << "plots         error_norm.png velocities.png manipulability.png\n";
       }
-      return r.status == RunStatus::Ok ? kExitOk : kExitRunFailed;
+      if (r.status == RunStatus::Cancelled) return static_cast<int>(kExitInterrupted);
+      return static_cast<int>(r.status == RunStatus::Ok ? kExitOk : kExitRunFailed);
     });
   };
 }

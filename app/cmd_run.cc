@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/interrupt_guard.h"
 #include "app/render_args.h"
 #include "app/run_report.h"
 #include "core/config.h"
@@ -32,10 +33,13 @@ CommandRunner addRunCommand(CLI::App& app) {
       const Config config = loadConfigFile(path, a->sets);
       RunOptions options;
       options.out_dir = a->out;
+      InterruptGuard interrupt("\nvmsim run: interrupted; writing the ticks so far (Ctrl-C again to abort)\n");
+      options.cancel = interrupt.flag();
       const RunResult r = runExperiment(config, options);
       if (a->plots) writePlotsFor(a->out, false);
       if (!a->quiet || r.status != RunStatus::Ok) printRunReport(std::cout, config, r, a->out);
-      return r.status == RunStatus::Ok ? kExitOk : kExitRunFailed;
+      if (r.status == RunStatus::Cancelled) return static_cast<int>(kExitInterrupted);
+      return static_cast<int>(r.status == RunStatus::Ok ? kExitOk : kExitRunFailed);
     });
   };
 }

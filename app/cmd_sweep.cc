@@ -11,46 +11,13 @@
 #include <unistd.h>
 
 #include "app/commands.h"
+#include "app/interrupt_guard.h"
 #include "app/sweep_outputs.h"
 #include "core/number_format.h"
 #include "render/progress_bar.h"
 #include "sim/sweep.h"
 
 namespace vmsim::app {
-namespace {
-
-std::atomic<bool> g_sweep_cancel{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "the SIGINT flag must be lock-free");
-
-// SIGINT/SIGTERM: ask the sweep to stop (async-signal-safe: an atomic store and write(2)).
-// SA_RESETHAND: a second Ctrl-C kills the process the default way.
-void onInterrupt(int) {
-  g_sweep_cancel.store(true);
-  const char msg[] = "\nvmsim sweep: interrupted; stopping the running runs and writing the finished ones (Ctrl-C again to abort)\n";
-  (void)!::write(2, msg, sizeof(msg) - 1);
-}
-
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    g_sweep_cancel.store(false);
-    struct sigaction sa {};
-    sa.sa_handler = onInterrupt;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~InterruptGuard() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-
- private:
-  struct sigaction old_int_ {}, old_term_ {};
-};
-
-}  // namespace
 
 CommandRunner addSweepCommand(CLI::App& app) {
   struct Args {
@@ -93,8 +60,9 @@ CommandRunner addSweepCommand(CLI::App& app) {
       const bool plot = !a->no_plot;
       s.write_logs = plot || a->keep_logs;
       s.link_plot = plot;
-      InterruptGuard interrupt;
-      s.cancel = &g_sweep_cancel;
+      InterruptGuard interrupt(
+          "\nvmsim sweep: interrupted; stopping the running runs and writing the finished ones (Ctrl-C again to abort)\n");
+      s.cancel = interrupt.flag();
       std::size_t selected = 0;
       for (const SweepRun& r : spec.runs) selected += s.shard.contains(r.index) ? 1 : 0;
       render::ProgressBar bar(static_cast<long>(selected), "sweep " + spec.name, a->quiet ? -1 : 2);  // -1: off
@@ -151,7 +119,7 @@ CommandRunner addSweepCommand(CLI::App& app) {
       if (out.cancelled) {
         std::cerr << "vmsim sweep: cancelled: " << out.info.runs_recorded << " of " << out.info.runs_selected
                   << " runs recorded in " << s.out_dir << "/results.csv\n";
-        return 130;
+        return static_cast<int>(kExitInterrupted);
       }
       if (a->strict) {
         for (const SweepRunRecord& r : out.records) {

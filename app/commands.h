@@ -10,7 +10,8 @@
 
 namespace vmsim::app {
 
-enum ExitCode { kExitOk = 0, kExitRunFailed = 1, kExitBadInput = 2 };
+// kExitInterrupted: stopped by Ctrl-C / SIGTERM (128 + SIGINT, as shells report it).
+enum ExitCode { kExitOk = 0, kExitRunFailed = 1, kExitBadInput = 2, kExitInterrupted = 130 };
 
 // A registered command: run() is called when its subcommand was given.
 using CommandRunner = std::function<int()>;

@@ -11,7 +11,8 @@ namespace vmsim::render {
 // Full path of `name` found on $PATH (executable regular file), or "" if absent.
 std::string findExecutable(const std::string& name);
 
-// A running child whose stdin is a pipe we write to and whose stderr is captured.
+// A running child whose stdin is a pipe we write to and whose stderr is captured; it runs in
+// its own process group (a terminal's Ctrl-C goes to vmsim only).
 // Not copyable; the destructor kills and reaps a child that was not waited for.
 class Subprocess {
  public:

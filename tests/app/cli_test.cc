@@ -1,7 +1,9 @@
 // The vmsim command line as a user meets it: every shipped config runs, bad input gives
 // exit code 2 and a message that names the key, and inspect prints the DH Jacobian.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -86,6 +88,35 @@ TEST(Cli, DivergedRunExitsWithCodeOne) {
   const auto r = runVmsim("run " + repoPath("configs/planar_dls_outside.yaml") + " --set sim.divergence_error=0.3 --out " + tempDir("div"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("diverged"), std::string::npos) << r.output;
+}
+
+// Ctrl-C on a long run: exit 130, and what was asked for is there and whole: log.csv with
+// every tick up to the stop (complete lines, t increasing by the control period), a summary
+// with status "cancelled", and no temporary file left behind.
+TEST(Cli, CtrlCStopsARunAndWritesWholeOutputs) {
+  const std::string out = tempDir("sigint");
+  const int code = testing::interruptVmsim(
+      {"run", repoPath("configs/uvms_dynamic.yaml"), "--set", "sim.duration=3600", "--out", out}, out + ".stderr",
+      [&] { return testing::hasFileStartingWith(out, "log.csv.tmp"); });  // the run loop has started
+  EXPECT_EQ(code, 130);
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(out)) files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{"log.csv", "summary.json"}));
+  std::ifstream in(out + "/summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
+  ASSERT_FALSE(s.is_discarded());
+  EXPECT_EQ(s["status"], "cancelled");
+  const double t_end = s["sim_time_s"].get<double>();
+  EXPECT_GT(t_end, 0.0);
+  EXPECT_LT(t_end, 3600.0);
+  std::ifstream log(out + "/log.csv");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  const long rows = static_cast<long>(std::count(text.begin(), text.end(), '\n')) - 1;  // minus the header
+  EXPECT_EQ(rows, s["control_ticks"].get<long>());
+  EXPECT_NEAR(static_cast<double>(rows - 1) * 0.01, t_end, 1e-9);  // ticks at k * 0.01 s, k = 0 .. rows-1
 }
 
 TEST(Cli, CheckValidatesWithoutWriting) {

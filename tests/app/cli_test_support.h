@@ -1,11 +1,22 @@
 // Runs the vmsim binary as a user would and captures what it prints and its exit code.
 #pragma once
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <functional>
 #include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
 
 namespace vmsim::testing {
 
@@ -29,6 +40,61 @@ inline CommandResult runShell(const std::string& command_line) {
 }
 
 inline CommandResult runVmsim(const std::string& args) { return runShell(std::string(VMSIM_BINARY) + " " + args); }
+
+// Starts vmsim with `args` in the background (stdout to /dev/null, stderr to `stderr_path`),
+// waits until `ready()` holds (polled every 20 ms, at most 60 s) and 100 ms more, sends SIGINT as a terminal's
+// Ctrl-C would and returns the exit code (-1: it did not exit by itself within 60 s and was
+// killed, or ready() never held).
+inline int interruptVmsim(const std::vector<std::string>& args, const std::string& stderr_path,
+                          const std::function<bool()>& ready) {
+  std::vector<std::string> full = {VMSIM_BINARY};
+  full.insert(full.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : full) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawnattr_t attr;  // SIGINT at its default even if this test runs with it ignored
+  posix_spawnattr_init(&attr);
+  sigset_t def;
+  sigemptyset(&def);
+  sigaddset(&def, SIGINT);
+  posix_spawnattr_setsigdefault(&attr, &def);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
+  pid_t pid = -1;
+  const int spawned = posix_spawn(&pid, VMSIM_BINARY, &fa, &attr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  posix_spawnattr_destroy(&attr);
+  if (spawned != 0) return -1;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!ready() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const bool was_ready = ready();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // well into the work
+  kill(pid, SIGINT);
+  int status = 0;
+  pid_t waited = 0;
+  while ((waited = waitpid(pid, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (waited == 0) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    return -1;
+  }
+  if (!was_ready) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// True once `dir` holds a file whose name starts with `prefix` (e.g. the run's "log.csv.tmp").
+inline bool hasFileStartingWith(const std::string& dir, const std::string& prefix) {
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    if (e.path().filename().string().rfind(prefix, 0) == 0) return true;
+  }
+  return false;
+}
 
 inline std::string repoPath(const std::string& rel) { return std::string(VMSIM_SOURCE_DIR) + "/" + rel; }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "../render/render_test_support.h"
 #include "cli_test_support.h"
@@ -119,6 +120,28 @@ TEST(RenderCli, Mp4IsH264Yuv420pWithTheFrameCountAndTheRunLogOfVmsimRun) {
   double diff = 0;
   for (std::size_t i = 0; i < frame_bytes; ++i) diff += std::abs(int(px[i]) - int(px[9 * frame_bytes + i]));
   EXPECT_GT(diff / double(frame_bytes), 0.5) << "frame 9 equals frame 0";
+}
+
+// Ctrl-C during a render: exit 130 and a playable video.mp4 of the frames so far (the run's
+// last tick is at sim_time_s, so frames t_i = i / 30 <= sim_time_s), no temporary files.
+TEST(RenderCli, CtrlCFinishesAPlayableVideoOfTheFramesSoFar) {
+  const std::string d = tempDir("sigint");
+  const int code = testing::interruptVmsim({"render", repoPath("configs/default.yaml"), "--set", "sim.duration=600",
+                                            "--size", "160x120", "--no-shadows", "--out", d},
+                                           d + ".stderr", [&] { return testing::hasFileStartingWith(d, "log.csv.tmp"); });
+  EXPECT_EQ(code, 130);
+  for (const auto& e : fs::directory_iterator(d)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_TRUE(name == "video.mp4" || name == "log.csv" || name == "summary.json") << name;
+  }
+  std::ifstream in(d + "/summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
+  ASSERT_FALSE(s.is_discarded());
+  EXPECT_EQ(s["status"], "cancelled");
+  const double t_end = s["sim_time_s"].get<double>();
+  auto kv = probe(d + "/video.mp4");
+  EXPECT_EQ(kv["codec_name"], "h264");
+  EXPECT_EQ(std::stol(kv["nb_read_frames"]), static_cast<long>(std::floor(t_end * 30 + 1e-9)) + 1);
 }
 
 TEST(RenderCli, PngFramesHaveTheCountAndSizeAndTheTargetIsRedAtItsProjection) {

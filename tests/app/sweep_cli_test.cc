@@ -1,11 +1,5 @@
 // `vmsim sweep` and `vmsim merge` as a user runs them: outputs, exit codes, GNU parallel
 // shards merged byte-for-byte into the full sweep, and Ctrl-C (SIGINT) keeping finished runs.
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -21,8 +15,6 @@
 #include "render/subprocess.h"
 #include "sim/sweep_results.h"
 #include "../sim/sweep_test_support.h"
-
-extern char** environ;
 
 namespace vmsim {
 namespace {
@@ -117,40 +109,13 @@ TEST(SweepCli, SigintStopsCleanlyAndKeepsFinishedRuns) {
                                        "  - {label: long, set: {controller.gain: 2}}\n"
                                        "  - {label: never, set: {controller.gain: 3}}\n");
   const std::string out = dir / "out";
-  std::vector<std::string> args = {VMSIM_BINARY, "sweep", sweep, "--jobs", "1", "--keep-logs", "--no-plot", "--out", out};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
   const std::string log = dir / "stderr.txt";
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = -1;
-  ASSERT_EQ(posix_spawn(&pid, VMSIM_BINARY, &fa, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&fa);
-
-  // Wait until run 0 has finished (its summary.json appears), then Ctrl-C.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  // Ctrl-C once run 0 has finished (its summary.json appears) and run 1 is under way.
   const std::string done0 = out + "/runs/0000/summary.json";
-  while (!fs::exists(done0) && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  ASSERT_TRUE(fs::exists(done0));
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_EQ(kill(pid, SIGINT), 0);
-  int status = 0;
-  pid_t waited = 0;
-  while ((waited = waitpid(pid, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  if (waited == 0) {
-    kill(pid, SIGKILL);
-    waitpid(pid, &status, 0);
-    FAIL() << "vmsim sweep did not stop after SIGINT";
-  }
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130) << readText(log);
+  const int code = testing::interruptVmsim({"sweep", sweep, "--jobs", "1", "--keep-logs", "--no-plot", "--out", out}, log,
+                                           [&] { return fs::exists(done0); });
+  ASSERT_NE(code, -1) << "vmsim sweep did not finish run 0 or did not stop after SIGINT\n" << readText(log);
+  EXPECT_EQ(code, 130) << readText(log);
   EXPECT_NE(readText(log).find("cancelled: 2 of 3 runs recorded"), std::string::npos) << readText(log);
 
   const SweepTable t = readSweepCsv(out + "/results.csv");  // well-formed
@@ -161,7 +126,6 @@ TEST(SweepCli, SigintStopsCleanlyAndKeepsFinishedRuns) {
   EXPECT_FALSE(readSweepInfo(out + "/sweep.json").complete);
   EXPECT_FALSE(fs::exists(out + "/runs/0002"));
 }
-
 
 // The shipped seeds' comparison (configs/sweeps/tracking_gain.yaml): a circle of radius
 // r = 0.3 m at w = 2 pi / 5 rad/s. Without feedforward the error obeys e' = sigma_d' - K e, whose
