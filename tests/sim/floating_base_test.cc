@@ -12,7 +12,6 @@
 namespace vmsim {
 namespace {
 
-using testing::finiteDifferenceJacobian;
 using testing::shippedConfig;
 
 // A generic state: the vehicle rolled, pitched, yawed and displaced, the arm bent.
@@ -34,13 +33,7 @@ TEST(FloatingBase, ZetaIsBodyTwistFirstThenTheArm) {
 // ~1e-16/h: 1e-7 is ~100x above both.
 TEST(FloatingBase, JacobianColumnsEqualFiniteDifferencesOfTheMotionModel) {
   Plant plant(shippedConfig("uvms_kinematic.yaml", kGenericState));
-  plant.refreshKinematics();
-  Matrix6Xd J;
-  plant.jacobian(&J);
-  const Matrix6Xd J_fd = finiteDifferenceJacobian(&plant, 1e-6);
-  for (int i = 0; i < plant.nzeta(); ++i) {
-    EXPECT_NEAR((J.col(i) - J_fd.col(i)).norm(), 0.0, 1e-7) << "column " << plant.dofNames()[static_cast<size_t>(i)];
-  }
+  testing::expectJacobianEqualsFiniteDifferences(&plant, 1e-6, 1e-7);
 }
 
 // Independent check against MuJoCo's own Jacobian w.r.t. qvel: the free joint's qvel is

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <gtest/gtest.h>
 
 #include "core/config.h"
 #include "core/rotation.h"
@@ -80,6 +81,17 @@ inline Matrix6Xd finiteDifferenceJacobian(Plant* plant, double h) {
   }
   restore();
   return J;
+}
+
+// Every column of the plant's J over zeta equals finiteDifferenceJacobian(plant, h) to `tol`.
+inline void expectJacobianEqualsFiniteDifferences(Plant* plant, double h, double tol) {
+  plant->refreshKinematics();
+  Matrix6Xd J;
+  plant->jacobian(&J);
+  const Matrix6Xd J_fd = finiteDifferenceJacobian(plant, h);
+  for (int i = 0; i < plant->nzeta(); ++i) {
+    EXPECT_NEAR((J.col(i) - J_fd.col(i)).norm(), 0.0, tol) << "column " << plant->dofNames()[static_cast<size_t>(i)];
+  }
 }
 
 }  // namespace vmsim::testing

@@ -10,7 +10,6 @@
 namespace vmsim {
 namespace {
 
-using testing::finiteDifferenceJacobian;
 using testing::Recorder;
 using testing::runRecorded;
 using testing::shippedConfig;
@@ -33,13 +32,9 @@ TEST(WheeledBase, ZetaIsVOmegaThenTheArmWithoutTheWheels) {
 // tolerance 1e-7.
 TEST(WheeledBase, JacobianColumnsEqualFiniteDifferencesOfTheUnicycleModel) {
   Plant plant(shippedConfig("wheeled_kinematic.yaml", kGenericState));
-  plant.refreshKinematics();
+  testing::expectJacobianEqualsFiniteDifferences(&plant, 1e-6, 1e-7);
   Matrix6Xd J;
   plant.jacobian(&J);
-  const Matrix6Xd J_fd = finiteDifferenceJacobian(&plant, 1e-6);
-  for (int i = 0; i < plant.nzeta(); ++i) {
-    EXPECT_NEAR((J.col(i) - J_fd.col(i)).norm(), 0.0, 1e-7) << "column " << plant.dofNames()[static_cast<size_t>(i)];
-  }
   // the v column is the heading, the omega column turns about the axle midpoint
   EXPECT_NEAR(J(0, 0), std::cos(2.3), 1e-12);
   EXPECT_NEAR(J(1, 0), std::sin(2.3), 1e-12);
