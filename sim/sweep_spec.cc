@@ -9,11 +9,19 @@
 #include <functional>
 #include <sstream>
 
+#include "core/config.h"
 #include "sim/sweep_metrics.h"
 
 namespace vmsim {
 namespace fs = std::filesystem;
 namespace {
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 const std::vector<std::string> kTopKeys = {"base", "name", "set", "runs", "grid", "rank_by"};
 const std::vector<std::string> kRunKeys = {"label", "set"};
@@ -282,13 +290,17 @@ class Parser {
       }
     }
 
-    // Fingerprint: what determines the results (the base text, every run's overrides, rank_by).
+    // Fingerprint: what determines the results (the base text, the base's MJCF model file,
+    // every run's overrides, rank_by). Files the MJCF includes are not read.
     Fnv f;
     f.add("vmsim-sweep-1");
-    std::ifstream in(s.base_path, std::ios::binary);
-    std::stringstream base_text;
-    base_text << in.rdbuf();
-    f.add(base_text.str());
+    f.add(fileText(s.base_path));
+    try {
+      const Config base_config = loadConfigFile(s.base_path);
+      if (!base_config.model.mjcf_path.empty()) f.add(fileText(base_config.model.mjcf_path));
+    } catch (const ConfigError&) {
+      // a bad base is reported with its run when the runs' configs are loaded
+    }
     f.add(s.rank_by);
     for (const SweepRun& r : s.runs) {
       f.add(r.label);

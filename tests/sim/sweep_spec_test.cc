@@ -9,7 +9,10 @@
 namespace vmsim {
 namespace {
 
+using testing::readText;
+using testing::sweepRepoPath;
 using testing::TempDir;
+using testing::writeText;
 using testing::writeSweep;
 
 std::string errorOf(const std::function<void()>& f) {
@@ -167,6 +170,24 @@ TEST(SweepSpec, FingerprintIsStableAndFollowsTheRuns) {
   EXPECT_EQ(loadSweepFile(a).fingerprint.size(), 16u);
   EXPECT_NE(loadSweepFile(a).fingerprint, loadSweepFile(b).fingerprint);
   EXPECT_NE(loadSweepFile(a).fingerprint, loadSweepFile(a, {"sim.duration=1"}).fingerprint);
+}
+
+// The base's MJCF model is part of what determines the results: editing it changes the
+// fingerprint (so merge refuses shards run against different models).
+TEST(SweepSpec, FingerprintFollowsTheBaseModelFile) {
+  TempDir dir;
+  const std::string model = readText(sweepRepoPath("mjcf/planar2.xml"));
+  writeText(dir / "arm.xml", model);
+  std::string base = readText(sweepRepoPath("configs/planar2_tracking.yaml"));
+  const std::string from = "mjcf: ../mjcf/planar2.xml";
+  ASSERT_NE(base.find(from), std::string::npos);
+  base.replace(base.find(from), from.size(), "mjcf: arm.xml");
+  writeText(dir / "base.yaml", base);
+  writeText(dir / "s.yaml", "base: base.yaml\ngrid: {controller.gain: [1, 10]}\n");
+  const std::string before = loadSweepFile(dir / "s.yaml").fingerprint;
+  EXPECT_EQ(loadSweepFile(dir / "s.yaml").fingerprint, before);
+  writeText(dir / "arm.xml", model + "<!-- edited -->\n");
+  EXPECT_NE(loadSweepFile(dir / "s.yaml").fingerprint, before);
 }
 
 TEST(SweepSpec, ShardsPartitionTheRuns) {
