@@ -126,10 +126,26 @@ TEST(Cli, CheckValidatesWithoutWriting) {
 }
 
 TEST(Cli, EveryCommandHasHelp) {
-  for (const char* cmd : {"", "run ", "check ", "inspect ", "bench ", "schema ", "mjcf "}) {
+  for (const char* cmd : {"", "run ", "check ", "inspect ", "bench ", "schema ", "mjcf ", "render ", "plot ", "sweep ",
+                          "merge ", "bench-sweep "}) {
     const auto r = runVmsim(std::string(cmd) + "--help");
     EXPECT_EQ(r.exit_code, 0) << cmd << r.output;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << cmd << r.output;
+  }
+}
+
+// The benchmark commands run on a vehicle model and a sweep and print their figures (the
+// figures themselves are measured, not asserted: see README / docs).
+TEST(Cli, BenchmarkCommandsRunAndPrintTheirFigures) {
+  const auto b = runVmsim("bench " + repoPath("configs/wheeled_dynamic.yaml") + " --seconds 0.05");
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  for (const char* s : {"bare mj_step", "closed loop", "control ticks/s", "per tick: controller"}) {
+    EXPECT_NE(b.output.find(s), std::string::npos) << s << "\n" << b.output;
+  }
+  const auto s = runVmsim("bench-sweep " + repoPath("configs/sweeps/tracking_gain.yaml") + " --jobs 1,2");
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  for (const char* t : {"speed-up", "MuJoCo model + data", "peak RSS growth"}) {
+    EXPECT_NE(s.output.find(t), std::string::npos) << t << "\n" << s.output;
   }
 }
 
