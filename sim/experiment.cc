@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/number_format.h"
 #include "core/rate_controller.h"
 #include "sim/controller_setup.h"
 #include "sim/atomic_file.h"
@@ -26,6 +27,12 @@ const char* toString(RunStatus s) {
 }
 
 namespace {
+
+// MuJoCo's instability warnings (mj_checkPos/Vel/Acc reset mjData when they fire).
+bool mujocoReportedInstability(const mjData* d) {
+  return d->warning[mjWARN_BADQPOS].number > 0 || d->warning[mjWARN_BADQVEL].number > 0 ||
+         d->warning[mjWARN_BADQACC].number > 0;
+}
 
 std::vector<std::string> logColumns(const Plant& plant) {
   std::vector<std::string> cols = {"t", "target_x", "target_y", "target_z", "ee_x", "ee_y", "ee_z", "pos_err", "ori_err"};
@@ -166,7 +173,9 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
     } else {
       arm_cmd = zeta.tail(plant.armDof());
       nu_cmd = zeta.head(nnu);
+      double step_time = d->time;  // MuJoCo resets d->time with the state when it is unstable
       for (int s = 0; s < config.sim.control_every; ++s) {
+        step_time = d->time;
         mj_step1(plant.model(), d);
         low_level.apply(&plant, arm_cmd, config.sim.timestep);
         if (nnu > 0) vehicle->applyDynamic(plant.model(), d, nu_cmd, config.sim.timestep);
@@ -174,6 +183,15 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
         plant.holdVehicle();  // locked: pin the free joint (no-op otherwise)
         if (vehicle) peak_slip = std::max(peak_slip, std::abs(vehicle->lateralSlip(d)));
         ++result.physics_steps;
+        if (mujocoReportedInstability(d)) break;
+      }
+      if (mujocoReportedInstability(d)) {
+        // MuJoCo has reset the state to qpos0: what follows would be a different experiment.
+        result.status = RunStatus::Diverged;
+        result.reason = "MuJoCo reported an unstable simulation (NaN, Inf or huge value in qpos/qvel/qacc) at t = " +
+                        std::to_string(step_time) + " s and reset the state; try a smaller sim.timestep (now " +
+                        formatNumber(config.sim.timestep) + " s) or lower gains";
+        break;
       }
     }
   }

@@ -204,6 +204,18 @@ TEST(Experiment, DivergenceIsAResultNotACrash) {
   EXPECT_NE(r.reason.find("exceeded sim.divergence_error"), std::string::npos) << r.reason;
 }
 
+// A time step far too large for the UVMS in water: MuJoCo's instability check fires and resets
+// the state; the run stops there as diverged (it does not go on from qpos0 as if nothing
+// happened), saying what to change.
+TEST(Experiment, MujocoInstabilityStopsTheRunAsDiverged) {
+  RunResult r;
+  runRecorded(shippedConfig("uvms_dynamic.yaml", {"sim.timestep=0.05", "sim.duration=5"}), &r);
+  EXPECT_EQ(r.status, RunStatus::Diverged);
+  EXPECT_NE(r.reason.find("MuJoCo reported an unstable simulation"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("sim.timestep"), std::string::npos) << r.reason;
+  EXPECT_LT(r.sim_time, 5.0);
+}
+
 TEST(Experiment, CancelStopsAtTheNextTick) {
   std::atomic<bool> cancel{true};
   RunOptions o;
