@@ -32,6 +32,7 @@ CommandRunner addSweepCommand(CLI::App& app) {
     std::size_t plot_max = 20;
     bool strict = false;
     bool quiet = false;
+    bool resume = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -49,6 +50,8 @@ CommandRunner addSweepCommand(CLI::App& app) {
   cmd->add_option("--plot-max", a->plot_max, "At most this many curves in error_norm.png (the best ranked when there are more runs)")
       ->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_flag("--strict", a->strict, "Exit 1 when any run is not ok (diverged or failed)");
+  cmd->add_flag("--resume", a->resume, "Continue a sweep that was interrupted or killed: keep the runs OUT/progress.csv "
+                                      "holds and run the others (same sweep file, --set and --shard)");
   cmd->add_flag("-q,--quiet", a->quiet, "Print only problems");
   return [a] {
     return guarded("sweep", [a] {
@@ -60,6 +63,7 @@ CommandRunner addSweepCommand(CLI::App& app) {
       const bool plot = !a->no_plot;
       s.write_logs = plot || a->keep_logs;
       s.link_plot = plot;
+      s.resume = a->resume;
       InterruptGuard interrupt(
           "\nvmsim sweep: interrupted; stopping the running runs and writing the finished ones (Ctrl-C again to abort)\n");
       s.cancel = interrupt.flag();
@@ -88,19 +92,24 @@ CommandRunner addSweepCommand(CLI::App& app) {
         }
         if (!plot_note.empty()) std::cerr << "vmsim sweep: error_norm.png not drawn: " << plot_note << "\n";
       }
-      if (!out.runs_dir.empty() && !a->keep_logs) {
+      if (!out.runs_dir.empty() && !a->keep_logs && !out.cancelled) {  // cancelled: kept for --resume's plot
         std::error_code ec;
         std::filesystem::remove_all(out.runs_dir, ec);
       }
 
       std::map<std::string, std::size_t> by_status;
-      for (const SweepRunRecord& r : out.records) by_status[r.started() ? r.status : "not started"]++;
+      for (std::size_t r = 0; r < out.table.rows.size(); ++r) by_status[out.table.text(r, "status")]++;  // resumed too
+      for (const SweepRunRecord& r : out.records) {
+        if (!r.started()) by_status["not started"]++;
+      }
       if (!a->quiet) {
         std::cout << "sweep " << spec.name << ": " << out.info.runs_recorded << " of " << out.info.runs_selected << " runs";
         if (s.shard.count > 1) std::cout << " (shard " << s.shard.text() << " of " << spec.runs.size() << ")";
+        if (out.resumed > 0) std::cout << " (" << out.resumed << " resumed from progress.csv)";
         std::cout << " on " << out.jobs << (out.jobs == 1 ? " thread" : " threads") << " in " << std::fixed << std::setprecision(2)
                   << out.wall_time << " s (" << std::setprecision(1)
-                  << (out.wall_time > 0 ? static_cast<double>(out.info.runs_recorded) / out.wall_time : 0.0) << " runs/s):";
+                  << (out.wall_time > 0 ? static_cast<double>(out.info.runs_recorded - out.resumed) / out.wall_time : 0.0)
+                  << " runs/s):";
         bool first = true;
         for (const auto& [status, n] : by_status) {
           std::cout << (first ? " " : ", ") << n << " " << status;
@@ -118,7 +127,7 @@ CommandRunner addSweepCommand(CLI::App& app) {
       }
       if (out.cancelled) {
         std::cerr << "vmsim sweep: cancelled: " << out.info.runs_recorded << " of " << out.info.runs_selected
-                  << " runs recorded in " << s.out_dir << "/results.csv\n";
+                  << " runs recorded in " << s.out_dir << "/results.csv; rerun with --resume to run the rest\n";
         return static_cast<int>(kExitInterrupted);
       }
       if (a->strict) {

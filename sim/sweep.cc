@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <memory>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include "core/config_schema.h"
 #include "core/number_format.h"
 #include "sim/atomic_file.h"
 #include "sim/sweep_metrics.h"
@@ -18,6 +23,65 @@ void writeSweepOutputs(const std::string& dir, const SweepTable& table, const Sw
   writeFileAtomically((fs::path(dir) / "report.md").string(), reportMarkdown(table, info, link_plot));
   writeFileAtomically((fs::path(dir) / "sweep.json").string(), sweepInfoJson(info));
 }
+
+namespace {
+
+// The journal of finished runs (see sweep.h).
+struct Progress {
+  fs::path csv, json;
+  explicit Progress(const std::string& dir) : csv(fs::path(dir) / "progress.csv"), json(fs::path(dir) / "progress.json") {}
+};
+
+std::string progressJson(const SweepSpec& spec, const Shard& shard) {
+  nlohmann::ordered_json j;
+  j["format"] = "vmsim-sweep-progress-1";
+  j["fingerprint"] = spec.fingerprint;
+  j["shard"] = shard.text();
+  j["total_runs"] = spec.runs.size();
+  return j.dump(2) + "\n";
+}
+
+// The runs an interrupted sweep into `dir` finished (status ok, diverged or failed), or an
+// empty table. A final row cut short by a kill is dropped. Throws ConfigError when the progress
+// is of another sweep or shard.
+SweepTable readProgress(const Progress& p, const SweepSpec& spec, const Shard& shard) {
+  SweepTable done;
+  done.columns = sweepColumns(spec.varied_keys);
+  if (!fs::exists(p.json) || !fs::exists(p.csv)) return done;
+  std::ifstream in(p.json);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || j.value("fingerprint", "") != spec.fingerprint || j.value("shard", "") != shard.text()) {
+    throw ConfigError(p.json.string() + ": the progress in this directory is of another sweep or shard (fingerprint " +
+                      (j.is_discarded() ? std::string("?") : j.value("fingerprint", "?")) + ", shard " +
+                      (j.is_discarded() ? std::string("?") : j.value("shard", "?")) + "; this is " + spec.fingerprint +
+                      ", shard " + shard.text() + "): resume it with the same sweep file, --set and --shard, or "
+                      "run without --resume to start over");
+  }
+  std::ifstream csv_in(p.csv, std::ios::binary);
+  std::stringstream ss;
+  ss << csv_in.rdbuf();
+  std::string text = ss.str();
+  SweepTable t;
+  for (;;) {  // drop a last row cut short (no final newline, or unbalanced quotes)
+    const size_t end = text.empty() || text.back() == '\n' ? std::string::npos : text.rfind('\n');
+    if (end != std::string::npos) text.resize(end + 1);
+    try {
+      t = parseSweepCsv(text, p.csv.string());
+      break;
+    } catch (const std::runtime_error&) {
+      const size_t last = text.size() > 1 ? text.rfind('\n', text.size() - 2) : std::string::npos;
+      if (last == std::string::npos) return done;
+      text.resize(last + 1);
+    }
+  }
+  if (t.columns != done.columns) return done;
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    if (t.text(r, "status") != "cancelled" && t.rowIndex(r) < spec.runs.size()) done.rows.push_back(t.rows[r]);
+  }
+  return done;
+}
+
+}  // namespace
 
 SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
   // 1. Every run's config, validated before anything runs (all shards see the same errors).
@@ -52,21 +116,54 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
     });
   }
 
-  // 3. The runs.
-  SweepRunnerOptions ro;
-  ro.jobs = out.jobs;
-  ro.cancel = settings.cancel;
-  ro.on_run_done = settings.on_run_done;
+  // 3. The runs (resume: those not finished by an earlier, interrupted try).
+  const std::size_t selected = jobs.size();
+  SweepTable resumed;
+  resumed.columns = sweepColumns(spec.varied_keys);
+  std::unique_ptr<Progress> progress;
+  std::ofstream journal;
   if (!settings.out_dir.empty()) {
+    ensureDirectory(settings.out_dir);
+    progress = std::make_unique<Progress>(settings.out_dir);
+    if (settings.resume) resumed = readProgress(*progress, spec, settings.shard);
     // An earlier sweep's outputs in the same directory must not pass for this one's (if this
     // sweep is killed before it writes, or writes no plot or logs).
-    ensureDirectory(settings.out_dir);
     std::error_code ec;
     for (const char* f : {"results.csv", "report.md", "sweep.json", "timing.csv", "error_norm.png"}) {
       fs::remove(fs::path(settings.out_dir) / f, ec);
     }
-    fs::remove_all(fs::path(settings.out_dir) / "runs", ec);
+    if (!settings.resume) fs::remove_all(fs::path(settings.out_dir) / "runs", ec);  // resumed runs keep their logs
+    std::vector<bool> finished(spec.runs.size(), false);
+    for (size_t r = 0; r < resumed.rows.size(); ++r) finished[resumed.rowIndex(r)] = true;
+    std::vector<SweepJob> todo;
+    std::vector<std::vector<std::string>> todo_values;
+    for (size_t i = 0; i < jobs.size(); ++i) {
+      if (finished[jobs[i].index]) continue;
+      todo.push_back(std::move(jobs[i]));
+      todo_values.push_back(std::move(varied_values[i]));
+    }
+    jobs = std::move(todo);
+    varied_values = std::move(todo_values);
+    out.resumed = resumed.rows.size();
+    out.jobs = std::max(1, std::min(out.jobs, static_cast<int>(jobs.size())));
+    writeFileAtomically(progress->json.string(), progressJson(spec, settings.shard));
+    std::string header = sweepCsv(resumed);  // the header and the resumed rows, rewritten whole
+    writeFileAtomically(progress->csv.string(), header);
+    journal.open(progress->csv, std::ios::binary | std::ios::app);
+    if (!journal) throw std::runtime_error(progress->csv.string() + ": cannot open for appending");
   }
+  std::vector<std::size_t> position(spec.runs.size(), 0);  // run index -> position in jobs
+  for (size_t i = 0; i < jobs.size(); ++i) position[jobs[i].index] = i;
+  SweepRunnerOptions ro;
+  ro.jobs = out.jobs;
+  ro.cancel = settings.cancel;
+  ro.on_run_done = [&](const SweepRunRecord& r, std::size_t done, std::size_t) {
+    if (journal.is_open() && r.status != "cancelled") {
+      const std::string csv = sweepCsv(makeSweepTable(spec, {r}, {varied_values[position[r.index]]}));
+      journal << csv.substr(csv.find('\n') + 1) << std::flush;  // the row without the header
+    }
+    if (settings.on_run_done) settings.on_run_done(r, out.resumed + done, selected);
+  };
   if (!settings.out_dir.empty() && settings.write_logs) {
     out.runs_dir = (fs::path(settings.out_dir) / "runs").string();
     ensureDirectory(out.runs_dir);
@@ -79,6 +176,7 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
 
   // 4. The deterministic outputs.
   out.table = makeSweepTable(spec, out.records, varied_values);
+  if (!resumed.rows.empty()) out.table = mergeSweepTables({resumed, out.table}, {progress->csv.string(), "this run"});
   SweepInfo& info = out.info;
   info.name = spec.name;
   info.sweep_file = spec.path;
@@ -87,7 +185,7 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
   info.rank_by = spec.rank_by;
   info.total_runs = spec.runs.size();
   info.shard = settings.shard.text();
-  info.runs_selected = jobs.size();
+  info.runs_selected = selected;
   info.runs_recorded = out.table.rows.size();
   info.varied_keys = spec.varied_keys;
   for (const SweepOverride& o : spec.common) info.common.push_back(o.assignment());
@@ -102,6 +200,12 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
       timing += std::to_string(r.index) + "," + r.status + "," + formatNumber(r.wall_time) + "," + std::to_string(r.model_bytes) + "\n";
     }
     writeFileAtomically((fs::path(settings.out_dir) / "timing.csv").string(), timing);
+    journal.close();
+    if (info.complete) {  // nothing left to resume
+      std::error_code ec;
+      fs::remove(progress->csv, ec);
+      fs::remove(progress->json, ec);
+    }
   }
   return out;
 }

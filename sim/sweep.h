@@ -3,6 +3,11 @@
 //   <out>/results.csv, report.md, sweep.json   (sweep_results.h; identical for any --jobs)
 //   <out>/timing.csv                           wall time and MuJoCo memory per run (varies)
 //   <out>/runs/<index>/log.csv, summary.json   only with write_logs
+//   <out>/progress.csv, progress.json          while it runs: every finished run's results.csv row,
+//                                              appended as it finishes, and which sweep and shard
+//                                              they are of; removed once the sweep is complete.
+//                                              A sweep killed or interrupted leaves them, and
+//                                              `resume` runs only the runs not in them.
 #pragma once
 
 #include <atomic>
@@ -25,6 +30,7 @@ struct SweepSettings {
   bool link_plot = true;                      // report.md links error_norm.png (the caller draws it)
   bool preflight = true;                      // build each run's plant and one tick before running any
   const std::atomic<bool>* cancel = nullptr;  // Ctrl-C: finished runs are kept, running ones recorded as cancelled
+  bool resume = false;                        // keep the runs in <out>/progress.csv, run the others
   std::function<void(const SweepRunRecord&, std::size_t done, std::size_t total)> on_run_done;
 };
 
@@ -36,9 +42,12 @@ struct SweepOutcome {
   int jobs = 1;                         // worker threads used
   double wall_time = 0;                 // [s] of the runs (without loading and writing)
   std::string runs_dir;                 // "<out>/runs" when logs were written, else ""
+  std::size_t resumed = 0;              // runs taken from <out>/progress.csv (resume)
 };
 
-// Throws ConfigError (bad sweep or config, nothing run or written) or std::runtime_error.
+// Throws ConfigError (bad sweep or config, nothing run or written; resume with the progress
+// of another sweep or shard) or std::runtime_error. on_run_done's done/total count the
+// resumed runs too.
 SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings);
 
 // Writes results.csv, report.md and sweep.json into `dir` (each atomically).

@@ -136,6 +136,56 @@ TEST(SweepRunner, MergedShardsEqualTheFullSweep) {
   EXPECT_THROW(mergeSweepDirs({shard_dirs[0], shard_dirs[1], dir / "other"}), ConfigError);
 }
 
+// A sweep killed after some runs leaves progress.csv / progress.json; resuming runs only the
+// others and ends with outputs byte-identical to an uninterrupted sweep. Simulated here by
+// writing the progress a killed sweep leaves: runs 0, 3 and 5 finished, and a row cut short
+// by the kill, which is dropped.
+TEST(SweepRunner, ResumeRunsOnlyTheUnfinishedRunsAndEqualsTheFullSweep) {
+  TempDir dir;
+  const SweepSpec spec = loadSweepFile(writeSweep(dir, "grid.yaml", kSmallGrid));
+  SweepSettings full;
+  full.out_dir = dir / "full";
+  full.jobs = 2;
+  runSweep(spec, full);
+  EXPECT_FALSE(std::filesystem::exists(dir / "full/progress.csv"));  // removed once complete
+  const SweepTable t = readSweepCsv(dir / "full/results.csv");
+
+  std::filesystem::create_directories(dir / "killed");
+  SweepTable finished;
+  finished.columns = t.columns;
+  for (size_t r : {3u, 0u, 5u}) finished.rows.push_back(t.rows[r]);  // completion order
+  std::string csv = sweepCsv(finished);
+  const std::string row1 = sweepCsv(SweepTable{t.columns, {t.rows[1]}});
+  csv += row1.substr(row1.find('\n') + 1, 25);  // the kill cut this row short
+  testing::writeText(dir / "killed/progress.csv", csv);
+  testing::writeText(dir / "killed/progress.json", "{\"format\": \"vmsim-sweep-progress-1\", \"fingerprint\": \"" +
+                                                      spec.fingerprint + "\", \"shard\": \"0/1\", \"total_runs\": 8}\n");
+  SweepSettings resume;
+  resume.out_dir = dir / "killed";
+  resume.jobs = 2;
+  resume.resume = true;
+  std::set<size_t> ran;
+  resume.on_run_done = [&](const SweepRunRecord& r, std::size_t, std::size_t) { ran.insert(r.index); };
+  const SweepOutcome out = runSweep(spec, resume);
+  EXPECT_EQ(out.resumed, 3u);
+  EXPECT_EQ(ran, (std::set<size_t>{1, 2, 4, 6, 7}));
+  EXPECT_EQ(readText(dir / "killed/results.csv"), readText(dir / "full/results.csv"));
+  EXPECT_EQ(readText(dir / "killed/report.md"), readText(dir / "full/report.md"));
+  EXPECT_EQ(readText(dir / "killed/sweep.json"), readText(dir / "full/sweep.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "killed/progress.csv"));
+
+  // The progress of another sweep (or shard) is refused, naming the file.
+  testing::writeText(dir / "killed/progress.csv", sweepCsv(finished));
+  testing::writeText(dir / "killed/progress.json", "{\"fingerprint\": \"0123456789abcdef\", \"shard\": \"0/1\"}\n");
+  try {
+    runSweep(spec, resume);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("progress.json: the progress in this directory is of another sweep"),
+              std::string::npos) << e.what();
+  }
+}
+
 TEST(SweepRunner, ADivergingRunIsRecordedAndTheOthersComplete) {
   TempDir dir;
   const SweepSpec spec = loadSweepFile(writeSweep(dir, "div.yaml",
