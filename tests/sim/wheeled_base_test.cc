@@ -41,6 +41,35 @@ TEST(WheeledBase, JacobianColumnsEqualFiniteDifferencesOfTheUnicycleModel) {
   EXPECT_DOUBLE_EQ(J(5, 1), 1.0);
 }
 
+// Independent check through MuJoCo's own Jacobian w.r.t. qvel. The unicycle motion (v, omega)
+// of the axle midpoint A is the free joint velocity qvel = M [v; omega] with
+//   linear (world, at the chassis origin O):  v h + omega z x (p_O - p_A),
+//   angular (body frame):                     omega R^T z,
+// so J_nu = [Jp_free; Jr_free] M from mj_jacSite. Different algebra, same kinematics: 1e-12.
+TEST(WheeledBase, VehicleColumnsAgreeWithMujocoJacobianThroughTheFreeJointConvention) {
+  Plant plant(shippedConfig("wheeled_kinematic.yaml", kGenericState));
+  plant.refreshKinematics();
+  Matrix6Xd J;
+  plant.jacobian(&J);
+  const mjModel* m = plant.model();
+  const Vehicle* veh = plant.vehicle();
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jp(3, m->nv), jr(3, m->nv);
+  mj_jacSite(m, plant.data(), jp.data(), jr.data(), plant.siteId());
+  const int a = veh->freeDofAdr();
+  const Eigen::Matrix3d R = veh->rotation(plant.data());
+  const double psi = std::atan2(R(1, 0), R(0, 0));
+  const Eigen::Vector3d h(std::cos(psi), std::sin(psi), 0), z = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d lever = veh->position(plant.data()) - veh->referencePoint(plant.data());
+  Eigen::Matrix<double, 6, 2> M = Eigen::Matrix<double, 6, 2>::Zero();
+  M.block<3, 1>(0, 0) = h;
+  M.block<3, 1>(0, 1) = z.cross(lever);
+  M.block<3, 1>(3, 1) = R.transpose() * z;
+  Eigen::Matrix<double, 6, 6> J_free;
+  J_free.topRows<3>() = jp.middleCols<6>(a);
+  J_free.bottomRows<3>() = jr.middleCols<6>(a);
+  EXPECT_NEAR((J.leftCols<2>() - J_free * M).norm(), 0.0, 1e-12);
+}
+
 // Kinematic mode never slips: over the whole shipped run, each control period moves the
 // axle midpoint A along the chord of a circular arc, i.e. along the mean heading
 // psi + omega dt / 2, with zero lateral component (to rounding, 1e-12 m per tick), the
