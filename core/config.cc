@@ -1,7 +1,7 @@
 #include "core/config.h"
+#include "core/text_file.h"
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 namespace vmsim {
@@ -263,12 +263,10 @@ Config loadConfigString(const std::string& text_in, const std::string& source_na
 }
 
 Config loadConfigFile(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open the config file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  std::string text;
+  if (!readTextFile(path, &text)) throw ConfigError(path + ": cannot open the config file");
   const std::string dir = fs::absolute(fs::path(path)).parent_path().string();
-  return loadConfigString(ss.str(), path, dir, overrides);
+  return loadConfigString(text, path, dir, overrides);
 }
 
 std::string defaultConfigPath() {

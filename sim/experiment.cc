@@ -174,7 +174,8 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
       arm_cmd = zeta.tail(plant.armDof());
       nu_cmd = zeta.head(nnu);
       double step_time = d->time;  // MuJoCo resets d->time with the state when it is unstable
-      for (int s = 0; s < config.sim.control_every; ++s) {
+      bool unstable = false;
+      for (int s = 0; s < config.sim.control_every && !unstable; ++s) {
         step_time = d->time;
         mj_step1(plant.model(), d);
         low_level.apply(&plant, arm_cmd, config.sim.timestep);
@@ -183,9 +184,9 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
         plant.holdVehicle();  // locked: pin the free joint (no-op otherwise)
         if (vehicle) peak_slip = std::max(peak_slip, std::abs(vehicle->lateralSlip(d)));
         ++result.physics_steps;
-        if (mujocoReportedInstability(d)) break;
+        unstable = mujocoReportedInstability(d);
       }
-      if (mujocoReportedInstability(d)) {
+      if (unstable) {
         // MuJoCo has reset the state to qpos0: what follows would be a different experiment.
         result.status = RunStatus::Diverged;
         result.reason = "MuJoCo reported an unstable simulation (NaN, Inf or huge value in qpos/qvel/qacc) at t = " +

@@ -4,13 +4,12 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <memory>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "core/config_schema.h"
 #include "core/number_format.h"
+#include "core/text_file.h"
 #include "sim/atomic_file.h"
 #include "sim/sweep_metrics.h"
 
@@ -57,21 +56,17 @@ SweepTable readProgress(const Progress& p, const SweepSpec& spec, const Shard& s
                       ", shard " + shard.text() + "): resume it with the same sweep file, --set and --shard, or "
                       "run without --resume to start over");
   }
-  std::ifstream csv_in(p.csv, std::ios::binary);
-  std::stringstream ss;
-  ss << csv_in.rdbuf();
-  std::string text = ss.str();
+  std::string text;
+  if (!readTextFile(p.csv.string(), &text)) return done;
   SweepTable t;
-  for (;;) {  // drop a last row cut short (no final newline, or unbalanced quotes)
-    const size_t end = text.empty() || text.back() == '\n' ? std::string::npos : text.rfind('\n');
-    if (end != std::string::npos) text.resize(end + 1);
+  for (;;) {  // while it does not parse, drop the last line: a row cut short by the kill
     try {
       t = parseSweepCsv(text, p.csv.string());
       break;
     } catch (const std::runtime_error&) {
-      const size_t last = text.size() > 1 ? text.rfind('\n', text.size() - 2) : std::string::npos;
-      if (last == std::string::npos) return done;
-      text.resize(last + 1);
+      const size_t keep = text.size() > 1 ? text.rfind('\n', text.size() - 2) : std::string::npos;
+      if (keep == std::string::npos) return done;
+      text.resize(keep + 1);
     }
   }
   if (t.columns != done.columns) return done;
@@ -95,10 +90,31 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
     varied_values.push_back(std::move(values));
     jobs.push_back({run.index, std::move(c)});
   }
+  const std::size_t selected = jobs.size();
+
+  // 2. Resume: leave out the runs an earlier, interrupted try finished.
+  const Progress progress(settings.out_dir);
+  SweepTable resumed;
+  resumed.columns = sweepColumns(spec.varied_keys);
+  if (settings.resume && !settings.out_dir.empty()) {
+    resumed = readProgress(progress, spec, settings.shard);
+    std::vector<bool> finished(spec.runs.size(), false);
+    for (size_t r = 0; r < resumed.rows.size(); ++r) finished[resumed.rowIndex(r)] = true;
+    std::vector<SweepJob> todo;
+    std::vector<std::vector<std::string>> todo_values;
+    for (size_t i = 0; i < jobs.size(); ++i) {
+      if (finished[jobs[i].index]) continue;
+      todo.push_back(std::move(jobs[i]));
+      todo_values.push_back(std::move(varied_values[i]));
+    }
+    jobs = std::move(todo);
+    varied_values = std::move(todo_values);
+  }
   SweepOutcome out;
+  out.resumed = resumed.rows.size();
   out.jobs = std::max(1, std::min(effectiveJobs(settings.jobs), static_cast<int>(jobs.size())));
 
-  // 2. Preflight: the plant, the solver and one control tick of each run, so a bad site,
+  // 3. Preflight: the plant, the solver and one control tick of each run, so a bad site,
   //    joint or solver setting is an error before any run (the runs would fail the same way).
   if (settings.preflight) {
     parallelFor(jobs.size(), out.jobs, settings.cancel, [&](std::size_t i) {
@@ -116,16 +132,10 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
     });
   }
 
-  // 3. The runs (resume: those not finished by an earlier, interrupted try).
-  const std::size_t selected = jobs.size();
-  SweepTable resumed;
-  resumed.columns = sweepColumns(spec.varied_keys);
-  std::unique_ptr<Progress> progress;
+  // 4. The runs, journaled to progress.csv as they finish.
   std::ofstream journal;
   if (!settings.out_dir.empty()) {
     ensureDirectory(settings.out_dir);
-    progress = std::make_unique<Progress>(settings.out_dir);
-    if (settings.resume) resumed = readProgress(*progress, spec, settings.shard);
     // An earlier sweep's outputs in the same directory must not pass for this one's (if this
     // sweep is killed before it writes, or writes no plot or logs).
     std::error_code ec;
@@ -133,24 +143,10 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
       fs::remove(fs::path(settings.out_dir) / f, ec);
     }
     if (!settings.resume) fs::remove_all(fs::path(settings.out_dir) / "runs", ec);  // resumed runs keep their logs
-    std::vector<bool> finished(spec.runs.size(), false);
-    for (size_t r = 0; r < resumed.rows.size(); ++r) finished[resumed.rowIndex(r)] = true;
-    std::vector<SweepJob> todo;
-    std::vector<std::vector<std::string>> todo_values;
-    for (size_t i = 0; i < jobs.size(); ++i) {
-      if (finished[jobs[i].index]) continue;
-      todo.push_back(std::move(jobs[i]));
-      todo_values.push_back(std::move(varied_values[i]));
-    }
-    jobs = std::move(todo);
-    varied_values = std::move(todo_values);
-    out.resumed = resumed.rows.size();
-    out.jobs = std::max(1, std::min(out.jobs, static_cast<int>(jobs.size())));
-    writeFileAtomically(progress->json.string(), progressJson(spec, settings.shard));
-    std::string header = sweepCsv(resumed);  // the header and the resumed rows, rewritten whole
-    writeFileAtomically(progress->csv.string(), header);
-    journal.open(progress->csv, std::ios::binary | std::ios::app);
-    if (!journal) throw std::runtime_error(progress->csv.string() + ": cannot open for appending");
+    writeFileAtomically(progress.json.string(), progressJson(spec, settings.shard));
+    writeFileAtomically(progress.csv.string(), sweepCsv(resumed));  // the header and the resumed rows
+    journal.open(progress.csv, std::ios::binary | std::ios::app);
+    if (!journal) throw std::runtime_error(progress.csv.string() + ": cannot open for appending");
   }
   std::vector<std::size_t> position(spec.runs.size(), 0);  // run index -> position in jobs
   for (size_t i = 0; i < jobs.size(); ++i) position[jobs[i].index] = i;
@@ -174,9 +170,9 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.cancelled = settings.cancel && settings.cancel->load();
 
-  // 4. The deterministic outputs.
+  // 5. The deterministic outputs.
   out.table = makeSweepTable(spec, out.records, varied_values);
-  if (!resumed.rows.empty()) out.table = mergeSweepTables({resumed, out.table}, {progress->csv.string(), "this run"});
+  if (!resumed.rows.empty()) out.table = mergeSweepTables({resumed, out.table}, {progress.csv.string(), "this run"});
   SweepInfo& info = out.info;
   info.name = spec.name;
   info.sweep_file = spec.path;
@@ -203,8 +199,8 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
     journal.close();
     if (info.complete) {  // nothing left to resume
       std::error_code ec;
-      fs::remove(progress->csv, ec);
-      fs::remove(progress->json, ec);
+      fs::remove(progress.csv, ec);
+      fs::remove(progress.json, ec);
     }
   }
   return out;

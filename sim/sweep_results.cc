@@ -15,6 +15,7 @@
 
 #include "core/number_format.h"
 #include "sim/sweep_metrics.h"
+#include "core/text_file.h"
 
 namespace vmsim {
 namespace {
@@ -208,11 +209,9 @@ SweepTable parseSweepCsv(const std::string& text, const std::string& path) {
 }
 
 SweepTable readSweepCsv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseSweepCsv(ss.str(), path);
+  std::string text;
+  if (!readTextFile(path, &text)) throw std::runtime_error(path + ": cannot open");
+  return parseSweepCsv(text, path);
 }
 
 std::vector<std::size_t> rankRows(const SweepTable& table, const std::string& rank_by) {

@@ -5,22 +5,22 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <sstream>
 
 #include "core/config.h"
 #include "sim/sweep_metrics.h"
+#include "core/text_file.h"
 
 namespace vmsim {
 namespace fs = std::filesystem;
 namespace {
 
+// The file's text, or "" if it cannot be read (then it does not change the fingerprint).
 std::string fileText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::string text;
+  readTextFile(path, &text);
+  return text;
 }
 
 const std::vector<std::string> kTopKeys = {"base", "name", "set", "runs", "grid", "rank_by"};
@@ -322,11 +322,9 @@ SweepSpec parseSweepString(const std::string& text, const std::string& source_na
 }
 
 SweepSpec loadSweepFile(const std::string& path, const std::vector<std::string>& extra) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open the sweep file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseSweepString(ss.str(), path, fs::absolute(fs::path(path)).parent_path().string(), extra);
+  std::string text;
+  if (!readTextFile(path, &text)) throw ConfigError(path + ": cannot open the sweep file");
+  return parseSweepString(text, path, fs::absolute(fs::path(path)).parent_path().string(), extra);
 }
 
 Config loadSweepRunConfig(const SweepSpec& spec, const SweepRun& run) {
