@@ -15,6 +15,31 @@
 #include "sim/plant.h"
 
 namespace vmsim::app {
+namespace {
+
+// A Jacobian's singular values and the measures from them (manipulability, sigma_min, condition).
+struct Measured {
+  Eigen::VectorXd singular_values;
+  JacobianMeasures measures;
+};
+
+Measured measure(const Eigen::MatrixXd& J) {
+  Measured m;
+  m.singular_values = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
+  m.measures = measureJacobian(m.singular_values);
+  return m;
+}
+
+nlohmann::json measuresJson(const Measured& m) {
+  const Eigen::VectorXd& sv = m.singular_values;
+  const double cond = m.measures.condition;
+  return {{"singular_values", std::vector<double>(sv.data(), sv.data() + sv.size())},
+          {"manipulability", m.measures.manipulability},
+          {"sigma_min", m.measures.sigma_min},
+          {"condition", std::isfinite(cond) ? nlohmann::json(cond) : nlohmann::json(nullptr)}};
+}
+
+}  // namespace
 
 CommandRunner addInspectCommand(CLI::App& app) {
   struct Args {
@@ -46,13 +71,13 @@ CommandRunner addInspectCommand(CLI::App& app) {
       Matrix6Xd J;
       plant.jacobian(&J);
       const Frame ee = plant.endEffector();
-      const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
-      const JacobianMeasures jm = measureJacobian(sv);
+      const Measured full = measure(J);
+      const Eigen::VectorXd& sv = full.singular_values;
+      const JacobianMeasures& jm = full.measures;
       // The measures the controller sees (and the run logs): of the task rows of J.
       Eigen::MatrixXd J_task;
       taskJacobian(c.task, J, &J_task);
-      const Eigen::VectorXd sv_task = Eigen::JacobiSVD<Eigen::MatrixXd>(J_task).singularValues();
-      const JacobianMeasures jm_task = measureJacobian(sv_task);
+      const Measured task = measure(J_task);
       const Eigen::Vector3d rv = rotationVector(ee.R);
       const Eigen::VectorXd q = plant.armPositions();
       const Vehicle* veh = plant.vehicle();
@@ -78,17 +103,10 @@ CommandRunner addInspectCommand(CLI::App& app) {
         j["jacobian"] = rows;
         j["jacobian_rows"] = {"vx", "vy", "vz", "wx", "wy", "wz"};
         j["jacobian_columns"] = plant.dofNames();
-        j["singular_values"] = std::vector<double>(sv.data(), sv.data() + sv.size());
-        j["manipulability"] = jm.manipulability;
-        j["sigma_min"] = jm.sigma_min;
-        j["condition"] = std::isfinite(jm.condition) ? nlohmann::json(jm.condition) : nlohmann::json(nullptr);
-        j["task"] = {{"space", toString(c.task)},
-                     {"rows", J_task.rows()},
-                     {"singular_values", std::vector<double>(sv_task.data(), sv_task.data() + sv_task.size())},
-                     {"manipulability", jm_task.manipulability},
-                     {"sigma_min", jm_task.sigma_min},
-                     {"condition", std::isfinite(jm_task.condition) ? nlohmann::json(jm_task.condition)
-                                                                    : nlohmann::json(nullptr)}};
+        j.update(measuresJson(full));  // of the full 6-row J, at the top level
+        j["task"] = measuresJson(task);
+        j["task"]["space"] = toString(c.task);
+        j["task"]["rows"] = J_task.rows();
         std::cout << j.dump(2) << "\n";
         return kExitOk;
       }
@@ -122,9 +140,9 @@ CommandRunner addInspectCommand(CLI::App& app) {
       std::cout << "manipulability " << jm.manipulability << "   sigma_min " << jm.sigma_min << "   condition "
                 << std::defaultfloat << std::setprecision(3) << jm.condition << std::fixed << std::setprecision(5) << "\n";
       std::cout << "task     " << toString(c.task) << " (" << J_task.rows() << " x " << J_task.cols()
-                << ", what the controller solves and log.csv reports): singular values [" << sv_task.transpose()
-                << "]\n         manipulability " << jm_task.manipulability << "   sigma_min " << jm_task.sigma_min
-                << "   condition " << std::defaultfloat << std::setprecision(3) << jm_task.condition << "\n";
+                << ", what the controller solves and log.csv reports): singular values [" << task.singular_values.transpose()
+                << "]\n         manipulability " << task.measures.manipulability << "   sigma_min " << task.measures.sigma_min
+                << "   condition " << std::defaultfloat << std::setprecision(3) << task.measures.condition << "\n";
       return kExitOk;
     });
   };
