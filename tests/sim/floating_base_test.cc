@@ -45,16 +45,12 @@ TEST(FloatingBase, VehicleColumnsAgreeWithMujocoJacobianThroughTheFreeJointConve
   plant.refreshKinematics();
   Matrix6Xd J;
   plant.jacobian(&J);
-  const mjModel* m = plant.model();
-  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jp(3, m->nv), jr(3, m->nv);
-  mj_jacSite(m, plant.data(), jp.data(), jr.data(), plant.siteId());
+  const Eigen::MatrixXd J_qvel = testing::mujocoSiteJacobian(plant);
   const int a = plant.vehicle()->freeDofAdr();
   const Eigen::Matrix3d R = plant.vehicle()->rotation(plant.data());
   Eigen::Matrix<double, 6, 6> J_mj;
-  J_mj.topLeftCorner<3, 3>() = jp.middleCols<3>(a) * R;
-  J_mj.bottomLeftCorner<3, 3>() = jr.middleCols<3>(a) * R;
-  J_mj.topRightCorner<3, 3>() = jp.middleCols<3>(a + 3);
-  J_mj.bottomRightCorner<3, 3>() = jr.middleCols<3>(a + 3);
+  J_mj.leftCols<3>() = J_qvel.middleCols<3>(a) * R;
+  J_mj.rightCols<3>() = J_qvel.middleCols<3>(a + 3);
   EXPECT_NEAR((J.leftCols<6>() - J_mj).norm(), 0.0, 1e-12);
 }
 

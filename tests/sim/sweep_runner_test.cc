@@ -95,13 +95,18 @@ TEST(SweepRunner, ARunEqualsTheSameConfigRunAlone) {
   EXPECT_EQ(out.table.text(6, "final_position_error_m"), formatNumber(alone.metrics.final_position_error));
 }
 
+// The whole sweep on 2 threads into `out`: the reference the sharded and resumed sweeps must equal.
+void runFullSweep(const SweepSpec& spec, const std::string& out) {
+  SweepSettings full;
+  full.out_dir = out;
+  full.jobs = 2;
+  runSweep(spec, full);
+}
+
 TEST(SweepRunner, MergedShardsEqualTheFullSweep) {
   TempDir dir;
   const SweepSpec spec = loadSweepFile(writeSweep(dir, "grid.yaml", kSmallGrid));
-  SweepSettings full;
-  full.out_dir = dir / "full";
-  full.jobs = 2;
-  runSweep(spec, full);
+  runFullSweep(spec, dir / "full");
   std::vector<std::string> shard_dirs;
   std::set<size_t> seen;
   for (int i = 0; i < 3; ++i) {
@@ -143,10 +148,7 @@ TEST(SweepRunner, MergedShardsEqualTheFullSweep) {
 TEST(SweepRunner, ResumeRunsOnlyTheUnfinishedRunsAndEqualsTheFullSweep) {
   TempDir dir;
   const SweepSpec spec = loadSweepFile(writeSweep(dir, "grid.yaml", kSmallGrid));
-  SweepSettings full;
-  full.out_dir = dir / "full";
-  full.jobs = 2;
-  runSweep(spec, full);
+  runFullSweep(spec, dir / "full");
   EXPECT_FALSE(std::filesystem::exists(dir / "full/progress.csv"));  // removed once complete
   const SweepTable t = readSweepCsv(dir / "full/results.csv");
 

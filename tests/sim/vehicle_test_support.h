@@ -94,4 +94,15 @@ inline void expectJacobianEqualsFiniteDifferences(Plant* plant, double h, double
   }
 }
 
+// MuJoCo's own Jacobian of the end-effector site w.r.t. qvel (mj_jacSite), 6 x nv, linear
+// rows first: the independent reference for the vehicle columns.
+inline Eigen::MatrixXd mujocoSiteJacobian(const Plant& plant) {
+  const mjModel* m = plant.model();
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jp(3, m->nv), jr(3, m->nv);
+  mj_jacSite(m, plant.data(), jp.data(), jr.data(), plant.siteId());
+  Eigen::MatrixXd J(6, m->nv);
+  J << jp, jr;
+  return J;
+}
+
 }  // namespace vmsim::testing

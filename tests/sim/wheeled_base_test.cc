@@ -51,10 +51,8 @@ TEST(WheeledBase, VehicleColumnsAgreeWithMujocoJacobianThroughTheFreeJointConven
   plant.refreshKinematics();
   Matrix6Xd J;
   plant.jacobian(&J);
-  const mjModel* m = plant.model();
   const Vehicle* veh = plant.vehicle();
-  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jp(3, m->nv), jr(3, m->nv);
-  mj_jacSite(m, plant.data(), jp.data(), jr.data(), plant.siteId());
+  const Eigen::MatrixXd J_qvel = testing::mujocoSiteJacobian(plant);
   const int a = veh->freeDofAdr();
   const Eigen::Matrix3d R = veh->rotation(plant.data());
   const double psi = std::atan2(R(1, 0), R(0, 0));
@@ -64,10 +62,7 @@ TEST(WheeledBase, VehicleColumnsAgreeWithMujocoJacobianThroughTheFreeJointConven
   M.block<3, 1>(0, 0) = h;
   M.block<3, 1>(0, 1) = z.cross(lever);
   M.block<3, 1>(3, 1) = R.transpose() * z;
-  Eigen::Matrix<double, 6, 6> J_free;
-  J_free.topRows<3>() = jp.middleCols<6>(a);
-  J_free.bottomRows<3>() = jr.middleCols<6>(a);
-  EXPECT_NEAR((J.leftCols<2>() - J_free * M).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((J.leftCols<2>() - J_qvel.middleCols<6>(a) * M).norm(), 0.0, 1e-12);
 }
 
 // Kinematic mode never slips: over the whole shipped run, each control period moves the
