@@ -16,8 +16,33 @@
 namespace vmsim {
 namespace fs = std::filesystem;
 
-void writeSweepOutputs(const std::string& dir, const SweepTable& table, const SweepInfo& info, bool link_plot) {
+const char* const kSweepDirMarker = ".vmsim-sweep";
+
+void checkSweepOutputDir(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return;
+  if (!fs::is_directory(dir, ec)) {
+    throw ConfigError(dir + ": the sweep output directory is a file, not a directory; choose another --out");
+  }
+  if (fs::exists(fs::path(dir) / kSweepDirMarker, ec)) return;
+  if (fs::directory_iterator(dir, ec) == fs::directory_iterator() && !ec) return;  // empty
+  throw ConfigError(dir + ": this directory holds files that vmsim did not write (it has no " + kSweepDirMarker +
+                    " marker of a vmsim sweep output directory), so the sweep will not remove or overwrite "
+                    "anything in it; give --out a new or empty directory");
+}
+
+void claimSweepOutputDir(const std::string& dir) {
+  checkSweepOutputDir(dir);
   ensureDirectory(dir);
+  const fs::path marker = fs::path(dir) / kSweepDirMarker;
+  if (!fs::exists(marker)) {
+    writeFileAtomically(marker.string(), "This directory was created by vmsim for sweep outputs; vmsim may remove "
+                                         "and overwrite the files it writes here (results.csv, report.md, runs/, ...).\n");
+  }
+}
+
+void writeSweepOutputs(const std::string& dir, const SweepTable& table, const SweepInfo& info, bool link_plot) {
+  claimSweepOutputDir(dir);
   writeFileAtomically((fs::path(dir) / "results.csv").string(), sweepCsv(table));
   writeFileAtomically((fs::path(dir) / "report.md").string(), reportMarkdown(table, info, link_plot));
   writeFileAtomically((fs::path(dir) / "sweep.json").string(), sweepInfoJson(info));
@@ -79,6 +104,7 @@ SweepTable readProgress(const Progress& p, const SweepSpec& spec, const Shard& s
 }  // namespace
 
 SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
+  if (!settings.out_dir.empty()) checkSweepOutputDir(settings.out_dir);  // before any run, nothing written yet
   // 1. Every run's config, validated before anything runs (all shards see the same errors).
   std::vector<SweepJob> jobs;
   std::vector<std::vector<std::string>> varied_values;
@@ -135,7 +161,7 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
   // 4. The runs, journaled to progress.csv as they finish.
   std::ofstream journal;
   if (!settings.out_dir.empty()) {
-    ensureDirectory(settings.out_dir);
+    claimSweepOutputDir(settings.out_dir);  // only a directory of ours has files removed below
     // An earlier sweep's outputs in the same directory must not pass for this one's (if this
     // sweep is killed before it writes, or writes no plot or logs).
     std::error_code ec;

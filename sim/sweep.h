@@ -45,12 +45,23 @@ struct SweepOutcome {
   std::size_t resumed = 0;              // runs taken from <out>/progress.csv (resume)
 };
 
+// The sweep output directories are vmsim's own: one it creates or finds empty gets the marker
+// file kSweepDirMarker; it removes or overwrites files only in a directory with that marker
+// and refuses any other non-empty directory (so --out or a sweep name never makes it delete
+// a user's files).
+extern const char* const kSweepDirMarker;  // ".vmsim-sweep"
+// Throws ConfigError unless `dir` does not exist, is an empty directory or holds the marker.
+void checkSweepOutputDir(const std::string& dir);
+// checkSweepOutputDir, then creates `dir` and writes the marker (throws std::runtime_error).
+void claimSweepOutputDir(const std::string& dir);
+
 // Throws ConfigError (bad sweep or config, nothing run or written; resume with the progress
 // of another sweep or shard) or std::runtime_error. on_run_done's done/total count the
 // resumed runs too.
 SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings);
 
-// Writes results.csv, report.md and sweep.json into `dir` (each atomically).
+// Writes results.csv, report.md and sweep.json into `dir` (each atomically); claims `dir` first
+// (claimSweepOutputDir).
 void writeSweepOutputs(const std::string& dir, const SweepTable& table, const SweepInfo& info,
                        bool link_plot = true);
 

@@ -1,6 +1,7 @@
 #include "sim/sweep_spec.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cinttypes>
 #include <cstdint>
 #include <cstdio>
@@ -22,6 +23,21 @@ std::string fileText(const std::string& path) {
   readTextFile(path, &text);
   return text;
 }
+
+}  // namespace
+
+const char* const kSweepNameRule =
+    "a name is 1 to 100 letters, digits and _ - . + (not starting with '.' or '-'), no '/' or other path";
+
+bool isPlainSweepName(const std::string& name) {
+  if (name.empty() || name.size() > 100 || name[0] == '.' || name[0] == '-') return false;
+  for (unsigned char c : name) {
+    if (!std::isalnum(c) && c != '_' && c != '-' && c != '.' && c != '+') return false;
+  }
+  return true;
+}
+
+namespace {
 
 const std::vector<std::string> kTopKeys = {"base", "name", "set", "runs", "grid", "rank_by"};
 const std::vector<std::string> kRunKeys = {"label", "set"};
@@ -154,10 +170,17 @@ class Parser {
     s.base_path = bp.lexically_normal().string();
     if (!fs::is_regular_file(s.base_path)) fail(base, "base", "config file '" + s.base_path + "' does not exist");
     // name
+    // The name is a directory name (out/sweeps/<name>): a plain file-name component, never a path.
     s.name = fs::path(source_).stem().string();
     if (root["name"]) {
       if (!root["name"].IsScalar() || root["name"].Scalar().empty()) fail(root["name"], "name", "expected a text");
       s.name = root["name"].Scalar();
+      if (!isPlainSweepName(s.name)) {
+        fail(root["name"], "name", "'" + s.name + "' is not a plain name; " + kSweepNameRule);
+      }
+    } else if (!isPlainSweepName(s.name)) {
+      throw ConfigError(source_ + ": the sweep's name (its file name without .yaml) '" + s.name +
+                        "' is not a plain name; give a 'name:' (" + kSweepNameRule + ")");
     }
     // rank_by
     if (root["rank_by"]) {

@@ -40,7 +40,7 @@ struct SweepRun {
 
 struct SweepSpec {
   std::string path;                 // the sweep file as given
-  std::string name;
+  std::string name;                 // isPlainSweepName(): names the directory out/sweeps/<name>
   std::string base_written;         // `base:` as written in the file (reports)
   std::string base_path;            // resolved against the sweep file's directory
   std::vector<SweepOverride> common;  // `set:` and the command line's --set, for every run
@@ -49,6 +49,11 @@ struct SweepSpec {
   std::string rank_by = "rms_position_error_m";
   std::string fingerprint;          // 16 hex digits over base text, runs and rank_by
 };
+
+// A sweep's name is a directory name, never a path: 1..100 of [A-Za-z0-9_.+-], not starting
+// with '.' or '-' (so not "..", an absolute path or a hidden file). kSweepNameRule says so.
+bool isPlainSweepName(const std::string& name);
+extern const char* const kSweepNameRule;
 
 // Parses and expands a sweep file. `extra` ("key=value") are added to every run (after `set:`);
 // they may not name a varied key. Throws ConfigError naming file:line:column and the key.

@@ -214,6 +214,31 @@ TEST(SweepCli, EveryShippedSweepRunsWithEveryRunOk) {
 }
 
 
+// The audit's reproduction: a sweep whose name climbs out of out/sweeps/ used to remove
+// victim/runs. Now the name is refused at its line (exit 2) and nothing is touched; and a
+// --out of someone else's files is refused too.
+TEST(SweepCli, ASweepNameOrOutDirectoryNeverDeletesFilesVmsimDidNotWrite) {
+  TempDir dir;
+  fs::create_directories(dir / "victim/runs/keep");
+  testing::writeText(dir / "victim/runs/keep/data.txt", "precious");
+  fs::create_directories(dir / "a/b");
+  for (const std::string name : {std::string("../../../../victim"), dir / "victim"}) {
+    SCOPED_TRACE(name);
+    const std::string sweep = writeSweep(dir, "evil.yaml", "name: " + name + "\nset: {sim.duration: 0.2}\n");
+    const Ran r = shell("cd " + (dir / "a/b") + " && " + VMSIM_BINARY + " sweep " + sweep + " -q --no-plot");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("evil.yaml:2:7: key 'name': '" + name + "' is not a plain name"), std::string::npos) << r.output;
+    EXPECT_EQ(readText(dir / "victim/runs/keep/data.txt"), "precious");
+    EXPECT_FALSE(fs::exists(dir / "a/b/out"));
+  }
+  const std::string sweep = writeSweep(dir, "ok.yaml", "set: {sim.duration: 0.2}\n");
+  const Ran r = vmsim("sweep " + sweep + " -q --no-plot --out " + (dir / "victim"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("victim: this directory holds files that vmsim did not write"), std::string::npos) << r.output;
+  EXPECT_EQ(readText(dir / "victim/runs/keep/data.txt"), "precious");
+  EXPECT_FALSE(fs::exists(dir / "victim/results.csv"));
+}
+
 // A second sweep into the same directory leaves nothing of the first that could pass for its
 // own: with --no-plot there is no old error_norm.png or runs/, and report.md does not link one.
 TEST(SweepCli, ASweepIntoAnEarlierSweepsDirectoryLeavesNoStaleOutputs) {

@@ -153,6 +153,7 @@ TEST(SweepRunner, ResumeRunsOnlyTheUnfinishedRunsAndEqualsTheFullSweep) {
   const SweepTable t = readSweepCsv(dir / "full/results.csv");
 
   std::filesystem::create_directories(dir / "killed");
+  testing::writeText(dir / "killed/" + kSweepDirMarker, "");  // the killed sweep had made the directory
   SweepTable finished;
   finished.columns = t.columns;
   for (size_t r : {3u, 0u, 5u}) finished.rows.push_back(t.rows[r]);  // completion order
@@ -186,6 +187,36 @@ TEST(SweepRunner, ResumeRunsOnlyTheUnfinishedRunsAndEqualsTheFullSweep) {
     EXPECT_NE(std::string(e.what()).find("progress.json: the progress in this directory is of another sweep"),
               std::string::npos) << e.what();
   }
+}
+
+// vmsim removes and overwrites files only in sweep output directories it made (marked with
+// kSweepDirMarker): a directory of someone else's files is refused before anything runs.
+TEST(SweepRunner, ADirectoryVmsimDidNotMakeIsNeverWrittenInto) {
+  TempDir dir;
+  const SweepSpec spec = loadSweepFile(writeSweep(dir, "grid.yaml", "runs: [{label: a}]\nset: {sim.duration: 0.2}\n"));
+  std::filesystem::create_directories(dir / "theirs/runs/keep");
+  testing::writeText(dir / "theirs/runs/keep/data.txt", "precious");
+  testing::writeText(dir / "theirs/report.md", "mine");
+  SweepSettings s;
+  s.out_dir = dir / "theirs";
+  s.write_logs = true;
+  try {
+    runSweep(spec, s);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("theirs: this directory holds files that vmsim did not write"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(readText(dir / "theirs/runs/keep/data.txt"), "precious");
+  EXPECT_EQ(readText(dir / "theirs/report.md"), "mine");
+  EXPECT_THROW(writeSweepOutputs(dir / "theirs", SweepTable{}, SweepInfo{}), ConfigError);  // merge --out too
+  EXPECT_EQ(readText(dir / "theirs/report.md"), "mine");
+  // An empty directory is taken and marked; a marked one is reused.
+  std::filesystem::create_directories(dir / "empty");
+  s.out_dir = dir / "empty";
+  EXPECT_EQ(runSweep(spec, s).table.rows.size(), 1u);
+  EXPECT_TRUE(std::filesystem::exists(dir / "empty/" + kSweepDirMarker));
+  EXPECT_EQ(runSweep(spec, s).table.rows.size(), 1u);
 }
 
 TEST(SweepRunner, ADivergingRunIsRecordedAndTheOthersComplete) {

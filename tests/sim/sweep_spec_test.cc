@@ -74,6 +74,30 @@ TEST(SweepSpec, NoGridAndNoRunsIsOneBaseRun) {
   EXPECT_EQ(s.name, "single");
 }
 
+// The name becomes out/sweeps/<name>: anything that is not one plain file-name component (a
+// path up, an absolute path, a subdirectory, a hidden name) is refused at its line.
+TEST(SweepSpec, ANameThatIsAPathIsRefusedAtItsLine) {
+  TempDir dir;
+  for (const char* bad : {"../../../../victim", "/tmp/victim", "a/b", "..", ".", ".hidden", "-x", "tab\tname"}) {
+    SCOPED_TRACE(bad);
+    const std::string e = errorOf([&] {
+      loadSweepFile(writeSweep(dir, "n.yaml", "name: \"" + std::string(bad) + "\"\n"));
+    });
+    EXPECT_NE(e.find("n.yaml:2:7: key 'name': '"), std::string::npos) << e;
+    EXPECT_NE(e.find("is not a plain name; a name is 1 to 100 letters, digits and _ - . +"), std::string::npos) << e;
+  }
+  EXPECT_NE(errorOf([&] { loadSweepFile(writeSweep(dir, "n.yaml", "name: " + std::string(101, 'a') + "\n")); })
+                .find("is not a plain name"),
+            std::string::npos);
+  // The default name (the file's stem) is checked too: "...yaml" has the stem "..".
+  EXPECT_NE(errorOf([&] { loadSweepFile(writeSweep(dir, "...yaml", "")); }).find("give a 'name:'"), std::string::npos);
+  for (const char* good : {"gain_sweep", "uvms-weights.v2", "k+ff", std::string(100, 'a').c_str()}) {
+    EXPECT_EQ(loadSweepFile(writeSweep(dir, "n.yaml", "name: " + std::string(good) + "\n")).name, good);
+  }
+  EXPECT_TRUE(isPlainSweepName("Tracking2"));
+  EXPECT_FALSE(isPlainSweepName(""));
+}
+
 TEST(SweepSpec, ListValuesAreEmittedAsFlowYaml) {
   TempDir dir;
   const SweepSpec s = loadSweepFile(writeSweep(dir, "p.yaml", "grid:\n  target.point: [[0.8, 0.9, 0], [2.2, 0.7, 0]]\n"));
