@@ -29,6 +29,7 @@ CommandRunner addMjcfCommand(CLI::App& app) {
         throw ConfigError(a->table + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
       }
       if (!file.IsMap() || !file["joints"]) throw ConfigError(a->table + ": a DH table file needs a 'joints:' list");
+      if (!isMjcfName(a->name)) throw ConfigError("--name '" + a->name + "': not a valid model name; " + kMjcfNameRule);
       DhMjcfOptions o;
       o.model_name = a->name;
       const std::string xml = mjcfFromDh(parseDhRows(file["joints"], a->table), o);

@@ -239,7 +239,13 @@ std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where)
     row.a = dhNumber(r, "a", where, i);
     row.alpha = dhNumber(r, "alpha", where, i);
     row.theta = dhNumber(r, "theta", where, i);
-    if (r["name"]) row.name = r["name"].as<std::string>();
+    if (r["name"]) {
+      row.name = r["name"].IsScalar() ? r["name"].Scalar() : std::string();
+      if (!isMjcfName(row.name)) {  // it goes into the generated MJCF: never markup
+        throw ConfigError(where + ":" + std::to_string(r["name"].Mark().line + 1) + ": DH row " + std::to_string(i + 1) +
+                          ": joint name '" + row.name + "' is not valid; " + kMjcfNameRule);
+      }
+    }
     out.push_back(row);
   }
   return out;

@@ -1,8 +1,19 @@
 #include "core/dh.h"
 
+#include <cctype>
 #include <stdexcept>
 
 namespace vmsim {
+
+const char* const kMjcfNameRule = "a name is 1 to 100 letters, digits and _ - . : [ ]";
+
+bool isMjcfName(const std::string& name) {
+  if (name.empty() || name.size() > 100) return false;
+  for (unsigned char c : name) {
+    if (!std::isalnum(c) && c != '_' && c != '-' && c != '.' && c != ':' && c != '[' && c != ']') return false;
+  }
+  return true;
+}
 
 Eigen::Isometry3d dhTransform(double d, double theta, double a, double alpha) {
   const double ct = std::cos(theta), st = std::sin(theta);

@@ -20,8 +20,14 @@ struct DhRow {
   double a = 0.0;
   double alpha = 0.0;
   double theta = 0.0;
-  std::string name;  // joint name; empty -> "joint<i>" (1-based)
+  std::string name;  // joint name (isMjcfName); empty -> "joint<i>" (1-based)
 };
+
+// A name vmsim writes into a generated MJCF (a DH joint name, `vmsim mjcf --name`): 1 to 100
+// letters, digits and _ - . : [ ] (no quotes, '<', '&' or spaces: never XML markup).
+// kMjcfNameRule says so in messages.
+bool isMjcfName(const std::string& name);
+extern const char* const kMjcfNameRule;
 
 // The 4x4 homogeneous transform of one DH row.
 Eigen::Isometry3d dhTransform(double d, double theta, double a, double alpha);

@@ -8,11 +8,30 @@
 #include "core/number_format.h"
 
 namespace vmsim {
+namespace {
+
+// `text` as the value of a double-quoted XML attribute.
+std::string xmlAttribute(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 std::string mjcfFromDh(const std::vector<DhRow>& rows, const DhMjcfOptions& o) {
   std::ostringstream x;
   const auto f = [](double v) { return formatNumber(std::abs(v) < 1e-15 ? 0.0 : v); };
-  x << "<mujoco model=\"" << o.model_name << "\">\n"
+  x << "<mujoco model=\"" << xmlAttribute(o.model_name) << "\">\n"
     << "  <compiler angle=\"radian\"/>\n"
     << "  <default><geom contype=\"0\" conaffinity=\"0\"/></default>\n"
     << "  <option timestep=\"0.002\" integrator=\"Euler\"/>\n"
@@ -39,7 +58,7 @@ std::string mjcfFromDh(const std::vector<DhRow>& rows, const DhMjcfOptions& o) {
     const std::string name = r.name.empty() ? "joint" + std::to_string(i + 1) : r.name;
     // Joint i+1 acts along z of frame i (this body's frame). Offsets of the DH row are in
     // the fixed part of the transform to the next body (q = 0).
-    x << in << "<joint name=\"" << name << "\" type=\"" << (r.type == JointType::Revolute ? "hinge" : "slide")
+    x << in << "<joint name=\"" << xmlAttribute(name) << "\" type=\"" << (r.type == JointType::Revolute ? "hinge" : "slide")
       << "\" axis=\"0 0 1\" armature=\"0.01\" damping=\"0.1\"/>\n";
     const Eigen::Isometry3d A = dhTransform(r.d, r.theta, r.a, r.alpha);
     const Eigen::Vector3d p = A.translation();

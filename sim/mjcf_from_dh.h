@@ -3,6 +3,7 @@
 // Trans_z(d) Rot_z(theta) Trans_x(a) Rot_x(alpha) (q = 0). The end-effector site "ee" sits
 // at frame n. The scene has a floor (just below frame 0), a pedestal, a light, a camera and a
 // mocap body "target". Geoms do not collide (a kinematic study, not a contact one).
+// Names (the model's, the joints') are XML-escaped, so whatever they hold stays a name.
 #pragma once
 
 #include <string>

@@ -188,6 +188,24 @@ TEST(Cli, MjcfCommandWritesAModelMujocoLoads) {
   EXPECT_EQ(generated, shipped) << "mjcf/arm6.xml is out of date: regenerate it with vmsim mjcf";
 }
 
+// The audit's injection through `vmsim mjcf`: a joint name or --name holding quotes used to
+// add attributes to the model (exit 0); now both are bad input, and nothing is written.
+TEST(Cli, MjcfRefusesNamesThatAreNotMjcfNames) {
+  const std::string dir = tempDir("mjcf_names");
+  const std::string table = dir + "/evil.yaml";
+  std::ofstream(table) << "joints:\n  - {a: 0.5, name: 'j1\" range=\"0 0.001\" limited=\"true'}\n";
+  const auto r = runVmsim("mjcf " + table + " -o " + dir + "/evil.xml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("evil.yaml:2: DH row 1: joint name 'j1\" range=\"0 0.001\" limited=\"true' is not valid; a name is"),
+            std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/evil.xml"));
+  const auto n = runVmsim("mjcf " + repoPath("mjcf/planar2_dh.yaml") + " --name 'arm\" x=\"1' -o " + dir + "/n.xml");
+  EXPECT_EQ(n.exit_code, 2) << n.output;
+  EXPECT_NE(n.output.find("--name 'arm\" x=\"1': not a valid model name; a name is 1 to 100 letters, digits"),
+            std::string::npos) << n.output;
+  EXPECT_FALSE(fs::exists(dir + "/n.xml"));
+}
+
 TEST(Cli, SchemaPrintsTheConfigReference) {
   const auto r = runVmsim("schema");
   EXPECT_EQ(r.exit_code, 0);

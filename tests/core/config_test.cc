@@ -92,6 +92,28 @@ TEST(Config, InlineDhTableIsParsedWithErrorsPerRow) {
   }
 }
 
+// A DH joint name goes into the generated MJCF: one that could carry XML markup is refused
+// at its line, saying what a name may hold.
+TEST(Config, DhJointNameMustBeAnMjcfName) {
+  try {
+    loadConfigString("model:\n  dh:\n    - {a: 1}\n    - {a: 1, name: 'j1\" range=\"0 0.001\" limited=\"true'}\n", "t.yaml", "/tmp");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.yaml:4: DH row 2: joint name 'j1\" range="), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("is not valid; a name is 1 to 100 letters, digits and _ - . : [ ]"), std::string::npos)
+        << e.what();
+  }
+  for (const char* bad : {"a b", "x<y", "a&b", "[]{}", "''"}) {
+    EXPECT_THROW(loadConfigString("model:\n  dh:\n    - {a: 1, name: \"" + std::string(bad) + "\"}\n", "t.yaml", "/tmp"),
+                 ConfigError) << bad;
+  }
+  EXPECT_EQ(loadConfigString("model:\n  dh:\n    - {a: 1, name: shoulder_pan.1}\n", "t.yaml", "/tmp").model.dh[0].name,
+            "shoulder_pan.1");
+  EXPECT_TRUE(isMjcfName("wrist:2[a]"));
+  EXPECT_FALSE(isMjcfName(""));
+  EXPECT_FALSE(isMjcfName(std::string(101, 'a')));
+}
+
 TEST(Config, YamlSyntaxErrorNamesLine) {
   try {
     loadConfigString("model: [\n", "bad.yaml", "/tmp");
