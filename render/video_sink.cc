@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -9,6 +10,48 @@
 #include "render/output_file.h"
 
 namespace vmsim::render {
+
+std::string mp4FileProblem(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return "cannot be opened";
+  const auto file_size = static_cast<std::uint64_t>(in.tellg());
+  if (file_size == 0) return "is empty";
+  bool ftyp = false, moov = false, mdat = false;
+  std::uint64_t pos = 0;
+  while (pos < file_size) {
+    unsigned char h[16];
+    const std::uint64_t left = file_size - pos;
+    if (left < 8) return "ends inside a box header at byte " + std::to_string(pos);
+    in.seekg(static_cast<std::streamoff>(pos));
+    in.read(reinterpret_cast<char*>(h), 8);
+    if (!in) return "cannot be read at byte " + std::to_string(pos);
+    std::uint64_t size = (std::uint64_t{h[0]} << 24) | (std::uint64_t{h[1]} << 16) | (std::uint64_t{h[2]} << 8) | h[3];
+    const std::string type(reinterpret_cast<const char*>(h + 4), 4);
+    std::uint64_t header = 8;
+    if (size == 1) {
+      if (left < 16) return "ends inside the header of box '" + type + "'";
+      in.read(reinterpret_cast<char*>(h + 8), 8);
+      if (!in) return "cannot be read at byte " + std::to_string(pos + 8);
+      size = 0;
+      for (int i = 8; i < 16; ++i) size = (size << 8) | h[i];
+      header = 16;
+    } else if (size == 0) {
+      size = left;
+    }
+    if (size < header || size > left) {
+      return "is cut short: box '" + type + "' at byte " + std::to_string(pos) + " claims " + std::to_string(size) +
+             " bytes, " + std::to_string(left) + " are left";
+    }
+    ftyp = ftyp || type == "ftyp";
+    moov = moov || type == "moov";
+    mdat = mdat || type == "mdat";
+    pos += size;
+  }
+  if (!ftyp || !moov || !mdat) {
+    return std::string("lacks the ") + (!moov ? "moov (index)" : !mdat ? "mdat (media data)" : "ftyp (file type)") + " box";
+  }
+  return "";
+}
 
 VideoSink::VideoSink(const std::string& path, int width, int height,
                      const VideoOptions& options)
@@ -79,10 +122,16 @@ void VideoSink::close() {
   queue_->closeInput();
   if (writer_.joinable()) writer_.join();
   const int status = ffmpeg_->wait();
-  if (status != 0 || pipe_broken_.load()) {
+  // -loglevel error: whatever ffmpeg printed is an error, even when it exits 0.
+  if (status != 0 || pipe_broken_.load() || !ffmpeg_->stderrText().empty()) {
     std::remove(tmp_path_.c_str());
     throw std::runtime_error("ffmpeg failed writing video '" + path_ + "' (exit status " +
                              std::to_string(status) + "): " + ffmpeg_->stderrText());
+  }
+  const std::string problem = mp4FileProblem(tmp_path_);
+  if (!problem.empty()) {
+    std::remove(tmp_path_.c_str());
+    throw std::runtime_error("video '" + path_ + "' was not written whole (disk full?): the file ffmpeg wrote " + problem);
   }
   publishFile(tmp_path_, path_);
 }

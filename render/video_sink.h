@@ -20,10 +20,17 @@ struct VideoOptions {
   int queue_frames = 2;               // frames in flight between render and encode
 };
 
+// Why the MP4 file at `path` is not whole, or "" when it is: its top-level boxes (ISO BMFF:
+// 32-bit big-endian size, 4-character type; size 1 = a 64-bit size follows, 0 = to the end)
+// must tile the file exactly and include ftyp, moov (the index a player needs) and mdat.
+std::string mp4FileProblem(const std::string& path);
+
 // Pipes raw RGB frames into `ffmpeg -f rawvideo ... -c:v libx264 -pix_fmt yuv420p`.
 // Frames go through a bounded FrameQueue to a writer thread, so encoding overlaps rendering.
 // Output is written to a temporary file beside `path` and renamed onto `path` in close()
-// only when ffmpeg exits 0. Width and height must be even (yuv420p).
+// only when ffmpeg exits 0, printed no error and the file is whole (mp4FileProblem): ffmpeg
+// can exit 0 after a failed write (a full disk) with a file that has no moov box.
+// Width and height must be even (yuv420p).
 class VideoSink : public FrameSink {
  public:
   // Throws std::runtime_error (naming `path`) on odd/non-positive size, missing directory

@@ -3,6 +3,7 @@
 // log is byte-identical to `vmsim run`; PNG frames; the target drawn at its projection; the
 // plots decode; bad arguments exit 2; a missing ffmpeg is a clear error with no video.
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -267,6 +268,29 @@ TEST(RenderCli, WithoutFfmpegOnPathItIsAClearErrorAndNoVideo) {
   EXPECT_FALSE(fs::exists(d + "/video.mp4"));
   EXPECT_FALSE(fs::exists(d + "/log.csv"));
   for (const auto& e : fs::directory_iterator(d)) ADD_FAILURE() << "left behind: " << e.path();
+}
+
+// The audit's full disk: on a 40 KB tmpfs the video does not fit, yet ffmpeg exited 0 and
+// vmsim reported success with a video.mp4 that has no moov box (unplayable). Now the render
+// fails (exit 1) naming the video, and no video.mp4 and no temporary file are left.
+TEST(RenderCli, AVideoThatDoesNotFitTheDiskIsAFailureAndLeavesNoVideo) {
+  const std::string mnt = tempDir("tiny_tmpfs");
+  if (std::system(("mount -t tmpfs -o size=40k tmpfs '" + mnt + "' 2>/dev/null").c_str()) != 0) {
+    GTEST_SKIP() << "cannot mount a 40 KB tmpfs here (needs root / CAP_SYS_ADMIN)";
+  }
+  const std::string d = mnt + "/r";
+  const std::string out = capture(std::string(VMSIM_BINARY) + " render " + repoPath("configs/planar2_tracking.yaml") +
+                                  " --set sim.duration=8 --set output.log_every=1000 --size 320x240 -q --out " + d +
+                                  " 2>&1; echo \"rc=$?\"");
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(d)) left.push_back(e.path().filename().string());
+  std::system(("umount '" + mnt + "'").c_str());
+  EXPECT_NE(out.find("rc=1"), std::string::npos) << out;
+  EXPECT_NE(out.find("video.mp4"), std::string::npos) << out;
+  for (const std::string& f : left) {
+    EXPECT_NE(f, "video.mp4") << out;
+    EXPECT_EQ(f.find(".part"), std::string::npos) << "temporary file left: " << f;
+  }
 }
 
 }  // namespace

@@ -112,6 +112,34 @@ TEST_F(VideoSinkTest, RendersMovingArmToBrowserPlayableH264WithExactFrameCount) 
   EXPECT_LT(bottom[2], 2 * bottom[0]);
 }
 
+// The whole-file check that close() applies: a whole video passes; the same bytes cut short
+// (what a full disk leaves) or without their moov box do not.
+TEST_F(VideoSinkTest, Mp4FileProblemAcceptsAWholeVideoAndRejectsCutOnes) {
+  const std::string path = dir_ + "/whole.mp4";
+  std::vector<std::uint8_t> grey(kW * kH * 3, 128);
+  {
+    VideoSink sink(path, kW, kH);
+    for (int k = 0; k < 10; ++k) sink.write(grey.data());
+    sink.close();
+  }
+  EXPECT_EQ(mp4FileProblem(path), "");
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_GT(bytes.size(), 1000u);
+  const std::size_t moov = bytes.find("moov");
+  ASSERT_NE(moov, std::string::npos);
+  for (std::size_t keep : {bytes.size() - 1, bytes.size() / 2, std::size_t{5}}) {
+    std::ofstream(dir_ + "/cut.mp4", std::ios::binary) << bytes.substr(0, keep);
+    EXPECT_NE(mp4FileProblem(dir_ + "/cut.mp4"), "") << keep;
+  }
+  std::string renamed = bytes;
+  renamed.replace(moov, 4, "free");  // the index box gone
+  std::ofstream(dir_ + "/nomoov.mp4", std::ios::binary) << renamed;
+  EXPECT_EQ(mp4FileProblem(dir_ + "/nomoov.mp4"), "lacks the moov (index) box");
+  std::ofstream(dir_ + "/empty.mp4", std::ios::binary).flush();
+  EXPECT_EQ(mp4FileProblem(dir_ + "/empty.mp4"), "is empty");
+}
+
 TEST_F(VideoSinkTest, MissingFfmpegIsAClearErrorAndLeavesNoFile) {
   const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
   setenv("PATH", "", 1);
