@@ -5,6 +5,7 @@
 
 #include "app/commands.h"
 #include "core/config.h"
+#include "core/text_file.h"
 #include "sim/atomic_file.h"
 #include "sim/mjcf_from_dh.h"
 #include "sim/mujoco_model.h"
@@ -24,7 +25,7 @@ CommandRunner addMjcfCommand(CLI::App& app) {
     return guarded("mjcf", [a] {
       YAML::Node file;
       try {
-        file = YAML::LoadFile(a->table);
+        file = YAML::Load(readInputFile(a->table, "DH table"));
       } catch (const YAML::Exception& e) {
         throw ConfigError(a->table + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
       }

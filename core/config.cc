@@ -73,6 +73,14 @@ double dhNumber(const YAML::Node& row, const char* key, const std::string& where
   }
 }
 
+// A model file (MJCF, DH table) must be a regular input file: a device or a directory would
+// hang or fail inside MuJoCo / yaml-cpp. `where` ends in "file '".
+void checkModelFile(const std::string& where, const std::string& path) {
+  const std::string why = inputFileProblem(path);
+  if (why == "does not exist") throw ConfigError(where + path + "' does not exist");
+  if (!why.empty()) throw ConfigError(where + path + "' " + why + "; " + kInputFileRule);
+}
+
 Config build(YAML::Node root, const ValueOrigins& origins, const std::string& base_dir) {
   validateConfigTree(root, origins);
   Config c;
@@ -88,20 +96,17 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   }
   if (has_mjcf) {
     c.model.mjcf_path = resolvePath(base_dir, text(root, "model.mjcf"));
-    if (!fs::exists(c.model.mjcf_path)) {
-      throw ConfigError(origins.describe("model.mjcf", root["model"]["mjcf"]) + ": file '" +
-                        c.model.mjcf_path + "' does not exist");
-    }
+    checkModelFile(origins.describe("model.mjcf", root["model"]["mjcf"]) + ": file '", c.model.mjcf_path);
   } else {
     YAML::Node dh = root["model"]["dh"];
     if (dh.IsScalar()) {
       const std::string path = resolvePath(base_dir, dh.Scalar());
-      if (!fs::exists(path)) {
-        throw ConfigError(origins.describe("model.dh", dh) + ": DH table file '" + path + "' does not exist");
-      }
+      checkModelFile(origins.describe("model.dh", dh) + ": DH table file '", path);
+      std::string table;
+      if (!readTextFile(path, &table)) throw ConfigError(path + ": cannot read the DH table file");
       YAML::Node file;
       try {
-        file = YAML::LoadFile(path);
+        file = YAML::Load(table);
       } catch (const YAML::Exception& ex) {
         throw ConfigError(path + ":" + std::to_string(ex.mark.line + 1) + ": " + ex.msg);
       }
@@ -269,8 +274,7 @@ Config loadConfigString(const std::string& text_in, const std::string& source_na
 }
 
 Config loadConfigFile(const std::string& path, const std::vector<std::string>& overrides) {
-  std::string text;
-  if (!readTextFile(path, &text)) throw ConfigError(path + ": cannot open the config file");
+  const std::string text = readInputFile(path, "config file");
   const std::string dir = fs::absolute(fs::path(path)).parent_path().string();
   return loadConfigString(text, path, dir, overrides);
 }

@@ -1,5 +1,7 @@
 #include "render/csv_log.h"
 
+#include "core/text_file.h"
+
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -55,6 +57,9 @@ std::vector<std::string> CsvLog::namesWithPrefix(const std::string& prefix) cons
 }
 
 CsvLog readCsvLog(const std::string& path) {
+  // A log of a run an hour long at every tick is well under 4 GiB; a device or FIFO would hang.
+  const std::string problem = inputFileProblem(path, 4ull << 30);
+  if (!problem.empty() && problem != "does not exist") throw std::runtime_error("cannot read log '" + path + "': it " + problem);
   std::ifstream in(path);
   if (!in) {
     throw std::runtime_error("cannot open log '" + path + "': " + std::strerror(errno));

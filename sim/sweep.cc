@@ -72,8 +72,9 @@ SweepTable readProgress(const Progress& p, const SweepSpec& spec, const Shard& s
   SweepTable done;
   done.columns = sweepColumns(spec.varied_keys);
   if (!fs::exists(p.json) || !fs::exists(p.csv)) return done;
-  std::ifstream in(p.json);
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  std::string json_text;
+  readTextFile(p.json.string(), &json_text);  // unreadable: not parsed, refused below
+  const nlohmann::json j = nlohmann::json::parse(json_text, nullptr, false);
   if (j.is_discarded() || j.value("fingerprint", "") != spec.fingerprint || j.value("shard", "") != shard.text()) {
     throw ConfigError(p.json.string() + ": the progress in this directory is of another sweep or shard (fingerprint " +
                       (j.is_discarded() ? std::string("?") : j.value("fingerprint", "?")) + ", shard " +
@@ -82,7 +83,7 @@ SweepTable readProgress(const Progress& p, const SweepSpec& spec, const Shard& s
                       "run without --resume to start over");
   }
   std::string text;
-  if (!readTextFile(p.csv.string(), &text)) return done;
+  if (!readTextFile(p.csv.string(), &text, kMaxSweepTableBytes)) return done;
   SweepTable t;
   for (;;) {  // while it does not parse, drop the last line: a row cut short by the kill
     try {

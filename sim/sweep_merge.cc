@@ -1,5 +1,7 @@
 #include "sim/sweep_merge.h"
 
+#include "core/text_file.h"
+
 #include <filesystem>
 
 #include "core/config_schema.h"
@@ -13,9 +15,12 @@ SweepMerge mergeSweepDirs(const std::vector<std::string>& dirs) {
   std::vector<SweepInfo> infos;
   for (const std::string& d : dirs) {
     for (const char* f : {"sweep.json", "results.csv"}) {
-      if (!fs::exists(fs::path(d) / f)) {
+      const std::string path = (fs::path(d) / f).string();
+      const std::string why = inputFileProblem(path, kMaxSweepTableBytes);
+      if (why == "does not exist") {
         throw ConfigError(d + ": no " + f + " (is this the --out directory of a `vmsim sweep --shard I/N` run?)");
       }
+      if (!why.empty()) throw ConfigError(path + ": cannot read it: it " + why);
     }
     infos.push_back(readSweepInfo((fs::path(d) / "sweep.json").string()));
     tables.push_back(readSweepCsv((fs::path(d) / "results.csv").string()));

@@ -210,7 +210,10 @@ SweepTable parseSweepCsv(const std::string& text, const std::string& path) {
 
 SweepTable readSweepCsv(const std::string& path) {
   std::string text;
-  if (!readTextFile(path, &text)) throw std::runtime_error(path + ": cannot open");
+  if (!readTextFile(path, &text, kMaxSweepTableBytes)) {
+    const std::string why = inputFileProblem(path, kMaxSweepTableBytes);
+    throw std::runtime_error(path + ": cannot read: " + (why.empty() ? "cannot be opened" : why));
+  }
   return parseSweepCsv(text, path);
 }
 
@@ -326,10 +329,14 @@ std::string sweepInfoJson(const SweepInfo& i) {
 }
 
 SweepInfo readSweepInfo(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open (is this a `vmsim sweep` output directory?)");
+  std::string text;
+  if (!readTextFile(path, &text)) {
+    const std::string why = inputFileProblem(path);
+    throw std::runtime_error(path + ": cannot read: " + (why.empty() ? "cannot be opened" : why) +
+                             " (is this a `vmsim sweep` output directory?)");
+  }
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j = nlohmann::json::parse(text);
     if (j.value("format", "") != "vmsim-sweep-1") throw std::runtime_error("not a vmsim sweep description (format)");
     SweepInfo i;
     i.name = j.at("name").get<std::string>();

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,9 @@ std::vector<std::size_t> plotRows(const SweepTable& table, const std::string& ra
 std::string reportMarkdown(const SweepTable& table, const SweepInfo& info, bool link_plot = true);
 
 std::string sweepInfoJson(const SweepInfo& info);
+// The most bytes read back from a results.csv or progress.csv (about 2 million runs).
+constexpr std::uintmax_t kMaxSweepTableBytes = 1ull << 30;
+
 SweepInfo readSweepInfo(const std::string& path);  // throws std::runtime_error naming the file
 
 // Merges shard tables of the same sweep: rows united and sorted by index. Identical

@@ -168,7 +168,11 @@ class Parser {
     fs::path bp(s.base_written);
     if (bp.is_relative()) bp = fs::path(base_dir_) / bp;
     s.base_path = bp.lexically_normal().string();
-    if (!fs::is_regular_file(s.base_path)) fail(base, "base", "config file '" + s.base_path + "' does not exist");
+    const std::string base_problem = inputFileProblem(s.base_path);
+    if (!base_problem.empty()) {
+      fail(base, "base", "config file '" + s.base_path + "' " + base_problem +
+                             (base_problem == "does not exist" ? "" : std::string("; ") + kInputFileRule));
+    }
     // name
     // The name is a directory name (out/sweeps/<name>): a plain file-name component, never a path.
     s.name = fs::path(source_).stem().string();
@@ -346,7 +350,7 @@ SweepSpec parseSweepString(const std::string& text, const std::string& source_na
 
 SweepSpec loadSweepFile(const std::string& path, const std::vector<std::string>& extra) {
   std::string text;
-  if (!readTextFile(path, &text)) throw ConfigError(path + ": cannot open the sweep file");
+  text = readInputFile(path, "sweep file");
   return parseSweepString(text, path, fs::absolute(fs::path(path)).parent_path().string(), extra);
 }
 

@@ -206,6 +206,40 @@ TEST(Cli, MjcfRefusesNamesThatAreNotMjcfNames) {
   EXPECT_FALSE(fs::exists(dir + "/n.xml"));
 }
 
+// Endless or special inputs: /dev/zero as a config, sweep file, DH table or model used to hang
+// (memory growing ~26 MB/s); a directory as model.dh printed "basic_filebuf::underflow".
+// Each is now exit 2 at once, naming the file and why. `timeout` only stops a regression
+// from hanging the suite (124 would be its exit code).
+TEST(Cli, DevicesDirectoriesAndFifosAreRefusedAsInputFiles) {
+  const std::string dir = tempDir("special_inputs");
+  const std::string t = "timeout 60 ";
+  for (const char* cmd : {"check", "run", "inspect", "render"}) {
+    SCOPED_TRACE(cmd);
+    const auto c = testing::runShell(t + VMSIM_BINARY + " " + cmd + " /dev/zero");
+    EXPECT_EQ(c.exit_code, 2) << c.output;
+    EXPECT_NE(c.output.find("/dev/zero: cannot read the config file: it is not a regular file (a character device); "
+                            "vmsim reads only regular files of at most 64 MiB"),
+              std::string::npos) << c.output;
+  }
+  const auto s = testing::runShell(t + VMSIM_BINARY + " sweep /dev/zero --out " + dir + "/s");
+  EXPECT_EQ(s.exit_code, 2) << s.output;
+  EXPECT_NE(s.output.find("/dev/zero: cannot read the sweep file: it is not a regular file"), std::string::npos) << s.output;
+  const auto m = testing::runShell(t + VMSIM_BINARY + " mjcf /dev/zero");
+  EXPECT_EQ(m.exit_code, 2) << m.output;
+  EXPECT_NE(m.output.find("/dev/zero: cannot read the DH table: it is not a regular file"), std::string::npos) << m.output;
+  for (const std::string& model : {std::string("dh: /dev/zero"), "dh: " + dir, std::string("mjcf: /dev/zero"), "mjcf: " + dir}) {
+    SCOPED_TRACE(model);
+    std::ofstream(dir + "/c.yaml") << "model:\n  " << model << "\n";
+    const auto r = testing::runShell(t + VMSIM_BINARY + " check " + dir + "/c.yaml");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("c.yaml:2:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(model.find("/dev/zero") != std::string::npos ? "is not a regular file (a character device)"
+                                                                         : "is a directory"),
+              std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("underflow"), std::string::npos) << r.output;
+  }
+}
+
 TEST(Cli, SchemaPrintsTheConfigReference) {
   const auto r = runVmsim("schema");
   EXPECT_EQ(r.exit_code, 0);
