@@ -1,6 +1,7 @@
 #include "core/config.h"
 #include "core/text_file.h"
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -128,6 +129,13 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   c.sim.timestep = num(root, "sim.timestep");
   c.sim.control_every = valueOf(root, "sim.control_every").as<int>();
   c.sim.divergence_error = num(root, "sim.divergence_error");
+  try {
+    (void)controlTicks(c.sim);
+  } catch (const ConfigError& e) {
+    const YAML::Node sim = root["sim"];
+    throw ConfigError((sim && sim["timestep"] ? origins.describe("sim.timestep", sim["timestep"]) : origins.file) + ": " +
+                      e.what());
+  }
   c.low_level.kv = num(root, "low_level.kv");
   c.low_level.ki = num(root, "low_level.ki");
   c.low_level.gravity_compensation = flag(root, "low_level.gravity_compensation");
@@ -254,6 +262,21 @@ std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where)
     out.push_back(row);
   }
   return out;
+}
+
+long controlTicks(const SimConfig& sim) {
+  const double dt_control = sim.timestep * sim.control_every;
+  const double ticks = std::round(sim.duration / dt_control);
+  const double steps = ticks * sim.control_every;
+  if (!(dt_control > 0) || !std::isfinite(ticks) || !(steps <= kMaxPhysicsSteps)) {
+    std::ostringstream s;
+    s.precision(6);
+    s << "keys 'sim.duration', 'sim.timestep', 'sim.control_every': " << sim.duration << " s at a timestep of "
+      << sim.timestep << " s x " << sim.control_every << " is " << steps << " physics steps; a run counts at most 2^53 = "
+      << static_cast<long long>(kMaxPhysicsSteps) << " (raise sim.timestep or shorten sim.duration)";
+    throw ConfigError(s.str());
+  }
+  return static_cast<long>(ticks);
 }
 
 Config loadConfigString(const std::string& text_in, const std::string& source_name,

@@ -36,6 +36,15 @@ struct SimConfig {
   double divergence_error = 10; // [m]
 };
 
+// The most physics steps one run may count: beyond 2^53 a double no longer counts steps
+// exactly (t = k dt), and lround(duration / dt) overflowed to 0 ticks (a run of nothing).
+constexpr double kMaxPhysicsSteps = 9007199254740992.0;  // 2^53
+
+// The number of control ticks after t = 0: round(duration / (timestep * control_every)).
+// Throws ConfigError naming the three keys when that or the physics steps exceed
+// kMaxPhysicsSteps (or are not finite).
+long controlTicks(const SimConfig& sim);
+
 struct LowLevelConfig {
   double kv = 80.0;   // [1/s]
   double ki = 400.0;  // [1/s^2]

@@ -58,7 +58,7 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   JointVelocityController low_level(config.low_level, plant);
 
   const double dt_control = config.sim.timestep * config.sim.control_every;
-  const long ticks = std::lround(config.sim.duration / dt_control);
+  const long ticks = controlTicks(config.sim);  // throws ConfigError where the count would overflow
 
   std::unique_ptr<CsvLogWriter> log;
   std::vector<double> row;

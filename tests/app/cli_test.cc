@@ -240,6 +240,18 @@ TEST(Cli, DevicesDirectoriesAndFifosAreRefusedAsInputFiles) {
   }
 }
 
+// The audit's sim.timestep: 1e-300: the run did nothing (0 ticks, a header-only log) and
+// said ok with exit 0. Now it is bad input, and nothing is written.
+TEST(Cli, ATimestepWhoseTickCountOverflowsIsBadInput) {
+  const std::string out = tempDir("tiny_timestep");
+  const auto r = runVmsim("run " + repoPath("configs/planar2_tracking.yaml") + " --set sim.timestep=1e-300 --out " + out + "/o");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--set sim.timestep=1e-300: key 'sim.timestep': keys 'sim.duration', 'sim.timestep', "
+                          "'sim.control_every'"),
+            std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out + "/o/log.csv"));
+}
+
 TEST(Cli, SchemaPrintsTheConfigReference) {
   const auto r = runVmsim("schema");
   EXPECT_EQ(r.exit_code, 0);

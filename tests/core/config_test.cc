@@ -2,6 +2,8 @@
 // key, the value and what is allowed.
 #include "core/config.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace vmsim {
@@ -112,6 +114,29 @@ TEST(Config, DhJointNameMustBeAnMjcfName) {
   EXPECT_TRUE(isMjcfName("wrist:2[a]"));
   EXPECT_FALSE(isMjcfName(""));
   EXPECT_FALSE(isMjcfName(std::string(101, 'a')));
+}
+
+// sim.timestep: 1e-300 made lround(duration / dt) overflow to 0 ticks: a run of nothing that
+// said ok. A tick count that does not fit the step counter is now bad input naming the keys.
+TEST(Config, ATickCountThatOverflowsIsRefusedNamingTheKeys) {
+  const std::string e = errorOf("sim:\n  timestep: 1.0e-300\n");
+  EXPECT_NE(e.find("test.yaml:4:13: key 'sim.timestep': keys 'sim.duration', 'sim.timestep', 'sim.control_every': 10 s at a "
+                   "timestep of 1e-300 s x 5 is 1e+301 physics steps; a run counts at most 2^53"),
+            std::string::npos) << e;
+  EXPECT_NE(errorOf("", {"sim.timestep=1e-300"}).find("--set sim.timestep=1e-300"), std::string::npos);
+  // At the limit and below it counts exactly: duration / (timestep x control_every), rounded.
+  SimConfig sim;
+  EXPECT_EQ(controlTicks(sim), 1000);  // 10 s / (0.002 s x 5)
+  sim.duration = 0.0105;
+  sim.timestep = 0.001;
+  sim.control_every = 2;
+  EXPECT_EQ(controlTicks(sim), 5);  // 5.25 ticks -> 5
+  sim.duration = 3600;
+  sim.timestep = 3600 / kMaxPhysicsSteps;
+  sim.control_every = 1;
+  EXPECT_LE(std::abs(static_cast<double>(controlTicks(sim)) - kMaxPhysicsSteps), 2.0);
+  sim.timestep /= 4;
+  EXPECT_THROW(controlTicks(sim), ConfigError);
 }
 
 TEST(Config, YamlSyntaxErrorNamesLine) {
