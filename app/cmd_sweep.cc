@@ -125,6 +125,10 @@ CommandRunner addSweepCommand(CLI::App& app) {
                   << (plot && plot_note.empty() && code == kExitOk ? ", error_norm.png" : "")
                   << (a->keep_logs ? ", runs/<index>/" : "") << "\n";
       }
+      if (!out.cancelled && by_status.count("failed") > 0) {
+        std::cerr << "vmsim sweep: " << by_status["failed"] << " runs failed; once their cause is fixed (a full disk?), "
+                  << "rerun with --resume to run only them again\n";
+      }
       if (out.cancelled) {
         std::cerr << "vmsim sweep: cancelled: " << out.info.runs_recorded << " of " << out.info.runs_selected
                   << " runs recorded in " << s.out_dir << "/results.csv; rerun with --resume to run the rest\n";

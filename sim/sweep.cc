@@ -65,8 +65,10 @@ std::string progressJson(const SweepSpec& spec, const Shard& shard) {
   return j.dump(2) + "\n";
 }
 
-// The runs an interrupted sweep into `dir` finished (status ok, diverged or failed), or an
-// empty table. A final row cut short by a kill is dropped. Throws ConfigError when the progress
+// The runs an interrupted sweep into `dir` finished (status ok or diverged: a rerun ends the
+// same way), or an empty table. A failed run (an exception: most often an output that could
+// not be written, a full disk) and a cancelled one are run again. A final row cut short by a
+// kill is dropped. Throws ConfigError when the progress
 // is of another sweep or shard.
 SweepTable readProgress(const Progress& p, const SweepSpec& spec, const Shard& shard) {
   SweepTable done;
@@ -97,7 +99,8 @@ SweepTable readProgress(const Progress& p, const SweepSpec& spec, const Shard& s
   }
   if (t.columns != done.columns) return done;
   for (size_t r = 0; r < t.rows.size(); ++r) {
-    if (t.text(r, "status") != "cancelled" && t.rowIndex(r) < spec.runs.size()) done.rows.push_back(t.rows[r]);
+    const std::string status = t.text(r, "status");
+    if ((status == "ok" || status == "diverged") && t.rowIndex(r) < spec.runs.size()) done.rows.push_back(t.rows[r]);
   }
   return done;
 }
@@ -224,7 +227,9 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
     }
     writeFileAtomically((fs::path(settings.out_dir) / "timing.csv").string(), timing);
     journal.close();
-    if (info.complete) {  // nothing left to resume
+    bool any_failed = false;
+    for (std::size_t r = 0; r < out.table.rows.size(); ++r) any_failed = any_failed || out.table.text(r, "status") == "failed";
+    if (info.complete && !any_failed) {  // nothing left to resume (failed runs: --resume reruns them)
       std::error_code ec;
       fs::remove(progress.csv, ec);
       fs::remove(progress.json, ec);

@@ -6,8 +6,9 @@
 //   <out>/progress.csv, progress.json          while it runs: every finished run's results.csv row,
 //                                              appended as it finishes, and which sweep and shard
 //                                              they are of; removed once the sweep is complete.
-//                                              A sweep killed or interrupted leaves them, and
-//                                              `resume` runs only the runs not in them.
+//                                              A sweep killed or interrupted, or with failed
+//                                              runs, leaves them, and `resume` runs only the
+//                                              runs not ok or diverged in them.
 #pragma once
 
 #include <atomic>

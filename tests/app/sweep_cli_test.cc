@@ -239,6 +239,38 @@ TEST(SweepCli, ASweepNameOrOutDirectoryNeverDeletesFilesVmsimDidNotWrite) {
   EXPECT_FALSE(fs::exists(dir / "victim/results.csv"));
 }
 
+// A full disk, as a file-size limit (RLIMIT_FSIZE; SIGXFSZ ignored, so writes fail with EFBIG):
+// the runs whose logs do not fit fail; the sweep keeps its progress, and --resume once there is
+// room runs only those again, ending with every run ok.
+TEST(SweepCli, RunsThatFailedOnAFullDiskRerunOnResume) {
+  if (render::findExecutable("prlimit").empty()) GTEST_SKIP() << "prlimit (util-linux) is not installed";
+  TempDir dir;
+  const std::string sweep = writeSweep(dir, "grid.yaml",
+                                       "set: {sim.duration: 2, output.log_every: 1}\n"
+                                       "runs:\n"
+                                       "  - {label: short log, set: {sim.duration: 0.05}}\n"
+                                       "  - {label: long log, set: {controller.gain: 2}}\n"
+                                       "  - {label: long log too, set: {controller.gain: 3}}\n");
+  const std::string out = dir / "out";
+  const std::string args = " sweep " + sweep + " -q --jobs 1 --keep-logs --no-plot --out " + out;
+  const Ran full = shell("sh -c 'trap \"\" XFSZ; exec prlimit --fsize=16000 " + std::string(VMSIM_BINARY) + args + "'");
+  EXPECT_NE(full.output.find("2 runs failed"), std::string::npos) << full.output;
+  SweepTable t = readSweepCsv(out + "/results.csv");
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_EQ(t.text(0, "status"), "ok");
+  EXPECT_EQ(t.text(1, "status"), "failed");
+  EXPECT_NE(t.text(1, "reason").find("log.csv"), std::string::npos) << t.text(1, "reason");
+  EXPECT_TRUE(fs::exists(out + "/progress.csv"));  // kept: there is something to resume
+
+  const Ran resumed = vmsim(args.substr(1) + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  t = readSweepCsv(out + "/results.csv");
+  ASSERT_EQ(t.rows.size(), 3u);
+  for (size_t r = 0; r < 3; ++r) EXPECT_EQ(t.text(r, "status"), "ok") << r;
+  EXPECT_GT(readText(out + "/runs/0002/log.csv").size(), 16000u);
+  EXPECT_FALSE(fs::exists(out + "/progress.csv"));
+}
+
 // A second sweep into the same directory leaves nothing of the first that could pass for its
 // own: with --no-plot there is no old error_norm.png or runs/, and report.md does not link one.
 TEST(SweepCli, ASweepIntoAnEarlierSweepsDirectoryLeavesNoStaleOutputs) {

@@ -1,5 +1,6 @@
 #include "sim/sweep_runner.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -187,6 +188,36 @@ TEST(SweepRunner, ResumeRunsOnlyTheUnfinishedRunsAndEqualsTheFullSweep) {
     EXPECT_NE(std::string(e.what()).find("progress.json: the progress in this directory is of another sweep"),
               std::string::npos) << e.what();
   }
+}
+
+// A run that failed (an exception: a full disk, an unwritable log) is not done: --resume runs
+// it again. It used to be journaled as finished, so the resumed sweep kept its failed row.
+TEST(SweepRunner, ResumeRerunsTheRunsThatFailed) {
+  TempDir dir;
+  const SweepSpec spec = loadSweepFile(writeSweep(dir, "grid.yaml", kSmallGrid));
+  runFullSweep(spec, dir / "full");
+  const SweepTable t = readSweepCsv(dir / "full/results.csv");
+  std::filesystem::create_directories(dir / "full_disk");
+  testing::writeText(dir / "full_disk/" + kSweepDirMarker, "");
+  SweepTable journal;
+  journal.columns = t.columns;
+  journal.rows = {t.rows[0], t.rows[3]};
+  const std::size_t status = static_cast<std::size_t>(
+      std::find(t.columns.begin(), t.columns.end(), "status") - t.columns.begin());
+  journal.rows[1][status] = "failed";  // run 3 could not write its log
+  testing::writeText(dir / "full_disk/progress.csv", sweepCsv(journal));
+  testing::writeText(dir / "full_disk/progress.json", "{\"format\": \"vmsim-sweep-progress-1\", \"fingerprint\": \"" +
+                                                         spec.fingerprint + "\", \"shard\": \"0/1\", \"total_runs\": 8}\n");
+  SweepSettings resume;
+  resume.out_dir = dir / "full_disk";
+  resume.jobs = 2;
+  resume.resume = true;
+  std::set<size_t> ran;
+  resume.on_run_done = [&](const SweepRunRecord& r, std::size_t, std::size_t) { ran.insert(r.index); };
+  const SweepOutcome out = runSweep(spec, resume);
+  EXPECT_EQ(out.resumed, 1u);
+  EXPECT_EQ(ran, (std::set<size_t>{1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(readText(dir / "full_disk/results.csv"), readText(dir / "full/results.csv"));
 }
 
 // vmsim removes and overwrites files only in sweep output directories it made (marked with
