@@ -1,11 +1,15 @@
 #include "sim/sweep.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 #include <nlohmann/json.hpp>
+#include <signal.h>
+#include <unistd.h>
 
 #include "core/config_schema.h"
 #include "core/number_format.h"
@@ -49,6 +53,41 @@ void writeSweepOutputs(const std::string& dir, const SweepTable& table, const Sw
 }
 
 namespace {
+
+// True for a temporary file of vmsim's own in a sweep directory: "<output>.tmp.<pid>"
+// (sim/atomic_file.h) or ".error_norm.png.part-<pid>-<n>.png" (render/output_file.h), whose
+// process is gone (killed, it could not remove it).
+bool isStaleTempFile(const std::string& name) {
+  static const std::regex atomic(
+      R"(^(log\.csv|summary\.json|results\.csv|report\.md|sweep\.json|timing\.csv|progress\.csv|progress\.json|)"
+      R"(\.vmsim-sweep)\.tmp\.([0-9]{1,9})$)");
+  static const std::regex part(R"(^\.error_norm\.png\.part-([0-9]{1,9})-[0-9]+\.png$)");
+  std::smatch m;
+  std::string pid_text;
+  if (std::regex_match(name, m, atomic)) pid_text = m[2].str();
+  else if (std::regex_match(name, m, part)) pid_text = m[1].str();
+  else return false;
+  const pid_t pid = static_cast<pid_t>(std::stol(pid_text));
+  if (pid == ::getpid()) return false;
+  return ::kill(pid, 0) != 0 && errno == ESRCH;  // a live writer (another vmsim) keeps its file
+}
+
+// Removes the temporary files that killed sweeps left in `dir` and in its runs/<index>/.
+void removeStaleTempFiles(const std::string& dir) {
+  std::error_code ec;
+  auto sweepDir = [&](const fs::path& d) {
+    for (const auto& e : fs::directory_iterator(d, ec)) {
+      if (e.is_regular_file(ec) && isStaleTempFile(e.path().filename().string())) fs::remove(e.path(), ec);
+    }
+  };
+  sweepDir(dir);
+  const fs::path runs = fs::path(dir) / "runs";
+  if (!fs::is_directory(runs, ec)) return;
+  static const std::regex run_dir("^[0-9]{4,}$");
+  for (const auto& e : fs::directory_iterator(runs, ec)) {
+    if (e.is_directory(ec) && std::regex_match(e.path().filename().string(), run_dir)) sweepDir(e.path());
+  }
+}
 
 // The journal of finished runs (see sweep.h).
 struct Progress {
@@ -166,6 +205,7 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
   std::ofstream journal;
   if (!settings.out_dir.empty()) {
     claimSweepOutputDir(settings.out_dir);  // only a directory of ours has files removed below
+    removeStaleTempFiles(settings.out_dir);   // of a killed try (resume keeps runs/ otherwise)
     // An earlier sweep's outputs in the same directory must not pass for this one's (if this
     // sweep is killed before it writes, or writes no plot or logs).
     std::error_code ec;

@@ -8,6 +8,8 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "core/number_format.h"
 #include "sim/sweep.h"
@@ -218,6 +220,36 @@ TEST(SweepRunner, ResumeRerunsTheRunsThatFailed) {
   EXPECT_EQ(out.resumed, 1u);
   EXPECT_EQ(ran, (std::set<size_t>{1, 2, 3, 4, 5, 6, 7}));
   EXPECT_EQ(readText(dir / "full_disk/results.csv"), readText(dir / "full/results.csv"));
+}
+
+// A sweep killed with --keep-logs leaves the temporary files it was writing
+// (runs/NNNN/log.csv.tmp.<pid>); --resume removes those of dead processes, and only those.
+TEST(SweepRunner, ResumeRemovesTheTemporaryFilesOfAKilledSweep) {
+  TempDir dir;
+  const SweepSpec spec = loadSweepFile(writeSweep(dir, "grid.yaml", kSmallGrid));
+  const pid_t child = fork();  // a process id that is surely gone: a child that has exited
+  if (child == 0) _exit(0);
+  ASSERT_GT(child, 0);
+  waitpid(child, nullptr, 0);
+  const std::string dead = std::to_string(child);
+  const std::string out = dir / "killed";
+  for (const char* d : {"/runs/0000", "/runs/0001", "/runs/0002"}) std::filesystem::create_directories(out + d);
+  testing::writeText(out + "/" + kSweepDirMarker, "");
+  const std::vector<std::string> stale = {"/runs/0001/log.csv.tmp." + dead, "/runs/0000/summary.json.tmp." + dead,
+                                          "/progress.csv.tmp." + dead, "/.error_norm.png.part-" + dead + "-3.png"};
+  const std::vector<std::string> kept = {"/runs/0002/log.csv.tmp.1",  // pid 1 is alive: not ours to remove
+                                         "/runs/0002/notes.tmp." + dead, "/runs/0002/log.csv.tmp.x"};
+  for (const std::string& f : stale) testing::writeText(out + f, "partial");
+  for (const std::string& f : kept) testing::writeText(out + f, "keep");
+  SweepSettings resume;
+  resume.out_dir = out;
+  resume.jobs = 2;
+  resume.resume = true;
+  resume.write_logs = true;
+  runSweep(spec, resume);
+  for (const std::string& f : stale) EXPECT_FALSE(std::filesystem::exists(out + f)) << f;
+  for (const std::string& f : kept) EXPECT_TRUE(std::filesystem::exists(out + f)) << f;
+  EXPECT_TRUE(std::filesystem::exists(out + "/runs/0001/log.csv"));
 }
 
 // vmsim removes and overwrites files only in sweep output directories it made (marked with
