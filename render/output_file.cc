@@ -1,5 +1,7 @@
 #include "render/output_file.h"
 
+#include "core/abort_cleanup.h"
+
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
@@ -22,17 +24,25 @@ std::string temporaryPathFor(const std::string& final_path, const std::string& s
                              "' does not exist");
   }
   const std::string prefix = slash == std::string::npos ? "" : dir;
-  return prefix + "." + name + ".part-" + std::to_string(getpid()) + "-" +
-         std::to_string(counter++) + suffix;
+  const std::string tmp = prefix + "." + name + ".part-" + std::to_string(getpid()) + "-" +
+                          std::to_string(counter++) + suffix;
+  registerTemporaryFile(tmp);  // an abort (second Ctrl-C) removes it
+  return tmp;
+}
+
+void discardFile(const std::string& tmp_path) {
+  std::remove(tmp_path.c_str());
+  unregisterTemporaryFile(tmp_path);
 }
 
 void publishFile(const std::string& tmp_path, const std::string& final_path) {
   if (std::rename(tmp_path.c_str(), final_path.c_str()) != 0) {
     const int err = errno;
-    std::remove(tmp_path.c_str());
+    discardFile(tmp_path);
     throw std::runtime_error("cannot rename '" + tmp_path + "' to '" + final_path +
                              "': " + std::strerror(err));
   }
+  unregisterTemporaryFile(tmp_path);
 }
 
 }  // namespace vmsim::render

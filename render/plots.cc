@@ -114,7 +114,7 @@ void writeLinePlot(const LinePlot& plot, const std::string& out_png, const PlotO
   const int status = gnuplot.wait();
   struct stat st {};
   if (!sent || status != 0 || stat(tmp.c_str(), &st) != 0 || st.st_size == 0) {
-    std::remove(tmp.c_str());
+    discardFile(tmp);
     throw std::runtime_error("gnuplot failed drawing '" + out_png + "' (exit status " +
                              std::to_string(status) + "): " + gnuplot.stderrText());
   }

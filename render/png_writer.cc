@@ -28,7 +28,7 @@ void writePng(const std::string& path, const std::uint8_t* rgb, int width, int h
   if (png_image_write_to_file(&image, tmp.c_str(), 0, rgb, stride, nullptr) == 0) {
     const std::string why = image.message;
     png_image_free(&image);
-    std::remove(tmp.c_str());
+    discardFile(tmp);
     throw std::runtime_error("cannot write png '" + path + "': " + why);
   }
   publishFile(tmp, path);

@@ -1,5 +1,7 @@
 #include "render/subprocess.h"
 
+#include "core/abort_cleanup.h"
+
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
@@ -93,15 +95,33 @@ Subprocess::Subprocess(const std::vector<std::string>& argv, const std::string& 
                              std::strerror(rc));
   }
   stdin_fd_ = pipe_fds[1];
+  registerChildProcess(pid_);  // an abort (second Ctrl-C) kills it
 }
+
+namespace {
+
+// Waits for the child to exit without reaping it, forgets it for the abort cleanup (its pid
+// cannot be reused while it is a zombie, so the abort never kills another process), then
+// reaps it. The wait status, or -1.
+int reap(pid_t pid) {
+  siginfo_t info{};
+  while (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOWAIT) < 0 && errno == EINTR) {
+  }
+  unregisterChildProcess(pid);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return status;
+}
+
+}  // namespace
 
 Subprocess::~Subprocess() {
   if (stdin_fd_ >= 0) close(stdin_fd_);
   if (pid_ > 0) {
     kill(pid_, SIGKILL);
-    int status = 0;
-    while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-    }
+    reap(pid_);
   }
   if (stderr_fd_ >= 0) close(stderr_fd_);
 }
@@ -141,13 +161,7 @@ int Subprocess::wait() {
     stdin_fd_ = -1;
   }
   if (pid_ <= 0) return -1;
-  int status = 0;
-  while (waitpid(pid_, &status, 0) < 0) {
-    if (errno != EINTR) {
-      status = -1;
-      break;
-    }
-  }
+  const int status = reap(pid_);
   pid_ = -1;
   // Keep the tail of the child's stderr for error messages.
   const off_t len = lseek(stderr_fd_, 0, SEEK_END);

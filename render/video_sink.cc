@@ -124,13 +124,13 @@ void VideoSink::close() {
   const int status = ffmpeg_->wait();
   // -loglevel error: whatever ffmpeg printed is an error, even when it exits 0.
   if (status != 0 || pipe_broken_.load() || !ffmpeg_->stderrText().empty()) {
-    std::remove(tmp_path_.c_str());
+    discardFile(tmp_path_);
     throw std::runtime_error("ffmpeg failed writing video '" + path_ + "' (exit status " +
                              std::to_string(status) + "): " + ffmpeg_->stderrText());
   }
   const std::string problem = mp4FileProblem(tmp_path_);
   if (!problem.empty()) {
-    std::remove(tmp_path_.c_str());
+    discardFile(tmp_path_);
     throw std::runtime_error("video '" + path_ + "' was not written whole (disk full?): the file ffmpeg wrote " + problem);
   }
   publishFile(tmp_path_, path_);
@@ -141,7 +141,7 @@ void VideoSink::abandon() noexcept {
   if (queue_) queue_->closeInput();
   if (writer_.joinable()) writer_.join();
   ffmpeg_.reset();  // kills and reaps ffmpeg
-  std::remove(tmp_path_.c_str());
+  discardFile(tmp_path_);
 }
 
 }  // namespace vmsim::render

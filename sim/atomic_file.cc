@@ -1,5 +1,7 @@
 #include "sim/atomic_file.h"
 
+#include "core/abort_cleanup.h"
+
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -12,8 +14,12 @@ namespace vmsim {
 
 AtomicFile::AtomicFile(std::string path)
     : path_(std::move(path)), tmp_path_(path_ + ".tmp." + std::to_string(::getpid())) {
+  registerTemporaryFile(tmp_path_);  // a second Ctrl-C (abort) removes it
   out_.open(tmp_path_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error(path_ + ": cannot open for writing: " + std::strerror(errno));
+  if (!out_) {
+    unregisterTemporaryFile(tmp_path_);
+    throw std::runtime_error(path_ + ": cannot open for writing: " + std::strerror(errno));
+  }
 }
 
 AtomicFile::~AtomicFile() {
@@ -21,6 +27,7 @@ AtomicFile::~AtomicFile() {
     out_.close();
     std::remove(tmp_path_.c_str());
   }
+  unregisterTemporaryFile(tmp_path_);
 }
 
 void AtomicFile::commit() {
