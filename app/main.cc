@@ -3,11 +3,14 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/interrupt_guard.h"
 
 int main(int argc, char** argv) {
   using namespace vmsim::app;
+  installInterruptHandler();  // before anything: a signal at start-up exits 130, not by its default action
   CLI::App app{"vmsim: resolved-rate motion control of vehicle-manipulator systems, simulated in MuJoCo.\n"
-               "Exit codes: 0 success, 1 the run failed (diverged / output not written), 2 bad input."};
+               "Exit codes: 0 success, 1 the run failed (diverged / output not written), 2 bad input, 130 interrupted\n"
+               "(Ctrl-C or SIGTERM)."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "vmsim 0.1.0");
   std::vector<std::pair<CLI::App*, CommandRunner>> commands;

@@ -1,11 +1,16 @@
 // The vmsim command line as a user meets it: every shipped config runs, bad input gives
 // exit code 2 and a message that names the key, and inspect prints the DH Jacobian.
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <thread>
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
@@ -117,6 +122,75 @@ TEST(Cli, CtrlCStopsARunAndWritesWholeOutputs) {
   const long rows = static_cast<long>(std::count(text.begin(), text.end(), '\n')) - 1;  // minus the header
   EXPECT_EQ(rows, s["control_ticks"].get<long>());
   EXPECT_NEAR(static_cast<double>(rows - 1) * 0.01, t_end, 1e-9);  // ticks at k * 0.01 s, k = 0 .. rows-1
+}
+
+// SIGTERM or SIGINT at start-up used to find no handler (it was installed only when a run
+// began): the default action killed vmsim (SIGTERM: 143, not the documented 130). main now
+// installs it first. To signal during start-up on any machine, vmsim's stdout is a full pipe
+// nobody reads: it cannot get past its first output line.
+TEST(Cli, ASignalAtStartUpExits130) {
+  const std::string dir = tempDir("startup_signal");
+  for (int sig : {SIGTERM, SIGINT}) {
+    SCOPED_TRACE(sig);
+    int fds[2];
+    ASSERT_EQ(pipe2(fds, O_NONBLOCK | O_CLOEXEC), 0);
+    const std::string fill(4096, 'x');
+    while (::write(fds[1], fill.data(), fill.size()) > 0) {
+    }
+    ASSERT_EQ(fcntl(fds[1], F_SETFL, 0), 0);  // blocking again: vmsim's first write blocks
+    const pid_t pid = testing::spawnVmsim({"check", repoPath("configs/default.yaml")}, dir + "/stderr.txt", fds[1]);
+    ASSERT_GT(pid, 0);
+    // Right once it catches the signal (main's first step), else after 2 s (a vmsim that does not).
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    while (!testing::catchesSignal(pid, sig) && std::chrono::steady_clock::now() < give_up) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    kill(pid, sig);
+    const testing::Ending e = testing::waitVmsim(pid, 30);
+    close(fds[0]);
+    close(fds[1]);
+    EXPECT_EQ(e.signal, 0) << "killed by signal " << e.signal;
+    EXPECT_EQ(e.exit_code, 130);
+  }
+}
+
+// A second Ctrl-C aborts at once: exit 130, and the temporary files being written are
+// removed (it used to kill vmsim the default way, leaving log.csv.tmp.<pid>); render's ffmpeg
+// is stopped too, so its .video.mp4.part file is not written on.
+TEST(Cli, ASecondCtrlCAbortsAndLeavesNoTemporaryFile) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string started;  // the prefix of the temporary file that shows the run is under way
+  };
+  const std::string out = tempDir("second_sigint");
+  std::vector<Case> cases = {{{"run", repoPath("configs/planar2_tracking.yaml"), "--set", "sim.duration=3000", "--out", out + "/run"},
+                              "log.csv.tmp"}};
+  if (system("command -v ffmpeg > /dev/null") == 0) {
+    cases.push_back({{"render", repoPath("configs/planar2_tracking.yaml"), "--set", "sim.duration=600", "--size", "64x48",
+                      "-q", "--out", out + "/render"},
+                     ".video.mp4.part"});
+  }
+  for (const Case& c : cases) {
+    const std::string dir = c.args[c.args.size() - 1];
+    SCOPED_TRACE(dir);
+    const pid_t pid = testing::spawnVmsim(c.args, out + "/stderr.txt");
+    ASSERT_GT(pid, 0);
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!testing::hasFileStartingWith(dir, c.started) && std::chrono::steady_clock::now() < give_up) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_TRUE(testing::hasFileStartingWith(dir, c.started));
+    kill(pid, SIGINT);
+    kill(pid, SIGINT);
+    const testing::Ending e = testing::waitVmsim(pid, 60);
+    EXPECT_EQ(e.signal, 0) << "killed by signal " << e.signal;
+    EXPECT_EQ(e.exit_code, 130);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // a surviving ffmpeg would write on
+    for (const auto& f : fs::directory_iterator(dir)) {
+      const std::string name = f.path().filename().string();
+      EXPECT_TRUE(name.find(".tmp.") == std::string::npos && name.find(".part") == std::string::npos) << "left: " << name;
+    }
+  }
 }
 
 TEST(Cli, CheckValidatesWithoutWriting) {
