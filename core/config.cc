@@ -229,6 +229,11 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
 
 std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where) {
   if (!rows.IsSequence() || rows.size() == 0) throw ConfigError(where + ": a DH table must be a non-empty list of rows");
+  if (rows.size() > static_cast<size_t>(kMaxDhRows)) {
+    throw ConfigError(where + ":" + std::to_string(rows.Mark().line + 1) + ": the DH table has " + std::to_string(rows.size()) +
+                      " rows; at most " + std::to_string(kMaxDhRows) + " are allowed (the MJCF nests one body per row, and "
+                      "MuJoCo's XML parser refuses elements nested 100 deep)");
+  }
   std::vector<DhRow> out;
   for (size_t i = 0; i < rows.size(); ++i) {
     const YAML::Node& r = rows[i];
@@ -238,7 +243,7 @@ std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where)
       const std::string key = kv.first.as<std::string>();
       if (key != "type" && key != "d" && key != "a" && key != "alpha" && key != "theta" && key != "name") {
         const std::string near = nearestWord(key, {"type", "d", "a", "alpha", "theta", "name"});
-        throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": unknown key '" + key + "'" +
+        throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": unknown key '" + clipForMessage(key) + "'" +
                           (near.empty() ? "" : " (did you mean '" + near + "'?)") +
                           "; valid keys are: type, d, a, alpha, theta, name");
       }
@@ -247,7 +252,7 @@ std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where)
     const std::string type = r["type"] ? r["type"].as<std::string>() : "revolute";
     if (type == "revolute") row.type = JointType::Revolute;
     else if (type == "prismatic") row.type = JointType::Prismatic;
-    else throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": type '" + type + "' is not valid; choices are: revolute, prismatic");
+    else throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": type '" + clipForMessage(type) + "' is not valid; choices are: revolute, prismatic");
     row.d = dhNumber(r, "d", where, i);
     row.a = dhNumber(r, "a", where, i);
     row.alpha = dhNumber(r, "alpha", where, i);
@@ -256,7 +261,7 @@ std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where)
       row.name = r["name"].IsScalar() ? r["name"].Scalar() : std::string();
       if (!isMjcfName(row.name)) {  // it goes into the generated MJCF: never markup
         throw ConfigError(where + ":" + std::to_string(r["name"].Mark().line + 1) + ": DH row " + std::to_string(i + 1) +
-                          ": joint name '" + row.name + "' is not valid; " + kMjcfNameRule);
+                          ": joint name '" + clipForMessage(row.name) + "' is not valid; " + kMjcfNameRule);
       }
     }
     out.push_back(row);

@@ -95,7 +95,7 @@ std::string valueText(const YAML::Node& n) {
   e.SetSeqFormat(YAML::Flow);
   e.SetMapFormat(YAML::Flow);
   e << n;
-  return e.c_str();
+  return clipForMessage(e.c_str());
 }
 
 bool readNumber(const YAML::Node& n, double* out) {
@@ -205,7 +205,7 @@ class Validator {
     }
     std::string valid;
     for (const std::string& s : siblings) valid += (valid.empty() ? "" : ", ") + s;
-    fail(key, node, "unknown key '" + key + "'" + hint + "; valid keys" +
+    fail(key, node, "unknown key '" + clipForMessage(key) + "'" + hint + "; valid keys" +
                         (prefix.empty() ? "" : " under '" + prefix + "'") + " are: " + valid);
   }
 
@@ -215,6 +215,9 @@ class Validator {
       fail(e.key, n, "'" + valueText(n) + "' is not " + typeName(integer ? VT::Integer : VT::Number) + unitSuffix(e));
     }
     const bool low = e.min_exclusive ? v <= e.min : v < e.min;
+    if (std::abs(v) > kInf) {  // beyond the sentinels of an unbounded range, which rangeText() leaves out
+      fail(e.key, n, "value " + valueText(n) + " is out of range; allowed: numbers of magnitude <= 1e300" + unitSuffix(e));
+    }
     if (low || v > e.max) fail(e.key, n, "value " + valueText(n) + " is out of range; allowed: " + rangeText(e));
   }
 
@@ -245,7 +248,7 @@ class Validator {
         break;
       case VT::Choice: {
         const std::vector<std::string> choices = split(e.choices, '|');
-        const std::string v = n.IsScalar() ? n.Scalar() : valueText(n);
+        const std::string v = n.IsScalar() ? clipForMessage(n.Scalar()) : valueText(n);
         if (!n.IsScalar() || std::find(choices.begin(), choices.end(), v) == choices.end()) {
           std::string list;
           for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
@@ -313,7 +316,7 @@ std::string ValueOrigins::describe(const std::string& key, const YAML::Node& nod
   // The nearest override that set this key or one of its parents.
   for (std::string k = key;;) {
     auto it = overrides.find(k);
-    if (it != overrides.end()) return it->second + ": key '" + key + "'";
+    if (it != overrides.end()) return it->second + ": key '" + clipForMessage(key) + "'";
     const size_t dot = k.rfind('.');
     if (dot == std::string::npos) break;
     k = k.substr(0, dot);
@@ -321,7 +324,7 @@ std::string ValueOrigins::describe(const std::string& key, const YAML::Node& nod
   const YAML::Mark m = node.Mark();
   std::string where = file;
   if (!m.is_null()) where += ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
-  return where + ": key '" + key + "'";
+  return where + ": key '" + clipForMessage(key) + "'";
 }
 
 void validateConfigTree(const YAML::Node& root, const ValueOrigins& origins) {
@@ -332,7 +335,7 @@ void validateConfigTree(const YAML::Node& root, const ValueOrigins& origins) {
 }
 
 void applyOverride(YAML::Node root, const std::string& assignment, ValueOrigins* origins) {
-  const std::string where = "--set " + assignment;
+  const std::string where = "--set " + clipForMessage(assignment);
   const size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw ConfigError(where + ": expected KEY=VALUE, e.g. --set controller.gain=10");
@@ -396,8 +399,14 @@ std::string schemaMarkdown() {
   return s.str();
 }
 
+std::string clipForMessage(const std::string& text) {
+  if (text.size() <= 80) return text;
+  return text.substr(0, 60) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
 std::string nearestWord(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
+  if (word.size() > 200) return best;  // no key is that long; the edit distance would cost |word| x |key| each
   size_t best_d = std::max<size_t>(2, word.size() / 3) + 1;
   for (const std::string& c : candidates) {
     const size_t d = editDistance(word, c);

@@ -69,6 +69,11 @@ void applyOverride(YAML::Node root, const std::string& assignment, ValueOrigins*
 // The schema as a Markdown table (for the README and `vmsim schema`).
 std::string schemaMarkdown();
 
+// `text` as an error message quotes it: unchanged up to 80 characters, else its first 60, an
+// ellipsis and its length ("xxxx... (2000126 characters)"), so a huge value cannot flood the
+// terminal with one line.
+std::string clipForMessage(const std::string& text);
+
 // The closest of `candidates` to `word` by edit distance, or "" when none is close.
 std::string nearestWord(const std::string& word, const std::vector<std::string>& candidates);
 

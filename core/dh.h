@@ -23,6 +23,12 @@ struct DhRow {
   std::string name;  // joint name (isMjcfName); empty -> "joint<i>" (1-based)
 };
 
+// The longest DH table vmsim turns into MJCF: the chain nests one <body> per row inside
+// <mujoco><worldbody>, and MuJoCo's XML parser (tinyxml2) refuses elements nested 100 deep
+// (XML_ELEMENT_DEPTH_EXCEEDED), which a 97-row chain's innermost joint reaches. MJCF has no
+// flat form of a kinematic chain, so longer tables are refused.
+constexpr int kMaxDhRows = 96;
+
 // A name vmsim writes into a generated MJCF (a DH joint name, `vmsim mjcf --name`): 1 to 100
 // letters, digits and _ - . : [ ] (no quotes, '<', '&' or spaces: never XML markup).
 // kMjcfNameRule says so in messages.

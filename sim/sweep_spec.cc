@@ -96,7 +96,7 @@ class Parser {
     std::string where = source_;
     const YAML::Mark m = at.Mark();
     if (!m.is_null()) where += ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
-    throw ConfigError(where + (key.empty() ? "" : ": key '" + key + "'") + ": " + what);
+    throw ConfigError(where + (key.empty() ? "" : ": key '" + clipForMessage(key) + "'") + ": " + what);
   }
 
   std::string origin(const YAML::Node& at) const {
@@ -130,7 +130,7 @@ class Parser {
       if (findSchemaEntry(key)) {
         if (grid && (!kv.second.IsSequence() || kv.second.size() == 0)) {
           fail(kv.second, key, "a grid value is a non-empty list of alternatives, e.g. " + key + ": [a, b]; got '" +
-                                   flowText(kv.second) + "'");
+                                   clipForMessage(flowText(kv.second)) + "'");
         }
         for (const auto& done : *out) {
           if (done.first == key) fail(kv.first, key, "given twice");
@@ -180,10 +180,10 @@ class Parser {
       if (!root["name"].IsScalar() || root["name"].Scalar().empty()) fail(root["name"], "name", "expected a text");
       s.name = root["name"].Scalar();
       if (!isPlainSweepName(s.name)) {
-        fail(root["name"], "name", "'" + s.name + "' is not a plain name; " + kSweepNameRule);
+        fail(root["name"], "name", "'" + clipForMessage(s.name) + "' is not a plain name; " + kSweepNameRule);
       }
     } else if (!isPlainSweepName(s.name)) {
-      throw ConfigError(source_ + ": the sweep's name (its file name without .yaml) '" + s.name +
+      throw ConfigError(source_ + ": the sweep's name (its file name without .yaml) '" + clipForMessage(s.name) +
                         "' is not a plain name; give a 'name:' (" + kSweepNameRule + ")");
     }
     // rank_by
@@ -194,7 +194,7 @@ class Parser {
         std::vector<std::string> names;
         for (const SweepMetric& m : sweepMetrics()) names.push_back(m.name);
         const std::string near = nearestWord(v, names);
-        fail(r, "rank_by", "'" + v + "' is not a metric" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+        fail(r, "rank_by", "'" + clipForMessage(v) + "' is not a metric" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
                                "; metrics are: " + sweepMetricNames());
       }
       s.rank_by = v;
@@ -261,11 +261,11 @@ class Parser {
     // Command-line overrides: added to `common`, checked as keys here.
     for (const std::string& a : extra) {
       const size_t eq = a.find('=');
-      if (eq == std::string::npos || eq == 0) throw ConfigError("--set " + a + ": expected KEY=VALUE, e.g. --set sim.duration=2");
+      if (eq == std::string::npos || eq == 0) throw ConfigError("--set " + clipForMessage(a) + ": expected KEY=VALUE, e.g. --set sim.duration=2");
       const std::string key = a.substr(0, eq);
       if (!findSchemaEntry(key)) {
         const std::string near = nearestWord(key, schemaKeys());
-        throw ConfigError("--set " + a + ": unknown config key '" + key + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+        throw ConfigError("--set " + clipForMessage(a) + ": unknown config key '" + clipForMessage(key) + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
       }
       if (std::find(s.varied_keys.begin(), s.varied_keys.end(), key) != s.varied_keys.end()) {
         throw ConfigError("--set " + a + ": key '" + key + "' is varied by the sweep " + source_ + "; it cannot be set for all runs");

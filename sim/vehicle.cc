@@ -13,7 +13,9 @@ Vehicle::Vehicle(const mjModel* m, const Config& c, VehicleType type, std::vecto
   const std::string& name = c.vehicle.body;
   body_id_ = mj_name2id(m, mjOBJ_BODY, name.c_str());
   if (body_id_ < 0) {
-    throw ConfigError(c.source + ": key 'vehicle.body': body '" + name + "' not found in " + c.model.mjcf_path +
+    const std::string model = c.model.mjcf_path.empty() ? "the MJCF generated from the DH table " + c.model.dh_source
+                                                        : c.model.mjcf_path;
+    throw ConfigError(c.source + ": key 'vehicle.body': body '" + name + "' not found in " + model +
                       "; bodies are: " + objectNames(m, mjOBJ_BODY));
   }
   for (int k = 0; k < m->body_jntnum[body_id_]; ++k) {

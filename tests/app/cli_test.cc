@@ -326,6 +326,25 @@ TEST(Cli, ATimestepWhoseTickCountOverflowsIsBadInput) {
   EXPECT_FALSE(fs::exists(out + "/o/log.csv"));
 }
 
+// Messages of the audit: a vehicle body missing from a DH model said "not found in ;"; a
+// 97-row DH table failed inside MuJoCo's XML parser.
+TEST(Cli, MessagesNameTheDhModelAndTheRowLimit) {
+  const std::string dir = tempDir("dh_messages");
+  std::ofstream(dir + "/veh.yaml") << "model:\n  dh: " << repoPath("mjcf/planar2_dh.yaml") << "\nvehicle:\n  type: floating\n";
+  const auto r = runVmsim("check " + dir + "/veh.yaml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("body 'vehicle' not found in the MJCF generated from the DH table " + repoPath("mjcf/planar2_dh.yaml") +
+                          "; bodies are:"),
+            std::string::npos) << r.output;
+  std::ofstream table(dir + "/long.yaml");
+  table << "joints:\n";
+  for (int i = 0; i < 97; ++i) table << "  - {a: 0.01}\n";
+  table.close();
+  const auto m = runVmsim("mjcf " + dir + "/long.yaml");
+  EXPECT_EQ(m.exit_code, 2) << m.output;
+  EXPECT_NE(m.output.find("long.yaml:2: the DH table has 97 rows; at most 96 are allowed"), std::string::npos) << m.output;
+}
+
 TEST(Cli, SchemaPrintsTheConfigReference) {
   const auto r = runVmsim("schema");
   EXPECT_EQ(r.exit_code, 0);

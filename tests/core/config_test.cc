@@ -139,6 +139,43 @@ TEST(Config, ATickCountThatOverflowsIsRefusedNamingTheKeys) {
   EXPECT_THROW(controlTicks(sim), ConfigError);
 }
 
+// The audit's messages: a value beyond +-1e300 printed "allowed:  [m]" (the unbounded range
+// prints no bounds); a 2,000,126-byte value was echoed whole on one line.
+TEST(Config, MessagesSayWhatIsAllowedAndCutHugeValues) {
+  std::string e = errorOf("target:\n  point: [1.0e301, 0, 0]\n");
+  EXPECT_NE(e.find("key 'target.point': value 1.0e301 is out of range; allowed: numbers of magnitude <= 1e300 [m]"),
+            std::string::npos) << e;
+  e = errorOf("target:\n  radius: 2.0e300\n");
+  EXPECT_NE(e.find("allowed: numbers of magnitude <= 1e300 [m]"), std::string::npos) << e;
+  const std::string huge(2000000, 'x');
+  for (const std::string& body : {"controller:\n  method: " + huge + "\n", "sim:\n  duration: " + huge + "\n",
+                                  "controller:\n  " + huge + ": 1\n"}) {
+    e = errorOf(body);
+    EXPECT_LT(e.size(), 600u) << e.substr(0, 600);
+    EXPECT_NE(e.find(std::string(60, 'x') + "... (2000000 characters)"), std::string::npos) << e.substr(0, 600);
+  }
+  EXPECT_NE(errorOf("", {"sim.duration=" + huge}).find("--set sim.duration=" + std::string(47, 'x') + "... (2000013 characters)"),
+            std::string::npos);
+  EXPECT_EQ(clipForMessage(std::string(80, 'y')), std::string(80, 'y'));
+  EXPECT_EQ(clipForMessage(std::string(81, 'y')), std::string(60, 'y') + "... (81 characters)");
+}
+
+// A DH table nests one body per row; MuJoCo's XML parser stops at 100 nested elements, which
+// used to surface as a raw XML_ELEMENT_DEPTH_EXCEEDED. Now the row count is checked first.
+TEST(Config, ADhTableLongerThanTheMjcfNestingLimitIsRefused) {
+  std::string rows;
+  for (int i = 0; i < kMaxDhRows + 1; ++i) rows += "    - {a: 0.01}\n";
+  try {
+    loadConfigString("model:\n  dh:\n" + rows, "t.yaml", "/tmp");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.yaml:3: the DH table has 97 rows; at most 96 are allowed"), std::string::npos)
+        << e.what();
+  }
+  rows.resize(rows.size() - std::string("    - {a: 0.01}\n").size());
+  EXPECT_EQ(loadConfigString("model:\n  dh:\n" + rows, "t.yaml", "/tmp").model.dh.size(), 96u);
+}
+
 TEST(Config, YamlSyntaxErrorNamesLine) {
   try {
     loadConfigString("model: [\n", "bad.yaml", "/tmp");

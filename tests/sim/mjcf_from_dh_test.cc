@@ -27,5 +27,16 @@ TEST(MjcfFromDh, NamesAreEscapedSoTheyCannotAddAttributes) {
   EXPECT_EQ(std::string(mj_id2name(m.get(), mjOBJ_JOINT, 1)), "joint2");
 }
 
+// kMaxDhRows is MuJoCo's limit, not a guess: a chain of 96 rows loads, one of 97 does not.
+TEST(MjcfFromDh, KMaxDhRowsIsTheLongestChainMujocoParses) {
+  DhRow row;
+  row.a = 0.01;
+  const std::vector<DhRow> longest(static_cast<size_t>(kMaxDhRows), row);
+  EXPECT_EQ(loadMjcfString(mjcfFromDh(longest), "96 rows")->njnt, kMaxDhRows);
+  std::vector<DhRow> one_more = longest;
+  one_more.push_back(row);
+  EXPECT_THROW(loadMjcfString(mjcfFromDh(one_more), "97 rows"), std::runtime_error);
+}
+
 }  // namespace
 }  // namespace vmsim
