@@ -132,9 +132,9 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   try {
     (void)controlTicks(c.sim);
   } catch (const ConfigError& e) {
-    const YAML::Node sim = root["sim"];
-    throw ConfigError((sim && sim["timestep"] ? origins.describe("sim.timestep", sim["timestep"]) : origins.file) + ": " +
-                      e.what());
+    const YAML::Node& tree = root;  // const: looking up does not add keys
+    const bool given = tree["sim"] && tree["sim"]["timestep"];
+    throw ConfigError((given ? origins.describe("sim.timestep", tree["sim"]["timestep"]) : origins.file) + ": " + e.what());
   }
   c.low_level.kv = num(root, "low_level.kv");
   c.low_level.ki = num(root, "low_level.ki");

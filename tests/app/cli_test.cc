@@ -2,6 +2,7 @@
 // exit code 2 and a message that names the key, and inspect prints the DH Jacobian.
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -165,7 +166,7 @@ TEST(Cli, ASecondCtrlCAbortsAndLeavesNoTemporaryFile) {
   const std::string out = tempDir("second_sigint");
   std::vector<Case> cases = {{{"run", repoPath("configs/planar2_tracking.yaml"), "--set", "sim.duration=3000", "--out", out + "/run"},
                               "log.csv.tmp"}};
-  if (system("command -v ffmpeg > /dev/null") == 0) {
+  if (std::system("command -v ffmpeg > /dev/null") == 0) {
     cases.push_back({{"render", repoPath("configs/planar2_tracking.yaml"), "--set", "sim.duration=600", "--size", "64x48",
                       "-q", "--out", out + "/render"},
                      ".video.mp4.part"});
