@@ -167,7 +167,7 @@ TEST(Cli, ASecondCtrlCAbortsAndLeavesNoTemporaryFile) {
   std::vector<Case> cases = {{{"run", repoPath("configs/planar2_tracking.yaml"), "--set", "sim.duration=3000", "--out", out + "/run"},
                               "log.csv.tmp"}};
   if (std::system("command -v ffmpeg > /dev/null") == 0) {
-    cases.push_back({{"render", repoPath("configs/planar2_tracking.yaml"), "--set", "sim.duration=600", "--size", "64x48",
+    cases.push_back({{"render", repoPath("configs/planar2_tracking.yaml"), "--set", "sim.duration=600", "--size", "640x480",
                       "-q", "--out", out + "/render"},
                      ".video.mp4.part"});
   }
@@ -181,7 +181,15 @@ TEST(Cli, ASecondCtrlCAbortsAndLeavesNoTemporaryFile) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     ASSERT_TRUE(testing::hasFileStartingWith(dir, c.started));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // well into the work
     kill(pid, SIGINT);
+    // The second only once the first was handled (two pending SIGINTs would merge into one):
+    // render is then finishing its video, run its log, with their temporary files open.
+    const auto handled = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (testing::readFileText(out + "/stderr.txt").find("interrupted") == std::string::npos &&
+           std::chrono::steady_clock::now() < handled) {
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+    }
     kill(pid, SIGINT);
     const testing::Ending e = testing::waitVmsim(pid, 60);
     EXPECT_EQ(e.signal, 0) << "killed by signal " << e.signal;

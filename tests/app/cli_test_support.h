@@ -138,6 +138,18 @@ inline bool hasFileStartingWith(const std::string& dir, const std::string& prefi
   return false;
 }
 
+// The whole file, or "" if it cannot be read.
+inline std::string readFileText(const std::string& path) {
+  std::string text;
+  if (FILE* f = std::fopen(path.c_str(), "rb")) {
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof(buf), f)) > 0) text.append(buf, n);
+    std::fclose(f);
+  }
+  return text;
+}
+
 inline std::string repoPath(const std::string& rel) { return std::string(VMSIM_SOURCE_DIR) + "/" + rel; }
 
 }  // namespace vmsim::testing
