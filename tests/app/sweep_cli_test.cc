@@ -222,7 +222,7 @@ TEST(SweepCli, ASweepNameOrOutDirectoryNeverDeletesFilesVmsimDidNotWrite) {
   fs::create_directories(dir / "victim/runs/keep");
   testing::writeText(dir / "victim/runs/keep/data.txt", "precious");
   fs::create_directories(dir / "a/b");
-  for (const std::string name : {std::string("../../../../victim"), dir / "victim"}) {
+  for (const std::string& name : {std::string("../../../../victim"), dir / "victim"}) {
     SCOPED_TRACE(name);
     const std::string sweep = writeSweep(dir, "evil.yaml", "name: " + name + "\nset: {sim.duration: 0.2}\n");
     const Ran r = shell("cd " + (dir / "a/b") + " && " + VMSIM_BINARY + " sweep " + sweep + " -q --no-plot");

@@ -91,7 +91,7 @@ TEST(SweepSpec, ANameThatIsAPathIsRefusedAtItsLine) {
             std::string::npos);
   // The default name (the file's stem) is checked too: "...yaml" has the stem "..".
   EXPECT_NE(errorOf([&] { loadSweepFile(writeSweep(dir, "...yaml", "")); }).find("give a 'name:'"), std::string::npos);
-  for (const std::string good : {std::string("gain_sweep"), std::string("uvms-weights.v2"), std::string("k+ff"),
+  for (const std::string& good : {std::string("gain_sweep"), std::string("uvms-weights.v2"), std::string("k+ff"),
                                   std::string(100, 'a')}) {
     EXPECT_EQ(loadSweepFile(writeSweep(dir, "n.yaml", "name: " + good + "\n")).name, good);
   }
