@@ -148,12 +148,15 @@ TEST(Config, MessagesSayWhatIsAllowedAndCutHugeValues) {
   e = errorOf("target:\n  radius: 2.0e300\n");
   EXPECT_NE(e.find("allowed: numbers of magnitude <= 1e300 [m]"), std::string::npos) << e;
   const std::string huge(2000000, 'x');
-  for (const std::string& body : {"controller:\n  method: " + huge + "\n", "sim:\n  duration: " + huge + "\n",
-                                  "controller:\n  " + huge + ": 1\n"}) {
+  for (const std::string& body : {"controller:\n  method: " + huge + "\n", "sim:\n  duration: " + huge + "\n"}) {
     e = errorOf(body);
     EXPECT_LT(e.size(), 600u) << e.substr(0, 600);
     EXPECT_NE(e.find(std::string(60, 'x') + "... (2000000 characters)"), std::string::npos) << e.substr(0, 600);
   }
+  e = errorOf("", {"controller." + huge + "=1"});  // an unknown key that long (YAML keys stop at 1024)
+  EXPECT_LT(e.size(), 900u) << e.substr(0, 900);
+  EXPECT_NE(e.find("unknown key 'controller." + std::string(49, 'x') + "... (2000011 characters)'"), std::string::npos)
+      << e.substr(0, 900);
   EXPECT_NE(errorOf("", {"sim.duration=" + huge}).find("--set sim.duration=" + std::string(47, 'x') + "... (2000013 characters)"),
             std::string::npos);
   EXPECT_EQ(clipForMessage(std::string(80, 'y')), std::string(80, 'y'));
