@@ -280,7 +280,7 @@ TEST(RenderCli, AVideoThatDoesNotFitTheDiskIsAFailureAndLeavesNoVideo) {
   }
   const std::string d = mnt + "/r";
   const std::string out = capture(std::string(VMSIM_BINARY) + " render " + repoPath("configs/planar2_tracking.yaml") +
-                                  " --set sim.duration=8 --set output.log_every=1000 --size 320x240 -q --out " + d +
+                                  " --set sim.duration=5 --set output.log_every=1000 --size 320x240 -q --out " + d +
                                   " 2>&1; echo \"rc=$?\"");
   std::vector<std::string> left;
   for (const auto& e : fs::directory_iterator(d)) left.push_back(e.path().filename().string());
