@@ -293,7 +293,7 @@ TEST(Cli, MjcfRefusesNamesThatAreNotMjcfNames) {
 // (memory growing ~26 MB/s); a directory as model.dh printed "basic_filebuf::underflow".
 // Each is now exit 2 at once, naming the file and why. `timeout` only stops a regression
 // from hanging the suite (124 would be its exit code).
-TEST(Cli, DevicesDirectoriesAndFifosAreRefusedAsInputFiles) {
+TEST(Cli, DevicesAndDirectoriesAreRefusedAsInputFiles) {
   const std::string dir = tempDir("special_inputs");
   const std::string t = "timeout 60 ";
   for (const char* cmd : {"check", "run", "inspect", "render"}) {
