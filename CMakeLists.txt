@@ -31,6 +31,7 @@ set(VMSIM_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(sweep)
 add_subdirectory(render)
 add_subdirectory(app)
 add_subdirectory(bench)

@@ -1,7 +1,20 @@
 # app: the thin CLI. Commands parse, load, call the library, and map errors to exit codes.
-file(GLOB VMSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc)
-add_library(vmsim_app STATIC ${VMSIM_APP_SOURCES})
-target_link_libraries(vmsim_app PUBLIC vmsim_sim vmsim_render CLI11::CLI11 PRIVATE vmsim_warnings)
+add_library(vmsim_app STATIC
+  cmd_bench.cc
+  cmd_bench_sweep.cc
+  cmd_check.cc
+  cmd_inspect.cc
+  cmd_merge.cc
+  cmd_mjcf.cc
+  cmd_render.cc
+  cmd_run.cc
+  cmd_schema.cc
+  cmd_sweep.cc
+  guarded_command.cc
+  run_report.cc
+  sweep_outputs.cc
+)
+target_link_libraries(vmsim_app PUBLIC vmsim_sweep vmsim_bench vmsim_render CLI11::CLI11 PRIVATE vmsim_warnings)
 add_executable(vmsim main.cc)
 target_link_libraries(vmsim PRIVATE vmsim_app vmsim_warnings)
 set_target_properties(vmsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

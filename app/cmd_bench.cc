@@ -4,7 +4,7 @@
 
 #include "app/commands.h"
 #include "core/config.h"
-#include "sim/benchmark.h"
+#include "bench/run_bench.h"
 
 namespace vmsim::app {
 

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "sim/sweep_bench.h"
+#include "bench/sweep_bench.h"
 
 namespace vmsim::app {
 

@@ -4,8 +4,8 @@
 
 #include "app/commands.h"
 #include "app/sweep_outputs.h"
-#include "sim/sweep.h"
-#include "sim/sweep_merge.h"
+#include "sweep/sweep.h"
+#include "sweep/sweep_merge.h"
 
 namespace vmsim::app {
 namespace fs = std::filesystem;

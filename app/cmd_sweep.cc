@@ -15,7 +15,7 @@
 #include "app/sweep_outputs.h"
 #include "core/number_format.h"
 #include "render/progress_bar.h"
-#include "sim/sweep.h"
+#include "sweep/sweep.h"
 
 namespace vmsim::app {
 

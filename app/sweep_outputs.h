@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/sweep_results.h"
+#include "sweep/sweep_results.h"
 
 namespace vmsim::app {
 

@@ -1,6 +1,28 @@
 # core: pure C++ + Eigen (+ yaml-cpp for the config schema). No MuJoCo here.
-file(GLOB VMSIM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-add_library(vmsim_core STATIC ${VMSIM_CORE_SOURCES})
+add_library(vmsim_core STATIC
+  config.cc
+  config_schema.cc
+  dh.cc
+  floating_base_kinematics.cc
+  geometric_jacobian.cc
+  jacobian_measures.cc
+  number_format.cc
+  rate_controller.cc
+  resolved_rate.cc
+  rotation.cc
+  solver.cc
+  solver_dls.cc
+  solver_inverse.cc
+  solver_pinv.cc
+  solver_transpose.cc
+  target.cc
+  task_space.cc
+  text_file.cc
+  tracking_metrics.cc
+  unicycle.cc
+  vehicle_pose.cc
+  velocity_limits.cc
+)
 target_include_directories(vmsim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vmsim_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE vmsim_warnings)
 target_compile_definitions(vmsim_core PRIVATE VMSIM_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/configs/default.yaml")

@@ -12,14 +12,23 @@ if(NOT VMSIM_OSMESA_LIBRARY OR NOT VMSIM_OSMESA_INCLUDE_DIR)
   message(FATAL_ERROR "OSMesa not found (Debian: apt-get install libosmesa6-dev)")
 endif()
 
-file(GLOB VMSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-add_library(vmsim_render STATIC ${VMSIM_RENDER_SOURCES})
+add_library(vmsim_render STATIC
+  camera.cc
+  csv_log.cc
+  frame_queue.cc
+  osmesa_context.cc
+  output_file.cc
+  plots.cc
+  png_writer.cc
+  progress_bar.cc
+  render_observer.cc
+  scene_renderer.cc
+  subprocess.cc
+  video_sink.cc
+)
 target_include_directories(vmsim_render PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${VMSIM_OSMESA_INCLUDE_DIR})
 target_link_libraries(vmsim_render
   PUBLIC vmsim_sim mujoco::mujoco Eigen3::Eigen ${VMSIM_OSMESA_LIBRARY} PNG::PNG Threads::Threads
   PRIVATE vmsim_warnings)
 
-# Render/encode throughput benchmark (figures in docs/render.md).
-add_executable(vmsim_render_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/render_bench_main.cc)
-target_link_libraries(vmsim_render_bench PRIVATE vmsim_render vmsim_warnings)

@@ -1,5 +1,18 @@
-# sim: the MuJoCo plant, low-level controllers, the experiment loop and its writers.
-file(GLOB VMSIM_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-add_library(vmsim_sim STATIC ${VMSIM_SIM_SOURCES})
+# sim: the MuJoCo plant, vehicles, low-level controllers, the experiment loop and its writers.
+add_library(vmsim_sim STATIC
+  atomic_file.cc
+  buoyancy.cc
+  controller_setup.cc
+  csv_log_writer.cc
+  experiment.cc
+  floating_base.cc
+  joint_velocity_controller.cc
+  mjcf_from_dh.cc
+  mujoco_model.cc
+  plant.cc
+  vehicle.cc
+  vehicle_velocity_controller.cc
+  wheeled_base.cc
+)
 target_link_libraries(vmsim_sim PUBLIC vmsim_core mujoco::mujoco nlohmann_json::nlohmann_json
   PRIVATE vmsim_warnings)

@@ -1,12 +1,9 @@
-# One test binary per layer; each *_test.cc under tests/<layer>/ mirrors <layer>/<file>.cc.
+# One test binary per layer; each tests/<layer>/<file>_test.cc mirrors <layer>/<file>.cc.
 set(VMSIM_TEST_DEFS VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VMSIM_BINARY="$<TARGET_FILE:vmsim>")
 
+# vmsim_add_test_binary(<layer> <test sources...>): <layer>_tests linked against vmsim_<layer>.
 function(vmsim_add_test_binary layer)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cc)
-  if(NOT sources)
-    return()
-  endif()
-  add_executable(${layer}_tests ${sources} ${ARGN})
+  add_executable(${layer}_tests ${ARGN})
   target_link_libraries(${layer}_tests PRIVATE vmsim_${layer} GTest::gtest_main vmsim_warnings)
   target_compile_definitions(${layer}_tests PRIVATE ${VMSIM_TEST_DEFS})
   if(layer STREQUAL "app")
@@ -16,7 +13,56 @@ function(vmsim_add_test_binary layer)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
-vmsim_add_test_binary(core)
-vmsim_add_test_binary(sim)
-vmsim_add_test_binary(render)
-vmsim_add_test_binary(app)
+vmsim_add_test_binary(core
+  core/config_test.cc
+  core/dh_test.cc
+  core/floating_base_kinematics_test.cc
+  core/geometric_jacobian_test.cc
+  core/jacobian_measures_test.cc
+  core/resolved_rate_test.cc
+  core/rotation_test.cc
+  core/solver_test.cc
+  core/target_test.cc
+  core/task_space_test.cc
+  core/tracking_metrics_test.cc
+  core/unicycle_test.cc
+  core/vehicle_pose_test.cc
+  core/velocity_limits_test.cc
+)
+
+vmsim_add_test_binary(sim
+  sim/buoyancy_test.cc
+  sim/controller_setup_test.cc
+  sim/experiment_test.cc
+  sim/floating_base_test.cc
+  sim/plant_test.cc
+  sim/vehicle_test.cc
+  sim/wheeled_base_test.cc
+)
+
+vmsim_add_test_binary(sweep
+  sweep/sweep_results_test.cc
+  sweep/sweep_runner_test.cc
+  sweep/sweep_spec_test.cc
+  sweep/sweep_theory_test.cc
+)
+
+vmsim_add_test_binary(render
+  render/camera_test.cc
+  render/csv_log_test.cc
+  render/osmesa_context_test.cc
+  render/plots_test.cc
+  render/png_writer_test.cc
+  render/progress_bar_test.cc
+  render/render_observer_test.cc
+  render/scene_renderer_test.cc
+  render/subprocess_test.cc
+  render/video_sink_test.cc
+)
+
+vmsim_add_test_binary(app
+  app/cli_test.cc
+  app/readme_test.cc
+  app/render_cli_test.cc
+  app/sweep_cli_test.cc
+)

@@ -16,6 +16,8 @@
 #include <thread>
 #include <vector>
 
+#include "tests/repo_path.h"
+
 extern char** environ;
 
 namespace vmsim::testing {
@@ -96,6 +98,5 @@ inline bool hasFileStartingWith(const std::string& dir, const std::string& prefi
   return false;
 }
 
-inline std::string repoPath(const std::string& rel) { return std::string(VMSIM_SOURCE_DIR) + "/" + rel; }
 
 }  // namespace vmsim::testing

@@ -13,8 +13,8 @@
 
 #include "cli_test_support.h"
 #include "render/subprocess.h"
-#include "sim/sweep_results.h"
-#include "../sim/sweep_test_support.h"
+#include "sweep/sweep_results.h"
+#include "../sweep/sweep_test_support.h"
 
 namespace vmsim {
 namespace {
@@ -134,7 +134,7 @@ TEST(SweepCli, SigintStopsCleanlyAndKeepsFinishedRuns) {
 // K rises.
 TEST(SweepCli, ShippedGainSweepMatchesTheFirstOrderLag) {
   TempDir dir;
-  const Ran r = vmsim("sweep " + testing::sweepRepoPath("configs/sweeps/tracking_gain.yaml") + " -q --out " + (dir / "out"));
+  const Ran r = vmsim("sweep " + testing::repoPath("configs/sweeps/tracking_gain.yaml") + " -q --out " + (dir / "out"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const SweepTable t = readSweepCsv(dir / "out/results.csv");
   ASSERT_EQ(t.rows.size(), 4u);
@@ -161,7 +161,7 @@ TEST(SweepCli, ShippedGainSweepMatchesTheFirstOrderLag) {
 // DLS bound |x_dot| / (2 lambda) = K e0 / (2 lambda) (e0 = 1.119 m, K = 2 1/s).
 TEST(SweepCli, ShippedSolverSweepShowsTheSingularityBehaviour) {
   TempDir dir;
-  const Ran r = vmsim("sweep " + testing::sweepRepoPath("configs/sweeps/solvers.yaml") + " -q --no-plot --out " + (dir / "out"));
+  const Ran r = vmsim("sweep " + testing::repoPath("configs/sweeps/solvers.yaml") + " -q --no-plot --out " + (dir / "out"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const SweepTable t = readSweepCsv(dir / "out/results.csv");
   ASSERT_EQ(t.rows.size(), 12u);
@@ -197,7 +197,7 @@ TEST(SweepCli, ShippedSolverSweepShowsTheSingularityBehaviour) {
 // checked against theory above).
 TEST(SweepCli, EveryShippedSweepRunsWithEveryRunOk) {
   std::vector<fs::path> sweeps;
-  for (const auto& e : fs::directory_iterator(testing::sweepRepoPath("configs/sweeps"))) {
+  for (const auto& e : fs::directory_iterator(testing::repoPath("configs/sweeps"))) {
     if (e.path().extension() == ".yaml") sweeps.push_back(e.path());
   }
   std::sort(sweeps.begin(), sweeps.end());

@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/repo_path.h"
+
 namespace vmsim {
 namespace {
 
-const std::string kMjcf = std::string(VMSIM_SOURCE_DIR) + "/mjcf/planar2.xml";
+const std::string kMjcf = testing::repoPath("mjcf/planar2.xml");
 
 Config load(const std::string& body, const std::vector<std::string>& sets = {}) {
   return loadConfigString("model:\n  mjcf: " + kMjcf + "\n" + body, "test.yaml", "/tmp", sets);

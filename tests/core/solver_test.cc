@@ -87,8 +87,11 @@ TEST(TransposeSolver, IsScaledTranspose) {
   SolveResult r;
   s->solve(J, x, &r);
   EXPECT_LT((r.zeta - 0.5 * J.transpose() * x).norm(), 1e-14);
-  // J^T x is a descent direction for |x - J zeta|^2: x^T J J^T x >= 0.
-  EXPECT_GE(x.dot(J * r.zeta), 0.0);
+  // zeta = alpha J^T x, so the task-space velocity it gives along x is x^T J zeta =
+  // alpha |J^T x|^2 (> 0 for J^T x != 0: a descent direction for |x - J zeta|^2).
+  const double alpha_norm2 = 0.5 * (J.transpose() * x).squaredNorm();
+  ASSERT_GT(alpha_norm2, 1e-3);  // J^T x != 0 for these random J and x
+  EXPECT_NEAR(x.dot(J * r.zeta), alpha_norm2, 1e-12 * alpha_norm2);
 }
 
 TEST(DlsSolver, EqualsSeedsFormulaAndTikhonovForm) {

@@ -13,11 +13,12 @@
 #include "render_test_support.h"
 #include "sim/experiment.h"
 #include "sim/plant.h"
+#include "tests/repo_path.h"
 
 namespace vmsim::render {
 namespace {
 
-std::string repoPath(const std::string& rel) { return std::string(VMSIM_SOURCE_DIR) + "/" + rel; }
+using vmsim::testing::repoPath;
 
 // Keeps every frame in memory.
 class CaptureSink : public FrameSink {

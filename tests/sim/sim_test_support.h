@@ -7,10 +7,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/config.h"
+#include "tests/repo_path.h"
 
 namespace vmsim::testing {
 
-inline std::string repoPath(const std::string& rel) { return std::string(VMSIM_SOURCE_DIR) + "/" + rel; }
 
 // A config from YAML text; relative paths resolve against configs/ (so "../mjcf/x.xml" works).
 inline Config inlineConfig(const std::string& yaml, const std::vector<std::string>& sets = {}) {

@@ -3,9 +3,11 @@
 // bases, and the config errors.
 #include "sim/vehicle.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "vehicle_test_support.h"
 
@@ -105,7 +107,9 @@ void expectGeometricDecay(const char* config, const Eigen::Vector3d& offset) {
     EXPECT_NEAR(rec.ticks[k].pos_err / rec.ticks[k - 1].pos_err, expected, 1e-3) << "tick " << k;
   }
   EXPECT_NEAR(rec.ticks[200].pos_err, std::pow(expected, 200) * offset.norm(), 0.02 * std::pow(expected, 200) * offset.norm());
-  EXPECT_GT(rec.ticks.back().ref.norm() + 0, 0.0);
+  // pinv spreads the motion over every DOF of zeta: the vehicle (whose columns are non-zero)
+  // carried part of the offset, so its reference point moved.
+  EXPECT_GT((rec.ticks.back().ref - rec.ticks.front().ref).norm(), 0.01 * offset.norm());
 }
 
 TEST(Vehicle, KinematicErrorDecaysAsOneMinusKDtForTheFloatingBase) {
@@ -218,12 +222,32 @@ TEST(Vehicle, ArmMotionDisturbsTheFloatingVehicleInDynamicMode) {
 // --- summary and config errors ----------------------------------------------------------
 
 TEST(Vehicle, SummaryHasPoseDistanceAndSlip) {
+  // The summary's vehicle fields against the same quantities recomputed from the recorded
+  // ticks: final pose = eta at the last tick (the run ends there), distance = the sum of the
+  // reference point's steps between ticks, peak slip = max |lateral slip| (kinematic mode
+  // samples it once per tick).
   const Config c = shippedConfig("wheeled_kinematic.yaml", {"sim.duration=1"});
-  const RunResult r = runExperiment(c, RunOptions{});
-  const std::string j = summaryJson(c, r);
-  for (const char* key : {"\"vehicle\"", "\"final_pose\"", "\"yaw\"", "\"distance_m\"", "\"peak_lateral_slip_mps\""}) {
-    EXPECT_NE(j.find(key), std::string::npos) << key;
+  Recorder rec;
+  const RunResult r = runRecorded(c, &rec);
+  ASSERT_EQ(r.status, RunStatus::Ok);
+  ASSERT_GT(rec.ticks.size(), 2u);
+  double distance = 0, peak_slip = 0;
+  for (size_t k = 1; k < rec.ticks.size(); ++k) {
+    distance += (rec.ticks[k].ref - rec.ticks[k - 1].ref).norm();
+    peak_slip = std::max(peak_slip, std::abs(rec.ticks[k].slip));
   }
+  ASSERT_GT(distance, 0.05);  // it drove
+  const nlohmann::json j = nlohmann::json::parse(summaryJson(c, r));
+  const nlohmann::json& v = j.at("vehicle");
+  EXPECT_EQ(v.at("type"), "wheeled");
+  EXPECT_EQ(v.at("body"), c.vehicle.body);
+  EXPECT_EQ(v.at("locked"), false);
+  const char* names[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
+  for (int a = 0; a < 6; ++a) {
+    EXPECT_NEAR(v.at("final_pose").at(names[a]).get<double>(), rec.ticks.back().eta[a], 1e-12) << names[a];
+  }
+  EXPECT_NEAR(v.at("distance_m").get<double>(), distance, 1e-12 * distance);
+  EXPECT_NEAR(v.at("peak_lateral_slip_mps").get<double>(), peak_slip, 1e-15);
 }
 
 std::string errorOf(const char* config, const std::vector<std::string>& o) {

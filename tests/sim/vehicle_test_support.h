@@ -12,11 +12,12 @@
 #include "core/rotation.h"
 #include "sim/experiment.h"
 #include "sim/plant.h"
+#include "tests/repo_path.h"
 
 namespace vmsim::testing {
 
 inline Config shippedConfig(const std::string& name, const std::vector<std::string>& overrides = {}) {
-  return loadConfigFile(std::string(VMSIM_SOURCE_DIR) + "/configs/" + name, overrides);
+  return loadConfigFile(testing::repoPath("configs/" + name), overrides);
 }
 
 struct TickSample {

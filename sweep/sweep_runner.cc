@@ -1,4 +1,4 @@
-#include "sim/sweep_runner.h"
+#include "sweep/sweep_runner.h"
 
 #include <algorithm>
 #include <chrono>
@@ -9,7 +9,7 @@
 #include <limits>
 #include <thread>
 
-#include "sim/sweep_metrics.h"
+#include "sweep/sweep_metrics.h"
 
 namespace vmsim {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/sweep_spec.h"
+#include "sweep/sweep_spec.h"
 
 #include <set>
 
@@ -10,7 +10,7 @@ namespace vmsim {
 namespace {
 
 using testing::readText;
-using testing::sweepRepoPath;
+using testing::repoPath;
 using testing::TempDir;
 using testing::writeText;
 using testing::writeSweep;
@@ -156,8 +156,8 @@ TEST(SweepSpec, MissingBaseIsAnError) {
 }
 
 TEST(SweepSpec, BaseIsRelativeToTheSweepFile) {
-  const SweepSpec s = loadSweepFile(testing::sweepRepoPath("configs/sweeps/tracking_gain.yaml"));
-  EXPECT_EQ(s.base_path, testing::sweepRepoPath("configs/planar2_tracking.yaml"));
+  const SweepSpec s = loadSweepFile(testing::repoPath("configs/sweeps/tracking_gain.yaml"));
+  EXPECT_EQ(s.base_path, testing::repoPath("configs/planar2_tracking.yaml"));
   EXPECT_EQ(s.base_written, "../planar2_tracking.yaml");
   EXPECT_EQ(s.runs.size(), 4u);
 }
@@ -176,9 +176,9 @@ TEST(SweepSpec, FingerprintIsStableAndFollowsTheRuns) {
 // fingerprint (so merge refuses shards run against different models).
 TEST(SweepSpec, FingerprintFollowsTheBaseModelFile) {
   TempDir dir;
-  const std::string model = readText(sweepRepoPath("mjcf/planar2.xml"));
+  const std::string model = readText(repoPath("mjcf/planar2.xml"));
   writeText(dir / "arm.xml", model);
-  std::string base = readText(sweepRepoPath("configs/planar2_tracking.yaml"));
+  std::string base = readText(repoPath("configs/planar2_tracking.yaml"));
   const std::string from = "mjcf: ../mjcf/planar2.xml";
   ASSERT_NE(base.find(from), std::string::npos);
   base.replace(base.find(from), from.size(), "mjcf: arm.xml");

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/repo_path.h"
+
 namespace vmsim::testing {
 
 // A new empty directory under $TMPDIR (or /tmp), removed by the destructor.
@@ -34,7 +36,6 @@ class TempDir {
   std::string path_;
 };
 
-inline std::string sweepRepoPath(const std::string& rel) { return std::string(VMSIM_SOURCE_DIR) + "/" + rel; }
 
 inline void writeText(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -53,7 +54,7 @@ inline std::string readText(const std::string& path) {
 inline std::string writeSweep(const TempDir& dir, const std::string& name, const std::string& body,
                               const std::string& base = "planar2_tracking.yaml") {
   const std::string path = dir / name;
-  writeText(path, "base: " + sweepRepoPath("configs/" + base) + "\n" + body);
+  writeText(path, "base: " + repoPath("configs/" + base) + "\n" + body);
   return path;
 }
 

@@ -1,4 +1,4 @@
-#include "sim/sweep_results.h"
+#include "sweep/sweep_results.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/number_format.h"
-#include "sim/sweep_metrics.h"
+#include "sweep/sweep_metrics.h"
 #include "core/text_file.h"
 
 namespace vmsim {

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/sweep_runner.h"
-#include "sim/sweep_spec.h"
+#include "sweep/sweep_runner.h"
+#include "sweep/sweep_spec.h"
 
 namespace vmsim {
 

@@ -2,7 +2,7 @@
 
 #include "app/sweep_outputs.h"
 #include "render/plots.h"
-#include "sim/sweep_runner.h"
+#include "sweep/sweep_runner.h"
 
 namespace vmsim::app {
 namespace fs = std::filesystem;

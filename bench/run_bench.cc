@@ -1,4 +1,4 @@
-#include "sim/benchmark.h"
+#include "bench/run_bench.h"
 
 #include <chrono>
 

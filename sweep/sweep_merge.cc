@@ -1,4 +1,4 @@
-#include "sim/sweep_merge.h"
+#include "sweep/sweep_merge.h"
 
 #include <filesystem>
 

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "sim/sweep_spec.h"
+#include "sweep/sweep_spec.h"
 
 namespace vmsim {
 

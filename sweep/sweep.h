@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/sweep_results.h"
-#include "sim/sweep_runner.h"
-#include "sim/sweep_spec.h"
+#include "sweep/sweep_results.h"
+#include "sweep/sweep_runner.h"
+#include "sweep/sweep_spec.h"
 
 namespace vmsim {
 

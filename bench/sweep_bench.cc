@@ -1,4 +1,4 @@
-#include "sim/sweep_bench.h"
+#include "bench/sweep_bench.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,8 +6,8 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include "sim/sweep_metrics.h"
-#include "sim/sweep_runner.h"
+#include "sweep/sweep_metrics.h"
+#include "sweep/sweep_runner.h"
 
 namespace vmsim {
 namespace {

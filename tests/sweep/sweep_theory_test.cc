@@ -16,7 +16,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/sweep.h"
+#include "sweep/sweep.h"
 #include "sweep_test_support.h"
 
 namespace vmsim {

@@ -1,4 +1,4 @@
-#include "sim/sweep.h"
+#include "sweep/sweep.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,7 +11,7 @@
 #include "core/number_format.h"
 #include "core/text_file.h"
 #include "sim/atomic_file.h"
-#include "sim/sweep_metrics.h"
+#include "sweep/sweep_metrics.h"
 
 namespace vmsim {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "sim/sweep_spec.h"
+#include "sweep/sweep_spec.h"
 
 #include <algorithm>
 #include <cinttypes>
@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "core/config.h"
-#include "sim/sweep_metrics.h"
+#include "sweep/sweep_metrics.h"
 #include "core/text_file.h"
 
 namespace vmsim {

@@ -1,4 +1,4 @@
-#include "sim/sweep_runner.h"
+#include "sweep/sweep_runner.h"
 
 #include <atomic>
 #include <chrono>
@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "core/number_format.h"
-#include "sim/sweep.h"
-#include "sim/sweep_merge.h"
+#include "sweep/sweep.h"
+#include "sweep/sweep_merge.h"
 #include "sweep_test_support.h"
 
 namespace vmsim {

@@ -1,10 +1,10 @@
-#include "sim/sweep_results.h"
+#include "sweep/sweep_results.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "sim/sweep_metrics.h"
+#include "sweep/sweep_metrics.h"
 
 namespace vmsim {
 namespace {

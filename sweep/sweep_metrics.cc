@@ -1,4 +1,4 @@
-#include "sim/sweep_metrics.h"
+#include "sweep/sweep_metrics.h"
 
 namespace vmsim {
 

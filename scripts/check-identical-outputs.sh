@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Proof that a change left behaviour alone: runs every shipped config (configs/*.yaml) and
+# every shipped sweep (configs/sweeps/*.yaml) with two vmsim binaries and compares
+#   runs:   log.csv byte for byte, summary.json ignoring only wall_time_s
+#   sweeps: results.csv and report.md byte for byte, each run's log.csv (--keep-logs) and
+#           summary.json (ignoring wall_time_s)
+# Usage: scripts/check-identical-outputs.sh OLD_VMSIM NEW_VMSIM
+# Exit 0 when everything is identical, 1 on any difference (each one printed), 2 on bad use.
+set -uo pipefail
+if [[ $# -ne 2 || ! -x "$1" || ! -x "$2" ]]; then
+  echo "usage: $0 OLD_VMSIM NEW_VMSIM (both executable)" >&2
+  exit 2
+fi
+old=$(realpath "$1")
+new=$(realpath "$2")
+cd "$(dirname "$0")/.."
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+differences=0
+compared=0
+
+differ() {
+  echo "DIFFERENT: $*"
+  differences=$((differences + 1))
+}
+
+# summary.json without its wall_time_s line (the only field that depends on the machine).
+without_wall_time() { grep -v '"wall_time_s":' "$1"; }
+
+compare_run_dir() {  # label old_dir new_dir
+  local label=$1 a=$2 b=$3
+  for f in log.csv summary.json; do
+    if [[ ! -f $a/$f || ! -f $b/$f ]]; then
+      [[ -f $a/$f || -f $b/$f ]] && differ "$label/$f exists in only one of the two outputs"
+      continue
+    fi
+    compared=$((compared + 1))
+    if [[ $f == log.csv ]]; then
+      cmp -s "$a/$f" "$b/$f" || { differ "$label/log.csv"; cmp "$a/$f" "$b/$f" | head -1; }
+    else
+      diff <(without_wall_time "$a/$f") <(without_wall_time "$b/$f") > "$tmp/d" ||
+        { differ "$label/summary.json"; head -20 "$tmp/d"; }
+    fi
+  done
+}
+
+for cfg in configs/*.yaml; do
+  name=$(basename "$cfg" .yaml)
+  "$old" run "$cfg" --out "$tmp/old/$name" -q > "$tmp/old_$name.txt" 2>&1; rc_old=$?
+  "$new" run "$cfg" --out "$tmp/new/$name" -q > "$tmp/new_$name.txt" 2>&1; rc_new=$?
+  [[ $rc_old == "$rc_new" ]] || differ "$cfg: exit status $rc_old (old) vs $rc_new (new)"
+  compare_run_dir "$name" "$tmp/old/$name" "$tmp/new/$name"
+  echo "run   $name: exit $rc_new"
+done
+
+for sweep in configs/sweeps/*.yaml; do
+  name=$(basename "$sweep" .yaml)
+  "$old" sweep "$sweep" --out "$tmp/old/sweep_$name" --keep-logs --no-plot -q > /dev/null 2>&1; rc_old=$?
+  "$new" sweep "$sweep" --out "$tmp/new/sweep_$name" --keep-logs --no-plot -q > /dev/null 2>&1; rc_new=$?
+  [[ $rc_old == "$rc_new" ]] || differ "$sweep: exit status $rc_old (old) vs $rc_new (new)"
+  for f in results.csv report.md; do
+    a=$tmp/old/sweep_$name/$f b=$tmp/new/sweep_$name/$f
+    if [[ ! -f $a || ! -f $b ]]; then differ "sweep $name/$f missing"; continue; fi
+    compared=$((compared + 1))
+    cmp -s "$a" "$b" || { differ "sweep $name/$f"; diff "$a" "$b" | head -10; }
+  done
+  runs=0
+  for run_dir in "$tmp/old/sweep_$name"/runs/*/; do
+    [[ -d $run_dir ]] || continue
+    index=$(basename "$run_dir")
+    compare_run_dir "sweep $name/runs/$index" "$run_dir" "$tmp/new/sweep_$name/runs/$index"
+    runs=$((runs + 1))
+  done
+  echo "sweep $name: exit $rc_new, $runs runs"
+done
+
+echo "$compared files compared, $differences differences"
+[[ $differences == 0 ]]
