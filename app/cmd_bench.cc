@@ -28,7 +28,7 @@ CommandRunner addBenchCommand(CLI::App& app) {
       for (const std::string& path : configs) {
         const Config c = loadConfigFile(path, a->sets);
         const BenchFigures f = benchmarkConfig(c, a->seconds);
-        std::cout << path << " (" << toString(c.sim.mode) << ", " << c.controller.method << ", control every "
+        std::cout << path << " (" << toString(c.sim.mode) << ", " << toString(c.controller.method) << ", control every "
                   << f.control_every << " steps)\n"
                   << std::setprecision(0) << "  bare mj_step           " << std::setw(10) << f.bare_steps_per_s << " steps/s\n"
                   << "  closed loop            " << std::setw(10) << f.loop_ticks_per_s << " control ticks/s  ("

@@ -23,7 +23,7 @@ CommandRunner addCheckCommand(CLI::App& app) {
       const Plant plant(c);  // loads the model, resolves site and joints
       makeRateController(c, plant);  // gains, weights and limits against zeta
       std::cout << a->config << ": ok (" << plant.nzeta() << " DOFs, site '" << c.model.site << "', "
-                << toString(c.sim.mode) << " mode, " << c.controller.method << ")\n";
+                << toString(c.sim.mode) << " mode, " << toString(c.controller.method) << ")\n";
       return kExitOk;
     });
   };

@@ -5,7 +5,7 @@
 
 #include "app/commands.h"
 #include "core/config.h"
-#include "sim/atomic_file.h"
+#include "core/atomic_file.h"
 #include "sim/mjcf_from_dh.h"
 #include "sim/mujoco_model.h"
 

@@ -14,16 +14,16 @@
 #include "app/run_report.h"
 #include "core/config.h"
 #include "core/number_format.h"
-#include "render/csv_log.h"
 #include "render/plots.h"
 #include "render/png_writer.h"
 #include "render/progress_bar.h"
 #include "render/render_observer.h"
 #include "render/subprocess.h"
 #include "render/video_sink.h"
-#include "sim/atomic_file.h"
+#include "core/atomic_file.h"
 #include "sim/experiment.h"
 #include "sim/mujoco_model.h"
+#include "sim/run_log.h"
 
 namespace vmsim::app {
 
@@ -59,7 +59,7 @@ void checkFps(double fps) {
 
 void writePlotsFor(const std::string& run_dir, bool log_scale) {
   try {
-    (void)render::readCsvLog((fs::path(run_dir) / "log.csv").string());
+    (void)readCsvLog((fs::path(run_dir) / "log.csv").string());
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument(e.what());
   }

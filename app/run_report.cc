@@ -9,7 +9,7 @@ void printRunReport(std::ostream& out, const Config& c, const RunResult& r, cons
   const TrackingSummary& m = r.metrics;
   out << std::fixed;
   out << "vmsim: " << c.source << "  [" << toString(c.sim.mode) << ", " << toString(c.task) << " task, "
-      << c.controller.method << ", K=";
+      << toString(c.controller.method) << ", K=";
   for (size_t i = 0; i < c.controller.gain.size(); ++i) out << (i ? "/" : "") << std::setprecision(3) << c.controller.gain[i];
   out << (c.controller.open_loop ? ", open loop" : c.controller.feedforward ? ", feedforward" : ", no feedforward") << "]\n";
   out << "  status        " << toString(r.status) << (r.reason.empty() ? "" : ": " + r.reason) << "\n";

@@ -1,5 +1,6 @@
 # core: pure C++ + Eigen (+ yaml-cpp for the config schema). No MuJoCo here.
 add_library(vmsim_core STATIC
+  atomic_file.cc
   config.cc
   config_schema.cc
   dh.cc

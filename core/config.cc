@@ -7,17 +7,6 @@
 namespace vmsim {
 namespace fs = std::filesystem;
 
-const char* toString(SimMode m) { return m == SimMode::Kinematic ? "kinematic" : "dynamic"; }
-
-const char* toString(VehicleType t) {
-  switch (t) {
-    case VehicleType::None: return "none";
-    case VehicleType::Floating: return "floating";
-    case VehicleType::Wheeled: return "wheeled";
-  }
-  return "unknown";
-}
-
 namespace {
 
 // Value at a dotted key, or the schema default.
@@ -118,7 +107,7 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   c.model.q0 = numbers(root, "model.q0");
 
   // sim
-  c.sim.mode = text(root, "sim.mode") == "dynamic" ? SimMode::Dynamic : SimMode::Kinematic;
+  parseChoice(text(root, "sim.mode"), &c.sim.mode);
   c.sim.duration = num(root, "sim.duration");
   c.sim.timestep = num(root, "sim.timestep");
   c.sim.control_every = valueOf(root, "sim.control_every").as<int>();
@@ -130,8 +119,7 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
 
   // vehicle
   VehicleConfig& veh = c.vehicle;
-  const std::string vtype = text(root, "vehicle.type");
-  veh.type = vtype == "floating" ? VehicleType::Floating : vtype == "wheeled" ? VehicleType::Wheeled : VehicleType::None;
+  parseChoice(text(root, "vehicle.type"), &veh.type);
   veh.body = text(root, "vehicle.body");
   veh.lock = flag(root, "vehicle.lock");
   veh.eta0 = numbers(root, "vehicle.eta0");
@@ -146,7 +134,7 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   }
   if (veh.type != VehicleType::Wheeled && !veh.wheel_joints.empty()) {
     throw ConfigError(origins.describe("vehicle.wheel_joints", valueOf(root, "vehicle.wheel_joints")) +
-                      ": wheel joints are only used with vehicle.type 'wheeled' (the type is '" + vtype + "')");
+                      ": wheel joints are only used with vehicle.type 'wheeled' (the type is '" + toString(veh.type) + "')");
   }
   veh.wheel_radius = num(root, "vehicle.wheel_radius");
   veh.track_width = num(root, "vehicle.track_width");
@@ -155,9 +143,9 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   veh.ki = num(root, "vehicle.ki");
 
   // task and target
-  parseTaskSpace(text(root, "task.space"), &c.task);
+  parseChoice(text(root, "task.space"), &c.task);
   TargetSpec& t = c.target;
-  parseTargetPath(text(root, "target.path"), &t.path);
+  parseChoice(text(root, "target.path"), &t.path);
   t.point = vec3(root, "target.point");
   t.velocity = vec3(root, "target.velocity");
   t.radius = num(root, "target.radius");
@@ -180,7 +168,7 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   if (t.path == TargetPath::Waypoints && t.waypoints.empty()) {
     throw ConfigError(origins.file + ": key 'target.waypoints': path 'waypoints' needs at least one waypoint {t, p}");
   }
-  t.orientation = text(root, "target.orientation") == "follow" ? OrientationMode::Follow : OrientationMode::Fixed;
+  parseChoice(text(root, "target.orientation"), &t.orientation);
   t.rpy = vec3(root, "target.rpy");
   try {
     Target check(t);
@@ -190,7 +178,7 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
 
   // controller
   ControllerConfig& k = c.controller;
-  k.method = text(root, "controller.method");
+  parseChoice(text(root, "controller.method"), &k.method);
   k.gain = numbers(root, "controller.gain");
   const int m = taskDimension(c.task);
   if (k.gain.size() != 1 && static_cast<int>(k.gain.size()) != m) {

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
+#include "core/choices.h"
 #include "core/config_schema.h"
 #include "core/dh.h"
 #include "core/solver.h"
@@ -15,9 +16,6 @@
 #include "core/task_space.h"
 
 namespace vmsim {
-
-enum class SimMode { Kinematic, Dynamic };
-const char* toString(SimMode m);
 
 struct ModelConfig {
   std::string mjcf_path;           // absolute/resolved; empty when built from a DH table
@@ -43,9 +41,6 @@ struct LowLevelConfig {
   double torque_limit = 1e9;
 };
 
-enum class VehicleType { None, Floating, Wheeled };
-const char* toString(VehicleType t);
-
 // The vehicle carrying the arm (docs/vehicles.md). q = [eta; q_arm], zeta = [nu; q_arm_dot].
 struct VehicleConfig {
   VehicleType type = VehicleType::None;
@@ -61,7 +56,7 @@ struct VehicleConfig {
 };
 
 struct ControllerConfig {
-  std::string method = "dls";
+  SolverMethod method = SolverMethod::Dls;
   std::vector<double> gain{2.0};         // size 1 (scalar) or task dimension
   bool feedforward = true;
   bool open_loop = false;

@@ -1,5 +1,7 @@
 #include "core/config_schema.h"
 
+#include "core/choices.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -19,7 +21,7 @@ const std::vector<SchemaEntry> kSchema = {
   {"model.joints", VT::StringList, "[]", "", "Controlled arm joints, in order; empty = every hinge and slide joint of the model."},
   {"model.q0", VT::NumberList, "[]", "rad | m", "Initial arm joint positions (one per controlled joint); empty = the MJCF's qpos0."},
   // sim
-  {"sim.mode", VT::Choice, "kinematic", "", "kinematic: commanded velocities integrated exactly (ideal velocity-controlled robot); dynamic: full mj_step physics with a low-level velocity controller.", -kInf, kInf, false, "kinematic|dynamic"},
+  {"sim.mode", VT::Choice, "kinematic", "", "kinematic: commanded velocities integrated exactly (ideal velocity-controlled robot); dynamic: full mj_step physics with a low-level velocity controller.", -kInf, kInf, false, choiceList<SimMode>("|")},
   {"sim.duration", VT::Number, "10", "s", "Simulated time.", 0, 3600, true},
   {"sim.timestep", VT::Number, "0.002", "s", "Physics time step (overrides the MJCF option).", 0, 0.1, true},
   {"sim.control_every", VT::Integer, "5", "steps", "Physics steps per control tick: control period = timestep * control_every.", 1, 100000},
@@ -30,9 +32,9 @@ const std::vector<SchemaEntry> kSchema = {
   {"low_level.gravity_compensation", VT::Bool, "true", "", "Dynamic mode: add MuJoCo's bias forces qfrc_bias (gravity, Coriolis) to the torque."},
   {"low_level.torque_limit", VT::Number, "1e9", "N m | N", "Dynamic mode: per-joint effort limit (the torque is clipped).", 0, kInf, true},
   // task
-  {"task.space", VT::Choice, "position", "", "Controlled task: position (3-D), pose (6-D: position and orientation), planar (x, y).", -kInf, kInf, false, "position|pose|planar"},
+  {"task.space", VT::Choice, "position", "", "Controlled task: position (3-D), pose (6-D: position and orientation), planar (x, y).", -kInf, kInf, false, choiceList<TaskSpace>("|")},
   // target
-  {"target.path", VT::Choice, "circle", "", "How the target moves.", -kInf, kInf, false, "static|line|circle|figure8|waypoints"},
+  {"target.path", VT::Choice, "circle", "", "How the target moves.", -kInf, kInf, false, choiceList<TargetPath>("|")},
   {"target.point", VT::Vector3, "[0.4, 0, 0.4]", "m", "static/line: position at t = 0; circle/figure8: centre (world frame)."},
   {"target.velocity", VT::Vector3, "[0, 0, 0]", "m/s", "line: constant velocity."},
   {"target.radius", VT::Number, "0.1", "m", "circle: radius.", 0, kInf, true},
@@ -41,10 +43,10 @@ const std::vector<SchemaEntry> kSchema = {
   {"target.period", VT::Number, "5", "s", "circle/figure8: time per loop.", 0, kInf, true},
   {"target.phase", VT::Number, "0", "rad", "circle/figure8: phase at t = 0."},
   {"target.waypoints", VT::Waypoints, "[]", "s, m", "waypoints: list of {t, p: [x, y, z]}, t increasing; piecewise linear, held after the last."},
-  {"target.orientation", VT::Choice, "fixed", "", "pose task: fixed orientation (target.rpy), or follow the path tangent (x along the velocity, z along the plane normal) with target.rpy as an offset.", -kInf, kInf, false, "fixed|follow"},
+  {"target.orientation", VT::Choice, "fixed", "", "pose task: fixed orientation (target.rpy), or follow the path tangent (x along the velocity, z along the plane normal) with target.rpy as an offset.", -kInf, kInf, false, choiceList<OrientationMode>("|")},
   {"target.rpy", VT::Vector3, "[0, 0, 0]", "rad", "Orientation R = Rz(yaw) Ry(pitch) Rx(roll): fixed, or the offset on follow."},
   // controller
-  {"controller.method", VT::Choice, "dls", "", "Velocity solver J#.", -kInf, kInf, false, "inverse|pinv|transpose|dls|wdls"},
+  {"controller.method", VT::Choice, "dls", "", "Velocity solver J#.", -kInf, kInf, false, choiceList<SolverMethod>("|")},
   {"controller.gain", VT::NumberOrList, "2", "1/s", "Feedback gain K: a scalar, or the diagonal (one per task row).", 0, kInf},
   {"controller.feedforward", VT::Bool, "true", "", "Add the target velocity sigma_d_dot (feedforward)."},
   {"controller.open_loop", VT::Bool, "false", "", "Open-loop variant: zeta = J# sigma_d_dot with no feedback (the seeds' drifting scheme)."},
@@ -55,7 +57,7 @@ const std::vector<SchemaEntry> kSchema = {
   {"controller.weights", VT::NumberList, "[]", "", "wdls: per-DOF weights w_i > 0 (large = expensive, moves less); empty = all 1.", 0, kInf, true},
   {"controller.speed_limit", VT::NumberOrList, "1e9", "rad/s | m/s", "Per-DOF speed limit (scalar or one per DOF); the whole command is scaled to keep its direction.", 0, kInf, true},
   // vehicle (q = [eta; q_arm], zeta = [nu; q_arm_dot]; see docs/vehicles.md)
-  {"vehicle.type", VT::Choice, "none", "", "The base carrying the arm: none (fixed), floating (a body on a free joint, e.g. an underwater vehicle; nu = body twist [u v w p q r]), wheeled (differential drive on a free joint; nu = (v, omega) of the axle midpoint). nu comes first in zeta.", -kInf, kInf, false, "none|floating|wheeled"},
+  {"vehicle.type", VT::Choice, "none", "", "The base carrying the arm: none (fixed), floating (a body on a free joint, e.g. an underwater vehicle; nu = body twist [u v w p q r]), wheeled (differential drive on a free joint; nu = (v, omega) of the axle midpoint). nu comes first in zeta.", -kInf, kInf, false, choiceList<VehicleType>("|")},
   {"vehicle.body", VT::String, "vehicle", "", "The vehicle body of the MJCF; it must have a free joint."},
   {"vehicle.lock", VT::Bool, "false", "", "Lock the vehicle: its DOFs are removed from zeta and it is held at its initial pose (kinematic: not integrated; dynamic: its free joint is pinned after every physics step)."},
   {"vehicle.eta0", VT::NumberList, "[]", "m, rad", "Initial vehicle pose eta = [x, y, z, roll, pitch, yaw] (R = Rz(yaw) Ry(pitch) Rx(roll)); empty = the MJCF's."},
@@ -90,13 +92,6 @@ std::string typeName(VT t) {
   return "?";
 }
 
-std::string valueText(const YAML::Node& n) {
-  YAML::Emitter e;
-  e.SetSeqFormat(YAML::Flow);
-  e.SetMapFormat(YAML::Flow);
-  e << n;
-  return e.c_str();
-}
 
 bool readNumber(const YAML::Node& n, double* out) {
   if (!n.IsScalar()) return false;
@@ -299,6 +294,14 @@ class Validator {
 };
 
 }  // namespace
+
+std::string valueText(const YAML::Node& n) {
+  YAML::Emitter e;
+  e.SetSeqFormat(YAML::Flow);
+  e.SetMapFormat(YAML::Flow);
+  e << n;
+  return e.c_str();
+}
 
 const std::vector<SchemaEntry>& configSchema() { return kSchema; }
 

@@ -36,7 +36,7 @@ struct SchemaEntry {
   double min = -1e300;      // allowed range for numbers (each element of lists)
   double max = 1e300;
   bool min_exclusive = false;
-  const char* choices = ""; // Choice: "a|b|c"
+  std::string choices = ""; // Choice: "a|b|c", from the name table in core/choices.h
   bool required = false;
 };
 
@@ -68,6 +68,10 @@ void applyOverride(YAML::Node root, const std::string& assignment, ValueOrigins*
 
 // The schema as a Markdown table (for the README and `vmsim schema`).
 std::string schemaMarkdown();
+
+// A YAML value as one line of flow-style text ("[1, 2]", "{a: 1}", "dls"), for messages
+// and sweep labels.
+std::string valueText(const YAML::Node& node);
 
 // The closest of `candidates` to `word` by edit distance, or "" when none is close.
 std::string nearestWord(const std::string& word, const std::vector<std::string>& candidates);

@@ -26,7 +26,7 @@ RateController::RateController(const RateControllerSettings& s, int nzeta)
   law_.feedforward = s.feedforward;
   law_.open_loop = s.open_loop;
   if (s.speed_limit.size() != 0) limits_ = expand(s.speed_limit, n_, "controller.speed_limit");
-  if (s.method == "wdls" && s.solver.weights.size() != 0 && s.solver.weights.size() != n_) {
+  if (s.method == SolverMethod::Wdls && s.solver.weights.size() != 0 && s.solver.weights.size() != n_) {
     throw std::invalid_argument("controller.weights: " + std::to_string(s.solver.weights.size()) +
                                 " weights given for " + std::to_string(n_) + " DOFs");
   }

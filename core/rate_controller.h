@@ -17,7 +17,7 @@ namespace vmsim {
 
 struct RateControllerSettings {
   TaskSpace task = TaskSpace::Position;
-  std::string method = "dls";
+  SolverMethod method = SolverMethod::Dls;
   SolverOptions solver;
   Eigen::VectorXd gain;         // size 1 (scalar) or m
   bool feedforward = true;

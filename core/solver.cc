@@ -18,20 +18,16 @@ const char* toString(SolveStatus s) {
   return "unknown";
 }
 
-const char* solverMethodList() { return "inverse, pinv, transpose, dls, wdls"; }
-
-bool isSolverMethod(const std::string& m) {
-  return m == "inverse" || m == "pinv" || m == "transpose" || m == "dls" || m == "wdls";
-}
-
-std::unique_ptr<VelocitySolver> makeSolver(const std::string& method, const SolverOptions& o) {
-  if (method == "inverse") return std::make_unique<InverseSolver>(o);
-  if (method == "pinv") return std::make_unique<PinvSolver>(o);
-  if (method == "transpose") return std::make_unique<TransposeSolver>(o);
-  if (method == "dls") return std::make_unique<DlsSolver>(o, false);
-  if (method == "wdls") return std::make_unique<DlsSolver>(o, true);
-  throw std::invalid_argument("unknown solver method '" + method + "'; methods are: " +
-                              solverMethodList());
+std::unique_ptr<VelocitySolver> makeSolver(SolverMethod method, const SolverOptions& o) {
+  switch (method) {
+    case SolverMethod::Inverse: return std::make_unique<InverseSolver>(o);
+    case SolverMethod::Pinv: return std::make_unique<PinvSolver>(o);
+    case SolverMethod::Transpose: return std::make_unique<TransposeSolver>(o);
+    case SolverMethod::Dls: return std::make_unique<DlsSolver>(o, false);
+    case SolverMethod::Wdls: return std::make_unique<DlsSolver>(o, true);
+  }
+  throw std::invalid_argument(std::string("unknown solver method; methods are: ") +
+                              choiceList<SolverMethod>(", "));
 }
 
 void computeSingularValues(const Eigen::MatrixXd& J, Eigen::JacobiSVD<Eigen::MatrixXd>* svd,

@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 #include <Eigen/SVD>
 
+#include "core/choices.h"
+
 namespace vmsim {
 
 enum class SolveStatus { Ok = 0, Degraded = 1, Failed = -1 };
@@ -33,17 +35,12 @@ struct SolverOptions {
 class VelocitySolver {
  public:
   virtual ~VelocitySolver() = default;
-  virtual const char* name() const = 0;
   // Solves for zeta. `out` is reused between ticks (no allocation once sized).
   virtual void solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) = 0;
 };
 
-// The valid method names, for error messages: "inverse, pinv, transpose, dls, wdls".
-const char* solverMethodList();
-bool isSolverMethod(const std::string& method);
-
-// Creates the solver for `method` (one of solverMethodList()); throws std::invalid_argument.
-std::unique_ptr<VelocitySolver> makeSolver(const std::string& method, const SolverOptions& options);
+// Creates the solver for `method` (core/choices.h).
+std::unique_ptr<VelocitySolver> makeSolver(SolverMethod method, const SolverOptions& options);
 
 // Computes the singular values of J into out->singular_values with a reused SVD.
 void computeSingularValues(const Eigen::MatrixXd& J, Eigen::JacobiSVD<Eigen::MatrixXd>* svd,

@@ -13,7 +13,6 @@ namespace vmsim {
 class DlsSolver final : public VelocitySolver {
  public:
   DlsSolver(const SolverOptions& o, bool weighted) : options_(o), weighted_(weighted) {}
-  const char* name() const override { return weighted_ ? "wdls" : "dls"; }
   void solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) override;
 
  private:

@@ -11,7 +11,6 @@ namespace vmsim {
 class InverseSolver final : public VelocitySolver {
  public:
   explicit InverseSolver(const SolverOptions& o) : options_(o) {}
-  const char* name() const override { return "inverse"; }
   void solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) override;
 
  private:

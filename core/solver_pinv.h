@@ -9,7 +9,6 @@ namespace vmsim {
 class PinvSolver final : public VelocitySolver {
  public:
   explicit PinvSolver(const SolverOptions& o) : options_(o) {}
-  const char* name() const override { return "pinv"; }
   void solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) override;
 
  private:

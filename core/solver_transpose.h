@@ -9,7 +9,6 @@ namespace vmsim {
 class TransposeSolver final : public VelocitySolver {
  public:
   explicit TransposeSolver(const SolverOptions& o) : options_(o) {}
-  const char* name() const override { return "transpose"; }
   void solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) override;
 
  private:

@@ -7,28 +7,6 @@
 
 namespace vmsim {
 
-const char* toString(TargetPath p) {
-  switch (p) {
-    case TargetPath::Static: return "static";
-    case TargetPath::Line: return "line";
-    case TargetPath::Circle: return "circle";
-    case TargetPath::Figure8: return "figure8";
-    case TargetPath::Waypoints: return "waypoints";
-  }
-  return "unknown";
-}
-
-bool parseTargetPath(const std::string& t, TargetPath* out) {
-  for (TargetPath p : {TargetPath::Static, TargetPath::Line, TargetPath::Circle,
-                       TargetPath::Figure8, TargetPath::Waypoints}) {
-    if (t == toString(p)) {
-      *out = p;
-      return true;
-    }
-  }
-  return false;
-}
-
 Target::Target(const TargetSpec& spec) : spec_(spec) {
   if (spec_.normal.norm() < 1e-12) throw std::invalid_argument("target normal must be non-zero");
   n_ = spec_.normal.normalized();

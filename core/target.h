@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "core/choices.h"
+
 namespace vmsim {
 
 struct TargetState {
@@ -18,9 +20,6 @@ struct TargetState {
   Eigen::Vector3d w = Eigen::Vector3d::Zero();  // angular velocity [rad/s], world frame
 };
 
-enum class TargetPath { Static, Line, Circle, Figure8, Waypoints };
-enum class OrientationMode { Fixed, Follow };
-
 struct Waypoint {
   double t = 0.0;  // [s], strictly increasing
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
@@ -29,7 +28,7 @@ struct Waypoint {
 // Everything that describes a target; which fields matter depends on `path`.
 struct TargetSpec {
   TargetPath path = TargetPath::Circle;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();     // static/line: p(0); circle/figure8: centre
+  Eigen::Vector3d point{0.4, 0.0, 0.4};                // static/line: p(0); circle/figure8: centre
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // line [m/s]
   double radius = 0.1;                                 // circle [m]
   Eigen::Vector2d amplitude{0.1, 0.1};                 // figure8: along u and along v [m]
@@ -54,8 +53,5 @@ class Target {
   Eigen::Vector3d u_, v_, n_;  // orthonormal plane basis (circle/figure8)
   Eigen::Matrix3d R_offset_;
 };
-
-const char* toString(TargetPath p);
-bool parseTargetPath(const std::string& text, TargetPath* out);
 
 }  // namespace vmsim

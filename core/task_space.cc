@@ -4,23 +4,6 @@
 
 namespace vmsim {
 
-const char* toString(TaskSpace s) {
-  switch (s) {
-    case TaskSpace::Position: return "position";
-    case TaskSpace::Pose: return "pose";
-    case TaskSpace::Planar: return "planar";
-  }
-  return "unknown";
-}
-
-bool parseTaskSpace(const std::string& t, TaskSpace* out) {
-  if (t == "position") *out = TaskSpace::Position;
-  else if (t == "pose") *out = TaskSpace::Pose;
-  else if (t == "planar") *out = TaskSpace::Planar;
-  else return false;
-  return true;
-}
-
 int taskDimension(TaskSpace s) {
   switch (s) {
     case TaskSpace::Position: return 3;

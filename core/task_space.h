@@ -8,15 +8,10 @@
 
 #include <Eigen/Core>
 
+#include "core/choices.h"
 #include "core/geometric_jacobian.h"
 
 namespace vmsim {
-
-enum class TaskSpace { Position, Pose, Planar };
-
-const char* toString(TaskSpace s);
-// Parses "position" | "pose" | "planar"; returns false if unknown.
-bool parseTaskSpace(const std::string& text, TaskSpace* out);
 
 int taskDimension(TaskSpace s);  // 3, 6 or 2
 

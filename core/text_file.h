@@ -1,4 +1,4 @@
-// Reading a whole file into a string (the read side of sim/atomic_file.h's writes).
+// Reading a whole file into a string (the read side of core/atomic_file.h's writes).
 #pragma once
 
 #include <string>

@@ -14,10 +14,8 @@ endif()
 
 add_library(vmsim_render STATIC
   camera.cc
-  csv_log.cc
   frame_queue.cc
   osmesa_context.cc
-  output_file.cc
   plots.cc
   png_writer.cc
   progress_bar.cc

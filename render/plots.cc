@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <sys/stat.h>
 
-#include "render/csv_log.h"
-#include "render/output_file.h"
+#include "core/atomic_file.h"
 #include "render/subprocess.h"
+#include "sim/run_log.h"
 
 namespace vmsim::render {
 namespace {
@@ -123,18 +123,18 @@ void writeLinePlot(const LinePlot& plot, const std::string& out_png, const PlotO
 
 void writeRunPlots(const std::string& run_dir, const PlotOptions& o) {
   const CsvLog log = readCsvLog(joinPath(run_dir, "log.csv"));
-  const std::vector<double>& t = log.column("t");
+  const std::vector<double>& t = log.column(log_column::kTime);
 
   LinePlot error;
   error.title = "Task error";
   error.xlabel = "time [s]";
   error.ylabel = "position error norm [m]";
   error.y2label = "orientation error [rad]";
-  const std::vector<double>& pos_err = log.column("pos_err");
+  const std::vector<double>& pos_err = log.column(log_column::kPositionError);
   error.log_y = o.log_error && anyPositive(pos_err);
   error.series.push_back({"position error |p_d - p| [m]", t, pos_err, false});
-  if (log.has("ori_err") && anyNonZero(log.column("ori_err"))) {
-    error.series.push_back({"orientation error [rad]", t, log.column("ori_err"), true});
+  if (log.has(log_column::kOrientationError) && anyNonZero(log.column(log_column::kOrientationError))) {
+    error.series.push_back({"orientation error [rad]", t, log.column(log_column::kOrientationError), true});
   }
   writeLinePlot(error, joinPath(run_dir, "error_norm.png"), o);
 
@@ -142,7 +142,7 @@ void writeRunPlots(const std::string& run_dir, const PlotOptions& o) {
   velocities.title = "Commanded quasi-velocities zeta";
   velocities.xlabel = "time [s]";
   velocities.ylabel = "velocity [rad/s (joints, vehicle rates) or m/s (vehicle linear)]";
-  const std::vector<std::string> zetas = log.namesWithPrefix("zeta_");
+  const std::vector<std::string> zetas = log.namesWithPrefix(log_column::kZetaPrefix);
   if (zetas.empty()) {
     throw std::runtime_error("'" + log.path + "': no 'zeta_*' columns to plot velocities");
   }
@@ -153,9 +153,9 @@ void writeRunPlots(const std::string& run_dir, const PlotOptions& o) {
   manip.title = "Manipulability";
   manip.xlabel = "time [s]";
   manip.ylabel = "sqrt(det(J J^T)), sigma_min(J) [Jacobian units]";
-  manip.series.push_back({"manipulability sqrt(det(J J^T))", t, log.column("manipulability"),
+  manip.series.push_back({"manipulability sqrt(det(J J^T))", t, log.column(log_column::kManipulability),
                           false});
-  manip.series.push_back({"sigma_min(J)", t, log.column("sigma_min"), false});
+  manip.series.push_back({"sigma_min(J)", t, log.column(log_column::kSigmaMin), false});
   writeLinePlot(manip, joinPath(run_dir, "manipulability.png"), o);
 }
 
@@ -169,7 +169,7 @@ void writeErrorOverlayPlot(const std::vector<std::pair<std::string, std::string>
   bool positive = false;
   for (const auto& [label, path] : runs) {
     const CsvLog log = readCsvLog(path);
-    plot.series.push_back({label, log.column("t"), log.column("pos_err"), false});
+    plot.series.push_back({label, log.column(log_column::kTime), log.column(log_column::kPositionError), false});
     positive = positive || anyPositive(plot.series.back().y);
   }
   plot.log_y = o.log_error && positive;

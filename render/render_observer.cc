@@ -140,8 +140,8 @@ std::vector<std::pair<std::string, std::string>> experimentOverlay(const Config&
                                                                    double t, double pos_err,
                                                                    double ori_err) {
   const ControllerConfig& c = config.controller;
-  std::string method = c.method;
-  if (c.method.find("dls") != std::string::npos) {
+  std::string method = toString(c.method);
+  if (c.method == SolverMethod::Dls || c.method == SolverMethod::Wdls) {
     char buf[48];
     std::snprintf(buf, sizeof(buf), " (lambda %g)", c.solver.damping);
     method += buf;

@@ -1,15 +1,7 @@
-// Renders an experiment while it runs: a RunObserver that samples the control ticks at the
-// video frame times and feeds frames (with the target marker, the end-effector trail and a
-// text overlay) to a FrameSink (MP4 / PNG sequence).
-//
-// Frame rule (the one the tests assert):
-//   N = renderFrameCount(duration, fps) = ceil(duration * fps - 1e-6), at least 1;
-//   frame i (i = 0 .. N-1) is at t_i = i / fps, i.e. every t_i < duration is a frame, so the
-//   video lasts N / fps >= duration (exactly duration when duration * fps is an integer,
-//   e.g. 10 s at 30 fps = 300 frames, 1 s at 10 fps = 10 frames).
-//   Frame i shows the state of the latest control tick t_k <= t_i (sample and hold): with a
-//   control period coarser than the frame period, consecutive frames repeat that state.
-//   A run that diverges or is cancelled ends its video at its last tick (fewer frames).
+// A RunObserver that renders a run into a FrameSink (MP4 / PNG sequence): frames at
+// t_i = i / fps, i = 0 .. N-1, N = renderFrameCount(duration, fps) = ceil(duration * fps - 1e-6)
+// (at least 1; 10 s at 30 fps = 300 frames). Frame i shows the latest control tick t_k <= t_i
+// (sample and hold); a run that diverges or is cancelled ends its video at its last tick.
 #pragma once
 
 #include <memory>
@@ -45,7 +37,7 @@ CameraSpec resolveCamera(const std::string& text, const Plant& plant, const Conf
 
 // The free camera for a run: looks at the middle of the model's moving parts (at the initial
 // pose) and the target's path (sampled over the run), from a distance that fits both, from
-// azimuth 135 deg (the arm seen from its front-left) and elevation -30 deg; configs whose
+// azimuth 135 deg (the arm seen from its front-left) and elevation -25 deg; configs whose
 // task is planar (the arm lies in the xy plane) are seen from azimuth 90, elevation -65 deg
 // (x to the right, y up the picture). Uses the model's fovy; `aspect` = width / height.
 mjvCamera runFreeCamera(const Plant& plant, const Config& config, double aspect);

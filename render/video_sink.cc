@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "render/output_file.h"
+#include "core/atomic_file.h"
 
 namespace vmsim::render {
 

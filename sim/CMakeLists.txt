@@ -1,15 +1,14 @@
 # sim: the MuJoCo plant, vehicles, low-level controllers, the experiment loop and its writers.
 add_library(vmsim_sim STATIC
-  atomic_file.cc
   buoyancy.cc
   controller_setup.cc
-  csv_log_writer.cc
   experiment.cc
   floating_base.cc
   joint_velocity_controller.cc
   mjcf_from_dh.cc
   mujoco_model.cc
   plant.cc
+  run_log.cc
   vehicle.cc
   vehicle_velocity_controller.cc
   wheeled_base.cc

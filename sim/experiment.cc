@@ -1,19 +1,17 @@
 #include "sim/experiment.h"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
+#include "core/atomic_file.h"
 #include "core/number_format.h"
 #include "core/rate_controller.h"
 #include "sim/controller_setup.h"
-#include "sim/atomic_file.h"
-#include "sim/csv_log_writer.h"
-#include "sim/joint_velocity_controller.h"
+#include "sim/run_log.h"
 
 namespace vmsim {
 
@@ -28,24 +26,44 @@ const char* toString(RunStatus s) {
 
 namespace {
 
-// MuJoCo's instability warnings (mj_checkPos/Vel/Acc reset mjData when they fire).
-bool mujocoReportedInstability(const mjData* d) {
-  return d->warning[mjWARN_BADQPOS].number > 0 || d->warning[mjWARN_BADQVEL].number > 0 ||
-         d->warning[mjWARN_BADQACC].number > 0;
+TickRecord tickRecord(long k, double t, const TargetState& target, const Frame& ee, const RateCommand& cmd,
+                      const Eigen::VectorXd& zeta, const mjData* d) {
+  TickRecord rec;
+  rec.index = k;
+  rec.t = t;
+  rec.target = target;
+  rec.ee = ee;
+  rec.pos_err = cmd.pos_err;
+  rec.ori_err = cmd.ori_err;
+  rec.zeta = &zeta;
+  rec.sigma_min = cmd.measures.sigma_min;
+  rec.manipulability = cmd.measures.manipulability;
+  rec.condition = cmd.measures.condition;
+  rec.limit_scale = cmd.limit_scale;
+  rec.status = cmd.status;
+  rec.saturated = cmd.limit_scale < 1.0;
+  rec.data = d;
+  return rec;
 }
 
-std::vector<std::string> logColumns(const Plant& plant) {
-  std::vector<std::string> cols = {"t", "target_x", "target_y", "target_z", "ee_x", "ee_y", "ee_z", "pos_err", "ori_err"};
-  if (const Vehicle* veh = plant.vehicle()) {
-    // eta, then the measured nu (the commanded nu is among the zeta_ columns).
-    for (const char* c : {"vehicle_x", "vehicle_y", "vehicle_z", "vehicle_roll", "vehicle_pitch", "vehicle_yaw"}) cols.push_back(c);
-    for (const std::string& n : veh->nuNames()) cols.push_back("nu_" + n);
-    if (veh->type() == VehicleType::Wheeled) cols.push_back("vehicle_slip");
+// Whether the run stops after tick `rec`: Diverged or Cancelled with the reason, else Ok.
+RunStatus stopCondition(const Config& config, const Plant& plant, const TickRecord& rec,
+                        const std::atomic<bool>* cancel, std::string* reason) {
+  const std::string at = " at t = " + std::to_string(rec.t) + " s";
+  if (!plant.stateIsFinite() || !std::isfinite(rec.pos_err) || !rec.zeta->allFinite()) {
+    *reason = "the simulation state became non-finite" + at;
+    return RunStatus::Diverged;
   }
-  for (const std::string& n : plant.armJointNames()) cols.push_back("q_" + n);
-  for (const std::string& n : plant.dofNames()) cols.push_back("zeta_" + n);
-  for (const char* c : {"sigma_min", "manipulability", "condition", "limit_scale"}) cols.push_back(c);
-  return cols;
+  if (rec.pos_err > config.sim.divergence_error) {
+    *reason = "position error " + std::to_string(rec.pos_err) + " m exceeded sim.divergence_error = " +
+              std::to_string(config.sim.divergence_error) + " m" + at;
+    return RunStatus::Diverged;
+  }
+  if (cancel && cancel->load()) {
+    *reason = "cancelled" + at;
+    return RunStatus::Cancelled;
+  }
+  return RunStatus::Ok;
 }
 
 }  // namespace
@@ -55,160 +73,59 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   Plant plant(config);
   const Target target(config.target);
   RateController controller = makeRateController(config, plant);
-  JointVelocityController low_level(config.low_level, plant);
-
   const double dt_control = config.sim.timestep * config.sim.control_every;
   const long ticks = std::lround(config.sim.duration / dt_control);
 
-  std::unique_ptr<CsvLogWriter> log;
-  std::vector<double> row;
+  // Observers: log.csv first, then the caller's (renderer, progress, recorders).
+  std::optional<RunLogWriter> log;
+  std::vector<RunObserver*> observers;
   if (!options.out_dir.empty()) ensureDirectory(options.out_dir);
   if (!options.out_dir.empty() && options.write_log) {
-    const std::vector<std::string> cols = logColumns(plant);
-    log = std::make_unique<CsvLogWriter>((std::filesystem::path(options.out_dir) / "log.csv").string(), cols);
-    row.resize(cols.size());
+    observers.push_back(&log.emplace((std::filesystem::path(options.out_dir) / "log.csv").string(), config.log_every));
   }
+  observers.insert(observers.end(), options.observers.begin(), options.observers.end());
 
   RunResult result;
   result.dof_names = plant.dofNames();
   TrackingMetrics metrics(config.settle_threshold);
   Matrix6Xd J(6, plant.nzeta());
   Eigen::VectorXd zeta(plant.nzeta());
-  // Vehicle bookkeeping, sized once.
-  Vehicle* vehicle = plant.vehicle();
-  const int nnu = plant.nnu();
-  Eigen::VectorXd arm_cmd(plant.armDof());
-  Eigen::VectorXd nu_cmd = Eigen::VectorXd::Zero(nnu);
-  Eigen::VectorXd nu_meas = Eigen::VectorXd::Zero(vehicle ? vehicle->nnu() : 0);
-  Vector6d eta = Vector6d::Zero();
-  Eigen::Vector3d last_ref = vehicle ? vehicle->referencePoint(plant.data()) : Eigen::Vector3d::Zero();
-  double distance = 0, peak_slip = 0;
-  for (RunObserver* o : options.observers) o->onStart(plant, config);
+  for (RunObserver* o : observers) o->onStart(plant, config);
 
-  mjData* d = plant.data();
-  d->time = 0.0;
+  plant.data()->time = 0.0;
   for (long k = 0; k <= ticks; ++k) {
     const double t = static_cast<double>(k) * dt_control;
-    // 1. target and state at t_k
+    // target -> plant state -> controller -> observers -> plant.step
     const TargetState ts = target.at(t);
-    plant.showTarget(ts);
-    plant.refreshKinematics();
+    plant.beginTick(ts);
     const Frame ee = plant.endEffector();
     plant.jacobian(&J);
-    // 2. the resolved-rate command
     const RateCommand& cmd = controller.tick(J, ee, ts);
     zeta = cmd.zeta;
-    const bool saturated = cmd.limit_scale < 1.0;
-    const bool degraded = cmd.status != SolveStatus::Ok;
-    metrics.add(t, cmd.pos_err, cmd.ori_err, zeta.cwiseAbs().maxCoeff(), cmd.measures.sigma_min, saturated, degraded);
-    double slip = 0;
-    if (vehicle) {
-      eta = vehicle->pose(d);
-      vehicle->measuredNu(d, nu_meas);
-      slip = vehicle->lateralSlip(d);
-      peak_slip = std::max(peak_slip, std::abs(slip));
-      const Eigen::Vector3d ref = vehicle->referencePoint(d);
-      distance += (ref - last_ref).norm();
-      last_ref = ref;
-    }
-    // 3. log and observers
-    if (log && k % config.log_every == 0) {
-      size_t i = 0;
-      row[i++] = t;
-      for (int a = 0; a < 3; ++a) row[i++] = ts.p[a];
-      for (int a = 0; a < 3; ++a) row[i++] = ee.p[a];
-      row[i++] = cmd.pos_err;
-      row[i++] = cmd.ori_err;
-      if (vehicle) {
-        for (int a = 0; a < 6; ++a) row[i++] = eta[a];
-        for (Eigen::Index a = 0; a < nu_meas.size(); ++a) row[i++] = nu_meas[a];
-        if (vehicle->type() == VehicleType::Wheeled) row[i++] = slip;
-      }
-      const Eigen::VectorXd q = plant.armPositions();
-      for (Eigen::Index a = 0; a < q.size(); ++a) row[i++] = q[a];
-      for (Eigen::Index a = 0; a < zeta.size(); ++a) row[i++] = zeta[a];
-      row[i++] = cmd.measures.sigma_min;
-      row[i++] = cmd.measures.manipulability;
-      row[i++] = cmd.measures.condition;
-      row[i++] = cmd.limit_scale;
-      log->writeRow(row.data(), i);
-    }
-    TickRecord rec;
-    rec.t = t;
-    rec.target = ts;
-    rec.ee = ee;
-    rec.pos_err = cmd.pos_err;
-    rec.ori_err = cmd.ori_err;
-    rec.zeta = &zeta;
-    rec.sigma_min = cmd.measures.sigma_min;
-    rec.manipulability = cmd.measures.manipulability;
-    rec.condition = cmd.measures.condition;
-    rec.status = cmd.status;
-    rec.saturated = saturated;
-    for (RunObserver* o : options.observers) o->onTick(plant, rec);
+    const TickRecord rec = tickRecord(k, t, ts, ee, cmd, zeta, plant.data());
+    metrics.add(t, rec.pos_err, rec.ori_err, zeta.cwiseAbs().maxCoeff(), rec.sigma_min, rec.saturated,
+                rec.status != SolveStatus::Ok);
+    for (RunObserver* o : observers) o->onTick(plant, rec);
     result.sim_time = t;
 
-    // 4. stop conditions
-    if (!plant.stateIsFinite() || !std::isfinite(cmd.pos_err) || !zeta.allFinite()) {
-      result.status = RunStatus::Diverged;
-      result.reason = "the simulation state became non-finite at t = " + std::to_string(t) + " s";
-      break;
-    }
-    if (cmd.pos_err > config.sim.divergence_error) {
-      result.status = RunStatus::Diverged;
-      result.reason = "position error " + std::to_string(cmd.pos_err) + " m exceeded sim.divergence_error = " +
-                      std::to_string(config.sim.divergence_error) + " m at t = " + std::to_string(t) + " s";
-      break;
-    }
-    if (options.cancel && options.cancel->load()) {
-      result.status = RunStatus::Cancelled;
-      result.reason = "cancelled at t = " + std::to_string(t) + " s";
-      break;
-    }
-    if (k == ticks) break;
+    result.status = stopCondition(config, plant, rec, options.cancel, &result.reason);
+    if (result.status != RunStatus::Ok || k == ticks) break;
 
-    // 5. apply the command over one control period
-    if (config.sim.mode == SimMode::Kinematic) {
-      plant.integrateKinematic(zeta, dt_control);
-    } else {
-      arm_cmd = zeta.tail(plant.armDof());
-      nu_cmd = zeta.head(nnu);
-      double step_time = d->time;  // MuJoCo resets d->time with the state when it is unstable
-      bool unstable = false;
-      for (int s = 0; s < config.sim.control_every && !unstable; ++s) {
-        step_time = d->time;
-        mj_step1(plant.model(), d);
-        low_level.apply(&plant, arm_cmd, config.sim.timestep);
-        if (nnu > 0) vehicle->applyDynamic(plant.model(), d, nu_cmd, config.sim.timestep);
-        mj_step2(plant.model(), d);
-        plant.holdVehicle();  // locked: pin the free joint (no-op otherwise)
-        if (vehicle) peak_slip = std::max(peak_slip, std::abs(vehicle->lateralSlip(d)));
-        ++result.physics_steps;
-        unstable = mujocoReportedInstability(d);
-      }
-      if (unstable) {
-        // MuJoCo has reset the state to qpos0: what follows would be a different experiment.
-        result.status = RunStatus::Diverged;
-        result.reason = "MuJoCo reported an unstable simulation (NaN, Inf or huge value in qpos/qvel/qacc) at t = " +
-                        std::to_string(step_time) + " s and reset the state; try a smaller sim.timestep (now " +
-                        formatNumber(config.sim.timestep) + " s) or lower gains";
-        break;
-      }
+    const StepReport step = plant.step(zeta, dt_control);
+    result.physics_steps += step.physics_steps;
+    if (step.unstable) {
+      // MuJoCo has reset the state to qpos0: what follows would be a different experiment.
+      result.status = RunStatus::Diverged;
+      result.reason = "MuJoCo reported an unstable simulation (NaN, Inf or huge value in qpos/qvel/qacc) at t = " +
+                      std::to_string(step.unstable_time) + " s and reset the state; try a smaller sim.timestep (now " +
+                      formatNumber(config.sim.timestep) + " s) or lower gains";
+      break;
     }
   }
-  if (log) log->close();
   result.metrics = metrics.summary();
-  if (vehicle) {
-    VehicleSummary& vs = result.vehicle;
-    vs.present = true;
-    vs.type = toString(vehicle->type());
-    vs.locked = plant.vehicleLocked();
-    vs.final_pose = vehicle->pose(d);
-    vs.distance = distance;
-    vs.peak_lateral_slip = peak_slip;
-  }
+  if (const Vehicle* vehicle = plant.vehicle()) result.vehicle = vehicle->summary(plant.data(), plant.vehicleLocked());
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  for (RunObserver* o : options.observers) o->onFinish(plant, result);
+  for (RunObserver* o : observers) o->onFinish(plant, result);
   if (!options.out_dir.empty() && options.write_summary) {
     writeFileAtomically((std::filesystem::path(options.out_dir) / "summary.json").string(), summaryJson(config, result));
   }
@@ -225,7 +142,7 @@ std::string summaryJson(const Config& c, const RunResult& r) {
   j["config"] = c.source;
   j["mode"] = toString(c.sim.mode);
   j["task"] = toString(c.task);
-  j["method"] = c.controller.method;
+  j["method"] = toString(c.controller.method);
   j["gain"] = c.controller.gain;
   j["feedforward"] = c.controller.feedforward;
   j["open_loop"] = c.controller.open_loop;
@@ -247,7 +164,7 @@ std::string summaryJson(const Config& c, const RunResult& r) {
   if (r.vehicle.present) {
     const VehicleSummary& v = r.vehicle;
     json veh;
-    veh["type"] = v.type;
+    veh["type"] = toString(v.type);
     veh["body"] = c.vehicle.body;
     veh["locked"] = v.locked;
     const char* names[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
@@ -255,7 +172,7 @@ std::string summaryJson(const Config& c, const RunResult& r) {
     for (int a = 0; a < 6; ++a) pose[names[a]] = num(v.final_pose[a]);
     veh["final_pose"] = pose;  // m, rad
     veh["distance_m"] = num(v.distance);
-    if (v.type == "wheeled") veh["peak_lateral_slip_mps"] = num(v.peak_lateral_slip);
+    for (const auto& [name, value] : v.fields) veh[name] = num(value);  // the vehicle kind's own
     j["vehicle"] = veh;
   }
   return j.dump(2) + "\n";

@@ -1,8 +1,8 @@
 // The experiment loop: one run of the pipeline (config -> plant -> control ticks -> outputs).
 // Each control tick k (t_k = k * timestep * control_every, k = 0..N):
-//   target at t_k -> e = sigma_d - sigma, sigma_d_dot -> J -> x_dot = sigma_d_dot + K e
-//   -> zeta = J# x_dot -> velocity limits -> log row -> apply over one control period
-//   (kinematic: exact integration; dynamic: control_every mj_steps with the low-level loop).
+//   target at t_k -> plant state (ee, J) -> controller (e = sigma_d - sigma,
+//   x_dot = sigma_d_dot + K e, zeta = J# x_dot, velocity limits) -> observers (log.csv row,
+//   renderer, ...) -> Plant::step(zeta, control period). docs/architecture.md has the files.
 // Renders and sweeps attach observers; there is no second code path.
 #pragma once
 
@@ -19,21 +19,9 @@
 #include "core/tracking_metrics.h"
 #include "core/vehicle_pose.h"
 #include "sim/plant.h"
+#include "sim/tick_record.h"
 
 namespace vmsim {
-
-// What one control tick computed, for observers (state at time t, before it is applied).
-struct TickRecord {
-  double t = 0;
-  TargetState target;
-  Frame ee;
-  double pos_err = 0;        // |p_d - p| [m]
-  double ori_err = 0;        // |rotvec(R_d R^T)| [rad]
-  const Eigen::VectorXd* zeta = nullptr;  // nzeta, after limits
-  double sigma_min = 0, manipulability = 0, condition = 0;
-  SolveStatus status = SolveStatus::Ok;
-  bool saturated = false;
-};
 
 struct RunResult;
 
@@ -55,18 +43,6 @@ struct RunOptions {
 
 enum class RunStatus { Ok, Diverged, Cancelled };
 const char* toString(RunStatus s);
-
-// What the vehicle did (present only with vehicle.type != none).
-struct VehicleSummary {
-  bool present = false;
-  std::string type;               // floating | wheeled
-  bool locked = false;
-  Vector6d final_pose = Vector6d::Zero();  // eta = [x y z roll pitch yaw] (m, rad) at the end
-  double distance = 0;            // [m] path length of its reference point (origin / axle midpoint),
-                                  // summed over control ticks
-  double peak_lateral_slip = 0;   // wheeled: max |lateral speed of the axle midpoint| [m/s],
-                                  // sampled every physics step (dynamic) or tick (kinematic)
-};
 
 struct RunResult {
   RunStatus status = RunStatus::Ok;

@@ -6,6 +6,7 @@
 #include "core/rotation.h"
 
 #include "sim/buoyancy.h"
+#include "sim/joint_velocity_controller.h"
 #include "sim/mjcf_from_dh.h"
 
 namespace vmsim {
@@ -88,19 +89,20 @@ Plant::Plant(const Config& c) {
   jacp_.resize(3, m->nv);
   jacr_.resize(3, m->nv);
   qvel_tmp_.assign(static_cast<size_t>(m->nv), 0.0);
+  mode_ = c.sim.mode;
+  low_level_ = std::make_unique<JointVelocityController>(c.low_level, *this);
+  arm_cmd_.setZero(armDof());
+  nu_cmd_.setZero(nnu());
   mj_forward(m, data_.get());
+  if (vehicle_) vehicle_->startRun(data_.get());
 }
+
+Plant::~Plant() = default;
 
 Eigen::VectorXd Plant::armPositions() const {
   Eigen::VectorXd q(armDof());
   for (int i = 0; i < armDof(); ++i) q[i] = data_->qpos[arm_qposadr_[static_cast<size_t>(i)]];
   return q;
-}
-
-Eigen::VectorXd Plant::armVelocities() const {
-  Eigen::VectorXd v(armDof());
-  for (int i = 0; i < armDof(); ++i) v[i] = data_->qvel[arm_dofadr_[static_cast<size_t>(i)]];
-  return v;
 }
 
 void Plant::setArmPositions(const Eigen::VectorXd& q) {
@@ -154,6 +156,49 @@ void Plant::integrateKinematic(const Eigen::VectorXd& zeta, double dt) {
   if (nv_veh > 0) vehicle_->integrateKinematic(m, data_.get(), zeta.head(nv_veh), dt);
   data_->time += dt;
   refreshKinematics();
+}
+
+void Plant::beginTick(const TargetState& target) {
+  showTarget(target);
+  refreshKinematics();
+  if (vehicle_) vehicle_->sampleTick(data_.get());
+}
+
+namespace {
+
+// MuJoCo's instability warnings (mj_checkPos/Vel/Acc reset mjData when they fire).
+bool mujocoReportedInstability(const mjData* d) {
+  return d->warning[mjWARN_BADQPOS].number > 0 || d->warning[mjWARN_BADQVEL].number > 0 ||
+         d->warning[mjWARN_BADQACC].number > 0;
+}
+
+}  // namespace
+
+StepReport Plant::step(const Eigen::VectorXd& zeta, double dt) {
+  StepReport r;
+  if (mode_ == SimMode::Kinematic) {
+    integrateKinematic(zeta, dt);
+    return r;
+  }
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  const double h = m->opt.timestep;
+  const long steps = std::lround(dt / h);
+  arm_cmd_ = zeta.tail(armDof());
+  nu_cmd_ = zeta.head(nnu());
+  r.unstable_time = d->time;  // MuJoCo resets d->time with the state when it is unstable
+  for (long s = 0; s < steps && !r.unstable; ++s) {
+    r.unstable_time = d->time;
+    mj_step1(m, d);
+    low_level_->apply(this, arm_cmd_, h);
+    if (nnu() > 0) vehicle_->applyDynamic(m, d, nu_cmd_, h);
+    mj_step2(m, d);
+    holdVehicle();  // locked: pin the free joint (no-op otherwise)
+    if (vehicle_) vehicle_->samplePhysicsStep(d);
+    ++r.physics_steps;
+    r.unstable = mujocoReportedInstability(d);
+  }
+  return r;
 }
 
 void Plant::holdVehicle() {

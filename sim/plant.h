@@ -22,11 +22,21 @@
 
 namespace vmsim {
 
+class JointVelocityController;
+
+// What Plant::step did.
+struct StepReport {
+  long physics_steps = 0;   // mj_step1/mj_step2 pairs run (0 in kinematic mode)
+  bool unstable = false;    // MuJoCo reported an instability and reset the state
+  double unstable_time = 0; // [s] the time of the step that went unstable
+};
+
 class Plant {
  public:
   // Loads the model (MJCF file, or generated from the DH table), resolves the site and
   // joints by name, sets the time step and q0. Throws ConfigError / std::runtime_error.
   explicit Plant(const Config& config);
+  ~Plant();
 
   const mjModel* model() const { return model_.get(); }
   mjModel* mutableModel() { return model_.get(); }
@@ -53,7 +63,6 @@ class Plant {
 
   // The configuration of the controlled DOFs (arm joint positions) and their velocities.
   Eigen::VectorXd armPositions() const;
-  Eigen::VectorXd armVelocities() const;
   void setArmPositions(const Eigen::VectorXd& q);
 
   // End-effector frame (world) from the current kinematics.
@@ -64,6 +73,17 @@ class Plant {
 
   // Moves the target mocap body (if any) to the given pose.
   void showTarget(const TargetState& s);
+
+  // The start of a control tick: shows the target, refreshes kinematics and samples the
+  // vehicle's run statistics (distance, slip).
+  void beginTick(const TargetState& target);
+
+  // Applies zeta (held constant) over one control period dt in the config's sim.mode:
+  // kinematic: integrateKinematic(zeta, dt); dynamic: dt / timestep physics steps, each
+  // mj_step1 -> the arm's joint velocity loop (sim/joint_velocity_controller.h) and the
+  // vehicle's applyDynamic -> mj_step2 -> holdVehicle(). Stops early when MuJoCo reports an
+  // instability (it has then reset the state to qpos0).
+  StepReport step(const Eigen::VectorXd& zeta, double dt);
 
   // Kinematic mode: integrates zeta (constant over dt) exactly (the arm joints linearly, the
   // vehicle by its own motion model), then refreshes kinematics.
@@ -88,6 +108,9 @@ class Plant {
   // 3 x nv, row-major as mj_jacSite writes them; sized once at load.
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacp_, jacr_;
   std::vector<mjtNum> qvel_tmp_;
+  SimMode mode_ = SimMode::Kinematic;
+  std::unique_ptr<JointVelocityController> low_level_;  // dynamic mode's arm loop
+  Eigen::VectorXd arm_cmd_, nu_cmd_;                    // step(): zeta split, sized once
 };
 
 }  // namespace vmsim

@@ -1,5 +1,9 @@
 #include "sim/vehicle.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <Eigen/Geometry>
 
 #include "sim/floating_base.h"
@@ -46,6 +50,51 @@ void Vehicle::setPose(mjData* d, const Eigen::Vector3d& p, const Eigen::Matrix3d
   const Eigen::Quaterniond quat = Eigen::Quaterniond(R).normalized();
   q[0] = p.x(); q[1] = p.y(); q[2] = p.z();
   q[3] = quat.w(); q[4] = quat.x(); q[5] = quat.y(); q[6] = quat.z();
+}
+
+double VehicleSummary::field(const std::string& name) const {
+  for (const auto& [n, v] : fields) {
+    if (n == name) return v;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+LogColumns Vehicle::logColumns() const {
+  LogColumns c;
+  c.names = {"vehicle_x", "vehicle_y", "vehicle_z", "vehicle_roll", "vehicle_pitch", "vehicle_yaw"};
+  for (const std::string& n : nu_names_) c.names.push_back("nu_" + n);
+  c.fill = [this](const TickRecord& k, double* out) {
+    const Vector6d eta = pose(k.data);
+    for (int a = 0; a < 6; ++a) out[a] = eta[a];
+    Eigen::Map<Eigen::VectorXd> nu(out + 6, nnu());
+    measuredNu(k.data, nu);
+  };
+  return c;
+}
+
+void Vehicle::startRun(const mjData* d) {
+  last_ref_ = referencePoint(d);
+  distance_ = 0;
+  peak_slip_ = 0;
+}
+
+void Vehicle::sampleTick(const mjData* d) {
+  samplePhysicsStep(d);
+  const Eigen::Vector3d ref = referencePoint(d);
+  distance_ += (ref - last_ref_).norm();
+  last_ref_ = ref;
+}
+
+void Vehicle::samplePhysicsStep(const mjData* d) { peak_slip_ = std::max(peak_slip_, std::abs(lateralSlip(d))); }
+
+VehicleSummary Vehicle::summary(const mjData* d, bool locked) const {
+  VehicleSummary s;
+  s.present = true;
+  s.type = type_;
+  s.locked = locked;
+  s.final_pose = pose(d);
+  s.distance = distance_;
+  return s;
 }
 
 std::unique_ptr<Vehicle> makeVehicle(const mjModel* m, const Config& c) {

@@ -17,8 +17,22 @@
 #include "core/config.h"
 #include "core/geometric_jacobian.h"
 #include "core/vehicle_pose.h"
+#include "sim/log_columns.h"
 
 namespace vmsim {
+
+// What the vehicle did over a run (present only with vehicle.type != none).
+struct VehicleSummary {
+  bool present = false;
+  VehicleType type = VehicleType::None;
+  bool locked = false;
+  Vector6d final_pose = Vector6d::Zero();  // eta = [x y z roll pitch yaw] (m, rad) at the end
+  double distance = 0;  // [m] path length of the reference point, summed over control ticks
+  // The vehicle kind's own fields, in summary.json order: (name with its unit, value).
+  std::vector<std::pair<std::string, double>> fields;
+  // The value of a field of `fields`, NaN when absent.
+  double field(const std::string& name) const;
+};
 
 class Vehicle {
  public:
@@ -61,6 +75,18 @@ class Vehicle {
   // velocity of the axle midpoint, the nonholonomic constraint's violation); 0 otherwise.
   virtual double lateralSlip(const mjData*) const { return 0.0; }
 
+  // Its log.csv columns (sim/log_columns.h): vehicle_x .. vehicle_yaw (eta), then the measured
+  // nu (nu_<name>). A kind adds its own after these (the wheeled base: vehicle_slip).
+  virtual LogColumns logColumns() const;
+  // Run statistics: startRun at the initial state, sampleTick at every control tick,
+  // samplePhysicsStep after every physics step (dynamic mode).
+  void startRun(const mjData* d);
+  void sampleTick(const mjData* d);
+  void samplePhysicsStep(const mjData* d);
+  // The run's summary at the final state. A kind adds its own fields (the wheeled base:
+  // peak_lateral_slip_mps = max |lateralSlip| over the samples).
+  virtual VehicleSummary summary(const mjData* d, bool locked) const;
+
  protected:
   // Resolves the body and its free joint; throws ConfigError naming `vehicle.body`.
   Vehicle(const mjModel* m, const Config& c, VehicleType type, std::vector<std::string> nu_names);
@@ -69,6 +95,8 @@ class Vehicle {
   std::vector<std::string> nu_names_;
   int body_id_ = -1, joint_id_ = -1, qposadr_ = -1, dofadr_ = -1;
   std::vector<int> own_joints_;
+  Eigen::Vector3d last_ref_ = Eigen::Vector3d::Zero();  // reference point at the last sample
+  double distance_ = 0, peak_slip_ = 0;                  // [m], [m/s]
 };
 
 // The vehicle of the config, or nullptr for vehicle.type none. Throws ConfigError.

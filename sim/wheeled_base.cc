@@ -104,6 +104,22 @@ void WheeledBase::measuredNu(const mjData* d, Eigen::Ref<Eigen::VectorXd> nu) co
   nu[1] = (R * Eigen::Vector3d(q[3], q[4], q[5])).z();
 }
 
+LogColumns WheeledBase::logColumns() const {
+  LogColumns c = Vehicle::logColumns();
+  c.names.push_back("vehicle_slip");
+  c.fill = [this, base = std::move(c.fill), slip = c.names.size() - 1](const TickRecord& k, double* out) {
+    base(k, out);
+    out[slip] = lateralSlip(k.data);
+  };
+  return c;
+}
+
+VehicleSummary WheeledBase::summary(const mjData* d, bool locked) const {
+  VehicleSummary s = Vehicle::summary(d, locked);
+  s.fields.emplace_back("peak_lateral_slip_mps", peak_slip_);
+  return s;
+}
+
 double WheeledBase::lateralSlip(const mjData* d) const {
   const double psi = headingOf(rotation(d));
   return Eigen::Vector3d(-std::sin(psi), std::cos(psi), 0.0).dot(axleVelocity(d));

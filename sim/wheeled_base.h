@@ -32,6 +32,8 @@ class WheeledBase final : public Vehicle {
                     double dt) override;
   void reset() override { integral_ = {0, 0}; }
   double lateralSlip(const mjData* d) const override;
+  LogColumns logColumns() const override;           // + vehicle_slip [m/s]
+  VehicleSummary summary(const mjData* d, bool locked) const override;  // + peak_lateral_slip_mps
 
   double wheelRadius() const { return radius_; }
   double trackWidth() const { return track_; }

@@ -10,7 +10,7 @@
 #include "core/config_schema.h"
 #include "core/number_format.h"
 #include "core/text_file.h"
-#include "sim/atomic_file.h"
+#include "core/atomic_file.h"
 #include "sweep/sweep_metrics.h"
 
 namespace vmsim {

@@ -26,14 +26,6 @@ std::string fileText(const std::string& path) {
 const std::vector<std::string> kTopKeys = {"base", "name", "set", "runs", "grid", "rank_by"};
 const std::vector<std::string> kRunKeys = {"label", "set"};
 
-std::string flowText(const YAML::Node& n) {
-  YAML::Emitter e;
-  e.SetSeqFormat(YAML::Flow);
-  e.SetMapFormat(YAML::Flow);
-  e << n;
-  return e.c_str();
-}
-
 std::string join(const std::vector<std::string>& v, const std::string& sep) {
   std::string out;
   for (const std::string& s : v) out += (out.empty() ? "" : sep) + s;
@@ -114,7 +106,7 @@ class Parser {
       if (findSchemaEntry(key)) {
         if (grid && (!kv.second.IsSequence() || kv.second.size() == 0)) {
           fail(kv.second, key, "a grid value is a non-empty list of alternatives, e.g. " + key + ": [a, b]; got '" +
-                                   flowText(kv.second) + "'");
+                                   valueText(kv.second) + "'");
         }
         for (const auto& done : *out) {
           if (done.first == key) fail(kv.first, key, "given twice");
@@ -162,7 +154,7 @@ class Parser {
     // rank_by
     if (root["rank_by"]) {
       const YAML::Node r = root["rank_by"];
-      const std::string v = r.IsScalar() ? r.Scalar() : flowText(r);
+      const std::string v = r.IsScalar() ? r.Scalar() : valueText(r);
       if (!r.IsScalar() || findSweepMetric(v) < 0) {
         std::vector<std::string> names;
         for (const SweepMetric& m : sweepMetrics()) names.push_back(m.name);
@@ -177,7 +169,7 @@ class Parser {
       std::vector<std::pair<std::string, YAML::Node>> kvs;
       std::vector<YAML::Node> keys;
       flatten(root["set"], "", false, &kvs, &keys);
-      for (const auto& [k, v] : kvs) s.common.push_back({k, flowText(v), origin(v)});
+      for (const auto& [k, v] : kvs) s.common.push_back({k, valueText(v), origin(v)});
     }
     // runs
     struct Variant {
@@ -202,7 +194,7 @@ class Parser {
           std::vector<std::pair<std::string, YAML::Node>> kvs;
           std::vector<YAML::Node> keys;
           flatten(r["set"], "", false, &kvs, &keys);
-          for (const auto& [k, val] : kvs) v.set.push_back({k, flowText(val), origin(val)});
+          for (const auto& [k, val] : kvs) v.set.push_back({k, valueText(val), origin(val)});
         }
         variants.push_back(std::move(v));
       }
@@ -282,8 +274,8 @@ class Parser {
         }
         for (size_t g = 0; g < grid.size(); ++g) {
           const YAML::Node value = grid[g].second[digit[g]];
-          run.overrides.push_back({grid[g].first, flowText(value), origin(value)});
-          parts.push_back(shortName(grid[g].first) + "=" + flowText(value));
+          run.overrides.push_back({grid[g].first, valueText(value), origin(value)});
+          parts.push_back(shortName(grid[g].first) + "=" + valueText(value));
         }
         run.label = parts.empty() ? "base" : join(parts, ", ");
         s.runs.push_back(std::move(run));
@@ -352,7 +344,7 @@ std::string configValueText(const Config& config, const std::string& key) {
   for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
   // Descend through const handles (assigning a yaml-cpp node would re-bind the tree).
   const std::function<std::string(const YAML::Node&, size_t)> at = [&](const YAML::Node& n, size_t i) -> std::string {
-    if (i == parts.size()) return flowText(n);
+    if (i == parts.size()) return valueText(n);
     if (!n.IsMap() || !n[parts[i]]) {
       const SchemaEntry* e = findSchemaEntry(key);
       return e ? e->default_yaml : "";

@@ -14,6 +14,8 @@ function(vmsim_add_test_binary layer)
 endfunction()
 
 vmsim_add_test_binary(core
+  core/atomic_file_test.cc
+  core/choices_test.cc
   core/config_test.cc
   core/dh_test.cc
   core/floating_base_kinematics_test.cc
@@ -36,6 +38,7 @@ vmsim_add_test_binary(sim
   sim/experiment_test.cc
   sim/floating_base_test.cc
   sim/plant_test.cc
+  sim/run_log_test.cc
   sim/vehicle_test.cc
   sim/wheeled_base_test.cc
 )
@@ -49,7 +52,6 @@ vmsim_add_test_binary(sweep
 
 vmsim_add_test_binary(render
   render/camera_test.cc
-  render/csv_log_test.cc
   render/osmesa_context_test.cc
   render/plots_test.cc
   render/png_writer_test.cc

@@ -89,7 +89,7 @@ TEST(RenderCli, Mp4IsH264Yuv420pWithTheFrameCountAndTheRunLogOfVmsimRun) {
   ASSERT_TRUE(fs::exists(d + "/video.mp4")) << r.output;
   EXPECT_TRUE(fs::exists(d + "/summary.json"));
   for (const auto& e : fs::directory_iterator(d)) {  // no temporaries left behind
-    EXPECT_EQ(e.path().filename().string().find(".part"), std::string::npos) << e.path();
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
   }
 
   auto kv = probe(d + "/video.mp4");

@@ -26,12 +26,64 @@ std::string errorOf(const std::string& body, const std::vector<std::string>& set
 
 TEST(Config, DefaultsComeFromTheSchema) {
   const Config c = load("");
-  EXPECT_EQ(c.controller.method, "dls");
+  EXPECT_EQ(c.controller.method, SolverMethod::Dls);
   EXPECT_EQ(c.sim.control_every, 5);
   EXPECT_DOUBLE_EQ(c.sim.timestep, 0.002);
   EXPECT_EQ(c.task, TaskSpace::Position);
   EXPECT_EQ(c.target.path, TargetPath::Circle);
   EXPECT_EQ(c.controller.gain, std::vector<double>{2.0});
+}
+
+// The typed structs' own defaults (what code that builds a Config or TargetSpec by hand
+// gets) are the schema's: a config that sets nothing equals the default-constructed structs.
+TEST(Config, TypedDefaultsEqualTheSchemaDefaults) {
+  const Config c = load("");
+  const SimConfig sim;
+  EXPECT_EQ(c.sim.mode, sim.mode);
+  EXPECT_EQ(c.sim.duration, sim.duration);
+  EXPECT_EQ(c.sim.timestep, sim.timestep);
+  EXPECT_EQ(c.sim.control_every, sim.control_every);
+  EXPECT_EQ(c.sim.divergence_error, sim.divergence_error);
+  const LowLevelConfig ll;
+  EXPECT_EQ(c.low_level.kv, ll.kv);
+  EXPECT_EQ(c.low_level.ki, ll.ki);
+  EXPECT_EQ(c.low_level.gravity_compensation, ll.gravity_compensation);
+  EXPECT_EQ(c.low_level.torque_limit, ll.torque_limit);
+  const VehicleConfig v;
+  EXPECT_EQ(c.vehicle.type, v.type);
+  EXPECT_EQ(c.vehicle.body, v.body);
+  EXPECT_EQ(c.vehicle.lock, v.lock);
+  EXPECT_EQ(c.vehicle.wheel_radius, v.wheel_radius);
+  EXPECT_EQ(c.vehicle.track_width, v.track_width);
+  EXPECT_EQ(c.vehicle.wheel_ki, v.wheel_ki);
+  EXPECT_EQ(c.vehicle.kv, v.kv);
+  EXPECT_EQ(c.vehicle.ki, v.ki);
+  const TargetSpec t;
+  EXPECT_EQ(c.target.path, t.path);
+  EXPECT_EQ(c.target.point, t.point);
+  EXPECT_EQ(c.target.velocity, t.velocity);
+  EXPECT_EQ(c.target.radius, t.radius);
+  EXPECT_EQ(c.target.amplitude, t.amplitude);
+  EXPECT_EQ(c.target.normal, t.normal);
+  EXPECT_EQ(c.target.period, t.period);
+  EXPECT_EQ(c.target.phase, t.phase);
+  EXPECT_EQ(c.target.orientation, t.orientation);
+  EXPECT_EQ(c.target.rpy, t.rpy);
+  const ControllerConfig k;
+  EXPECT_EQ(c.controller.method, k.method);
+  EXPECT_EQ(c.controller.gain, k.gain);
+  EXPECT_EQ(c.controller.feedforward, k.feedforward);
+  EXPECT_EQ(c.controller.open_loop, k.open_loop);
+  EXPECT_EQ(c.controller.speed_limit, k.speed_limit);
+  EXPECT_EQ(c.controller.solver.damping, k.solver.damping);
+  EXPECT_EQ(c.controller.solver.pinv_tolerance, k.solver.pinv_tolerance);
+  EXPECT_EQ(c.controller.solver.singular_threshold, k.solver.singular_threshold);
+  EXPECT_EQ(c.controller.solver.transpose_gain, k.solver.transpose_gain);
+  const Config defaults;
+  EXPECT_EQ(c.task, defaults.task);
+  EXPECT_EQ(c.settle_threshold, defaults.settle_threshold);
+  EXPECT_EQ(c.log_every, defaults.log_every);
+  EXPECT_EQ(c.model.site, defaults.model.site);
 }
 
 TEST(Config, OverridesUseTheSameValidation) {

@@ -29,7 +29,7 @@ Eigen::MatrixXd stretchedPlanarJacobian() {
 TEST(InverseSolver, SolvesSquareFullRankExactly) {
   const Eigen::MatrixXd J = randomMatrix(6, 6, 1);
   const Eigen::VectorXd x = randomMatrix(6, 1, 2);
-  auto s = makeSolver("inverse", {});
+  auto s = makeSolver(SolverMethod::Inverse, {});
   SolveResult r;
   s->solve(J, x, &r);
   EXPECT_EQ(r.status, SolveStatus::Ok);
@@ -38,7 +38,7 @@ TEST(InverseSolver, SolvesSquareFullRankExactly) {
 }
 
 TEST(InverseSolver, ReportsSingularityInsteadOfNaN) {
-  auto s = makeSolver("inverse", {});
+  auto s = makeSolver(SolverMethod::Inverse, {});
   SolveResult r;
   s->solve(stretchedPlanarJacobian(), Eigen::Vector2d(1.0, 0.0), &r);
   EXPECT_EQ(r.status, SolveStatus::Failed);
@@ -48,7 +48,7 @@ TEST(InverseSolver, ReportsSingularityInsteadOfNaN) {
 }
 
 TEST(InverseSolver, RefusesNonSquareJacobian) {
-  auto s = makeSolver("inverse", {});
+  auto s = makeSolver(SolverMethod::Inverse, {});
   SolveResult r;
   s->solve(randomMatrix(3, 6, 3), Eigen::Vector3d(1, 2, 3), &r);
   EXPECT_EQ(r.status, SolveStatus::Failed);
@@ -59,7 +59,7 @@ TEST(PinvSolver, EqualsEigenCompleteOrthogonalDecompositionPseudoInverse) {
   for (auto [m, n] : {std::pair{3, 6}, std::pair{6, 6}, std::pair{6, 4}}) {
     const Eigen::MatrixXd J = randomMatrix(m, n, static_cast<unsigned>(10 * m + n));
     const Eigen::VectorXd x = randomMatrix(m, 1, 7);
-    auto s = makeSolver("pinv", {});
+    auto s = makeSolver(SolverMethod::Pinv, {});
     SolveResult r;
     s->solve(J, x, &r);
     const Eigen::MatrixXd Jpinv = J.completeOrthogonalDecomposition().pseudoInverse();
@@ -69,7 +69,7 @@ TEST(PinvSolver, EqualsEigenCompleteOrthogonalDecompositionPseudoInverse) {
 }
 
 TEST(PinvSolver, DropsSingularDirectionAndReportsDegraded) {
-  auto s = makeSolver("pinv", {});
+  auto s = makeSolver(SolverMethod::Pinv, {});
   SolveResult r;
   // Stretched arm: the singular direction is x (radial); motion along y is still possible.
   s->solve(stretchedPlanarJacobian(), Eigen::Vector2d(1.0, 0.5), &r);
@@ -83,7 +83,7 @@ TEST(TransposeSolver, IsScaledTranspose) {
   o.transpose_gain = 0.5;
   const Eigen::MatrixXd J = randomMatrix(3, 5, 4);
   const Eigen::VectorXd x = randomMatrix(3, 1, 5);
-  auto s = makeSolver("transpose", o);
+  auto s = makeSolver(SolverMethod::Transpose, o);
   SolveResult r;
   s->solve(J, x, &r);
   EXPECT_LT((r.zeta - 0.5 * J.transpose() * x).norm(), 1e-14);
@@ -99,7 +99,7 @@ TEST(DlsSolver, EqualsSeedsFormulaAndTikhonovForm) {
   o.damping = 0.3;
   const Eigen::MatrixXd J = randomMatrix(3, 6, 6);
   const Eigen::VectorXd x = randomMatrix(3, 1, 8);
-  auto s = makeSolver("dls", o);
+  auto s = makeSolver(SolverMethod::Dls, o);
   SolveResult r;
   s->solve(J, x, &r);
   const double l2 = o.damping * o.damping;
@@ -116,7 +116,7 @@ TEST(DlsSolver, StaysBoundedAtSingularity) {
   for (double lambda : {0.01, 0.1, 0.5}) {
     SolverOptions o;
     o.damping = lambda;
-    auto s = makeSolver("dls", o);
+    auto s = makeSolver(SolverMethod::Dls, o);
     SolveResult r;
     const Eigen::Vector2d x(1.0, 0.0);
     s->solve(stretchedPlanarJacobian(), x, &r);
@@ -133,7 +133,7 @@ TEST(WeightedDlsSolver, EqualsWeightedTikhonovMinimiser) {
   o.weights << 10, 10, 1, 1, 0.5;
   const Eigen::MatrixXd J = randomMatrix(3, 5, 9);
   const Eigen::VectorXd x = randomMatrix(3, 1, 10);
-  auto s = makeSolver("wdls", o);
+  auto s = makeSolver(SolverMethod::Wdls, o);
   SolveResult r;
   s->solve(J, x, &r);
   // argmin |J z - x|^2 + lambda^2 z^T W z = (J^T J + lambda^2 W)^-1 J^T x
@@ -148,19 +148,23 @@ TEST(WeightedDlsSolver, HeavierWeightMovesLess) {
   SolverOptions o;
   o.damping = 0.01;
   o.weights = Eigen::Vector2d(1.0, 9.0);
-  auto s = makeSolver("wdls", o);
+  auto s = makeSolver(SolverMethod::Wdls, o);
   SolveResult r;
   s->solve(J, Eigen::VectorXd::Constant(1, 1.0), &r);
   // Minimum weighted norm: z_i proportional to 1 / w_i.
   EXPECT_NEAR(r.zeta[0] / r.zeta[1], 9.0, 1e-9);
 }
 
-TEST(MakeSolver, UnknownMethodListsTheValidOnes) {
-  try {
-    makeSolver("pseudo", {});
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("inverse, pinv, transpose, dls, wdls"), std::string::npos);
+TEST(MakeSolver, EveryMethodOfTheNameTableHasItsSolver) {
+  // Unknown names never reach makeSolver: the schema rejects them (tests/app/cli_test.cc).
+  const Eigen::MatrixXd J = randomMatrix(3, 3, 11);
+  const Eigen::VectorXd x = randomMatrix(3, 1, 12);
+  for (const ChoiceName<SolverMethod>& c : ChoiceTable<SolverMethod>::names) {
+    auto s = makeSolver(c.value, {});
+    ASSERT_NE(s, nullptr) << c.name;
+    SolveResult r;
+    s->solve(J, x, &r);
+    EXPECT_EQ(r.zeta.size(), 3) << c.name;
   }
 }
 

@@ -49,9 +49,9 @@ TEST(TaskSpace, PoseErrorDecreasesByTheTwistApplied) {
 
 TEST(TaskSpace, ParseNames) {
   TaskSpace s;
-  EXPECT_TRUE(parseTaskSpace("planar", &s));
+  EXPECT_TRUE(parseChoice("planar", &s));
   EXPECT_EQ(s, TaskSpace::Planar);
-  EXPECT_FALSE(parseTaskSpace("joint", &s));
+  EXPECT_FALSE(parseChoice("joint", &s));
 }
 
 }  // namespace

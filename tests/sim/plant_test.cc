@@ -98,6 +98,39 @@ TEST(Plant, KinematicIntegrationOfHingesIsExact) {
   EXPECT_NEAR(plant.data()->time, 0.2, 1e-15);
 }
 
+TEST(Plant, StepInKinematicModeIsTheExactIntegration) {
+  Plant plant(inlineConfig("model:\n  mjcf: ../mjcf/planar2.xml\n  q0: [0.1, 0.2]\n"));
+  const StepReport r = plant.step(Eigen::Vector2d(0.5, -1.0), 0.2);
+  EXPECT_EQ(r.physics_steps, 0);
+  EXPECT_FALSE(r.unstable);
+  EXPECT_TRUE(plant.armPositions().isApprox(Eigen::Vector2d(0.2, 0.0), 1e-15));
+  EXPECT_NEAR(plant.data()->time, 0.2, 1e-15);
+}
+
+// Dynamic mode: one control period is dt / timestep physics steps (MuJoCo's clock says so),
+// and the joint velocity loop drives the arm towards the commanded velocity: from rest, the
+// first-order loop of bandwidth kv reaches about 1 - exp(-kv t) of it.
+TEST(Plant, StepInDynamicModeRunsThePhysicsStepsOfOnePeriod) {
+  Plant plant(inlineConfig("model:\n  mjcf: ../mjcf/planar2.xml\n  q0: [0.3, 0.6]\n"
+                           "sim:\n  mode: dynamic\n  timestep: 0.001\n"
+                           "low_level:\n  kv: 80\n  ki: 0\n"));
+  const Eigen::Vector2d qdot_cmd(0.2, -0.1);
+  long steps = 0;
+  for (int k = 0; k < 20; ++k) {
+    const StepReport r = plant.step(qdot_cmd, 0.005);
+    ASSERT_FALSE(r.unstable);
+    EXPECT_EQ(r.physics_steps, 5);
+    steps += r.physics_steps;
+  }
+  EXPECT_NEAR(plant.data()->time, 0.1, 1e-12);
+  EXPECT_EQ(steps, 100);
+  const Eigen::Vector2d qdot(plant.data()->qvel[plant.armDofAddresses()[0]],
+                             plant.data()->qvel[plant.armDofAddresses()[1]]);
+  // 1 - exp(-80 * 0.1) = 0.99966: within 1 % of the command (the discrete loop's lag and the
+  // arm's coupling account for the rest).
+  EXPECT_LT((qdot - qdot_cmd).norm(), 0.01 * qdot_cmd.norm()) << qdot.transpose();
+}
+
 TEST(Plant, TargetMocapBodyFollowsTheTarget) {
   Plant plant(inlineConfig("model:\n  mjcf: ../mjcf/arm6.xml\n"));
   ASSERT_GE(plant.targetMocapId(), 0);

@@ -87,7 +87,7 @@ TEST(WheeledBase, KinematicModeNeverSlipsSideways) {
     EXPECT_NEAR(b.slip, 0.0, 1e-12);
   }
   EXPECT_LT(worst, 1e-12);
-  EXPECT_LT(r.vehicle.peak_lateral_slip, 1e-12);
+  EXPECT_LT(r.vehicle.field("peak_lateral_slip_mps"), 1e-12);
 }
 
 // Dynamic mode: the base drives only through wheel-floor friction. Stated bound: the peak
@@ -98,8 +98,8 @@ TEST(WheeledBase, DynamicModeSlipsOnlySlightly) {
   Recorder rec;
   const RunResult r = runRecorded(shippedConfig("wheeled_dynamic.yaml"), &rec);
   ASSERT_EQ(r.status, RunStatus::Ok);
-  EXPECT_LT(r.vehicle.peak_lateral_slip, 0.02);
-  EXPECT_GT(r.vehicle.peak_lateral_slip, 1e-5);
+  EXPECT_LT(r.vehicle.field("peak_lateral_slip_mps"), 0.02);
+  EXPECT_GT(r.vehicle.field("peak_lateral_slip_mps"), 1e-5);
   EXPECT_GT(r.vehicle.distance, 5.0);
   // the measured (v, omega) follows the command: mean |error| < 10% of the mean |command|
   double err = 0, mag = 0;

@@ -1,0 +1,73 @@
+// log.csv, the run log, in one module: its columns, the writer (a RunObserver, like the
+// renderer) and the reader. Format: a header of column names, then one row per logged control
+// tick (every output.log_every-th), numbers in the shortest form that round-trips
+// (std::to_chars), so equal runs give byte-identical logs. Written to a temporary file and
+// renamed into place when the run finishes (core/atomic_file.h).
+// Columns, in file order (units: m, rad, s; frames: world unless named):
+//   t | target_x/y/z | ee_x/y/z | pos_err | ori_err
+//   | the vehicle's own (Vehicle::logColumns: vehicle_x..vehicle_yaw = eta, nu_<name> measured,
+//     wheeled: vehicle_slip) | q_<arm joint> | zeta_<dof> (commanded, after limits)
+//   | sigma_min | manipulability | condition | limit_scale
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/experiment.h"
+#include "sim/log_columns.h"
+
+namespace vmsim {
+
+// Column names that readers select by (never by position).
+namespace log_column {
+inline constexpr const char* kTime = "t";
+inline constexpr const char* kPositionError = "pos_err";
+inline constexpr const char* kOrientationError = "ori_err";
+inline constexpr const char* kSigmaMin = "sigma_min";
+inline constexpr const char* kManipulability = "manipulability";
+inline constexpr const char* kZetaPrefix = "zeta_";
+}  // namespace log_column
+
+// The column blocks of a run on `plant`, in file order (above).
+std::vector<LogColumns> runLogColumns(const Plant& plant);
+
+class AtomicFile;
+
+// Writes log.csv during a run: onStart opens the temporary file and writes the header,
+// onTick writes every log_every-th tick's row, onFinish renames the file into place.
+class RunLogWriter : public RunObserver {
+ public:
+  RunLogWriter(std::string path, int log_every);
+  ~RunLogWriter() override;  // an uncommitted log (the run threw) is removed
+  void onStart(const Plant& plant, const Config& config) override;
+  void onTick(const Plant& plant, const TickRecord& tick) override;
+  void onFinish(const Plant& plant, const RunResult& result) override;
+
+ private:
+  std::string path_;
+  int log_every_;
+  std::unique_ptr<AtomicFile> file_;
+  std::vector<LogColumns> blocks_;
+  std::vector<double> row_;
+  std::string line_;
+};
+
+// A log read back: column-major, columns selected by name.
+struct CsvLog {
+  std::string path;
+  std::vector<std::string> names;            // header, in file order
+  std::vector<std::vector<double>> columns;  // columns[i] holds every row of names[i]
+
+  std::size_t rows() const { return columns.empty() ? 0 : columns.front().size(); }
+  bool has(const std::string& name) const;
+  // Throws std::runtime_error naming the file and listing the columns if absent.
+  const std::vector<double>& column(const std::string& name) const;
+  // Names starting with `prefix` (e.g. "zeta_"), in file order.
+  std::vector<std::string> namesWithPrefix(const std::string& prefix) const;
+};
+
+// Throws std::runtime_error naming `path` (and line) if missing, empty or malformed.
+CsvLog readCsvLog(const std::string& path);
+
+}  // namespace vmsim

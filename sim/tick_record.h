@@ -1,0 +1,29 @@
+// What one control tick computed, for observers (sim/experiment.h) and log columns
+// (sim/log_columns.h): the state at time t, before the command is applied.
+#pragma once
+
+#include <Eigen/Core>
+#include <mujoco/mujoco.h>
+
+#include "core/solver.h"
+#include "core/target.h"
+#include "core/task_space.h"
+
+namespace vmsim {
+
+struct TickRecord {
+  long index = 0;            // k: t = k * timestep * control_every
+  double t = 0;              // [s]
+  TargetState target;
+  Frame ee;
+  double pos_err = 0;        // |p_d - p| [m]
+  double ori_err = 0;        // |rotvec(R_d R^T)| [rad]
+  const Eigen::VectorXd* zeta = nullptr;  // nzeta, after limits
+  double sigma_min = 0, manipulability = 0, condition = 0;
+  double limit_scale = 1;    // factor applied by the velocity limits (1 = none)
+  SolveStatus status = SolveStatus::Ok;
+  bool saturated = false;
+  const mjData* data = nullptr;  // the simulation state at t (MuJoCo's, world frame)
+};
+
+}  // namespace vmsim
