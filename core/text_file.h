@@ -1,4 +1,4 @@
-// Reading a whole input file into a string (the read side of sim/atomic_file.h's writes).
+// Reading a whole input file into a string (the read side of core/atomic_file.h's writes).
 // Only regular files of at most a size limit are read: a device (/dev/zero), a FIFO or a
 // directory would otherwise hang vmsim or fail deep inside a parser.
 #pragma once

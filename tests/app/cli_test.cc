@@ -157,7 +157,7 @@ TEST(Cli, ASignalAtStartUpExits130) {
 
 // A second Ctrl-C aborts at once: exit 130, and the temporary files being written are
 // removed (it used to kill vmsim the default way, leaving log.csv.tmp.<pid>); render's ffmpeg
-// is stopped too, so its .video.mp4.part file is not written on.
+// is stopped too, so its video.mp4.tmp.* file is not written on.
 TEST(Cli, ASecondCtrlCAbortsAndLeavesNoTemporaryFile) {
   struct Case {
     std::vector<std::string> args;
@@ -169,7 +169,7 @@ TEST(Cli, ASecondCtrlCAbortsAndLeavesNoTemporaryFile) {
   if (std::system("command -v ffmpeg > /dev/null") == 0) {
     cases.push_back({{"render", repoPath("configs/planar2_tracking.yaml"), "--set", "sim.duration=600", "--size", "640x480",
                       "-q", "--out", out + "/render"},
-                     ".video.mp4.part"});
+                     "video.mp4.tmp."});
   }
   for (const Case& c : cases) {
     const std::string dir = c.args[c.args.size() - 1];

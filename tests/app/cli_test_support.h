@@ -16,6 +16,8 @@
 #include <thread>
 #include <vector>
 
+#include "tests/repo_path.h"
+
 extern char** environ;
 
 namespace vmsim::testing {
@@ -150,6 +152,5 @@ inline std::string readFileText(const std::string& path) {
   return text;
 }
 
-inline std::string repoPath(const std::string& rel) { return std::string(VMSIM_SOURCE_DIR) + "/" + rel; }
 
 }  // namespace vmsim::testing

@@ -90,7 +90,7 @@ TEST(RenderCli, Mp4IsH264Yuv420pWithTheFrameCountAndTheRunLogOfVmsimRun) {
   ASSERT_TRUE(fs::exists(d + "/video.mp4")) << r.output;
   EXPECT_TRUE(fs::exists(d + "/summary.json"));
   for (const auto& e : fs::directory_iterator(d)) {  // no temporaries left behind
-    EXPECT_EQ(e.path().filename().string().find(".part"), std::string::npos) << e.path();
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
   }
 
   auto kv = probe(d + "/video.mp4");
@@ -289,7 +289,7 @@ TEST(RenderCli, AVideoThatDoesNotFitTheDiskIsAFailureAndLeavesNoVideo) {
   EXPECT_NE(out.find("video.mp4"), std::string::npos) << out;
   for (const std::string& f : left) {
     EXPECT_NE(f, "video.mp4") << out;
-    EXPECT_EQ(f.find(".part"), std::string::npos) << "temporary file left: " << f;
+    EXPECT_EQ(f.find(".tmp."), std::string::npos) << "temporary file left: " << f;  // core/atomic_file.h names
   }
 }
 
