@@ -15,6 +15,17 @@ bool isMjcfName(const std::string& name) {
   return true;
 }
 
+const char* toString(DhConvention c) { return c == DhConvention::Standard ? "standard" : "modified"; }
+
+Eigen::Isometry3d modifiedDhTransform(double a, double alpha, double d, double theta) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.rotate(Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX()));
+  T.translate(Eigen::Vector3d(a, 0, 0));
+  T.rotate(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()));
+  T.translate(Eigen::Vector3d(0, 0, d));
+  return T;
+}
+
 Eigen::Isometry3d dhTransform(double d, double theta, double a, double alpha) {
   const double ct = std::cos(theta), st = std::sin(theta);
   const double ca = std::cos(alpha), sa = std::sin(alpha);
@@ -29,8 +40,8 @@ Eigen::Isometry3d dhTransform(double d, double theta, double a, double alpha) {
 }
 
 DhChain::DhChain(std::vector<DhRow> rows, const Eigen::Isometry3d& base,
-                 const Eigen::Isometry3d& tool)
-    : rows_(std::move(rows)), base_(base), tool_(tool) {
+                 const Eigen::Isometry3d& tool, DhConvention convention)
+    : rows_(std::move(rows)), base_(base), tool_(tool), convention_(convention) {
   if (rows_.empty()) throw std::invalid_argument("DH table is empty: at least one joint is needed");
 }
 
@@ -52,7 +63,8 @@ std::vector<Eigen::Isometry3d> DhChain::frames(const Eigen::VectorXd& q) const {
     const double qi = q[static_cast<Eigen::Index>(i)];
     const double d = r.type == JointType::Prismatic ? r.d + qi : r.d;
     const double theta = r.type == JointType::Revolute ? r.theta + qi : r.theta;
-    T.push_back(T.back() * dhTransform(d, theta, r.a, r.alpha));
+    T.push_back(T.back() * (convention_ == DhConvention::Standard ? dhTransform(d, theta, r.a, r.alpha)
+                                                                  : modifiedDhTransform(r.a, r.alpha, d, theta)));
   }
   T.push_back(T.back() * tool_);
   return T;

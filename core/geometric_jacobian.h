@@ -1,6 +1,7 @@
 // The geometric Jacobian of a DH chain by the seeds' algorithm (lecture 2, 3.2):
 //   column i = [rho_i z_{i-1} x (o_E - o_{i-1}) + (1 - rho_i) z_{i-1};  rho_i z_{i-1}]
-// with rho_i = 1 for revolute, 0 for prismatic joints. 6 x n, linear rows first, world
+// with rho_i = 1 for revolute, 0 for prismatic joints (z_{i-1}, o_{i-1}: the frame joint i
+// moves in, frame i for a modified-DH chain, core/dh.h). 6 x n, linear rows first, world
 // (base-of-chain) frame, evaluated at the end-effector (tool) point o_E.
 #pragma once
 

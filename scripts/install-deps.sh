@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libmujoco-dev libqhull-dev     # MuJoCo 2.2.2; its CMake config needs libqhull_r headers
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libpng-dev
+  libtinyxml2-dev                # XML parser for vmsim's model checks and newer-MJCF rewrites
   libosmesa6-dev                 # headless OpenGL for offscreen rendering
   libgtest-dev                   # tests
   ffmpeg                         # H.264 encoding (vmsim render) and ffprobe (tests)

@@ -26,6 +26,40 @@ std::string xmlAttribute(const std::string& text) {
   return out;
 }
 
+std::string num(double v) { return formatNumber(std::abs(v) < 1e-15 ? 0.0 : v); }
+std::string vec(const Eigen::Vector3d& p) { return num(p.x()) + " " + num(p.y()) + " " + num(p.z()); }
+std::string quat(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return num(q.w()) + " " + num(q.x()) + " " + num(q.y()) + " " + num(q.z());
+}
+
+// Bodies of a modified-DH table: body i+1 = frame i+1, holding joint i+1; a capsule from each
+// body's origin to the next one.
+std::string modifiedDhBodies(const std::vector<DhRow>& rows, const DhMjcfOptions& o) {
+  std::ostringstream x;
+  const std::string mat = "\" density=\"" + num(o.density) + "\"";
+  // Frame 0 is the world frame lifted by base_height; body link1 sits directly in the world
+  // body (no extra base body: the chain nests as deep as a standard-DH one, kMaxDhRows).
+  std::string in = "  ";
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const DhRow& r = rows[i];
+    const Eigen::Isometry3d A = modifiedDhTransform(r.a, r.alpha, r.d, r.theta);
+    const Eigen::Vector3d p = A.translation() + (i == 0 ? Eigen::Vector3d(0, 0, o.base_height) : Eigen::Vector3d::Zero());
+    if (A.translation().norm() > 1e-9) {
+      x << in << "  <geom type=\"capsule\" fromto=\"" << (i == 0 ? vec(Eigen::Vector3d(0, 0, o.base_height)) : "0 0 0") << " " << vec(p) << "\" size=\"" << num(o.link_radius) << "\" material=\"link" << mat << "/>\n";
+    }
+    in += "  ";
+    const std::string name = r.name.empty() ? "joint" + std::to_string(i + 1) : r.name;
+    x << in << "<body name=\"link" << i + 1 << "\" pos=\"" << vec(p) << "\" quat=\"" << quat(A.linear()) << "\">\n";
+    x << in << "  <joint name=\"" << xmlAttribute(name) << "\" type=\"" << (r.type == JointType::Revolute ? "hinge" : "slide")
+      << "\" axis=\"0 0 1\" armature=\"0.01\" damping=\"0.1\"/>\n";
+    x << in << "  <geom type=\"sphere\" size=\"" << num(1.4 * o.link_radius) << "\" material=\"joint" << mat << "/>\n";
+  }
+  x << in << "  <site name=\"ee\" size=\".02\" rgba=\"0.1 0.9 0.1 1\"/>\n";
+  for (size_t i = rows.size(); i > 0; --i) x << std::string(2 + 2 * i, ' ') << "</body>\n";
+  return x.str();
+}
+
 }  // namespace
 
 std::string mjcfFromDh(const std::vector<DhRow>& rows, const DhMjcfOptions& o) {
@@ -51,6 +85,10 @@ std::string mjcfFromDh(const std::vector<DhRow>& rows, const DhMjcfOptions& o) {
     << "      <geom type=\"sphere\" size=\".025\" rgba=\"1 0.1 0.1 0.8\" contype=\"0\" conaffinity=\"0\"/>\n"
     << "    </body>\n";
   std::string indent = "    ";
+  if (o.convention == DhConvention::Modified) {
+    x << modifiedDhBodies(rows, o) << "  </worldbody>\n</mujoco>\n";
+    return x.str();
+  }
   x << indent << "<body name=\"link1\" pos=\"0 0 " << f(o.base_height) << "\">\n";
   for (size_t i = 0; i < rows.size(); ++i) {
     const DhRow& r = rows[i];

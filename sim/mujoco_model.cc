@@ -28,6 +28,18 @@ void installMujocoHooks() {
   });
 }
 
+mjModel* loadXmlLocked(const std::string& filename, const mjVFS* vfs, std::string* error) {
+  installMujocoHooks();
+  char buffer[1024] = "";
+  mjModel* m = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(xmlLoadMutex());
+    m = mj_loadXML(filename.c_str(), vfs, buffer, sizeof(buffer));
+  }
+  if (!m && error) *error = buffer;
+  return m;
+}
+
 ModelPtr loadMjcfFile(const std::string& path) {
   installMujocoHooks();
   char error[1024] = "";
@@ -68,6 +80,8 @@ std::string objectNames(const mjModel* m, mjtObj type) {
     case mjOBJ_JOINT: n = m->njnt; break;
     case mjOBJ_BODY: n = m->nbody; break;
     case mjOBJ_CAMERA: n = m->ncam; break;
+    case mjOBJ_ACTUATOR: n = m->nu; break;
+    case mjOBJ_KEY: n = m->nkey; break;
     default: return "";
   }
   std::string out;

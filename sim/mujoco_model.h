@@ -27,6 +27,9 @@ ModelPtr loadMjcfFile(const std::string& path);
 // Loads MJCF text through MuJoCo's virtual file system; `name` appears in errors.
 ModelPtr loadMjcfString(const std::string& xml, const std::string& name);
 
+// mj_loadXML(filename, vfs) under the process-wide load lock; nullptr and *error on failure.
+mjModel* loadXmlLocked(const std::string& filename, const mjVFS* vfs, std::string* error);
+
 // The names of all objects of a type (mjOBJ_SITE, ...), comma-separated, for error messages.
 std::string objectNames(const mjModel* m, mjtObj type);
 

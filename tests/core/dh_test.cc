@@ -46,5 +46,40 @@ TEST(DhChain, WrongSizeOfQIsAnError) {
   EXPECT_THROW(DhChain({}), std::invalid_argument);
 }
 
+
+// Craig's modified DH: A = Rot_x(alpha) Trans_x(a) Rot_z(theta) Trans_z(d).
+TEST(DhTransform, ModifiedEqualsProductOfElementaryTransforms) {
+  const double d = 0.3, theta = 0.7, a = -0.25, alpha = 1.1;
+  const Eigen::Isometry3d expected = Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX()) * Eigen::Translation3d(a, 0, 0) *
+                                     Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) * Eigen::Translation3d(0, 0, d);
+  EXPECT_TRUE(modifiedDhTransform(a, alpha, d, theta).matrix().isApprox(expected.matrix(), 1e-14));
+}
+
+// Franka's published modified-DH table of the Panda: at q = 0 the flange (Trans_z(0.107)
+// beyond frame 7) is at x = a4 + a5 + a7 = 0.0825 - 0.0825 + 0.088, z = d1 + d3 + d5 - d_F
+// = 0.333 + 0.316 + 0.384 - 0.107 (frame 7 points down at q = 0).
+TEST(DhChain, ModifiedPandaFlangeAtZeroIsFrankasValue) {
+  const double h = M_PI / 2;
+  std::vector<DhRow> rows = {{JointType::Revolute, 0.333, 0, 0, 0, ""},     {JointType::Revolute, 0, 0, -h, 0, ""},
+                             {JointType::Revolute, 0.316, 0, h, 0, ""},     {JointType::Revolute, 0, 0.0825, h, 0, ""},
+                             {JointType::Revolute, 0.384, -0.0825, -h, 0, ""}, {JointType::Revolute, 0, 0, h, 0, ""},
+                             {JointType::Revolute, 0, 0.088, h, 0, ""}};
+  const DhChain panda(rows, Eigen::Isometry3d::Identity(), Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.107)),
+                      DhConvention::Modified);
+  const Eigen::Vector3d p = panda.forward(Eigen::VectorXd::Zero(7)).translation();
+  EXPECT_LT((p - Eigen::Vector3d(0.088, 0, 0.926)).norm(), 1e-12) << p.transpose();
+  EXPECT_EQ(panda.jointFrameIndex(0), 1);
+}
+
+// Modified DH with zero twists and offsets along z is the same arm as standard DH written
+// with the lengths shifted one row: a planar 2-link arm both ways.
+TEST(DhChain, ModifiedAndStandardDescribeTheSamePlanarArm) {
+  const DhChain standard({{JointType::Revolute, 0, 1.0, 0, 0, ""}, {JointType::Revolute, 0, 0.75, 0, 0, ""}});
+  const DhChain modified({{JointType::Revolute, 0, 0, 0, 0, ""}, {JointType::Revolute, 0, 1.0, 0, 0, ""}},
+                         Eigen::Isometry3d::Identity(), Eigen::Isometry3d(Eigen::Translation3d(0.75, 0, 0)), DhConvention::Modified);
+  const Eigen::Vector2d q(0.4, -1.3);
+  EXPECT_TRUE(standard.forward(q).matrix().isApprox(modified.forward(q).matrix(), 1e-14));
+}
+
 }  // namespace
 }  // namespace vmsim

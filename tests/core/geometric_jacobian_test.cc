@@ -79,5 +79,19 @@ TEST(GeometricJacobian, PlanarTwoLinkMatchesClosedFormAndDeterminant) {
   }
 }
 
+
+TEST(GeometricJacobian, ModifiedDhEqualsFiniteDifferences) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 5; ++trial) {
+    const DhChain s = randomChain(&rng, 6);
+    const DhChain chain(s.rows(), s.base(), s.tool(), DhConvention::Modified);
+    std::uniform_real_distribution<double> qd(-2, 2);
+    Eigen::VectorXd q(6);
+    for (int i = 0; i < 6; ++i) q[i] = qd(rng);
+    const Matrix6Xd J = geometricJacobian(chain, q);
+    EXPECT_LT((J - finiteDifferenceJacobian(chain, q, 1e-6)).cwiseAbs().maxCoeff(), 1e-8);
+  }
+}
+
 }  // namespace
 }  // namespace vmsim

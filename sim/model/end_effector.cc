@@ -1,0 +1,58 @@
+#include "sim/model/end_effector.h"
+
+#include <stdexcept>
+
+#include "core/number_format.h"
+#include "sim/mujoco_model.h"
+
+namespace vmsim {
+
+EndEffector::EndEffector(const mjModel* m, const EndEffectorSpec& s) {
+  if (!s.body.empty()) {
+    if (s.site_given) throw std::invalid_argument("give either model.site (a site) or model.body (a body, with model.offset), not both");
+    body_ = mj_name2id(m, mjOBJ_BODY, s.body.c_str());
+    if (body_ <= 0) {
+      throw std::invalid_argument("key 'model.body': body '" + s.body + "' not found" + (body_ == 0 ? " (the world cannot be the end effector)" : "") +
+                                  "; bodies are: " + objectNames(m, mjOBJ_BODY));
+    }
+    offset_ = s.offset;
+    description_ = "body '" + s.body + "'";
+    if (offset_.squaredNorm() > 0) {
+      description_ += " + [" + formatNumber(offset_.x()) + " " + formatNumber(offset_.y()) + " " + formatNumber(offset_.z()) + "] m";
+    }
+    return;
+  }
+  if (s.offset.squaredNorm() > 0) throw std::invalid_argument("key 'model.offset': an offset needs model.body (a site has its own position)");
+  site_ = mj_name2id(m, mjOBJ_SITE, s.site.c_str());
+  if (site_ < 0) {
+    std::string what = "key 'model.site': site '" + s.site + "' not found; sites are: " + objectNames(m, mjOBJ_SITE);
+    what += m->nsite == 0 ? ". The model has no sites (a URDF has none): set model.body to the end-effector body (a link), "
+                            "optionally with model.offset [x, y, z] m in its frame; bodies are: " + objectNames(m, mjOBJ_BODY)
+                          : "; or set model.body (with model.offset) for a point of a body";
+    throw std::invalid_argument(what);
+  }
+  body_ = m->site_bodyid[site_];
+  description_ = "site '" + s.site + "'";
+}
+
+Frame EndEffector::frame(const mjData* d) const {
+  Frame f;
+  const mjtNum* p = site_ >= 0 ? d->site_xpos + 3 * site_ : d->xpos + 3 * body_;
+  const mjtNum* R = site_ >= 0 ? d->site_xmat + 9 * site_ : d->xmat + 9 * body_;  // row-major
+  f.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R);
+  f.p = Eigen::Vector3d(p[0], p[1], p[2]);
+  if (site_ < 0) f.p += f.R * offset_;
+  return f;
+}
+
+void EndEffector::jacobian(const mjModel* m, mjData* d, mjtNum* jacp, mjtNum* jacr) const {
+  if (site_ >= 0) {
+    mj_jacSite(m, d, jacp, jacr, site_);
+    return;
+  }
+  const Eigen::Vector3d p = frame(d).p;
+  mjtNum point[3] = {p.x(), p.y(), p.z()};
+  mj_jac(m, d, jacp, jacr, point, body_);
+}
+
+}  // namespace vmsim

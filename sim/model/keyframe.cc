@@ -1,0 +1,35 @@
+#include "sim/model/keyframe.h"
+
+#include <stdexcept>
+
+#include "sim/mujoco_model.h"
+
+namespace vmsim {
+
+InitialKeyframe chooseKeyframe(const mjModel* m, const std::string& requested, bool q0_given) {
+  InitialKeyframe k;
+  if (!requested.empty()) {
+    k.id = mj_name2id(m, mjOBJ_KEY, requested.c_str());
+    if (k.id < 0) {
+      throw std::invalid_argument("key 'model.keyframe': keyframe '" + requested + "' not found; keyframes are: " + objectNames(m, mjOBJ_KEY));
+    }
+    k.name = requested;
+    k.source = "model.keyframe";
+    return k;
+  }
+  if (q0_given) return k;
+  k.id = mj_name2id(m, mjOBJ_KEY, "home");
+  if (k.id >= 0) {
+    k.name = "home";
+    k.source = "the model's 'home' keyframe (default: neither model.q0 nor model.keyframe given)";
+  }
+  return k;
+}
+
+void applyKeyframe(const mjModel* m, mjData* d, const InitialKeyframe& key) {
+  if (key.id < 0) return;
+  mj_resetDataKeyframe(m, d, key.id);
+  mj_forward(m, d);
+}
+
+}  // namespace vmsim

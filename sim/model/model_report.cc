@@ -1,0 +1,169 @@
+#include "sim/model/model_report.h"
+
+#include <sstream>
+
+#include "core/number_format.h"
+#include "sim/model/actuator_inventory.h"
+#include "sim/model/kinematic_chain.h"
+
+namespace vmsim {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+const char* jointType(int t) {
+  switch (t) {
+    case mjJNT_FREE: return "free";
+    case mjJNT_BALL: return "ball";
+    case mjJNT_SLIDE: return "slide";
+    default: return "hinge";
+  }
+}
+
+std::string siteName(const mjModel* m, int s) {
+  const char* n = mj_id2name(m, mjOBJ_SITE, s);
+  return n && *n ? n : "site" + std::to_string(s);
+}
+
+// The default end effector vmsim's chain detection would use without model.site/body.
+json defaultChain(const mjModel* m) {
+  json c;
+  int best_site = mj_name2id(m, mjOBJ_SITE, "ee");
+  int best_body = -1;
+  size_t best = 0;
+  if (best_site < 0) {
+    for (int s = 0; s < m->nsite; ++s) {
+      const size_t n = chainJoints(m, 0, m->site_bodyid[s]).size();
+      if (best_site < 0 || n > best) {
+        best_site = s;
+        best = n;
+      }
+    }
+  }
+  if (best_site < 0) {
+    for (int b = 1; b < m->nbody; ++b) {
+      const size_t n = chainJoints(m, 0, b).size();
+      if (best_body < 0 || n > best) {
+        best_body = b;
+        best = n;
+      }
+    }
+  }
+  std::vector<int> joints;
+  if (best_site >= 0) {
+    c["end_effector"] = "site '" + siteName(m, best_site) + "'";
+    c["config"] = "model.site: " + siteName(m, best_site);
+    joints = chainJoints(m, 0, m->site_bodyid[best_site]);
+  } else if (best_body > 0) {
+    c["end_effector"] = "body '" + bodyName(m, best_body) + "'";
+    c["config"] = "model.body: " + bodyName(m, best_body) + "   (no sites: optionally model.offset: [x, y, z] m in its frame)";
+    joints = chainJoints(m, 0, best_body);
+  }
+  json names = json::array();
+  for (int j : joints) names.push_back(jointName(m, j));
+  c["joints"] = names;
+  json off = json::array();
+  for (int j : jointsOffChain(m, joints, {})) off.push_back(jointName(m, j));
+  c["not_controlled"] = off;
+  return c;
+}
+
+}  // namespace
+
+json modelReport(const LoadedModel& lm, const std::string& path) {
+  const mjModel* m = lm.model.get();
+  json r;
+  r["model"] = path;
+  r["format"] = toString(lm.format);
+  r["nq"] = m->nq;
+  r["nv"] = m->nv;
+  r["nu"] = m->nu;
+  r["rewrites"] = lm.warnings;
+  json bodies = json::array();
+  for (int b = 1; b < m->nbody; ++b) {
+    bodies.push_back({{"name", bodyName(m, b)}, {"parent", bodyName(m, m->body_parentid[b])}, {"mass_kg", m->body_mass[b]}});
+  }
+  r["bodies"] = bodies;
+  json joints = json::array();
+  for (int j = 0; j < m->njnt; ++j) {
+    json jj = {{"name", jointName(m, j)}, {"type", jointType(m->jnt_type[j])}, {"body", bodyName(m, m->jnt_bodyid[j])}};
+    if (m->jnt_limited[j]) jj["range"] = {m->jnt_range[2 * j], m->jnt_range[2 * j + 1]};
+    else jj["range"] = nullptr;
+    joints.push_back(jj);
+  }
+  r["joints"] = joints;
+  json acts = json::array();
+  for (const ActuatorInfo& a : actuatorInventory(m)) {
+    json aj = {{"name", a.name}, {"kind", toString(a.kind)}, {"drives", a.target}, {"gear", a.gear}};
+    if (m->actuator_ctrllimited[a.id]) aj["ctrlrange"] = {m->actuator_ctrlrange[2 * a.id], m->actuator_ctrlrange[2 * a.id + 1]};
+    acts.push_back(aj);
+  }
+  r["actuators"] = acts;
+  json sites = json::array();
+  for (int s = 0; s < m->nsite; ++s) sites.push_back({{"name", siteName(m, s)}, {"body", bodyName(m, m->site_bodyid[s])}});
+  r["sites"] = sites;
+  json keys = json::array();
+  for (int k = 0; k < m->nkey; ++k) {
+    const char* n = mj_id2name(m, mjOBJ_KEY, k);
+    keys.push_back({{"name", n && *n ? n : "key" + std::to_string(k)},
+                    {"qpos", std::vector<double>(m->key_qpos + m->nq * k, m->key_qpos + m->nq * (k + 1))}});
+  }
+  r["keyframes"] = keys;
+  r["chain"] = defaultChain(m);
+  return r;
+}
+
+std::string modelReportText(const json& r) {
+  std::ostringstream s;
+  auto num = [](const json& v) { return formatNumber(v.get<double>()); };
+  s << "model    " << r["model"].get<std::string>() << " (" << r["format"].get<std::string>() << ")   nq = " << r["nq"] << "  nv = " << r["nv"]
+    << "  nu = " << r["nu"] << "\n";
+  for (const auto& w : r["rewrites"]) s << "rewrite  " << w.get<std::string>() << "\n";
+  s << "bodies   ";
+  for (size_t i = 0; i < r["bodies"].size(); ++i) {
+    const json& b = r["bodies"][i];
+    s << (i ? ", " : "") << b["name"].get<std::string>() << " (" << num(b["mass_kg"]) << " kg, in " << b["parent"].get<std::string>() << ")";
+  }
+  s << "\njoints\n";
+  for (const auto& j : r["joints"]) {
+    s << "  " << j["name"].get<std::string>() << "  " << j["type"].get<std::string>() << " in " << j["body"].get<std::string>();
+    if (j["range"].is_null()) s << ", unlimited";
+    else s << ", range [" << num(j["range"][0]) << ", " << num(j["range"][1]) << "]";
+    s << "\n";
+  }
+  s << "actuators" << (r["actuators"].empty() ? "  (none)" : "") << "\n";
+  for (const auto& a : r["actuators"]) {
+    s << "  " << a["name"].get<std::string>() << "  " << a["kind"].get<std::string>() << " on " << a["drives"].get<std::string>()
+      << ", gear " << num(a["gear"]);
+    if (a.contains("ctrlrange")) s << ", ctrlrange [" << num(a["ctrlrange"][0]) << ", " << num(a["ctrlrange"][1]) << "]";
+    s << "\n";
+  }
+  s << "sites    ";
+  if (r["sites"].empty()) s << "(none: use model.body, with model.offset, as the end effector)";
+  for (size_t i = 0; i < r["sites"].size(); ++i) s << (i ? ", " : "") << r["sites"][i]["name"].get<std::string>() << " (on " << r["sites"][i]["body"].get<std::string>() << ")";
+  s << "\nkeyframes";
+  if (r["keyframes"].empty()) s << " (none)";
+  for (const auto& k : r["keyframes"]) {
+    s << "\n  " << k["name"].get<std::string>() << "  qpos [";
+    for (size_t i = 0; i < k["qpos"].size(); ++i) s << (i ? " " : "") << num(k["qpos"][i]);
+    s << "]";
+  }
+  const json& c = r["chain"];
+  s << "\nchain    ";
+  if (!c.contains("end_effector")) {
+    s << "(no body to control)\n";
+    return s.str();
+  }
+  s << "to " << c["end_effector"].get<std::string>() << " (" << c["config"].get<std::string>() << "): ";
+  for (size_t i = 0; i < c["joints"].size(); ++i) s << (i ? ", " : "") << c["joints"][i].get<std::string>();
+  if (c["joints"].empty()) s << "(no hinge or slide joints)";
+  s << "\n";
+  if (!c["not_controlled"].empty()) {
+    s << "         not controlled (off the chain): ";
+    for (size_t i = 0; i < c["not_controlled"].size(); ++i) s << (i ? ", " : "") << c["not_controlled"][i].get<std::string>();
+    s << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace vmsim

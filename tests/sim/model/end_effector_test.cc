@@ -1,0 +1,72 @@
+// A body end effector (model.body + model.offset) has the Jacobian of its point: finite
+// differences of its position, and the same columns as a site placed at that point.
+#include "sim/model/end_effector.h"
+
+#include <gtest/gtest.h>
+
+#include "model_test_support.h"
+#include "sim/model/model_file.h"
+
+namespace vmsim {
+namespace {
+
+TEST(EndEffector, BodyWithOffsetHasTheJacobianOfASiteAtThatPoint) {
+  const LoadedModel lm = loadModelFile(testing::writeModelFile("arm.xml", testing::kMenagerieStyleArm));
+  const mjModel* m = lm.model.get();
+  EndEffectorSpec body_spec;
+  body_spec.body = "hand";
+  body_spec.offset = Eigen::Vector3d(0.08, 0, 0);  // where site "grasp" is
+  const EndEffector body(m, body_spec);
+  EndEffectorSpec site_spec;
+  site_spec.site = "grasp";
+  site_spec.site_given = true;
+  const EndEffector site(m, site_spec);
+  EXPECT_EQ(body.bodyId(), site.bodyId());
+  mjData* d = mj_makeData(m);
+  const double q[4] = {0.3, 1.1, -0.7, 0.5};
+  for (int i = 0; i < 4; ++i) d->qpos[i] = q[i];
+  mj_forward(m, d);
+  std::vector<mjtNum> jp(3 * m->nv), jr(3 * m->nv), sp(3 * m->nv), sr(3 * m->nv);
+  body.jacobian(m, d, jp.data(), jr.data());
+  site.jacobian(m, d, sp.data(), sr.data());
+  for (int k = 0; k < 3 * m->nv; ++k) {
+    EXPECT_NEAR(jp[k], sp[k], 1e-12);
+    EXPECT_NEAR(jr[k], sr[k], 1e-12);
+  }
+  EXPECT_LT((body.frame(d).p - site.frame(d).p).norm(), 1e-12);
+  // Finite differences of the body point along each arm joint.
+  const double h = 1e-6;
+  for (int j = 0; j < 4; ++j) {
+    d->qpos[j] = q[j] + h;
+    mj_kinematics(m, d);
+    const Eigen::Vector3d pp = body.frame(d).p;
+    d->qpos[j] = q[j] - h;
+    mj_kinematics(m, d);
+    const Eigen::Vector3d pm = body.frame(d).p;
+    d->qpos[j] = q[j];
+    const Eigen::Vector3d fd = (pp - pm) / (2 * h);
+    for (int r = 0; r < 3; ++r) EXPECT_NEAR(jp[static_cast<size_t>(r * m->nv + j)], fd[r], 1e-7);
+  }
+  mj_deleteData(d);
+  EXPECT_EQ(body.describe(), "body 'hand' + [0.08 0 0] m");
+}
+
+TEST(EndEffector, ModelWithoutSitesSaysToUseABody) {
+  const LoadedModel lm = loadModelFile(testing::writeModelFile(
+      "nosite.xml", "<mujoco><worldbody><body name=\"link\"><joint/><geom size=\".1\"/><body name=\"tool0\"/></body></worldbody></mujoco>"));
+  try {
+    EndEffector(lm.model.get(), EndEffectorSpec{});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("sites are: (none)"), std::string::npos) << what;
+    EXPECT_NE(what.find("set model.body"), std::string::npos) << what;
+    EXPECT_NE(what.find("link, tool0"), std::string::npos) << what;
+  }
+  EndEffectorSpec spec;
+  spec.body = "nope";
+  EXPECT_THROW(EndEffector(lm.model.get(), spec), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vmsim
