@@ -22,7 +22,7 @@ CommandRunner addCheckCommand(CLI::App& app) {
       const Config c = loadConfigFile(a->config, a->sets);
       const Plant plant(c);  // loads the model, resolves site and joints
       makeRateController(c, plant);  // gains, weights and limits against zeta
-      std::cout << a->config << ": ok (" << plant.nzeta() << " DOFs, site '" << c.model.site << "', "
+      std::cout << a->config << ": ok (" << plant.nzeta() << " DOFs, end effector " << plant.endEffectorSpec().describe() << ", "
                 << toString(c.sim.mode) << " mode, " << c.controller.method << ")\n";
       return kExitOk;
     });

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cctype>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "core/jacobian_measures.h"
 #include "core/rotation.h"
 #include "core/task_space.h"
+#include "sim/model/model_report.h"
 #include "sim/plant.h"
 
 namespace vmsim::app {
@@ -39,6 +41,13 @@ nlohmann::json measuresJson(const Measured& m) {
           {"condition", std::isfinite(cond) ? nlohmann::json(cond) : nlohmann::json(nullptr)}};
 }
 
+// MODEL.xml / MODEL.urdf (any case) is a model file; anything else an experiment config.
+bool isModelFile(const std::string& path) {
+  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  return ext == ".xml" || ext == ".urdf" || ext == ".mjcf";
+}
+
 }  // namespace
 
 CommandRunner addInspectCommand(CLI::App& app) {
@@ -50,14 +59,22 @@ CommandRunner addInspectCommand(CLI::App& app) {
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("inspect", "Show DOFs, vehicle pose, end-effector pose, the 6 x n Jacobian over zeta = [nu; q_arm_dot] "
-                                                "(world frame, linear rows first, named columns), singular values and manipulability");
-  cmd->add_option("config", a->config, "Experiment config (YAML)")->required()->check(CLI::ExistingFile);
+                                                "(world frame, linear rows first, named columns), singular values and manipulability; "
+                                                "or, given a model file (.xml MJCF, .urdf), what vmsim reads from it");
+  cmd->add_option("config", a->config, "Experiment config (YAML), or a model file MODEL.xml | MODEL.urdf (no config needed)")
+      ->required()->check(CLI::ExistingFile);
   addSetOption(cmd, &a->sets, "Override a config key (as for run)");
   cmd->add_option("--q", a->q, "Arm configuration, comma-separated (one value per arm joint; default: model.q0). "
                               "The vehicle pose is set with --set vehicle.eta0=[x,y,z,roll,pitch,yaw]")->delimiter(',');
   cmd->add_flag("--json", a->json, "Print JSON instead of text");
   return [a] {
     return guarded("inspect", [a] {
+      if (isModelFile(a->config)) {
+        if (!a->sets.empty() || !a->q.empty()) throw std::invalid_argument("--set and --q need an experiment config, not a model file");
+        const nlohmann::ordered_json report = modelReport(loadModelFile(a->config), a->config);
+        std::cout << (a->json ? report.dump(2) + "\n" : modelReportText(report));
+        return kExitOk;
+      }
       const Config c = loadConfigFile(a->config, a->sets);
       Plant plant(c);
       if (!a->q.empty()) {
@@ -121,7 +138,7 @@ CommandRunner addInspectCommand(CLI::App& app) {
       }
       std::cout << "arm q    ";
       for (int i = 0; i < plant.armDof(); ++i) std::cout << plant.armJointNames()[static_cast<size_t>(i)] << "=" << q[i] << " ";
-      std::cout << "\nee pos   [" << ee.p.transpose() << "] m   (site '" << c.model.site << "', world frame)\n";
+      std::cout << "\nee pos   [" << ee.p.transpose() << "] m   (" << plant.endEffectorSpec().describe() << ", world frame)\n";
       std::cout << "ee rot   rotation vector [" << rv.transpose() << "] rad\n";
       std::cout << "Jacobian 6 x " << J.cols() << " over zeta (rows vx vy vz [m/s] wx wy wz [rad/s], world frame; "
                 << "one column per DOF of zeta)\n";

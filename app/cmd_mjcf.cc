@@ -33,6 +33,7 @@ CommandRunner addMjcfCommand(CLI::App& app) {
       if (!isMjcfName(a->name)) throw ConfigError("--name '" + a->name + "': not a valid model name; " + kMjcfNameRule);
       DhMjcfOptions o;
       o.model_name = a->name;
+      o.convention = parseDhConvention(file, a->table);
       const std::string xml = mjcfFromDh(parseDhRows(file["joints"], a->table), o);
       loadMjcfString(xml, a->table);  // MuJoCo must accept what we write
       if (a->out.empty()) std::cout << xml;

@@ -12,6 +12,21 @@ void printRunReport(std::ostream& out, const Config& c, const RunResult& r, cons
       << c.controller.method << ", K=";
   for (size_t i = 0; i < c.controller.gain.size(); ++i) out << (i ? "/" : "") << std::setprecision(3) << c.controller.gain[i];
   out << (c.controller.open_loop ? ", open loop" : c.controller.feedforward ? ", feedforward" : ", no feedforward") << "]\n";
+  out << "  joints        ";
+  for (size_t i = 0; i < r.dof_names.size(); ++i) out << (i ? ", " : "") << r.dof_names[i];
+  out << "  (end effector: " << r.model.end_effector << ")\n";
+  if (!r.model.uncontrolled.empty()) {
+    out << "  not controlled";
+    for (size_t i = 0; i < r.model.uncontrolled.size(); ++i) out << (i ? ", " : " ") << r.model.uncontrolled[i];
+    out << "  (off the chain to the end effector; model.joints overrides)\n";
+  }
+  if (!r.model.keyframe.empty()) out << "  initial state keyframe '" << r.model.keyframe << "' (" << r.model.keyframe_source << ")\n";
+  if (r.model.dynamic) {
+    out << "  drive         " << r.model.drive_used << " (low_level.drive: " << r.model.drive_requested << ")";
+    if (r.model.drive_used == "actuators") out << ", the model's own actuators";
+    else out << ", vmsim's joint torque loop";
+    out << "\n";
+  }
   out << "  status        " << toString(r.status) << (r.reason.empty() ? "" : ": " + r.reason) << "\n";
   out << std::setprecision(6);
   out << "  position err  rms " << m.rms_position_error << " m, max " << m.max_position_error << " m, final "

@@ -19,6 +19,25 @@ const char* toString(VehicleType t) {
   return "unknown";
 }
 
+const char* toString(LowLevelDrive d) {
+  switch (d) {
+    case LowLevelDrive::Auto: return "auto";
+    case LowLevelDrive::Actuators: return "actuators";
+    case LowLevelDrive::Torque: return "torque";
+  }
+  return "auto";
+}
+
+bool parseLowLevelDrive(const std::string& text, LowLevelDrive* out) {
+  for (LowLevelDrive d : {LowLevelDrive::Auto, LowLevelDrive::Actuators, LowLevelDrive::Torque}) {
+    if (text == toString(d)) {
+      *out = d;
+      return true;
+    }
+  }
+  return false;
+}
+
 namespace {
 
 // Value at a dotted key, or the schema default.
@@ -91,13 +110,15 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
 
   // model
   const bool has_mjcf = root["model"] && root["model"]["mjcf"];
+  const bool has_urdf = root["model"] && root["model"]["urdf"];
   const bool has_dh = root["model"] && root["model"]["dh"];
-  if (has_mjcf == has_dh) {
-    throw ConfigError(origins.file + ": key 'model': give exactly one of 'model.mjcf' (an MJCF file) or 'model.dh' (a DH table)");
+  if (int(has_mjcf) + int(has_urdf) + int(has_dh) != 1) {
+    throw ConfigError(origins.file + ": key 'model': give exactly one of 'model.mjcf' (an MJCF file), 'model.urdf' (a URDF file) or 'model.dh' (a DH table)");
   }
-  if (has_mjcf) {
-    c.model.mjcf_path = resolvePath(base_dir, text(root, "model.mjcf"));
-    checkModelFile(origins.describe("model.mjcf", root["model"]["mjcf"]) + ": file '", c.model.mjcf_path);
+  if (has_mjcf || has_urdf) {
+    c.model.file_key = has_mjcf ? "model.mjcf" : "model.urdf";
+    c.model.mjcf_path = resolvePath(base_dir, text(root, c.model.file_key));
+    checkModelFile(origins.describe(c.model.file_key, root["model"][has_mjcf ? "mjcf" : "urdf"]) + ": file '", c.model.mjcf_path);
   } else {
     YAML::Node dh = root["model"]["dh"];
     if (dh.IsScalar()) {
@@ -112,6 +133,7 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
         throw ConfigError(path + ":" + std::to_string(ex.mark.line + 1) + ": " + ex.msg);
       }
       if (!file.IsMap() || !file["joints"]) throw ConfigError(path + ": a DH table file needs a 'joints:' list");
+      c.model.dh_convention = parseDhConvention(file, path);
       c.model.dh = parseDhRows(file["joints"], path);
       c.model.dh_source = path;
     } else {
@@ -120,6 +142,10 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
     }
   }
   c.model.site = text(root, "model.site");
+  c.model.site_given = root["model"] && root["model"]["site"];
+  c.model.body = text(root, "model.body");
+  c.model.offset = numbers(root, "model.offset");
+  c.model.keyframe = text(root, "model.keyframe");
   c.model.joints = valueOf(root, "model.joints").as<std::vector<std::string>>();
   c.model.q0 = numbers(root, "model.q0");
 
@@ -136,6 +162,7 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
     const bool given = tree["sim"] && tree["sim"]["timestep"];
     throw ConfigError((given ? origins.describe("sim.timestep", tree["sim"]["timestep"]) : origins.file) + ": " + e.what());
   }
+  parseLowLevelDrive(text(root, "low_level.drive"), &c.low_level.drive);
   c.low_level.kv = num(root, "low_level.kv");
   c.low_level.ki = num(root, "low_level.ki");
   c.low_level.gravity_compensation = flag(root, "low_level.gravity_compensation");
@@ -226,6 +253,16 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
 }
 
 }  // namespace
+
+DhConvention parseDhConvention(const YAML::Node& table_file, const std::string& where) {
+  const YAML::Node n = table_file["convention"];
+  if (!n) return DhConvention::Standard;
+  const std::string v = n.IsScalar() ? n.Scalar() : "";
+  if (v == "standard") return DhConvention::Standard;
+  if (v == "modified") return DhConvention::Modified;
+  throw ConfigError(where + ":" + std::to_string(n.Mark().line + 1) + ": key 'convention': '" + v +
+                    "' is not valid; choices are: standard (the seeds' DH), modified (Craig's, e.g. Franka's Panda table)");
+}
 
 std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where) {
   if (!rows.IsSequence() || rows.size() == 0) throw ConfigError(where + ": a DH table must be a non-empty list of rows");

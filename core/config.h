@@ -20,12 +20,18 @@ enum class SimMode { Kinematic, Dynamic };
 const char* toString(SimMode m);
 
 struct ModelConfig {
-  std::string mjcf_path;           // absolute/resolved; empty when built from a DH table
+  std::string mjcf_path;           // MJCF or URDF file, resolved; empty when built from a DH table
+  std::string file_key = "model.mjcf";  // the key that named it: model.mjcf | model.urdf
   std::vector<DhRow> dh;           // non-empty when the arm comes from a DH table
   std::string dh_source;           // where the DH table came from (for messages)
+  DhConvention dh_convention = DhConvention::Standard;  // a DH table file's `convention:`
   std::string site = "ee";
-  std::vector<std::string> joints; // empty = all hinge/slide joints
-  std::vector<double> q0;          // empty = qpos0
+  bool site_given = false;         // model.site set explicitly
+  std::string body;                // non-empty: the end effector is a point of this body
+  std::vector<double> offset{0, 0, 0};  // [m] that point in the body frame
+  std::vector<std::string> joints; // empty = the chain from the world/vehicle to the end effector
+  std::vector<double> q0;          // empty = the keyframe's, else qpos0
+  std::string keyframe;            // empty = "home" if the model has one and q0 is empty
 };
 
 struct SimConfig {
@@ -45,7 +51,13 @@ constexpr double kMaxPhysicsSteps = 9007199254740992.0;  // 2^53
 // kMaxPhysicsSteps (or are not finite).
 long controlTicks(const SimConfig& sim);
 
+// Dynamic mode: what drives the controlled joints (sim/model/drive_plan.h).
+enum class LowLevelDrive { Auto, Actuators, Torque };
+const char* toString(LowLevelDrive d);
+bool parseLowLevelDrive(const std::string& text, LowLevelDrive* out);
+
 struct LowLevelConfig {
+  LowLevelDrive drive = LowLevelDrive::Auto;
   double kv = 80.0;   // [1/s]
   double ki = 400.0;  // [1/s^2]
   bool gravity_compensation = true;
@@ -99,6 +111,9 @@ Config loadConfigFile(const std::string& path, const std::vector<std::string>& o
 Config loadConfigString(const std::string& yaml_text, const std::string& source_name,
                         const std::string& base_dir,
                         const std::vector<std::string>& overrides = {});
+
+// A DH table file's `convention:` (standard | modified; absent = standard).
+DhConvention parseDhConvention(const YAML::Node& table_file, const std::string& where);
 
 // Reads a DH table file ({joints: [...]}) or an inline list of rows.
 std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where);

@@ -13,11 +13,15 @@ constexpr double kInf = 1e300;
 // clang-format off
 const std::vector<SchemaEntry> kSchema = {
   // model
-  {"model.mjcf", VT::Path, "", "", "MJCF file of the robot (relative to the config file). Exactly one of model.mjcf and model.dh."},
+  {"model.mjcf", VT::Path, "", "", "MJCF (or URDF) file of the robot (relative to the config file). Exactly one of model.mjcf, model.urdf and model.dh. Models written for newer MuJoCo are rewritten where MuJoCo 2.2.2 has an equivalent (docs/models.md)."},
+  {"model.urdf", VT::Path, "", "", "URDF file of the robot (or MJCF: the root element decides); fixed links stay bodies, so a tool link can be model.body."},
   {"model.dh", VT::DhTable, "", "", "DH table: a path to a YAML file with a `joints:` list, or an inline list of {type: revolute|prismatic, d, a, alpha, theta[, name]} (m, rad). vmsim builds the MJCF from it."},
   {"model.site", VT::String, "ee", "", "End-effector site name in the MJCF."},
-  {"model.joints", VT::StringList, "[]", "", "Controlled arm joints, in order; empty = every hinge and slide joint of the model."},
-  {"model.q0", VT::NumberList, "[]", "rad | m", "Initial arm joint positions (one per controlled joint); empty = the MJCF's qpos0."},
+  {"model.body", VT::String, "", "", "Instead of a site: the end-effector body (e.g. a URDF tool link); the end effector is its frame at model.offset."},
+  {"model.offset", VT::Vector3, "[0, 0, 0]", "m", "With model.body: the end-effector point in the body frame."},
+  {"model.joints", VT::StringList, "[]", "", "Controlled arm joints, in order; empty = the hinge and slide joints on the path from the world (or vehicle.body) to the end effector's body, in chain order (never a gripper's fingers)."},
+  {"model.q0", VT::NumberList, "[]", "rad | m", "Initial arm joint positions (one per controlled joint), applied after the keyframe; empty = the keyframe's, else the MJCF's qpos0."},
+  {"model.keyframe", VT::String, "", "", "Initial state (qpos, qvel, ctrl, the vehicle pose) from this MJCF keyframe; empty = the keyframe named home if the model has one and model.q0 is empty."},
   // sim
   {"sim.mode", VT::Choice, "kinematic", "", "kinematic: commanded velocities integrated exactly (ideal velocity-controlled robot); dynamic: full mj_step physics with a low-level velocity controller.", -kInf, kInf, false, "kinematic|dynamic"},
   {"sim.duration", VT::Number, "10", "s", "Simulated time.", 0, 3600, true},
@@ -25,6 +29,7 @@ const std::vector<SchemaEntry> kSchema = {
   {"sim.control_every", VT::Integer, "5", "steps", "Physics steps per control tick: control period = timestep * control_every.", 1, 100000},
   {"sim.divergence_error", VT::Number, "10", "m", "The run fails (exit 1) when the position error exceeds this or the state is not finite.", 0, kInf, true},
   // low-level (dynamic mode)
+  {"low_level.drive", VT::Choice, "auto", "", "Dynamic mode: what drives the controlled joints. auto: the model's own actuators when every controlled joint has exactly one position-like, velocity or motor actuator, else the torque loop; actuators: the model's (an error if they do not fit); torque: vmsim's torque loop, the model's actuators on those joints switched off (docs/models.md).", -kInf, kInf, false, "auto|actuators|torque"},
   {"low_level.kv", VT::Number, "80", "1/s", "Dynamic mode: velocity-loop gain; joint torque = qfrc_bias + M(q) (kv (qdot_cmd - qdot) + ki integral).", 0, 1e6, true},
   {"low_level.ki", VT::Number, "400", "1/s^2", "Dynamic mode: integral gain of the velocity loop.", 0, 1e8},
   {"low_level.gravity_compensation", VT::Bool, "true", "", "Dynamic mode: add MuJoCo's bias forces qfrc_bias (gravity, Coriolis) to the torque."},

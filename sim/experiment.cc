@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -13,7 +14,8 @@
 #include "sim/controller_setup.h"
 #include "sim/atomic_file.h"
 #include "sim/csv_log_writer.h"
-#include "sim/joint_velocity_controller.h"
+#include "sim/arm_drive.h"
+#include "sim/model/kinematic_chain.h"
 
 namespace vmsim {
 
@@ -48,6 +50,33 @@ std::vector<std::string> logColumns(const Plant& plant) {
   return cols;
 }
 
+std::string actuatorName(const mjModel* m, int a) {
+  const char* n = mj_id2name(m, mjOBJ_ACTUATOR, a);
+  return n && *n ? n : "actuator" + std::to_string(a);
+}
+
+// The model facts of the run, for the report and summary.json.
+ModelUse describeModelUse(const Plant& plant, const Config& config, const DrivePlan* plan) {
+  const mjModel* m = plant.model();
+  ModelUse u;
+  u.end_effector = plant.endEffectorSpec().describe();
+  for (int j : plant.uncontrolledJoints()) u.uncontrolled.push_back(jointName(m, j));
+  u.keyframe = plant.initialKeyframe().name;
+  u.keyframe_source = plant.initialKeyframe().source;
+  u.dynamic = config.sim.mode == SimMode::Dynamic;
+  if (!plan) return u;
+  u.drive_requested = toString(plan->requested);
+  u.drive_used = plan->used();
+  for (size_t i = 0; i < plan->joint_actuator.size(); ++i) {
+    if (plan->joint_actuator[i] < 0) continue;
+    u.drive_actuators.push_back(plant.armJointNames()[i] + ": " + actuatorName(m, plan->joint_actuator[i]) + " (" +
+                                toString(plan->joint_kind[i]) + ")");
+  }
+  for (int a : plan->disabled) u.switched_off.push_back(actuatorName(m, a));
+  for (int a : plan->held) u.held.push_back(actuatorName(m, a));
+  return u;
+}
+
 }  // namespace
 
 RunResult runExperiment(const Config& config, const RunOptions& options) {
@@ -55,7 +84,13 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   Plant plant(config);
   const Target target(config.target);
   RateController controller = makeRateController(config, plant);
-  JointVelocityController low_level(config.low_level, plant);
+  // Dynamic mode: one drive of the arm joints, the torque loop or the model's actuators.
+  std::unique_ptr<ArmDrive> drive;
+  if (config.sim.mode == SimMode::Dynamic) {
+    DrivePlan plan = planDrive(plant.model(), plant.armJointIds(), plant.vehicleActuators(), config.low_level.drive, config.source);
+    for (const std::string& w : plan.warnings) std::fprintf(stderr, "vmsim: warning: %s\n", w.c_str());
+    drive = std::make_unique<ArmDrive>(config.low_level, &plant, std::move(plan));
+  }
 
   const double dt_control = config.sim.timestep * config.sim.control_every;
   const long ticks = controlTicks(config.sim);  // throws ConfigError where the count would overflow
@@ -71,6 +106,7 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
 
   RunResult result;
   result.dof_names = plant.dofNames();
+  result.model = describeModelUse(plant, config, drive ? &drive->plan() : nullptr);
   TrackingMetrics metrics(config.settle_threshold);
   Matrix6Xd J(6, plant.nzeta());
   Eigen::VectorXd zeta(plant.nzeta());
@@ -178,7 +214,7 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
       for (int s = 0; s < config.sim.control_every && !unstable; ++s) {
         step_time = d->time;
         mj_step1(plant.model(), d);
-        low_level.apply(&plant, arm_cmd, config.sim.timestep);
+        drive->apply(&plant, arm_cmd, config.sim.timestep);
         if (nnu > 0) vehicle->applyDynamic(plant.model(), d, nu_cmd, config.sim.timestep);
         mj_step2(plant.model(), d);
         plant.holdVehicle();  // locked: pin the free joint (no-op otherwise)
@@ -244,6 +280,19 @@ std::string summaryJson(const Config& c, const RunResult& r) {
   j["physics_steps"] = r.physics_steps;
   j["sim_time_s"] = r.sim_time;
   j["wall_time_s"] = r.wall_time;
+  const ModelUse& u = r.model;
+  if (u.end_effector.rfind("site", 0) != 0) j["end_effector"] = u.end_effector;
+  if (!u.uncontrolled.empty()) j["uncontrolled_joints"] = u.uncontrolled;
+  if (!u.keyframe.empty()) j["initial_state"] = {{"keyframe", u.keyframe}, {"source", u.keyframe_source}};
+  if (u.dynamic) {
+    json drive;
+    drive["requested"] = u.drive_requested;
+    drive["used"] = u.drive_used;
+    if (!u.drive_actuators.empty()) drive["actuators"] = u.drive_actuators;
+    if (!u.switched_off.empty()) drive["switched_off"] = u.switched_off;
+    if (!u.held.empty()) drive["held_at_initial_ctrl"] = u.held;
+    j["drive"] = drive;
+  }
   if (r.vehicle.present) {
     const VehicleSummary& v = r.vehicle;
     json veh;

@@ -68,6 +68,18 @@ struct VehicleSummary {
                                   // sampled every physics step (dynamic) or tick (kinematic)
 };
 
+// What the run took from the model: the end effector, the chain, the initial keyframe and
+// (dynamic mode) the drive of the joints (docs/models.md).
+struct ModelUse {
+  std::string end_effector;               // "site 'ee'", "body 'tool0' + [0 0 0.1] m"
+  std::vector<std::string> uncontrolled;  // hinge/slide joints off the default chain
+  std::string keyframe, keyframe_source;  // empty: no keyframe
+  bool dynamic = false;
+  std::string drive_requested, drive_used;     // dynamic mode: auto|actuators|torque, actuators|torque
+  std::vector<std::string> drive_actuators;    // "joint: actuator (kind)" when the actuators drive
+  std::vector<std::string> switched_off, held;  // actuator names
+};
+
 struct RunResult {
   RunStatus status = RunStatus::Ok;
   std::string reason;           // why it diverged / was cancelled
@@ -77,6 +89,7 @@ struct RunResult {
   double wall_time = 0;         // [s]
   std::vector<std::string> dof_names;
   VehicleSummary vehicle;
+  ModelUse model;
 };
 
 // Runs the experiment. Throws ConfigError / std::runtime_error for bad input; a diverging

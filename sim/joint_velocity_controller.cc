@@ -7,12 +7,19 @@ namespace vmsim {
 JointVelocityController::JointVelocityController(const LowLevelConfig& config, const Plant& plant)
     : config_(config),
       integral_(Eigen::VectorXd::Zero(plant.armDof())),
+      applied_(Eigen::VectorXd::Zero(plant.armDof())),
       acc_(static_cast<size_t>(plant.model()->nv), 0.0),
       tau_(static_cast<size_t>(plant.model()->nv), 0.0) {}
 
 void JointVelocityController::reset() { integral_.setZero(); }
 
 void JointVelocityController::apply(Plant* plant, const Eigen::VectorXd& qdot_cmd, double dt) {
+  torques(plant, qdot_cmd, dt, &applied_);
+  const std::vector<int>& dofs = plant->armDofAddresses();
+  for (size_t i = 0; i < dofs.size(); ++i) plant->data()->qfrc_applied[dofs[i]] = applied_[static_cast<Eigen::Index>(i)];
+}
+
+void JointVelocityController::torques(Plant* plant, const Eigen::VectorXd& qdot_cmd, double dt, Eigen::VectorXd* out) {
   const mjModel* m = plant->model();
   mjData* d = plant->data();
   const std::vector<int>& dofs = plant->armDofAddresses();
@@ -29,7 +36,7 @@ void JointVelocityController::apply(Plant* plant, const Eigen::VectorXd& qdot_cm
     const int dof = dofs[i];
     double tau = tau_[static_cast<size_t>(dof)];
     if (config_.gravity_compensation) tau += d->qfrc_bias[dof];
-    d->qfrc_applied[dof] = std::clamp(tau, -config_.torque_limit, config_.torque_limit);
+    (*out)[static_cast<Eigen::Index>(i)] = std::clamp(tau, -config_.torque_limit, config_.torque_limit);
   }
 }
 

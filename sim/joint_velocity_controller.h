@@ -21,10 +21,13 @@ class JointVelocityController {
   void reset();
   // Writes qfrc_applied for the arm DOFs from the command (size armDof) and the state.
   void apply(Plant* plant, const Eigen::VectorXd& qdot_cmd, double dt);
+  // The same torques (size armDof, clipped), for a drive that sends them through motors.
+  void torques(Plant* plant, const Eigen::VectorXd& qdot_cmd, double dt, Eigen::VectorXd* tau);
 
  private:
   LowLevelConfig config_;
   Eigen::VectorXd integral_;        // armDof
+  Eigen::VectorXd applied_;         // armDof: the torques apply() writes
   std::vector<mjtNum> acc_, tau_;   // nv
 };
 

@@ -7,14 +7,33 @@
 
 #include "sim/buoyancy.h"
 #include "sim/mjcf_from_dh.h"
+#include "sim/model/kinematic_chain.h"
+#include "sim/model/model_file.h"
 
 namespace vmsim {
 
+namespace {
+
+// Problems the sim/model readers report as std::invalid_argument, as the config's error.
+template <class F>
+auto asConfigError(const Config& c, const std::string& model_name, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(c.source + ": " + e.what() + " (in " + model_name + ")");
+  }
+}
+
+}  // namespace
+
 Plant::Plant(const Config& c) {
   if (!c.model.mjcf_path.empty()) {
-    model_ = loadMjcfFile(c.model.mjcf_path);
+    LoadedModel lm = loadModelFile(c.model.mjcf_path);
+    model_ = std::move(lm.model);
+    model_warnings_ = std::move(lm.warnings);
   } else {
     DhMjcfOptions o;
+    o.convention = c.model.dh_convention;
     model_ = loadMjcfString(mjcfFromDh(c.model.dh, o), c.model.dh_source);
   }
   const std::string model_name = c.model.mjcf_path.empty() ? c.model.dh_source : c.model.mjcf_path;
@@ -25,13 +44,17 @@ Plant::Plant(const Config& c) {
                       "(it splits mj_step into mj_step1/mj_step2); " + model_name + " uses RK4");
   }
   data_.reset(mj_makeData(m));
+  keyframe_ = asConfigError(c, model_name, [&] { return chooseKeyframe(m, c.model.keyframe, !c.model.q0.empty()); });
+  applyKeyframe(m, data_.get(), keyframe_);  // before buoyancy: a reset clears xfrc_applied
   applyBuoyancy(m, data_.get());  // fluid models only (sim/buoyancy.h)
 
-  site_id_ = mj_name2id(m, mjOBJ_SITE, c.model.site.c_str());
-  if (site_id_ < 0) {
-    throw ConfigError(c.source + ": key 'model.site': site '" + c.model.site + "' not found in " + model_name +
-                      "; sites are: " + objectNames(m, mjOBJ_SITE));
-  }
+  EndEffectorSpec spec;
+  spec.site = c.model.site;
+  spec.site_given = c.model.site_given;
+  spec.body = c.model.body;
+  spec.offset = Eigen::Vector3d(c.model.offset[0], c.model.offset[1], c.model.offset[2]);
+  ee_ = asConfigError(c, model_name, [&] { return std::make_unique<EndEffector>(m, spec); });
+  site_id_ = ee_->siteId();
   const int target_body = mj_name2id(m, mjOBJ_BODY, "target");
   if (target_body >= 0) target_mocap_ = m->body_mocapid[target_body];
 
@@ -43,10 +66,24 @@ Plant::Plant(const Config& c) {
     return std::find(own.begin(), own.end(), j) != own.end();
   };
   if (c.model.joints.empty()) {
-    for (int j = 0; j < m->njnt; ++j) {
-      if ((m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) && !vehicleJoint(j)) arm_joint_ids_.push_back(j);
+    // The chain from the world (or the vehicle body) to the end effector's body.
+    const int root = vehicle_ ? vehicle_->bodyId() : 0;
+    try {
+      for (int j : chainJoints(m, root, ee_->bodyId())) {
+        if (!vehicleJoint(j)) arm_joint_ids_.push_back(j);
+      }
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(c.source + ": key '" + std::string(c.model.body.empty() ? "model.site" : "model.body") + "': the end effector (" +
+                        ee_->describe() + ") is not carried by the vehicle body '" + c.vehicle.body + "' (" + e.what() + ")");
     }
-    if (arm_joint_ids_.empty()) throw ConfigError(c.source + ": " + model_name + " has no hinge or slide joints to control");
+    if (arm_joint_ids_.empty()) {
+      throw ConfigError(c.source + ": " + model_name + " has no hinge or slide joints on the path from " +
+                        (vehicle_ ? "the vehicle body '" + c.vehicle.body + "'" : std::string("the world")) + " to the end effector (" +
+                        ee_->describe() + "); joints are: " + objectNames(m, mjOBJ_JOINT) + " (set model.joints, model.site or model.body)");
+    }
+    std::vector<int> excluded = arm_joint_ids_;
+    if (vehicle_) excluded.insert(excluded.end(), vehicle_->ownJoints().begin(), vehicle_->ownJoints().end());
+    uncontrolled_ = jointsOffChain(m, arm_joint_ids_, excluded);
   } else {
     for (const std::string& name : c.model.joints) {
       const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
@@ -108,24 +145,28 @@ void Plant::setArmPositions(const Eigen::VectorXd& q) {
   refreshKinematics();
 }
 
-Frame Plant::endEffector() const {
-  Frame f;
-  const mjtNum* p = data_->site_xpos + 3 * site_id_;
-  const mjtNum* R = data_->site_xmat + 9 * site_id_;  // row-major
-  f.p = Eigen::Vector3d(p[0], p[1], p[2]);
-  f.R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R);
-  return f;
+Frame Plant::endEffector() const { return ee_->frame(data_.get()); }
+
+std::vector<int> Plant::vehicleActuators() const {
+  std::vector<int> out;
+  if (!vehicle_) return out;
+  const mjModel* m = model_.get();
+  const std::vector<int>& own = vehicle_->ownJoints();
+  for (int a = 0; a < m->nu; ++a) {
+    const int trn = m->actuator_trntype[a], id = m->actuator_trnid[2 * a];
+    const bool joint = (trn == mjTRN_JOINT || trn == mjTRN_JOINTINPARENT) && std::find(own.begin(), own.end(), id) != own.end();
+    const bool site = trn == mjTRN_SITE && m->site_bodyid[id] == vehicle_->bodyId();
+    if (joint || site) out.push_back(a);
+  }
+  return out;
 }
 
 void Plant::jacobian(Matrix6Xd* J) {
   const mjModel* m = model_.get();
-  mj_jacSite(m, data_.get(), jacp_.data(), jacr_.data(), site_id_);
+  ee_->jacobian(m, data_.get(), jacp_.data(), jacr_.data());
   J->resize(6, nzeta());
   const int nv_veh = nnu();
-  if (nv_veh > 0) {
-    const mjtNum* p = data_->site_xpos + 3 * site_id_;
-    vehicle_->columns(data_.get(), Eigen::Vector3d(p[0], p[1], p[2]), J->leftCols(nv_veh));
-  }
+  if (nv_veh > 0) vehicle_->columns(data_.get(), endEffector().p, J->leftCols(nv_veh));
   for (int i = 0; i < armDof(); ++i) {
     const int dof = arm_dofadr_[static_cast<size_t>(i)];
     J->col(nv_veh + i) << jacp_.col(dof), jacr_.col(dof);

@@ -17,6 +17,8 @@
 #include "core/geometric_jacobian.h"
 #include "core/target.h"
 #include "core/task_space.h"
+#include "sim/model/end_effector.h"
+#include "sim/model/keyframe.h"
 #include "sim/mujoco_model.h"
 #include "sim/vehicle.h"
 
@@ -24,8 +26,11 @@ namespace vmsim {
 
 class Plant {
  public:
-  // Loads the model (MJCF file, or generated from the DH table), resolves the site and
-  // joints by name, sets the time step and q0. Throws ConfigError / std::runtime_error.
+  // Loads the model (MJCF or URDF file, sim/model/model_file.h, or generated from the DH
+  // table), resolves the end effector (site, or body + offset) and the controlled joints
+  // (model.joints, else the chain from the world or vehicle body to the end effector), sets
+  // the time step and the initial state (keyframe, then vehicle.eta0, then model.q0).
+  // Throws ConfigError / std::runtime_error.
   explicit Plant(const Config& config);
 
   const mjModel* model() const { return model_.get(); }
@@ -46,9 +51,19 @@ class Plant {
   // Dynamic mode with a locked vehicle: restores its free joint to the lock pose and zeroes
   // its velocity (an infinitely stiff clamp). No-op otherwise.
   void holdVehicle();
+  const std::vector<int>& armJointIds() const { return arm_joint_ids_; }
   const std::vector<int>& armQposAddresses() const { return arm_qposadr_; }
   const std::vector<int>& armDofAddresses() const { return arm_dofadr_; }
-  int siteId() const { return site_id_; }
+  int siteId() const { return site_id_; }  // -1 for a body end effector
+  const EndEffector& endEffectorSpec() const { return *ee_; }
+  // The keyframe the run started from (id -1: none).
+  const InitialKeyframe& initialKeyframe() const { return keyframe_; }
+  // Hinge/slide joints left uncontrolled by the default chain (fingers, a second arm).
+  const std::vector<int>& uncontrolledJoints() const { return uncontrolled_; }
+  // Rewrites applied to the model file (warnings, already printed).
+  const std::vector<std::string>& modelWarnings() const { return model_warnings_; }
+  // Actuators that belong to the vehicle (thrusters on its body, wheel servos).
+  std::vector<int> vehicleActuators() const;
   int targetMocapId() const { return target_mocap_; }  // -1 if the model has no target body
 
   // The configuration of the controlled DOFs (arm joint positions) and their velocities.
@@ -79,6 +94,10 @@ class Plant {
   ModelPtr model_;
   DataPtr data_;
   int site_id_ = -1;
+  std::unique_ptr<EndEffector> ee_;
+  InitialKeyframe keyframe_;
+  std::vector<int> uncontrolled_;
+  std::vector<std::string> model_warnings_;
   int target_mocap_ = -1;
   std::vector<int> arm_joint_ids_, arm_qposadr_, arm_dofadr_;
   std::vector<std::string> dof_names_, arm_names_;

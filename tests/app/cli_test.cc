@@ -360,5 +360,56 @@ TEST(Cli, SchemaPrintsTheConfigReference) {
   EXPECT_NE(r.output.find("| `controller.gain` |"), std::string::npos);
 }
 
+
+// Bad model files are bad input (exit 2) with the model file and its line, for run and check.
+TEST(Cli, BadModelFilesExitWithCodeTwoAndNameFileAndLine) {
+  const std::string dir = tempDir("badmodel");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"<mujoco>\n<worldbody>\n<body>\n</worldbody>\n</mujoco>\n", "model.xml:4: not well-formed XML"},
+      {"<mujoco>\n<include file=\"nowhere.xml\"/>\n</mujoco>\n", "model.xml:2: <include>: included file"},
+      {"<mujoco>\n<worldbody>\n<body>\n<joint/>\n<geom size=\".1\" mass=\"0\"/>\n</body>\n</worldbody>\n</mujoco>\n",
+       "model.xml: MuJoCo 2.2.2 cannot load the MJCF model: Error: mass and inertia of moving bodies must be larger than mjMINVAL"},
+      {"<mujoco>\n<worldbody>\n<body>\n<joint/>\n<geom size=\".1\"/>\n</body>\n</worldbody>\n<keyframe>\n<key qpos=\"1 2\"/>\n</keyframe>\n</mujoco>\n",
+       "model.xml:9: <key>"},
+      {"<mujoco>\n<worldbody>\n<body gravcomp=\"1\">\n<joint/>\n<geom size=\".1\"/>\n</body>\n</worldbody>\n</mujoco>\n",
+       "model.xml:3: <body>: <body gravcomp> is newer than MuJoCo 2.2.2"},
+  };
+  for (const auto& [xml, expected] : cases) {
+    std::ofstream(dir + "/model.xml") << xml;
+    std::ofstream(dir + "/run.yaml") << "model:\n  mjcf: model.xml\n";
+    for (const std::string cmd : {"run " + dir + "/run.yaml --out " + dir + "/out", "check " + dir + "/run.yaml", "inspect " + dir + "/model.xml"}) {
+      const auto r = runVmsim(cmd);
+      EXPECT_EQ(r.exit_code, 2) << cmd << "\n" << r.output;
+      EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
+      EXPECT_NE(r.output.find(dir + "/model.xml"), std::string::npos) << r.output;
+    }
+  }
+}
+
+TEST(Cli, InspectModelShowsJointsActuatorsKeyframesAndTheChain) {
+  const auto r = runVmsim("inspect " + repoPath("mjcf/panda.xml"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* s : {"nq = 9  nv = 9  nu = 8", "joint4  hinge in link4, range [-3.0718, -0.0698]", "actuator1  position on joint 'joint1'",
+                        "gripper  other on tendon 'split'", "home  qpos [0 0 0 -1.5708 0 1.5708 0.7854 0.04 0.04]",
+                        "joint1, joint2, joint3, joint4, joint5, joint6, joint7", "not controlled (off the chain): finger_joint1, finger_joint2"}) {
+    EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
+  }
+  const auto urdf = runVmsim("inspect " + repoPath("mjcf/arm3.urdf") + " --json");
+  ASSERT_EQ(urdf.exit_code, 0) << urdf.output;
+  EXPECT_NE(urdf.output.find("\"format\": \"urdf\""), std::string::npos) << urdf.output;
+  EXPECT_NE(urdf.output.find("\"end_effector\": \"body 'tool0'\""), std::string::npos) << urdf.output;
+}
+
+TEST(Cli, RunPrintsTheControlledJointsKeyframeAndDrive) {
+  const std::string dir = tempDir("panda");
+  const auto r = runVmsim("run " + repoPath("configs/panda_dynamic.yaml") + " --set sim.duration=0.2 --out " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* s : {"joints        joint1, joint2, joint3, joint4, joint5, joint6, joint7  (end effector: site 'tcp')",
+                        "not controlled finger_joint1, finger_joint2", "initial state keyframe 'home' (model.keyframe)",
+                        "drive         actuators (low_level.drive: auto)", "warning: actuators not on the controlled joints (gripper)"}) {
+    EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
+  }
+}
+
 }  // namespace
 }  // namespace vmsim

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/geometric_jacobian.h"
+#include "model/model_test_support.h"
 #include "sim_test_support.h"
 
 namespace vmsim {
@@ -125,6 +126,74 @@ TEST(Plant, BadMjcfIsAClearError) {
   const std::string e2 = message("<mujoco><bogus/></mujoco>", "bogus.xml");
   EXPECT_NE(e2.find("bogus.xml: cannot load MJCF"), std::string::npos) << e2;
   EXPECT_THROW(loadMjcfFile("/nonexistent/model.xml"), std::runtime_error);
+}
+
+
+// Models users bring: the Menagerie-style inline arm (tests/sim/model/model_test_support.h).
+std::string menagerieArm() { return testing::writeModelFile("arm.xml", testing::kMenagerieStyleArm); }
+
+TEST(Plant, DefaultJointsAreTheChainToTheEndEffectorNotTheFingers) {
+  Plant plant(inlineConfig("model:\n  mjcf: " + menagerieArm() + "\n  site: grasp\n"));
+  EXPECT_EQ(plant.armJointNames(), (std::vector<std::string>{"j1", "j2", "j3", "j4"}));
+  ASSERT_EQ(plant.uncontrolledJoints().size(), 2u);
+  Plant fingers(inlineConfig("model:\n  mjcf: " + menagerieArm() + "\n  site: grasp\n  joints: [finger_left, j1]\n"));
+  EXPECT_EQ(fingers.armJointNames(), (std::vector<std::string>{"finger_left", "j1"}));
+}
+
+// q0: the "home" keyframe by default, model.keyframe by name, model.q0 over both.
+TEST(Plant, KeyframeSetsTheInitialState) {
+  const std::string model = "model:\n  mjcf: " + menagerieArm() + "\n  site: grasp\n";
+  Plant home(inlineConfig(model));
+  EXPECT_EQ(home.initialKeyframe().name, "home");
+  EXPECT_TRUE(home.armPositions().isApprox(Eigen::Vector4d(0.3, 0.9, -1.2, 0)));
+  EXPECT_EQ(home.data()->qpos[4], 0.02);  // the fingers too
+  EXPECT_EQ(home.data()->ctrl[4], 255);
+  Plant reach(inlineConfig(model + "  keyframe: reach\n"));
+  EXPECT_TRUE(reach.armPositions().isApprox(Eigen::Vector4d(-0.5, 0.5, -0.4, 0.2)));
+  Plant q0(inlineConfig(model + "  q0: [0.1, 0.4, 0.2, 0.3]\n"));
+  EXPECT_EQ(q0.initialKeyframe().id, -1);
+  EXPECT_TRUE(q0.armPositions().isApprox(Eigen::Vector4d(0.1, 0.4, 0.2, 0.3)));
+  Plant both(inlineConfig(model + "  keyframe: reach\n  q0: [0.1, 0.4, 0.2, 0.3]\n"));
+  EXPECT_TRUE(both.armPositions().isApprox(Eigen::Vector4d(0.1, 0.4, 0.2, 0.3)));
+  EXPECT_EQ(both.data()->qpos[4], 0.04);  // the keyframe's fingers
+  try {
+    Plant bad(inlineConfig(model + "  keyframe: rest\n"));
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("keyframe 'rest' not found; keyframes are: home, reach"), std::string::npos) << e.what();
+  }
+}
+
+// URDF: no sites; the tool link is the end effector, its Jacobian that of the body point.
+TEST(Plant, UrdfArmWithABodyEndEffector) {
+  Plant plant(inlineConfig("model:\n  urdf: ../mjcf/arm3.urdf\n  body: tool0\n  offset: [0, 0, 0.05]\n  q0: [0.2, 0.5, -1.0]\n"));
+  EXPECT_EQ(plant.armJointNames(), (std::vector<std::string>{"yaw", "shoulder", "elbow"}));
+  EXPECT_EQ(plant.siteId(), -1);
+  const int tool = mj_name2id(plant.model(), mjOBJ_BODY, "tool0");
+  const Eigen::Map<const Eigen::Vector3d> body_p(plant.data()->xpos + 3 * tool);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> body_R(plant.data()->xmat + 9 * tool);
+  EXPECT_LT((plant.endEffector().p - (body_p + body_R * Eigen::Vector3d(0, 0, 0.05))).norm(), 1e-12);
+  // Its position Jacobian against central differences.
+  Matrix6Xd J;
+  plant.jacobian(&J);
+  const Eigen::VectorXd q = plant.armPositions();
+  for (int i = 0; i < 3; ++i) {
+    Eigen::VectorXd qp = q, qm = q;
+    qp[i] += 1e-6;
+    qm[i] -= 1e-6;
+    plant.setArmPositions(qp);
+    const Eigen::Vector3d pp = plant.endEffector().p;
+    plant.setArmPositions(qm);
+    const Eigen::Vector3d pm = plant.endEffector().p;
+    EXPECT_LT(((pp - pm) / 2e-6 - J.col(i).head<3>()).norm(), 1e-7) << i;
+  }
+  try {
+    Plant nosite(inlineConfig("model:\n  urdf: ../mjcf/arm3.urdf\n"));
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("set model.body"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("tool0"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
