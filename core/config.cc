@@ -63,7 +63,7 @@ double num(const YAML::Node& r, const std::string& k) { return valueOf(r, k).as<
 bool flag(const YAML::Node& r, const std::string& k) { return valueOf(r, k).as<bool>(); }
 std::string text(const YAML::Node& r, const std::string& k) {
   YAML::Node n = valueOf(r, k);
-  return n ? n.as<std::string>() : std::string();
+  return n && !n.IsNull() ? n.as<std::string>() : std::string();  // no default: ""
 }
 std::vector<double> numbers(const YAML::Node& r, const std::string& k) {
   YAML::Node n = valueOf(r, k);

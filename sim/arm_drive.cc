@@ -29,10 +29,10 @@ void ArmDrive::apply(Plant* plant, const Eigen::VectorXd& qdot_cmd, double dt) {
       case ActuatorKind::Position: {
         double q = q_ref_[k] + qdot_cmd[k] * dt;
         if (m->jnt_limited[j]) q = std::clamp(q, m->jnt_range[2 * j], m->jnt_range[2 * j + 1]);
-        ctrl = positionCtrl(m, a, q);
+        ctrl = positionCtrl(m, a, q, qdot_cmd[k]);
         if (m->actuator_ctrllimited[a]) {
           const double c = std::clamp(ctrl, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
-          if (c != ctrl) q = positionForCtrl(m, a, c);
+          if (c != ctrl) q = positionForCtrl(m, a, c, qdot_cmd[k]);
           ctrl = c;
         }
         q_ref_[k] = q;

@@ -5,7 +5,9 @@
 //   torque loop: JointVelocityController writes qfrc_applied (tau = qfrc_bias + M acc);
 //   actuators, per joint, by the kind of its one actuator:
 //     position-like: q_ref += q_dot_cmd dt (q_ref starts at the initial q), clamped to the
-//                    joint range; ctrl = the ctrl whose spring rests at q_ref, clamped to
+//                    joint range; ctrl = the ctrl at which the servo exerts no force at
+//                    (q_ref, q_dot_cmd): for <position kp kv> ctrl = q_ref + (kv/kp) q_dot_cmd,
+//                    so its damping does not lag the reference by kv/kp seconds; clamped to
 //                    ctrlrange (q_ref follows the clamp: no wind-up);
 //     velocity:      ctrl = the ctrl that commands q_dot_cmd;
 //     motor:         ctrl = the torque loop's tau through gear and gain.

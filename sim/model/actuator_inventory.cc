@@ -63,15 +63,17 @@ std::vector<ActuatorInfo> actuatorInventory(const mjModel* m) {
   return out;
 }
 
-double positionCtrl(const mjModel* m, int a, double q) {
-  // 0 = gain0 ctrl + bias0 + bias1 gear q  ->  ctrl = -(bias0 + bias1 gear q) / gain0
+double positionCtrl(const mjModel* m, int a, double q, double qdot) {
+  // 0 = gain0 ctrl + bias0 + bias1 gear q + bias2 gear qdot
   const mjtNum* b = m->actuator_biasprm + mjNBIAS * a;
-  return -(b[0] + b[1] * m->actuator_gear[6 * a] * q) / m->actuator_gainprm[mjNGAIN * a];
+  const double gear = m->actuator_gear[6 * a];
+  return -(b[0] + b[1] * gear * q + b[2] * gear * qdot) / m->actuator_gainprm[mjNGAIN * a];
 }
 
-double positionForCtrl(const mjModel* m, int a, double ctrl) {
+double positionForCtrl(const mjModel* m, int a, double ctrl, double qdot) {
   const mjtNum* b = m->actuator_biasprm + mjNBIAS * a;
-  return -(m->actuator_gainprm[mjNGAIN * a] * ctrl + b[0]) / (b[1] * m->actuator_gear[6 * a]);
+  const double gear = m->actuator_gear[6 * a];
+  return -(m->actuator_gainprm[mjNGAIN * a] * ctrl + b[0] + b[2] * gear * qdot) / (b[1] * gear);
 }
 
 double velocityCtrl(const mjModel* m, int a, double qdot) {

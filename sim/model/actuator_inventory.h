@@ -28,11 +28,13 @@ struct ActuatorInfo {
 
 std::vector<ActuatorInfo> actuatorInventory(const mjModel* m);
 
-// The ctrl that makes a position-like actuator's spring rest at joint position q, and the
-// ctrl that commands joint velocity qdot on a velocity actuator; both in MuJoCo's ctrl units.
-double positionCtrl(const mjModel* m, int actuator, double q);
-// The joint position at which a position-like actuator with this ctrl rests (inverse of positionCtrl).
-double positionForCtrl(const mjModel* m, int actuator, double ctrl);
+// The ctrl at which a position-like actuator exerts no force at joint position q moving at
+// qdot: -(bias0 + bias1 gear q + bias2 gear qdot) / gain0 (for <position kp kv>: gear q +
+// (kv/kp) gear qdot; the velocity term removes the damping's lag of kv/kp seconds), and
+// the ctrl that commands joint velocity qdot on a velocity actuator; MuJoCo's ctrl units.
+double positionCtrl(const mjModel* m, int actuator, double q, double qdot = 0);
+// The q at which positionCtrl(m, actuator, q, qdot) = ctrl (its inverse in q).
+double positionForCtrl(const mjModel* m, int actuator, double ctrl, double qdot = 0);
 double velocityCtrl(const mjModel* m, int actuator, double qdot);
 // The ctrl that makes a motor apply joint torque tau (through gear and gain).
 double motorCtrl(const mjModel* m, int actuator, double tau);

@@ -16,7 +16,7 @@ using tinyxml2::XMLElement;
 const std::vector<CompatRule> kRules = {
   {"<option integrator=\"implicitfast\">", "rewritten to integrator=\"implicit\" (2.2.2's implicit-in-velocity integrator; it also linearises the Coriolis forces: a little slower, at least as stable)", true},
   {"<position kv=...> (also in <default>)", "rewritten to <general gainprm=\"kp\" biastype=\"affine\" biasprm=\"0 -kp -kv\">: the same force kp (ctrl - q) - kv q_dot", true},
-  {"ranges without limited=... (newer MuJoCo's autolimits default)", "rewritten: <compiler autolimits=\"true\"/> is set (2.2.2 supports it but defaults to false, which would silently ignore every range, ctrlrange and forcerange)", true},
+  {"ranges without limited=... (newer MuJoCo's autolimits default)", "rewritten: <compiler autolimits=\"true\"/> is set (2.2.2 supports it but defaults to false and then refuses every range, ctrlrange and forcerange given without limited)", true},
   {"<camera resolution | focal | focalpixel | principal | principalpixel | sensorsize>", "dropped: the camera keeps fovy (vmsim renders at its own video size)", true},
   {"<compiler assetdir=...>", "rewritten to meshdir and texturedir (where those are not given)", true},
   {"<freejoint align=\"false\">", "dropped (2.2.2 does not align free bodies: the same model)", true},
@@ -250,7 +250,7 @@ class Rewriter {
     main->changed = true;
     warnings_->push_back(describeElement(first_unlimited_file_->path, *first_unlimited_) +
                          ": ranges without limited=\"true\" (newer MuJoCo's autolimits default): vmsim set <compiler autolimits=\"true\"/> so "
-                         "they apply (MuJoCo 2.2.2 defaults it to false and would ignore them; the file is unchanged)");
+                         "they apply (MuJoCo 2.2.2 defaults it to false and refuses such ranges; the file is unchanged)");
   }
 };
 

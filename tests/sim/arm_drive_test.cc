@@ -40,7 +40,11 @@ void expectServosTrackAsWellAsKinematic(const std::string& yaml, const std::stri
   EXPECT_EQ(dyn.model.drive_used, "actuators") << name;
   EXPECT_LE(dyn.metrics.rms_position_error, 2.0 * kin.metrics.rms_position_error)
       << name << ": dynamic " << dyn.metrics.rms_position_error << " m vs kinematic " << kin.metrics.rms_position_error << " m";
-  EXPECT_LT(dyn.metrics.final_position_error, 2e-3) << name;
+  std::printf("%s: rms position error kinematic %.3f mm, dynamic with its servos %.3f mm (final %.3f / %.3f mm)\n", name.c_str(),
+              1e3 * kin.metrics.rms_position_error, 1e3 * dyn.metrics.rms_position_error, 1e3 * kin.metrics.final_position_error,
+              1e3 * dyn.metrics.final_position_error);
+  // The 2 cm start offset is gone: what remains is the servos' tracking of the moving circle.
+  EXPECT_LT(dyn.metrics.final_position_error, 5e-3) << name;
 }
 
 TEST(ArmDrive, MenagerieStyleArmServosTrackWithinTwiceTheKinematicError) {

@@ -72,5 +72,23 @@ TEST(ActuatorInventory, CtrlFormulasAgreeWithMujocosForces) {
   mj_deleteData(d);
 }
 
+// With a velocity term the servo's spring and damping cancel at (q, qdot): zero force while
+// moving, where ctrl = q alone would leave the damping force -kv qdot (the lag).
+TEST(ActuatorInventory, PositionCtrlWithVelocityCancelsTheDamping) {
+  const LoadedModel lm = loadModelFile(testing::writeModelFile("servos.xml", kServos));
+  const mjModel* m = lm.model.get();
+  mjData* d = mj_makeData(m);
+  d->qpos[3] = 0.3;
+  d->qvel[3] = -0.8;
+  d->ctrl[3] = positionCtrl(m, 3, 0.3, -0.8);
+  mj_forward(m, d);
+  EXPECT_NEAR(d->actuator_force[3], 0, 1e-12);
+  EXPECT_NEAR(positionForCtrl(m, 3, d->ctrl[3], -0.8), 0.3, 1e-12);
+  d->ctrl[3] = positionCtrl(m, 3, 0.3);
+  mj_forward(m, d);
+  EXPECT_NEAR(d->actuator_force[3], -2.0 * -0.8, 1e-12);  // the damping bias2 qdot alone
+  mj_deleteData(d);
+}
+
 }  // namespace
 }  // namespace vmsim

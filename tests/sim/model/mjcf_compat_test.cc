@@ -80,7 +80,7 @@ TEST(MjcfCompat, PositionKvInADefaultClassReachesTheActuatorsOfThatClass) {
 
 TEST(MjcfCompat, RangesWithoutLimitedGetAutolimits) {
   const LoadedModel lm = loadModelFile(writeModelFile(
-      "model.xml", oneJointModel("<actuator><motor joint=\"j\" ctrlrange=\"-2 2\"/></actuator>", "range=\"-1 1.5\"")));
+      "model.xml", oneJointModel("<compiler angle=\"radian\"/><actuator><motor joint=\"j\" ctrlrange=\"-2 2\"/></actuator>", "range=\"-1 1.5\"")));
   const mjModel* m = lm.model.get();
   EXPECT_EQ(m->jnt_limited[0], 1);
   EXPECT_EQ(m->jnt_range[1], 1.5);
@@ -89,10 +89,12 @@ TEST(MjcfCompat, RangesWithoutLimitedGetAutolimits) {
   EXPECT_NE(lm.warnings[0].find("autolimits"), std::string::npos);
 }
 
-TEST(MjcfCompat, ExplicitAutolimitsIsLeftAlone) {
-  const LoadedModel lm = loadModelFile(writeModelFile("model.xml", oneJointModel("<compiler autolimits=\"false\"/>", "range=\"-1 1\"")));
-  EXPECT_EQ(lm.model->jnt_limited[0], 0);
-  EXPECT_TRUE(lm.warnings.empty());
+// autolimits="false" given explicitly is the model's choice: 2.2.2 then refuses a range
+// without limited, and the error is MuJoCo's own with the file and line.
+TEST(MjcfCompat, ExplicitAutolimitsFalseIsLeftToMujoco) {
+  const std::string e = refusal(oneJointModel("<compiler autolimits=\"false\"/>", "range=\"-1 1\""));
+  EXPECT_NE(e.find("model.xml: MuJoCo 2.2.2 cannot load the MJCF model: Error: joint has `range` but not `limited`"), std::string::npos) << e;
+  EXPECT_NE(e.find("line = 5"), std::string::npos) << e;
 }
 
 TEST(MjcfCompat, CameraResolutionAndIntrinsicsAreDropped) {
