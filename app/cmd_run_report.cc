@@ -12,7 +12,7 @@ void printRunReport(std::ostream& out, const Config& c, const RunResult& r, cons
       << c.controller.method << ", K=";
   for (size_t i = 0; i < c.controller.gain.size(); ++i) out << (i ? "/" : "") << std::setprecision(3) << c.controller.gain[i];
   out << (c.controller.open_loop ? ", open loop" : c.controller.feedforward ? ", feedforward" : ", no feedforward") << "]\n";
-  out << "  joints        ";
+  out << "  dofs          ";
   for (size_t i = 0; i < r.dof_names.size(); ++i) out << (i ? ", " : "") << r.dof_names[i];
   out << "  (end effector: " << r.model.end_effector << ")\n";
   if (!r.model.uncontrolled.empty()) {

@@ -21,7 +21,7 @@ InitialKeyframe chooseKeyframe(const mjModel* m, const std::string& requested, b
   k.id = mj_name2id(m, mjOBJ_KEY, "home");
   if (k.id >= 0) {
     k.name = "home";
-    k.source = "the model's 'home' keyframe (default: neither model.q0 nor model.keyframe given)";
+    k.source = "default: the model has a 'home' keyframe and neither model.q0 nor model.keyframe is given";
   }
   return k;
 }

@@ -377,7 +377,7 @@ TEST(Cli, BadModelFilesExitWithCodeTwoAndNameFileAndLine) {
   for (const auto& [xml, expected] : cases) {
     std::ofstream(dir + "/model.xml") << xml;
     std::ofstream(dir + "/run.yaml") << "model:\n  mjcf: model.xml\n";
-    for (const std::string cmd : {"run " + dir + "/run.yaml --out " + dir + "/out", "check " + dir + "/run.yaml", "inspect " + dir + "/model.xml"}) {
+    for (const std::string& cmd : {"run " + dir + "/run.yaml --out " + dir + "/out", "check " + dir + "/run.yaml", "inspect " + dir + "/model.xml"}) {
       const auto r = runVmsim(cmd);
       EXPECT_EQ(r.exit_code, 2) << cmd << "\n" << r.output;
       EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
@@ -404,7 +404,7 @@ TEST(Cli, RunPrintsTheControlledJointsKeyframeAndDrive) {
   const std::string dir = tempDir("panda");
   const auto r = runVmsim("run " + repoPath("configs/panda_dynamic.yaml") + " --set sim.duration=0.2 --out " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* s : {"joints        joint1, joint2, joint3, joint4, joint5, joint6, joint7  (end effector: site 'tcp')",
+  for (const char* s : {"dofs          joint1, joint2, joint3, joint4, joint5, joint6, joint7  (end effector: site 'tcp')",
                         "not controlled finger_joint1, finger_joint2", "initial state keyframe 'home' (model.keyframe)",
                         "drive         actuators (low_level.drive: auto)", "warning: actuators not on the controlled joints (gripper)"}) {
     EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
