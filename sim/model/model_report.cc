@@ -1,5 +1,6 @@
 #include "sim/model/model_report.h"
 
+#include <cstdio>
 #include <sstream>
 
 #include "core/number_format.h"
@@ -43,7 +44,7 @@ json defaultChain(const mjModel* m) {
   if (best_site < 0) {
     for (int b = 1; b < m->nbody; ++b) {
       const size_t n = chainJoints(m, 0, b).size();
-      if (best_body < 0 || n > best) {
+      if (best_body < 0 || n >= best) {  // ties: the later, deeper body (a tool link)
         best_body = b;
         best = n;
       }
@@ -122,7 +123,9 @@ std::string modelReportText(const json& r) {
   s << "bodies   ";
   for (size_t i = 0; i < r["bodies"].size(); ++i) {
     const json& b = r["bodies"][i];
-    s << (i ? ", " : "") << b["name"].get<std::string>() << " (" << num(b["mass_kg"]) << " kg, in " << b["parent"].get<std::string>() << ")";
+    char mass[32];
+    std::snprintf(mass, sizeof(mass), "%.4g", b["mass_kg"].get<double>());
+    s << (i ? ", " : "") << b["name"].get<std::string>() << " (" << mass << " kg, in " << b["parent"].get<std::string>() << ")";
   }
   s << "\njoints\n";
   for (const auto& j : r["joints"]) {
