@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/config_schema.h"
+#include "core/text_file.h"
 #include "sim/model/mjcf_compat.h"
 #include "sim/model/xml_document.h"
 
@@ -62,10 +63,8 @@ class IncludeTree {
     if (!file || !*file) throw ConfigError(describeElement(from.path, e) + ": <include> needs a file=\"...\" attribute");
     const fs::path p = fs::path(file).is_absolute() ? fs::path(file) : dir_ / file;
     const std::string path = p.lexically_normal().string();
-    std::error_code ec;
-    if (!fs::is_regular_file(p, ec)) {
-      throw ConfigError(describeElement(from.path, e) + ": included file '" + path + "' does not exist or is not a regular file");
-    }
+    const std::string why = inputFileProblem(path);
+    if (!why.empty()) throw ConfigError(describeElement(from.path, e) + ": included file '" + path + "' " + why);
     const std::string key = canonical(path);
     for (const std::string& s : stack) {
       if (s == key) throw ConfigError(describeElement(from.path, e) + ": '" + file + "' includes itself (directly or through other includes); remove the <include>");

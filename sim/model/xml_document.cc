@@ -86,9 +86,7 @@ XmlFile parseXmlText(const std::string& text, const std::string& path) {
 }
 
 XmlFile readXmlFile(const std::string& path) {
-  std::string text;
-  if (!readTextFile(path, &text)) throw ConfigError(path + ": cannot read the model file");
-  return parseXmlText(text, path);
+  return parseXmlText(readInputFile(path, "model file"), path);
 }
 
 std::string writeXml(const tinyxml2::XMLDocument& doc) {
