@@ -35,11 +35,20 @@ vmsim_add_test_binary(core
 )
 
 vmsim_add_test_binary(sim
+  sim/arm_drive_test.cc
   sim/buoyancy_test.cc
   sim/controller_setup_test.cc
   sim/experiment_test.cc
   sim/floating_base_test.cc
   sim/mjcf_from_dh_test.cc
+  sim/model/actuator_inventory_test.cc
+  sim/model/drive_plan_test.cc
+  sim/model/end_effector_test.cc
+  sim/model/keyframe_test.cc
+  sim/model/kinematic_chain_test.cc
+  sim/model/library_arms_test.cc
+  sim/model/mjcf_compat_test.cc
+  sim/model/model_file_test.cc
   sim/plant_test.cc
   sim/run_log_test.cc
   sim/vehicle_test.cc
