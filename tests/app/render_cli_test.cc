@@ -289,7 +289,7 @@ TEST(RenderCli, AVideoThatDoesNotFitTheDiskIsAFailureAndLeavesNoVideo) {
   EXPECT_NE(out.find("video.mp4"), std::string::npos) << out;
   for (const std::string& f : left) {
     EXPECT_NE(f, "video.mp4") << out;
-    EXPECT_EQ(f.find(".tmp."), std::string::npos) << "temporary file left: " << f;  // core/atomic_file.h names
+    EXPECT_EQ(f.find(".tmp."), std::string::npos) << "temporary file left: " << f;  // core/atomic_file.h temp names
   }
 }
 
