@@ -14,7 +14,7 @@ constexpr double kInf = 1e300;
 const std::vector<SchemaEntry> kSchema = {
   // model
   {"model.mjcf", VT::Path, "", "", "MJCF file of the robot (relative to the config file). Exactly one of model.mjcf and model.dh."},
-  {"model.dh", VT::DhTable, "", "", "DH table: a path to a YAML file with a `joints:` list, or an inline list of {type: revolute|prismatic, d, a, alpha, theta[, name]} (m, rad). vmsim builds the MJCF from it."},
+  {"model.dh", VT::DhTable, "", "", "DH table: a path to a YAML file with a `joints:` list, or an inline list of {type: revolute|prismatic, d, a, alpha, theta[, name][, range: [lo, hi]]} (m, rad). vmsim builds the MJCF from it; a row's range makes its joint limited."},
   {"model.site", VT::String, "ee", "", "End-effector site name in the MJCF."},
   {"model.joints", VT::StringList, "[]", "", "Controlled arm joints, in order; empty = every hinge and slide joint of the model."},
   {"model.q0", VT::NumberList, "[]", "rad | m", "Initial arm joint positions (one per controlled joint); empty = the MJCF's qpos0."},

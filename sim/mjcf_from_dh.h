@@ -1,6 +1,7 @@
 // Builds an MJCF model from a DH table (standard DH, see core/dh.h): body i carries joint i
 // (hinge or slide along its local z) and sits in DH frame i-1; the next body is placed at
-// Trans_z(d) Rot_z(theta) Trans_x(a) Rot_x(alpha) (q = 0). The end-effector site "ee" sits
+// Trans_z(d) Rot_z(theta) Trans_x(a) Rot_x(alpha) (q = 0); a row's `range` makes its joint
+// limited (limited="true" range="lo hi", MuJoCo 2.2.2 has autolimits off). The end-effector site "ee" sits
 // at frame n. The scene has a floor (just below frame 0), a pedestal, a light, a camera and a
 // mocap body "target". Geoms do not collide (a kinematic study, not a contact one).
 // Names (the model's, the joints') are XML-escaped, so whatever they hold stays a name.

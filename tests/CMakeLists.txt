@@ -2,7 +2,7 @@
 set(VMSIM_TEST_DEFS VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VMSIM_BINARY="$<TARGET_FILE:vmsim>")
 
 function(vmsim_add_test_binary layer)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cc)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cc)
   if(NOT sources)
     return()
   endif()

@@ -1,0 +1,34 @@
+#include "core/joint_limit_guard.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace vmsim {
+
+JointLimitGuard::JointLimitGuard(const JointRanges& r, int nnu, double braking_time)
+    : ranges_(r), nnu_(nnu), braking_time_(braking_time) {
+  if (braking_time < 0) throw std::invalid_argument("joint-limit guard: braking time must be >= 0");
+}
+
+bool JointLimitGuard::apply(const Eigen::VectorXd& q, double dt, Eigen::VectorXd* zeta) const {
+  if (q.size() != ranges_.size() || zeta->size() != nnu_ + ranges_.size()) {
+    throw std::invalid_argument("joint-limit guard: size mismatch");
+  }
+  const double T = dt + braking_time_;
+  bool acted = false;
+  for (int j = 0; j < ranges_.size(); ++j) {
+    if (!ranges_.limited(j)) continue;
+    // (lo - q) / T <= q_dot <= (hi - q) / T, with 0 always allowed
+    const double v_min = std::min(0.0, (ranges_.lo[j] - q[j]) / T);
+    const double v_max = std::max(0.0, (ranges_.hi[j] - q[j]) / T);
+    double& v = (*zeta)[nnu_ + j];
+    const double clamped = std::clamp(v, v_min, v_max);
+    if (clamped != v) {
+      v = clamped;
+      acted = true;
+    }
+  }
+  return acted;
+}
+
+}  // namespace vmsim
