@@ -101,6 +101,21 @@ void parseDhRange(const YAML::Node& n, const std::string& where, size_t i, DhRow
   row->hi = v[1];
 }
 
+// A vehicle task needs a vehicle that moves: attitude a floating one, heading either kind.
+void checkTasksFitVehicle(const Config& c, const std::vector<TaskSpec>& tasks) {
+  for (const TaskSpec& t : tasks) {
+    const bool attitude = t.type == TaskType::VehicleAttitude, heading = t.type == TaskType::VehicleHeading;
+    if (!attitude && !heading) continue;
+    const std::string have = std::string("vehicle.type is '") + toString(c.vehicle.type) + "'" + (c.vehicle.lock ? " and locked" : "");
+    if (attitude && (c.vehicle.type != VehicleType::Floating || c.vehicle.lock)) {
+      throw ConfigError(t.where + ": a vehicle_attitude task needs a floating vehicle that moves (vehicle.type floating, vehicle.lock false); " + have);
+    }
+    if (heading && (c.vehicle.type == VehicleType::None || c.vehicle.lock)) {
+      throw ConfigError(t.where + ": a vehicle_heading task needs a vehicle that moves (vehicle.type floating or wheeled, vehicle.lock false); " + have);
+    }
+  }
+}
+
 Config build(YAML::Node root, const ValueOrigins& origins, const std::string& base_dir) {
   validateConfigTree(root, origins);
   Config c;
@@ -239,6 +254,19 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   const std::vector<double> w = numbers(root, "controller.weights");
   k.solver.weights = Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
   k.speed_limit = numbers(root, "controller.speed_limit");
+  parsePriorityScheme(text(root, "controller.priority"), &k.priority);
+  k.joint_limits = flag(root, "controller.joint_limits");
+
+  // the task stack
+  if (root["tasks"]) {
+    c.tasks = parseTaskList(root["tasks"], origins);
+    checkTasksFitVehicle(c, c.tasks);
+    if (c.tasks.size() > 1 && k.method == "inverse") {
+      throw ConfigError(origins.describe("controller.method", valueOf(root, "controller.method")) +
+                        ": 'inverse' solves square Jacobians only, and the levels below the first of a task stack are "
+                        "projected (not square); use pinv, dls, wdls or transpose with `tasks`");
+    }
+  }
   c.settle_threshold = num(root, "metrics.settle_threshold");
   c.log_every = valueOf(root, "output.log_every").as<int>();
   return c;

@@ -74,6 +74,7 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   TrackingMetrics metrics(config.settle_threshold);
   Matrix6Xd J(6, plant.nzeta());
   Eigen::VectorXd zeta(plant.nzeta());
+  Eigen::VectorXd q_arm(plant.armDof());
   // Vehicle bookkeeping, sized once.
   Vehicle* vehicle = plant.vehicle();
   const int nnu = plant.nnu();
@@ -93,10 +94,11 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
     const TargetState ts = target.at(t);
     plant.showTarget(ts);
     plant.refreshKinematics();
-    const Frame ee = plant.endEffector();
     plant.jacobian(&J);
-    // 2. the resolved-rate command
-    const RateCommand& cmd = controller.tick(J, ee, ts);
+    const TaskInputs in = controllerInputs(plant, J, ts, &q_arm);
+    const Frame& ee = in.ee;
+    // 2. the resolved-rate command of the task stack
+    const RateCommand& cmd = controller.tick(in, dt_control);
     zeta = cmd.zeta;
     const bool saturated = cmd.limit_scale < 1.0;
     const bool degraded = cmd.status != SolveStatus::Ok;

@@ -7,6 +7,7 @@
 
 #include "sim/buoyancy.h"
 #include "sim/mjcf_from_dh.h"
+#include "sim/model_joint_ranges.h"
 
 namespace vmsim {
 
@@ -90,6 +91,8 @@ Plant::Plant(const Config& c) {
   qvel_tmp_.assign(static_cast<size_t>(m->nv), 0.0);
   mj_forward(m, data_.get());
 }
+
+JointRanges Plant::armRanges() const { return modelJointRanges(model_.get(), arm_joint_ids_); }
 
 Eigen::VectorXd Plant::armPositions() const {
   Eigen::VectorXd q(armDof());

@@ -15,6 +15,7 @@
 
 #include "core/config.h"
 #include "core/geometric_jacobian.h"
+#include "core/joint_ranges.h"
 #include "core/target.h"
 #include "core/task_space.h"
 #include "sim/mujoco_model.h"
@@ -47,6 +48,9 @@ class Plant {
   // its velocity (an infinitely stiff clamp). No-op otherwise.
   void holdVehicle();
   const std::vector<int>& armQposAddresses() const { return arm_qposadr_; }
+  const std::vector<int>& armJointIds() const { return arm_joint_ids_; }
+  // The controlled arm joints' ranges (the model's limited joints; others unlimited).
+  JointRanges armRanges() const;
   const std::vector<int>& armDofAddresses() const { return arm_dofadr_; }
   int siteId() const { return site_id_; }
   int targetMocapId() const { return target_mocap_; }  // -1 if the model has no target body

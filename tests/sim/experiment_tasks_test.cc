@@ -1,0 +1,127 @@
+// The experiment loop (sim/experiment.cc) with task stacks, against the theory: a compatible
+// secondary task converges at its own gain (the UVMS hull levels as (1 - K dt)^k while the arm
+// tracks), and the range guarantee in dynamic mode: on random targets, reachable or not, the
+// reference never leaves the ranges, MuJoCo's joint-limit constraint never becomes active and
+// the logged joints stay within 1e-3 rad of their ranges.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/vehicle_pose.h"
+#include "sim/controller_setup.h"
+#include "sim/experiment.h"
+#include "sim_test_support.h"
+
+namespace vmsim {
+namespace {
+
+using testing::inlineConfig;
+using testing::shippedConfig;
+
+struct HullRecorder : RunObserver {
+  std::vector<double> roll, pitch, err;
+  void onTick(const Plant& plant, const TickRecord& r) override {
+    const Vector6d eta = plant.vehicle()->pose(plant.data());
+    roll.push_back(eta[3]);
+    pitch.push_back(eta[4]);
+    err.push_back(r.pos_err);
+  }
+};
+
+TEST(ExperimentTasks, UvmsHullLevelsAsOneMinusKdtToTheKWhileTheArmTracks) {
+  for (double dt : {0.01, 0.005}) {
+    // control period dt = 5 physics steps; no speed limit, so no tick is scaled
+    const Config c = shippedConfig("uvms_task_priority.yaml", {"sim.duration=4", "sim.control_every=5",
+                                   std::string("sim.timestep=") + (dt == 0.01 ? "0.002" : "0.001"), "controller.speed_limit=1e9"});
+    HullRecorder rec;
+    RunOptions o;
+    o.observers = {&rec};
+    const RunResult r = runExperiment(c, o);
+    ASSERT_EQ(r.status, RunStatus::Ok) << r.reason;
+    const double K = 1.0;
+    double worst = 0;
+    for (size_t k = 0; k < rec.roll.size(); ++k) {
+      const double predicted = 0.2 * std::pow(1.0 - K * dt, static_cast<double>(k));
+      worst = std::max({worst, std::abs(rec.roll[k] - predicted), std::abs(rec.pitch[k] - predicted)});
+    }
+    std::printf("[ figures ] dt = %g s: max |attitude - 0.2 (1 - K dt)^k| = %.3g rad over %zu ticks; final ee error %.3g m\n", dt,
+                worst, rec.roll.size(), rec.err.back());
+    EXPECT_LT(worst, 0.02 * 0.2) << "dt = " << dt;
+    EXPECT_LT(rec.err.back(), 0.01);  // the arm tracks the circle meanwhile
+  }
+}
+
+// Records the worst excursion beyond the ranges and whether MuJoCo's limit constraint fired.
+struct RangeRecorder : RunObserver {
+  JointRanges ranges;
+  double worst_logged = -1e9, worst_reference = -1e9;
+  int limit_constraint_ticks = 0;
+  double dt = 0;
+  void onStart(const Plant& plant, const Config& c) override {
+    ranges = plant.armRanges();
+    dt = c.sim.timestep * c.sim.control_every;
+  }
+  void onTick(const Plant& plant, const TickRecord& r) override {
+    const Eigen::VectorXd q = plant.armPositions();
+    const Eigen::VectorXd ref = q + r.zeta->tail(q.size()) * dt;
+    for (Eigen::Index j = 0; j < q.size(); ++j) {
+      worst_logged = std::max({worst_logged, ranges.lo[j] - q[j], q[j] - ranges.hi[j]});
+      worst_reference = std::max({worst_reference, ranges.lo[j] - ref[j], ref[j] - ranges.hi[j]});
+    }
+    const mjData* d = plant.data();
+    for (int i = 0; i < d->nefc; ++i) {
+      if (d->efc_type[i] == mjCNSTR_LIMIT_JOINT) {
+        ++limit_constraint_ticks;
+        break;
+      }
+    }
+  }
+};
+
+TEST(ExperimentTasks, DynamicModeKeepsTheSevenDofArmInsideItsRangesOnRandomTargets) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  double worst_logged = -1, worst_reference = -1;
+  int constraint_ticks = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    // targets around the arm, every third out of reach (1.6 m from the shoulder)
+    const double az = M_PI * u(rng), el = 0.5 * u(rng), r = trial % 3 == 2 ? 1.6 : 0.5 + 0.3 * std::abs(u(rng));
+    const Eigen::Vector3d p(r * std::cos(el) * std::cos(az), r * std::cos(el) * std::sin(az), 0.34 + r * std::sin(el));
+    std::ostringstream yaml;
+    yaml << "model:\n  mjcf: ../mjcf/arm7.xml\n  q0: [0.3, 0.5, 0, -1.2, 0, 0.8, 0]\n"
+         << "sim:\n  mode: dynamic\n  duration: 4\n"
+         << "target:\n  path: static\n  point: [" << p.x() << ", " << p.y() << ", " << p.z() << "]\n"
+         << "controller:\n  gain: 4\n  speed_limit: 2\n";
+    RangeRecorder rec;
+    RunOptions o;
+    o.observers = {&rec};
+    const RunResult res = runExperiment(inlineConfig(yaml.str()), o);
+    ASSERT_EQ(res.status, RunStatus::Ok) << res.reason;
+    worst_logged = std::max(worst_logged, rec.worst_logged);
+    worst_reference = std::max(worst_reference, rec.worst_reference);
+    constraint_ticks += rec.limit_constraint_ticks;
+  }
+  std::printf("[ figures ] dynamic arm7, 6 targets: worst logged excursion %.3g rad, reference %.3g rad, limit-constraint ticks %d\n",
+              worst_logged, worst_reference, constraint_ticks);
+  EXPECT_LE(worst_reference, 1e-9);
+  EXPECT_LE(worst_logged, 1e-3);
+  EXPECT_EQ(constraint_ticks, 0);
+}
+
+TEST(ExperimentTasks, APostureOfTheWrongLengthNamesTheFileLineAndKey) {
+  const Config c = inlineConfig("model:\n  mjcf: ../mjcf/arm7.xml\ntasks:\n  - {type: ee}\n  - {type: posture, q: [0, 0, 0]}\n");
+  const Plant plant(c);
+  try {
+    makeRateController(c, plant);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("inline.yaml:5"), std::string::npos) << m;
+    EXPECT_NE(m.find("tasks[1].q"), std::string::npos) << m;
+    EXPECT_NE(m.find("3 values given for 7"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace vmsim
