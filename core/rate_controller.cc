@@ -51,7 +51,7 @@ RateController::RateController(const RateControllerSettings& s, int nzeta)
     : s_(s), m_(taskDimension(s.task)), n_(nzeta),
       stack_(makeTaskStack(effectiveTaskList(s), taskModel(s, nzeta), rangesFor(s, nzeta), eeSettings(s))),
       priority_(s.priority, s.method, s.solver, nzeta, static_cast<int>(stack_.tasks.size())),
-      guard_(rangesFor(s, nzeta), s.model.nnu, s.braking_time) {
+      guard_(rangesFor(s, nzeta), s.model.nnu, s.braking_time, s.range_band) {
   s_.ranges = rangesFor(s, nzeta);
   if (s.speed_limit.size() != 0) limits_ = expand(s.speed_limit, n_, "controller.speed_limit");
   if (s.method == "wdls" && s.solver.weights.size() != 0 && s.solver.weights.size() != n_) {

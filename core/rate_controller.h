@@ -41,6 +41,7 @@ struct RateControllerSettings {
   JointRanges ranges;           // of the arm joints; empty = all unlimited
   bool joint_limits = true;     // the hard range guarantee (and the default joint_limits task)
   double braking_time = 0;      // [s] guarantee horizon beyond the control period (dynamic mode)
+  double range_band = 0;        // [rad | m] the guarantee keeps the reference this far inside (dynamic mode)
 };
 
 struct RateCommand {

@@ -40,7 +40,11 @@ RateControllerSettings controllerSettings(const Config& c, const Plant& plant) {
   s.ranges = plant.armRanges();
   // 'inverse' solves square Jacobians only: the default stack keeps the guarantee, not the task
   if (s.method == "inverse" && s.tasks.empty()) s.tasks = defaultTaskList(false);
-  if (c.sim.mode == SimMode::Dynamic) s.braking_time = 2.0 / c.low_level.kv;
+  if (c.sim.mode == SimMode::Dynamic) {
+    // the velocity loop lags: brake over 5 / kv more, and stay 1e-3 inside each range end
+    s.braking_time = 5.0 / c.low_level.kv;
+    s.range_band = 1e-3;
+  }
   return s;
 }
 

@@ -12,8 +12,8 @@
 namespace vmsim {
 
 // The task stack (tasks, controller.priority), the arm's ranges from the model and the
-// range guarantee (controller.joint_limits; in dynamic mode its horizon adds 2 / low_level.kv,
-// the velocity loop's lag) come from the config and the plant.
+// range guarantee (controller.joint_limits; in dynamic mode its horizon adds 5 / low_level.kv for
+// the velocity loop's lag, and it keeps the reference 1e-3 inside each range end) come from the config and the plant.
 RateControllerSettings controllerSettings(const Config& c, const Plant& plant);
 
 // Throws ConfigError naming the config file, the key and the zeta DOF names on a size mismatch.

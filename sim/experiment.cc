@@ -147,6 +147,7 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
     rec.condition = cmd.measures.condition;
     rec.status = cmd.status;
     rec.saturated = saturated;
+    rec.range_guard_acted = cmd.range_guard_acted;
     for (RunObserver* o : options.observers) o->onTick(plant, rec);
     result.sim_time = t;
 

@@ -33,6 +33,7 @@ struct TickRecord {
   double sigma_min = 0, manipulability = 0, condition = 0;
   SolveStatus status = SolveStatus::Ok;
   bool saturated = false;
+  bool range_guard_acted = false;  // the joint-range guarantee reduced this tick's command
 };
 
 struct RunResult;

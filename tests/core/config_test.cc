@@ -209,7 +209,7 @@ TEST(Config, TasksListIsParsedInPriorityOrderWithErrorsNamingLineAndKey) {
   EXPECT_TRUE(load("").tasks.empty());
   EXPECT_TRUE(load("").controller.joint_limits);
   const std::string unknown = errorOf("tasks:\n  - {type: ee}\n  - {type: postur}\n");
-  EXPECT_NE(unknown.find("test.yaml:4"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("test.yaml:5"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("tasks[1].type"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("did you mean 'posture'"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("joint_limits, ee, vehicle_attitude"), std::string::npos) << unknown;
@@ -217,7 +217,7 @@ TEST(Config, TasksListIsParsedInPriorityOrderWithErrorsNamingLineAndKey) {
   EXPECT_NE(key.find("tasks[1].margin"), std::string::npos) << key;
   EXPECT_NE(key.find("its keys are: q, gain"), std::string::npos) << key;
   const std::string vehicle = errorOf("tasks:\n  - {type: ee}\n  - {type: vehicle_heading}\n");
-  EXPECT_NE(vehicle.find("test.yaml:4"), std::string::npos) << vehicle;
+  EXPECT_NE(vehicle.find("test.yaml:5"), std::string::npos) << vehicle;
   EXPECT_NE(vehicle.find("vehicle"), std::string::npos) << vehicle;
   EXPECT_NE(errorOf("tasks:\n  - {type: posture}\n").find("no ee task"), std::string::npos);
   EXPECT_NE(errorOf("tasks:\n  - {type: ee}\n  - {type: posture, gain: 0}\n").find("> 0"), std::string::npos);

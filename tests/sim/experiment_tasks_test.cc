@@ -4,7 +4,8 @@
 // reference never leaves the ranges, MuJoCo's joint-limit constraint never becomes active and
 // the logged joints stay within 1e-3 rad of their ranges.
 #include <cmath>
-#include <random>
+#include <iterator>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -56,7 +57,7 @@ TEST(ExperimentTasks, UvmsHullLevelsAsOneMinusKdtToTheKWhileTheArmTracks) {
 struct RangeRecorder : RunObserver {
   JointRanges ranges;
   double worst_logged = -1e9, worst_reference = -1e9;
-  int limit_constraint_ticks = 0;
+  int limit_constraint_ticks = 0, guard_ticks = 0;
   double dt = 0;
   void onStart(const Plant& plant, const Config& c) override {
     ranges = plant.armRanges();
@@ -69,6 +70,7 @@ struct RangeRecorder : RunObserver {
       worst_logged = std::max({worst_logged, ranges.lo[j] - q[j], q[j] - ranges.hi[j]});
       worst_reference = std::max({worst_reference, ranges.lo[j] - ref[j], ref[j] - ranges.hi[j]});
     }
+    guard_ticks += r.range_guard_acted ? 1 : 0;
     const mjData* d = plant.data();
     for (int i = 0; i < d->nefc; ++i) {
       if (d->efc_type[i] == mjCNSTR_LIMIT_JOINT) {
@@ -79,33 +81,42 @@ struct RangeRecorder : RunObserver {
   }
 };
 
-TEST(ExperimentTasks, DynamicModeKeepsTheSevenDofArmInsideItsRangesOnRandomTargets) {
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(-1, 1);
+// Starts and targets from which the minimum-norm motion runs into range ends (found by a
+// search over random start/goal pairs, see docs/task_priority.md), reachable and not; each with
+// the default stack (avoidance) and with the guarantee alone, which drives joints to their ends.
+TEST(ExperimentTasks, DynamicModeKeepsTheSevenDofArmInsideItsRangesOnTargetsThatPushIntoThem) {
+  const char* cases[][2] = {
+      {"[-1.6130, 0.6856, 0.8459, 0.1498, -1.3264, 1.5937, 1.4554]", "[-0.740, 0.007, 0.841]"},
+      {"[-1.7997, -0.5606, 1.0515, 0.7077, 2.0719, -0.2610, 1.6129]", "[-0.158, -0.656, 0.314]"},
+      {"[-2.1856, -1.6403, 2.2910, -0.6851, 0.4584, -0.1681, -0.9125]", "[-0.422, 0.041, -0.038]"},
+      {"[-1.6130, 0.6856, 0.8459, 0.1498, -1.3264, 1.5937, 1.4554]", "[-1.5, 0.0, 0.9]"},   // out of reach
+      {"[2.6, 0.7, 0, -1.4, 0, 0.7, 0]", "[-0.9, -0.5, 0.3]"},                               // behind, out of reach
+  };
   double worst_logged = -1, worst_reference = -1;
-  int constraint_ticks = 0;
-  for (int trial = 0; trial < 6; ++trial) {
-    // targets around the arm, every third out of reach (1.6 m from the shoulder)
-    const double az = M_PI * u(rng), el = 0.5 * u(rng), r = trial % 3 == 2 ? 1.6 : 0.5 + 0.3 * std::abs(u(rng));
-    const Eigen::Vector3d p(r * std::cos(el) * std::cos(az), r * std::cos(el) * std::sin(az), 0.34 + r * std::sin(el));
-    std::ostringstream yaml;
-    yaml << "model:\n  mjcf: ../mjcf/arm7.xml\n  q0: [0.3, 0.5, 0, -1.2, 0, 0.8, 0]\n"
-         << "sim:\n  mode: dynamic\n  duration: 4\n"
-         << "target:\n  path: static\n  point: [" << p.x() << ", " << p.y() << ", " << p.z() << "]\n"
-         << "controller:\n  gain: 4\n  speed_limit: 2\n";
-    RangeRecorder rec;
-    RunOptions o;
-    o.observers = {&rec};
-    const RunResult res = runExperiment(inlineConfig(yaml.str()), o);
-    ASSERT_EQ(res.status, RunStatus::Ok) << res.reason;
-    worst_logged = std::max(worst_logged, rec.worst_logged);
-    worst_reference = std::max(worst_reference, rec.worst_reference);
-    constraint_ticks += rec.limit_constraint_ticks;
+  int constraint_ticks = 0, guard_ticks = 0;
+  for (const auto& c : cases) {
+    for (const char* stack : {"", "tasks:\n  - {type: ee}\n"}) {
+      std::ostringstream yaml;
+      yaml << "model:\n  mjcf: ../mjcf/arm7.xml\n  q0: " << c[0] << "\n"
+           << "sim:\n  mode: dynamic\n  duration: 5\n"
+           << "target:\n  path: static\n  point: " << c[1] << "\n" << stack;
+      RangeRecorder rec;
+      RunOptions o;
+      o.observers = {&rec};
+      const RunResult res = runExperiment(inlineConfig(yaml.str()), o);
+      ASSERT_EQ(res.status, RunStatus::Ok) << res.reason;
+      worst_logged = std::max(worst_logged, rec.worst_logged);
+      worst_reference = std::max(worst_reference, rec.worst_reference);
+      constraint_ticks += rec.limit_constraint_ticks;
+      guard_ticks += rec.guard_ticks;
+    }
   }
-  std::printf("[ figures ] dynamic arm7, 6 targets: worst logged excursion %.3g rad, reference %.3g rad, limit-constraint ticks %d\n",
-              worst_logged, worst_reference, constraint_ticks);
-  EXPECT_LE(worst_reference, 1e-9);
-  EXPECT_LE(worst_logged, 1e-3);
+  std::printf("[ figures ] dynamic arm7, %zu cases x 2 stacks: worst logged excursion %.3g rad, reference %.3g rad, "
+              "limit-constraint ticks %d, guarantee acted on %d ticks\n", std::size(cases), worst_logged, worst_reference,
+              constraint_ticks, guard_ticks);
+  EXPECT_GT(worst_logged, -2e-3);  // the joints do reach their range ends ...
+  EXPECT_LE(worst_reference, 1e-9);  // ... the reference never leaves them ...
+  EXPECT_LE(worst_logged, 1e-3);     // ... nor do the joints, beyond 1e-3 rad
   EXPECT_EQ(constraint_ticks, 0);
 }
 

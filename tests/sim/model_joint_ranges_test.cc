@@ -1,5 +1,5 @@
 // Joint ranges read from models written the way users write them: limited through a default
-// class, through <compiler autolimits="true"/>, explicitly, and not at all (MuJoCo 2.2.2's
+// class, through <compiler angle="radian" autolimits="true"/>, explicitly, and not at all (MuJoCo 2.2.2's
 // autolimits is off: a range alone is an error, tested in plant_test).
 #include "sim/model_joint_ranges.h"
 
@@ -12,7 +12,7 @@ namespace {
 
 TEST(ModelJointRanges, DefaultClassesAutolimitsAndExplicitLimitsAreHonoured) {
   const std::string xml = R"(<mujoco>
-  <compiler autolimits="true"/>
+  <compiler angle="radian" autolimits="true"/>
   <default>
     <default class="arm"><joint type="hinge" limited="true" range="-2 2"/></default>
   </default>
@@ -40,7 +40,7 @@ TEST(ModelJointRanges, DefaultClassesAutolimitsAndExplicitLimitsAreHonoured) {
 }
 
 TEST(ModelJointRanges, WithoutAutolimitsOnlyLimitedJointsHaveRanges) {
-  ModelPtr m = loadMjcfString(R"(<mujoco><worldbody><body><joint type="hinge" limited="false" range="-1 1"/><geom size=".1"/>
+  ModelPtr m = loadMjcfString(R"(<mujoco><compiler angle="radian"/><worldbody><body><joint type="hinge" limited="false" range="-1 1"/><geom size=".1"/>
     <body><joint type="hinge" limited="true" range="-1 1"/><geom size=".1"/></body></body></worldbody></mujoco>)", "x.xml");
   const JointRanges r = modelJointRanges(m.get(), {0, 1});
   EXPECT_FALSE(r.limited(0));
