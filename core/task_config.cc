@@ -44,10 +44,14 @@ class TaskParser {
   TaskParser(const ValueOrigins& o, size_t index) : origins_(o), key_("tasks[" + std::to_string(index) + "]") {}
 
   [[noreturn]] void fail(const std::string& sub, const YAML::Node& n, const std::string& what) const {
-    throw ConfigError(origins_.describe(sub.empty() ? key_ : key_ + "." + sub, n) + ": " + what);
+    throw ConfigError(where(sub, n) + ": " + what);
   }
+  // file:line:column, or the --set that gave the list
   std::string where(const std::string& sub, const YAML::Node& n) const {
-    return origins_.describe(sub.empty() ? key_ : key_ + "." + sub, n);
+    const std::string key = sub.empty() ? key_ : key_ + "." + sub;
+    const auto set = origins_.overrides.find("tasks");
+    if (set != origins_.overrides.end()) return set->second + ": key '" + key + "'";
+    return origins_.describe(key, n);
   }
 
   double number(const YAML::Node& n, const std::string& sub, const char* unit) const {

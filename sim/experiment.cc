@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -34,7 +35,11 @@ bool mujocoReportedInstability(const mjData* d) {
          d->warning[mjWARN_BADQACC].number > 0;
 }
 
-std::vector<std::string> logColumns(const Plant& plant) {
+// With more than one task: err_<task> per task, active_<task> per set-based task; with the
+// range guarantee on: joint_margin and range_guard (docs/task_priority.md).
+bool logsTasks(const RateController& c) { return c.tasks().size() > 1; }
+
+std::vector<std::string> logColumns(const Plant& plant, const RateController& controller) {
   std::vector<std::string> cols = {"t", "target_x", "target_y", "target_z", "ee_x", "ee_y", "ee_z", "pos_err", "ori_err"};
   if (const Vehicle* veh = plant.vehicle()) {
     // eta, then the measured nu (the commanded nu is among the zeta_ columns).
@@ -45,6 +50,14 @@ std::vector<std::string> logColumns(const Plant& plant) {
   for (const std::string& n : plant.armJointNames()) cols.push_back("q_" + n);
   for (const std::string& n : plant.dofNames()) cols.push_back("zeta_" + n);
   for (const char* c : {"sigma_min", "manipulability", "condition", "limit_scale"}) cols.push_back(c);
+  if (logsTasks(controller)) {
+    for (const Task* t : controller.tasks()) cols.push_back("err_" + t->name());
+    for (const Task* t : controller.tasks()) if (t->setBased()) cols.push_back("active_" + t->name());
+  }
+  if (controller.guaranteeOn()) {
+    cols.push_back("joint_margin");
+    cols.push_back("range_guard");
+  }
   return cols;
 }
 
@@ -64,7 +77,7 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   std::vector<double> row;
   if (!options.out_dir.empty()) ensureDirectory(options.out_dir);
   if (!options.out_dir.empty() && options.write_log) {
-    const std::vector<std::string> cols = logColumns(plant);
+    const std::vector<std::string> cols = logColumns(plant, controller);
     log = std::make_unique<CsvLogWriter>((std::filesystem::path(options.out_dir) / "log.csv").string(), cols);
     row.resize(cols.size());
   }
@@ -84,6 +97,13 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   Vector6d eta = Vector6d::Zero();
   Eigen::Vector3d last_ref = vehicle ? vehicle->referencePoint(plant.data()) : Eigen::Vector3d::Zero();
   double distance = 0, peak_slip = 0;
+  // per-task error norms and the range guarantee
+  const std::vector<Task*>& tasks = controller.tasks();
+  const Eigen::Index ntasks = static_cast<Eigen::Index>(tasks.size());
+  Eigen::VectorXd task_sq = Eigen::VectorXd::Zero(ntasks), task_err = Eigen::VectorXd::Zero(ntasks);
+  const JointRanges& ranges = controller.ranges();
+  result.ranges = controller.guaranteeOn();
+  result.min_joint_margin = std::numeric_limits<double>::infinity();
   for (RunObserver* o : options.observers) o->onStart(plant, config);
 
   mjData* d = plant.data();
@@ -103,6 +123,15 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
     const bool saturated = cmd.limit_scale < 1.0;
     const bool degraded = cmd.status != SolveStatus::Ok;
     metrics.add(t, cmd.pos_err, cmd.ori_err, zeta.cwiseAbs().maxCoeff(), cmd.measures.sigma_min, saturated, degraded);
+    for (Eigen::Index i = 0; i < ntasks; ++i) {
+      task_err[i] = tasks[static_cast<size_t>(i)]->errorNorm();
+      task_sq[i] += task_err[i] * task_err[i];
+    }
+    const double margin = ranges.margin(q_arm);
+    if (result.ranges) {
+      result.min_joint_margin = std::min(result.min_joint_margin, margin);
+      result.joint_limit_ticks += cmd.range_guard_acted ? 1 : 0;
+    }
     double slip = 0;
     if (vehicle) {
       eta = vehicle->pose(d);
@@ -133,6 +162,14 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
       row[i++] = cmd.measures.manipulability;
       row[i++] = cmd.measures.condition;
       row[i++] = cmd.limit_scale;
+      if (logsTasks(controller)) {
+        for (Eigen::Index e = 0; e < ntasks; ++e) row[i++] = task_err[e];
+        for (const Task* task : tasks) if (task->setBased()) row[i++] = task->activeCount();
+      }
+      if (result.ranges) {
+        row[i++] = margin;
+        row[i++] = cmd.range_guard_acted ? 1 : 0;
+      }
       log->writeRow(row.data(), i);
     }
     TickRecord rec;
@@ -201,6 +238,12 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   }
   if (log) log->close();
   result.metrics = metrics.summary();
+  if (tasks.size() > 1) {
+    const double n = static_cast<double>(std::max(1L, result.metrics.ticks));
+    for (Eigen::Index i = 0; i < ntasks; ++i) {
+      result.tasks.push_back({tasks[static_cast<size_t>(i)]->name(), std::sqrt(task_sq[i] / n), task_err[i]});
+    }
+  }
   if (vehicle) {
     VehicleSummary& vs = result.vehicle;
     vs.present = true;
@@ -247,6 +290,22 @@ std::string summaryJson(const Config& c, const RunResult& r) {
   j["physics_steps"] = r.physics_steps;
   j["sim_time_s"] = r.sim_time;
   j["wall_time_s"] = r.wall_time;
+  if (!r.tasks.empty()) {
+    j["priority"] = toString(c.controller.priority);
+    json tasks = json::array();
+    for (const TaskErrorSummary& t : r.tasks) {
+      json e;
+      e["name"] = t.name;
+      e["rms_error"] = num(t.rms_error);
+      e["final_error"] = num(t.final_error);
+      tasks.push_back(e);
+    }
+    j["tasks"] = tasks;  // priority order; error norms in each task's units (docs/task_priority.md)
+  }
+  if (r.ranges) {
+    j["joint_limit_ticks"] = r.joint_limit_ticks;
+    j["min_joint_margin"] = num(r.min_joint_margin);  // rad | m
+  }
   if (r.vehicle.present) {
     const VehicleSummary& v = r.vehicle;
     json veh;
