@@ -128,6 +128,8 @@ TEST(TaskPriority, SingularityRobustStaysBoundedThroughAnAlgorithmicSingularityW
     peak_recursive = std::max(peak_recursive, solveStack(PriorityScheme::Recursive, "pinv", {&t1, &t2}, 3).norm());
     peak_robust = std::max(peak_robust, solveStack(PriorityScheme::SingularityRobust, "pinv", {&t1, &t2}, 3).norm());
   }
+  std::printf("[ figures ] algorithmic singularity: peak |zeta| recursive pinv %.4g, singularity_robust %.4g\n", peak_recursive,
+              peak_robust);
   EXPECT_GT(peak_recursive, 1000.0);  // ~ |x2 - J2 zeta1| / delta_min = 1 / 0.0005
   EXPECT_LT(peak_robust, 1.0);         // <= |x1| + |x2|
 }
@@ -211,12 +213,15 @@ TEST(TaskPriorityClosedLoop, LowerLevelsNeverMoveTheEeAndChangeItsErrorOnlyAtSec
     s.posture = true;
     const LoopResult stacked = runArm7(arm, q0, s);
     EXPECT_LE(stacked.max_null_residual, 1e-10);
+    if (i == 0) std::printf("[ figures ] max |J_ee dzeta| of the posture level over the run: %.3g\n", stacked.max_null_residual);
     ASSERT_EQ(single.pos_err.size(), stacked.pos_err.size());
     deviation[i] = 0;
     for (size_t k = 0; k < single.pos_err.size(); ++k) deviation[i] = std::max(deviation[i], std::abs(single.pos_err[k] - stacked.pos_err[k]));
   }
   EXPECT_GT(deviation[0], 1e-6);  // the posture level does act
   const double ratio = deviation[1] / deviation[0];
+  std::printf("[ figures ] ee error change by the posture level: %.3g m at dt = 0.01 s, %.3g m at 0.005 s (ratio %.3f)\n",
+              deviation[0], deviation[1], ratio);
   EXPECT_NEAR(ratio, 0.5, 0.1) << "deviation " << deviation[0] << " at dt = 0.01, " << deviation[1] << " at 0.005";
 }
 
