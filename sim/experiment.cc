@@ -10,6 +10,7 @@
 
 #include "core/number_format.h"
 #include "core/rate_controller.h"
+#include "core/run_size.h"
 #include "sim/controller_setup.h"
 #include "sim/atomic_file.h"
 #include "sim/csv_log_writer.h"
@@ -34,6 +35,8 @@ bool mujocoReportedInstability(const mjData* d) {
          d->warning[mjWARN_BADQACC].number > 0;
 }
 
+}  // namespace
+
 std::vector<std::string> logColumns(const Plant& plant) {
   std::vector<std::string> cols = {"t", "target_x", "target_y", "target_z", "ee_x", "ee_y", "ee_z", "pos_err", "ori_err"};
   if (const Vehicle* veh = plant.vehicle()) {
@@ -48,14 +51,15 @@ std::vector<std::string> logColumns(const Plant& plant) {
   return cols;
 }
 
-}  // namespace
-
 RunResult runExperiment(const Config& config, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   Plant plant(config);
   const Target target(config.target);
   RateController controller = makeRateController(config, plant);
   JointVelocityController low_level(config.low_level, plant);
+  const int log_columns = static_cast<int>(logColumns(plant).size());
+  const bool writes_log = !options.out_dir.empty() && options.write_log;
+  checkRunSize(config, writes_log ? log_columns : 0, options.allow_large);  // before any work
 
   const double dt_control = config.sim.timestep * config.sim.control_every;
   const long ticks = controlTicks(config.sim);  // throws ConfigError where the count would overflow
@@ -63,7 +67,7 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   std::unique_ptr<CsvLogWriter> log;
   std::vector<double> row;
   if (!options.out_dir.empty()) ensureDirectory(options.out_dir);
-  if (!options.out_dir.empty() && options.write_log) {
+  if (writes_log) {
     const std::vector<std::string> cols = logColumns(plant);
     log = std::make_unique<CsvLogWriter>((std::filesystem::path(options.out_dir) / "log.csv").string(), cols);
     row.resize(cols.size());
@@ -71,6 +75,7 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
 
   RunResult result;
   result.dof_names = plant.dofNames();
+  result.log_columns = log_columns;
   TrackingMetrics metrics(config.settle_threshold);
   Matrix6Xd J(6, plant.nzeta());
   Eigen::VectorXd zeta(plant.nzeta());
