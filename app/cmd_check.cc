@@ -10,6 +10,12 @@
 
 namespace vmsim::app {
 
+void preflightRun(const Config& c, bool allow_large) {
+  const Plant plant(c);          // loads the model, resolves site and joints
+  makeRateController(c, plant);  // gains, weights and limits against zeta
+  checkRunSize(c, static_cast<int>(logColumns(plant).size()), allow_large);
+}
+
 CommandRunner addCheckCommand(CLI::App& app) {
   struct Args {
     std::string config;
@@ -24,9 +30,8 @@ CommandRunner addCheckCommand(CLI::App& app) {
   return [a] {
     return guarded("check", [a] {
       const Config c = loadConfigFile(a->config, a->sets);
-      const Plant plant(c);  // loads the model, resolves site and joints
-      makeRateController(c, plant);  // gains, weights and limits against zeta
-      checkRunSize(c, static_cast<int>(logColumns(plant).size()), a->allow_large);  // as run would
+      preflightRun(c, a->allow_large);
+      const Plant plant(c);
       std::cout << a->config << ": ok (" << plant.nzeta() << " DOFs, site '" << c.model.site << "', "
                 << toString(c.sim.mode) << " mode, " << c.controller.method << ")\n";
       return kExitOk;
