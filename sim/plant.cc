@@ -3,12 +3,20 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/config_where.h"
 #include "core/rotation.h"
 
 #include "sim/buoyancy.h"
 #include "sim/mjcf_from_dh.h"
 
 namespace vmsim {
+
+namespace {
+
+// The key that named the model, for messages about what the model lacks.
+const char* modelKey(const Config& c) { return c.model.mjcf_path.empty() ? "model.dh" : "model.mjcf"; }
+
+}  // namespace
 
 Plant::Plant(const Config& c) {
   if (!c.model.mjcf_path.empty()) {
@@ -21,7 +29,7 @@ Plant::Plant(const Config& c) {
   mjModel* m = model_.get();
   m->opt.timestep = c.sim.timestep;
   if (c.sim.mode == SimMode::Dynamic && m->opt.integrator == mjINT_RK4) {
-    throw ConfigError(c.source + ": key 'sim.mode': dynamic mode needs the MJCF integrator Euler or implicit "
+    throw ConfigError(c.describeKey("sim.mode") + ": dynamic mode needs the MJCF integrator Euler or implicit "
                       "(it splits mj_step into mj_step1/mj_step2); " + model_name + " uses RK4");
   }
   data_.reset(mj_makeData(m));
@@ -29,7 +37,7 @@ Plant::Plant(const Config& c) {
 
   site_id_ = mj_name2id(m, mjOBJ_SITE, c.model.site.c_str());
   if (site_id_ < 0) {
-    throw ConfigError(c.source + ": key 'model.site': site '" + c.model.site + "' not found in " + model_name +
+    throw ConfigError(describeKeyOr(c, "model.site", modelKey(c)) + ": site '" + c.model.site + "' not found in " + model_name +
                       "; sites are: " + objectNames(m, mjOBJ_SITE));
   }
   const int target_body = mj_name2id(m, mjOBJ_BODY, "target");
@@ -46,19 +54,19 @@ Plant::Plant(const Config& c) {
     for (int j = 0; j < m->njnt; ++j) {
       if ((m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) && !vehicleJoint(j)) arm_joint_ids_.push_back(j);
     }
-    if (arm_joint_ids_.empty()) throw ConfigError(c.source + ": " + model_name + " has no hinge or slide joints to control");
+    if (arm_joint_ids_.empty()) throw ConfigError(c.describeKey(modelKey(c)) + ": " + model_name + " has no hinge or slide joints to control");
   } else {
     for (const std::string& name : c.model.joints) {
       const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
       if (j < 0) {
-        throw ConfigError(c.source + ": key 'model.joints': joint '" + name + "' not found in " + model_name +
+        throw ConfigError(c.describeKey("model.joints") + ": joint '" + name + "' not found in " + model_name +
                           "; joints are: " + objectNames(m, mjOBJ_JOINT));
       }
       if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) {
-        throw ConfigError(c.source + ": key 'model.joints': joint '" + name + "' is not a hinge or slide joint");
+        throw ConfigError(c.describeKey("model.joints") + ": joint '" + name + "' is not a hinge or slide joint");
       }
       if (vehicleJoint(j)) {
-        throw ConfigError(c.source + ": key 'model.joints': joint '" + name + "' belongs to the vehicle (a wheel), not the arm");
+        throw ConfigError(c.describeKey("model.joints") + ": joint '" + name + "' belongs to the vehicle (a wheel), not the arm");
       }
       arm_joint_ids_.push_back(j);
     }
@@ -80,7 +88,7 @@ Plant::Plant(const Config& c) {
   }
   if (!c.model.q0.empty()) {
     if (c.model.q0.size() != arm_qposadr_.size()) {
-      throw ConfigError(c.source + ": key 'model.q0': " + std::to_string(c.model.q0.size()) +
+      throw ConfigError(c.describeKey("model.q0") + ": " + std::to_string(c.model.q0.size()) +
                         " values given for " + std::to_string(arm_qposadr_.size()) + " controlled joints");
     }
     setArmPositions(Eigen::Map<const Eigen::VectorXd>(c.model.q0.data(), static_cast<Eigen::Index>(c.model.q0.size())));
