@@ -10,8 +10,7 @@ namespace vmsim {
 
 std::vector<DhRow> loadDhTableFile(const std::string& path, const std::string& named_by) {
   const std::string of = named_by.empty() ? "" : " (the DH table of " + named_by + ")";
-  std::string text;
-  if (!readTextFile(path, &text)) throw ConfigError(path + ": cannot open the DH table file" + of);
+  const std::string text = readInputFile(path, "DH table");  // regular files of at most 64 MiB
   YAML::Node file;
   try {
     file = YAML::Load(text);

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -32,8 +33,12 @@ std::string holderPid(int fd) {
 
 bool isStaleTempName(const std::string& name) {
   const size_t at = name.rfind(".tmp.");
-  if (at == std::string::npos || at == 0 || at + 5 == name.size()) return false;
-  return name.find_first_not_of("0123456789", at + 5) == std::string::npos;
+  if (at == std::string::npos || at + 5 == name.size() || at + 5 + 9 < name.size()) return false;
+  const std::string base = name.substr(0, at);
+  if (base != "log.csv" && base != "summary.json") return false;  // only what vmsim run/render write
+  if (name.find_first_not_of("0123456789", at + 5) != std::string::npos) return false;
+  const pid_t pid = static_cast<pid_t>(std::stol(name.substr(at + 5)));
+  return pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH;  // its writer is gone
 }
 
 OutputLock::OutputLock(const std::string& dir) {
