@@ -1,11 +1,13 @@
 // Damped least squares (seeds 4.2), optionally weighted per DOF:
 //   zeta = W^-1 J^T (J W^-1 J^T + lambda^2 I)^-1 x_dot,   W = diag(weights) (W = I unweighted).
 // A large weight makes a DOF expensive (it moves less). Always finite for lambda > 0;
-// Degraded when sigma_min < singular_threshold.
+// Degraded when sigma_min < singular_threshold. The singular values (for the measures and
+// that threshold) come from the eigenvalues of J J^T (core/gram_singular_values.h).
 #pragma once
 
 #include <Eigen/Cholesky>
 
+#include "core/gram_singular_values.h"
 #include "core/solver.h"
 
 namespace vmsim {
@@ -19,10 +21,12 @@ class DlsSolver final : public VelocitySolver {
  private:
   SolverOptions options_;
   bool weighted_;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
+  GramSingularValues measures_;  // the singular values (measures only; the solve needs none)
   Eigen::VectorXd w_inv_;
   Eigen::MatrixXd j_w_inv_;  // J W^-1, m x n
+  Eigen::MatrixXd jjt_;      // J J^T, m x m
   Eigen::MatrixXd a_;        // J W^-1 J^T + lambda^2 I, m x m
+  Eigen::VectorXd y_;        // a^-1 x_dot, m
   Eigen::LLT<Eigen::MatrixXd> llt_;
 };
 

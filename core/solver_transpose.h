@@ -2,6 +2,7 @@
 // Always finite; Degraded when sigma_min < singular_threshold (for the record only).
 #pragma once
 
+#include "core/gram_singular_values.h"
 #include "core/solver.h"
 
 namespace vmsim {
@@ -14,7 +15,7 @@ class TransposeSolver final : public VelocitySolver {
 
  private:
   SolverOptions options_;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
+  GramSingularValues measures_;  // singular values for the measures only
 };
 
 }  // namespace vmsim
