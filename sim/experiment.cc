@@ -124,8 +124,7 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
         for (Eigen::Index a = 0; a < nu_meas.size(); ++a) row[i++] = nu_meas[a];
         if (vehicle->type() == VehicleType::Wheeled) row[i++] = slip;
       }
-      const Eigen::VectorXd q = plant.armPositions();
-      for (Eigen::Index a = 0; a < q.size(); ++a) row[i++] = q[a];
+      for (int adr : plant.armQposAddresses()) row[i++] = d->qpos[adr];  // q, without a temporary
       for (Eigen::Index a = 0; a < zeta.size(); ++a) row[i++] = zeta[a];
       row[i++] = cmd.measures.sigma_min;
       row[i++] = cmd.measures.manipulability;
