@@ -20,3 +20,9 @@ vmsim_add_test_binary(core)
 vmsim_add_test_binary(sim)
 vmsim_add_test_binary(render)
 vmsim_add_test_binary(app)
+
+# Allocation counting: replaces the global operator new, so it is its own small binary.
+add_executable(no_alloc_tests no_alloc/tick_loop_allocation_test.cc)
+target_link_libraries(no_alloc_tests PRIVATE vmsim_sim GTest::gtest_main vmsim_warnings)
+target_compile_definitions(no_alloc_tests PRIVATE ${VMSIM_TEST_DEFS})
+gtest_discover_tests(no_alloc_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,0 +1,32 @@
+// The controller tick of vmsim against Orocos KDL's on the same DH arm (benchmark only; built
+// when liborocos-kdl-dev is installed). One tick, both sides, from the joint positions q to
+// the commanded joint rates: the end-effector pose, the 6-D pose error e, x_dot = v_d + K e,
+// the Jacobian, the damped least-squares solve, the singular-value measures and the
+// velocity limits.
+//   vmsim: mj_kinematics + mj_comPos, mj_jacSite, RateController::tick (method dls).
+//   KDL:   ChainFkSolverPos_recursive, KDL::diff, ChainIkSolverVel_wdls::CartToJnt
+//          (its own ChainJntToJacSolver + SVD), getSigma.
+// Both walk the same sequence of joint states (a kinematic run of the config), so both see
+// the same Jacobians; the figures are best of `repeats`, interleaved, per tick [us].
+#pragma once
+
+#include "core/config.h"
+
+namespace vmsim {
+
+struct KdlTickComparison {
+  int dof = 0;
+  double vmsim_us = 0;          // whole tick
+  double vmsim_kinematics_us = 0;  // of which mj_kinematics + mj_comPos + mj_jacSite
+  double kdl_us = 0;            // whole tick
+  double kdl_fk_us = 0;         // of which ChainFkSolverPos_recursive
+  double max_jacobian_diff = 0; // max |J_vmsim - J_kdl| over the states (same arm: ~1e-15)
+  double max_zeta_diff = 0;     // max |zeta_vmsim - zeta_kdl| (same DLS formula: ~1e-12)
+  double ratio() const { return vmsim_us > 0 ? kdl_us / vmsim_us : 0; }
+};
+
+// `config` must give the arm as a DH table (model.dh), a pose task and method dls; its target
+// and gains drive the sequence of states. Throws std::invalid_argument otherwise.
+KdlTickComparison compareTickWithKdl(const Config& config, int states, int repeats);
+
+}  // namespace vmsim
