@@ -1,7 +1,5 @@
 #include "sim/csv_log_writer.h"
 
-#include "core/number_format.h"
-
 #include <stdexcept>
 
 namespace vmsim {
@@ -11,22 +9,18 @@ CsvLogWriter::CsvLogWriter(const std::string& path, const std::vector<std::strin
   std::string header;
   for (size_t i = 0; i < columns.size(); ++i) header += (i ? "," : "") + columns[i];
   file_->stream() << header << '\n';
-  line_.reserve(32 * columns_);
+  rows_ = std::make_unique<CsvRowWriter>(&file_->stream(), columns_);
 }
 
 void CsvLogWriter::writeRow(const double* values, size_t n) {
   if (n != columns_) throw std::logic_error("log row has " + std::to_string(n) + " values for " + std::to_string(columns_) + " columns");
-  line_.clear();
-  for (size_t i = 0; i < n; ++i) {
-    if (i) line_ += ',';
-    appendNumber(&line_, values[i]);
-  }
-  line_ += '\n';
-  file_->stream() << line_;
+  if (!file_) throw std::logic_error("log row written after close()");
+  rows_->push(values);
 }
 
 void CsvLogWriter::close() {
   if (file_) {
+    rows_->finish();
     file_->commit();
     file_.reset();
   }

@@ -1,6 +1,7 @@
 // log.csv: a header of column names, then one row per logged control tick, numbers in the
 // shortest form that round-trips (std::to_chars), so equal runs give byte-identical logs.
-// Streamed to a temporary file and renamed into place by close().
+// Streamed to a temporary file (formatted on a writer thread: sim/csv_row_writer.h) and
+// renamed into place by close().
 #pragma once
 
 #include <memory>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "sim/atomic_file.h"
+#include "sim/csv_row_writer.h"
 
 namespace vmsim {
 
@@ -20,7 +22,7 @@ class CsvLogWriter {
  private:
   std::unique_ptr<AtomicFile> file_;
   size_t columns_;
-  std::string line_;
+  std::unique_ptr<CsvRowWriter> rows_;  // formats on its own thread
 };
 
 }  // namespace vmsim
