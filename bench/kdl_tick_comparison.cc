@@ -16,7 +16,6 @@
 #include <kdl/jntarray.hpp>
 
 #include "core/rate_controller.h"
-#include "core/target.h"
 #include "sim/controller_setup.h"
 #include "sim/plant.h"
 
@@ -77,7 +76,7 @@ KDL::Frame kdlFrame(const TargetState& s) {
 
 }  // namespace
 
-KdlTickComparison compareTickWithKdl(const Config& config, int states, int repeats) {
+KdlTickComparison compareTickWithKdl(const Config& config, const TickStates& states, int repeats) {
   if (config.model.dh.empty()) throw std::invalid_argument("KDL comparison: the config must give the arm as model.dh");
   if (config.task != TaskSpace::Pose || config.controller.method != "dls" || config.controller.gain.size() != 1 ||
       config.controller.speed_limit.size() != 1 || config.vehicle.type != VehicleType::None) {
@@ -85,22 +84,9 @@ KdlTickComparison compareTickWithKdl(const Config& config, int states, int repea
   }
   Plant plant(config);
   RateController controller = makeRateController(config, plant);
-  const Target target(config.target);
   const int n = plant.armDof();
-  const double dt = config.sim.timestep * config.sim.control_every;
-
-  // The states: a kinematic closed-loop run of the config (q_k, target_k).
-  std::vector<Eigen::VectorXd> qs;
-  std::vector<TargetState> targets;
-  Matrix6Xd J(6, n);
-  for (int k = 0; k < states; ++k) {
-    const TargetState ts = target.at(k * dt);
-    plant.refreshKinematics();
-    plant.jacobian(&J);
-    qs.push_back(plant.armPositions());
-    targets.push_back(ts);
-    plant.integrateKinematic(controller.tick(J, plant.endEffector(), ts).zeta, dt);
-  }
+  const std::vector<Eigen::VectorXd>& qs = states.q;
+  const std::vector<TargetState>& targets = states.target;
 
   const KDL::Chain chain = kdlChain(config.model.dh);
   KdlTick kdl(chain, config.controller.solver.damping, config.controller.gain[0], config.controller.speed_limit[0]);
@@ -117,6 +103,7 @@ KdlTickComparison compareTickWithKdl(const Config& config, int states, int repea
   KdlTickComparison r;
   r.dof = n;
   // Same arm, same solve: compare the Jacobians and the commands state by state.
+  Matrix6Xd J(6, n);
   KDL::Jacobian kj(static_cast<unsigned>(n));
   for (size_t k = 0; k < qs.size(); ++k) {
     plant.setArmPositions(qs[k]);
@@ -132,26 +119,11 @@ KdlTickComparison compareTickWithKdl(const Config& config, int states, int repea
   r.vmsim_us = r.vmsim_kinematics_us = r.kdl_us = r.kdl_fk_us = inf;
   const double per = 1e6 / static_cast<double>(qs.size());
   double sink = 0;
-  mjData* d = plant.data();
-  const std::vector<int>& adr = plant.armQposAddresses();
-  for (int rep = 0; rep < repeats; ++rep) {
+  for (int rep = 0; rep < repeats; ++rep) {  // side by side, best of `repeats`
+    const TickCost v = benchmarkTick(config, states, 1);
+    r.vmsim_us = std::min(r.vmsim_us, v.tick_us);
+    r.vmsim_kinematics_us = std::min(r.vmsim_kinematics_us, v.kinematics_us);
     auto t0 = Clock::now();
-    for (size_t k = 0; k < qs.size(); ++k) {
-      for (int i = 0; i < n; ++i) d->qpos[adr[static_cast<size_t>(i)]] = qs[k][i];
-      plant.refreshKinematics();
-      plant.jacobian(&J);
-      sink += controller.tick(J, plant.endEffector(), targets[k]).measures.sigma_min;
-    }
-    r.vmsim_us = std::min(r.vmsim_us, since(t0) * per);
-    t0 = Clock::now();
-    for (size_t k = 0; k < qs.size(); ++k) {
-      for (int i = 0; i < n; ++i) d->qpos[adr[static_cast<size_t>(i)]] = qs[k][i];
-      plant.refreshKinematics();
-      plant.jacobian(&J);
-      sink += J(0, 0);
-    }
-    r.vmsim_kinematics_us = std::min(r.vmsim_kinematics_us, since(t0) * per);
-    t0 = Clock::now();
     for (size_t k = 0; k < qs.size(); ++k) sink += kdl.tick(kq[k], kdesired[k], kv[k]);
     r.kdl_us = std::min(r.kdl_us, since(t0) * per);
     t0 = Clock::now();
