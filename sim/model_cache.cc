@@ -1,0 +1,43 @@
+#include "sim/model_cache.h"
+
+#include <stdexcept>
+
+#include "sim/mjcf_from_dh.h"
+
+namespace vmsim {
+namespace {
+
+std::string dhMjcf(const Config& c) { return mjcfFromDh(c.model.dh, DhMjcfOptions{}); }
+
+}  // namespace
+
+ModelPtr loadConfigModel(const Config& c) {
+  if (!c.model.mjcf_path.empty()) return loadMjcfFile(c.model.mjcf_path);
+  return loadMjcfString(dhMjcf(c), c.model.dh_source);
+}
+
+ModelPtr copyModel(const mjModel* m) {
+  ModelPtr copy(mj_copyModel(nullptr, m));
+  if (!copy) throw std::runtime_error("mj_copyModel failed (out of memory?)");
+  return copy;
+}
+
+std::shared_ptr<const mjModel> ModelCache::get(const Config& c) {
+  const std::string key = c.model.mjcf_path.empty() ? "dh:" + dhMjcf(c) : "file:" + c.model.mjcf_path;
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = models_.find(key);
+  if (it == models_.end()) {
+    ModelPtr m = loadConfigModel(c);
+    it = models_.emplace(key, std::shared_ptr<const mjModel>(m.release(), [](const mjModel* p) {
+                           mj_deleteModel(const_cast<mjModel*>(p));
+                         })).first;
+  }
+  return it->second;
+}
+
+std::size_t ModelCache::size() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return models_.size();
+}
+
+}  // namespace vmsim
