@@ -1,13 +1,13 @@
 # bench: benchmark-only code (figures in docs/performance.md).
-add_library(vmsim_bench_tick STATIC tick_bench.cc)
-target_link_libraries(vmsim_bench_tick PUBLIC vmsim_sim PRIVATE vmsim_warnings)
+add_library(vmsim_bench STATIC loop_bench.cc tick_bench.cc)
+target_link_libraries(vmsim_bench PUBLIC vmsim_sim PRIVATE vmsim_warnings)
 
 # The KDL comparison builds only when Orocos KDL is installed
 # (liborocos-kdl-dev, scripts/install-deps.sh); vmsim bench then prints it.
 find_package(orocos_kdl QUIET)
 if(orocos_kdl_FOUND)
   add_library(vmsim_bench_kdl STATIC kdl_tick_comparison.cc)
-  target_link_libraries(vmsim_bench_kdl PUBLIC vmsim_bench_tick ${orocos_kdl_LIBRARIES} PRIVATE vmsim_warnings)
+  target_link_libraries(vmsim_bench_kdl PUBLIC vmsim_bench ${orocos_kdl_LIBRARIES} PRIVATE vmsim_warnings)
   target_compile_definitions(vmsim_bench_kdl PUBLIC VMSIM_HAVE_KDL=1)
   message(STATUS "Orocos KDL found: vmsim bench compares the controller tick with KDL's")
 else()

@@ -14,6 +14,7 @@
 #include "sim/atomic_file.h"
 #include "sim/csv_log_writer.h"
 #include "sim/joint_velocity_controller.h"
+#include "sim/model_cache.h"
 
 namespace vmsim {
 
@@ -52,7 +53,8 @@ std::vector<std::string> logColumns(const Plant& plant) {
 
 RunResult runExperiment(const Config& config, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  Plant plant(config);
+  const std::shared_ptr<const mjModel> compiled = options.models ? options.models->get(config) : nullptr;
+  Plant plant(config, compiled.get());
   const Target target(config.target);
   RateController controller = makeRateController(config, plant);
   JointVelocityController low_level(config.low_level, plant);
@@ -87,6 +89,7 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
 
   mjData* d = plant.data();
   d->time = 0.0;
+  const bool dynamic = config.sim.mode == SimMode::Dynamic;
   for (long k = 0; k <= ticks; ++k) {
     const double t = static_cast<double>(k) * dt_control;
     // 1. target and state at t_k
@@ -167,7 +170,7 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
     if (k == ticks) break;
 
     // 5. apply the command over one control period
-    if (config.sim.mode == SimMode::Kinematic) {
+    if (!dynamic) {
       plant.integrateKinematic(zeta, dt_control);
     } else {
       arm_cmd = zeta.tail(plant.armDof());

@@ -22,6 +22,8 @@
 
 namespace vmsim {
 
+class ModelCache;
+
 // What one control tick computed, for observers (state at time t, before it is applied).
 struct TickRecord {
   double t = 0;
@@ -51,6 +53,9 @@ struct RunOptions {
   bool write_summary = true;
   std::vector<RunObserver*> observers;
   const std::atomic<bool>* cancel = nullptr;  // set -> the run stops at the next tick
+  // Compiled models shared across runs (sweeps, bench): the run copies its model from
+  // here instead of compiling the MJCF again. nullptr = compile.
+  ModelCache* models = nullptr;
 };
 
 enum class RunStatus { Ok, Diverged, Cancelled };

@@ -6,17 +6,12 @@
 #include "core/rotation.h"
 
 #include "sim/buoyancy.h"
-#include "sim/mjcf_from_dh.h"
+#include "sim/model_cache.h"
 
 namespace vmsim {
 
-Plant::Plant(const Config& c) {
-  if (!c.model.mjcf_path.empty()) {
-    model_ = loadMjcfFile(c.model.mjcf_path);
-  } else {
-    DhMjcfOptions o;
-    model_ = loadMjcfString(mjcfFromDh(c.model.dh, o), c.model.dh_source);
-  }
+Plant::Plant(const Config& c, const mjModel* compiled) {
+  model_ = compiled ? copyModel(compiled) : loadConfigModel(c);
   const std::string model_name = c.model.mjcf_path.empty() ? c.model.dh_source : c.model.mjcf_path;
   mjModel* m = model_.get();
   m->opt.timestep = c.sim.timestep;

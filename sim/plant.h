@@ -24,9 +24,10 @@ namespace vmsim {
 
 class Plant {
  public:
-  // Loads the model (MJCF file, or generated from the DH table), resolves the site and
-  // joints by name, sets the time step and q0. Throws ConfigError / std::runtime_error.
-  explicit Plant(const Config& config);
+  // Loads the model (MJCF file, or generated from the DH table; or copies `compiled`, that
+  // model already compiled: sim/model_cache.h), resolves the site and joints by name, sets
+  // the time step and q0. Throws ConfigError / std::runtime_error.
+  explicit Plant(const Config& config, const mjModel* compiled = nullptr);
 
   const mjModel* model() const { return model_.get(); }
   mjModel* mutableModel() { return model_.get(); }
@@ -71,6 +72,7 @@ class Plant {
 
   // Recomputes positions-dependent quantities (mj_kinematics + mj_comPos).
   void refreshKinematics();
+
 
   // True when qpos/qvel are finite and MuJoCo reported no bad-acceleration reset.
   bool stateIsFinite() const;
