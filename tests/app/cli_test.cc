@@ -222,7 +222,7 @@ TEST(Cli, EveryCommandHasHelp) {
 TEST(Cli, BenchmarkCommandsRunAndPrintTheirFigures) {
   const auto b = runVmsim("bench " + repoPath("configs/wheeled_dynamic.yaml") + " --seconds 0.05");
   ASSERT_EQ(b.exit_code, 0) << b.output;
-  for (const char* s : {"bare mj_step", "closed loop", "control ticks/s", "per tick: controller"}) {
+  for (const char* s : {"bare mj_step", "closed loop, no log", "log.csv every tick", "x bare", "per tick: controller"}) {
     EXPECT_NE(b.output.find(s), std::string::npos) << s << "\n" << b.output;
   }
   const auto s = runVmsim("bench-sweep " + repoPath("configs/sweeps/tracking_gain.yaml") + " --jobs 1,2");
