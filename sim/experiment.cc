@@ -8,12 +8,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/effective_config.h"
 #include "core/number_format.h"
+#include "core/version.h"
 #include "core/rate_controller.h"
 #include "sim/controller_setup.h"
 #include "sim/atomic_file.h"
 #include "sim/csv_log_writer.h"
 #include "sim/joint_velocity_controller.h"
+#include "sim/log_columns.h"
+#include "sim/mujoco_model.h"
 
 namespace vmsim {
 
@@ -34,21 +38,16 @@ bool mujocoReportedInstability(const mjData* d) {
          d->warning[mjWARN_BADQACC].number > 0;
 }
 
-std::vector<std::string> logColumns(const Plant& plant) {
-  std::vector<std::string> cols = {"t", "target_x", "target_y", "target_z", "ee_x", "ee_y", "ee_z", "pos_err", "ori_err"};
-  if (const Vehicle* veh = plant.vehicle()) {
-    // eta, then the measured nu (the commanded nu is among the zeta_ columns).
-    for (const char* c : {"vehicle_x", "vehicle_y", "vehicle_z", "vehicle_roll", "vehicle_pitch", "vehicle_yaw"}) cols.push_back(c);
-    for (const std::string& n : veh->nuNames()) cols.push_back("nu_" + n);
-    if (veh->type() == VehicleType::Wheeled) cols.push_back("vehicle_slip");
-  }
-  for (const std::string& n : plant.armJointNames()) cols.push_back("q_" + n);
-  for (const std::string& n : plant.dofNames()) cols.push_back("zeta_" + n);
-  for (const char* c : {"sigma_min", "manipulability", "condition", "limit_scale"}) cols.push_back(c);
-  return cols;
-}
-
 }  // namespace
+
+std::string effectiveConfigHeaderAndYaml(const Config& config) {
+  std::string header = "The effective config of a vmsim run: every key with the value the run used (defaults\n"
+                       "filled, paths absolute). `vmsim run config.effective.yaml` repeats the run (same log.csv).\n"
+                       "vmsim " + std::string(buildVersion()) + ", MuJoCo " + mujocoVersion() + "\n"
+                       "from: " + config.source + "\n";
+  for (const std::string& o : config.overrides) header += "--set " + o + "\n";
+  return effectiveConfigYaml(config, header);
+}
 
 RunResult runExperiment(const Config& config, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -62,15 +61,24 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
 
   std::unique_ptr<CsvLogWriter> log;
   std::vector<double> row;
-  if (!options.out_dir.empty()) ensureDirectory(options.out_dir);
+  if (!options.out_dir.empty()) {
+    ensureDirectory(options.out_dir);
+    if (options.write_summary) {
+      writeFileAtomically((std::filesystem::path(options.out_dir) / "config.effective.yaml").string(),
+                          effectiveConfigHeaderAndYaml(config));
+    }
+  }
+  const LogRow log_row(plant, config);
   if (!options.out_dir.empty() && options.write_log) {
-    const std::vector<std::string> cols = logColumns(plant);
-    log = std::make_unique<CsvLogWriter>((std::filesystem::path(options.out_dir) / "log.csv").string(), cols);
-    row.resize(cols.size());
+    log = std::make_unique<CsvLogWriter>((std::filesystem::path(options.out_dir) / "log.csv").string(), log_row.names());
+    row.resize(log_row.columns().size());
   }
 
   RunResult result;
   result.dof_names = plant.dofNames();
+  result.log_columns = log_row.columns();
+  plant.refreshKinematics();
+  result.workspace = planarWorkspace(plant);
   TrackingMetrics metrics(config.settle_threshold);
   Matrix6Xd J(6, plant.nzeta());
   Eigen::VectorXd zeta(plant.nzeta());
@@ -113,25 +121,8 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
     }
     // 3. log and observers
     if (log && k % config.log_every == 0) {
-      size_t i = 0;
-      row[i++] = t;
-      for (int a = 0; a < 3; ++a) row[i++] = ts.p[a];
-      for (int a = 0; a < 3; ++a) row[i++] = ee.p[a];
-      row[i++] = cmd.pos_err;
-      row[i++] = cmd.ori_err;
-      if (vehicle) {
-        for (int a = 0; a < 6; ++a) row[i++] = eta[a];
-        for (Eigen::Index a = 0; a < nu_meas.size(); ++a) row[i++] = nu_meas[a];
-        if (vehicle->type() == VehicleType::Wheeled) row[i++] = slip;
-      }
-      const Eigen::VectorXd q = plant.armPositions();
-      for (Eigen::Index a = 0; a < q.size(); ++a) row[i++] = q[a];
-      for (Eigen::Index a = 0; a < zeta.size(); ++a) row[i++] = zeta[a];
-      row[i++] = cmd.measures.sigma_min;
-      row[i++] = cmd.measures.manipulability;
-      row[i++] = cmd.measures.condition;
-      row[i++] = cmd.limit_scale;
-      log->writeRow(row.data(), i);
+      log_row.fill(plant, t, ts, ee, cmd, zeta, nu_meas, slip, row.data());
+      log->writeRow(row.data(), row.size());
     }
     TickRecord rec;
     rec.t = t;
@@ -223,6 +214,10 @@ std::string summaryJson(const Config& c, const RunResult& r) {
   j["status"] = toString(r.status);
   j["reason"] = r.reason;
   j["config"] = c.source;
+  j["overrides"] = c.overrides;
+  j["effective_config"] = "config.effective.yaml";
+  j["vmsim_version"] = buildVersion();
+  j["mujoco_version"] = mujocoVersion();
   j["mode"] = toString(c.sim.mode);
   j["task"] = toString(c.task);
   j["method"] = c.controller.method;
@@ -257,6 +252,15 @@ std::string summaryJson(const Config& c, const RunResult& r) {
     veh["distance_m"] = num(v.distance);
     if (v.type == "wheeled") veh["peak_lateral_slip_mps"] = num(v.peak_lateral_slip);
     j["vehicle"] = veh;
+  }
+  json cols = json::array();
+  for (const LogColumn& col : r.log_columns) cols.push_back({{"name", col.name}, {"unit", col.unit}, {"meaning", col.meaning}});
+  j["columns"] = cols;  // of log.csv, in file order
+  if (r.workspace) {
+    const PlanarWorkspace& w = *r.workspace;
+    j["workspace"] = {{"center", {w.center.x(), w.center.y(), w.center.z()}},
+                      {"inner_radius_m", w.inner_radius},
+                      {"outer_radius_m", w.outer_radius}};
   }
   return j.dump(2) + "\n";
 }

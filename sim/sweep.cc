@@ -209,7 +209,8 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
     // An earlier sweep's outputs in the same directory must not pass for this one's (if this
     // sweep is killed before it writes, or writes no plot or logs).
     std::error_code ec;
-    for (const char* f : {"results.csv", "report.md", "sweep.json", "timing.csv", "error_norm.png"}) {
+    for (const char* f : {"results.csv", "report.md", "sweep.json", "timing.csv", "error_norm.png", "error_norm.pdf",
+                          "error_norm.svg", "path.png", "path.pdf", "path.svg"}) {
       fs::remove(fs::path(settings.out_dir) / f, ec);
     }
     if (!settings.resume) fs::remove_all(fs::path(settings.out_dir) / "runs", ec);  // resumed runs keep their logs
