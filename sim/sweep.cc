@@ -55,13 +55,14 @@ void writeSweepOutputs(const std::string& dir, const SweepTable& table, const Sw
 namespace {
 
 // True for a temporary file of vmsim's own in a sweep directory: "<output>.tmp.<pid>"
-// (sim/atomic_file.h) or ".error_norm.png.part-<pid>-<n>.png" (render/output_file.h), whose
+// (sim/atomic_file.h) or ".error_norm.png.part-<pid>-<n>.png" (and .pdf/.svg, path.*;
+// render/output_file.h), whose
 // process is gone (killed, it could not remove it).
 bool isStaleTempFile(const std::string& name) {
   static const std::regex atomic(
-      R"(^(log\.csv|summary\.json|results\.csv|report\.md|sweep\.json|timing\.csv|progress\.csv|progress\.json|)"
+      R"(^(log\.csv|summary\.json|config\.effective\.yaml|results\.csv|report\.md|sweep\.json|timing\.csv|progress\.csv|progress\.json|)"
       R"(\.vmsim-sweep)\.tmp\.([0-9]{1,9})$)");
-  static const std::regex part(R"(^\.error_norm\.png\.part-([0-9]{1,9})-[0-9]+\.png$)");
+  static const std::regex part(R"(^\.(?:error_norm|path)\.(?:png|pdf|svg)\.part-([0-9]{1,9})-[0-9]+\.(?:png|pdf|svg)$)");
   std::smatch m;
   std::string pid_text;
   if (std::regex_match(name, m, atomic)) pid_text = m[2].str();
