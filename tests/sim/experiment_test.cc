@@ -197,7 +197,7 @@ TEST(Experiment, LogIsDeterministicAndHasOneRowPerTick) {
   // summary.json lists the same columns, with units.
   const nlohmann::json sj = nlohmann::json::parse(readFile(dir + "/a/summary.json"));
   std::string names;
-  for (const auto& c : sj["columns"]) names += (names.empty() ? "" : ",") + c["name"].get<std::string>();
+  for (const auto& col : sj["columns"]) names += (names.empty() ? "" : ",") + col["name"].get<std::string>();
   EXPECT_EQ(names, a.substr(0, a.find('\n')));
   EXPECT_EQ(sj["columns"][0]["unit"], "s");
   EXPECT_EQ(sj["columns"][29]["name"], "tau_shoulder_pan");
