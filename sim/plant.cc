@@ -1,14 +1,12 @@
 #include "sim/plant.h"
 
-#include "sim/arm_drive.h"
-
 #include <algorithm>
 #include <cmath>
 
 #include "core/rotation.h"
 
+#include "sim/arm_drive.h"
 #include "sim/buoyancy.h"
-#include "sim/joint_velocity_controller.h"
 #include "sim/mjcf_from_dh.h"
 #include "sim/model/kinematic_chain.h"
 #include "sim/model/model_file.h"

@@ -98,7 +98,7 @@ class Plant {
 
   // Applies zeta (held constant) over one control period dt in the config's sim.mode:
   // kinematic: integrateKinematic(zeta, dt); dynamic: dt / timestep physics steps, each
-  // mj_step1 -> the arm's joint velocity loop (sim/joint_velocity_controller.h) and the
+  // mj_step1 -> the arm drive (sim/arm_drive.h: torque loop or the model's actuators) and the
   // vehicle's applyDynamic -> mj_step2 -> holdVehicle(). Stops early when MuJoCo reports an
   // instability (it has then reset the state to qpos0).
   StepReport step(const Eigen::VectorXd& zeta, double dt);

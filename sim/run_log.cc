@@ -1,7 +1,5 @@
 #include "sim/run_log.h"
 
-#include "core/text_file.h"
-
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -9,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/number_format.h"
+#include "core/text_file.h"
 #include "core/atomic_file.h"
 #include "sim/plant.h"
 
