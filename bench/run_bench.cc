@@ -50,14 +50,17 @@ BenchFigures benchmarkConfig(const Config& config, double min_seconds) {
     RateController controller = makeRateController(config, plant);
     Matrix6Xd J(6, plant.nzeta());
     const TargetState ts = target.at(0.3);
-    const Frame ee = plant.endEffector();
+    Eigen::VectorXd q_arm;
+    plant.jacobian(&J);
+    const TaskInputs in = controllerInputs(plant, J, ts, &q_arm);
+    const double dt = config.sim.timestep * config.sim.control_every;
     const int n = 20000;
     auto t0 = Clock::now();
     for (int i = 0; i < n; ++i) plant.jacobian(&J);
     f.jacobian_us = since(t0) / n * 1e6;
     double sink = 0;
     t0 = Clock::now();
-    for (int i = 0; i < n; ++i) sink += controller.tick(J, ee, ts).zeta[0];
+    for (int i = 0; i < n; ++i) sink += controller.tick(in, dt).zeta[0];
     f.controller_us = since(t0) / n * 1e6;
     if (sink == 12345.678) f.controller_us += 0;  // keep the loop from being optimised away
   }

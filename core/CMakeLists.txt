@@ -5,6 +5,8 @@ add_library(vmsim_core STATIC
   config.cc
   config_schema.cc
   dh.cc
+  joint_limit_guard.cc
+  joint_ranges.cc
   floating_base_kinematics.cc
   geometric_jacobian.cc
   jacobian_measures.cc
@@ -18,6 +20,16 @@ add_library(vmsim_core STATIC
   solver_pinv.cc
   solver_transpose.cc
   target.cc
+  task_config.cc
+  task_priority.cc
+  tasks/ee_task.cc
+  tasks/joint_limits_task.cc
+  tasks/manipulability_task.cc
+  tasks/posture_task.cc
+  tasks/task.cc
+  tasks/task_stack.cc
+  tasks/vehicle_attitude_task.cc
+  tasks/vehicle_heading_task.cc
   task_space.cc
   text_file.cc
   tracking_metrics.cc

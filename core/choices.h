@@ -74,6 +74,26 @@ struct ChoiceTable<SimMode> {
                                                   {SimMode::Dynamic, "dynamic"}};
 };
 
+// controller.priority: how a task stack is solved (core/task_priority.h).
+enum class PriorityScheme { Recursive, SingularityRobust };
+template <>
+struct ChoiceTable<PriorityScheme> {
+  static constexpr ChoiceName<PriorityScheme> names[] = {{PriorityScheme::Recursive, "recursive"},
+                                                         {PriorityScheme::SingularityRobust, "singularity_robust"}};
+};
+
+// tasks[].type: one task of the stack (core/tasks/, core/task_config.h).
+enum class TaskType { JointLimits, Ee, VehicleAttitude, VehicleHeading, Posture, Manipulability };
+template <>
+struct ChoiceTable<TaskType> {
+  static constexpr ChoiceName<TaskType> names[] = {{TaskType::JointLimits, "joint_limits"},
+                                                   {TaskType::Ee, "ee"},
+                                                   {TaskType::VehicleAttitude, "vehicle_attitude"},
+                                                   {TaskType::VehicleHeading, "vehicle_heading"},
+                                                   {TaskType::Posture, "posture"},
+                                                   {TaskType::Manipulability, "manipulability"}};
+};
+
 // The name of a choice value ("unknown" for a value outside the table).
 template <class E>
 const char* choiceName(E value) {
@@ -112,5 +132,7 @@ inline const char* toString(TargetPath v) { return choiceName(v); }
 inline const char* toString(OrientationMode v) { return choiceName(v); }
 inline const char* toString(VehicleType v) { return choiceName(v); }
 inline const char* toString(SimMode v) { return choiceName(v); }
+inline const char* toString(PriorityScheme v) { return choiceName(v); }
+inline const char* toString(TaskType v) { return choiceName(v); }
 
 }  // namespace vmsim

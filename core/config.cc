@@ -1,4 +1,5 @@
 #include "core/config.h"
+#include "core/number_format.h"
 #include "core/text_file.h"
 
 #include <cmath>
@@ -88,6 +89,39 @@ void checkModelFile(const std::string& where, const std::string& path) {
   const std::string why = inputFileProblem(path);
   if (why == "does not exist") throw ConfigError(where + path + "' does not exist");
   if (!why.empty()) throw ConfigError(where + path + "' " + why + "; " + kInputFileRule);
+}
+
+// `range: [lo, hi]` of a DH row (rad for revolute, m for prismatic joints), lo < hi.
+void parseDhRange(const YAML::Node& n, const std::string& where, size_t i, DhRow* row) {
+  const std::string at = where + ":" + std::to_string(n.Mark().line + 1) + ": DH row " + std::to_string(i + 1) + ": 'range'";
+  std::vector<double> v;
+  try {
+    v = n.as<std::vector<double>>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(at + " must be a list of 2 numbers [lo, hi] (rad, or m for a prismatic joint)");
+  }
+  if (v.size() != 2 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !(v[0] < v[1])) {
+    std::string given;
+    for (double x : v) given += (given.empty() ? "" : ", ") + formatNumber(x);
+    throw ConfigError(at + " = [" + given + "] must be 2 finite numbers [lo, hi] with lo < hi (rad, or m for a prismatic joint)");
+  }
+  row->lo = v[0];
+  row->hi = v[1];
+}
+
+// A vehicle task needs a vehicle that moves: attitude a floating one, heading either kind.
+void checkTasksFitVehicle(const Config& c, const std::vector<TaskSpec>& tasks) {
+  for (const TaskSpec& t : tasks) {
+    const bool attitude = t.type == TaskType::VehicleAttitude, heading = t.type == TaskType::VehicleHeading;
+    if (!attitude && !heading) continue;
+    const std::string have = std::string("vehicle.type is '") + toString(c.vehicle.type) + "'" + (c.vehicle.lock ? " and locked" : "");
+    if (attitude && (c.vehicle.type != VehicleType::Floating || c.vehicle.lock)) {
+      throw ConfigError(t.where + ": a vehicle_attitude task needs a floating vehicle that moves (vehicle.type floating, vehicle.lock false); " + have);
+    }
+    if (heading && (c.vehicle.type == VehicleType::None || c.vehicle.lock)) {
+      throw ConfigError(t.where + ": a vehicle_heading task needs a vehicle that moves (vehicle.type floating or wheeled, vehicle.lock false); " + have);
+    }
+  }
 }
 
 Config build(YAML::Node root, const ValueOrigins& origins, const std::string& base_dir) {
@@ -235,6 +269,19 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   const std::vector<double> w = numbers(root, "controller.weights");
   k.solver.weights = Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
   k.speed_limit = numbers(root, "controller.speed_limit");
+  parseChoice(text(root, "controller.priority"), &k.priority);
+  k.joint_limits = flag(root, "controller.joint_limits");
+
+  // the task stack
+  if (root["tasks"]) {
+    c.tasks = parseTaskList(root["tasks"], origins);
+    checkTasksFitVehicle(c, c.tasks);
+    if (c.tasks.size() > 1 && k.method == SolverMethod::Inverse) {
+      throw ConfigError(origins.describe("controller.method", valueOf(root, "controller.method")) +
+                        ": 'inverse' solves square Jacobians only, and the levels below the first of a task stack are "
+                        "projected (not square); use pinv, dls, wdls or transpose with `tasks`");
+    }
+  }
   c.settle_threshold = num(root, "metrics.settle_threshold");
   c.log_every = valueOf(root, "output.log_every").as<int>();
   return c;
@@ -266,11 +313,11 @@ std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where)
     if (!r.IsMap()) throw ConfigError(at + ": DH row " + std::to_string(i + 1) + " must be a mapping {type, d, a, alpha, theta}");
     for (const auto& kv : r) {
       const std::string key = kv.first.as<std::string>();
-      if (key != "type" && key != "d" && key != "a" && key != "alpha" && key != "theta" && key != "name") {
-        const std::string near = nearestWord(key, {"type", "d", "a", "alpha", "theta", "name"});
+      if (key != "type" && key != "d" && key != "a" && key != "alpha" && key != "theta" && key != "name" && key != "range") {
+        const std::string near = nearestWord(key, {"type", "d", "a", "alpha", "theta", "name", "range"});
         throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": unknown key '" + clipForMessage(key) + "'" +
                           (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                          "; valid keys are: type, d, a, alpha, theta, name");
+                          "; valid keys are: type, d, a, alpha, theta, name, range");
       }
     }
     DhRow row;
@@ -289,6 +336,7 @@ std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where)
                           ": joint name '" + clipForMessage(row.name) + "' is not valid; " + kMjcfNameRule);
       }
     }
+    if (r["range"]) parseDhRange(r["range"], where, i, &row);
     out.push_back(row);
   }
   return out;

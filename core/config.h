@@ -13,6 +13,8 @@
 #include "core/dh.h"
 #include "core/solver.h"
 #include "core/target.h"
+#include "core/task_config.h"
+#include "core/task_priority.h"
 #include "core/task_space.h"
 
 namespace vmsim {
@@ -83,6 +85,8 @@ struct ControllerConfig {
   bool open_loop = false;
   SolverOptions solver;
   std::vector<double> speed_limit{1e9};  // size 1 (scalar) or number of DOFs
+  PriorityScheme priority = PriorityScheme::Recursive;  // how the task stack is solved
+  bool joint_limits = true;              // the hard range guarantee (docs/task_priority.md)
 };
 
 struct Config {
@@ -94,6 +98,7 @@ struct Config {
   VehicleConfig vehicle;
   TaskSpace task = TaskSpace::Position;
   TargetSpec target;
+  std::vector<TaskSpec> tasks;  // the `tasks:` stack, highest priority first; empty = default
   ControllerConfig controller;
   double settle_threshold = 0.01;  // [m]
   int log_every = 1;

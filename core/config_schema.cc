@@ -17,7 +17,7 @@ const std::vector<SchemaEntry> kSchema = {
   // model
   {"model.mjcf", VT::Path, "", "", "MJCF (or URDF) file of the robot (relative to the config file). Exactly one of model.mjcf, model.urdf and model.dh. Models written for newer MuJoCo are rewritten where MuJoCo 2.2.2 has an equivalent (docs/models.md)."},
   {"model.urdf", VT::Path, "", "", "URDF file of the robot (or MJCF: the root element decides); fixed links stay bodies, so a tool link can be model.body."},
-  {"model.dh", VT::DhTable, "", "", "DH table: a path to a YAML file with a `joints:` list, or an inline list of {type: revolute|prismatic, d, a, alpha, theta[, name]} (m, rad). vmsim builds the MJCF from it."},
+  {"model.dh", VT::DhTable, "", "", "DH table: a path to a YAML file with a `joints:` list, or an inline list of {type: revolute|prismatic, d, a, alpha, theta[, name][, range: [lo, hi]]} (m, rad). vmsim builds the MJCF from it; a row's range makes its joint limited."},
   {"model.site", VT::String, "ee", "", "End-effector site name in the MJCF."},
   {"model.body", VT::String, "", "", "Instead of a site: the end-effector body (e.g. a URDF tool link); the end effector is its frame at model.offset."},
   {"model.offset", VT::Vector3, "[0, 0, 0]", "m", "With model.body: the end-effector point in the body frame."},
@@ -60,7 +60,11 @@ const std::vector<SchemaEntry> kSchema = {
   {"controller.singular_threshold", VT::Number, "1e-3", "", "sigma_min below this marks a tick degraded; the inverse solver refuses (zeta = 0).", 0, kInf},
   {"controller.transpose_gain", VT::Number, "1", "", "transpose: zeta = alpha J^T x_dot.", 0, kInf, true},
   {"controller.weights", VT::NumberList, "[]", "", "wdls: per-DOF weights w_i > 0 (large = expensive, moves less); empty = all 1.", 0, kInf, true},
+  {"controller.priority", VT::Choice, "recursive", "", "How the `tasks` stack is solved (docs/task_priority.md): recursive (each level with controller.method on J_i N_{i-1}, compensating the levels above; Siciliano & Slotine) or singularity_robust (each level solved alone, then projected; Chiaverini 1997: bounded through algorithmic singularities, lower levels not compensated).", -kInf, kInf, false, choiceList<PriorityScheme>("|")},
+  {"controller.joint_limits", VT::Bool, "true", "", "The hard joint-range guarantee: with limited controlled joints (MJCF ranges, DH `range`), each control period's command is reduced so that no joint can leave its range during it; and, when `tasks` is absent, the set-based joint_limits task (margin 0.1) sits above the ee task. false reproduces the behaviour without ranges."},
   {"controller.speed_limit", VT::NumberOrList, "1e9", "rad/s | m/s", "Per-DOF speed limit (scalar or one per DOF); the whole command is scaled to keep its direction.", 0, kInf, true},
+  // tasks
+  {"tasks", VT::TaskList, "", "", "The task stack in priority order, highest first (docs/task_priority.md): a list of {type: joint_limits|ee|vehicle_attitude|vehicle_heading|posture|manipulability, ...}. joint_limits {margin: 0.1, gain: 2} (set-based: acts within margin of a range end); ee {} (task.space, target, controller.gain); vehicle_attitude {axes: [roll, pitch], rpy: [0, 0, 0], gain: 1} (floating base); vehicle_heading {yaw: 0, gain: 1} (floating or wheeled); posture {q: [...] (default model.q0), gain: 0.5}; manipulability {gain: 0.2}. Gains: scalar or one per task row [1/s]. Absent = [{type: ee}], with joint_limits above it when a controlled joint is limited and controller.joint_limits is on."},
   // vehicle (q = [eta; q_arm], zeta = [nu; q_arm_dot]; see docs/vehicles.md)
   {"vehicle.type", VT::Choice, "none", "", "The base carrying the arm: none (fixed), floating (a body on a free joint, e.g. an underwater vehicle; nu = body twist [u v w p q r]), wheeled (differential drive on a free joint; nu = (v, omega) of the axle midpoint). nu comes first in zeta.", -kInf, kInf, false, choiceList<VehicleType>("|")},
   {"vehicle.body", VT::String, "vehicle", "", "The vehicle body of the MJCF; it must have a free joint."},
@@ -93,6 +97,7 @@ std::string typeName(VT t) {
     case VT::StringList: return "a list of strings";
     case VT::Waypoints: return "a list of {t: number, p: [x, y, z]}";
     case VT::DhTable: return "a path or a list of DH rows";
+    case VT::TaskList: return "a list of tasks {type: ..., ...}";
   }
   return "?";
 }
@@ -284,6 +289,7 @@ class Validator {
         }
         break;
       }
+      case VT::TaskList: break;  // parseTaskList (core/task_config.h) checks each task with its line
       case VT::DhTable:
         if (n.IsScalar() && !n.Scalar().empty()) break;  // a path, checked on load
         if (!n.IsSequence() || n.size() == 0) fail(e.key, n, "expected a path to a DH table file or a non-empty list of DH rows");

@@ -25,6 +25,7 @@ enum class ValueType {
   StringList,    // a list of strings
   Waypoints,     // a list of {t: s, p: [x, y, z]}
   DhTable,       // a path to a DH table YAML file, or an inline list of DH rows
+  TaskList,      // a list of {type: <task type>, ...} (core/task_config.h checks the elements)
 };
 
 struct SchemaEntry {

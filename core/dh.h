@@ -8,6 +8,8 @@
 //                           alpha_{i-1} (the link before joint i) as `a` and `alpha`.
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,10 @@ struct DhRow {
   double alpha = 0.0;
   double theta = 0.0;
   std::string name;  // joint name (isMjcfName); empty -> "joint<i>" (1-based)
+  // Optional position range of q_i (rad | m); -inf/+inf = unlimited (DH `range: [lo, hi]`).
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool limited() const { return std::isfinite(lo) && std::isfinite(hi); }
 };
 
 // The longest DH table vmsim turns into MJCF: the chain nests one <body> per row inside

@@ -3,7 +3,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/rotation.h"
 #include "core/velocity_limits.h"
 
 namespace vmsim {
@@ -18,40 +17,71 @@ Eigen::VectorXd expand(const Eigen::VectorXd& v, int size, const char* what) {
   return v;
 }
 
+EeTaskSettings eeSettings(const RateControllerSettings& s) {
+  EeTaskSettings e;
+  e.space = s.task;
+  e.gain = s.gain;
+  e.feedforward = s.feedforward;
+  e.open_loop = s.open_loop;
+  return e;
+}
+
+TaskModel taskModel(const RateControllerSettings& s, int nzeta) {
+  TaskModel m = s.model;
+  m.nzeta = nzeta;
+  const int narm = nzeta - m.nnu;
+  if (m.q0.size() != narm) m.q0 = Eigen::VectorXd::Zero(narm);
+  if (static_cast<int>(m.revolute.size()) != narm) m.revolute.assign(static_cast<size_t>(narm), true);
+  return m;
+}
+
+JointRanges rangesFor(const RateControllerSettings& s, int nzeta) {
+  const int narm = nzeta - s.model.nnu;
+  return s.ranges.size() == narm ? s.ranges : JointRanges::unlimited(narm);
+}
+
 }  // namespace
 
+std::vector<TaskSpec> effectiveTaskList(const RateControllerSettings& s) {
+  if (!s.tasks.empty()) return s.tasks;
+  return defaultTaskList(s.joint_limits && s.ranges.anyLimited());
+}
+
 RateController::RateController(const RateControllerSettings& s, int nzeta)
-    : s_(s), m_(taskDimension(s.task)), n_(nzeta) {
-  law_.gain = expand(s.gain, m_, "controller.gain");
-  law_.feedforward = s.feedforward;
-  law_.open_loop = s.open_loop;
+    : s_(s), m_(taskDimension(s.task)), n_(nzeta),
+      stack_(makeTaskStack(effectiveTaskList(s), taskModel(s, nzeta), rangesFor(s, nzeta), eeSettings(s))),
+      priority_(s.priority, s.method, s.solver, nzeta, static_cast<int>(stack_.tasks.size())),
+      guard_(rangesFor(s, nzeta), s.model.nnu, s.braking_time, s.range_band) {
+  s_.ranges = rangesFor(s, nzeta);
   if (s.speed_limit.size() != 0) limits_ = expand(s.speed_limit, n_, "controller.speed_limit");
   if (s.method == SolverMethod::Wdls && s.solver.weights.size() != 0 && s.solver.weights.size() != n_) {
     throw std::invalid_argument("controller.weights: " + std::to_string(s.solver.weights.size()) +
                                 " weights given for " + std::to_string(n_) + " DOFs");
   }
-  solver_ = makeSolver(s.method, s.solver);
-  J_task_.resize(m_, n_);
   cmd_.zeta.setZero(n_);
   cmd_.error.setZero(m_);
 }
 
-const RateCommand& RateController::tick(const Matrix6Xd& J, const Frame& ee, const TargetState& target) {
-  Frame desired;
-  desired.p = target.p;
-  desired.R = target.R;
-  taskError(s_.task, desired, ee, &cmd_.error);
-  cmd_.pos_err = s_.task == TaskSpace::Planar ? cmd_.error.norm() : (target.p - ee.p).norm();
-  cmd_.ori_err = s_.task == TaskSpace::Pose ? cmd_.error.tail<3>().norm() : 0.0;
-  taskVelocity(s_.task, target.v, target.w, &sigma_dot_);
-  taskJacobian(s_.task, J, &J_task_);
-  // x_dot = sigma_d_dot + K e ; zeta = J# x_dot
-  law_.commandedTaskVelocity(sigma_dot_, cmd_.error, &x_dot_);
-  solver_->solve(J_task_, x_dot_, &solve_);
-  cmd_.zeta = solve_.zeta;
-  cmd_.status = solve_.status;
-  cmd_.measures = measureJacobian(solve_.singular_values);
+const RateCommand& RateController::tick(const TaskInputs& in, double dt) {
+  for (Task* t : stack_.tasks) t->update(in);
+  // the priority scheme: zeta from the stack (one level: zeta = J# x)
+  priority_.solve(stack_.tasks, &cmd_.zeta);
+  const EeTask& ee = *stack_.ee;
+  cmd_.error = ee.error();
+  cmd_.pos_err = ee.positionError();
+  cmd_.ori_err = ee.orientationError();
+  const int lvl = stack_.ee_level;
+  const SolveResult& r = priority_.levelResult(lvl);
+  cmd_.status = r.status;
+  if (priority_.levelProjected(lvl) && s_.priority == PriorityScheme::Recursive) {
+    // the ee level was solved on J N: measure the ee Jacobian itself
+    computeSingularValues(ee.jacobian(), &svd_, &ee_values_, false);
+    cmd_.measures = measureJacobian(ee_values_.singular_values);
+  } else {
+    cmd_.measures = measureJacobian(r.singular_values);
+  }
   cmd_.limit_scale = scaleToVelocityLimits(limits_, &cmd_.zeta);
+  cmd_.range_guard_acted = s_.joint_limits && guard_.active() && guard_.apply(*in.q_arm, dt, &cmd_.zeta);
   return cmd_;
 }
 

@@ -1,17 +1,29 @@
-// One control tick of resolved-rate motion control, independent of the simulator:
-//   e = sigma_d - sigma, x_dot = sigma_d_dot + K e, zeta = J# x_dot, then velocity limits.
-// Sized once (task dimension m, nzeta n); tick() does not allocate.
+// One control tick of resolved-rate motion control, independent of the simulator, as a stack
+// of tasks in priority order (core/tasks/, docs/task_priority.md):
+//   each task: e_i, J_i, x_i = sigma_i,d_dot + K_i e_i -> the priority scheme
+//   (core/task_priority.h) -> zeta -> velocity limits -> the joint-range guarantee.
+// The default stack is the ee task alone: zeta = J# (sigma_d_dot + K e), the seeds' law
+// (lecture 2), computed as the one-level case of the scheme; with limited joints and
+// controller.joint_limits on, the set-based joint_limits task sits above it.
+// Sized once (nzeta n); tick() allocates only when a set-based task's active set changes.
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/SVD>
 
 #include "core/jacobian_measures.h"
-#include "core/resolved_rate.h"
+#include "core/joint_limit_guard.h"
+#include "core/joint_ranges.h"
 #include "core/solver.h"
 #include "core/target.h"
+#include "core/task_config.h"
+#include "core/task_priority.h"
 #include "core/task_space.h"
+#include "core/tasks/task_stack.h"
 
 namespace vmsim {
 
@@ -19,39 +31,58 @@ struct RateControllerSettings {
   TaskSpace task = TaskSpace::Position;
   SolverMethod method = SolverMethod::Dls;
   SolverOptions solver;
-  Eigen::VectorXd gain;         // size 1 (scalar) or m
+  Eigen::VectorXd gain;         // ee task: size 1 (scalar) or m
   bool feedforward = true;
   bool open_loop = false;
   Eigen::VectorXd speed_limit;  // size 1 (scalar) or n; empty = none
+  std::vector<TaskSpec> tasks;  // the stack, highest first; empty = the default stack
+  PriorityScheme priority = PriorityScheme::Recursive;
+  TaskModel model;              // nnu, floating, q0, joint types (nzeta is the constructor's)
+  JointRanges ranges;           // of the arm joints; empty = all unlimited
+  bool joint_limits = true;     // the hard range guarantee (and the default joint_limits task)
+  double braking_time = 0;      // [s] guarantee horizon beyond the control period (dynamic mode)
+  double range_band = 0;        // [rad | m] the guarantee keeps the reference this far inside (dynamic mode)
 };
 
 struct RateCommand {
   Eigen::VectorXd zeta;       // n, after limits
-  Eigen::VectorXd error;      // m, e = sigma_d - sigma
+  Eigen::VectorXd error;      // m, e = sigma_d - sigma of the ee task
   double pos_err = 0;         // |position part of the 6-D error| [m]
   double ori_err = 0;         // |rotation vector of R_d R^T| [rad]
   double limit_scale = 1;     // factor applied by the velocity limits (1 = none)
-  SolveStatus status = SolveStatus::Ok;
-  JacobianMeasures measures;  // of the task Jacobian
+  bool range_guard_acted = false;  // the joint-range guarantee reduced the command
+  SolveStatus status = SolveStatus::Ok;  // of the ee task's level
+  JacobianMeasures measures;  // of the ee task Jacobian
 };
 
 class RateController {
  public:
   RateController(const RateControllerSettings& settings, int nzeta);
-  // J: 6 x n twist Jacobian (world, linear first) at the end-effector.
-  const RateCommand& tick(const Matrix6Xd& J, const Frame& ee, const TargetState& target);
+  // in: J (6 x n twist Jacobian, world, linear first, at the ee), ee frame, target, arm
+  // positions, vehicle orientation; dt: the control period [s] the command is held for.
+  const RateCommand& tick(const TaskInputs& in, double dt);
   int taskDim() const { return m_; }
+
+  // The stack, for logs: names, error norms, active rows of set-based tasks.
+  const std::vector<Task*>& tasks() const { return stack_.tasks; }
+  bool guaranteeOn() const { return guard_.active() && s_.joint_limits; }
+  const JointRanges& ranges() const { return s_.ranges; }
+  const TaskPriority& priority() const { return priority_; }
 
  private:
   RateControllerSettings s_;
   int m_, n_;
-  ResolvedRateLaw law_;
-  std::unique_ptr<VelocitySolver> solver_;
+  TaskStack stack_;
+  TaskPriority priority_;
+  JointLimitGuard guard_;
   Eigen::VectorXd limits_;
-  Eigen::MatrixXd J_task_;
-  Eigen::VectorXd sigma_dot_, x_dot_;
-  SolveResult solve_;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;  // the ee Jacobian's singular values when its level is projected
+  SolveResult ee_values_;
   RateCommand cmd_;
 };
+
+// The stack a settings object describes: its tasks, or the default (the ee task, with the
+// joint_limits task above it when joint_limits is on and a controlled joint has a range).
+std::vector<TaskSpec> effectiveTaskList(const RateControllerSettings& s);
 
 }  // namespace vmsim

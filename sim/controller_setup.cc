@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/model_joint_ranges.h"
+
 namespace vmsim {
 
 namespace {
@@ -28,7 +30,33 @@ RateControllerSettings controllerSettings(const Config& c, const Plant& plant) {
   s.open_loop = c.controller.open_loop;
   s.speed_limit = perDofList(c.controller.speed_limit.data(),
                              static_cast<Eigen::Index>(c.controller.speed_limit.size()), plant);
+  s.tasks = c.tasks;
+  s.priority = c.controller.priority;
+  s.joint_limits = c.controller.joint_limits;
+  s.model.nnu = plant.nnu();
+  s.model.floating = plant.vehicle() && plant.vehicle()->type() == VehicleType::Floating && !plant.vehicleLocked();
+  s.model.q0 = plant.armPositions();
+  s.model.revolute = modelJointIsHinge(plant.model(), plant.armJointIds());
+  s.ranges = plant.armRanges();
+  // 'inverse' solves square Jacobians only: the default stack keeps the guarantee, not the task
+  if (s.method == SolverMethod::Inverse && s.tasks.empty()) s.tasks = defaultTaskList(false);
+  if (c.sim.mode == SimMode::Dynamic) {
+    // the velocity loop lags: brake over 5 / kv more, and stay 1e-3 inside each range end
+    s.braking_time = 5.0 / c.low_level.kv;
+    s.range_band = 1e-3;
+  }
   return s;
+}
+
+TaskInputs controllerInputs(const Plant& plant, const Matrix6Xd& J, const TargetState& target, Eigen::VectorXd* q) {
+  TaskInputs in;
+  in.ee_jacobian = &J;
+  in.ee = plant.endEffector();
+  in.target = target;
+  *q = plant.armPositions();
+  in.q_arm = q;
+  if (plant.vehicle()) in.vehicle_R = plant.vehicle()->rotation(plant.data());
+  return in;
 }
 
 RateController makeRateController(const Config& c, const Plant& plant) {

@@ -11,9 +11,16 @@
 
 namespace vmsim {
 
+// The task stack (tasks, controller.priority), the arm's ranges from the model and the
+// range guarantee (controller.joint_limits; in dynamic mode its horizon adds 5 / low_level.kv for
+// the velocity loop's lag, and it keeps the reference 1e-3 inside each range end) come from the config and the plant.
 RateControllerSettings controllerSettings(const Config& c, const Plant& plant);
 
 // Throws ConfigError naming the config file, the key and the zeta DOF names on a size mismatch.
 RateController makeRateController(const Config& c, const Plant& plant);
+
+// The controller's inputs at the plant's current state (kinematics up to date): J, the ee
+// frame, the target, the arm positions (into q, reused) and the vehicle's orientation.
+TaskInputs controllerInputs(const Plant& plant, const Matrix6Xd& J, const TargetState& target, Eigen::VectorXd* q);
 
 }  // namespace vmsim

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -45,6 +46,7 @@ TickRecord tickRecord(long k, double t, const TargetState& target, const Frame& 
   rec.limit_scale = cmd.limit_scale;
   rec.status = cmd.status;
   rec.saturated = cmd.limit_scale < 1.0;
+  rec.range_guard_acted = cmd.range_guard_acted;
   rec.data = d;
   return rec;
 }
@@ -114,7 +116,8 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   std::vector<RunObserver*> observers;
   if (!options.out_dir.empty()) ensureDirectory(options.out_dir);
   if (!options.out_dir.empty() && options.write_log) {
-    observers.push_back(&log.emplace((std::filesystem::path(options.out_dir) / "log.csv").string(), config.log_every));
+    observers.push_back(
+        &log.emplace((std::filesystem::path(options.out_dir) / "log.csv").string(), config.log_every, &controller));
   }
   observers.insert(observers.end(), options.observers.begin(), options.observers.end());
 
@@ -124,6 +127,14 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   TrackingMetrics metrics(config.settle_threshold);
   Matrix6Xd J(6, plant.nzeta());
   Eigen::VectorXd zeta(plant.nzeta());
+  Eigen::VectorXd q_arm(plant.armDof());
+  // per-task error norms and the range guarantee
+  const std::vector<Task*>& tasks = controller.tasks();
+  const Eigen::Index ntasks = static_cast<Eigen::Index>(tasks.size());
+  Eigen::VectorXd task_sq = Eigen::VectorXd::Zero(ntasks), task_err = Eigen::VectorXd::Zero(ntasks);
+  const JointRanges& ranges = controller.ranges();
+  result.ranges = controller.guaranteeOn();
+  result.min_joint_margin = std::numeric_limits<double>::infinity();
   for (RunObserver* o : observers) o->onStart(plant, config);
 
   plant.data()->time = 0.0;
@@ -132,13 +143,22 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
     // target -> plant state -> controller -> observers -> plant.step
     const TargetState ts = target.at(t);
     plant.beginTick(ts);
-    const Frame ee = plant.endEffector();
     plant.jacobian(&J);
-    const RateCommand& cmd = controller.tick(J, ee, ts);
+    const TaskInputs in = controllerInputs(plant, J, ts, &q_arm);
+    const RateCommand& cmd = controller.tick(in, dt_control);
     zeta = cmd.zeta;
-    const TickRecord rec = tickRecord(k, t, ts, ee, cmd, zeta, plant.data());
+    TickRecord rec = tickRecord(k, t, ts, in.ee, cmd, zeta, plant.data());
+    rec.joint_margin = ranges.margin(q_arm);
     metrics.add(t, rec.pos_err, rec.ori_err, zeta.cwiseAbs().maxCoeff(), rec.sigma_min, rec.saturated,
                 rec.status != SolveStatus::Ok);
+    for (Eigen::Index i = 0; i < ntasks; ++i) {
+      task_err[i] = tasks[static_cast<size_t>(i)]->errorNorm();
+      task_sq[i] += task_err[i] * task_err[i];
+    }
+    if (result.ranges) {
+      result.min_joint_margin = std::min(result.min_joint_margin, rec.joint_margin);
+      result.joint_limit_ticks += cmd.range_guard_acted ? 1 : 0;
+    }
     for (RunObserver* o : observers) o->onTick(plant, rec);
     result.sim_time = t;
 
@@ -157,6 +177,12 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
     }
   }
   result.metrics = metrics.summary();
+  if (tasks.size() > 1) {
+    const double n = static_cast<double>(std::max(1L, result.metrics.ticks));
+    for (Eigen::Index i = 0; i < ntasks; ++i) {
+      result.tasks.push_back({tasks[static_cast<size_t>(i)]->name(), std::sqrt(task_sq[i] / n), task_err[i]});
+    }
+  }
   if (const Vehicle* vehicle = plant.vehicle()) result.vehicle = vehicle->summary(plant.data(), plant.vehicleLocked());
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   for (RunObserver* o : observers) o->onFinish(plant, result);
@@ -207,6 +233,22 @@ std::string summaryJson(const Config& c, const RunResult& r) {
     if (!u.switched_off.empty()) drive["switched_off"] = u.switched_off;
     if (!u.held.empty()) drive["held_at_initial_ctrl"] = u.held;
     j["drive"] = drive;
+  }
+  if (!r.tasks.empty()) {
+    j["priority"] = toString(c.controller.priority);
+    json tasks = json::array();
+    for (const TaskErrorSummary& t : r.tasks) {
+      json e;
+      e["name"] = t.name;
+      e["rms_error"] = num(t.rms_error);
+      e["final_error"] = num(t.final_error);
+      tasks.push_back(e);
+    }
+    j["tasks"] = tasks;  // priority order; error norms in each task's units (docs/task_priority.md)
+  }
+  if (r.ranges) {
+    j["joint_limit_ticks"] = r.joint_limit_ticks;
+    j["min_joint_margin"] = num(r.min_joint_margin);  // rad | m
   }
   if (r.vehicle.present) {
     const VehicleSummary& v = r.vehicle;

@@ -56,6 +56,12 @@ struct ModelUse {
   std::vector<std::string> switched_off, held;  // actuator names
 };
 
+// One task of the stack (present with more than one task): its error norm over the run.
+struct TaskErrorSummary {
+  std::string name;
+  double rms_error = 0, final_error = 0;  // of errorNorm() (core/tasks/task.h), task units
+};
+
 struct RunResult {
   RunStatus status = RunStatus::Ok;
   std::string reason;           // why it diverged / was cancelled
@@ -66,6 +72,10 @@ struct RunResult {
   std::vector<std::string> dof_names;
   VehicleSummary vehicle;
   ModelUse model;
+  std::vector<TaskErrorSummary> tasks;  // empty for a one-task stack
+  bool ranges = false;                  // the range guarantee was on (limited controlled joints)
+  long joint_limit_ticks = 0;           // ticks where it reduced the command
+  double min_joint_margin = 0;          // closest approach to a range end [rad | m]; < 0: outside
 };
 
 // Runs the experiment. Throws ConfigError / std::runtime_error for bad input; a diverging

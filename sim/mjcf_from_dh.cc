@@ -97,7 +97,9 @@ std::string mjcfFromDh(const std::vector<DhRow>& rows, const DhMjcfOptions& o) {
     // Joint i+1 acts along z of frame i (this body's frame). Offsets of the DH row are in
     // the fixed part of the transform to the next body (q = 0).
     x << in << "<joint name=\"" << xmlAttribute(name) << "\" type=\"" << (r.type == JointType::Revolute ? "hinge" : "slide")
-      << "\" axis=\"0 0 1\" armature=\"0.01\" damping=\"0.1\"/>\n";
+      << "\" axis=\"0 0 1\" armature=\"0.01\" damping=\"0.1\"";
+    if (r.limited()) x << " limited=\"true\" range=\"" << f(r.lo) << " " << f(r.hi) << "\"";
+    x << "/>\n";
     const Eigen::Isometry3d A = dhTransform(r.d, r.theta, r.a, r.alpha);
     const Eigen::Vector3d p = A.translation();
     const Eigen::Quaterniond q(A.linear());

@@ -10,6 +10,7 @@
 #include "sim/mjcf_from_dh.h"
 #include "sim/model/kinematic_chain.h"
 #include "sim/model/model_file.h"
+#include "sim/model_joint_ranges.h"
 
 namespace vmsim {
 
@@ -141,6 +142,8 @@ Plant::Plant(const Config& c) {
 Plant::~Plant() = default;
 
 const DrivePlan* Plant::drivePlan() const { return drive_ ? &drive_->plan() : nullptr; }
+
+JointRanges Plant::armRanges() const { return modelJointRanges(model_.get(), arm_joint_ids_); }
 
 Eigen::VectorXd Plant::armPositions() const {
   Eigen::VectorXd q(armDof());

@@ -15,6 +15,7 @@
 
 #include "core/config.h"
 #include "core/geometric_jacobian.h"
+#include "core/joint_ranges.h"
 #include "core/target.h"
 #include "core/task_space.h"
 #include "sim/model/end_effector.h"
@@ -64,6 +65,8 @@ class Plant {
   void holdVehicle();
   const std::vector<int>& armJointIds() const { return arm_joint_ids_; }
   const std::vector<int>& armQposAddresses() const { return arm_qposadr_; }
+  // The controlled arm joints' ranges (the model's limited joints; others unlimited).
+  JointRanges armRanges() const;
   const std::vector<int>& armDofAddresses() const { return arm_dofadr_; }
   int siteId() const { return site_id_; }  // -1 for a body end effector
   const EndEffector& endEffectorSpec() const { return *ee_; }

@@ -9,11 +9,12 @@
 #include "core/number_format.h"
 #include "core/text_file.h"
 #include "core/atomic_file.h"
+#include "core/rate_controller.h"
 #include "sim/plant.h"
 
 namespace vmsim {
 
-std::vector<LogColumns> runLogColumns(const Plant& plant) {
+std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* controller) {
   std::vector<LogColumns> blocks;
   blocks.push_back({{log_column::kTime, "target_x", "target_y", "target_z", "ee_x", "ee_y", "ee_z",
                      log_column::kPositionError, log_column::kOrientationError},
@@ -47,15 +48,40 @@ std::vector<LogColumns> runLogColumns(const Plant& plant) {
                       out[2] = k.condition;
                       out[3] = k.limit_scale;
                     }});
+  if (!controller) return blocks;
+
+  // The task stack: read from the tasks after the tick (they hold its errors and active sets).
+  if (controller->tasks().size() > 1) {
+    LogColumns tasks;
+    std::vector<const Task*> set_based;
+    for (const Task* t : controller->tasks()) tasks.names.push_back("err_" + t->name());
+    for (const Task* t : controller->tasks()) {
+      if (!t->setBased()) continue;
+      tasks.names.push_back("active_" + t->name());
+      set_based.push_back(t);
+    }
+    tasks.fill = [all = controller->tasks(), set_based](const TickRecord&, double* out) {
+      for (const Task* t : all) *out++ = t->errorNorm();
+      for (const Task* t : set_based) *out++ = t->activeCount();
+    };
+    blocks.push_back(std::move(tasks));
+  }
+  if (controller->guaranteeOn()) {
+    blocks.push_back({{"joint_margin", "range_guard"}, [](const TickRecord& k, double* out) {
+                        out[0] = k.joint_margin;
+                        out[1] = k.range_guard_acted ? 1 : 0;
+                      }});
+  }
   return blocks;
 }
 
-RunLogWriter::RunLogWriter(std::string path, int log_every) : path_(std::move(path)), log_every_(log_every) {}
+RunLogWriter::RunLogWriter(std::string path, int log_every, const RateController* controller)
+    : path_(std::move(path)), log_every_(log_every), controller_(controller) {}
 
 RunLogWriter::~RunLogWriter() = default;
 
 void RunLogWriter::onStart(const Plant& plant, const Config&) {
-  blocks_ = runLogColumns(plant);
+  blocks_ = runLogColumns(plant, controller_);
   std::string header;
   size_t columns = 0;
   for (const LogColumns& b : blocks_) {

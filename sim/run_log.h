@@ -8,6 +8,9 @@
 //   | the vehicle's own (Vehicle::logColumns: vehicle_x..vehicle_yaw = eta, nu_<name> measured,
 //     wheeled: vehicle_slip) | q_<arm joint> | zeta_<dof> (commanded, after limits)
 //   | sigma_min | manipulability | condition | limit_scale
+//   | with a stack of more than one task: err_<task> per task (its error norm, task units),
+//     active_<task> per set-based task (active rows) | with the joint-range guarantee on:
+//     joint_margin [rad | m], range_guard (1: it reduced the command) (docs/task_priority.md)
 #pragma once
 
 #include <memory>
@@ -29,8 +32,10 @@ inline constexpr const char* kManipulability = "manipulability";
 inline constexpr const char* kZetaPrefix = "zeta_";
 }  // namespace log_column
 
-// The column blocks of a run on `plant`, in file order (above).
-std::vector<LogColumns> runLogColumns(const Plant& plant);
+class RateController;
+
+// The column blocks of a run on `plant` (and `controller`'s task columns), in file order (above).
+std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* controller = nullptr);
 
 class AtomicFile;
 
@@ -38,7 +43,8 @@ class AtomicFile;
 // onTick writes every log_every-th tick's row, onFinish renames the file into place.
 class RunLogWriter : public RunObserver {
  public:
-  RunLogWriter(std::string path, int log_every);
+  // controller: for the task columns (outlives the writer's run); nullptr: none.
+  RunLogWriter(std::string path, int log_every, const RateController* controller = nullptr);
   ~RunLogWriter() override;  // an uncommitted log (the run threw) is removed
   void onStart(const Plant& plant, const Config& config) override;
   void onTick(const Plant& plant, const TickRecord& tick) override;
@@ -47,6 +53,7 @@ class RunLogWriter : public RunObserver {
  private:
   std::string path_;
   int log_every_;
+  const RateController* controller_;
   std::unique_ptr<AtomicFile> file_;
   std::vector<LogColumns> blocks_;
   std::vector<double> row_;

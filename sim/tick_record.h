@@ -23,6 +23,8 @@ struct TickRecord {
   double limit_scale = 1;    // factor applied by the velocity limits (1 = none)
   SolveStatus status = SolveStatus::Ok;
   bool saturated = false;
+  bool range_guard_acted = false;  // the joint-range guarantee reduced this tick's command
+  double joint_margin = 0;   // closest arm joint to a range end [rad | m] (inf: no ranges)
   const mjData* data = nullptr;  // the simulation state at t (MuJoCo's, world frame)
 };
 

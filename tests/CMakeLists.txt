@@ -22,10 +22,20 @@ vmsim_add_test_binary(core
   core/floating_base_kinematics_test.cc
   core/geometric_jacobian_test.cc
   core/jacobian_measures_test.cc
+  core/joint_limit_guard_test.cc
+  core/joint_ranges_test.cc
+  core/rate_controller_test.cc
   core/resolved_rate_test.cc
   core/rotation_test.cc
   core/solver_test.cc
   core/target_test.cc
+  core/task_priority_test.cc
+  core/tasks/ee_task_test.cc
+  core/tasks/joint_limits_task_test.cc
+  core/tasks/manipulability_task_test.cc
+  core/tasks/posture_task_test.cc
+  core/tasks/vehicle_attitude_task_test.cc
+  core/tasks/vehicle_heading_task_test.cc
   core/task_space_test.cc
   core/text_file_test.cc
   core/tracking_metrics_test.cc
@@ -38,6 +48,7 @@ vmsim_add_test_binary(sim
   sim/arm_drive_test.cc
   sim/buoyancy_test.cc
   sim/controller_setup_test.cc
+  sim/experiment_tasks_test.cc
   sim/experiment_test.cc
   sim/floating_base_test.cc
   sim/mjcf_from_dh_test.cc
@@ -49,6 +60,7 @@ vmsim_add_test_binary(sim
   sim/model/library_arms_test.cc
   sim/model/mjcf_compat_test.cc
   sim/model/model_file_test.cc
+  sim/model_joint_ranges_test.cc
   sim/plant_test.cc
   sim/run_log_test.cc
   sim/vehicle_test.cc

@@ -233,6 +233,53 @@ TEST(Config, ADhTableLongerThanTheMjcfNestingLimitIsRefused) {
   EXPECT_EQ(loadConfigString("model:\n  dh:\n" + rows, "t.yaml", "/tmp").model.dh.size(), 96u);
 }
 
+TEST(Config, DhRowRangeMakesTheJointLimitedAndBadRangesNameTheLine) {
+  const Config c = loadConfigString("model:\n  dh:\n    - {a: 1, range: [-1.5, 2]}\n    - {a: 1}\n", "t.yaml", "/tmp");
+  EXPECT_TRUE(c.model.dh[0].limited());
+  EXPECT_DOUBLE_EQ(c.model.dh[0].lo, -1.5);
+  EXPECT_DOUBLE_EQ(c.model.dh[0].hi, 2.0);
+  EXPECT_FALSE(c.model.dh[1].limited());
+  for (const char* bad : {"[1, -1]", "[1]", "[a, 2]", "3"}) {
+    try {
+      loadConfigString(std::string("model:\n  dh:\n    - {a: 1}\n    - {a: 1, range: ") + bad + "}\n", "t.yaml", "/tmp");
+      FAIL() << bad;
+    } catch (const ConfigError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("t.yaml:4: DH row 2: 'range'"), std::string::npos) << m;
+      EXPECT_NE(m.find("lo, hi"), std::string::npos) << m;
+    }
+  }
+}
+
+TEST(Config, TasksListIsParsedInPriorityOrderWithErrorsNamingLineAndKey) {
+  const Config c = load("tasks:\n  - {type: posture, q: [0.1, 0.2], gain: 0.5}\n  - {type: ee}\n  - {type: manipulability}\n"
+                        "controller:\n  priority: singularity_robust\n  joint_limits: false\n");
+  ASSERT_EQ(c.tasks.size(), 3u);
+  EXPECT_EQ(c.tasks[0].type, TaskType::Posture);
+  EXPECT_EQ(c.tasks[0].q, (std::vector<double>{0.1, 0.2}));
+  EXPECT_EQ(c.tasks[1].type, TaskType::Ee);
+  EXPECT_EQ(c.controller.priority, PriorityScheme::SingularityRobust);
+  EXPECT_FALSE(c.controller.joint_limits);
+  EXPECT_TRUE(load("").tasks.empty());
+  EXPECT_TRUE(load("").controller.joint_limits);
+  const std::string unknown = errorOf("tasks:\n  - {type: ee}\n  - {type: postur}\n");
+  EXPECT_NE(unknown.find("test.yaml:5"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("tasks[1].type"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("did you mean 'posture'"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("joint_limits, ee, vehicle_attitude"), std::string::npos) << unknown;
+  const std::string key = errorOf("tasks:\n  - {type: ee}\n  - {type: posture, margin: 1}\n");
+  EXPECT_NE(key.find("tasks[1].margin"), std::string::npos) << key;
+  EXPECT_NE(key.find("its keys are: q, gain"), std::string::npos) << key;
+  const std::string vehicle = errorOf("tasks:\n  - {type: ee}\n  - {type: vehicle_heading}\n");
+  EXPECT_NE(vehicle.find("test.yaml:5"), std::string::npos) << vehicle;
+  EXPECT_NE(vehicle.find("vehicle"), std::string::npos) << vehicle;
+  EXPECT_NE(errorOf("tasks:\n  - {type: posture}\n").find("no ee task"), std::string::npos);
+  EXPECT_NE(errorOf("tasks:\n  - {type: ee}\n  - {type: posture, gain: 0}\n").find("> 0"), std::string::npos);
+  EXPECT_NE(errorOf("tasks:\n  - {type: ee}\n  - {type: vehicle_attitude, axes: [roll, tilt]}\n").find("roll, pitch, yaw"), std::string::npos);
+  EXPECT_NE(errorOf("tasks: {type: ee}\n").find("list of tasks"), std::string::npos);
+  EXPECT_NE(errorOf("controller:\n  priority: chiaverini\n").find("recursive, singularity_robust"), std::string::npos);
+}
+
 TEST(Config, YamlSyntaxErrorNamesLine) {
   try {
     loadConfigString("model: [\n", "bad.yaml", "/tmp");

@@ -1,6 +1,13 @@
 #include "core/dh.h"
 
+#include <cmath>
+#include <random>
+#include <string>
+
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "core/config.h"
 
 namespace vmsim {
 namespace {
@@ -79,6 +86,42 @@ TEST(DhChain, ModifiedAndStandardDescribeTheSamePlanarArm) {
                          Eigen::Isometry3d::Identity(), Eigen::Isometry3d(Eigen::Translation3d(0.75, 0, 0)), DhConvention::Modified);
   const Eigen::Vector2d q(0.4, -1.3);
   EXPECT_TRUE(standard.forward(q).matrix().isApprox(modified.forward(q).matrix(), 1e-14));
+}
+
+// The shipped 7-DOF table (mjcf/arm7_dh.yaml) against an independent product-of-exponentials
+// forward kinematics of the iiwa-class S-R-S arm: at q = 0 the axes are z, y, z, -y, z, y, z
+// through the points at heights 0, 0.34, 0.34, 0.74, 0.74, 1.14, 1.14 m and the flange frame
+// is the identity rotation at (0, 0, 1.266):  T(q) = prod_i exp([w_i, -w_i x p_i] q_i) M.
+TEST(DhChain, Arm7TableEqualsTheProductOfExponentialsOfTheSrsArm) {
+  const std::string path = std::string(VMSIM_SOURCE_DIR) + "/mjcf/arm7_dh.yaml";
+  const std::vector<DhRow> rows = parseDhRows(YAML::LoadFile(path)["joints"], path);
+  ASSERT_EQ(rows.size(), 7u);
+  const DhChain chain(rows);
+  const Eigen::Vector3d w[7] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),
+                                -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(),
+                                Eigen::Vector3d::UnitZ()};
+  const double h[7] = {0, 0.34, 0.34, 0.74, 0.74, 1.14, 1.14};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd q(7);
+    for (int i = 0; i < 7; ++i) q[i] = u(rng) * rows[static_cast<size_t>(i)].hi;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    for (int i = 0; i < 7; ++i) {
+      // a rotation by q_i about the axis w_i through (0, 0, h_i)
+      const Eigen::Vector3d p(0, 0, h[i]);
+      T = T * Eigen::Translation3d(p) * Eigen::AngleAxisd(q[i], w[i]) * Eigen::Translation3d(-p);
+    }
+    T = T * Eigen::Translation3d(0, 0, 1.266);
+    EXPECT_LT((chain.forward(q).matrix() - T.matrix()).cwiseAbs().maxCoeff(), 1e-12) << q.transpose();
+  }
+  // the published ranges, in degrees
+  const double deg[7] = {170, 120, 170, 120, 170, 120, 175};
+  for (size_t i = 0; i < 7; ++i) {
+    EXPECT_TRUE(rows[i].limited());
+    EXPECT_NEAR(rows[i].hi, deg[i] * M_PI / 180, 1e-15);
+    EXPECT_NEAR(rows[i].lo, -deg[i] * M_PI / 180, 1e-15);
+  }
 }
 
 }  // namespace

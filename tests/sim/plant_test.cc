@@ -46,6 +46,19 @@ TEST(Plant, ShippedArm6MjcfHasTheKinematicsOfItsDhTable) {
   expectPlantMatchesDh(&plant, DhChain(dhTableFile("mjcf/arm6_dh.yaml")), 25, 1);
 }
 
+// mjcf/arm7.xml is generated from mjcf/arm7_dh.yaml (`vmsim mjcf`): same kinematics, and its
+// joints are limited with the table's ranges.
+TEST(Plant, ShippedArm7MjcfHasTheKinematicsAndRangesOfItsDhTable) {
+  Plant plant(inlineConfig("model:\n  mjcf: ../mjcf/arm7.xml\n"));
+  const std::vector<DhRow> rows = dhTableFile("mjcf/arm7_dh.yaml");
+  expectPlantMatchesDh(&plant, DhChain(rows), 25, 3);
+  const JointRanges r = plant.armRanges();
+  for (size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_NEAR(r.lo[static_cast<Eigen::Index>(i)], rows[i].lo, 1e-12);
+    EXPECT_NEAR(r.hi[static_cast<Eigen::Index>(i)], rows[i].hi, 1e-12);
+  }
+}
+
 TEST(Plant, ShippedPlanarMjcfHasTheKinematicsOfItsDhTable) {
   Plant plant(inlineConfig("model:\n  mjcf: ../mjcf/planar2.xml\n"));
   expectPlantMatchesDh(&plant, DhChain(dhTableFile("mjcf/planar2_dh.yaml")), 10, 2);

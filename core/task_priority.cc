@@ -1,0 +1,87 @@
+#include "core/task_priority.h"
+
+#include <stdexcept>
+
+namespace vmsim {
+
+TaskPriority::TaskPriority(PriorityScheme scheme, SolverMethod method, const SolverOptions& options, int nzeta,
+                           int levels)
+    : scheme_(scheme), tolerance_(options.pinv_tolerance), n_(nzeta) {
+  if (levels < 1) throw std::invalid_argument("a task stack needs at least one task");
+  levels_.resize(static_cast<size_t>(levels));
+  for (Level& l : levels_) l.solver = makeSolver(method, options);
+  N_.setIdentity(n_, n_);
+  dzeta_.setZero(n_);
+}
+
+void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* zeta) {
+  ++solves_;
+  bool first = true;  // no level solved yet: zeta = 0, N = I
+  for (size_t i = 0; i < levels_.size(); ++i) {
+    Level& l = levels_[i];
+    const Task& t = *tasks[i];
+    l.solved = t.dimension() > 0;
+    l.projected = !first;
+    if (!l.solved) continue;
+    t.commandedVelocity(&l.x);
+    const Eigen::MatrixXd& J = t.jacobian();
+    if (!first) l.A.noalias() = J * N_;
+    const Eigen::MatrixXd& A = first ? J : l.A;  // J_i N_{i-1}
+    if (scheme_ == PriorityScheme::Recursive) {
+      // zeta_i = zeta_{i-1} + (J_i N_{i-1})# (x_i - J_i zeta_{i-1})
+      if (first) {
+        l.solver->solve(J, l.x, &l.result);
+      } else {
+        l.r = l.x;
+        l.r.noalias() -= J * *zeta;
+        l.solver->solve(A, l.r, &l.result);
+      }
+      dzeta_ = l.result.zeta;
+    } else {
+      // zeta_i = zeta_{i-1} + N_{i-1} J_i# x_i
+      l.solver->solve(J, l.x, &l.result);
+      if (first) dzeta_ = l.result.zeta;
+      else dzeta_.noalias() = N_ * l.result.zeta;
+    }
+    if (first) *zeta = dzeta_;
+    else *zeta += dzeta_;
+    // N_i = N_{i-1} - V_r V_r^T (row space of J_i N_{i-1}); not needed after the last level
+    bool below = false;
+    for (size_t k = i + 1; k < levels_.size(); ++k) below = below || tasks[k]->maxDimension() > 0;
+    if (below) {
+      l.svd.compute(A, Eigen::ComputeThinV);
+      if (first) N_.setIdentity(n_, n_);
+      const Eigen::VectorXd& s = l.svd.singularValues();
+      for (Eigen::Index c = 0; c < s.size(); ++c) {
+        if (s[c] > tolerance_) N_.noalias() -= l.svd.matrixV().col(c) * l.svd.matrixV().col(c).transpose();
+      }
+    }
+    first = false;
+  }
+  if (first) zeta->setZero(n_);
+}
+
+void TaskPriority::solve(const std::vector<Task*>& tasks, Eigen::VectorXd* zeta) {
+  if (tasks.size() != levels_.size()) throw std::invalid_argument("task stack: sized for another number of tasks");
+  solves_ = 0;
+  bool set_based = false;
+  for (Task* t : tasks) {
+    if (t->setBased()) {
+      t->deactivateAll();
+      set_based = true;
+    }
+  }
+  solveOnce(tasks, zeta);  // the command without set-based rows
+  if (!set_based) return;
+  bool changed = false;
+  for (Task* t : tasks) if (t->setBased()) changed = t->activate(*zeta) || changed;
+  int max_rounds = 0;
+  for (Task* t : tasks) if (t->setBased()) max_rounds += t->maxDimension();
+  for (int round = 0; changed && round < max_rounds; ++round) {
+    solveOnce(tasks, zeta);
+    changed = false;
+    for (Task* t : tasks) if (t->setBased()) changed = t->grow(*zeta) || changed;
+  }
+}
+
+}  // namespace vmsim

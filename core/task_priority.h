@@ -1,0 +1,67 @@
+// The priority scheme of a task stack (docs/task_priority.md): tasks 1..p in priority order,
+// each with J_i (m_i x n) and the commanded task velocity x_i = sigma_i,d_dot + K_i e_i
+// (core/tasks/task.h). N_i is the null-space projector of the augmented Jacobian
+// [J_1; ...; J_i] (N_0 = I), built level by level: N_i = N_{i-1} - V_r V_r^T with V_r the
+// right singular vectors of J_i N_{i-1} whose singular values exceed pinv_tolerance.
+//   recursive (Siciliano & Slotine 1991): each level compensates the levels above,
+//     zeta_i = zeta_{i-1} + (J_i N_{i-1})# (x_i - J_i zeta_{i-1}),  zeta_0 = 0,
+//   singularity_robust (Chiaverini 1997): each level solved alone, then projected,
+//     zeta_i = zeta_{i-1} + N_{i-1} J_i# x_i,
+// with # the configured velocity solver (controller.method). A one-task stack is the seeds'
+// resolved-rate law zeta = J# x, computed by the same code (level 1 has N_0 = I and is solved
+// on J_1 itself). Set-based tasks: the stack is first solved without their rows; they then
+// choose their active rows from that command, and the stack is solved again until no further
+// row is needed (at most once per set-based row).
+// Sized at construction; solve() allocates only when a set-based task's active set changes.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SVD>
+
+#include "core/choices.h"
+#include "core/solver.h"
+#include "core/tasks/task.h"
+
+namespace vmsim {
+
+class TaskPriority {
+ public:
+  TaskPriority(PriorityScheme scheme, SolverMethod method, const SolverOptions& options, int nzeta,
+               int levels);
+  // Solves the stack (each task already update()d) into zeta (n).
+  void solve(const std::vector<Task*>& tasks, Eigen::VectorXd* zeta);
+
+  // Level i of the last solve: the solver's result, whether it was solved on J_i N_{i-1}
+  // with a projector from levels above (false: on J_i itself), and whether it took part.
+  const SolveResult& levelResult(int i) const { return level(i).result; }
+  bool levelProjected(int i) const { return level(i).projected; }
+  bool levelSolved(int i) const { return level(i).solved; }
+  int solvesLastTick() const { return solves_; }  // 1 + re-solves for set-based rows
+  PriorityScheme scheme() const { return scheme_; }
+
+ private:
+  struct Level {
+    std::unique_ptr<VelocitySolver> solver;
+    SolveResult result;
+    Eigen::MatrixXd A;              // J_i N_{i-1}
+    Eigen::VectorXd x, r;           // x_i, and the residual x_i - J_i zeta_{i-1}
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd;  // of A, for the projector
+    bool projected = false, solved = false;
+  };
+  const Level& level(int i) const { return levels_.at(static_cast<size_t>(i)); }
+  void solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* zeta);
+
+  PriorityScheme scheme_;
+  double tolerance_;
+  int n_;
+  std::vector<Level> levels_;
+  Eigen::MatrixXd N_;      // n x n
+  Eigen::VectorXd dzeta_;  // n
+  int solves_ = 0;
+};
+
+}  // namespace vmsim

@@ -1,0 +1,88 @@
+// The task interface of the priority stack (docs/task_priority.md). A task i has an error
+// e_i = sigma_i,d - sigma_i (m_i), a Jacobian J_i over the quasi-velocities zeta (m_i x n,
+// sigma_i_dot = J_i zeta), a feedforward sigma_i,d_dot (m_i; zero where it has no moving
+// reference) and a gain K_i = diag(gain) > 0 [1/s]; its commanded task velocity is the seeds'
+// resolved-rate law x_i = sigma_i,d_dot + K_i e_i (core/resolved_rate.h).
+// A set-based task (joint_limits) is an inequality: only its active rows take part, and the
+// priority scheme (core/task_priority.h) asks it which rows to activate.
+// Sizes: n = nzeta = nnu + n_arm, zeta = [nu; q_arm_dot]. Buffers are sized at construction;
+// update() does not allocate (a set-based task resizes only when its active set changes).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/geometric_jacobian.h"
+#include "core/resolved_rate.h"
+#include "core/target.h"
+#include "core/task_space.h"
+
+namespace vmsim {
+
+// What a task reads at one control tick (all owned by the caller, valid during update()).
+struct TaskInputs {
+  const Matrix6Xd* ee_jacobian = nullptr;  // 6 x n twist Jacobian at the ee (world, linear first)
+  Frame ee;                                // measured end-effector frame (world)
+  TargetState target;                      // desired end-effector state
+  const Eigen::VectorXd* q_arm = nullptr;  // n_arm arm joint positions [rad | m]
+  Eigen::Matrix3d vehicle_R = Eigen::Matrix3d::Identity();  // vehicle frame (when nnu > 0)
+};
+
+// The model facts a task is built against (fixed for a run).
+struct TaskModel {
+  int nzeta = 0;              // n
+  int nnu = 0;                // vehicle DOFs first in zeta (0: fixed base or locked vehicle)
+  bool floating = false;      // the vehicle is a floating base (all 6 rotations and translations)
+  Eigen::VectorXd q0;         // n_arm initial arm positions
+  std::vector<bool> revolute; // n_arm: hinge (true) or slide (false)
+  int narm() const { return nzeta - nnu; }
+};
+
+class Task {
+ public:
+  virtual ~Task() = default;
+  // The task's name in logs and summaries ("ee", "posture", ...), unique within a stack.
+  const std::string& name() const { return name_; }
+  void setName(std::string name) { name_ = std::move(name); }
+  // Rows taking part now (set-based: the active rows, 0..maxDimension()).
+  int dimension() const { return static_cast<int>(error_.size()); }
+  virtual int maxDimension() const { return dimension(); }
+
+  // Computes error, Jacobian and feedforward at the current state.
+  virtual void update(const TaskInputs& in) = 0;
+
+  const Eigen::VectorXd& error() const { return error_; }        // e (dimension())
+  const Eigen::MatrixXd& jacobian() const { return jacobian_; }  // J (dimension() x n)
+  // x = sigma_d_dot + K e (dimension()).
+  void commandedVelocity(Eigen::VectorXd* x) const;
+  // The error norm that is logged (err_<name>): |e| by default.
+  virtual double errorNorm() const { return error_.norm(); }
+
+  // Set-based tasks only. activate() picks the active rows for the command zeta_free that
+  // the stack gives without this task's rows; grow() adds rows that the command zeta would
+  // drive the wrong way. Both return true when the active set changed (update() again).
+  virtual bool setBased() const { return false; }
+  virtual void deactivateAll() {}
+  virtual bool activate(const Eigen::VectorXd& /*zeta_free*/) { return false; }
+  virtual bool grow(const Eigen::VectorXd& /*zeta*/) { return false; }
+  virtual int activeCount() const { return dimension(); }
+
+ protected:
+  // gain: size 1 (scalar) or m; throws std::invalid_argument naming `what` otherwise.
+  Task(std::string name, int m, int nzeta, const Eigen::VectorXd& gain, const std::string& what);
+  void resizeRows(int m);  // set-based tasks: change the number of rows taking part
+
+  std::string name_;
+  ResolvedRateLaw law_;  // gain (m), feedforward on, open loop off by default
+  Eigen::VectorXd gain_full_;   // the gain over all rows (maxDimension)
+  Eigen::VectorXd error_, feedforward_;
+  Eigen::MatrixXd jacobian_;
+  int nzeta_;
+};
+
+// Expands a gain list of size 1 or m to m entries (all > 0); throws std::invalid_argument.
+Eigen::VectorXd expandGain(const Eigen::VectorXd& gain, int m, const std::string& what);
+
+}  // namespace vmsim

@@ -1,0 +1,25 @@
+#include "core/tasks/vehicle_heading_task.h"
+
+#include <stdexcept>
+
+#include "core/tasks/vehicle_attitude_task.h"
+#include "core/vehicle_pose.h"
+
+namespace vmsim {
+
+VehicleHeadingTask::VehicleHeadingTask(const TaskModel& model, double yaw_d, const Eigen::VectorXd& gain)
+    : Task("vehicle_heading", 1, model.nzeta, gain, "vehicle_heading gain"), yaw_d_(yaw_d), nnu_(model.nnu) {
+  if (model.nnu == 0) {
+    throw std::invalid_argument("vehicle_heading needs a vehicle that moves (vehicle.type floating or wheeled, not locked)");
+  }
+}
+
+void VehicleHeadingTask::update(const TaskInputs& in) {
+  const Eigen::Vector3d x = in.vehicle_R.col(0);
+  const double h2 = x.x() * x.x() + x.y() * x.y();
+  error_[0] = wrapAngle(yaw_d_ - headingOf(in.vehicle_R));
+  const Eigen::RowVector3d dpsi_dw(-x.x() * x.z() / h2, -x.y() * x.z() / h2, 1.0);
+  jacobian_.row(0).head(nnu_).noalias() = dpsi_dw * in.ee_jacobian->bottomRows<3>().leftCols(nnu_);
+}
+
+}  // namespace vmsim
