@@ -12,6 +12,10 @@ TaskPriority::TaskPriority(PriorityScheme scheme, SolverMethod method, const Sol
   for (Level& l : levels_) l.solver = makeSolver(method, options);
   N_.setIdentity(n_, n_);
   dzeta_.setZero(n_);
+  if (method == SolverMethod::Wdls && options.weights.size() == n_) {
+    w_half_ = options.weights.cwiseSqrt();
+    w_half_inv_ = w_half_.cwiseInverse();
+  }
 }
 
 void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* zeta) {
@@ -49,11 +53,16 @@ void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* z
     bool below = false;
     for (size_t k = i + 1; k < levels_.size(); ++k) below = below || tasks[k]->maxDimension() > 0;
     if (below) {
-      l.svd.compute(A, Eigen::ComputeThinV);
+      const bool weighted = w_half_.size() != 0;
+      if (weighted) l.A_scaled.noalias() = A * w_half_inv_.asDiagonal();
+      l.svd.compute(weighted ? l.A_scaled : A, Eigen::ComputeThinV);
       if (first) N_.setIdentity(n_, n_);
       const Eigen::VectorXd& s = l.svd.singularValues();
       for (Eigen::Index c = 0; c < s.size(); ++c) {
-        if (s[c] > tolerance_) N_.noalias() -= l.svd.matrixV().col(c) * l.svd.matrixV().col(c).transpose();
+        if (!(s[c] > tolerance_)) continue;
+        const auto v = l.svd.matrixV().col(c);
+        if (weighted) N_.noalias() -= w_half_inv_.cwiseProduct(v) * w_half_.cwiseProduct(v).transpose();
+        else N_.noalias() -= v * v.transpose();
       }
     }
     first = false;

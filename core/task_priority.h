@@ -7,7 +7,10 @@
 //     zeta_i = zeta_{i-1} + (J_i N_{i-1})# (x_i - J_i zeta_{i-1}),  zeta_0 = 0,
 //   singularity_robust (Chiaverini 1997): each level solved alone, then projected,
 //     zeta_i = zeta_{i-1} + N_{i-1} J_i# x_i,
-// with # the configured velocity solver (controller.method). A one-task stack is the seeds'
+// with # the configured velocity solver (controller.method). For wdls with weights W the
+// projectors are W-orthogonal, N_i = N_{i-1} - W^-1/2 V_r V_r^T W^1/2 with V_r from the SVD of
+// J_i N_{i-1} W^-1/2: the weighted solution W^-1 (J_i N)^T y then still lies in the null space
+// of the levels above, and a compatible stack reaches the weighted minimum norm of [J_1; ...]. A one-task stack is the seeds'
 // resolved-rate law zeta = J# x, computed by the same code (level 1 has N_0 = I and is solved
 // on J_1 itself). Set-based tasks: the stack is first solved without their rows; they then
 // choose their active rows from that command, and the stack is solved again until no further
@@ -49,7 +52,8 @@ class TaskPriority {
     SolveResult result;
     Eigen::MatrixXd A;              // J_i N_{i-1}
     Eigen::VectorXd x, r;           // x_i, and the residual x_i - J_i zeta_{i-1}
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd;  // of A, for the projector
+    Eigen::MatrixXd A_scaled;       // A W^-1/2 (wdls with weights)
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd;  // of A (or A W^-1/2), for the projector
     bool projected = false, solved = false;
   };
   const Level& level(int i) const { return levels_.at(static_cast<size_t>(i)); }
@@ -60,6 +64,7 @@ class TaskPriority {
   int n_;
   std::vector<Level> levels_;
   Eigen::MatrixXd N_;      // n x n
+  Eigen::VectorXd w_half_, w_half_inv_;
   Eigen::VectorXd dzeta_;  // n
   int solves_ = 0;
 };

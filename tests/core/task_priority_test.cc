@@ -105,6 +105,33 @@ TEST(TaskPriority, ConflictingLevelReachesTheLeastSquaresOptimumOfItsProjectedPr
   }
 }
 
+// wdls with weights W: the lower level must not disturb the upper one (|J1 dzeta| ~ 0), and a
+// compatible two-level stack with negligible damping reaches the weighted minimum-norm
+// solution of the stacked system, W^-1 J^T (J W^-1 J^T)^-1 x with J = [J1; J2] (independent).
+TEST(TaskPriority, WeightedLevelsStayInTheNullSpaceAndReachTheWeightedMinimumNorm) {
+  const Eigen::MatrixXd J1 = randomMatrix(3, 8, 21), J2 = randomMatrix(2, 8, 22);
+  const Eigen::VectorXd x1 = randomMatrix(3, 1, 23), x2 = randomMatrix(2, 1, 24);
+  SolverOptions o;
+  o.weights = (Eigen::VectorXd(8) << 1, 10, 100, 0.5, 3, 30, 2, 7).finished();
+  o.damping = 1e-7;
+  for (PriorityScheme scheme : {PriorityScheme::Recursive, PriorityScheme::SingularityRobust}) {
+    LinearTask t1(J1, x1), t2(J2, x2);
+    const Eigen::VectorXd z1 = solveStack(scheme, SolverMethod::Wdls, {&t1}, 8, o);
+    const Eigen::VectorXd z12 = solveStack(scheme, SolverMethod::Wdls, {&t1, &t2}, 8, o);
+    EXPECT_LT((J1 * (z12 - z1)).norm(), 1e-9) << toString(scheme);  // level 2 in null(J1)
+    EXPECT_LT((J1 * z12 - x1).norm(), 1e-9) << toString(scheme);
+  }
+  LinearTask t1(J1, x1), t2(J2, x2);
+  const Eigen::VectorXd zeta = solveStack(PriorityScheme::Recursive, SolverMethod::Wdls, {&t1, &t2}, 8, o);
+  Eigen::MatrixXd J(5, 8);
+  J << J1, J2;
+  Eigen::VectorXd x(5);
+  x << x1, x2;
+  const Eigen::MatrixXd Winv = o.weights.cwiseInverse().asDiagonal();
+  const Eigen::VectorXd optimum = Winv * J.transpose() * (J * Winv * J.transpose()).ldlt().solve(x);
+  EXPECT_LT((zeta - optimum).norm(), 1e-8) << zeta.transpose() << "\n" << optimum.transpose();
+}
+
 TEST(TaskPriority, SingularityRobustEqualsRecursiveWhenTheLevelsAreOrthogonal) {
   Eigen::MatrixXd J1 = Eigen::MatrixXd::Zero(2, 6), J2 = Eigen::MatrixXd::Zero(3, 6);
   J1.leftCols(2) = randomMatrix(2, 2, 1);
