@@ -3,6 +3,8 @@
 
 #include "app/commands.h"
 #include "core/config.h"
+#include "core/run_size.h"
+#include "sim/run_log.h"
 #include "sim/controller_setup.h"
 #include "sim/plant.h"
 
@@ -12,16 +14,19 @@ CommandRunner addCheckCommand(CLI::App& app) {
   struct Args {
     std::string config;
     std::vector<std::string> sets;
+    bool allow_large = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("check", "Validate a config (keys, types, ranges, model, site, joints) without running it");
   cmd->add_option("config", a->config, "Experiment config (YAML)")->required()->check(CLI::ExistingFile);
   addSetOption(cmd, &a->sets, "Override a config key (as for run)");
+  addAllowLargeFlag(cmd, &a->allow_large);
   return [a] {
     return guarded("check", [a] {
       const Config c = loadConfigFile(a->config, a->sets);
       const Plant plant(c);  // loads the model, resolves site and joints
-      makeRateController(c, plant);  // gains, weights and limits against zeta
+      const RateController controller = makeRateController(c, plant);  // gains, weights and limits against zeta
+      checkRunSize(c, logColumnCount(plant, &controller), a->allow_large);  // as run would
       std::cout << a->config << ": ok (" << plant.nzeta() << " DOFs, end effector " << plant.endEffectorSpec().describe() << ", "
                 << toString(c.sim.mode) << " mode, " << toString(c.controller.method) << ")\n";
       return kExitOk;

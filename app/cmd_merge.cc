@@ -4,6 +4,7 @@
 
 #include "app/commands.h"
 #include "app/sweep_outputs.h"
+#include "core/output_lock.h"
 #include "sweep/sweep.h"
 #include "sweep/sweep_merge.h"
 
@@ -33,6 +34,7 @@ CommandRunner addMergeCommand(CLI::App& app) {
   return [a] {
     return guarded("merge", [a] {
       const SweepMerge m = mergeSweepDirs(a->dirs);
+      const OutputLock lock(a->out);  // a second vmsim on the same --out is refused (exit 2)
       writeSweepOutputs(a->out, m.table, m.info, !a->no_plot);
       if (!a->no_plot && !m.table.rows.empty()) {
         const std::string note = drawSweepErrorPlot(m.table, m.info.rank_by, a->dirs,

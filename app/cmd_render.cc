@@ -14,6 +14,7 @@
 #include "app/run_report.h"
 #include "core/config.h"
 #include "core/number_format.h"
+#include "core/output_lock.h"
 #include "render/plots.h"
 #include "render/png_writer.h"
 #include "render/progress_bar.h"
@@ -80,6 +81,7 @@ CommandRunner addRenderCommand(CLI::App& app) {
     bool no_shadows = false;
     bool plots = false;
     bool quiet = false;
+    bool allow_large = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -98,6 +100,7 @@ CommandRunner addRenderCommand(CLI::App& app) {
                   "body, else the arm's base), follow:<body>, or a camera of the model")
       ->capture_default_str();
   cmd->add_flag("--png", a->png, "Write PNG frames OUT/frames/frame_000000.png ... instead of video.mp4");
+  addAllowLargeFlag(cmd, &a->allow_large);
   cmd->add_flag("--no-shadows", a->no_shadows, "Render without shadows and reflections (faster)");
   cmd->add_flag("--plots", a->plots, "Also write error_norm.png, velocities.png, manipulability.png into OUT");
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing on success");
@@ -116,7 +119,7 @@ CommandRunner addRenderCommand(CLI::App& app) {
       installMujocoHooks();  // before anything reaches mjr_ (also done when the model loads)
 
       // The sink first: a missing ffmpeg fails here, before the run writes anything.
-      ensureDirectory(a->out);
+      const OutputLock lock(a->out);  // creates --out; a second vmsim on it is refused (exit 2)
       std::unique_ptr<render::FrameSink> sink;
       std::string written;
       if (a->png) {
@@ -153,6 +156,7 @@ CommandRunner addRenderCommand(CLI::App& app) {
 
       RunOptions options;
       options.out_dir = a->out;
+      options.allow_large = a->allow_large;
       options.observers.push_back(&observer);
       InterruptGuard interrupt(
           "\nvmsim render: interrupted; finishing the video of the frames so far (Ctrl-C again to abort)\n");

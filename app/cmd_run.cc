@@ -7,6 +7,7 @@
 #include "app/render_args.h"
 #include "app/run_report.h"
 #include "core/config.h"
+#include "core/output_lock.h"
 #include "sim/experiment.h"
 
 namespace vmsim::app {
@@ -18,6 +19,7 @@ CommandRunner addRunCommand(CLI::App& app) {
     std::string out = "out/run";
     bool quiet = false;
     bool plots = false;
+    bool allow_large = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("run", "Run an experiment: writes OUT/log.csv (one row per control tick) and OUT/summary.json");
@@ -26,13 +28,16 @@ CommandRunner addRunCommand(CLI::App& app) {
   addSetOption(cmd, &a->sets, "Override a config key, e.g. --set controller.gain=10 (repeatable)");
   cmd->add_option("--out", a->out, "Output directory")->capture_default_str();
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing on success");
+  addAllowLargeFlag(cmd, &a->allow_large);
   cmd->add_flag("--plots", a->plots, "At the end, write OUT/error_norm.png, velocities.png, manipulability.png");
   return [a] {
     return guarded("run", [a] {
       const std::string path = a->config.empty() ? defaultConfigPath() : a->config;
       const Config config = loadConfigFile(path, a->sets);
+      const OutputLock lock(a->out);  // a second vmsim on the same --out is refused (exit 2)
       RunOptions options;
       options.out_dir = a->out;
+      options.allow_large = a->allow_large;
       InterruptGuard interrupt("\nvmsim run: interrupted; writing the ticks so far (Ctrl-C again to abort)\n");
       options.cancel = interrupt.flag();
       const RunResult r = runExperiment(config, options);

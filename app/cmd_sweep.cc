@@ -14,6 +14,7 @@
 #include "app/interrupt_guard.h"
 #include "app/sweep_outputs.h"
 #include "core/number_format.h"
+#include "core/output_lock.h"
 #include "render/progress_bar.h"
 #include "sweep/sweep.h"
 
@@ -33,6 +34,7 @@ CommandRunner addSweepCommand(CLI::App& app) {
     bool strict = false;
     bool quiet = false;
     bool resume = false;
+    bool allow_large = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -52,6 +54,7 @@ CommandRunner addSweepCommand(CLI::App& app) {
   cmd->add_flag("--strict", a->strict, "Exit 1 when any run is not ok (diverged or failed)");
   cmd->add_flag("--resume", a->resume, "Continue a sweep that was interrupted or killed: keep the runs OUT/progress.csv "
                                       "holds and run the others (same sweep file, --set and --shard)");
+  addAllowLargeFlag(cmd, &a->allow_large);
   cmd->add_flag("-q,--quiet", a->quiet, "Print only problems");
   return [a] {
     return guarded("sweep", [a] {
@@ -64,6 +67,8 @@ CommandRunner addSweepCommand(CLI::App& app) {
       s.write_logs = plot || a->keep_logs;
       s.link_plot = plot;
       s.resume = a->resume;
+      s.allow_large = a->allow_large;
+      const OutputLock lock(s.out_dir);  // a second vmsim (or shard) on the same --out is refused (exit 2)
       InterruptGuard interrupt(
           "\nvmsim sweep: interrupted; stopping the running runs and writing the finished ones (Ctrl-C again to abort)\n");
       s.cancel = interrupt.flag();

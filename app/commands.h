@@ -32,6 +32,9 @@ CommandRunner addPlotCommand(CLI::App& app);    // app/cmd_render.cc
 // argument after it is not taken as another override.
 CLI::Option* addSetOption(CLI::App* cmd, std::vector<std::string>* sets, const std::string& help);
 
+// Adds `--allow-large`: run even when the run-size preflight (core/run_size.h) refuses.
+CLI::Option* addAllowLargeFlag(CLI::App* cmd, bool* allow);
+
 // Runs `body`, mapping ConfigError / invalid input to exit 2 and other errors to exit 1,
 // with the message on stderr prefixed "vmsim <command>: error: ".
 int guarded(const std::string& command, const std::function<int()>& body);

@@ -10,6 +10,12 @@ CLI::Option* addSetOption(CLI::App* cmd, std::vector<std::string>* sets, const s
   return cmd->add_option("--set", *sets, help)->allow_extra_args(false)->type_name("KEY=VALUE");
 }
 
+CLI::Option* addAllowLargeFlag(CLI::App* cmd, bool* allow) {
+  return cmd->add_flag("--allow-large", *allow,
+                       "Run even when the run is larger than the limits (1e8 physics steps, 4 GiB of log.csv; "
+                       "docs/reliability.md)");
+}
+
 int guarded(const std::string& command, const std::function<int()>& body) {
   try {
     return body();

@@ -11,9 +11,11 @@ add_library(vmsim_core STATIC
   geometric_jacobian.cc
   jacobian_measures.cc
   number_format.cc
+  output_lock.cc
   rate_controller.cc
   resolved_rate.cc
   rotation.cc
+  run_size.cc
   solver.cc
   solver_dls.cc
   solver_inverse.cc

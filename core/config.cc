@@ -130,6 +130,7 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   c.source = origins.file;
   c.base_dir = base_dir;
   c.tree = root;
+  c.origins = origins;
 
   // model
   const bool has_mjcf = root["model"] && root["model"]["mjcf"];
@@ -287,7 +288,39 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   return c;
 }
 
+// The node at a dotted key of the tree; a null node when absent.
+YAML::Node lookupKey(const YAML::Node& root, const std::string& key) {
+  YAML::Node n = root;
+  std::stringstream ss(key);
+  std::string part;
+  while (std::getline(ss, part, '.')) {
+    if (!n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node& cn = n;  // const: a missing key is not inserted
+    const YAML::Node child = cn[part];
+    if (!child) return YAML::Node(YAML::NodeType::Undefined);
+    n.reset(child);
+  }
+  return n;
+}
+
 }  // namespace
+
+bool Config::gives(const std::string& key) const { return static_cast<bool>(lookupKey(tree, key)); }
+
+std::string Config::describeKey(const std::string& key) const {
+  const YAML::Node n = lookupKey(tree, key);
+  if (n) return origins.describe(key, n);
+  return origins.file + ": key '" + key + "' (default)";
+}
+
+std::string Config::valueText(const std::string& key) const {
+  const YAML::Node n = lookupKey(tree, key);
+  if (!n) {
+    const SchemaEntry* e = findSchemaEntry(key);
+    return e ? e->default_yaml : "";
+  }
+  return n.IsScalar() ? n.Scalar() : vmsim::valueText(n);
+}
 
 DhConvention parseDhConvention(const YAML::Node& table_file, const std::string& where) {
   const YAML::Node n = table_file["convention"];

@@ -102,7 +102,16 @@ struct Config {
   ControllerConfig controller;
   double settle_threshold = 0.01;  // [m]
   int log_every = 1;
-  YAML::Node tree;  // the validated YAML tree, overrides applied
+  YAML::Node tree;  // the validated YAML tree, overrides applied (nodes keep their file marks)
+  ValueOrigins origins;  // the file and the --set overrides, for messages
+
+  // Where `key` was given: "file:line:col: key 'k'", "--set k=v: key 'k'", or
+  // "file: key 'k' (default)" when the file does not give it.
+  std::string describeKey(const std::string& key) const;
+  // True when the file or a --set gives `key`.
+  bool gives(const std::string& key) const;
+  // The value of `key` as YAML text (flow style), the schema default when not given.
+  std::string valueText(const std::string& key) const;
 };
 
 // Loads, applies `overrides` ("key=value"), validates, and builds the typed config.

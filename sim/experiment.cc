@@ -12,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "core/number_format.h"
 #include "core/rate_controller.h"
+#include "core/run_size.h"
 #include "sim/controller_setup.h"
 #include "sim/run_log.h"
 #include "sim/model/drive_plan.h"
@@ -108,6 +109,9 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   if (const DrivePlan* plan = plant.drivePlan()) {
     for (const std::string& w : plan->warnings) std::fprintf(stderr, "vmsim: warning: %s\n", w.c_str());
   }
+  const int log_columns = logColumnCount(plant, &controller);
+  const bool writes_log = !options.out_dir.empty() && options.write_log;
+  checkRunSize(config, writes_log ? log_columns : 0, options.allow_large);  // before any work
   const double dt_control = config.sim.timestep * config.sim.control_every;
   const long ticks = controlTicks(config.sim);  // throws ConfigError where the count would overflow
 
@@ -115,7 +119,7 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   std::optional<RunLogWriter> log;
   std::vector<RunObserver*> observers;
   if (!options.out_dir.empty()) ensureDirectory(options.out_dir);
-  if (!options.out_dir.empty() && options.write_log) {
+  if (writes_log) {
     observers.push_back(
         &log.emplace((std::filesystem::path(options.out_dir) / "log.csv").string(), config.log_every, &controller));
   }
@@ -124,6 +128,7 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   RunResult result;
   result.dof_names = plant.dofNames();
   result.model = describeModelUse(plant, config, plant.drivePlan());
+  result.log_columns = log_columns;
   TrackingMetrics metrics(config.settle_threshold);
   Matrix6Xd J(6, plant.nzeta());
   Eigen::VectorXd zeta(plant.nzeta());

@@ -39,6 +39,7 @@ struct RunOptions {
   bool write_summary = true;
   std::vector<RunObserver*> observers;
   const std::atomic<bool>* cancel = nullptr;  // set -> the run stops at the next tick
+  bool allow_large = false;             // skip the run-size limits (core/run_size.h, --allow-large)
 };
 
 enum class RunStatus { Ok, Diverged, Cancelled };
@@ -70,6 +71,7 @@ struct RunResult {
   double sim_time = 0;          // [s] reached
   double wall_time = 0;         // [s]
   std::vector<std::string> dof_names;
+  int log_columns = 0;          // columns of log.csv for this plant (written or not)
   VehicleSummary vehicle;
   ModelUse model;
   std::vector<TaskErrorSummary> tasks;  // empty for a one-task stack
@@ -78,7 +80,8 @@ struct RunResult {
   double min_joint_margin = 0;          // closest approach to a range end [rad | m]; < 0: outside
 };
 
-// Runs the experiment. Throws ConfigError / std::runtime_error for bad input; a diverging
+// Runs the experiment. Throws ConfigError / std::runtime_error for bad input (a run over the
+// size limits of core/run_size.h is refused before anything is written); a diverging
 // simulation is a result (status Diverged), not an exception.
 RunResult runExperiment(const Config& config, const RunOptions& options);
 

@@ -75,6 +75,12 @@ std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* 
   return blocks;
 }
 
+int logColumnCount(const Plant& plant, const RateController* controller) {
+  size_t n = 0;
+  for (const LogColumns& b : runLogColumns(plant, controller)) n += b.names.size();
+  return static_cast<int>(n);
+}
+
 RunLogWriter::RunLogWriter(std::string path, int log_every, const RateController* controller)
     : path_(std::move(path)), log_every_(log_every), controller_(controller) {}
 

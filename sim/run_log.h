@@ -36,6 +36,8 @@ class RateController;
 
 // The column blocks of a run on `plant` (and `controller`'s task columns), in file order (above).
 std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* controller = nullptr);
+// How many columns log.csv has for that run (the run-size preflight's estimate).
+int logColumnCount(const Plant& plant, const RateController* controller = nullptr);
 
 class AtomicFile;
 

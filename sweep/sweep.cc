@@ -13,6 +13,7 @@
 
 #include "core/config_schema.h"
 #include "core/number_format.h"
+#include "core/run_size.h"
 #include "core/text_file.h"
 #include "core/atomic_file.h"
 #include "sweep/sweep_metrics.h"
@@ -188,7 +189,8 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
       c.sim.duration = 0;
       const SweepRun& run = spec.runs[jobs[i].index];
       try {
-        runExperiment(c, RunOptions{});
+        const RunResult probe = runExperiment(c, RunOptions{});
+        checkRunSize(jobs[i].config, settings.write_logs ? probe.log_columns : 0, settings.allow_large);
       } catch (const ConfigError& e) {
         throw ConfigError(spec.path + ": run " + std::to_string(run.index) + " (" + run.label + "): " + e.what());
       } catch (const std::exception& e) {
@@ -218,6 +220,7 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
   std::vector<std::size_t> position(spec.runs.size(), 0);  // run index -> position in jobs
   for (size_t i = 0; i < jobs.size(); ++i) position[jobs[i].index] = i;
   SweepRunnerOptions ro;
+  ro.allow_large = settings.allow_large;
   ro.jobs = out.jobs;
   ro.cancel = settings.cancel;
   ro.on_run_done = [&](const SweepRunRecord& r, std::size_t done, std::size_t) {

@@ -31,6 +31,7 @@ struct SweepSettings {
   bool link_plot = true;                      // report.md links error_norm.png (the caller draws it)
   bool preflight = true;                      // build each run's plant and one tick before running any
   const std::atomic<bool>* cancel = nullptr;  // Ctrl-C: finished runs are kept, running ones recorded as cancelled
+  bool allow_large = false;                   // skip the run-size limits of core/run_size.h (--allow-large)
   bool resume = false;                        // keep the runs in <out>/progress.csv, run the others
   std::function<void(const SweepRunRecord&, std::size_t done, std::size_t total)> on_run_done;
 };

@@ -85,6 +85,7 @@ std::vector<SweepRunRecord> runSweepJobs(const std::vector<SweepJob>& jobs, cons
     MemoryObserver memory;
     RunOptions ro;
     ro.cancel = options.cancel;
+    ro.allow_large = options.allow_large;
     ro.observers.push_back(&memory);
     if (!options.runs_dir.empty()) ro.out_dir = sweepRunDir(options.runs_dir, job.index);
     try {

@@ -24,9 +24,11 @@ vmsim_add_test_binary(core
   core/jacobian_measures_test.cc
   core/joint_limit_guard_test.cc
   core/joint_ranges_test.cc
+  core/output_lock_test.cc
   core/rate_controller_test.cc
   core/resolved_rate_test.cc
   core/rotation_test.cc
+  core/run_size_test.cc
   core/solver_test.cc
   core/target_test.cc
   core/task_priority_test.cc
