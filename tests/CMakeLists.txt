@@ -90,6 +90,7 @@ vmsim_add_test_binary(render
 
 vmsim_add_test_binary(app
   app/cli_test.cc
+  app/fault_cli_test.cc
   app/readme_test.cc
   app/render_cli_test.cc
   app/sweep_cli_test.cc
