@@ -1,5 +1,9 @@
 #include "render/progress_bar.h"
 
+#include <cerrno>
+#include <cstring>
+#include <string>
+
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
@@ -44,12 +48,17 @@ TEST(ProgressBar, SilentWhenOutputIsNotATerminal) {
 }
 
 TEST(ProgressBar, DrawsOnATerminalAndEndsTheLine) {
+  // A pseudo-terminal needs /dev/ptmx and a mounted /dev/pts, which minimal containers lack.
   const int master = posix_openpt(O_RDWR | O_NOCTTY);
-  ASSERT_GE(master, 0);
-  ASSERT_EQ(grantpt(master), 0);
-  ASSERT_EQ(unlockpt(master), 0);
-  const int slave = open(ptsname(master), O_RDWR | O_NOCTTY);
-  ASSERT_GE(slave, 0);
+  if (master < 0) GTEST_SKIP() << "no pseudo-terminal: posix_openpt failed (" << std::strerror(errno) << ")";
+  const char* name = grantpt(master) == 0 && unlockpt(master) == 0 ? ptsname(master) : nullptr;
+  const int slave = name ? open(name, O_RDWR | O_NOCTTY) : -1;
+  if (slave < 0) {
+    const std::string why = std::strerror(errno);
+    close(master);
+    GTEST_SKIP() << "no pseudo-terminal: cannot open the pty slave (" << (name ? name : "no /dev/pts name") << ": " << why
+                 << ")";
+  }
   {
     ProgressBar bar(4, "frames", slave);
     EXPECT_TRUE(bar.enabled());
