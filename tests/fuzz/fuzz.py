@@ -1,0 +1,456 @@
+#!/usr/bin/python3
+"""vmsim's input fuzzer (docs/reliability.md, "Fuzzing").
+
+Mutates the shipped configs (configs/*.yaml), sweep files (configs/sweeps/*.yaml) and DH
+tables (mjcf/*_dh.yaml) with a seeded RNG -- value types, ranges, keys, structure, YAML
+anchors and aliases, garbage bytes, special files, huge values -- runs vmsim on each case
+(mostly `vmsim check`, some `run` / `sweep` / `mjcf` with tiny durations) and asserts for every
+case:
+  - no signal, no sanitizer report (AddressSanitizer, LeakSanitizer, UBSan "runtime error:"),
+  - finished within --timeout seconds (a hang detector, not a speed test),
+  - exit code in {0, 1, 2, 130},
+  - an exit-2 message names the file and the line (file:line) and the key, except for the
+    errors about the file as a whole (cannot be read, not a regular file, too large), which
+    name the file.
+Case i of seed S is fully determined by (S, i): `fuzz.py --seed S --only I --keep` reproduces it.
+Python 3 standard library only (Debian 12's /usr/bin/python3).
+"""
+
+import argparse
+import concurrent.futures
+import os
+import random
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(os.path.dirname(HERE))
+
+SANITIZER_MARKS = ("ERROR: AddressSanitizer", "ERROR: LeakSanitizer", "runtime error:",
+                   "SUMMARY: UndefinedBehaviorSanitizer", "SUMMARY: AddressSanitizer")
+ALLOWED_EXITS = {0, 1, 2, 130}
+# Errors about a file as a whole: they name the file but have no line to name.
+FILE_LEVEL = re.compile(r"cannot open|cannot read|not a regular file|is a directory|too large|larger than|"
+                        r"does not exist|empty file|is empty", re.I)
+# path:line (with an optional :column) followed by ':' -- e.g. "configs/a.yaml:12:3: key ..."
+FILE_LINE = re.compile(r"(^|\s|')[^\s:']+:\d+(:\d+)?:")
+KEY = re.compile(r"key '[^']+'|'[A-Za-z_][A-Za-z0-9_.]*'")
+
+# Replacement values: wrong types, boundary and absurd numbers, YAML oddities.
+VALUES = [
+    "0", "-1", "1", "2.0", "0x1", "0o7", "1e-9", "1e-300", "1e300", "1e309", "-1e309", ".nan", ".inf", "-.inf",
+    "9223372036854775808", "-9223372036854775809", "4294967296", "1_000", "+5", "0.0", "-0.0", "1e-6", "3600",
+    "3600.0001", "true", "false", "yes", "no", "null", "~", "''", '""', "[]", "{}", "[1, 2]", "[1, 2, 3]",
+    "[1, 2, 3, 4, 5, 6, 7]", "{a: 1}", "[[1, 2], [3]]", "abc", "'0.5'", "!!binary aGVsbG8=", "!!str 5",
+    "!!int 1.5", "!custom 3", "&x 4", "*undefined_anchor", "|\n  block", ">\n  folded", "\"\\x00\"",
+    "\"\\u00e9\\u4e2d\"", "💥", "- 1", "inverse", "dls", "wdls", "static", "circle", "waypoints", "pose",
+    "planar", "dynamic", "kinematic", "floating", "wheeled", "figure8", "follow", "fixed", "ee", "vehicle",
+]
+
+KEYS = ["model", "model.mjcf", "model.dh", "model.site", "model.joints", "model.q0", "sim.mode",
+        "sim.duration", "sim.timestep", "sim.control_every", "sim.divergence_error", "low_level.kv",
+        "low_level.ki", "low_level.gravity_compensation", "low_level.torque_limit", "task.space",
+        "target.path", "target.point", "target.velocity", "target.radius", "target.amplitude",
+        "target.normal", "target.period", "target.phase", "target.waypoints", "target.orientation",
+        "target.rpy", "controller.method", "controller.gain", "controller.feedforward",
+        "controller.open_loop", "controller.damping", "controller.weights", "controller.speed_limit",
+        "vehicle.type", "vehicle.body", "vehicle.lock", "vehicle.eta0", "vehicle.wheel_joints",
+        "vehicle.wheel_radius", "metrics.settle_threshold", "output.log_every", "output", "sim", "task"]
+
+
+def huge_value(rng, big=True):
+    kind = rng.randrange(5)
+    if kind == 0:
+        return "[" + ", ".join("1" for _ in range(rng.choice([100, 10000, 100000] if big else [100, 1000]))) + "]"
+    if kind == 1:
+        return "x" * rng.choice([1000, 100000, 2000000])
+    if kind == 2:
+        return "1" * rng.choice([40, 400, 4000])
+    if kind == 3:
+        return "[" * 200 + "]" * 200
+    return "{" + ", ".join("k%d: %d" % (i, i) for i in range(rng.choice([100, 5000]))) + "}"
+
+
+def random_value(rng, big=True):
+    """big=False: no list longer than 1000 (a sweep grid of 1e5 values is 1e5 runs to validate)."""
+    if rng.random() < 0.05:
+        return huge_value(rng, big)
+    return rng.choice(VALUES)
+
+
+def garbage(rng, n):
+    return "".join(chr(rng.choice([rng.randrange(1, 127), rng.randrange(128, 0x3000), 0x0a, 0x3a, 0x2d, 0x09,
+                                    0x5b, 0x7b, 0x26, 0x2a, 0x22, 0x27])) for _ in range(n))
+
+
+# --- text mutations of a YAML file -----------------------------------------------------------
+
+VALUE_LINE = re.compile(r"^(\s*(?:- )?)([A-Za-z_][A-Za-z0-9_.]*)(\s*:\s*)(.*)$")
+
+
+def value_lines(lines):
+    return [i for i, l in enumerate(lines) if VALUE_LINE.match(l) and not l.lstrip().startswith("#")]
+
+
+def m_value(rng, lines, big=True):
+    """Replace the value of one key with another type or range."""
+    idx = value_lines(lines)
+    if not idx:
+        return lines
+    i = rng.choice(idx)
+    m = VALUE_LINE.match(lines[i])
+    lines[i] = m.group(1) + m.group(2) + m.group(3) + random_value(rng, big)
+    return lines
+
+
+def m_number(rng, lines):
+    """Scale, negate or perturb a number in a line."""
+    cand = [i for i, l in enumerate(lines) if re.search(r"\d", l) and not l.lstrip().startswith("#")]
+    if not cand:
+        return lines
+    i = rng.choice(cand)
+    nums = list(re.finditer(r"-?\d+(\.\d+)?(e-?\d+)?", lines[i]))
+    if not nums:
+        return lines
+    n = rng.choice(nums)
+    new = rng.choice(["-" + n.group(0), n.group(0) + "e30", n.group(0) + "e-30", "0", "1e-12", "1e12",
+                      n.group(0) + "0000000", "nan", "inf", n.group(0) + ".5", "2147483648"])
+    lines[i] = lines[i][:n.start()] + new + lines[i][n.end():]
+    return lines
+
+
+def m_key(rng, lines):
+    """Rename, duplicate, delete or add a key."""
+    idx = value_lines(lines)
+    kind = rng.randrange(5)
+    if kind == 0 and idx:
+        i = rng.choice(idx)
+        m = VALUE_LINE.match(lines[i])
+        key = m.group(2)
+        pos = rng.randrange(len(key))
+        key = key[:pos] + rng.choice("abcdefghijklmnopqrstuvwxyz_.") + key[pos + 1:]
+        lines[i] = m.group(1) + key + m.group(3) + m.group(4)
+    elif kind == 1 and idx:
+        i = rng.choice(idx)
+        lines.insert(i, lines[i])
+    elif kind == 2 and lines:
+        del lines[rng.randrange(len(lines))]
+    elif kind == 3:
+        key = rng.choice(KEYS).split(".")
+        if len(key) == 1:
+            lines.append(key[0] + ": " + random_value(rng))
+        else:
+            lines.append(key[0] + ":")
+            lines.append("  " + key[1] + ": " + random_value(rng))
+    else:
+        lines.insert(rng.randrange(len(lines) + 1), rng.choice(KEYS) + ": " + random_value(rng))
+    return lines
+
+
+def m_structure(rng, lines):
+    """Indentation, lists for maps, flow for block, moved or swapped lines."""
+    if not lines:
+        return ["- a"]
+    kind = rng.randrange(6)
+    i = rng.randrange(len(lines))
+    if kind == 0:
+        lines[i] = " " * rng.choice([1, 3, 4, 8]) + lines[i]
+    elif kind == 1:
+        lines[i] = lines[i].lstrip()
+    elif kind == 2:
+        lines[i] = "- " + lines[i]
+    elif kind == 3:
+        j = rng.randrange(len(lines))
+        lines[i], lines[j] = lines[j], lines[i]
+    elif kind == 4:
+        lines = ["- " + l if l and not l.startswith(" ") else "  " + l for l in lines]
+    else:
+        lines = lines[: rng.randrange(len(lines) + 1)]
+    return lines
+
+
+def m_alias(rng, lines):
+    """YAML anchors and aliases: reuse, merge keys, undefined and self references, deep nesting."""
+    kind = rng.randrange(6)
+    idx = value_lines(lines)
+    if kind == 0 and len(idx) >= 2:
+        a, b = rng.sample(idx, 2)
+        ma, mb = VALUE_LINE.match(lines[a]), VALUE_LINE.match(lines[b])
+        if ma.group(4).strip():
+            lines[a] = ma.group(1) + ma.group(2) + ma.group(3) + "&anc " + ma.group(4)
+            lines[b] = mb.group(1) + mb.group(2) + mb.group(3) + "*anc"
+    elif kind == 1:
+        lines.append("extra: &e {duration: 1, timestep: 0.001}")
+        lines.append("sim:")
+        lines.append("  <<: *e")
+    elif kind == 2:
+        lines.insert(0, "a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1]")
+        for k in range(1, rng.choice([5, 10, 20])):
+            lines.insert(k, "a%d: &a%d [*a%d, *a%d, *a%d, *a%d, *a%d, *a%d, *a%d, *a%d]" % ((k, k) + (k - 1,) * 8))
+    elif kind == 3 and idx:
+        i = rng.choice(idx)
+        m = VALUE_LINE.match(lines[i])
+        lines[i] = m.group(1) + m.group(2) + m.group(3) + "*nowhere"
+    elif kind == 4:
+        lines.append("sim: &s")
+        lines.append("  duration: *s")
+    else:
+        lines.insert(0, "%YAML 1.2")
+        lines.insert(1, "---")
+        lines.append("---")
+        lines.append("second: document")
+    return lines
+
+
+def m_garbage(rng, text):
+    kind = rng.randrange(5)
+    pos = rng.randrange(len(text) + 1)
+    if kind == 0:
+        return text[:pos] + garbage(rng, rng.randrange(1, 40)) + text[pos:]
+    if kind == 1:
+        return text[:pos]
+    if kind == 2:
+        return text[:pos] + "\x00" + text[pos:]
+    if kind == 3:
+        return text.replace(" ", "\t", rng.randrange(1, 5))
+    return "\ufeff" + text[:pos] + "\r\n" + text[pos:]
+
+
+def mutate_text(rng, text, big=True):
+    for _ in range(rng.choice([1, 1, 1, 2, 3])):
+        r = rng.random()
+        if r < 0.10:
+            text = m_garbage(rng, text)
+            continue
+        lines = text.split("\n")
+        if r < 0.40:
+            lines = m_value(rng, lines, big)
+        elif r < 0.55:
+            lines = m_number(rng, lines)
+        elif r < 0.75:
+            lines = m_key(rng, lines)
+        elif r < 0.88:
+            lines = m_structure(rng, lines)
+        else:
+            lines = m_alias(rng, lines)
+        text = "\n".join(lines)
+    return text
+
+
+# --- cases -----------------------------------------------------------------------------------
+
+class Corpus:
+    def __init__(self):
+        def read(pattern_dir, pred):
+            out = []
+            for name in sorted(os.listdir(pattern_dir)):
+                path = os.path.join(pattern_dir, name)
+                if os.path.isfile(path) and pred(name):
+                    with open(path, encoding="utf-8") as f:
+                        out.append((name, f.read()))
+            return out
+        self.configs = read(os.path.join(REPO, "configs"), lambda n: n.endswith(".yaml"))
+        self.sweeps = read(os.path.join(REPO, "configs", "sweeps"), lambda n: n.endswith(".yaml"))
+        self.dh = read(os.path.join(REPO, "mjcf"), lambda n: n.endswith("_dh.yaml"))
+
+
+def setup_workdir(work):
+    """work/configs (the shipped configs, for the sweeps' bases), work/mjcf -> the repo's models."""
+    os.makedirs(os.path.join(work, "configs", "sweeps"), exist_ok=True)
+    os.makedirs(os.path.join(work, "dh"), exist_ok=True)
+    for name in os.listdir(os.path.join(REPO, "configs")):
+        src = os.path.join(REPO, "configs", name)
+        if os.path.isfile(src):
+            shutil.copy(src, os.path.join(work, "configs", name))
+    link = os.path.join(work, "mjcf")
+    if not os.path.exists(link):
+        os.symlink(os.path.join(REPO, "mjcf"), link)
+    special = os.path.join(work, "special")
+    os.makedirs(os.path.join(special, "a_directory.yaml"), exist_ok=True)
+    fifo = os.path.join(special, "fifo.yaml")
+    if not os.path.exists(fifo):
+        os.mkfifo(fifo)
+    with open(os.path.join(special, "empty.yaml"), "w"):
+        pass
+    os.chmod(os.path.join(special, "empty.yaml"), 0o644)
+
+
+SHORT = ["--set", "sim.duration=0.05"]
+
+
+def make_case(corpus, seed, i, work, vmsim):
+    """Case i: (kind, argv, files written). Deterministic in (seed, i)."""
+    rng = random.Random(seed * 1000003 + i)
+    cdir = os.path.join(work, "configs")
+    out = os.path.join(work, "out", "case%d" % i)
+    r = rng.random()
+    if r < 0.02:
+        target = rng.choice(["/dev/null", os.path.join(work, "special", "a_directory.yaml"),
+                             os.path.join(work, "special", "empty.yaml"), "/etc/passwd",
+                             os.path.join(work, "special", "fifo.yaml")])
+        if rng.random() < 0.5:
+            return "special", [vmsim, "check", target], None
+        return "special", [vmsim, "run", target, "--out", out, "-q"], None
+    if r < 0.72:
+        name, text = rng.choice(corpus.configs)
+        path = os.path.join(cdir, "fuzz%d_%s" % (i, name))
+        write(path, mutate_text(rng, text))
+        if rng.random() < 0.08:
+            return "config-run", [vmsim, "run", path, "--out", out, "-q"] + SHORT, path
+        if rng.random() < 0.05:
+            value = random_value(rng)[:100000]  # an argument, not a file: stay under ARG_MAX
+            return "config-set", [vmsim, "check", path, "--set", rng.choice(KEYS) + "=" + value], path
+        return "config", [vmsim, "check", path], path
+    if r < 0.90:
+        name, text = rng.choice(corpus.sweeps)
+        path = os.path.join(cdir, "sweeps", "fuzz%d_%s" % (i, name))
+        write(path, mutate_text(rng, text, big=False))
+        argv = [vmsim, "sweep", path, "--out", out, "-q", "--no-plot", "--jobs", "1"]
+        if rng.random() < 0.7:
+            # Most stop before any run (--shard of no run); the others run tiny durations.
+            argv += SHORT + ["--set", "sim.timestep=0.01"]
+        return "sweep", argv, path
+    name, text = rng.choice(corpus.dh)
+    path = os.path.join(work, "dh", "fuzz%d_%s" % (i, name))
+    write(path, mutate_text(rng, text))
+    if rng.random() < 0.5:
+        return "dh-mjcf", [vmsim, "mjcf", path, "-o", os.path.join(work, "out", "case%d.xml" % i)], path
+    cfg = os.path.join(cdir, "fuzz%d_dh_config.yaml" % i)
+    write(cfg, "model:\n  dh: ../dh/%s\n  site: ee\nsim:\n  duration: 0.05\ntask:\n  space: position\n"
+               "target:\n  path: static\n  point: [0.5, 0.2, 0.1]\ncontroller:\n  method: dls\n"
+          % os.path.basename(path))
+    return "dh", [vmsim, "check", cfg], path
+
+
+def write(path, text):
+    with open(path, "w", encoding="utf-8", errors="surrogatepass") as f:
+        f.write(text)
+
+
+def check_message(kind, code, output):
+    """'' when the case passes, else why not."""
+    if code < 0:
+        return "killed by signal %d" % -code
+    for mark in SANITIZER_MARKS:
+        if mark in output:
+            return "sanitizer report (%s)" % mark
+    if code not in ALLOWED_EXITS:
+        return "exit code %d not in {0, 1, 2, 130}" % code
+    if code == 2:
+        errors = [l for l in output.splitlines() if ": error: " in l]
+        if not errors:
+            return "exit 2 without an 'error:' line"
+        msg = errors[0]
+        if FILE_LEVEL.search(msg) or kind == "special":
+            return ""
+        if "--set " in msg and KEY.search(msg):  # a value from the command line has no line
+            return ""
+        if not FILE_LINE.search(msg):
+            return "exit-2 message names no file:line"
+        if "syntax error" not in msg and not KEY.search(msg):
+            return "exit-2 message names no key"
+    return ""
+
+
+def run_case(corpus, seed, i, work, vmsim, timeout, keep):
+    kind, argv, path = make_case(corpus, seed, i, work, vmsim)
+    start = time.monotonic()
+    try:
+        p = subprocess.run(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=timeout,
+                           start_new_session=True, cwd=work, stdin=subprocess.DEVNULL)
+        code, output = p.returncode, p.stdout.decode("utf-8", "replace")
+        why = check_message(kind, code, output)
+    except subprocess.TimeoutExpired as e:
+        code, output = -999, (e.stdout or b"").decode("utf-8", "replace")
+        why = "did not finish within %g s" % timeout
+    elapsed = time.monotonic() - start
+    if why and path:
+        fail_dir = os.path.join(work, "failures")
+        os.makedirs(fail_dir, exist_ok=True)
+        shutil.copy(path, os.path.join(fail_dir, os.path.basename(path)))
+    if not keep:
+        for p_ in (path, os.path.join(work, "out", "case%d" % i)):
+            if p_ and os.path.isdir(p_) and not os.path.islink(p_):
+                shutil.rmtree(p_, ignore_errors=True)
+            elif p_ and os.path.isfile(p_) and not why:
+                os.remove(p_)
+        if kind == "dh" and not why:
+            cfg = os.path.join(work, "configs", "fuzz%d_dh_config.yaml" % i)
+            if os.path.exists(cfg):
+                os.remove(cfg)
+    first_error = next((l for l in output.splitlines() if "error" in l), output.strip()[:200])
+    return i, kind, code, why, elapsed, argv, first_error[:300]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--vmsim", default=os.path.join(REPO, "build", "vmsim"), help="the vmsim binary")
+    ap.add_argument("-n", "--cases", type=int, default=1000)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--first", type=int, default=0, help="index of the first case")
+    ap.add_argument("--only", type=int, help="run only case ONLY (reproduce a failure)")
+    ap.add_argument("--timeout", type=float, default=60.0, help="seconds a case may take before it counts as a hang")
+    ap.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--workdir", help="keep the cases here (default: a temporary directory, removed)")
+    ap.add_argument("--keep", action="store_true", help="keep every case's files")
+    ap.add_argument("--max-failures", type=int, default=20, help="failures printed in full")
+    args = ap.parse_args()
+
+    vmsim = os.path.abspath(args.vmsim)
+    if not os.access(vmsim, os.X_OK):
+        print("fuzz: %s is not an executable vmsim" % vmsim, file=sys.stderr)
+        return 2
+    work = os.path.abspath(args.workdir) if args.workdir else tempfile.mkdtemp(prefix="vmsim_fuzz_")
+    os.makedirs(work, exist_ok=True)
+    setup_workdir(work)
+    corpus = Corpus()
+    indices = [args.only] if args.only is not None else range(args.first, args.first + args.cases)
+    os.environ.setdefault("ASAN_OPTIONS", "detect_leaks=1:abort_on_error=0")
+    os.environ.setdefault("UBSAN_OPTIONS", "print_stacktrace=1")
+
+    start = time.monotonic()
+    by_kind, by_exit, failures, slowest = {}, {}, [], (0.0, None)
+    exit1 = {}
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        futures = [pool.submit(run_case, corpus, args.seed, i, work, vmsim, args.timeout, args.keep) for i in indices]
+        for f in concurrent.futures.as_completed(futures):
+            i, kind, code, why, elapsed, argv, first = f.result()
+            by_kind[kind] = by_kind.get(kind, 0) + 1
+            by_exit[code] = by_exit.get(code, 0) + 1
+            if code == 1:
+                key = re.sub(r"\d+", "N", first)[:120]
+                exit1[key] = exit1.get(key, 0) + 1
+            if elapsed > slowest[0]:
+                slowest = (elapsed, i)
+            if why:
+                failures.append((i, kind, code, why, argv, first))
+    wall = time.monotonic() - start
+
+    n = len(indices)
+    print("fuzz: seed %d, %d cases (%s) in %.1f s on %d workers; slowest case %d: %.2f s"
+          % (args.seed, n, ", ".join("%s %d" % kv for kv in sorted(by_kind.items())), wall, args.jobs,
+             slowest[1] if slowest[1] is not None else -1, slowest[0]))
+    print("fuzz: exit codes: " + ", ".join("%s: %d" % (("hang" if c == -999 else c), k) for c, k in sorted(by_exit.items())))
+    if exit1:
+        print("fuzz: exit-1 messages (run failed), most frequent first:")
+        for msg, k in sorted(exit1.items(), key=lambda kv: -kv[1])[:10]:
+            print("  %5d  %s" % (k, msg))
+    failures.sort()
+    for i, kind, code, why, argv, first in failures[: args.max_failures]:
+        print("FAIL case %d (%s): %s\n  %s\n  exit %d: %s" % (i, kind, why, " ".join(argv), code, first))
+    if len(failures) > args.max_failures:
+        print("... and %d more failures" % (len(failures) - args.max_failures))
+    print("fuzz: %d of %d cases failed%s" % (len(failures), n,
+                                              ("; failing inputs kept in " + os.path.join(work, "failures")) if failures else ""))
+    if not args.workdir and not failures and not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
