@@ -13,6 +13,8 @@ packages=(
   ffmpeg                         # H.264 encoding (vmsim render) and ffprobe (tests)
   gnuplot-nox                    # plots (vmsim plot, sweep overlay)
   parallel                       # GNU parallel: the sharded-sweep test
+  slurm-wlm munge                # a real Slurm for the sharded-sweep test (tests/slurm/)
+  python3                        # the input fuzzer (tests/fuzz/fuzz.py, standard library only)
 )
 
 missing=()

@@ -95,3 +95,16 @@ vmsim_add_test_binary(app
   app/render_cli_test.cc
   app/sweep_cli_test.cc
 )
+
+# The input fuzzer (tests/fuzz/fuzz.py, Python 3 standard library): a small fixed-seed batch
+# with every suite run; .ci/run runs a larger batch on the sanitizer build.
+add_test(NAME Fuzz.SmallFixedSeedBatch
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.py --vmsim $<TARGET_FILE:vmsim>
+          --cases 150 --seed 7 --jobs 1)
+
+# A sharded sweep on a real Slurm (munge, slurmctld, slurmd on localhost); skipped with the
+# reason (exit 77) where Slurm is missing or its daemons cannot start.
+add_test(NAME Slurm.DocumentedArrayJobMergesToTheUnshardedSweep
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:vmsim>)
+set_tests_properties(Slurm.DocumentedArrayJobMergesToTheUnshardedSweep PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 1500)
