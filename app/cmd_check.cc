@@ -10,6 +10,12 @@
 
 namespace vmsim::app {
 
+void preflightRun(const Config& c, bool allow_large) {
+  const Plant plant(c);          // loads the model, resolves site and joints
+  const RateController controller = makeRateController(c, plant);  // gains, weights and limits against zeta
+  checkRunSize(c, logColumnCount(plant, &controller), allow_large);
+}
+
 CommandRunner addCheckCommand(CLI::App& app) {
   struct Args {
     std::string config;
@@ -24,9 +30,8 @@ CommandRunner addCheckCommand(CLI::App& app) {
   return [a] {
     return guarded("check", [a] {
       const Config c = loadConfigFile(a->config, a->sets);
-      const Plant plant(c);  // loads the model, resolves site and joints
-      const RateController controller = makeRateController(c, plant);  // gains, weights and limits against zeta
-      checkRunSize(c, logColumnCount(plant, &controller), a->allow_large);  // as run would
+      preflightRun(c, a->allow_large);
+      const Plant plant(c);
       std::cout << a->config << ": ok (" << plant.nzeta() << " DOFs, end effector " << plant.endEffectorSpec().describe() << ", "
                 << toString(c.sim.mode) << " mode, " << toString(c.controller.method) << ")\n";
       return kExitOk;

@@ -118,7 +118,13 @@ CommandRunner addRenderCommand(CLI::App& app) {
       }
       installMujocoHooks();  // before anything reaches mjr_ (also done when the model loads)
 
-      // The sink first: a missing ffmpeg fails here, before the run writes anything.
+      // Bad input and a missing ffmpeg fail here, before anything is written (not even --out).
+      preflightRun(config, a->allow_large);
+      if (!a->png && render::findExecutable("ffmpeg").empty()) {
+        throw std::runtime_error("cannot write " + (fs::path(a->out) / "video.mp4").string() +
+                                 ": the 'ffmpeg' executable was not found on PATH (install the Debian "
+                                 "package ffmpeg, or use --png for PNG frames)");
+      }
       const OutputLock lock(a->out);  // creates --out; a second vmsim on it is refused (exit 2)
       std::unique_ptr<render::FrameSink> sink;
       std::string written;
@@ -132,11 +138,6 @@ CommandRunner addRenderCommand(CLI::App& app) {
         sink = std::make_unique<render::PngSequenceSink>(dir.string(), size.width, size.height);
         written = (dir / "frame_NNNNNN.png").string();
       } else {
-        if (render::findExecutable("ffmpeg").empty()) {
-          throw std::runtime_error("cannot write " + (fs::path(a->out) / "video.mp4").string() +
-                                   ": the 'ffmpeg' executable was not found on PATH (install the Debian "
-                                   "package ffmpeg, or use --png for PNG frames)");
-        }
         render::VideoOptions vo;
         vo.fps = a->fps;
         const std::string video = (fs::path(a->out) / "video.mp4").string();

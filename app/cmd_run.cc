@@ -34,6 +34,7 @@ CommandRunner addRunCommand(CLI::App& app) {
     return guarded("run", [a] {
       const std::string path = a->config.empty() ? defaultConfigPath() : a->config;
       const Config config = loadConfigFile(path, a->sets);
+      preflightRun(config, a->allow_large);  // bad input writes nothing, not even --out
       const OutputLock lock(a->out);  // a second vmsim on the same --out is refused (exit 2)
       RunOptions options;
       options.out_dir = a->out;

@@ -14,7 +14,6 @@
 #include "app/interrupt_guard.h"
 #include "app/sweep_outputs.h"
 #include "core/number_format.h"
-#include "core/output_lock.h"
 #include "render/progress_bar.h"
 #include "sweep/sweep.h"
 
@@ -68,7 +67,6 @@ CommandRunner addSweepCommand(CLI::App& app) {
       s.link_plot = plot;
       s.resume = a->resume;
       s.allow_large = a->allow_large;
-      const OutputLock lock(s.out_dir);  // a second vmsim (or shard) on the same --out is refused (exit 2)
       InterruptGuard interrupt(
           "\nvmsim sweep: interrupted; stopping the running runs and writing the finished ones (Ctrl-C again to abort)\n");
       s.cancel = interrupt.flag();

@@ -8,6 +8,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/config.h"
+
 namespace vmsim::app {
 
 // kExitInterrupted: stopped by Ctrl-C / SIGTERM (128 + SIGINT, as shells report it).
@@ -34,6 +36,10 @@ CLI::Option* addSetOption(CLI::App* cmd, std::vector<std::string>* sets, const s
 
 // Adds `--allow-large`: run even when the run-size preflight (core/run_size.h) refuses.
 CLI::Option* addAllowLargeFlag(CLI::App* cmd, bool* allow);
+
+// What `vmsim check` checks, before a run writes anything: the model, site and joints (the
+// plant), the controller's gains and limits against zeta, and the run-size limits.
+void preflightRun(const Config& config, bool allow_large);
 
 // Runs `body`, mapping ConfigError / invalid input to exit 2 and other errors to exit 1,
 // with the message on stderr prefixed "vmsim <command>: error: ".

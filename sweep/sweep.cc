@@ -30,7 +30,9 @@ void checkSweepOutputDir(const std::string& dir) {
     throw ConfigError(dir + ": the sweep output directory is a file, not a directory; choose another --out");
   }
   if (fs::exists(fs::path(dir) / kSweepDirMarker, ec)) return;
-  if (fs::directory_iterator(dir, ec) == fs::directory_iterator() && !ec) return;  // empty
+  bool empty = true;  // but for the --out lock file (core/output_lock.h), which any vmsim may leave
+  for (const auto& e : fs::directory_iterator(dir, ec)) empty = empty && e.path().filename() == OutputLock::kFileName;
+  if (empty && !ec) return;
   throw ConfigError(dir + ": this directory holds files that vmsim did not write (it has no " + kSweepDirMarker +
                     " marker of a vmsim sweep output directory), so the sweep will not remove or overwrite "
                     "anything in it; give --out a new or empty directory");
@@ -204,6 +206,8 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
   std::ofstream journal;
   if (!settings.out_dir.empty()) {
     claimSweepOutputDir(settings.out_dir);  // only a directory of ours has files removed below
+    // The lock on it: a second vmsim (or shard) on the same --out is refused (exit 2).
+    out.lock = std::make_shared<const OutputLock>(settings.out_dir);
     removeStaleTempFiles(settings.out_dir);   // of a killed try (resume keeps runs/ otherwise)
     // An earlier sweep's outputs in the same directory must not pass for this one's (if this
     // sweep is killed before it writes, or writes no plot or logs).

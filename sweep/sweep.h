@@ -14,9 +14,11 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "core/output_lock.h"
 #include "sweep/sweep_results.h"
 #include "sweep/sweep_runner.h"
 #include "sweep/sweep_spec.h"
@@ -45,6 +47,9 @@ struct SweepOutcome {
   double wall_time = 0;                 // [s] of the runs (without loading and writing)
   std::string runs_dir;                 // "<out>/runs" when logs were written, else ""
   std::size_t resumed = 0;              // runs taken from <out>/progress.csv (resume)
+  // The lock on <out> (core/output_lock.h), taken once every run has passed the preflight and
+  // held while the outcome lives, so the caller's outputs (the plot) are written under it too.
+  std::shared_ptr<const OutputLock> lock;
 };
 
 // The sweep output directories are vmsim's own: one it creates or finds empty gets the marker

@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+
+#include "tests/required_tools.h"
 #include <nlohmann/json.hpp>
 
 #include "../render/render_test_support.h"
@@ -82,6 +84,8 @@ double stddev(const std::uint8_t* p, std::size_t n) {
 const char* kShort = "--set sim.duration=1 --fps 10 --size 160x120";
 
 TEST(RenderCli, Mp4IsH264Yuv420pWithTheFrameCountAndTheRunLogOfVmsimRun) {
+  VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
+  VMSIM_SKIP_WITHOUT("ffprobe", "ffmpeg");
   const std::string d = tempDir("mp4");
   const std::string cfg = repoPath("configs/default.yaml");
   const auto r = runVmsim("render " + cfg + " " + kShort + " --out " + d);
@@ -126,6 +130,8 @@ TEST(RenderCli, Mp4IsH264Yuv420pWithTheFrameCountAndTheRunLogOfVmsimRun) {
 // Ctrl-C during a render: exit 130 and a playable video.mp4 of the frames so far (the run's
 // last tick is at sim_time_s, so frames t_i = i / 30 <= sim_time_s), no temporary files.
 TEST(RenderCli, CtrlCFinishesAPlayableVideoOfTheFramesSoFar) {
+  VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
+  VMSIM_SKIP_WITHOUT("ffprobe", "ffmpeg");
   const std::string d = tempDir("sigint");
   const int code = testing::interruptVmsim({"render", repoPath("configs/default.yaml"), "--set", "sim.duration=600",
                                             "--size", "160x120", "--no-shadows", "--out", d},
@@ -133,7 +139,7 @@ TEST(RenderCli, CtrlCFinishesAPlayableVideoOfTheFramesSoFar) {
   EXPECT_EQ(code, 130);
   for (const auto& e : fs::directory_iterator(d)) {
     const std::string name = e.path().filename().string();
-    EXPECT_TRUE(name == "video.mp4" || name == "log.csv" || name == "summary.json") << name;
+    EXPECT_TRUE(name == "video.mp4" || name == "log.csv" || name == "summary.json" || name == ".vmsim.lock") << name;
   }
   std::ifstream in(d + "/summary.json");
   const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
@@ -191,6 +197,7 @@ TEST(RenderCli, PngFramesHaveTheCountAndSizeAndTheTargetIsRedAtItsProjection) {
 }
 
 TEST(RenderCli, PlotAndRunPlotsWriteThreePngsOfTheExpectedSize) {
+  VMSIM_SKIP_WITHOUT("gnuplot", "gnuplot-nox");
   const std::string d = tempDir("plot");
   const auto r = runVmsim("run " + repoPath("configs/default.yaml") + " --set sim.duration=1 -q --out " + d);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -223,6 +230,7 @@ TEST(RenderCli, PlotOfAMissingDirOrLogExitsTwo) {
 }
 
 TEST(RenderCli, BadSizeFpsOrCameraExitTwoWithTheMessage) {
+  VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
   const std::string d = tempDir("bad");
   const std::string cfg = repoPath("configs/default.yaml") + " --set sim.duration=0.2 --out " + d;
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -247,6 +255,7 @@ TEST(RenderCli, BadSizeFpsOrCameraExitTwoWithTheMessage) {
 }
 
 TEST(RenderCli, FollowAndModelCamerasRender) {
+  VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
   const std::string d = tempDir("follow");
   const auto r = runVmsim("render " + repoPath("configs/uvms_kinematic.yaml") +
                           " --set sim.duration=0.3 --fps 10 --size 64x48 --camera follow --no-shadows -q --out " + d);

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/required_tools.h"
+
 #include "cli_test_support.h"
 #include "render/subprocess.h"
 #include "sweep/sweep_results.h"
@@ -35,6 +37,7 @@ const char* kGrid =
     "  controller.gain: [1, 4, 10]\n";
 
 TEST(SweepCli, WritesResultsReportAndOverlayPlot) {
+  VMSIM_SKIP_WITHOUT("gnuplot", "gnuplot-nox");
   TempDir dir;
   const std::string sweep = writeSweep(dir, "grid.yaml", kGrid);
   const Ran r = vmsim("sweep " + sweep + " --jobs 2 --out " + (dir / "out"));
@@ -133,6 +136,7 @@ TEST(SweepCli, SigintStopsCleanlyAndKeepsFinishedRuns) {
 // K = 10; the transient e^(-K t) is gone after 10 s). With feedforward the rms error falls as
 // K rises.
 TEST(SweepCli, ShippedGainSweepMatchesTheFirstOrderLag) {
+  VMSIM_SKIP_WITHOUT("gnuplot", "gnuplot-nox");
   TempDir dir;
   const Ran r = vmsim("sweep " + testing::repoPath("configs/sweeps/tracking_gain.yaml") + " -q --out " + (dir / "out"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -274,6 +278,7 @@ TEST(SweepCli, RunsThatFailedOnAFullDiskRerunOnResume) {
 // A second sweep into the same directory leaves nothing of the first that could pass for its
 // own: with --no-plot there is no old error_norm.png or runs/, and report.md does not link one.
 TEST(SweepCli, ASweepIntoAnEarlierSweepsDirectoryLeavesNoStaleOutputs) {
+  VMSIM_SKIP_WITHOUT("gnuplot", "gnuplot-nox");
   TempDir dir;
   const std::string sweep = writeSweep(dir, "grid.yaml", kGrid);
   ASSERT_EQ(vmsim("sweep " + sweep + " -q --keep-logs --out " + (dir / "out")).exit_code, 0);

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <gtest/gtest.h>
 
+#include "tests/required_tools.h"
+
 #include "tests/render/render_test_support.h"
 
 namespace vmsim::render {
@@ -33,6 +35,7 @@ void writeFakeLog(const std::string& path, bool with_sigma = true, double decay 
 }
 
 TEST(WriteRunPlots, WritesThreeDecodablePngsOfTheRequestedSize) {
+  VMSIM_SKIP_WITHOUT("gnuplot", "gnuplot-nox");
   const std::string dir = makeTempDir();
   writeFakeLog(dir + "/log.csv");
   PlotOptions o;
@@ -57,6 +60,7 @@ TEST(WriteRunPlots, WritesThreeDecodablePngsOfTheRequestedSize) {
 }
 
 TEST(WriteRunPlots, MissingColumnIsNamedInTheError) {
+  VMSIM_SKIP_WITHOUT("gnuplot", "gnuplot-nox");
   const std::string dir = makeTempDir();
   writeFakeLog(dir + "/log.csv", /*with_sigma=*/false);
   try {
@@ -82,6 +86,7 @@ TEST(WriteRunPlots, MissingLogIsAClearError) {
 }
 
 TEST(WriteErrorOverlayPlot, OverlaysSeveralRunsInOnePng) {
+  VMSIM_SKIP_WITHOUT("gnuplot", "gnuplot-nox");
   const std::string dir = makeTempDir();
   writeFakeLog(dir + "/a.csv", true, 1.0);
   writeFakeLog(dir + "/b.csv", true, 3.0);

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <gtest/gtest.h>
 
+#include "tests/required_tools.h"
+
 #include "render/scene_renderer.h"
 #include "tests/render/render_test_support.h"
 
@@ -63,6 +65,7 @@ class VideoSinkTest : public ::testing::Test {
 };
 
 TEST_F(VideoSinkTest, RendersMovingArmToBrowserPlayableH264WithExactFrameCount) {
+  VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
   SceneOptions o;
   o.width = kW;
   o.height = kH;
@@ -171,6 +174,7 @@ TEST_F(VideoSinkTest, OddSizeIsAClearError) {
 }
 
 TEST_F(VideoSinkTest, MissingDirectoryIsAClearError) {
+  VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
   try {
     VideoSink sink(dir_ + "/no/such/dir/v.mp4", kW, kH);
     FAIL() << "expected an exception";
@@ -180,6 +184,7 @@ TEST_F(VideoSinkTest, MissingDirectoryIsAClearError) {
 }
 
 TEST_F(VideoSinkTest, DestroyedWithoutCloseLeavesNoFile) {
+  VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
   std::vector<std::uint8_t> grey(kW * kH * 3, 128);
   {
     VideoSink sink(dir_ + "/abandoned.mp4", kW, kH);
@@ -189,6 +194,7 @@ TEST_F(VideoSinkTest, DestroyedWithoutCloseLeavesNoFile) {
 }
 
 TEST_F(VideoSinkTest, FfmpegFailureIsReportedWithItsMessage) {
+  VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
   // An invalid encoder option makes ffmpeg exit non-zero: close() throws, no file appears.
   VideoOptions bad;
   bad.preset = "no-such-preset";
