@@ -1,12 +1,10 @@
 #include <iostream>
 #include <memory>
 
-#include <yaml-cpp/yaml.h>
-
 #include "app/commands.h"
 #include "core/config.h"
 #include "core/atomic_file.h"
-#include "core/text_file.h"
+#include "core/dh_table_file.h"
 #include "sim/mjcf_from_dh.h"
 #include "sim/mujoco_model.h"
 
@@ -23,18 +21,12 @@ CommandRunner addMjcfCommand(CLI::App& app) {
   cmd->add_option("--name", a->name, "Model name")->capture_default_str();
   return [a] {
     return guarded("mjcf", [a] {
-      YAML::Node file;
-      try {
-        file = YAML::Load(readInputFile(a->table, "DH table"));
-      } catch (const YAML::Exception& e) {
-        throw ConfigError(a->table + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-      }
-      if (!file.IsMap() || !file["joints"]) throw ConfigError(a->table + ": a DH table file needs a 'joints:' list");
       if (!isMjcfName(a->name)) throw ConfigError("--name '" + a->name + "': not a valid model name; " + kMjcfNameRule);
       DhMjcfOptions o;
       o.model_name = a->name;
-      o.convention = parseDhConvention(file, a->table);
-      const std::string xml = mjcfFromDh(parseDhRows(file["joints"], a->table), o);
+      const DhTableFile table = loadDhTableFile(a->table);
+      o.convention = table.convention;
+      const std::string xml = mjcfFromDh(table.rows, o);
       loadMjcfString(xml, a->table);  // MuJoCo must accept what we write
       if (a->out.empty()) std::cout << xml;
       else writeFileAtomically(a->out, xml);

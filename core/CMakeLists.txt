@@ -5,6 +5,7 @@ add_library(vmsim_core STATIC
   config.cc
   config_schema.cc
   dh.cc
+  dh_table_file.cc
   joint_limit_guard.cc
   joint_ranges.cc
   floating_base_kinematics.cc

@@ -1,4 +1,6 @@
 #include "core/config.h"
+#include "core/config_where.h"
+#include "core/dh_table_file.h"
 #include "core/number_format.h"
 #include "core/text_file.h"
 
@@ -49,7 +51,14 @@ YAML::Node valueOf(const YAML::Node& root, const std::string& key) {
   return std::string(e->default_yaml).empty() ? YAML::Node() : YAML::Load(e->default_yaml);
 }
 
-double num(const YAML::Node& r, const std::string& k) { return valueOf(r, k).as<double>(); }
+// Numbers through the schema's reader (what validation accepted always converts).
+double toNumber(const YAML::Node& n) {
+  double v = 0;
+  if (!readNumber(n, &v)) throw std::logic_error("a validated number does not convert: " + n.Scalar());
+  return v;
+}
+double num(const YAML::Node& r, const std::string& k) { return toNumber(valueOf(r, k)); }
+int whole(const YAML::Node& r, const std::string& k) { return static_cast<int>(toNumber(valueOf(r, k))); }
 bool flag(const YAML::Node& r, const std::string& k) { return valueOf(r, k).as<bool>(); }
 std::string text(const YAML::Node& r, const std::string& k) {
   YAML::Node n = valueOf(r, k);
@@ -58,8 +67,10 @@ std::string text(const YAML::Node& r, const std::string& k) {
 std::vector<double> numbers(const YAML::Node& r, const std::string& k) {
   YAML::Node n = valueOf(r, k);
   if (!n) return {};
-  if (n.IsScalar()) return {n.as<double>()};
-  return n.as<std::vector<double>>();
+  if (n.IsScalar()) return {toNumber(n)};
+  std::vector<double> out;
+  for (const auto& item : n) out.push_back(toNumber(item));
+  return out;
 }
 Eigen::Vector3d vec3(const YAML::Node& r, const std::string& k) {
   const std::vector<double> v = numbers(r, k);
@@ -74,13 +85,13 @@ std::string resolvePath(const std::string& base_dir, const std::string& p) {
 
 double dhNumber(const YAML::Node& row, const char* key, const std::string& where, size_t i) {
   if (!row[key]) return 0.0;
-  try {
-    return row[key].as<double>();
-  } catch (const YAML::Exception&) {
-    const YAML::Mark m = row[key].Mark();
-    throw ConfigError(where + ":" + std::to_string(m.line + 1) + ": DH row " + std::to_string(i + 1) +
-                      ": '" + key + "' is not a number (m or rad)");
+  double v = 0;
+  if (!readNumber(row[key], &v)) {
+    throw ConfigError(markText(where, row[key]) + ": DH row " + std::to_string(i + 1) + ": key '" + key + "': '" +
+                      (row[key].IsScalar() ? row[key].Scalar() : std::string("(a list or mapping)")) +
+                      "' is not a finite number (m or rad)");
   }
+  return v;
 }
 
 // A model file (MJCF, DH table) must be a regular input file: a device or a directory would
@@ -136,8 +147,11 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   const bool has_mjcf = root["model"] && root["model"]["mjcf"];
   const bool has_urdf = root["model"] && root["model"]["urdf"];
   const bool has_dh = root["model"] && root["model"]["dh"];
-  if (int(has_mjcf) + int(has_urdf) + int(has_dh) != 1) {
-    throw ConfigError(origins.file + ": key 'model': give exactly one of 'model.mjcf' (an MJCF file), 'model.urdf' (a URDF file) or 'model.dh' (a DH table)");
+  const int models = int(has_mjcf) + int(has_urdf) + int(has_dh);
+  if (models != 1) {
+    const YAML::Node at = root["model"] ? (has_dh ? root["model"]["dh"] : root["model"]) : root;
+    throw ConfigError(markText(origins.file, at) + ": key 'model': give exactly one of 'model.mjcf' (an MJCF file), 'model.urdf' (a URDF file) or 'model.dh' (a DH table)" +
+                      (models > 1 ? std::string("; more than one is given") : root["model"] ? "; none is given" : "; the config has no 'model' section"));
   }
   if (has_mjcf || has_urdf) {
     c.model.file_key = has_mjcf ? "model.mjcf" : "model.urdf";
@@ -148,20 +162,12 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
     if (dh.IsScalar()) {
       const std::string path = resolvePath(base_dir, dh.Scalar());
       checkModelFile(origins.describe("model.dh", dh) + ": DH table file '", path);
-      std::string table;
-      if (!readTextFile(path, &table)) throw ConfigError(path + ": cannot read the DH table file");
-      YAML::Node file;
-      try {
-        file = YAML::Load(table);
-      } catch (const YAML::Exception& ex) {
-        throw ConfigError(path + ":" + std::to_string(ex.mark.line + 1) + ": " + ex.msg);
-      }
-      if (!file.IsMap() || !file["joints"]) throw ConfigError(path + ": a DH table file needs a 'joints:' list");
-      c.model.dh_convention = parseDhConvention(file, path);
-      c.model.dh = parseDhRows(file["joints"], path);
+      const DhTableFile table = loadDhTableFile(path, origins.describe("model.dh", dh));
+      c.model.dh_convention = table.convention;
+      c.model.dh = table.rows;
       c.model.dh_source = path;
     } else {
-      c.model.dh = parseDhRows(dh, origins.file);
+      c.model.dh = parseDhRows(dh, origins.file);  // inline rows: their marks are in the config file
       c.model.dh_source = origins.file;
     }
   }
@@ -177,7 +183,7 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   parseChoice(text(root, "sim.mode"), &c.sim.mode);
   c.sim.duration = num(root, "sim.duration");
   c.sim.timestep = num(root, "sim.timestep");
-  c.sim.control_every = valueOf(root, "sim.control_every").as<int>();
+  c.sim.control_every = whole(root, "sim.control_every");
   c.sim.divergence_error = num(root, "sim.divergence_error");
   try {
     (void)controlTicks(c.sim);
@@ -237,18 +243,19 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   t.period = num(root, "target.period");
   t.phase = num(root, "target.phase");
   for (const auto& w : valueOf(root, "target.waypoints")) {
-    const auto p = w["p"].as<std::vector<double>>();
-    t.waypoints.push_back({w["t"].as<double>(), Eigen::Vector3d(p[0], p[1], p[2])});
+    std::vector<double> p;
+    for (const auto& x : w["p"]) p.push_back(toNumber(x));
+    t.waypoints.push_back({toNumber(w["t"]), Eigen::Vector3d(p[0], p[1], p[2])});
   }
   if (t.path == TargetPath::Waypoints && t.waypoints.empty()) {
-    throw ConfigError(origins.file + ": key 'target.waypoints': path 'waypoints' needs at least one waypoint {t, p}");
+    throw ConfigError(c.describeKey("target.path") + ": path 'waypoints' needs at least one waypoint {t, p} in target.waypoints");
   }
   parseChoice(text(root, "target.orientation"), &t.orientation);
   t.rpy = vec3(root, "target.rpy");
   try {
     Target check(t);
   } catch (const std::invalid_argument& ex) {
-    throw ConfigError(origins.file + ": section 'target': " + ex.what());
+    throw ConfigError(markText(origins.file, root["target"] ? root["target"] : root) + ": key 'target': " + ex.what());
   }
 
   // controller
@@ -284,7 +291,7 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
     }
   }
   c.settle_threshold = num(root, "metrics.settle_threshold");
-  c.log_every = valueOf(root, "output.log_every").as<int>();
+  c.log_every = whole(root, "output.log_every");
   return c;
 }
 
@@ -313,6 +320,11 @@ std::string Config::describeKey(const std::string& key) const {
   return origins.file + ": key '" + key + "' (default)";
 }
 
+std::string describeKeyOr(const Config& c, const std::string& key, const std::string& instead) {
+  if (c.gives(key) || !c.gives(instead)) return c.describeKey(key);
+  return c.describeKey(instead) + " (with the default " + key + ": " + c.valueText(key) + ")";
+}
+
 std::string Config::valueText(const std::string& key) const {
   const YAML::Node n = lookupKey(tree, key);
   if (!n) {
@@ -328,14 +340,16 @@ DhConvention parseDhConvention(const YAML::Node& table_file, const std::string& 
   const std::string v = n.IsScalar() ? n.Scalar() : "";
   if (v == "standard") return DhConvention::Standard;
   if (v == "modified") return DhConvention::Modified;
-  throw ConfigError(where + ":" + std::to_string(n.Mark().line + 1) + ": key 'convention': '" + v +
+  throw ConfigError(markText(where, n) + ": key 'convention': '" + v +
                     "' is not valid; choices are: standard (the seeds' DH), modified (Craig's, e.g. Franka's Panda table)");
 }
 
 std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where) {
-  if (!rows.IsSequence() || rows.size() == 0) throw ConfigError(where + ": a DH table must be a non-empty list of rows");
+  if (!rows.IsSequence() || rows.size() == 0) {
+    throw ConfigError(markText(where, rows) + ": key 'joints': a DH table must be a non-empty list of rows {type, d, a, alpha, theta, name}");
+  }
   if (rows.size() > static_cast<size_t>(kMaxDhRows)) {
-    throw ConfigError(where + ":" + std::to_string(rows.Mark().line + 1) + ": the DH table has " + std::to_string(rows.size()) +
+    throw ConfigError(markText(where, rows) + ": key 'joints': the DH table has " + std::to_string(rows.size()) +
                       " rows; at most " + std::to_string(kMaxDhRows) + " are allowed (the MJCF nests one body per row, and "
                       "MuJoCo's XML parser refuses elements nested 100 deep)");
   }
@@ -343,9 +357,10 @@ std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where)
   for (size_t i = 0; i < rows.size(); ++i) {
     const YAML::Node& r = rows[i];
     const std::string at = where + ":" + std::to_string(r.Mark().line + 1);
-    if (!r.IsMap()) throw ConfigError(at + ": DH row " + std::to_string(i + 1) + " must be a mapping {type, d, a, alpha, theta}");
+    if (!r.IsMap()) throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": key 'joints': a row must be a mapping {type, d, a, alpha, theta}");
     for (const auto& kv : r) {
-      const std::string key = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": key '?': a key must be a name");
+      const std::string key = kv.first.Scalar();
       if (key != "type" && key != "d" && key != "a" && key != "alpha" && key != "theta" && key != "name" && key != "range") {
         const std::string near = nearestWord(key, {"type", "d", "a", "alpha", "theta", "name", "range"});
         throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": unknown key '" + clipForMessage(key) + "'" +
@@ -354,10 +369,12 @@ std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where)
       }
     }
     DhRow row;
-    const std::string type = r["type"] ? r["type"].as<std::string>() : "revolute";
+    if (r["type"] && !r["type"].IsScalar()) throw ConfigError(markText(where, r["type"]) + ": DH row " + std::to_string(i + 1) + ": key 'type': expected revolute or prismatic");
+    if (r["name"] && !r["name"].IsScalar()) throw ConfigError(markText(where, r["name"]) + ": DH row " + std::to_string(i + 1) + ": key 'name': expected a joint name");
+    const std::string type = r["type"] ? r["type"].Scalar() : "revolute";
     if (type == "revolute") row.type = JointType::Revolute;
     else if (type == "prismatic") row.type = JointType::Prismatic;
-    else throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": type '" + clipForMessage(type) + "' is not valid; choices are: revolute, prismatic");
+    else throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": key 'type': '" + clipForMessage(type) + "' is not valid; choices are: revolute, prismatic");
     row.d = dhNumber(r, "d", where, i);
     row.a = dhNumber(r, "a", where, i);
     row.alpha = dhNumber(r, "alpha", where, i);
@@ -365,8 +382,8 @@ std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where)
     if (r["name"]) {
       row.name = r["name"].IsScalar() ? r["name"].Scalar() : std::string();
       if (!isMjcfName(row.name)) {  // it goes into the generated MJCF: never markup
-        throw ConfigError(where + ":" + std::to_string(r["name"].Mark().line + 1) + ": DH row " + std::to_string(i + 1) +
-                          ": joint name '" + clipForMessage(row.name) + "' is not valid; " + kMjcfNameRule);
+        throw ConfigError(markText(where, r["name"]) + ": DH row " + std::to_string(i + 1) +
+                          ": key 'name': joint name '" + clipForMessage(row.name) + "' is not valid; " + kMjcfNameRule);
       }
     }
     if (r["range"]) parseDhRange(r["range"], where, i, &row);
@@ -402,7 +419,9 @@ Config loadConfigString(const std::string& text_in, const std::string& source_na
                       std::to_string(ex.mark.column + 1) + ": YAML syntax error: " + ex.msg);
   }
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  if (!root.IsMap()) throw ConfigError(source_name + ": the config must be a mapping of sections (model, sim, task, target, controller, ...)");
+  if (!root.IsMap()) {
+    throw ConfigError(markText(source_name, root) + ": key '(top level)': the config must be a mapping of sections (model, sim, task, target, controller, ...)");
+  }
   for (const std::string& o : overrides) applyOverride(root, o, &origins);
   return build(root, origins, base_dir);
 }

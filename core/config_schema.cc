@@ -1,4 +1,5 @@
 #include "core/config_schema.h"
+#include "core/config_where.h"
 
 #include "core/choices.h"
 
@@ -27,7 +28,7 @@ const std::vector<SchemaEntry> kSchema = {
   // sim
   {"sim.mode", VT::Choice, "kinematic", "", "kinematic: commanded velocities integrated exactly (ideal velocity-controlled robot); dynamic: full mj_step physics with a low-level velocity controller.", -kInf, kInf, false, choiceList<SimMode>("|")},
   {"sim.duration", VT::Number, "10", "s", "Simulated time.", 0, 3600, true},
-  {"sim.timestep", VT::Number, "0.002", "s", "Physics time step (overrides the MJCF option).", 0, 0.1, true},
+  {"sim.timestep", VT::Number, "0.002", "s", "Physics time step (overrides the MJCF option); below 1e-6 s nothing is gained (docs/reliability.md, Limits).", 1e-6, 0.1},
   {"sim.control_every", VT::Integer, "5", "steps", "Physics steps per control tick: control period = timestep * control_every.", 1, 100000},
   {"sim.divergence_error", VT::Number, "10", "m", "The run fails (exit 1) when the position error exceeds this or the state is not finite.", 0, kInf, true},
   // low-level (dynamic mode)
@@ -105,10 +106,13 @@ std::string typeName(VT t) {
 // A value as a message quotes it: flow-style text, cut when huge (clipForMessage).
 std::string messageText(const YAML::Node& n) { return clipForMessage(valueText(n)); }
 
+}  // namespace
+
 bool readNumber(const YAML::Node& n, double* out) {
   if (!n.IsScalar()) return false;
   try {
     const std::string s = n.Scalar();
+    if (s.find_first_not_of("0123456789+-.eE \t") != std::string::npos) return false;  // hex, inf, nan, text
     size_t pos = 0;
     const double v = std::stod(s, &pos);
     while (pos < s.size() && std::isspace(static_cast<unsigned char>(s[pos]))) ++pos;
@@ -119,6 +123,14 @@ bool readNumber(const YAML::Node& n, double* out) {
     return false;
   }
 }
+
+std::string markText(const std::string& file, const YAML::Node& node) {
+  const YAML::Mark m = node.Mark();
+  if (m.is_null()) return file + ":1:1";  // a document without a mark (empty, or only comments)
+  return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+namespace {
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
@@ -150,7 +162,10 @@ class Validator {
       fail(prefix, node, "expected a mapping of keys" + std::string(prefix.empty() ? "" : " under '" + prefix + "'"));
     }
     for (const auto& kv : node) {
-      const std::string name = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) {
+        fail(prefix.empty() ? "(top level)" : prefix, kv.first, "a key must be a name, not '" + valueText(kv.first) + "'");
+      }
+      const std::string name = kv.first.Scalar();
       const std::string key = prefix.empty() ? name : prefix + "." + name;
       if (const SchemaEntry* e = findSchemaEntry(key)) {
         checkValue(*e, kv.second);
@@ -165,7 +180,7 @@ class Validator {
   void checkRequired(const YAML::Node& root) {
     for (const SchemaEntry& e : kSchema) {
       if (e.required && !lookup(root, e.key)) {
-        throw ConfigError(origins_.file + ": missing required key '" + e.key + "' (" + e.description + ")");
+        throw ConfigError(markText(origins_.file, root) + ": key '" + e.key + "': missing required key '" + e.key + "' (" + e.description + ")");
       }
     }
   }
@@ -344,7 +359,7 @@ std::string ValueOrigins::describe(const std::string& key, const YAML::Node& nod
 }
 
 void validateConfigTree(const YAML::Node& root, const ValueOrigins& origins) {
-  if (!root || root.IsNull()) throw ConfigError(origins.file + ": the config is empty");
+  if (!root || root.IsNull()) throw ConfigError(origins.file + ":1: the config is empty; it needs at least the key 'model' (model.mjcf or model.dh)");
   Validator v(origins);
   v.walk(root, "");
   v.checkRequired(root);

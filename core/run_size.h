@@ -23,8 +23,8 @@ struct RunSize {
 };
 
 // The documented limits; a run above either is refused unless --allow-large.
-constexpr double kMaxPhysicsSteps = 1e8;
-constexpr double kMaxLogBytes = 4.0 * 1024 * 1024 * 1024;  // 4 GiB
+constexpr double kLargeRunPhysicsSteps = 1e8;
+constexpr double kLargeRunLogBytes = 4.0 * 1024 * 1024 * 1024;  // 4 GiB
 
 // `log_columns`: columns of log.csv for this config's plant (0 = no log is written).
 RunSize estimateRunSize(const SimConfig& sim, int log_every, int log_columns);

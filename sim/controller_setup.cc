@@ -65,7 +65,14 @@ RateController makeRateController(const Config& c, const Plant& plant) {
   } catch (const std::invalid_argument& ex) {
     std::string dofs;
     for (const std::string& n : plant.dofNames()) dofs += (dofs.empty() ? "" : ", ") + n;
-    throw ConfigError(c.source + ": " + ex.what() + " (zeta = [" + dofs + "])");
+    // The core messages start with the key ("controller.weights: ..."): name it with its line.
+    std::string what = ex.what(), key = "controller.method";
+    const size_t colon = what.find(": ");
+    if (colon != std::string::npos && findSchemaEntry(what.substr(0, colon))) {
+      key = what.substr(0, colon);
+      what = what.substr(colon + 2);
+    }
+    throw ConfigError(c.describeKey(key) + ": " + what + " (zeta = [" + dofs + "])");
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/config_where.h"
 #include "core/floating_base_kinematics.h"
 
 namespace vmsim {
@@ -33,13 +34,13 @@ FloatingBase::FloatingBase(const mjModel* m, const Config& c)
                            std::abs(sq[0] - 1.0) + std::abs(sq[1]) + std::abs(sq[2]) + std::abs(sq[3]) < 1e-9;
     const char* name = mj_id2name(m, mjOBJ_ACTUATOR, a);
     if (nonzero != 1 || !at_origin || m->actuator_trnid[2 * a + 1] >= 0) {
-      throw ConfigError(c.source + ": key 'vehicle.body': actuator '" + (name ? name : "?") +
+      throw ConfigError(describeKeyOr(c, "vehicle.body", "vehicle.type") + ": actuator '" + (name ? name : "?") +
                         "' drives a site of the vehicle but is not a thruster: it needs a site at the body origin "
                         "(pos 0 0 0, no rotation), no refsite, and a gear with exactly one non-zero entry");
     }
     Thruster& t = thrusters_[static_cast<size_t>(axis)];
     if (t.actuator >= 0) {
-      throw ConfigError(c.source + ": key 'vehicle.body': two thruster actuators for " + kAxisNames[axis]);
+      throw ConfigError(describeKeyOr(c, "vehicle.body", "vehicle.type") + ": two thruster actuators for " + kAxisNames[axis]);
     }
     t.actuator = a;
     t.gear = g[axis];
@@ -50,7 +51,7 @@ FloatingBase::FloatingBase(const mjModel* m, const Config& c)
   }
   for (int k = 0; k < 6; ++k) {
     if (thrusters_[static_cast<size_t>(k)].actuator < 0 && c.sim.mode == SimMode::Dynamic) {
-      throw ConfigError(c.source + ": key 'vehicle.type': floating base '" + c.vehicle.body +
+      throw ConfigError(c.describeKey("vehicle.type") + ": floating base '" + c.vehicle.body +
                         "' has no thruster for " + kAxisNames[k] +
                         "; add <motor site=\"S\" gear=\"...\"/> with S a site at the vehicle origin");
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/config_where.h"
 #include "core/rotation.h"
 
 #include "sim/arm_drive.h"
@@ -16,13 +17,25 @@ namespace vmsim {
 
 namespace {
 
-// Problems the sim/model readers report as std::invalid_argument, as the config's error.
+// The key that named the model, for messages about what the model lacks.
+const char* modelKey(const Config& c) { return c.model.mjcf_path.empty() ? "model.dh" : "model.mjcf"; }
+
+// Problems the sim/model readers report as std::invalid_argument, as the config's error at the
+// line of the key they name ("key 'model.body': ..."; else `key`), or of the model's key when
+// the file does not give it (a default).
 template <class F>
-auto asConfigError(const Config& c, const std::string& model_name, F&& f) -> decltype(f()) {
+auto asConfigError(const Config& c, const std::string& model_name, const std::string& key, F&& f) -> decltype(f()) {
   try {
     return f();
   } catch (const std::invalid_argument& e) {
-    throw ConfigError(c.source + ": " + e.what() + " (in " + model_name + ")");
+    std::string what = e.what(), named = key;
+    const std::string tag = "key '";
+    const size_t end = what.find("': ");
+    if (what.rfind(tag, 0) == 0 && end != std::string::npos) {
+      named = what.substr(tag.size(), end - tag.size());
+      what = what.substr(end + 3);
+    }
+    throw ConfigError(describeKeyOr(c, named, modelKey(c)) + ": " + what + " (in " + model_name + ")");
   }
 }
 
@@ -42,11 +55,11 @@ Plant::Plant(const Config& c) {
   mjModel* m = model_.get();
   m->opt.timestep = c.sim.timestep;
   if (c.sim.mode == SimMode::Dynamic && m->opt.integrator == mjINT_RK4) {
-    throw ConfigError(c.source + ": key 'sim.mode': dynamic mode needs the MJCF integrator Euler or implicit "
+    throw ConfigError(c.describeKey("sim.mode") + ": dynamic mode needs the MJCF integrator Euler or implicit "
                       "(it splits mj_step into mj_step1/mj_step2); " + model_name + " uses RK4");
   }
   data_.reset(mj_makeData(m));
-  keyframe_ = asConfigError(c, model_name, [&] { return chooseKeyframe(m, c.model.keyframe, !c.model.q0.empty()); });
+  keyframe_ = asConfigError(c, model_name, "model.keyframe", [&] { return chooseKeyframe(m, c.model.keyframe, !c.model.q0.empty()); });
   applyKeyframe(m, data_.get(), keyframe_);  // before buoyancy: a reset clears xfrc_applied
   applyBuoyancy(m, data_.get());  // fluid models only (sim/buoyancy.h)
 
@@ -55,7 +68,7 @@ Plant::Plant(const Config& c) {
   spec.site_given = c.model.site_given;
   spec.body = c.model.body;
   spec.offset = Eigen::Vector3d(c.model.offset[0], c.model.offset[1], c.model.offset[2]);
-  ee_ = asConfigError(c, model_name, [&] { return std::make_unique<EndEffector>(m, spec); });
+  ee_ = asConfigError(c, model_name, c.model.body.empty() ? "model.site" : "model.body", [&] { return std::make_unique<EndEffector>(m, spec); });
   site_id_ = ee_->siteId();
   const int target_body = mj_name2id(m, mjOBJ_BODY, "target");
   if (target_body >= 0) target_mocap_ = m->body_mocapid[target_body];
@@ -75,11 +88,11 @@ Plant::Plant(const Config& c) {
         if (!vehicleJoint(j)) arm_joint_ids_.push_back(j);
       }
     } catch (const std::invalid_argument& e) {
-      throw ConfigError(c.source + ": key '" + std::string(c.model.body.empty() ? "model.site" : "model.body") + "': the end effector (" +
+      throw ConfigError(describeKeyOr(c, c.model.body.empty() ? "model.site" : "model.body", modelKey(c)) + ": the end effector (" +
                         ee_->describe() + ") is not carried by the vehicle body '" + c.vehicle.body + "' (" + e.what() + ")");
     }
     if (arm_joint_ids_.empty()) {
-      throw ConfigError(c.source + ": " + model_name + " has no hinge or slide joints on the path from " +
+      throw ConfigError(c.describeKey(modelKey(c)) + ": " + model_name + " has no hinge or slide joints on the path from " +
                         (vehicle_ ? "the vehicle body '" + c.vehicle.body + "'" : std::string("the world")) + " to the end effector (" +
                         ee_->describe() + "); joints are: " + objectNames(m, mjOBJ_JOINT) + " (set model.joints, model.site or model.body)");
     }
@@ -90,14 +103,14 @@ Plant::Plant(const Config& c) {
     for (const std::string& name : c.model.joints) {
       const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
       if (j < 0) {
-        throw ConfigError(c.source + ": key 'model.joints': joint '" + name + "' not found in " + model_name +
+        throw ConfigError(c.describeKey("model.joints") + ": joint '" + name + "' not found in " + model_name +
                           "; joints are: " + objectNames(m, mjOBJ_JOINT));
       }
       if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) {
-        throw ConfigError(c.source + ": key 'model.joints': joint '" + name + "' is not a hinge or slide joint");
+        throw ConfigError(c.describeKey("model.joints") + ": joint '" + name + "' is not a hinge or slide joint");
       }
       if (vehicleJoint(j)) {
-        throw ConfigError(c.source + ": key 'model.joints': joint '" + name + "' belongs to the vehicle (a wheel), not the arm");
+        throw ConfigError(c.describeKey("model.joints") + ": joint '" + name + "' belongs to the vehicle (a wheel), not the arm");
       }
       arm_joint_ids_.push_back(j);
     }
@@ -119,7 +132,7 @@ Plant::Plant(const Config& c) {
   }
   if (!c.model.q0.empty()) {
     if (c.model.q0.size() != arm_qposadr_.size()) {
-      throw ConfigError(c.source + ": key 'model.q0': " + std::to_string(c.model.q0.size()) +
+      throw ConfigError(c.describeKey("model.q0") + ": " + std::to_string(c.model.q0.size()) +
                         " values given for " + std::to_string(arm_qposadr_.size()) + " controlled joints");
     }
     setArmPositions(Eigen::Map<const Eigen::VectorXd>(c.model.q0.data(), static_cast<Eigen::Index>(c.model.q0.size())));
@@ -131,7 +144,7 @@ Plant::Plant(const Config& c) {
   if (mode_ == SimMode::Dynamic) {
     // One drive of the arm joints: the torque loop or the model's own actuators.
     drive_ = std::make_unique<ArmDrive>(c.low_level, this,
-                                        planDrive(m, arm_joint_ids_, vehicleActuators(), c.low_level.drive, c.source));
+                                        planDrive(m, arm_joint_ids_, vehicleActuators(), c.low_level.drive, c.describeKey("low_level.drive")));
   }
   arm_cmd_.setZero(armDof());
   nu_cmd_.setZero(nnu());

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/config_where.h"
 #include "sim/floating_base.h"
 #include "sim/mujoco_model.h"
 #include "sim/wheeled_base.h"
@@ -19,7 +20,7 @@ Vehicle::Vehicle(const mjModel* m, const Config& c, VehicleType type, std::vecto
   if (body_id_ < 0) {
     const std::string model = c.model.mjcf_path.empty() ? "the MJCF generated from the DH table " + c.model.dh_source
                                                         : c.model.mjcf_path;
-    throw ConfigError(c.source + ": key 'vehicle.body': body '" + name + "' not found in " + model +
+    throw ConfigError(describeKeyOr(c, "vehicle.body", "vehicle.type") + ": body '" + name + "' not found in " + model +
                       "; bodies are: " + objectNames(m, mjOBJ_BODY));
   }
   for (int k = 0; k < m->body_jntnum[body_id_]; ++k) {
@@ -27,7 +28,7 @@ Vehicle::Vehicle(const mjModel* m, const Config& c, VehicleType type, std::vecto
     if (m->jnt_type[j] == mjJNT_FREE) joint_id_ = j;
   }
   if (joint_id_ < 0 || m->body_parentid[body_id_] != 0) {
-    throw ConfigError(c.source + ": key 'vehicle.body': body '" + name +
+    throw ConfigError(describeKeyOr(c, "vehicle.body", "vehicle.type") + ": body '" + name +
                       "' needs a free joint (<freejoint/>) and must be a child of the world body");
   }
   qposadr_ = m->jnt_qposadr[joint_id_];

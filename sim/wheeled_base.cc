@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/config_where.h"
 #include "sim/mujoco_model.h"
 
 namespace vmsim {
@@ -19,7 +20,7 @@ Eigen::Vector3d headingVector(double psi) { return Eigen::Vector3d(std::cos(psi)
 }  // namespace
 
 WheeledBase::WheeledBase(const mjModel* m, const Config& c) : Vehicle(m, c, VehicleType::Wheeled, {"v", "omega"}) {
-  const std::string key = c.source + ": key 'vehicle.wheel_joints': ";
+  const std::string key = c.describeKey("vehicle.wheel_joints") + ": ";
   std::array<Eigen::Vector3d, 2> anchor;  // chassis frame
   std::array<double, 2> geom_radius{0, 0};
   for (size_t i = 0; i < 2; ++i) {
@@ -75,7 +76,7 @@ WheeledBase::WheeledBase(const mjModel* m, const Config& c) : Vehicle(m, c, Vehi
   } else if (geom_radius[0] > 0) {
     radius_ = geom_radius[0];
   } else {
-    throw ConfigError(c.source + ": key 'vehicle.wheel_radius': the wheel '" + c.vehicle.wheel_joints[0] +
+    throw ConfigError(describeKeyOr(c, "vehicle.wheel_radius", "vehicle.type") + ": the wheel '" + c.vehicle.wheel_joints[0] +
                       "' has no colliding cylinder/sphere geom to take the radius from; set vehicle.wheel_radius");
   }
   if (anchor[0].y() < anchor[1].y()) {

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/config.h"
+#include "core/config_where.h"
 #include "sweep/sweep_metrics.h"
 #include "core/text_file.h"
 
@@ -85,10 +86,7 @@ class Parser {
   Parser(std::string source, std::string base_dir) : source_(std::move(source)), base_dir_(std::move(base_dir)) {}
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
-    std::string where = source_;
-    const YAML::Mark m = at.Mark();
-    if (!m.is_null()) where += ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
-    throw ConfigError(where + (key.empty() ? "" : ": key '" + clipForMessage(key) + "'") + ": " + what);
+    throw ConfigError(markText(source_, at) + (key.empty() ? "" : ": key '" + clipForMessage(key) + "'") + ": " + what);
   }
 
   std::string origin(const YAML::Node& at) const {
@@ -99,7 +97,8 @@ class Parser {
 
   void checkKeys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& where) const {
     for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) fail(kv.first, where, "a key must be a name, not '" + valueText(kv.first) + "'");
+      const std::string k = kv.first.Scalar();
       if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
         const std::string near = nearestWord(k, allowed);
         fail(kv.first, k, "unknown " + where + " key" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
@@ -113,11 +112,12 @@ class Parser {
   void flatten(const YAML::Node& map, const std::string& prefix, bool grid,
                std::vector<std::pair<std::string, YAML::Node>>* out, std::vector<YAML::Node>* key_nodes) const {
     if (!map.IsMap()) {
-      fail(map, prefix, grid ? "expected a mapping of config keys to lists of values, e.g. {controller.gain: [1, 10]}"
+      fail(map, prefix.empty() ? (grid ? "grid" : "set") : prefix, grid ? "expected a mapping of config keys to lists of values, e.g. {controller.gain: [1, 10]}"
                              : "expected a mapping of config keys to values, e.g. {controller.gain: 10}");
     }
     for (const auto& kv : map) {
-      const std::string name = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) fail(kv.first, prefix, "a key must be a name, not '" + valueText(kv.first) + "'");
+      const std::string name = kv.first.Scalar();
       const std::string key = prefix.empty() ? name : prefix + "." + name;
       if (findSchemaEntry(key)) {
         if (grid && (!kv.second.IsSequence() || kv.second.size() == 0)) {
@@ -147,13 +147,13 @@ class Parser {
       throw ConfigError(source_ + ":" + std::to_string(ex.mark.line + 1) + ":" + std::to_string(ex.mark.column + 1) +
                         ": YAML syntax error: " + ex.msg);
     }
-    if (!root.IsMap()) throw ConfigError(source_ + ": a sweep file is a mapping with keys: " + join(kTopKeys, ", "));
+    if (!root.IsMap()) fail(root, "(top level)", "a sweep file is a mapping with keys: " + join(kTopKeys, ", "));
     checkKeys(root, kTopKeys, "sweep");
 
     SweepSpec s;
     s.path = source_;
     // base
-    if (!root["base"]) throw ConfigError(source_ + ": missing required key 'base' (the base config, relative to the sweep file)");
+    if (!root["base"]) fail(root, "base", "missing: the base config, relative to the sweep file (base: ../config.yaml)");
     const YAML::Node base = root["base"];
     if (!base.IsScalar() || base.Scalar().empty()) fail(base, "base", "expected a config file path");
     s.base_written = base.Scalar();

@@ -49,7 +49,7 @@ DrivePlan planDrive(const mjModel* m, const std::vector<int>& joints, const std:
     p.joint_kind[i] = inv[static_cast<size_t>(mine[0])].kind;
   }
   if (requested == LowLevelDrive::Actuators && !all_ok) {
-    throw ConfigError(where + ": key 'low_level.drive': 'actuators' needs exactly one position, velocity or motor actuator on every "
+    throw ConfigError(where + ": 'actuators' needs exactly one position, velocity or motor actuator on every "
                       "controlled joint, but " + p.why_torque + "; use 'torque' (vmsim's joint torque loop) or 'auto'");
   }
   p.use_actuators = requested != LowLevelDrive::Torque && all_ok;

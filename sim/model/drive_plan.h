@@ -35,7 +35,8 @@ struct DrivePlan {
 };
 
 // `joints`: the controlled joint ids in zeta order; `vehicle_actuators`: driven by the
-// vehicle's own controller (thrusters, wheels), left out. Throws ConfigError (prefix `where`).
+// vehicle's own controller (thrusters, wheels), left out. Throws ConfigError prefixed `where`, the
+// place of the key ("c.yaml:7:9: key 'low_level.drive'").
 DrivePlan planDrive(const mjModel* m, const std::vector<int>& joints, const std::vector<int>& vehicle_actuators,
                     LowLevelDrive requested, const std::string& where);
 

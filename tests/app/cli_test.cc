@@ -411,5 +411,50 @@ TEST(Cli, RunPrintsTheControlledJointsKeyframeAndDrive) {
   }
 }
 
+// Errors found after parsing (in the model) carry the line of the YAML key that named the
+// thing; a default names the key it applies to. Each message has file:line and the key.
+TEST(Cli, ErrorsFoundInTheModelNameTheLineOfTheKey) {
+  const std::string dir = tempDir("model_lines");
+  const std::string planar = repoPath("mjcf/planar2.xml"), uvms = repoPath("mjcf/uvms.xml");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"model:\n  mjcf: " + planar + "\n  site: hand\n", "lines.yaml:3:9: key 'model.site': site 'hand' not found; sites are: "},
+      {"model:\n  mjcf: " + planar + "\n  q0: [0.1, 0.2, 0.3]\n", "lines.yaml:3:7: key 'model.q0': 3 values given for 2 controlled joints"},
+      {"model:\n  mjcf: " + planar + "\n  joints: [theta1, elbow]\n", "lines.yaml:3:11: key 'model.joints': joint 'elbow' not found"},
+      {"model:\n  mjcf: " + planar + "\nvehicle:\n  type: floating\n",
+       "lines.yaml:4:9: key 'vehicle.type' (with the default vehicle.body: vehicle): body 'vehicle' not found"},
+      {"model:\n  mjcf: " + uvms + "\n  site: ee\nvehicle:\n  type: floating\n  body: vehicle\n  lock: false\ncontroller:\n  method: wdls\n  weights: [1, 2]\n",
+       "lines.yaml:10:12: key 'controller.weights': "},
+      {"- a list\n- not a mapping\n", "lines.yaml:1:1: key '(top level)': the config must be a mapping of sections"},
+      {"sim:\n  duration: 1\n", "lines.yaml:1:1: key 'model': give exactly one of 'model.mjcf' (an MJCF file), 'model.urdf' (a URDF file) or 'model.dh' (a DH table); the config has no 'model' section"},
+      {"model:\n  mjcf: " + planar + "\n  dh: [{a: 1}]\n", "lines.yaml:3:7: key 'model': give exactly one of 'model.mjcf' (an MJCF file), 'model.urdf' (a URDF file) or 'model.dh' (a DH table); more than one is given"},
+  };
+  for (const auto& [yaml, expected] : cases) {
+    std::ofstream(dir + "/lines.yaml") << yaml;
+    const auto r = runVmsim("check " + dir + "/lines.yaml");
+    EXPECT_EQ(r.exit_code, 2) << yaml << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
+  }
+}
+
+// A DH table file's problems name the table's file and line, and the config key that named it.
+TEST(Cli, DhTableFileErrorsNameTheTableLine) {
+  const std::string dir = tempDir("dh_lines");
+  const std::string cfg = dir + "/arm.yaml";
+  std::ofstream(cfg) << "model:\n  dh: table.yaml\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"rows:\n  - {a: 1}\n", "table.yaml:1:1: key 'joints': a DH table file is a mapping with a 'joints:' list of rows (the DH table of " + cfg + ":2:7: key 'model.dh')"},
+      {"joints:\n  - {a: 1, d: 0x2}\n", "table.yaml:2:15: DH row 1: key 'd': '0x2' is not a finite number (m or rad)"},
+      {"joints:\n  - {a: 1, type: [x]}\n", "table.yaml:2:18: DH row 1: key 'type': expected revolute or prismatic"},
+      {"joints: {a: 1\n", "YAML syntax error"},
+      {"joints: []\n", "table.yaml:1:9: key 'joints': a DH table must be a non-empty list of rows"},
+  };
+  for (const auto& [table, expected] : cases) {
+    std::ofstream(dir + "/table.yaml") << table;
+    const auto r = runVmsim("check " + cfg);
+    EXPECT_EQ(r.exit_code, 2) << table << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
+  }
+}
+
 }  // namespace
 }  // namespace vmsim

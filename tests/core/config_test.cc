@@ -112,7 +112,7 @@ TEST(Config, WrongTypeAndRangeNameTheValueAndWhatIsAllowed) {
   EXPECT_NE(e.find("test.yaml:4"), std::string::npos) << e;
   EXPECT_NE(e.find("'ten' is not a number [s]"), std::string::npos) << e;
   e = errorOf("sim:\n  timestep: -0.001\n");
-  EXPECT_NE(e.find("out of range; allowed: > 0 and <= 0.1 [s]"), std::string::npos) << e;
+  EXPECT_NE(e.find("out of range; allowed: >= 1e-06 and <= 0.1 [s]"), std::string::npos) << e;
   e = errorOf("controller:\n  method: pinverse\n");
   EXPECT_NE(e.find("choices are: inverse, pinv, transpose, dls, wdls"), std::string::npos) << e;
   e = errorOf("target:\n  point: [1, 2]\n");
@@ -173,9 +173,9 @@ TEST(Config, DhJointNameMustBeAnMjcfName) {
 // sim.timestep: 1e-300 made lround(duration / dt) overflow to 0 ticks: a run of nothing that
 // said ok. A tick count that does not fit the step counter is now bad input naming the keys.
 TEST(Config, ATickCountThatOverflowsIsRefusedNamingTheKeys) {
+  // The schema's lower bound on sim.timestep (1e-6 s) now refuses it first, with its line.
   const std::string e = errorOf("sim:\n  timestep: 1.0e-300\n");
-  EXPECT_NE(e.find("test.yaml:4:13: key 'sim.timestep': keys 'sim.duration', 'sim.timestep', 'sim.control_every': 10 s at a "
-                   "timestep of 1e-300 s x 5 is 1e+301 physics steps; a run counts at most 2^53"),
+  EXPECT_NE(e.find("test.yaml:4:13: key 'sim.timestep': value 1.0e-300 is out of range; allowed: >= 1e-06 and <= 0.1 [s]"),
             std::string::npos) << e;
   EXPECT_NE(errorOf("", {"sim.timestep=1e-300"}).find("--set sim.timestep=1e-300"), std::string::npos);
   // At the limit and below it counts exactly: duration / (timestep x control_every), rounded.
@@ -293,6 +293,34 @@ TEST(Config, YamlSyntaxErrorNamesLine) {
 TEST(Config, SchemaMarkdownListsEveryKey) {
   const std::string md = schemaMarkdown();
   for (const SchemaEntry& e : configSchema()) EXPECT_NE(md.find(std::string("`") + e.key + "`"), std::string::npos) << e.key;
+}
+
+// Values yaml-cpp would not convert (its raw "bad conversion" used to leak with exit 1): the
+// schema's reader decides, so what validation accepts always converts, and what it refuses is
+// named with its line, key, value and what is allowed.
+TEST(Config, NumbersAreReadAsTheSchemaValidatesThem) {
+  EXPECT_EQ(load("output:\n  log_every: 2.0\n").log_every, 2);
+  EXPECT_EQ(load("sim:\n  control_every: 1e2\n").sim.control_every, 100);
+  std::string e = errorOf("sim:\n  duration: 0x1\n");
+  EXPECT_NE(e.find("test.yaml:4:13: key 'sim.duration': '0x1' is not a number [s]"), std::string::npos) << e;
+  e = errorOf("output:\n  log_every: 2.5\n");
+  EXPECT_NE(e.find("test.yaml:4:14: key 'output.log_every': '2.5' is not a whole number [ticks]"), std::string::npos) << e;
+  e = errorOf("target:\n  path: waypoints\n  waypoints: [{t: 0x10, p: [0, 0, 0]}]\n");
+  EXPECT_NE(e.find("key 'target.waypoints': waypoint time '0x10' is not a number [s]"), std::string::npos) << e;
+  e = errorOf("sim:\n  timestep: .inf\n");
+  EXPECT_NE(e.find("key 'sim.timestep': '.inf' is not a number [s]"), std::string::npos) << e;
+}
+
+TEST(Config, TheTimestepHasALowerBoundMujocoCanUse) {
+  EXPECT_DOUBLE_EQ(load("sim:\n  timestep: 1.0e-6\n").sim.timestep, 1e-6);
+  const std::string e = errorOf("sim:\n  timestep: 1.0e-7\n");
+  EXPECT_NE(e.find("test.yaml:4:13: key 'sim.timestep': value 1.0e-7 is out of range; allowed: >= 1e-06 and <= 0.1 [s]"),
+            std::string::npos) << e;
+}
+
+TEST(Config, AKeyThatIsNotANameIsAnErrorWithItsLine) {
+  const std::string e = errorOf("sim:\n  [a, b]: 1\n");
+  EXPECT_NE(e.find("test.yaml:4:3: key 'sim': a key must be a name, not '[a, b]'"), std::string::npos) << e;
 }
 
 }  // namespace

@@ -42,7 +42,7 @@ TEST(RunSize, CountsDoNotOverflowForAbsurdValues) {
   sim.control_every = 100000;
   const RunSize r = estimateRunSize(sim, 1, 30);
   EXPECT_DOUBLE_EQ(r.physics_steps, 3.6e303);
-  EXPECT_GT(r.log_bytes, kMaxLogBytes);
+  EXPECT_GT(r.log_bytes, kLargeRunLogBytes);
 }
 
 TEST(RunSize, TheShippedDefaultsAreFarBelowTheLimits) {
@@ -51,11 +51,11 @@ TEST(RunSize, TheShippedDefaultsAreFarBelowTheLimits) {
 }
 
 TEST(RunSize, TooManyPhysicsStepsNameTheKeysWithTheirLines) {
-  const Config c = load("  duration: 10\n  timestep: 1.0e-8\n");
+  const Config c = load("  duration: 3600\n  timestep: 1.0e-5\n");
   const std::string e = refusal(c, 20);
-  // 10 s / 1e-8 s = 1e9 physics steps > 1e8.
-  EXPECT_NE(e.find("size.yaml:5:13: key 'sim.timestep': the run would take 1e+09 physics steps"), std::string::npos) << e;
-  EXPECT_NE(e.find("size.yaml:4:13: key 'sim.duration' = 10"), std::string::npos) << e;
+  // 3600 s / 1e-5 s = 3.6e8 physics steps > 1e8.
+  EXPECT_NE(e.find("size.yaml:5:13: key 'sim.timestep': the run would take 3.6e+08 physics steps"), std::string::npos) << e;
+  EXPECT_NE(e.find("size.yaml:4:13: key 'sim.duration' = 3600"), std::string::npos) << e;
   EXPECT_NE(e.find("key 'sim.control_every' (default) = 5"), std::string::npos) << e;
   EXPECT_NE(e.find("--allow-large"), std::string::npos) << e;
   EXPECT_NO_THROW(checkRunSize(c, 20, true));
@@ -75,9 +75,9 @@ TEST(RunSize, ALogOverFourGibIsRefusedNamingLogEvery) {
 }
 
 TEST(RunSize, AnOverrideIsNamedAsTheSetArgument) {
-  const Config c = load("  duration: 10\n", {"sim.timestep=1e-8"});
+  const Config c = load("  duration: 3600\n", {"sim.timestep=1e-5"});
   const std::string e = refusal(c, 20);
-  EXPECT_NE(e.find("--set sim.timestep=1e-8: key 'sim.timestep'"), std::string::npos) << e;
+  EXPECT_NE(e.find("--set sim.timestep=1e-5: key 'sim.timestep'"), std::string::npos) << e;
 }
 
 }  // namespace

@@ -343,6 +343,8 @@ def check_message(kind, code, output):
         return "exit code %d not in {0, 1, 2, 130}" % code
     if code == 2:
         errors = [l for l in output.splitlines() if ": error: " in l]
+        if not errors and kind == "special":
+            return ""  # the command line's own check of the file (CLI11: "File is actually a directory: PATH")
         if not errors:
             return "exit 2 without an 'error:' line"
         msg = errors[0]

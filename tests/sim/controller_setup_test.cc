@@ -38,7 +38,8 @@ TEST(ControllerSetup, LockingDropsTheVehicleEntriesOfAFullLengthList) {
   EXPECT_NO_THROW(makeRateController(c, plant));
 }
 
-TEST(ControllerSetup, AWrongLengthNamesTheFileTheKeyAndZeta) {
+// The value came from a --set, so the message names that override (a file's value: its line).
+TEST(ControllerSetup, AWrongLengthNamesWhereItWasGivenTheKeyAndZeta) {
   const Config c = shippedConfig("wheeled_kinematic.yaml", {"controller.speed_limit=[1, 2, 3]"});
   const Plant plant(c);
   try {
@@ -46,8 +47,7 @@ TEST(ControllerSetup, AWrongLengthNamesTheFileTheKeyAndZeta) {
     FAIL() << "no error";
   } catch (const ConfigError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("wheeled_kinematic.yaml"), std::string::npos) << m;
-    EXPECT_NE(m.find("controller.speed_limit"), std::string::npos) << m;
+    EXPECT_EQ(m.rfind("--set controller.speed_limit=[1, 2, 3]: key 'controller.speed_limit': 3 values given", 0), 0u) << m;
     EXPECT_NE(m.find("zeta = [v, omega, arm_yaw, arm_shoulder, arm_elbow, arm_wrist]"), std::string::npos) << m;
   }
 }

@@ -61,7 +61,7 @@ TEST(DrivePlan, AutoFallsBackToTorqueWhenAJointHasNoActuator) {
   EXPECT_NE(p.why_torque.find("'finger_left' has no actuator"), std::string::npos) << p.why_torque;
   EXPECT_EQ(p.disabled.size(), 4u);
   try {
-    planDrive(a.lm.model.get(), chain, {}, LowLevelDrive::Actuators, "c.yaml");
+    planDrive(a.lm.model.get(), chain, {}, LowLevelDrive::Actuators, "c.yaml: key 'low_level.drive'");
     FAIL() << "actuators on a joint without one must be refused";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("c.yaml: key 'low_level.drive'"), std::string::npos) << e.what();
