@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -31,9 +32,17 @@ std::string holderPid(int fd) {
 }  // namespace
 
 bool isStaleTempName(const std::string& name) {
+  // "<base>.tmp.<pid>.<n>" (core/atomic_file.h), base log.csv or summary.json: what vmsim run/render write.
   const size_t at = name.rfind(".tmp.");
-  if (at == std::string::npos || at == 0 || at + 5 == name.size()) return false;
-  return name.find_first_not_of("0123456789", at + 5) == std::string::npos;
+  if (at == std::string::npos) return false;
+  const std::string base = name.substr(0, at);
+  if (base != "log.csv" && base != "summary.json") return false;
+  const std::string rest = name.substr(at + 5);
+  const size_t dot = rest.find('.');
+  if (dot == 0 || dot == std::string::npos || dot > 9 || dot + 1 == rest.size()) return false;
+  if (rest.find_first_not_of("0123456789.") != std::string::npos || rest.find('.', dot + 1) != std::string::npos) return false;
+  const pid_t pid = static_cast<pid_t>(std::stol(rest.substr(0, dot)));
+  return pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH;  // its writer is gone
 }
 
 OutputLock::OutputLock(const std::string& dir) {

@@ -14,8 +14,8 @@ class OutputLock {
   // Creates DIR (and its parents) when missing, then takes the lock. Throws ConfigError
   // (exit 2) when DIR exists and is not a directory, or another process holds the lock (its
   // pid named); std::runtime_error (exit 1) when DIR or the lock file cannot be created.
-  // Holding the lock, it removes DIR's stale temporary files ("NAME.tmp.PID", see
-  // sim/atomic_file.h) that a killed vmsim left: no live process can be writing them.
+  // Holding the lock, it removes DIR's stale temporary files (isStaleTempName) that a killed
+  // vmsim left: their process is gone and no other vmsim can be writing DIR.
   explicit OutputLock(const std::string& dir);
   ~OutputLock();
   OutputLock(const OutputLock&) = delete;
@@ -27,7 +27,8 @@ class OutputLock {
   int fd_ = -1;
 };
 
-// True for the names of vmsim's temporary files, "NAME.tmp.PID" (PID all digits).
+// True for a temporary file that vmsim run/render wrote ("log.csv.tmp.PID.N",
+// "summary.json.tmp.PID.N", core/atomic_file.h) whose process is gone. Nothing else is removed.
 bool isStaleTempName(const std::string& name);
 
 }  // namespace vmsim

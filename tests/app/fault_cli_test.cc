@@ -133,10 +133,13 @@ TEST(FaultCli, OutThatIsAFileIsBadInputAndTheFileIsUntouched) {
   const std::string d = tempDir("outfile");
   const std::string file = d + "/not_a_dir";
   std::ofstream(file) << "keep me\n";
-  for (const std::string& cmd : {"run " + kPlanar, "sweep " + repoPath("configs/sweeps/tracking_gain.yaml") + " --no-plot"}) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"run " + kPlanar, "--out " + file + ": exists and is not a directory"},
+      {"sweep " + repoPath("configs/sweeps/tracking_gain.yaml") + " --no-plot", file + ": the sweep output directory is a file"}};
+  for (const auto& [cmd, expected] : cases) {
     const auto r = runVmsim(cmd + " --out " + file + " -q");
     EXPECT_EQ(r.exit_code, 2) << cmd << "\n" << r.output;
-    EXPECT_NE(r.output.find("--out " + file + ": exists and is not a directory"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
   }
   EXPECT_EQ(testing::readFileText(file), "keep me\n");
 }

@@ -50,23 +50,37 @@ TEST(OutputLock, ANonDirectoryIsBadInput) {
   EXPECT_EQ(errorOf(d + "/f"), "--out " + d + "/f: exists and is not a directory; give a directory (it is created when missing)");
 }
 
-TEST(OutputLock, RemovesOnlyStaleTemporaryFiles) {
+TEST(OutputLock, RemovesOnlyVmsimsTemporaryFilesOfGoneProcesses) {
   const std::string d = tempDir("stale");
   fs::create_directories(d);
-  for (const char* name : {"log.csv.tmp.123", "summary.json.tmp.9", "log.csv", "notes.tmp.txt", "x.tmp.", "a.tmp.12b"}) {
+  // 999999991.. are beyond any pid_max: their processes are gone. A live pid (ours) is kept, and
+  // so is every name vmsim does not write.
+  const std::string mine = "log.csv.tmp." + std::to_string(getpid()) + ".0";
+  for (const std::string& name : {std::string("log.csv.tmp.999999991.0"), std::string("summary.json.tmp.999999992.3"), mine,
+                                  std::string("backup.tmp.999999993.0"), std::string("log.csv"), std::string("notes.tmp.txt"),
+                                  std::string("log.csv.tmp.12b.0")}) {
     std::ofstream(d + "/" + name) << "x";
   }
   { OutputLock lock(d); }
-  EXPECT_FALSE(fs::exists(d + "/log.csv.tmp.123"));
-  EXPECT_FALSE(fs::exists(d + "/summary.json.tmp.9"));
-  for (const char* kept : {"log.csv", "notes.tmp.txt", "x.tmp.", "a.tmp.12b"}) EXPECT_TRUE(fs::exists(d + "/" + kept)) << kept;
+  EXPECT_FALSE(fs::exists(d + "/log.csv.tmp.999999991.0"));
+  EXPECT_FALSE(fs::exists(d + "/summary.json.tmp.999999992.3"));
+  for (const std::string& kept : {mine, std::string("backup.tmp.999999993.0"), std::string("log.csv"), std::string("notes.tmp.txt"),
+                                  std::string("log.csv.tmp.12b.0")}) {
+    EXPECT_TRUE(fs::exists(d + "/" + kept)) << kept;
+  }
 }
 
-TEST(OutputLock, TempNamesAreNameDotTmpDotPid) {
-  EXPECT_TRUE(isStaleTempName("log.csv.tmp.42"));
-  EXPECT_FALSE(isStaleTempName(".tmp.42"));
+TEST(OutputLock, StaleTempNamesAreVmsimsOwnOfAGoneProcess) {
+  EXPECT_TRUE(isStaleTempName("log.csv.tmp.999999999.0"));
+  EXPECT_TRUE(isStaleTempName("summary.json.tmp.999999999.12"));
+  EXPECT_FALSE(isStaleTempName("log.csv.tmp." + std::to_string(getpid()) + ".0"));
+  EXPECT_FALSE(isStaleTempName(".tmp.999999999.0"));
+  EXPECT_FALSE(isStaleTempName("data.tmp.999999999.0"));
   EXPECT_FALSE(isStaleTempName("log.csv.tmp."));
-  EXPECT_FALSE(isStaleTempName("log.csv.tmp.4x"));
+  EXPECT_FALSE(isStaleTempName("log.csv.tmp.999999999"));
+  EXPECT_FALSE(isStaleTempName("log.csv.tmp.999999999."));
+  EXPECT_FALSE(isStaleTempName("log.csv.tmp.999999999.0.png"));
+  EXPECT_FALSE(isStaleTempName("log.csv.tmp.4x.0"));
   EXPECT_FALSE(isStaleTempName("log.csv"));
 }
 
