@@ -88,7 +88,7 @@ double dhNumber(const YAML::Node& row, const char* key, const std::string& where
   double v = 0;
   if (!readNumber(row[key], &v)) {
     throw ConfigError(markText(where, row[key]) + ": DH row " + std::to_string(i + 1) + ": key '" + key + "': '" +
-                      (row[key].IsScalar() ? row[key].Scalar() : std::string("(a list or mapping)")) +
+                      (row[key].IsScalar() ? clipForMessage(row[key].Scalar()) : std::string("(a list or mapping)")) +
                       "' is not a finite number (m or rad)");
   }
   return v;

@@ -279,7 +279,7 @@ TEST(Cli, MjcfRefusesNamesThatAreNotMjcfNames) {
   std::ofstream(table) << "joints:\n  - {a: 0.5, name: 'j1\" range=\"0 0.001\" limited=\"true'}\n";
   const auto r = runVmsim("mjcf " + table + " -o " + dir + "/evil.xml");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("evil.yaml:2: DH row 1: joint name 'j1\" range=\"0 0.001\" limited=\"true' is not valid; a name is"),
+  EXPECT_NE(r.output.find("evil.yaml:2:20: DH row 1: key 'name': joint name 'j1\" range=\"0 0.001\" limited=\"true' is not valid; a name is"),
             std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir + "/evil.xml"));
   const auto n = runVmsim("mjcf " + repoPath("mjcf/planar2_dh.yaml") + " --name 'arm\" x=\"1' -o " + dir + "/n.xml");
@@ -351,7 +351,7 @@ TEST(Cli, MessagesNameTheDhModelAndTheRowLimit) {
   table.close();
   const auto m = runVmsim("mjcf " + dir + "/long.yaml");
   EXPECT_EQ(m.exit_code, 2) << m.output;
-  EXPECT_NE(m.output.find("long.yaml:2: the DH table has 97 rows; at most 96 are allowed"), std::string::npos) << m.output;
+  EXPECT_NE(m.output.find("long.yaml:2:3: key 'joints': the DH table has 97 rows; at most 96 are allowed"), std::string::npos) << m.output;
 }
 
 TEST(Cli, SchemaPrintsTheConfigReference) {

@@ -155,7 +155,7 @@ TEST(Config, DhJointNameMustBeAnMjcfName) {
     loadConfigString("model:\n  dh:\n    - {a: 1}\n    - {a: 1, name: 'j1\" range=\"0 0.001\" limited=\"true'}\n", "t.yaml", "/tmp");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("t.yaml:4: DH row 2: joint name 'j1\" range="), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("t.yaml:4:20: DH row 2: key 'name': joint name 'j1\" range="), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("is not valid; a name is 1 to 100 letters, digits and _ - . : [ ]"), std::string::npos)
         << e.what();
   }
@@ -226,7 +226,7 @@ TEST(Config, ADhTableLongerThanTheMjcfNestingLimitIsRefused) {
     loadConfigString("model:\n  dh:\n" + rows, "t.yaml", "/tmp");
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("t.yaml:3: the DH table has 97 rows; at most 96 are allowed"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("t.yaml:3:5: key 'joints': the DH table has 97 rows; at most 96 are allowed"), std::string::npos)
         << e.what();
   }
   rows.resize(rows.size() - std::string("    - {a: 0.01}\n").size());

@@ -175,7 +175,7 @@ TEST(SweepSpec, CommandLineSetAppliesToAllRunsButNotToVariedKeys) {
 TEST(SweepSpec, MissingBaseIsAnError) {
   TempDir dir;
   testing::writeText(dir / "m.yaml", "grid: {controller.gain: [1]}\n");
-  EXPECT_NE(errorOf([&] { loadSweepFile(dir / "m.yaml"); }).find("missing required key 'base'"), std::string::npos);
+  EXPECT_NE(errorOf([&] { loadSweepFile(dir / "m.yaml"); }).find("m.yaml:1:1: key 'base': missing: the base config"), std::string::npos);
   testing::writeText(dir / "n.yaml", "base: nosuch.yaml\n");
   EXPECT_NE(errorOf([&] { loadSweepFile(dir / "n.yaml"); }).find("n.yaml:1:7: key 'base'"), std::string::npos);
 }
