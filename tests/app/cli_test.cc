@@ -329,8 +329,8 @@ TEST(Cli, ATimestepWhoseTickCountOverflowsIsBadInput) {
   const std::string out = tempDir("tiny_timestep");
   const auto r = runVmsim("run " + repoPath("configs/planar2_tracking.yaml") + " --set sim.timestep=1e-300 --out " + out + "/o");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("--set sim.timestep=1e-300: key 'sim.timestep': keys 'sim.duration', 'sim.timestep', "
-                          "'sim.control_every'"),
+  // The schema's lower bound on sim.timestep (1e-6 s, docs/reliability.md) refuses it first.
+  EXPECT_NE(r.output.find("--set sim.timestep=1e-300: key 'sim.timestep': value 1e-300 is out of range; allowed: >= 1e-06"),
             std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out + "/o/log.csv"));
 }

@@ -195,14 +195,15 @@ TEST(FaultCli, ASecondProcessOnTheSameOutIsRefusedAndTheFirstFinishesWhole) {
   const std::string out = tempDir("lock");
   const pid_t first = spawnVmsim({"run", kPlanar, "--out", out, "-q", "--set", "sim.duration=3600", "--set", "output.log_every=20"}, out + "/../lock_first.log");
   ASSERT_TRUE(waitFor([&] { return hasFileStartingWith(out, "log.csv.tmp."); }));
-  for (const std::string& cmd : {"run " + kPlanar, "render --png " + kPlanar,
-                                 "sweep " + repoPath("configs/sweeps/tracking_gain.yaml")}) {
+  const std::string locked = "--out " + out + ": another vmsim process (pid " + std::to_string(first) + ") is writing this directory";
+  // A sweep refuses a directory it did not mark before it would lock it (issue 14).
+  const std::vector<std::pair<std::string, std::string>> seconds = {
+      {"run " + kPlanar, locked}, {"render --png " + kPlanar, locked},
+      {"sweep " + repoPath("configs/sweeps/tracking_gain.yaml"), "this directory holds files that vmsim did not write"}};
+  for (const auto& [cmd, expected] : seconds) {
     const auto second = runVmsim(cmd + " --out " + out + " -q");
     EXPECT_EQ(second.exit_code, 2) << cmd << "\n" << second.output;
-    EXPECT_NE(second.output.find("--out " + out + ": another vmsim process (pid " + std::to_string(first) +
-                                 ") is writing this directory"),
-              std::string::npos)
-        << second.output;
+    EXPECT_NE(second.output.find(expected), std::string::npos) << second.output;
   }
   EXPECT_EQ(waitExit(first), 0) << testing::readFileText(out + "/../lock_first.log");
   EXPECT_EQ(testing::readFileText(out + "/log.csv"), testing::readFileText(ref + "/log.csv"));
