@@ -15,8 +15,11 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVMSIM_WERROR=ON "${
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
 cmake --build build-asan -j"$(nproc)"
+echo "test-sanitizers: build done after ${SECONDS} s"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 ctest --test-dir build-asan --output-on-failure -j"$(nproc)" --timeout 1200
+echo "test-sanitizers: suite done after ${SECONDS} s"
 scripts/fuzz.sh "$cases" "$seed" build-asan/vmsim
+echo "test-sanitizers: fuzz batch done after ${SECONDS} s"
