@@ -376,11 +376,11 @@ void applyOverride(YAML::Node root, const std::string& assignment, ValueOrigins*
   try {
     value = YAML::Load(assignment.substr(eq + 1));
   } catch (const YAML::Exception& ex) {
-    throw ConfigError(where + ": the value is not valid YAML: " + ex.msg);
+    throw ConfigError(where + ": key '" + clipForMessage(key) + "': the value is not valid YAML: " + ex.msg);
   }
   std::vector<std::string> parts = split(key, '.');
   for (const auto& p : parts) {
-    if (p.empty()) throw ConfigError(where + ": empty component in key '" + key + "'");
+    if (p.empty()) throw ConfigError(where + ": empty component in key '" + clipForMessage(key) + "'");
   }
   // Walk down, creating maps. yaml-cpp nodes are handles: assigning n = n[p] would re-bind,
   // so descend with a fresh handle each level.
@@ -388,7 +388,7 @@ void applyOverride(YAML::Node root, const std::string& assignment, ValueOrigins*
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
     YAML::Node child = chain.back()[parts[i]];
     if (child && !child.IsMap()) {
-      throw ConfigError(where + ": '" + parts[i] + "' is a value, not a section");
+      throw ConfigError(where + ": key '" + clipForMessage(key) + "': '" + clipForMessage(parts[i]) + "' is a value, not a section");
     }
     if (!child) {
       chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
@@ -431,8 +431,21 @@ std::string schemaMarkdown() {
 }
 
 std::string clipForMessage(const std::string& text) {
-  if (text.size() <= 80) return text;
-  return text.substr(0, 60) + "... (" + std::to_string(text.size()) + " characters)";
+  const std::string clipped =
+      text.size() <= 80 ? text : text.substr(0, 60) + "... (" + std::to_string(text.size()) + " characters)";
+  std::string out;
+  for (const char ch : clipped) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u >= 0x20 && u != 0x7f) {
+      out += ch;
+      continue;
+    }
+    static const char* const kHex = "0123456789abcdef";
+    out += "\\x";
+    out += kHex[u >> 4];
+    out += kHex[u & 0xf];
+  }
+  return out;
 }
 
 std::string nearestWord(const std::string& word, const std::vector<std::string>& candidates) {

@@ -72,7 +72,8 @@ std::string schemaMarkdown();
 
 // `text` as an error message quotes it: unchanged up to 80 characters, else its first 60, an
 // ellipsis and its length ("xxxx... (2000126 characters)"), so a huge value cannot flood the
-// terminal with one line.
+// terminal with one line. Control characters (a CR, a form feed, NUL, ...) are written as
+// \xNN, so a quoted value can never rewrite the terminal line the message is on.
 std::string clipForMessage(const std::string& text);
 
 // A YAML value as one line of flow-style text ("[1, 2]", "{a: 1}", "dls"), for messages

@@ -260,7 +260,7 @@ class Parser {
         throw ConfigError("--set " + clipForMessage(a) + ": unknown config key '" + clipForMessage(key) + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
       }
       if (std::find(s.varied_keys.begin(), s.varied_keys.end(), key) != s.varied_keys.end()) {
-        throw ConfigError("--set " + a + ": key '" + key + "' is varied by the sweep " + source_ + "; it cannot be set for all runs");
+        throw ConfigError("--set " + clipForMessage(a) + ": key '" + clipForMessage(key) + "' is varied by the sweep " + source_ + "; it cannot be set for all runs");
       }
       s.common.push_back({key, a.substr(eq + 1), "--set " + a});
     }
