@@ -104,17 +104,18 @@ void checkModelFile(const std::string& where, const std::string& path) {
 
 // `range: [lo, hi]` of a DH row (rad for revolute, m for prismatic joints), lo < hi.
 void parseDhRange(const YAML::Node& n, const std::string& where, size_t i, DhRow* row) {
-  const std::string at = where + ":" + std::to_string(n.Mark().line + 1) + ": DH row " + std::to_string(i + 1) + ": 'range'";
+  const std::string at = markText(where, n) + ": DH row " + std::to_string(i + 1) + ": key 'range'";
   std::vector<double> v;
-  try {
-    v = n.as<std::vector<double>>();
-  } catch (const YAML::Exception&) {
-    throw ConfigError(at + " must be a list of 2 numbers [lo, hi] (rad, or m for a prismatic joint)");
+  double x = 0;
+  if (n.IsSequence()) {
+    for (const auto& item : n) {
+      if (!readNumber(item, &x)) break;
+      v.push_back(x);
+    }
   }
-  if (v.size() != 2 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !(v[0] < v[1])) {
-    std::string given;
-    for (double x : v) given += (given.empty() ? "" : ", ") + formatNumber(x);
-    throw ConfigError(at + " = [" + given + "] must be 2 finite numbers [lo, hi] with lo < hi (rad, or m for a prismatic joint)");
+  if (!n.IsSequence() || v.size() != n.size() || v.size() != 2 || !(v[0] < v[1])) {
+    throw ConfigError(at + ": '" + clipForMessage(valueText(n)) +
+                      "' is not 2 finite numbers [lo, hi] with lo < hi (rad, or m for a prismatic joint)");
   }
   row->lo = v[0];
   row->hi = v[1];

@@ -88,7 +88,8 @@ class TaskParser {
     s.where = where("", n);
     const TypeInfo& info = *std::find_if(typeTable().begin(), typeTable().end(), [&](const TypeInfo& t) { return t.type == s.type; });
     for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) fail("", kv.first, "a key must be a name, not '" + clipForMessage(valueText(kv.first)) + "'");
+      const std::string k = kv.first.Scalar();
       if (k == "type") continue;
       if (std::find(info.keys.begin(), info.keys.end(), k) == info.keys.end()) {
         const std::string near = nearestWord(k, info.keys);

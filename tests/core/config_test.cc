@@ -96,6 +96,9 @@ TEST(Config, OverridesUseTheSameValidation) {
   EXPECT_NE(e.find("--set controller.gian=3"), std::string::npos) << e;
   EXPECT_NE(e.find("did you mean 'controller.gain'"), std::string::npos) << e;
   EXPECT_NE(errorOf("", {"controller.gain"}).find("expected KEY=VALUE"), std::string::npos);
+  // A value that is not YAML still names the key (the fuzzer asserts a key in every exit-2 message).
+  EXPECT_EQ(errorOf("", {"target.phase=*nowhere"}).rfind("--set target.phase=*nowhere: key 'target.phase': the value is not valid YAML", 0), 0u);
+  EXPECT_EQ(errorOf("sim:\n  mode: kinematic\n", {"sim.mode.x=1"}).rfind("--set sim.mode.x=1: key 'sim.mode.x': 'mode' is a value, not a section", 0), 0u);
 }
 
 TEST(Config, UnknownKeyNamesLineAndNearestKey) {
@@ -215,6 +218,7 @@ TEST(Config, MessagesSayWhatIsAllowedAndCutHugeValues) {
             std::string::npos);
   EXPECT_EQ(clipForMessage(std::string(80, 'y')), std::string(80, 'y'));
   EXPECT_EQ(clipForMessage(std::string(81, 'y')), std::string(60, 'y') + "... (81 characters)");
+  EXPECT_EQ(clipForMessage("sim.du\ration\f\x7f"), "sim.du\\x0dation\\x0c\\x7f");
 }
 
 // A DH table nests one body per row; MuJoCo's XML parser stops at 100 nested elements, which
@@ -245,7 +249,8 @@ TEST(Config, DhRowRangeMakesTheJointLimitedAndBadRangesNameTheLine) {
       FAIL() << bad;
     } catch (const ConfigError& e) {
       const std::string m = e.what();
-      EXPECT_NE(m.find("t.yaml:4: DH row 2: 'range'"), std::string::npos) << m;
+      EXPECT_EQ(m.rfind("t.yaml:4:", 0), 0u) << m;  // file:line:column of the range
+      EXPECT_NE(m.find(": DH row 2: key 'range': '"), std::string::npos) << m;
       EXPECT_NE(m.find("lo, hi"), std::string::npos) << m;
     }
   }
@@ -277,6 +282,9 @@ TEST(Config, TasksListIsParsedInPriorityOrderWithErrorsNamingLineAndKey) {
   EXPECT_NE(errorOf("tasks:\n  - {type: ee}\n  - {type: posture, gain: 0}\n").find("> 0"), std::string::npos);
   EXPECT_NE(errorOf("tasks:\n  - {type: ee}\n  - {type: vehicle_attitude, axes: [roll, tilt]}\n").find("roll, pitch, yaw"), std::string::npos);
   EXPECT_NE(errorOf("tasks: {type: ee}\n").find("list of tasks"), std::string::npos);
+  const std::string list_key = errorOf("tasks:\n  - {type: ee}\n  - {type: posture, [q]: 1}\n");
+  EXPECT_NE(list_key.find("test.yaml:5:"), std::string::npos) << list_key;
+  EXPECT_NE(list_key.find("key 'tasks[1]': a key must be a name, not '[q]'"), std::string::npos) << list_key;
   EXPECT_NE(errorOf("controller:\n  priority: chiaverini\n").find("recursive, singularity_robust"), std::string::npos);
 }
 
