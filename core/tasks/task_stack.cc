@@ -63,6 +63,9 @@ TaskStack makeTaskStack(const std::vector<TaskSpec>& specs, const TaskModel& mod
     try {
       t = makeTask(s, model, ranges, ee);
     } catch (const std::invalid_argument& ex) {  // gain sizes and the like
+      // The ee task's gain is controller.gain ("controller.gain: ..."): the caller names that
+      // key with its line (makeRateController, sim/controller_setup.cc).
+      if (s.type == TaskType::Ee) throw;
       throw ConfigError((s.gain_where.empty() ? s.where : s.gain_where) + ": " + ex.what());
     }
     const int n = ++seen[t->name()];

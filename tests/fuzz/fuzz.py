@@ -263,6 +263,7 @@ def setup_workdir(work):
     """work/configs (the shipped configs, for the sweeps' bases), work/mjcf -> the repo's models."""
     os.makedirs(os.path.join(work, "configs", "sweeps"), exist_ok=True)
     os.makedirs(os.path.join(work, "dh"), exist_ok=True)
+    os.makedirs(os.path.join(work, "out"), exist_ok=True)  # vmsim mjcf -o out/caseN.xml
     for name in os.listdir(os.path.join(REPO, "configs")):
         src = os.path.join(REPO, "configs", name)
         if os.path.isfile(src):

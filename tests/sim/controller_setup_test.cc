@@ -52,5 +52,17 @@ TEST(ControllerSetup, AWrongLengthNamesWhereItWasGivenTheKeyAndZeta) {
   }
 }
 
+// The default ee task's gain is controller.gain: a gain the task refuses names that key.
+TEST(ControllerSetup, AZeroGainNamesControllerGain) {
+  const Config c = shippedConfig("planar_dls_inside.yaml", {"controller.gain=0"});
+  const Plant plant(c);
+  try {
+    makeRateController(c, plant);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--set controller.gain=0: key 'controller.gain': gains must be > 0", 0), 0u) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace vmsim
