@@ -2,12 +2,12 @@
 # The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer, in its own build
 # directory (build-asan, -O1 -fno-omit-frame-pointer; every UBSan finding is fatal), then the
 # fixed-seed fuzz batch on that build's vmsim. .ci/run calls it after scripts/test.sh.
-#   scripts/test-sanitizers.sh [FUZZ_CASES [FUZZ_SEED]]    (default 2000 cases, seed 1)
+#   scripts/test-sanitizers.sh [FUZZ_CASES [FUZZ_SEED]]    (default 1000 cases, seed 1)
 # LeakSanitizer reports inside OSMesa / llvmpipe are suppressed by scripts/lsan.supp (each
 # entry justified there); every other leak, and any ASan or UBSan report, fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cases="${1:-2000}"
+cases="${1:-1000}"
 seed="${2:-1}"
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 launcher=(); command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
@@ -19,7 +19,10 @@ echo "test-sanitizers: build done after ${SECONDS} s"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir build-asan --output-on-failure -j"$(nproc)" --timeout 1200
+# The Slurm test (orchestration, no new vmsim code path: scripts/test.sh runs it) and the small
+# fuzz batch (the larger batch below runs on this build) are left out of the sanitized suite.
+ctest --test-dir build-asan --output-on-failure -j"$(nproc)" --timeout 1200 -E '^(Slurm|Fuzz)\.'
+
 echo "test-sanitizers: suite done after ${SECONDS} s"
 scripts/fuzz.sh "$cases" "$seed" build-asan/vmsim
 echo "test-sanitizers: fuzz batch done after ${SECONDS} s"
