@@ -7,6 +7,7 @@ add_library(vmsim_app STATIC
   cmd_merge.cc
   cmd_mjcf.cc
   cmd_render.cc
+  cmd_replay.cc
   cmd_run.cc
   cmd_schema.cc
   cmd_sweep.cc

@@ -14,7 +14,7 @@
 #include "app/run_report.h"
 #include "core/config.h"
 #include "core/number_format.h"
-#include "render/plots.h"
+#include "render/run_plots.h"
 #include "render/png_writer.h"
 #include "render/progress_bar.h"
 #include "render/render_observer.h"
@@ -57,15 +57,28 @@ void checkFps(double fps) {
   }
 }
 
-void writePlotsFor(const std::string& run_dir, bool log_scale) {
+void writePlotsFor(const std::string& run_dir, bool log_y) {
   try {
     (void)readCsvLog((fs::path(run_dir) / "log.csv").string());
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument(e.what());
   }
   render::PlotOptions po;
-  po.log_error = log_scale;
+  po.log_y = log_y;
   render::writeRunPlots(run_dir, po);
+}
+
+std::string runPlotFiles() {
+  std::string list;
+  for (const std::string& name : render::runPlotNames()) list += (list.empty() ? "" : ", ") + name + ".png/.pdf";
+  return list;
+}
+
+void addPlotOptions(CLI::App* cmd, bool* plots, bool* log_y) {
+  if (plots != nullptr) {
+    cmd->add_flag("--plots", *plots, "Also write into OUT the figures of `vmsim plot`: " + runPlotFiles());
+  }
+  cmd->add_flag("--log-y,--log-scale", *log_y, "Logarithmic y axis for the error plot (error_norm.png)");
 }
 
 CommandRunner addRenderCommand(CLI::App& app) {
@@ -79,6 +92,7 @@ CommandRunner addRenderCommand(CLI::App& app) {
     bool png = false;
     bool no_shadows = false;
     bool plots = false;
+    bool log_y = false;
     bool quiet = false;
   };
   auto a = std::make_shared<Args>();
@@ -99,7 +113,7 @@ CommandRunner addRenderCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--png", a->png, "Write PNG frames OUT/frames/frame_000000.png ... instead of video.mp4");
   cmd->add_flag("--no-shadows", a->no_shadows, "Render without shadows and reflections (faster)");
-  cmd->add_flag("--plots", a->plots, "Also write error_norm.png, velocities.png, manipulability.png into OUT");
+  addPlotOptions(cmd, &a->plots, &a->log_y);
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing on success");
   return [a] {
     return guarded("render", [a] {
@@ -160,12 +174,12 @@ CommandRunner addRenderCommand(CLI::App& app) {
       const RunResult r = runExperiment(config, options);
       sink->close();  // waits for ffmpeg; throws (and leaves no video.mp4) if it failed
       bar.finish();
-      if (a->plots) writePlotsFor(a->out, false);
+      if (a->plots) writePlotsFor(a->out, a->log_y);
       if (!a->quiet || r.status != RunStatus::Ok) {
         printRunReport(std::cout, config, r, a->out);
         std::cout << "frames        " << observer.framesWritten() << " at " << formatNumber(a->fps) << " fps, " << size.width
                   << "x" << size.height << " -> " << written << "\n";
-        if (a->plots) std::cout << "plots         error_norm.png velocities.png manipulability.png\n";
+        if (a->plots) std::cout << "plots         " << runPlotFiles() << "\n";
       }
       if (r.status == RunStatus::Cancelled) return static_cast<int>(kExitInterrupted);
       return static_cast<int>(r.status == RunStatus::Ok ? kExitOk : kExitRunFailed);
@@ -176,13 +190,14 @@ CommandRunner addRenderCommand(CLI::App& app) {
 CommandRunner addPlotCommand(CLI::App& app) {
   struct Args {
     std::string dir;
-    bool log_scale = false;
+    bool log_y = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
-      "plot", "Plot a run from DIR/log.csv: DIR/error_norm.png, DIR/velocities.png, DIR/manipulability.png");
+      "plot", "Plot a run from DIR/log.csv and DIR/summary.json into DIR: " + runPlotFiles() +
+                  " (PNG and a PDF copy; SVG where gnuplot has no cairo)");
   cmd->add_option("dir", a->dir, "Run output directory (holds log.csv)")->required();
-  cmd->add_flag("--log-scale", a->log_scale, "Logarithmic y axis for the error plot");
+  addPlotOptions(cmd, nullptr, &a->log_y);
   return [a] {
     return guarded("plot", [a] {
       if (!fs::is_directory(a->dir)) throw std::invalid_argument("run directory '" + a->dir + "' does not exist");
@@ -190,8 +205,8 @@ CommandRunner addPlotCommand(CLI::App& app) {
       if (!fs::is_regular_file(log)) {
         throw std::invalid_argument("'" + log + "' not found: DIR must be the --out of `vmsim run` or `vmsim render`");
       }
-      writePlotsFor(a->dir, a->log_scale);
-      std::cout << "wrote " << (fs::path(a->dir) / "error_norm.png").string() << ", velocities.png, manipulability.png\n";
+      writePlotsFor(a->dir, a->log_y);
+      std::cout << "wrote " << a->dir << "/: " << runPlotFiles() << "\n";
       return kExitOk;
     });
   };

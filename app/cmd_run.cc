@@ -18,6 +18,7 @@ CommandRunner addRunCommand(CLI::App& app) {
     std::string out = "out/run";
     bool quiet = false;
     bool plots = false;
+    bool log_y = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("run", "Run an experiment: writes OUT/log.csv (one row per control tick) and OUT/summary.json");
@@ -26,7 +27,7 @@ CommandRunner addRunCommand(CLI::App& app) {
   addSetOption(cmd, &a->sets, "Override a config key, e.g. --set controller.gain=10 (repeatable)");
   cmd->add_option("--out", a->out, "Output directory")->capture_default_str();
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing on success");
-  cmd->add_flag("--plots", a->plots, "At the end, write OUT/error_norm.png, velocities.png, manipulability.png");
+  addPlotOptions(cmd, &a->plots, &a->log_y);
   return [a] {
     return guarded("run", [a] {
       const std::string path = a->config.empty() ? defaultConfigPath() : a->config;
@@ -36,8 +37,11 @@ CommandRunner addRunCommand(CLI::App& app) {
       InterruptGuard interrupt("\nvmsim run: interrupted; writing the ticks so far (Ctrl-C again to abort)\n");
       options.cancel = interrupt.flag();
       const RunResult r = runExperiment(config, options);
-      if (a->plots) writePlotsFor(a->out, false);
-      if (!a->quiet || r.status != RunStatus::Ok) printRunReport(std::cout, config, r, a->out);
+      if (a->plots) writePlotsFor(a->out, a->log_y);
+      if (!a->quiet || r.status != RunStatus::Ok) {
+        printRunReport(std::cout, config, r, a->out);
+        if (a->plots) std::cout << "  plots: " << runPlotFiles() << "\n";
+      }
       if (r.status == RunStatus::Cancelled) return static_cast<int>(kExitInterrupted);
       return static_cast<int>(r.status == RunStatus::Ok ? kExitOk : kExitRunFailed);
     });

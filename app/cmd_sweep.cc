@@ -37,16 +37,16 @@ CommandRunner addSweepCommand(CLI::App& app) {
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "sweep", "Run a parameter sweep (a base config plus a grid or list of overrides) on worker threads: writes "
-               "OUT/results.csv, OUT/report.md (ranked), OUT/error_norm.png (all runs' error norms), OUT/sweep.json, "
-               "OUT/timing.csv. Exit 0 when every selected run was recorded (whatever its status), 130 on Ctrl-C.");
+               "OUT/results.csv, OUT/report.md (ranked), OUT/error_norm.png and path.png (all runs' error norms and "
+               "end-effector paths, each with a PDF copy), OUT/sweep.json, OUT/timing.csv. Exit 0 when every selected run was recorded (whatever its status), 130 on Ctrl-C.");
   cmd->add_option("sweep", a->sweep, "Sweep file (YAML; see docs/sweep.md)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", a->out, "Output directory (default: out/sweeps/<sweep name>)");
   cmd->add_option("-j,--jobs", a->jobs, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
   cmd->add_option("--shard", a->shard, "Run only shard I of N (runs with index mod N == I, 0 <= I < N); combine with `vmsim merge`");
   addSetOption(cmd, &a->sets, "Override a config key for every run, e.g. --set sim.duration=2 (repeatable; not a swept key)");
   cmd->add_flag("--keep-logs", a->keep_logs, "Keep each run's log.csv and summary.json in OUT/runs/<index>/ (needed to plot after merge)");
-  cmd->add_flag("--no-plot", a->no_plot, "Do not draw error_norm.png (and write no per-run logs unless --keep-logs)");
-  cmd->add_flag("--log-y", a->log_y, "Logarithmic error axis in error_norm.png");
+  cmd->add_flag("--no-plot", a->no_plot, "Do not draw error_norm.png and path.png (and write no per-run logs unless --keep-logs)");
+  cmd->add_flag("--log-y", a->log_y, "Logarithmic y axis for the error plot (error_norm.png)");
   cmd->add_option("--plot-max", a->plot_max, "At most this many curves in error_norm.png (the best ranked when there are more runs)")
       ->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_flag("--strict", a->strict, "Exit 1 when any run is not ok (diverged or failed)");
@@ -84,13 +84,12 @@ CommandRunner addSweepCommand(CLI::App& app) {
       std::string plot_note;
       if (plot && !out.table.rows.empty()) {
         try {
-          plot_note = drawSweepErrorPlot(out.table, spec.rank_by, {s.out_dir}, (std::filesystem::path(s.out_dir) / "error_norm.png").string(),
-                                         a->plot_max, a->log_y);
+          plot_note = drawSweepPlots(out.table, spec.rank_by, {s.out_dir}, s.out_dir, a->plot_max, a->log_y);
         } catch (const std::exception& e) {
-          std::cerr << "vmsim sweep: error: error_norm.png not written: " << e.what() << "\n";
+          std::cerr << "vmsim sweep: error: error_norm.png, path.png not written: " << e.what() << "\n";
           code = kExitRunFailed;
         }
-        if (!plot_note.empty()) std::cerr << "vmsim sweep: error_norm.png not drawn: " << plot_note << "\n";
+        if (!plot_note.empty()) std::cerr << "vmsim sweep: error_norm.png, path.png not drawn: " << plot_note << "\n";
       }
       if (!out.runs_dir.empty() && !a->keep_logs && !out.cancelled) {  // cancelled: kept for --resume's plot
         std::error_code ec;
@@ -122,7 +121,7 @@ CommandRunner addSweepCommand(CLI::App& app) {
                     << "): " << spec.rank_by << " = " << out.table.text(ranked[0], spec.rank_by) << "\n";
         }
         std::cout << "  wrote " << s.out_dir << "/results.csv, report.md, sweep.json, timing.csv"
-                  << (plot && plot_note.empty() && code == kExitOk ? ", error_norm.png" : "")
+                  << (plot && plot_note.empty() && code == kExitOk ? ", error_norm.png/.pdf, path.png/.pdf" : "")
                   << (a->keep_logs ? ", runs/<index>/" : "") << "\n";
       }
       if (!out.cancelled && by_status.count("failed") > 0) {

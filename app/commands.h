@@ -27,6 +27,8 @@ CommandRunner addMergeCommand(CLI::App& app);
 CommandRunner addBenchSweepCommand(CLI::App& app);
 CommandRunner addRenderCommand(CLI::App& app);  // app/cmd_render.cc
 CommandRunner addPlotCommand(CLI::App& app);    // app/cmd_render.cc
+CommandRunner addReplayCommand(CLI::App& app);  // app/cmd_replay.cc
+CommandRunner addExportCommand(CLI::App& app);  // app/cmd_replay.cc
 
 // Adds the repeatable `--set KEY=VALUE` option: one value per occurrence, so a positional
 // argument after it is not taken as another override.

@@ -4,6 +4,8 @@
 
 #include "app/commands.h"
 #include "app/interrupt_guard.h"
+#include "core/version.h"
+#include "sim/mujoco_model.h"
 
 int main(int argc, char** argv) {
   using namespace vmsim::app;
@@ -12,7 +14,7 @@ int main(int argc, char** argv) {
                "Exit codes: 0 success, 1 the run failed (diverged / output not written), 2 bad input, 130 interrupted\n"
                "(Ctrl-C or SIGTERM)."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "vmsim 0.1.0");
+  app.set_version_flag("--version", std::string("vmsim ") + vmsim::buildVersion() + " (MuJoCo " + vmsim::mujocoVersion() + ")");
   std::vector<std::pair<CLI::App*, CommandRunner>> commands;
   auto add = [&](CommandRunner (*adder)(CLI::App&)) {
     const size_t before = app.get_subcommands({}).size();
@@ -30,6 +32,8 @@ int main(int argc, char** argv) {
   add(addBenchSweepCommand);
   add(addRenderCommand);
   add(addPlotCommand);
+  add(addReplayCommand);
+  add(addExportCommand);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

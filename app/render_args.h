@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 namespace vmsim::app {
 
 struct FrameSize {
@@ -24,8 +26,14 @@ FrameSize parseFrameSize(const std::string& text);
 // fps > 0 and <= kMaxFps; throws std::invalid_argument.
 void checkFps(double fps);
 
-// <run_dir>/error_norm.png, velocities.png, manipulability.png from <run_dir>/log.csv.
-// Throws std::invalid_argument for a malformed log, std::runtime_error if gnuplot fails.
-void writePlotsFor(const std::string& run_dir, bool log_scale);
+// The run figures (render/run_plots.h) in <run_dir> from <run_dir>/log.csv; log_y: logarithmic
+// error axis. Throws std::invalid_argument for a malformed log, std::runtime_error if gnuplot fails.
+void writePlotsFor(const std::string& run_dir, bool log_y);
+
+// "error_norm.png/.pdf, velocities.png/.pdf, ...": what writePlotsFor writes, for messages.
+std::string runPlotFiles();
+
+// --plots (when `plots` is given) and --log-y (alias --log-scale) of run, render and plot.
+void addPlotOptions(CLI::App* cmd, bool* plots, bool* log_y);
 
 }  // namespace vmsim::app

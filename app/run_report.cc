@@ -33,13 +33,14 @@ void printRunReport(std::ostream& out, const Config& c, const RunResult& r, cons
       << m.final_position_error << " m\n";
   out << "  settle time   ";
   if (std::isnan(m.settle_time)) out << "not settled (threshold " << std::setprecision(4) << c.settle_threshold << " m)\n";
+  else if (m.settle_time == 0.0) out << "0 s: below the threshold (" << std::setprecision(4) << c.settle_threshold << " m) from the first tick on\n";
   else out << std::setprecision(3) << m.settle_time << " s (threshold " << std::setprecision(4) << c.settle_threshold << " m)\n";
   out << std::setprecision(4);
   out << "  peak speed    " << m.peak_speed << "   min sigma_min " << m.min_sigma_min << "   saturated ticks "
       << m.saturated_ticks << "   degraded ticks " << m.degraded_ticks << "\n";
   out << "  " << m.ticks << " control ticks, " << r.physics_steps << " physics steps, " << std::setprecision(2)
       << r.sim_time << " s simulated in " << std::setprecision(3) << r.wall_time << " s\n";
-  if (!out_dir.empty()) out << "  wrote " << out_dir << "/log.csv, " << out_dir << "/summary.json\n";
+  if (!out_dir.empty()) out << "  wrote " << out_dir << "/log.csv, summary.json, config.effective.yaml\n";
 }
 
 }  // namespace vmsim::app

@@ -371,7 +371,9 @@ Config loadConfigString(const std::string& text_in, const std::string& source_na
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw ConfigError(source_name + ": the config must be a mapping of sections (model, sim, task, target, controller, ...)");
   for (const std::string& o : overrides) applyOverride(root, o, &origins);
-  return build(root, origins, base_dir);
+  Config c = build(root, origins, base_dir);
+  c.overrides = overrides;
+  return c;
 }
 
 Config loadConfigFile(const std::string& path, const std::vector<std::string>& overrides) {

@@ -103,6 +103,7 @@ struct Config {
   double settle_threshold = 0.01;  // [m]
   int log_every = 1;
   YAML::Node tree;  // the validated YAML tree, overrides applied
+  std::vector<std::string> overrides;  // the --set "key=value" texts, in the order applied
 };
 
 // Loads, applies `overrides` ("key=value"), validates, and builds the typed config.

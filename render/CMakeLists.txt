@@ -15,11 +15,14 @@ endif()
 add_library(vmsim_render STATIC
   camera.cc
   frame_queue.cc
+  log_replay.cc
   osmesa_context.cc
+  path_plot.cc
   plots.cc
   png_writer.cc
   progress_bar.cc
   render_observer.cc
+  run_plots.cc
   scene_renderer.cc
   subprocess.cc
   video_sink.cc

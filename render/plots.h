@@ -1,47 +1,82 @@
-// Run plots as PNG images, drawn by gnuplot (pngcairo terminal, else png) as a subprocess.
+// Figures drawn by gnuplot (a subprocess): one or more panels stacked over a shared x axis,
+// each with its own y axis (one unit per panel), the legend outside the data area (right of
+// the panels), and a palette of 10 colours x 4 dash patterns (40 distinct curve styles).
+// Each figure is written twice: NAME.png (pngcairo, else png) and a vector copy for papers,
+// NAME.pdf (pdfcairo) or, where gnuplot has no cairo, NAME.svg. Same font family and sizes in
+// every figure (sans 11 pt at the default 1000 x 600 px).
 #pragma once
 
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace vmsim::render {
 
 struct PlotOptions {
-  int width = 1000;        // [px] of the PNG
-  int height = 600;        // [px]
-  bool log_error = false;  // log-scale y axis for error plots (non-positive values dropped)
+  int width = 1000;     // [px] of the PNG; the vector copy has the same proportions
+  int height = 600;     // [px]
+  bool log_y = false;   // logarithmic y axis on the error panels (non-positive values dropped)
+  bool vector_copy = true;  // also write the PDF / SVG copy
 };
 
-// One curve of a line plot.
+enum class SeriesStyle {
+  kLine,    // a line through the points
+  kPoints,  // markers only (start / end marks, a static target)
+};
+
+// One curve.
 struct PlotSeries {
-  std::string title;       // legend entry
+  std::string title;       // legend entry; "" = not in the legend
   std::vector<double> x;   // same length as y
   std::vector<double> y;
-  bool second_axis = false;  // plot against the right-hand y axis (y2)
+  SeriesStyle style = SeriesStyle::kLine;
+  int palette_index = -1;  // colour + dash pattern: -1 = the next unused one; >= 0 reuses that entry
+  std::string color;       // "#rrggbb" overrides the palette colour (e.g. grey for reference curves)
+  int dash = 0;            // gnuplot dash type when `color` is given (1 solid, 2 dashed, 3 dotted)
+  int point_type = 7;      // gnuplot point type for kPoints (7 filled circle, 5 filled square, 2 cross)
+  double point_size = 1.5;
+  double line_width = 2.0;
 };
 
-struct LinePlot {
-  std::string title;
-  std::string xlabel;      // with units, e.g. "time [s]"
-  std::string ylabel;
-  std::string y2label;     // used when a series has second_axis
+// A line series with the default style.
+PlotSeries curve(std::string title, std::vector<double> x, std::vector<double> y);
+
+// One panel: a y axis with one unit.
+struct PlotPanel {
+  std::string ylabel;      // with the unit, e.g. "position error [m]"
   bool log_y = false;
   std::vector<PlotSeries> series;
 };
 
-// Writes `plot` to `out_png` (temp file + rename). Throws std::runtime_error naming the
-// path if gnuplot is missing or fails.
-void writeLinePlot(const LinePlot& plot, const std::string& out_png,
-                   const PlotOptions& options = {});
+struct Figure {
+  std::string title;
+  std::string xlabel;            // with units, e.g. "time [s]"
+  std::vector<PlotPanel> panels; // stacked top to bottom, sharing the x range
+  bool equal_axes = false;       // one metre on x = one metre on y (path figures; one panel)
+};
 
-// Reads <run_dir>/log.csv (columns by name: t, pos_err, ori_err, zeta_*, manipulability,
-// sigma_min) and writes <run_dir>/error_norm.png, velocities.png, manipulability.png.
-// Throws naming the file and the missing column.
-void writeRunPlots(const std::string& run_dir, const PlotOptions& options = {});
+// The style of palette entry i (i >= 0): a colour "#rrggbb" and a gnuplot dash type. The
+// pairs are distinct for i = 0 .. 39.
+struct CurveStyle {
+  std::string color;
+  int dash = 1;
+};
+CurveStyle paletteStyle(int i);
 
-// pos_err vs t of several runs in one plot: runs = {(legend label, path of log.csv), ...}.
-void writeErrorOverlayPlot(const std::vector<std::pair<std::string, std::string>>& runs,
-                           const std::string& out_png, const PlotOptions& options = {});
+// The files a figure was written to.
+struct FigureFiles {
+  std::string png;
+  std::string vector;  // "" when PlotOptions::vector_copy is false
+};
+
+// Writes `figure` to `out_png` and its vector copy beside it (same stem, .pdf or .svg);
+// temp files + rename. Throws std::runtime_error naming the path if gnuplot is missing or
+// fails, or the figure has no curve.
+FigureFiles writeFigure(const Figure& figure, const std::string& out_png,
+                        const PlotOptions& options = {});
+
+// The gnuplot script writeFigure sends (for the given output paths), for tests and debugging.
+std::string figureScript(const Figure& figure, const std::string& png_path,
+                         const std::string& pdf_path, const std::string& svg_path,
+                         const PlotOptions& options);
 
 }  // namespace vmsim::render

@@ -89,9 +89,65 @@ CameraSpec resolveCamera(const std::string& text, const Plant& plant, const Conf
   return spec;
 }
 
+namespace {
+
+// The distance [m] at which a sphere of `radius` fills the narrower field of view, 10% margin.
+double fitDistance(const mjModel* m, double radius, double aspect) {
+  const double half_v = 0.5 * m->vis.global.fovy * M_PI / 180.0;
+  const double half_h = std::atan(std::max(aspect, 1e-3) * std::tan(half_v));
+  return 1.1 * radius / std::sin(std::min(half_v, half_h));
+}
+
+// The arm seen from its side, riding with the vehicle: a tracking camera on the first arm
+// joint's body (lookat = the arm's centre of mass), at the distance that fits the arm's reach
+// (its geoms at the initial pose around their centre), looking across the arm's initial
+// direction (azimuth = arm heading - 60 deg) from slightly above (floating base: -8 deg, the
+// arm hangs under the hull) or from above (wheeled: -22 deg).
+mjvCamera vehicleArmCamera(const Plant& plant, const Config& config, double aspect) {
+  const mjModel* m = plant.model();
+  const mjData* d = plant.data();
+  const int j0 = mj_name2id(m, mjOBJ_JOINT, plant.armJointNames().front().c_str());
+  const int arm_body = m->jnt_bodyid[j0];
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<double> radii;
+  for (int g = 0; g < m->ngeom; ++g) {
+    int b = m->geom_bodyid[g];
+    while (b > 0 && b != arm_body) b = m->body_parentid[b];
+    if (b != arm_body) continue;
+    pts.emplace_back(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
+    radii.push_back(std::min(static_cast<double>(m->geom_rbound[g]), 0.5));
+  }
+  const int site = plant.siteId();
+  const Eigen::Vector3d ee(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
+  const Eigen::Vector3d anchor(d->xanchor[3 * j0], d->xanchor[3 * j0 + 1], d->xanchor[3 * j0 + 2]);
+  pts.push_back(ee);
+  radii.push_back(0.05);
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : pts) center += p;
+  center /= static_cast<double>(pts.size());
+  // The arm can swing around its first joint: frame its reach from there.
+  double reach = 0.0;
+  for (std::size_t i = 0; i < pts.size(); ++i) reach = std::max(reach, (pts[i] - anchor).norm() + radii[i]);
+  mjvCamera cam;
+  mjv_defaultFreeCamera(m, &cam);
+  cam.type = mjCAMERA_TRACKING;
+  cam.trackbodyid = arm_body;  // lookat = the arm's centre of mass, wherever the vehicle is
+  for (int a = 0; a < 3; ++a) cam.lookat[a] = center[a];
+  const Eigen::Vector3d dir = ee - anchor;
+  const double heading = std::hypot(dir.x(), dir.y()) > 1e-6 ? std::atan2(dir.y(), dir.x()) * 180.0 / M_PI : 0.0;
+  cam.azimuth = heading - 60.0;
+  const bool floating = config.vehicle.type == VehicleType::Floating;
+  cam.elevation = floating ? -8.0 : -22.0;
+  cam.distance = fitDistance(m, std::max(0.75 * reach, 0.2), aspect);
+  return cam;
+}
+
+}  // namespace
+
 mjvCamera runFreeCamera(const Plant& plant, const Config& config, double aspect) {
   const mjModel* m = plant.model();
   const mjData* d = plant.data();
+  if (plant.vehicle() != nullptr && !plant.armJointNames().empty()) return vehicleArmCamera(plant, config, aspect);
   const int target_body =
       plant.targetMocapId() >= 0
           ? static_cast<int>(std::find(m->body_mocapid, m->body_mocapid + m->nbody,
@@ -129,10 +185,7 @@ mjvCamera runFreeCamera(const Plant& plant, const Config& config, double aspect)
   const bool planar = config.task == TaskSpace::Planar;
   cam.azimuth = planar ? 90.0 : 135.0;
   cam.elevation = planar ? -65.0 : -25.0;
-  // Fit the bounding sphere in the narrower of the two fields of view, 10% margin.
-  const double half_v = 0.5 * m->vis.global.fovy * M_PI / 180.0;
-  const double half_h = std::atan(std::max(aspect, 1e-3) * std::tan(half_v));
-  cam.distance = 1.1 * radius / std::sin(std::min(half_v, half_h));
+  cam.distance = fitDistance(m, radius, aspect);
   return cam;
 }
 
@@ -195,11 +248,13 @@ void RenderObserver::onStart(const Plant& plant, const Config& config) {
   so.camera = resolveCamera(settings_.camera, plant, config);
   so.trail_points =
       std::max(2, static_cast<int>(std::lround(settings_.trail_seconds * settings_.fps)));
+  const mjvCamera camera = so.camera.mode == CameraMode::kFree
+                               ? runFreeCamera(plant, config, static_cast<double>(so.width) / static_cast<double>(so.height))
+                               : makeCamera(model_, so.camera);
+  // Pose axes a constant share of the picture: 12% of the viewing distance (0.24 m at 2 m).
+  so.axes_length = 0.12 * camera.distance;
   renderer_ = std::make_unique<SceneRenderer>(model_, so);
-  if (so.camera.mode == CameraMode::kFree) {
-    renderer_->camera() = runFreeCamera(
-        plant, config, static_cast<double>(so.width) / static_cast<double>(so.height));
-  }
+  if (so.camera.mode == CameraMode::kFree) renderer_->camera() = camera;
   if (data_ != nullptr) mj_deleteData(data_);
   data_ = mj_makeData(model_);
   qpos_.assign(static_cast<std::size_t>(model_->nq), 0.0);
@@ -242,6 +297,7 @@ void RenderObserver::renderOne() {
   }
   updateDrawData();
   renderer_->setTarget(state_target_);
+  if (config_->task == TaskSpace::Pose) renderer_->setFrameAxes(state_target_, state_target_R_, state_ee_, state_ee_R_);
   renderer_->setOverlay(experimentOverlay(*config_, state_t_, state_pos_err_, state_ori_err_));
   sink_->write(renderer_->render(data_));
   ++frames_written_;
@@ -266,6 +322,8 @@ void RenderObserver::onTick(const Plant& plant, const TickRecord& tick) {
   state_ori_err_ = tick.ori_err;
   state_target_ = tick.target.p;
   state_ee_ = tick.ee.p;
+  state_target_R_ = tick.target.R;
+  state_ee_R_ = tick.ee.R;
   have_state_ = true;
   new_state_ = true;
   renderDueFrames(tick.t, true);

@@ -39,7 +39,9 @@ CameraSpec resolveCamera(const std::string& text, const Plant& plant, const Conf
 // pose) and the target's path (sampled over the run), from a distance that fits both, from
 // azimuth 135 deg (the arm seen from its front-left) and elevation -25 deg; configs whose
 // task is planar (the arm lies in the xy plane) are seen from azimuth 90, elevation -65 deg
-// (x to the right, y up the picture). Uses the model's fovy; `aspect` = width / height.
+// (x to the right, y up the picture). With a vehicle: a tracking camera that rides with the
+// arm's base body and frames the arm's reach from its side (see render_observer.cc), so the
+// arm fills the frame wherever the vehicle goes. Uses the model's fovy; `aspect` = width / height.
 mjvCamera runFreeCamera(const Plant& plant, const Config& config, double aspect);
 
 // The overlay of one frame: time [s], position error [m], orientation error [rad] (pose
@@ -110,6 +112,8 @@ class RenderObserver : public RunObserver {
   double state_t_ = 0, state_pos_err_ = 0, state_ori_err_ = 0;
   Eigen::Vector3d state_target_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d state_ee_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d state_target_R_ = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d state_ee_R_ = Eigen::Matrix3d::Identity();
 };
 
 }  // namespace vmsim::render

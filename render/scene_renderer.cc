@@ -1,6 +1,9 @@
 #include "render/scene_renderer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -8,10 +11,19 @@ namespace vmsim::render {
 namespace {
 
 int autoFontScale(int height) {
-  if (height <= 300) return mjFONTSCALE_50;
-  if (height <= 600) return mjFONTSCALE_100;
-  if (height <= 900) return mjFONTSCALE_150;
-  return mjFONTSCALE_200;
+  // About 1/30 of the frame height per text line (readable in a shrunk video).
+  if (height <= 240) return mjFONTSCALE_50;
+  if (height <= 400) return mjFONTSCALE_100;
+  if (height <= 600) return mjFONTSCALE_150;
+  if (height <= 900) return mjFONTSCALE_200;
+  return mjFONTSCALE_250;
+}
+
+bool hasSkybox(const mjModel* m) {
+  for (int t = 0; t < m->ntex; ++t) {
+    if (m->tex_type[t] == mjTEXTURE_SKYBOX) return true;
+  }
+  return false;
 }
 
 int sceneCapacity(const mjModel* m, const SceneOptions& o) {
@@ -39,6 +51,11 @@ SceneRenderer::SceneRenderer(const mjModel* m, const SceneOptions& options)
   overlay_labels_.reserve(256);
   overlay_values_.reserve(256);
   frame_.resize(static_cast<std::size_t>(width()) * static_cast<std::size_t>(height()) * 3);
+  fill_sky_ = options.sky && !hasSkybox(m);
+  if (fill_sky_) {
+    sky_rgb_.resize(frame_.size());
+    sky_depth_.resize(frame_.size() / 3);
+  }
 }
 
 SceneRenderer::~SceneRenderer() { mjv_freeScene(&scene_); }
@@ -66,6 +83,17 @@ void SceneRenderer::setTarget(const Eigen::Vector3d& p_world) {
 }
 
 void SceneRenderer::clearTarget() { has_target_ = false; }
+
+void SceneRenderer::setFrameAxes(const Eigen::Vector3d& target_p, const Eigen::Matrix3d& target_R,
+                                 const Eigen::Vector3d& ee_p, const Eigen::Matrix3d& ee_R) {
+  axes_p_[0] = target_p;
+  axes_R_[0] = target_R;
+  axes_p_[1] = ee_p;
+  axes_R_[1] = ee_R;
+  has_axes_ = true;
+}
+
+void SceneRenderer::clearFrameAxes() { has_axes_ = false; }
 
 void SceneRenderer::setOverlay(const std::vector<std::pair<std::string, std::string>>& lines) {
   overlay_labels_.clear();
@@ -122,6 +150,48 @@ void SceneRenderer::addTargetGeom() {
   ++scene_.ngeom;
 }
 
+void SceneRenderer::addAxesGeoms() {
+  if (!has_axes_) return;
+  const double len = options_.axes_length;
+  for (int f = 0; f < 2; ++f) {
+    const float alpha = f == 0 ? 0.45f : 1.0f;  // target translucent, end effector opaque
+    for (int a = 0; a < 3; ++a) {
+      mjvGeom* g = nextGeom();
+      if (g == nullptr) return;
+      float rgba[4] = {0.15f, 0.15f, 0.15f, alpha};
+      rgba[a] = 0.95f;
+      const Eigen::Vector3d from = axes_p_[f];
+      const Eigen::Vector3d to = from + len * axes_R_[f].col(a);
+      mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, rgba);
+      mjv_makeConnector(g, mjGEOM_LINE, f == 0 ? 4.0 : 6.0, from.x(), from.y(), from.z(), to.x(), to.y(), to.z());
+      g->category = mjCAT_DECOR;
+      g->emission = 0.3f;
+      ++scene_.ngeom;
+    }
+  }
+}
+
+void SceneRenderer::fillSky() {
+  // Pixels at the far plane show nothing: give them the sky gradient (row 0 is the bottom).
+  const mjrRect viewport = context_.viewport();
+  mjr_readPixels(sky_rgb_.data(), sky_depth_.data(), viewport, context_.mjr());
+  const int w = width(), h = height();
+  for (int y = 0; y < h; ++y) {
+    const float s = h > 1 ? static_cast<float>(y) / static_cast<float>(h - 1) : 1.0f;  // 0 bottom .. 1 top
+    std::uint8_t rgb[3];
+    for (int c = 0; c < 3; ++c) {
+      const float v = options_.sky_bottom_rgb[c] + s * (options_.sky_top_rgb[c] - options_.sky_bottom_rgb[c]);
+      rgb[c] = static_cast<std::uint8_t>(std::lround(255.0f * std::min(1.0f, std::max(0.0f, v))));
+    }
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+      if (sky_depth_[i] < 1.0f) continue;
+      std::memcpy(&sky_rgb_[3 * i], rgb, 3);
+    }
+  }
+  mjr_drawPixels(sky_rgb_.data(), nullptr, viewport, context_.mjr());
+}
+
 void SceneRenderer::snapCamera(const mjData* d) {
   // mjCAMERA_TRACKING moves lookat a fraction of the way to the body each frame (smooth
   // but lagging); start it on the body so the first frames are already centred.
@@ -137,8 +207,10 @@ const std::uint8_t* SceneRenderer::render(mjData* d) {
   mjv_updateScene(model_, d, &options_vis_, &perturb_, &camera_, mjCAT_ALL, &scene_);
   addTrailGeoms();
   addTargetGeom();
+  addAxesGeoms();
   const mjrRect viewport = context_.viewport();
   mjr_render(viewport, &scene_, context_.mjr());
+  if (fill_sky_) fillSky();
   if (!overlay_labels_.empty()) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay_labels_.c_str(),
                 overlay_values_.c_str(), context_.mjr());

@@ -30,6 +30,13 @@ struct SceneOptions {
   float target_rgba[4] = {1.0f, 0.1f, 0.05f, 0.45f};  // translucent red marker
   int extra_geoms = 64;       // room for further decorations beyond the model + trail
   int fontscale = 0;          // mjFONTSCALE_*; 0 = chosen from the height
+  // Background where nothing is drawn (depth = far plane), a vertical gradient from the top
+  // of the frame to the bottom; used only when the model has no skybox texture.
+  bool sky = true;
+  float sky_top_rgb[3] = {0.42f, 0.62f, 0.85f};
+  float sky_bottom_rgb[3] = {0.85f, 0.90f, 0.95f};
+  double axes_length = 0.12;  // [m] of the orientation axes drawn by setFrameAxes() (a render
+                              // run: 12% of the camera distance)
 };
 
 // Owns its own OsmesaContext and mjvScene, allocated once in the constructor; render()
@@ -48,6 +55,13 @@ class SceneRenderer {
   // Marker position (world frame, [m]); drawn until clearTarget().
   void setTarget(const Eigen::Vector3d& p_world);
   void clearTarget();
+  // Orientation axes (x red, y green, z blue lines of options.axes_length) of the target
+  // (translucent, 4 px) and of the end effector (opaque, 6 px), world frame; drawn until clearFrameAxes().
+  void setFrameAxes(const Eigen::Vector3d& target_p, const Eigen::Matrix3d& target_R,
+                    const Eigen::Vector3d& ee_p, const Eigen::Matrix3d& ee_R);
+  void clearFrameAxes();
+  // Whether the background is filled with the sky gradient (the model has no skybox).
+  bool fillsSky() const { return fill_sky_; }
   // Text overlay, top-left: one (label, value) pair per line, e.g. {"t", "1.25 s"}.
   void setOverlay(const std::vector<std::pair<std::string, std::string>>& lines);
 
@@ -73,6 +87,8 @@ class SceneRenderer {
  private:
   void addTrailGeoms();
   void addTargetGeom();
+  void addAxesGeoms();
+  void fillSky();
   mjvGeom* nextGeom();
 
   const mjModel* model_;
@@ -88,6 +104,12 @@ class SceneRenderer {
   bool camera_snapped_ = false;
   bool has_target_ = false;
   Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
+  bool has_axes_ = false;
+  Eigen::Vector3d axes_p_[2];
+  Eigen::Matrix3d axes_R_[2];
+  bool fill_sky_ = false;
+  std::vector<std::uint8_t> sky_rgb_;  // bottom-up frame for the background fill
+  std::vector<float> sky_depth_;
   std::string overlay_labels_;
   std::string overlay_values_;
   std::vector<std::uint8_t> frame_;

@@ -20,6 +20,7 @@ add_library(vmsim_sim STATIC
   model/xml_document.cc
   model_joint_ranges.cc
   mujoco_model.cc
+  planar_workspace.cc
   plant.cc
   run_log.cc
   vehicle.cc

@@ -10,9 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
+#include "core/effective_config.h"
 #include "core/number_format.h"
 #include "core/rate_controller.h"
+#include "core/version.h"
 #include "sim/controller_setup.h"
+#include "sim/mujoco_model.h"
 #include "sim/run_log.h"
 #include "sim/model/drive_plan.h"
 #include "sim/model/kinematic_chain.h"
@@ -100,6 +103,15 @@ ModelUse describeModelUse(const Plant& plant, const Config& config, const DriveP
 
 }  // namespace
 
+std::string effectiveConfigHeaderAndYaml(const Config& config) {
+  std::string header = "The effective config of a vmsim run: every key with the value the run used (defaults\n"
+                       "filled, paths absolute). `vmsim run config.effective.yaml` repeats the run (same log.csv).\n"
+                       "vmsim " + std::string(buildVersion()) + ", MuJoCo " + mujocoVersion() + "\n"
+                       "from: " + config.source + "\n";
+  for (const std::string& o : config.overrides) header += "--set " + o + "\n";
+  return effectiveConfigYaml(config, header);
+}
+
 RunResult runExperiment(const Config& config, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   Plant plant(config);
@@ -114,7 +126,13 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   // Observers: log.csv first, then the caller's (renderer, progress, recorders).
   std::optional<RunLogWriter> log;
   std::vector<RunObserver*> observers;
-  if (!options.out_dir.empty()) ensureDirectory(options.out_dir);
+  if (!options.out_dir.empty()) {
+    ensureDirectory(options.out_dir);
+    if (options.write_summary) {
+      writeFileAtomically((std::filesystem::path(options.out_dir) / "config.effective.yaml").string(),
+                          effectiveConfigHeaderAndYaml(config));
+    }
+  }
   if (!options.out_dir.empty() && options.write_log) {
     observers.push_back(
         &log.emplace((std::filesystem::path(options.out_dir) / "log.csv").string(), config.log_every, &controller));
@@ -124,6 +142,9 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   RunResult result;
   result.dof_names = plant.dofNames();
   result.model = describeModelUse(plant, config, plant.drivePlan());
+  result.log_columns = logColumnTable(runLogColumns(plant, &controller));
+  plant.refreshKinematics();
+  result.workspace = planarWorkspace(plant);
   TrackingMetrics metrics(config.settle_threshold);
   Matrix6Xd J(6, plant.nzeta());
   Eigen::VectorXd zeta(plant.nzeta());
@@ -200,6 +221,10 @@ std::string summaryJson(const Config& c, const RunResult& r) {
   j["status"] = toString(r.status);
   j["reason"] = r.reason;
   j["config"] = c.source;
+  j["overrides"] = c.overrides;
+  j["effective_config"] = "config.effective.yaml";
+  j["vmsim_version"] = buildVersion();
+  j["mujoco_version"] = mujocoVersion();
   j["mode"] = toString(c.sim.mode);
   j["task"] = toString(c.task);
   j["method"] = toString(c.controller.method);
@@ -263,6 +288,15 @@ std::string summaryJson(const Config& c, const RunResult& r) {
     veh["distance_m"] = num(v.distance);
     for (const auto& [name, value] : v.fields) veh[name] = num(value);  // the vehicle kind's own
     j["vehicle"] = veh;
+  }
+  json cols = json::array();
+  for (const LogColumnInfo& col : r.log_columns) cols.push_back({{"name", col.name}, {"unit", col.unit}, {"meaning", col.meaning}});
+  j["columns"] = cols;  // of log.csv, in file order
+  if (r.workspace) {
+    const PlanarWorkspace& w = *r.workspace;
+    j["workspace"] = {{"center", {w.center.x(), w.center.y(), w.center.z()}},
+                      {"inner_radius_m", w.inner_radius},
+                      {"outer_radius_m", w.outer_radius}};
   }
   return j.dump(2) + "\n";
 }

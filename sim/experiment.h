@@ -7,6 +7,7 @@
 #pragma once
 
 #include <atomic>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,8 @@
 #include "core/task_space.h"
 #include "core/tracking_metrics.h"
 #include "core/vehicle_pose.h"
+#include "sim/log_columns.h"
+#include "sim/planar_workspace.h"
 #include "sim/plant.h"
 #include "sim/tick_record.h"
 
@@ -76,11 +79,17 @@ struct RunResult {
   bool ranges = false;                  // the range guarantee was on (limited controlled joints)
   long joint_limit_ticks = 0;           // ticks where it reduced the command
   double min_joint_margin = 0;          // closest approach to a range end [rad | m]; < 0: outside
+  std::optional<PlanarWorkspace> workspace;  // planar revolute arm on a fixed base (at q0)
+  std::vector<LogColumnInfo> log_columns;    // of log.csv (sim/run_log.h), for summary.json
 };
 
 // Runs the experiment. Throws ConfigError / std::runtime_error for bad input; a diverging
 // simulation is a result (status Diverged), not an exception.
 RunResult runExperiment(const Config& config, const RunOptions& options);
+
+// config.effective.yaml: effectiveConfigYaml() with a header naming the vmsim and MuJoCo
+// versions, the source file and the --set overrides.
+std::string effectiveConfigHeaderAndYaml(const Config& config);
 
 // summary.json text for a result (stable key order; NaN -> null).
 std::string summaryJson(const Config& config, const RunResult& result);

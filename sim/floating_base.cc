@@ -13,7 +13,9 @@ const char* const kAxisNames[6] = {"surge (gear 1 0 0 0 0 0)", "sway (gear 0 1 0
 }  // namespace
 
 FloatingBase::FloatingBase(const mjModel* m, const Config& c)
-    : Vehicle(m, c, VehicleType::Floating, {"u", "v", "w", "p", "q", "r"}) {
+    : Vehicle(m, c, VehicleType::Floating,
+              {{"u", "surge", "m/s"}, {"v", "sway", "m/s"}, {"w", "heave", "m/s"},
+               {"p", "roll_rate", "rad/s"}, {"q", "pitch_rate", "rad/s"}, {"r", "yaw_rate", "rad/s"}}) {
   // Thrusters: site actuators on a site of the vehicle body at its origin, one unit axis each.
   for (int a = 0; a < m->nu; ++a) {
     if (m->actuator_trntype[a] != mjTRN_SITE) continue;
@@ -87,6 +89,23 @@ void FloatingBase::applyDynamic(const mjModel* m, mjData* d, const Eigen::Ref<co
   Vector6d nu;
   measuredNu(d, nu);
   controller_->apply(m, d, nu, nu_cmd, rotation(d), dt);
+}
+
+LogColumns FloatingBase::logColumns() const {
+  LogColumns c = Vehicle::logColumns();
+  if (!dynamic_) return c;
+  const std::size_t first = c.names.size();
+  const char* axes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  for (int k = 0; k < 6; ++k) {
+    c.add(std::string("wrench_") + axes[k], k < 3 ? "N" : "N m",
+          "thruster wrench on the vehicle (body frame) of the last physics step, after clipping");
+  }
+  c.fill = [this, base = std::move(c.fill), first](const TickRecord& k, double* out) {
+    base(k, out);
+    const Vector6d& w = controller_->lastWrench();
+    for (int a = 0; a < 6; ++a) out[first + static_cast<std::size_t>(a)] = w[a];
+  };
+  return c;
 }
 
 }  // namespace vmsim

@@ -25,6 +25,7 @@ class FloatingBase final : public Vehicle {
   void applyDynamic(const mjModel* m, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu_cmd,
                     double dt) override;
   void reset() override { controller_->reset(); }
+  LogColumns logColumns() const override;  // + dynamic mode: wrench_surge .. wrench_yaw [N, N m]
 
   const std::array<Thruster, 6>& thrusters() const { return thrusters_; }
   const VehicleVelocityController& controller() const { return *controller_; }

@@ -92,4 +92,9 @@ std::string objectNames(const mjModel* m, mjtObj type) {
   return out.empty() ? "(none)" : out;
 }
 
+std::string mujocoVersion() {
+  const int v = mj_version();
+  return std::to_string(v / 100) + "." + std::to_string((v / 10) % 10) + "." + std::to_string(v % 10);
+}
+
 }  // namespace vmsim

@@ -21,6 +21,9 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 // Installs the error/warning hooks once per process (thread-safe).
 void installMujocoHooks();
 
+// MuJoCo's version as "major.minor.patch", from mj_version() of the library in use (222 -> "2.2.2").
+std::string mujocoVersion();
+
 // Loads an MJCF file; throws std::runtime_error("<path>: <MuJoCo's message>").
 ModelPtr loadMjcfFile(const std::string& path);
 

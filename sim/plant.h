@@ -50,6 +50,7 @@ class Plant {
   mjData* data() { return data_.get(); }
   const mjData* data() const { return data_.get(); }
 
+  SimMode mode() const { return mode_; }
   int nzeta() const { return static_cast<int>(dof_names_.size()); }
   int armDof() const { return static_cast<int>(arm_dofadr_.size()); }
   // Vehicle DOFs in zeta: vehicle->nnu(), or 0 without a vehicle or when it is locked.

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <Eigen/Geometry>
+
 #include "core/number_format.h"
 #include "core/text_file.h"
 #include "core/atomic_file.h"
@@ -14,50 +16,115 @@
 
 namespace vmsim {
 
+namespace {
+
+void addQuaternion(LogColumns* c, const std::string& prefix, const std::string& what) {
+  for (const char* a : {"qw", "qx", "qy", "qz"}) {
+    c->add(prefix + a, "", what + " orientation, unit quaternion (w, x, y, z), world frame");
+  }
+}
+
+double* putQuaternion(const Eigen::Matrix3d& R, double* out) {
+  const Eigen::Quaterniond q(R);
+  *out++ = q.w();
+  *out++ = q.x();
+  *out++ = q.y();
+  *out++ = q.z();
+  return out;
+}
+
+}  // namespace
+
 std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* controller) {
+  const mjModel* m = plant.model();
   std::vector<LogColumns> blocks;
-  blocks.push_back({{log_column::kTime, "target_x", "target_y", "target_z", "ee_x", "ee_y", "ee_z",
-                     log_column::kPositionError, log_column::kOrientationError},
-                    [](const TickRecord& k, double* out) {
-                      *out++ = k.t;
-                      for (int a = 0; a < 3; ++a) *out++ = k.target.p[a];
-                      for (int a = 0; a < 3; ++a) *out++ = k.ee.p[a];
-                      *out++ = k.pos_err;
-                      *out = k.ori_err;
-                    }});
+  LogColumns task;
+  task.add(log_column::kTime, "s", "time of the control tick");
+  for (const char* a : {"x", "y", "z"}) task.add(std::string("target_") + a, "m", "target position, world frame");
+  addQuaternion(&task, "target_", "target");
+  for (const char* a : {"x", "y", "z"}) task.add(std::string("ee_") + a, "m", "end-effector position, world frame");
+  addQuaternion(&task, "ee_", "end-effector");
+  task.add(log_column::kPositionError, "m", "|p_d - p|");
+  task.add(log_column::kOrientationError, "rad", "|rotvec(R_d R^T)| (computed for every task)");
+  task.fill = [](const TickRecord& k, double* out) {
+    *out++ = k.t;
+    for (int a = 0; a < 3; ++a) *out++ = k.target.p[a];
+    out = putQuaternion(k.target.R, out);
+    for (int a = 0; a < 3; ++a) *out++ = k.ee.p[a];
+    out = putQuaternion(k.ee.R, out);
+    *out++ = k.pos_err;
+    *out = k.ori_err;
+  };
+  blocks.push_back(std::move(task));
   if (const Vehicle* vehicle = plant.vehicle()) blocks.push_back(vehicle->logColumns());
 
-  LogColumns q;
-  for (const std::string& n : plant.armJointNames()) q.names.push_back("q_" + n);
-  q.fill = [adr = plant.armQposAddresses()](const TickRecord& k, double* out) {
-    for (int a : adr) *out++ = k.data->qpos[a];
+  // Arm joints: positions, measured velocities, dynamic mode: the generalized force applied.
+  std::vector<bool> slide;
+  for (int j : plant.armJointIds()) slide.push_back(m->jnt_type[j] == mjJNT_SLIDE);
+  const auto unit = [&](size_t j, const char* linear, const char* angular) { return slide[j] ? linear : angular; };
+  const std::vector<std::string>& joints = plant.armJointNames();
+  const bool dynamic = plant.mode() == SimMode::Dynamic;
+  LogColumns arm;
+  for (size_t j = 0; j < joints.size(); ++j) arm.add("q_" + joints[j], unit(j, "m", "rad"), "arm joint position");
+  for (size_t j = 0; j < joints.size(); ++j) {
+    arm.add("qdot_" + joints[j], unit(j, "m/s", "rad/s"), "arm joint velocity, measured (qvel)");
+  }
+  if (dynamic) {
+    for (size_t j = 0; j < joints.size(); ++j) {
+      arm.add("tau_" + joints[j], unit(j, "N", "N m"),
+              "joint torque (force) applied by the last physics step: torque loop (qfrc_applied) + "
+              "the model's actuators (qfrc_actuator)");
+    }
+  }
+  arm.fill = [qadr = plant.armQposAddresses(), vadr = plant.armDofAddresses(), dynamic](const TickRecord& k,
+                                                                                     double* out) {
+    for (int a : qadr) *out++ = k.data->qpos[a];
+    for (int a : vadr) *out++ = k.data->qvel[a];
+    if (dynamic) {
+      for (int a : vadr) *out++ = k.data->qfrc_applied[a] + k.data->qfrc_actuator[a];
+    }
   };
-  blocks.push_back(std::move(q));
+  blocks.push_back(std::move(arm));
 
+  // zeta: the vehicle's DOFs (by their log names) first, then the arm joints.
   LogColumns zeta;
-  for (const std::string& n : plant.dofNames()) zeta.names.push_back(log_column::kZetaPrefix + n);
+  const size_t nnu = static_cast<size_t>(plant.nnu());
+  for (size_t k = 0; k < nnu; ++k) {
+    zeta.add(log_column::kZetaPrefix + plant.vehicle()->nuLogNames()[k], plant.vehicle()->nuUnits()[k],
+             "commanded vehicle quasi-velocity (after limits)");
+  }
+  for (size_t j = 0; j < joints.size(); ++j) {
+    zeta.add(log_column::kZetaPrefix + joints[j], unit(j, "m/s", "rad/s"), "commanded joint velocity (after limits)");
+  }
   zeta.fill = [](const TickRecord& k, double* out) {
     for (Eigen::Index a = 0; a < k.zeta->size(); ++a) out[a] = (*k.zeta)[a];
   };
   blocks.push_back(std::move(zeta));
 
-  blocks.push_back({{log_column::kSigmaMin, log_column::kManipulability, "condition", "limit_scale"},
-                    [](const TickRecord& k, double* out) {
-                      out[0] = k.sigma_min;
-                      out[1] = k.manipulability;
-                      out[2] = k.condition;
-                      out[3] = k.limit_scale;
-                    }});
+  LogColumns measures;
+  measures.add(log_column::kSigmaMin, "", "smallest singular value of the task Jacobian (m, or m and rad rows)");
+  measures.add(log_column::kManipulability, "", "sqrt(det(J J^T)) of the task Jacobian");
+  measures.add("condition", "", "sigma_max / sigma_min of the task Jacobian");
+  measures.add("limit_scale", "", "factor the velocity limits scaled zeta by (1 = not limited)");
+  measures.fill = [](const TickRecord& k, double* out) {
+    out[0] = k.sigma_min;
+    out[1] = k.manipulability;
+    out[2] = k.condition;
+    out[3] = k.limit_scale;
+  };
+  blocks.push_back(std::move(measures));
   if (!controller) return blocks;
 
   // The task stack: read from the tasks after the tick (they hold its errors and active sets).
   if (controller->tasks().size() > 1) {
     LogColumns tasks;
     std::vector<const Task*> set_based;
-    for (const Task* t : controller->tasks()) tasks.names.push_back("err_" + t->name());
+    for (const Task* t : controller->tasks()) {
+      tasks.add("err_" + t->name(), "", "error norm of the task (its own units: m, rad or mixed)");
+    }
     for (const Task* t : controller->tasks()) {
       if (!t->setBased()) continue;
-      tasks.names.push_back("active_" + t->name());
+      tasks.add("active_" + t->name(), "", "active rows of the set-based task");
       set_based.push_back(t);
     }
     tasks.fill = [all = controller->tasks(), set_based](const TickRecord&, double* out) {
@@ -67,12 +134,24 @@ std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* 
     blocks.push_back(std::move(tasks));
   }
   if (controller->guaranteeOn()) {
-    blocks.push_back({{"joint_margin", "range_guard"}, [](const TickRecord& k, double* out) {
-                        out[0] = k.joint_margin;
-                        out[1] = k.range_guard_acted ? 1 : 0;
-                      }});
+    LogColumns guard;
+    guard.add("joint_margin", "rad | m", "closest approach of a controlled joint to a range end (< 0: outside)");
+    guard.add("range_guard", "", "1: the joint-range guarantee reduced the command at this tick");
+    guard.fill = [](const TickRecord& k, double* out) {
+      out[0] = k.joint_margin;
+      out[1] = k.range_guard_acted ? 1 : 0;
+    };
+    blocks.push_back(std::move(guard));
   }
   return blocks;
+}
+
+std::vector<LogColumnInfo> logColumnTable(const std::vector<LogColumns>& blocks) {
+  std::vector<LogColumnInfo> table;
+  for (const LogColumns& b : blocks) {
+    for (size_t i = 0; i < b.names.size(); ++i) table.push_back({b.names[i], b.unit(i), b.meaning(i)});
+  }
+  return table;
 }
 
 RunLogWriter::RunLogWriter(std::string path, int log_every, const RateController* controller)

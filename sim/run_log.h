@@ -3,14 +3,21 @@
 // tick (every output.log_every-th), numbers in the shortest form that round-trips
 // (std::to_chars), so equal runs give byte-identical logs. Written to a temporary file and
 // renamed into place when the run finishes (core/atomic_file.h).
-// Columns, in file order (units: m, rad, s; frames: world unless named):
-//   t | target_x/y/z | ee_x/y/z | pos_err | ori_err
-//   | the vehicle's own (Vehicle::logColumns: vehicle_x..vehicle_yaw = eta, nu_<name> measured,
-//     wheeled: vehicle_slip) | q_<arm joint> | zeta_<dof> (commanded, after limits)
+// Columns, in file order (units: m, rad, s; frames: world unless named; each column's unit and
+// meaning are in summary.json's "columns" and the README):
+//   t | target_x/y/z, target_qw/qx/qy/qz | ee_x/y/z, ee_qw/qx/qy/qz | pos_err | ori_err
+//   | the vehicle's own (Vehicle::logColumns: vehicle_x/y/z, vehicle_qw/qx/qy/qz, vehicle_roll/
+//     pitch/yaw, nu_<log name> measured (floating: nu_surge .. nu_yaw_rate, wheeled:
+//     nu_v_forward, nu_omega); floating dynamic: wrench_surge .. wrench_yaw; wheeled:
+//     vehicle_slip, wheel_angle_<joint>, dynamic: wheel_cmd_<joint>)
+//   | q_<arm joint> | qdot_<arm joint> (measured) | dynamic: tau_<arm joint> (applied)
+//   | zeta_<dof> (commanded, after limits; the vehicle's by their log names)
 //   | sigma_min | manipulability | condition | limit_scale
 //   | with a stack of more than one task: err_<task> per task (its error norm, task units),
 //     active_<task> per set-based task (active rows) | with the joint-range guarantee on:
 //     joint_margin [rad | m], range_guard (1: it reduced the command) (docs/task_priority.md)
+// The actuator columns (tau_, wrench_, wheel_cmd_) hold what the last physics step before t
+// applied.
 #pragma once
 
 #include <memory>
@@ -36,6 +43,9 @@ class RateController;
 
 // The column blocks of a run on `plant` (and `controller`'s task columns), in file order (above).
 std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* controller = nullptr);
+
+// The blocks' columns in file order.
+std::vector<LogColumnInfo> logColumnTable(const std::vector<LogColumns>& blocks);
 
 class AtomicFile;
 

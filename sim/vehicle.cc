@@ -12,8 +12,13 @@
 
 namespace vmsim {
 
-Vehicle::Vehicle(const mjModel* m, const Config& c, VehicleType type, std::vector<std::string> nu_names)
-    : type_(type), nu_names_(std::move(nu_names)) {
+Vehicle::Vehicle(const mjModel* m, const Config& c, VehicleType type, const std::vector<NuDof>& dofs)
+    : type_(type), dynamic_(c.sim.mode == SimMode::Dynamic) {
+  for (const NuDof& n : dofs) {
+    nu_names_.push_back(n.name);
+    nu_log_names_.push_back(n.log_name);
+    nu_units_.push_back(n.unit);
+  }
   const std::string& name = c.vehicle.body;
   body_id_ = mj_name2id(m, mjOBJ_BODY, name.c_str());
   if (body_id_ < 0) {
@@ -63,12 +68,22 @@ double VehicleSummary::field(const std::string& name) const {
 
 LogColumns Vehicle::logColumns() const {
   LogColumns c;
-  c.names = {"vehicle_x", "vehicle_y", "vehicle_z", "vehicle_roll", "vehicle_pitch", "vehicle_yaw"};
-  for (const std::string& n : nu_names_) c.names.push_back("nu_" + n);
+  for (const char* a : {"x", "y", "z"}) c.add(std::string("vehicle_") + a, "m", "vehicle body origin, world frame (eta)");
+  for (const char* a : {"qw", "qx", "qy", "qz"}) {
+    c.add(std::string("vehicle_") + a, "", "vehicle body orientation, unit quaternion (w, x, y, z) of its free joint, world frame");
+  }
+  for (const char* a : {"roll", "pitch", "yaw"}) {
+    c.add(std::string("vehicle_") + a, "rad", "vehicle orientation, R = Rz(yaw) Ry(pitch) Rx(roll) (eta)");
+  }
+  const std::string meaning = type_ == VehicleType::Wheeled ? "measured forward speed of the axle midpoint / turn rate"
+                                                            : "measured body twist of the vehicle (body frame)";
+  for (int k = 0; k < nnu(); ++k) c.add("nu_" + nu_log_names_[static_cast<size_t>(k)], nu_units_[static_cast<size_t>(k)], meaning);
   c.fill = [this](const TickRecord& k, double* out) {
     const Vector6d eta = pose(k.data);
-    for (int a = 0; a < 6; ++a) out[a] = eta[a];
-    Eigen::Map<Eigen::VectorXd> nu(out + 6, nnu());
+    for (int a = 0; a < 3; ++a) *out++ = eta[a];
+    for (int a = 3; a < 7; ++a) *out++ = k.data->qpos[qposadr_ + a];
+    for (int a = 3; a < 6; ++a) *out++ = eta[a];
+    Eigen::Map<Eigen::VectorXd> nu(out, nnu());
     measuredNu(k.data, nu);
   };
   return c;

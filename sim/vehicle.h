@@ -34,6 +34,12 @@ struct VehicleSummary {
   double field(const std::string& name) const;
 };
 
+// One DOF of nu: its short name (zeta's DOF names, summary.json "dofs"), the name of its
+// log.csv columns (nu_<log_name>, zeta_<log_name>) and its unit.
+struct NuDof {
+  std::string name, log_name, unit;
+};
+
 class Vehicle {
  public:
   virtual ~Vehicle() = default;
@@ -41,6 +47,9 @@ class Vehicle {
   VehicleType type() const { return type_; }
   int nnu() const { return static_cast<int>(nu_names_.size()); }
   const std::vector<std::string>& nuNames() const { return nu_names_; }
+  // Spelled out for log.csv: surge ... yaw_rate (floating), v_forward, omega (wheeled).
+  const std::vector<std::string>& nuLogNames() const { return nu_log_names_; }
+  const std::vector<std::string>& nuUnits() const { return nu_units_; }
   int bodyId() const { return body_id_; }
   int freeQposAdr() const { return qposadr_; }
   int freeDofAdr() const { return dofadr_; }
@@ -75,8 +84,10 @@ class Vehicle {
   // velocity of the axle midpoint, the nonholonomic constraint's violation); 0 otherwise.
   virtual double lateralSlip(const mjData*) const { return 0.0; }
 
-  // Its log.csv columns (sim/log_columns.h): vehicle_x .. vehicle_yaw (eta), then the measured
-  // nu (nu_<name>). A kind adds its own after these (the wheeled base: vehicle_slip).
+  // Its log.csv columns (sim/log_columns.h): vehicle_x, _y, _z, vehicle_qw, _qx, _qy, _qz (the
+  // free joint's quaternion), vehicle_roll, _pitch, _yaw (eta), then the measured nu
+  // (nu_<log name>). A kind adds its own after these (the floating base in dynamic mode: the
+  // thruster wrench; the wheeled base: vehicle_slip, wheel angles, dynamic: wheel commands).
   virtual LogColumns logColumns() const;
   // Run statistics: startRun at the initial state, sampleTick at every control tick,
   // samplePhysicsStep after every physics step (dynamic mode).
@@ -89,10 +100,11 @@ class Vehicle {
 
  protected:
   // Resolves the body and its free joint; throws ConfigError naming `vehicle.body`.
-  Vehicle(const mjModel* m, const Config& c, VehicleType type, std::vector<std::string> nu_names);
+  Vehicle(const mjModel* m, const Config& c, VehicleType type, const std::vector<NuDof>& dofs);
 
   VehicleType type_;
-  std::vector<std::string> nu_names_;
+  bool dynamic_ = false;  // sim.mode dynamic
+  std::vector<std::string> nu_names_, nu_log_names_, nu_units_;
   int body_id_ = -1, joint_id_ = -1, qposadr_ = -1, dofadr_ = -1;
   std::vector<int> own_joints_;
   Eigen::Vector3d last_ref_ = Eigen::Vector3d::Zero();  // reference point at the last sample

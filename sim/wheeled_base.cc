@@ -18,13 +18,14 @@ Eigen::Vector3d headingVector(double psi) { return Eigen::Vector3d(std::cos(psi)
 
 }  // namespace
 
-WheeledBase::WheeledBase(const mjModel* m, const Config& c) : Vehicle(m, c, VehicleType::Wheeled, {"v", "omega"}) {
+WheeledBase::WheeledBase(const mjModel* m, const Config& c) : Vehicle(m, c, VehicleType::Wheeled, {{"v", "v_forward", "m/s"}, {"omega", "omega", "rad/s"}}) {
   const std::string key = c.source + ": key 'vehicle.wheel_joints': ";
   std::array<Eigen::Vector3d, 2> anchor;  // chassis frame
   std::array<double, 2> geom_radius{0, 0};
   for (size_t i = 0; i < 2; ++i) {
     const std::string& name = c.vehicle.wheel_joints[i];
     Wheel& w = wheels_[i];
+    w.name = name;
     w.joint = mj_name2id(m, mjOBJ_JOINT, name.c_str());
     if (w.joint < 0) throw ConfigError(key + "joint '" + name + "' not found; joints are: " + objectNames(m, mjOBJ_JOINT));
     if (m->jnt_type[w.joint] != mjJNT_HINGE) throw ConfigError(key + "joint '" + name + "' is not a hinge joint");
@@ -106,10 +107,20 @@ void WheeledBase::measuredNu(const mjData* d, Eigen::Ref<Eigen::VectorXd> nu) co
 
 LogColumns WheeledBase::logColumns() const {
   LogColumns c = Vehicle::logColumns();
-  c.names.push_back("vehicle_slip");
-  c.fill = [this, base = std::move(c.fill), slip = c.names.size() - 1](const TickRecord& k, double* out) {
+  const std::size_t slip = c.names.size();
+  c.add("vehicle_slip", "m/s", "signed lateral speed of the axle midpoint (the nonholonomic constraint's violation)");
+  for (const Wheel& w : wheels_) c.add("wheel_angle_" + w.name, "rad", "wheel joint angle");
+  if (dynamic_) {
+    for (const Wheel& w : wheels_) c.add("wheel_cmd_" + w.name, "rad/s", "wheel speed command (the wheel servo's ctrl)");
+  }
+  c.fill = [this, base = std::move(c.fill), slip](const TickRecord& k, double* out) {
     base(k, out);
-    out[slip] = lateralSlip(k.data);
+    out += slip;
+    *out++ = lateralSlip(k.data);
+    for (const Wheel& w : wheels_) *out++ = k.data->qpos[w.qposadr];
+    if (dynamic_) {
+      for (const Wheel& w : wheels_) *out++ = k.data->ctrl[w.actuator];
+    }
   };
   return c;
 }

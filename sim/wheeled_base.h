@@ -32,7 +32,8 @@ class WheeledBase final : public Vehicle {
                     double dt) override;
   void reset() override { integral_ = {0, 0}; }
   double lateralSlip(const mjData* d) const override;
-  LogColumns logColumns() const override;           // + vehicle_slip [m/s]
+  // + vehicle_slip [m/s], wheel_angle_<joint> [rad], dynamic mode: wheel_cmd_<joint> [rad/s]
+  LogColumns logColumns() const override;
   VehicleSummary summary(const mjData* d, bool locked) const override;  // + peak_lateral_slip_mps
 
   double wheelRadius() const { return radius_; }
@@ -44,6 +45,7 @@ class WheeledBase final : public Vehicle {
 
  private:
   struct Wheel {
+    std::string name;  // the hinge joint's
     int joint = -1, qposadr = -1, dofadr = -1, actuator = -1;
     double sign = 1;   // +1 if the hinge axis is +y of the chassis (forward = positive qvel)
     double gear = 1;   // actuator gear: ctrl = gear * qdot_desired

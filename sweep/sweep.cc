@@ -58,8 +58,8 @@ namespace {
 // (core/atomic_file.h), whose process is gone (killed, it could not remove it).
 bool isStaleTempFile(const std::string& name) {
   static const std::regex atomic(
-      R"(^(log\.csv|summary\.json|results\.csv|report\.md|sweep\.json|timing\.csv|progress\.csv|progress\.json|)"
-      R"(\.vmsim-sweep|error_norm\.png|error_norm\.pdf|path\.png|path\.pdf)\.tmp\.([0-9]{1,9})\.[0-9]+(\.png|\.pdf|\.svg)?$)");
+      R"(^(log\.csv|summary\.json|config\.effective\.yaml|results\.csv|report\.md|sweep\.json|timing\.csv|progress\.csv|progress\.json|)"
+      R"(\.vmsim-sweep|error_norm\.png|error_norm\.pdf|error_norm\.svg|path\.png|path\.pdf|path\.svg)\.tmp\.([0-9]{1,9})\.[0-9]+(\.png|\.pdf|\.svg)?$)");
   std::smatch m;
   std::string pid_text;
   if (std::regex_match(name, m, atomic)) pid_text = m[2].str();
@@ -206,7 +206,8 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
     // An earlier sweep's outputs in the same directory must not pass for this one's (if this
     // sweep is killed before it writes, or writes no plot or logs).
     std::error_code ec;
-    for (const char* f : {"results.csv", "report.md", "sweep.json", "timing.csv", "error_norm.png"}) {
+    for (const char* f : {"results.csv", "report.md", "sweep.json", "timing.csv", "error_norm.png", "error_norm.pdf",
+                          "error_norm.svg", "path.png", "path.pdf", "path.svg"}) {
       fs::remove(fs::path(settings.out_dir) / f, ec);
     }
     if (!settings.resume) fs::remove_all(fs::path(settings.out_dir) / "runs", ec);  // resumed runs keep their logs

@@ -1,5 +1,8 @@
 #include "sweep/sweep_results.h"
 
+#include "core/version.h"
+#include "sim/mujoco_model.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -115,7 +118,9 @@ SweepTable makeSweepTable(const SweepSpec& spec, const std::vector<SweepRunRecor
     row.push_back(r.status);
     for (const std::string& v : varied_values.at(i)) row.push_back(v);
     for (size_t m = 0; m < sweepMetrics().size(); ++m) {
-      row.push_back(formatNumber(m < r.metrics.size() ? r.metrics[m] : std::numeric_limits<double>::quiet_NaN()));
+      // No value (never settled; a run that failed before it had metrics): an empty field.
+      const double v = m < r.metrics.size() ? r.metrics[m] : std::numeric_limits<double>::quiet_NaN();
+      row.push_back(std::isnan(v) ? std::string() : formatNumber(v));
     }
     row.push_back(r.reason);
     t.rows.push_back(std::move(row));
@@ -291,7 +296,8 @@ std::string reportMarkdown(const SweepTable& table, const SweepInfo& info, bool 
       << table.text(r, "index") << " | " << b << mdCell(table.text(r, "label")) << b << " | " << table.text(r, "status") << " |";
     for (const std::string& n : metrics) {
       std::string v = shortNumber(table.text(r, n));
-      if (v == "nan" && n == "settle_time_s") v = "not settled";  // as vmsim run prints it
+      if ((v.empty() || v == "nan") && n == "settle_time_s") v = "not settled";  // as vmsim run prints it
+      else if (v.empty() || v == "nan") v = "-";
       s << " " << (best && n == info.rank_by ? "**" + v + "**" : v) << " |";
     }
     s << "\n";
@@ -306,13 +312,18 @@ std::string reportMarkdown(const SweepTable& table, const SweepInfo& info, bool 
   }
   s << "\nColumns: see docs/sweep.md. Every run's parameters and metrics: `results.csv`; fingerprint `" << info.fingerprint
     << "`.\n";
-  if (link_plot) s << "\n![Position error norm of the runs against time](error_norm.png)\n";
+  if (link_plot) {
+    s << "\n![Position error norm of the runs against time](error_norm.png)\n";
+    s << "\n![End-effector paths of the runs in the task plane](path.png)\n";
+  }
   return s.str();
 }
 
 std::string sweepInfoJson(const SweepInfo& i) {
   nlohmann::ordered_json j;
   j["format"] = "vmsim-sweep-1";
+  j["vmsim_version"] = buildVersion();
+  j["mujoco_version"] = mujocoVersion();
   j["name"] = i.name;
   j["sweep_file"] = i.sweep_file;
   j["base"] = i.base;

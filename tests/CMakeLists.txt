@@ -19,6 +19,7 @@ vmsim_add_test_binary(core
   core/choices_test.cc
   core/config_test.cc
   core/dh_test.cc
+  core/effective_config_test.cc
   core/floating_base_kinematics_test.cc
   core/geometric_jacobian_test.cc
   core/jacobian_measures_test.cc
@@ -62,6 +63,7 @@ vmsim_add_test_binary(sim
   sim/model/model_file_test.cc
   sim/model_joint_ranges_test.cc
   sim/plant_test.cc
+  sim/planar_workspace_test.cc
   sim/run_log_test.cc
   sim/vehicle_test.cc
   sim/wheeled_base_test.cc
@@ -77,10 +79,12 @@ vmsim_add_test_binary(sweep
 vmsim_add_test_binary(render
   render/camera_test.cc
   render/osmesa_context_test.cc
+  render/path_plot_test.cc
   render/plots_test.cc
   render/png_writer_test.cc
   render/progress_bar_test.cc
   render/render_observer_test.cc
+  render/run_plots_test.cc
   render/scene_renderer_test.cc
   render/subprocess_test.cc
   render/video_sink_test.cc
@@ -88,7 +92,9 @@ vmsim_add_test_binary(render
 
 vmsim_add_test_binary(app
   app/cli_test.cc
+  app/docs_test.cc
   app/readme_test.cc
   app/render_cli_test.cc
+  app/replay_cli_test.cc
   app/sweep_cli_test.cc
 )

@@ -108,7 +108,7 @@ TEST(Cli, CtrlCStopsARunAndWritesWholeOutputs) {
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(out)) files.push_back(e.path().filename().string());
   std::sort(files.begin(), files.end());
-  EXPECT_EQ(files, (std::vector<std::string>{"log.csv", "summary.json"}));
+  EXPECT_EQ(files, (std::vector<std::string>{"config.effective.yaml", "log.csv", "summary.json"}));
   std::ifstream in(out + "/summary.json");
   const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
   ASSERT_FALSE(s.is_discarded());

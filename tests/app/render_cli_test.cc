@@ -133,7 +133,7 @@ TEST(RenderCli, CtrlCFinishesAPlayableVideoOfTheFramesSoFar) {
   EXPECT_EQ(code, 130);
   for (const auto& e : fs::directory_iterator(d)) {
     const std::string name = e.path().filename().string();
-    EXPECT_TRUE(name == "video.mp4" || name == "log.csv" || name == "summary.json") << name;
+    EXPECT_TRUE(name == "video.mp4" || name == "log.csv" || name == "summary.json" || name == "config.effective.yaml") << name;
   }
   std::ifstream in(d + "/summary.json");
   const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
@@ -190,26 +190,32 @@ TEST(RenderCli, PngFramesHaveTheCountAndSizeAndTheTargetIsRedAtItsProjection) {
   EXPECT_EQ(count, 2);
 }
 
-TEST(RenderCli, PlotAndRunPlotsWriteThreePngsOfTheExpectedSize) {
+TEST(RenderCli, PlotAndRunPlotsWriteEveryFigureAsPngAndPdf) {
   const std::string d = tempDir("plot");
   const auto r = runVmsim("run " + repoPath("configs/default.yaml") + " --set sim.duration=1 -q --out " + d);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto p = runVmsim("plot " + d);
   ASSERT_EQ(p.exit_code, 0) << p.output;
-  for (const char* name : {"error_norm.png", "velocities.png", "manipulability.png"}) {
-    const rt::RgbImage img = rt::readPngRgb(d + "/" + name);
+  for (const char* name : {"error_norm", "velocities", "manipulability", "path"}) {
+    const rt::RgbImage img = rt::readPngRgb(d + "/" + name + ".png");
     EXPECT_EQ(img.width, 1000) << name;
     EXPECT_EQ(img.height, 600) << name;
+    EXPECT_EQ(readFile(d + "/" + name + ".pdf").rfind("%PDF-", 0), 0u) << name;
   }
   const std::string d2 = tempDir("run_plots");
   const auto r2 = runVmsim("run " + repoPath("configs/planar_dls_inside.yaml") +
-                           " --set sim.duration=1 --plots -q --out " + d2);
+                           " --set sim.duration=1 --plots --out " + d2);
   ASSERT_EQ(r2.exit_code, 0) << r2.output;
-  for (const char* name : {"error_norm.png", "velocities.png", "manipulability.png"}) {
+  for (const char* name : {"error_norm.png", "velocities.png", "manipulability.png", "path.png"}) {
     EXPECT_EQ(rt::readPngRgb(d2 + "/" + name).width, 1000) << name;
   }
-  const auto lg = runVmsim("plot " + d2 + " --log-scale");
-  EXPECT_EQ(lg.exit_code, 0) << lg.output;
+  EXPECT_NE(r2.output.find("path.png/.pdf"), std::string::npos) << r2.output;  // --plots lists what it wrote
+  // --log-y everywhere (run --plots, plot; --log-scale is its old name on plot).
+  for (const std::string& cmd : {"plot " + d2 + " --log-scale", "plot " + d2 + " --log-y",
+                                 "run " + repoPath("configs/planar_dls_inside.yaml") + " --set sim.duration=1 --plots --log-y -q --out " + d2}) {
+    const auto lg = runVmsim(cmd);
+    EXPECT_EQ(lg.exit_code, 0) << cmd << "\n" << lg.output;
+  }
 }
 
 TEST(RenderCli, PlotOfAMissingDirOrLogExitsTwo) {

@@ -1,7 +1,10 @@
 #include "render/plots.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <set>
 #include <gtest/gtest.h>
 
 #include "tests/render/render_test_support.h"
@@ -13,101 +16,84 @@ using testing::fileExists;
 using testing::makeTempDir;
 using testing::readPngRgb;
 
-// A fake run log in the sim layer's format; columns deliberately not in the usual order,
-// with an extra unknown column, to check selection by name.
-void writeFakeLog(const std::string& path, bool with_sigma = true, double decay = 1.5) {
-  std::ofstream out(path);
-  out << "t,extra_col,target_x,target_y,target_z,ee_x,ee_y,ee_z,pos_err,ori_err,"
-         "q_vehicle_x,q_joint1,zeta_vehicle_x,zeta_joint1,zeta_joint2,manipulability";
-  if (with_sigma) out << ",sigma_min";
-  out << "\n";
-  for (int k = 0; k <= 200; ++k) {
-    const double t = 0.01 * k;
-    const double e = 0.5 * std::exp(-decay * t);
-    out << t << ",7," << 0.5 << "," << 0.2 << "," << 0.4 << "," << 0.5 - e << ",0.2,0.4,"
-        << e << "," << 0.3 * e << "," << 0.1 * t << "," << std::sin(t) << "," << e << ","
-        << std::cos(3 * t) << "," << -0.5 * e << "," << 0.05 + 0.01 * std::sin(t);
-    if (with_sigma) out << "," << 0.02 + 0.005 * std::cos(t);
-    out << "\n";
-  }
+std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-TEST(WriteRunPlots, WritesThreeDecodablePngsOfTheRequestedSize) {
+TEST(PaletteStyle, FortyCurvesHaveFortyDistinctColourDashPairs) {
+  std::set<std::pair<std::string, int>> seen;
+  for (int i = 0; i < 40; ++i) {
+    const CurveStyle s = paletteStyle(i);
+    EXPECT_EQ(s.color.size(), 7u) << s.color;
+    seen.insert({s.color, s.dash});
+  }
+  EXPECT_EQ(seen.size(), 40u);
+  // Neighbours differ in colour (the colour cycles fastest).
+  for (int i = 0; i + 1 < 40; ++i) EXPECT_NE(paletteStyle(i).color, paletteStyle(i + 1).color) << i;
+}
+
+Figure twoPanels() {
+  Figure f;
+  f.title = "test";
+  f.xlabel = "time [s]";
+  f.panels.push_back({"a [m]", true, {curve("first", {0, 1, 2}, {1, 0.1, 0.01})}});
+  f.panels.push_back({"b [rad]", false, {curve("second", {0, 1, 2}, {0, 1, 0})}});
+  return f;
+}
+
+TEST(WriteFigure, WritesThePngOfTheSizeAndAPdfCopy) {
   const std::string dir = makeTempDir();
-  writeFakeLog(dir + "/log.csv");
   PlotOptions o;
   o.width = 640;
   o.height = 400;
-  o.log_error = true;
-  writeRunPlots(dir, o);
-  for (const char* name : {"error_norm.png", "velocities.png", "manipulability.png"}) {
-    const testing::RgbImage img = readPngRgb(dir + "/" + name);
-    EXPECT_EQ(img.width, 640) << name;
-    EXPECT_EQ(img.height, 400) << name;
-    // Not blank: a white background with dark axes/text and coloured curves.
-    long dark = 0, white = 0;
-    for (std::size_t i = 0; i < img.rgb.size(); i += 3) {
-      if (img.rgb[i] < 80 && img.rgb[i + 1] < 80 && img.rgb[i + 2] < 80) ++dark;
-      if (img.rgb[i] > 240 && img.rgb[i + 1] > 240 && img.rgb[i + 2] > 240) ++white;
-    }
-    EXPECT_GT(dark, 500) << name;
-    EXPECT_GT(white, 640 * 400 / 2) << name;
-  }
+  const FigureFiles files = writeFigure(twoPanels(), dir + "/f.png", o);
+  EXPECT_EQ(files.png, dir + "/f.png");
+  const testing::RgbImage img = readPngRgb(files.png);
+  EXPECT_EQ(img.width, 640);
+  EXPECT_EQ(img.height, 400);
+  ASSERT_EQ(files.vector, dir + "/f.pdf");  // gnuplot with cairo (scripts/install-deps.sh)
+  EXPECT_EQ(readBytes(files.vector).rfind("%PDF-", 0), 0u);
+  // Nothing but the two outputs is left in the directory.
+  int entries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) entries += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(entries, 2);
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 
-TEST(WriteRunPlots, MissingColumnIsNamedInTheError) {
-  const std::string dir = makeTempDir();
-  writeFakeLog(dir + "/log.csv", /*with_sigma=*/false);
-  try {
-    writeRunPlots(dir);
-    FAIL() << "expected an exception";
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("sigma_min"), std::string::npos) << what;
-    EXPECT_NE(what.find(dir + "/log.csv"), std::string::npos) << what;
-  }
-  EXPECT_FALSE(fileExists(dir + "/manipulability.png"));
-  std::system(("rm -rf '" + dir + "'").c_str());
-}
-
-TEST(WriteRunPlots, MissingLogIsAClearError) {
-  try {
-    writeRunPlots("/nonexistent_dir_vmsim/run1");
-    FAIL() << "expected an exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent_dir_vmsim/run1/log.csv"),
-              std::string::npos) << e.what();
-  }
-}
-
-TEST(WriteErrorOverlayPlot, OverlaysSeveralRunsInOnePng) {
-  const std::string dir = makeTempDir();
-  writeFakeLog(dir + "/a.csv", true, 1.0);
-  writeFakeLog(dir + "/b.csv", true, 3.0);
+// The layout rules in the script: the legend in the right margin, outside the panels; each
+// panel its own y axis; the log axis only where asked; both terminals.
+TEST(FigureScript, LegendOutsideOnePlotPerPanelLogWhereAsked) {
   PlotOptions o;
-  o.width = 500;
-  o.height = 300;
-  writeErrorOverlayPlot({{"K=1", dir + "/a.csv"}, {"K=3", dir + "/b.csv"}},
-                        dir + "/overlay.png", o);
-  const testing::RgbImage img = readPngRgb(dir + "/overlay.png");
-  EXPECT_EQ(img.width, 500);
-  EXPECT_EQ(img.height, 300);
-  EXPECT_THROW(writeErrorOverlayPlot({{"x", dir + "/missing.csv"}}, dir + "/o2.png"),
-               std::runtime_error);
-  EXPECT_FALSE(fileExists(dir + "/o2.png"));
-  std::system(("rm -rf '" + dir + "'").c_str());
+  const std::string s = figureScript(twoPanels(), "/x/f.png", "/x/f.pdf", "/x/f.svg", o);
+  // The key's left edge (screen x) lies right of the panels' right edge.
+  const std::size_t k = s.find("set key at screen "), r = s.find("set rmargin at screen ");
+  ASSERT_NE(k, std::string::npos);
+  ASSERT_NE(r, std::string::npos);
+  EXPECT_GT(std::stod(s.substr(k + 18)), std::stod(s.substr(r + 22)));
+  EXPECT_NE(s.find("pngcairo"), std::string::npos);
+  EXPECT_NE(s.find("pdfcairo"), std::string::npos);
+  std::size_t plots = 0;
+  for (std::size_t at = s.find("\nplot "); at != std::string::npos; at = s.find("\nplot ", at + 1)) ++plots;
+  EXPECT_EQ(plots, 4u);  // 2 panels x 2 terminals
+  const std::size_t a = s.find("set ylabel 'a [m]'"), b = s.find("set ylabel 'b [rad]'");
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_NE(s.substr(a, b - a).find("set logscale y"), std::string::npos);
+  EXPECT_NE(s.substr(b, s.find("plot", b) - b).find("unset logscale y"), std::string::npos);
+  // Non-positive values are dropped on the log axis (0.01 kept, as numbers).
+  EXPECT_NE(s.find("2 0.01\n"), std::string::npos);
 }
 
-TEST(WriteLinePlot, MissingGnuplotIsAClearError) {
+TEST(WriteFigure, MissingGnuplotIsAClearError) {
   const std::string dir = makeTempDir();
   const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
   setenv("PATH", "", 1);
-  LinePlot plot;
-  plot.series.push_back({"y", {0, 1}, {0, 1}, false});
+  Figure plot;
+  plot.panels.push_back({"y", false, {curve("y", {0, 1}, {0, 1})}});
   std::string what;
   try {
-    writeLinePlot(plot, dir + "/p.png");
+    writeFigure(plot, dir + "/p.png");
   } catch (const std::runtime_error& e) {
     what = e.what();
   }

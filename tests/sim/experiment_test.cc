@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "sim_test_support.h"
 
@@ -187,9 +188,20 @@ TEST(Experiment, LogIsDeterministicAndHasOneRowPerTick) {
   EXPECT_EQ(a, readFile(dir + "/b/log.csv"));
   EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 1 + 201);  // header + ticks 0..200
   EXPECT_EQ(a.substr(0, a.find('\n')),
-            "t,target_x,target_y,target_z,ee_x,ee_y,ee_z,pos_err,ori_err,q_shoulder_pan,q_shoulder_lift,q_elbow,"
-            "q_wrist_roll,q_wrist_pitch,q_wrist_yaw,zeta_shoulder_pan,zeta_shoulder_lift,zeta_elbow,zeta_wrist_roll,"
+            "t,target_x,target_y,target_z,target_qw,target_qx,target_qy,target_qz,ee_x,ee_y,ee_z,ee_qw,ee_qx,ee_qy,ee_qz,"
+            "pos_err,ori_err,q_shoulder_pan,q_shoulder_lift,q_elbow,q_wrist_roll,q_wrist_pitch,q_wrist_yaw,"
+            "qdot_shoulder_pan,qdot_shoulder_lift,qdot_elbow,qdot_wrist_roll,qdot_wrist_pitch,qdot_wrist_yaw,"
+            "tau_shoulder_pan,tau_shoulder_lift,tau_elbow,tau_wrist_roll,tau_wrist_pitch,tau_wrist_yaw,"
+            "zeta_shoulder_pan,zeta_shoulder_lift,zeta_elbow,zeta_wrist_roll,"
             "zeta_wrist_pitch,zeta_wrist_yaw,sigma_min,manipulability,condition,limit_scale");
+  // summary.json lists the same columns, with units.
+  const nlohmann::json sj = nlohmann::json::parse(readFile(dir + "/a/summary.json"));
+  std::string names;
+  for (const auto& col : sj["columns"]) names += (names.empty() ? "" : ",") + col["name"].get<std::string>();
+  EXPECT_EQ(names, a.substr(0, a.find('\n')));
+  EXPECT_EQ(sj["columns"][0]["unit"], "s");
+  EXPECT_EQ(sj["columns"][29]["name"], "tau_shoulder_pan");
+  EXPECT_EQ(sj["columns"][29]["unit"], "N m");
   const std::string summary = readFile(dir + "/a/summary.json");
   EXPECT_NE(summary.find("\"status\": \"ok\""), std::string::npos);
   EXPECT_NE(summary.find("\"rms_position_error_m\""), std::string::npos);
@@ -223,6 +235,32 @@ TEST(Experiment, CancelStopsAtTheNextTick) {
   const RunResult r = runExperiment(shippedConfig("default.yaml"), o);
   EXPECT_EQ(r.status, RunStatus::Cancelled);
   EXPECT_EQ(r.metrics.ticks, 1);
+}
+
+// Provenance: summary.json names the versions and the overrides, and config.effective.yaml
+// beside it repeats the run: its log is byte-identical (dynamic vehicle run: wheels, contacts).
+TEST(Experiment, EffectiveConfigReproducesTheLogByteForByte) {
+  const std::string dir = ::testing::TempDir() + "/vmsim_effective";
+  std::filesystem::remove_all(dir);
+  for (const char* name : {"wheeled_dynamic.yaml", "planar_dls_outside.yaml"}) {
+    RunOptions o;
+    o.out_dir = dir + "/a";
+    const Config c = shippedConfig(name, {"sim.duration=0.6", "controller.gain=3.5"});
+    runExperiment(c, o);
+    const Config again = loadConfigFile(dir + "/a/config.effective.yaml");
+    EXPECT_TRUE(again.overrides.empty());
+    o.out_dir = dir + "/b";
+    runExperiment(again, o);
+    const std::string a = readFile(dir + "/a/log.csv");
+    EXPECT_GT(a.size(), 100u);
+    EXPECT_EQ(a, readFile(dir + "/b/log.csv")) << name;
+    const std::string summary = readFile(dir + "/a/summary.json");
+    EXPECT_NE(summary.find("\"overrides\": [\n    \"sim.duration=0.6\",\n    \"controller.gain=3.5\"\n  ]"), std::string::npos) << summary;
+    EXPECT_NE(summary.find("\"mujoco_version\": \"2.2.2\""), std::string::npos) << summary;  // mj_version() 222
+    EXPECT_NE(summary.find("\"vmsim_version\": \"0.1.0"), std::string::npos) << summary;
+    EXPECT_NE(summary.find("\"effective_config\": \"config.effective.yaml\""), std::string::npos) << summary;
+    std::filesystem::remove_all(dir);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,137 @@
+#include "render/run_plots.h"
+
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/run_log.h"
+#include "render/path_plot.h"
+
+namespace vmsim::render {
+namespace {
+
+std::string joinPath(const std::string& dir, const std::string& name) {
+  if (dir.empty()) return name;
+  return dir.back() == '/' ? dir + name : dir + "/" + name;
+}
+
+bool anyNonZero(const std::vector<double>& v) {
+  for (double x : v) {
+    if (x != 0.0 && std::isfinite(x)) return true;
+  }
+  return false;
+}
+
+bool anyPositive(const std::vector<double>& v) {
+  for (double x : v) {
+    if (x > 0.0 && std::isfinite(x)) return true;
+  }
+  return false;
+}
+
+PlotPanel errorPanel(const std::string& ylabel, bool log_y) {
+  PlotPanel p;
+  p.ylabel = ylabel;
+  p.log_y = log_y;
+  return p;
+}
+
+}  // namespace
+
+const std::vector<std::string>& runPlotNames() {
+  static const std::vector<std::string> names = {"error_norm", "velocities", "manipulability", "path"};
+  return names;
+}
+
+std::string columnUnit(const std::string& run_dir, const std::string& column) {
+  std::ifstream in(joinPath(run_dir, "summary.json"));
+  if (in) {
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    if (j.is_object() && j.contains("columns") && j["columns"].is_array()) {
+      for (const auto& c : j["columns"]) {
+        if (c.is_object() && c.value("name", "") == column) return c.value("unit", "");
+      }
+    }
+  }
+  // Naming scheme fallback: the vehicle DOFs of zeta (floating u v w p q r, wheeled v omega).
+  static const std::map<std::string, std::string> vehicle = {
+      {"zeta_u", "m/s"}, {"zeta_v", "m/s"}, {"zeta_w", "m/s"}, {"zeta_p", "rad/s"},
+      {"zeta_q", "rad/s"}, {"zeta_r", "rad/s"}, {"zeta_omega", "rad/s"},
+      {"zeta_surge", "m/s"}, {"zeta_sway", "m/s"}, {"zeta_heave", "m/s"}, {"zeta_v_forward", "m/s"}};
+  const auto it = vehicle.find(column);
+  if (it != vehicle.end()) return it->second;
+  return column.rfind("zeta_", 0) == 0 ? "rad/s" : "";
+}
+
+std::vector<std::pair<std::string, Figure>> runFigures(const std::string& run_dir, const PlotOptions& o) {
+  const CsvLog log = readCsvLog(joinPath(run_dir, "log.csv"));
+  const std::vector<double>& t = log.column("t");
+
+  Figure error;
+  error.title = "Task error";
+  error.xlabel = "time [s]";
+  const std::vector<double>& pos_err = log.column("pos_err");
+  error.panels.push_back(errorPanel("position error [m]", o.log_y && anyPositive(pos_err)));
+  error.panels.back().series.push_back(curve("|p_d - p|", t, pos_err));
+  error.panels.back().series.back().palette_index = 0;
+  if (log.has("ori_err") && anyNonZero(log.column("ori_err"))) {
+    const std::vector<double>& ori = log.column("ori_err");
+    error.panels.push_back(errorPanel("orientation error [rad]", o.log_y && anyPositive(ori)));
+    error.panels.back().series.push_back(curve("|rotvec(R_d R^T)|", t, ori));
+    error.panels.back().series.back().palette_index = 1;
+  }
+
+  Figure velocities;
+  velocities.title = "Commanded quasi-velocities zeta";
+  velocities.xlabel = "time [s]";
+  const std::vector<std::string> zetas = log.namesWithPrefix("zeta_");
+  if (zetas.empty()) {
+    throw std::runtime_error("'" + log.path + "': no 'zeta_*' columns to plot velocities");
+  }
+  std::vector<std::string> units;  // one panel per unit, in order of first appearance
+  for (const auto& name : zetas) {
+    const std::string unit = columnUnit(run_dir, name);
+    std::size_t p = 0;
+    while (p < units.size() && units[p] != unit) ++p;
+    if (p == units.size()) {
+      units.push_back(unit);
+      velocities.panels.push_back({"velocity [" + unit + "]", false, {}});
+    }
+    velocities.panels[p].series.push_back(curve(name, t, log.column(name)));
+  }
+
+  Figure manip;
+  manip.title = "Manipulability of the task Jacobian J";
+  manip.xlabel = "time [s]";
+  manip.panels.push_back({"sqrt(det(J J^T))", false, {curve("manipulability", t, log.column("manipulability"))}});
+  manip.panels.back().series.back().palette_index = 0;
+  manip.panels.push_back({"sigma_min(J)", false, {curve("smallest singular value", t, log.column("sigma_min"))}});
+  manip.panels.back().series.back().palette_index = 1;
+  return {{"error_norm", error}, {"velocities", velocities}, {"manipulability", manip},
+          {"path", pathFigure({{"", run_dir}})}};
+}
+
+void writeRunPlots(const std::string& run_dir, const PlotOptions& o) {
+  for (const auto& [name, figure] : runFigures(run_dir, o)) writeFigure(figure, joinPath(run_dir, name + ".png"), o);
+}
+
+void writeErrorOverlayPlot(const std::vector<std::pair<std::string, std::string>>& runs,
+                           const std::string& out_png, const PlotOptions& o) {
+  if (runs.empty()) throw std::runtime_error("overlay plot '" + out_png + "': no runs given");
+  Figure fig;
+  fig.title = "Position error, " + std::to_string(runs.size()) + " runs";
+  fig.xlabel = "time [s]";
+  fig.panels.push_back(errorPanel("position error [m]", false));
+  bool positive = false;
+  for (const auto& [label, path] : runs) {
+    const CsvLog log = readCsvLog(path);
+    fig.panels[0].series.push_back(curve(label, log.column("t"), log.column("pos_err")));
+    positive = positive || anyPositive(fig.panels[0].series.back().y);
+  }
+  fig.panels[0].log_y = o.log_y && positive;
+  writeFigure(fig, out_png, o);
+}
+
+}  // namespace vmsim::render

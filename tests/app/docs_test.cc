@@ -1,0 +1,193 @@
+// Every shell command in README.md and docs/*.md runs as written, and the numbers the docs
+// quote are what it prints or writes (so the docs cannot drift).
+//
+// The convention (docs/README: "Commands in the docs"): a code block (indented by 4 spaces, or
+// a ``` fence) whose first command starts with `./build/` is run with bash, line by line
+// (continuations with a trailing backslash joined), from a scratch directory that links
+// configs/, mjcf/ and build/ of this checkout, so `out/...` lands there. HTML comments on the
+// lines right before the block steer it:
+//   <!-- docs-test: skip REASON -->        not run (other hosts, a scheduler, a long benchmark)
+//   <!-- docs-test: set KEY=VALUE -->      appends `--set KEY=VALUE` to each vmsim run/render/
+//                                          sweep/check command (shorter runs, e.g. sim.duration)
+//   <!-- docs-test: exit N -->             the expected exit code of the last command (default 0)
+//   <!-- docs-test: expect TEXT -->        TEXT appears in what the block prints (stdout + stderr)
+//   <!-- docs-test: expect-in PATH TEXT --> TEXT appears in the file PATH the block wrote
+// Blocks run in document order, README first, then docs/ by name; each file's blocks share
+// the scratch directory (a block may use what an earlier one wrote).
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "cli_test_support.h"
+
+namespace vmsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct DocBlock {
+  std::string file;
+  int line = 0;                        // first line of the block (1-based)
+  std::vector<std::string> commands;   // continuation lines joined
+  std::vector<std::string> directives; // the docs-test comments before it
+};
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string trimLeft(const std::string& s) {
+  const std::size_t b = s.find_first_not_of(' ');
+  return b == std::string::npos ? "" : s.substr(b);
+}
+
+// The code blocks of a Markdown file whose first command starts with ./build/.
+std::vector<DocBlock> shellBlocks(const std::string& path, const std::string& name) {
+  std::vector<std::string> lines;
+  std::istringstream in(readAll(path));
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::vector<DocBlock> blocks;
+  std::size_t i = 0;
+  while (i < lines.size()) {
+    const bool fence = lines[i].rfind("```", 0) == 0;
+    const bool indented = lines[i].rfind("    ", 0) == 0 && (i == 0 || trimLeft(lines[i - 1]).empty());
+    if (!fence && !indented) {
+      ++i;
+      continue;
+    }
+    DocBlock b;
+    b.file = name;
+    b.line = static_cast<int>(i + 1);
+    for (std::size_t k = i; k-- > 0;) {  // the comments (and blank lines) right before it
+      const std::string t = trimLeft(lines[k]);
+      if (t.rfind("<!-- docs-test:", 0) == 0) b.directives.insert(b.directives.begin(), t);
+      else if (!t.empty()) break;
+    }
+    std::vector<std::string> body;
+    if (fence) {
+      for (++i; i < lines.size() && lines[i].rfind("```", 0) != 0; ++i) body.push_back(lines[i]);
+      ++i;
+    } else {
+      for (; i < lines.size() && (lines[i].rfind("    ", 0) == 0 || trimLeft(lines[i]).empty()); ++i) {
+        body.push_back(lines[i].size() >= 4 ? lines[i].substr(4) : "");
+      }
+    }
+    std::string joined;
+    for (const std::string& l : body) {
+      const std::string t = trimLeft(l);
+      if (!joined.empty()) {
+        joined += " " + t;
+      } else if (t.empty() || t[0] == '#') {
+        continue;
+      } else {
+        joined = t;
+      }
+      if (!joined.empty() && joined.back() == '\\') {
+        joined.pop_back();
+        while (!joined.empty() && joined.back() == ' ') joined.pop_back();
+        continue;
+      }
+      b.commands.push_back(joined);
+      joined.clear();
+    }
+    if (!b.commands.empty() && b.commands.front().rfind("./build/", 0) == 0) blocks.push_back(b);
+  }
+  return blocks;
+}
+
+std::string directiveArg(const std::string& d, const std::string& kind) {
+  const std::string head = "<!-- docs-test: " + kind + " ";
+  if (d.rfind(head, 0) != 0) return "";
+  std::string rest = d.substr(head.size());
+  const std::size_t end = rest.rfind("-->");
+  rest = rest.substr(0, end);
+  while (!rest.empty() && rest.back() == ' ') rest.pop_back();
+  return rest;
+}
+
+// Adds --set KEY=VALUE to vmsim run/render/sweep/check commands (before a trailing comment).
+std::string withSets(const std::string& cmd, const std::vector<std::string>& sets) {
+  static const std::regex vmsim_cmd(R"(^\./build/vmsim (run|render|sweep|check) )");
+  if (sets.empty() || !std::regex_search(cmd, vmsim_cmd)) return cmd;
+  std::string main = cmd, comment;
+  const std::size_t hash = cmd.find(" #");
+  if (hash != std::string::npos) {
+    main = cmd.substr(0, hash);
+    while (!main.empty() && main.back() == ' ') main.pop_back();
+    comment = cmd.substr(main.size());
+  }
+  for (const std::string& s : sets) main += " --set " + s;
+  return main + comment;
+}
+
+void runFile(const std::string& rel) {
+  const std::string source = testing::repoPath("");
+  const fs::path scratch = fs::path(::testing::TempDir()) / ("vmsim_docs_" + fs::path(rel).stem().string());
+  fs::remove_all(scratch);
+  fs::create_directories(scratch);
+  for (const char* d : {"configs", "mjcf"}) fs::create_directory_symlink(fs::path(source) / d, scratch / d);
+  fs::create_directory_symlink(fs::path(VMSIM_BINARY).parent_path(), scratch / "build");
+  const std::vector<DocBlock> blocks = shellBlocks(source + "/" + rel, rel);
+  int run = 0;
+  for (const DocBlock& b : blocks) {
+    std::vector<std::string> sets, expects, expects_in;
+    int exit_code = 0;
+    bool skip = false;
+    for (const std::string& d : b.directives) {
+      skip = skip || !directiveArg(d, "skip").empty();
+      if (!directiveArg(d, "set").empty()) sets.push_back(directiveArg(d, "set"));
+      if (!directiveArg(d, "exit").empty()) exit_code = std::stoi(directiveArg(d, "exit"));
+      if (!directiveArg(d, "expect").empty()) expects.push_back(directiveArg(d, "expect"));
+      if (!directiveArg(d, "expect-in").empty()) expects_in.push_back(directiveArg(d, "expect-in"));
+    }
+    if (skip) continue;
+    ++run;
+    std::string script = "cd '" + scratch.string() + "'";
+    for (const std::string& c : b.commands) script += " && { " + withSets(c, sets) + "\n}";
+    std::ofstream(scratch / "block.sh") << script << "\n";  // a && b: the exit code of the first failing command
+    const testing::CommandResult r = testing::runShell("bash '" + (scratch / "block.sh").string() + "'");
+    const std::string where = b.file + ":" + std::to_string(b.line);
+    EXPECT_EQ(r.exit_code, exit_code) << where << "\n" << script << "\n" << r.output;
+    for (const std::string& e : expects) EXPECT_NE(r.output.find(e), std::string::npos) << where << ": expected '" << e << "' in\n" << r.output;
+    for (const std::string& e : expects_in) {
+      const std::size_t space = e.find(' ');
+      const std::string file = e.substr(0, space), text = e.substr(space + 1);
+      const std::string content = readAll((scratch / file).string());
+      EXPECT_NE(content.find(text), std::string::npos) << where << ": expected '" << text << "' in " << file << "\n" << content;
+    }
+  }
+  ::testing::Test::RecordProperty("blocks_run", run);
+  EXPECT_GT(run, 0) << rel << ": no command block was run";
+  fs::remove_all(scratch);
+}
+
+TEST(Docs, ShellBlocksAreFoundWithTheirDirectives) {
+  const std::string path = ::testing::TempDir() + "/vmsim_docs_parse.md";
+  std::ofstream(path) << "text\n\n<!-- docs-test: set sim.duration=1 -->\n\n    ./build/vmsim run a.yaml \\\n"
+                         "      --out x   # note\n    # a comment\n    ./build/vmsim plot x\n\nmore\n\n    vmsim run CONFIG\n\n"
+                         "```bash\n./build/vmsim check a.yaml\n```\n";
+  const std::vector<DocBlock> b = shellBlocks(path, "t.md");
+  ASSERT_EQ(b.size(), 2u);
+  ASSERT_EQ(b[0].commands.size(), 2u);
+  EXPECT_EQ(b[0].commands[0], "./build/vmsim run a.yaml --out x   # note");
+  EXPECT_EQ(withSets(b[0].commands[0], {"sim.duration=1"}), "./build/vmsim run a.yaml --out x --set sim.duration=1   # note");
+  EXPECT_EQ(withSets(b[0].commands[1], {"sim.duration=1"}), "./build/vmsim plot x");
+  ASSERT_EQ(b[0].directives.size(), 1u);
+  EXPECT_EQ(directiveArg(b[0].directives[0], "set"), "sim.duration=1");
+  EXPECT_EQ(b[1].commands, std::vector<std::string>{"./build/vmsim check a.yaml"});
+}
+
+TEST(Docs, ReadmeCommandsRunAsWritten) { runFile("README.md"); }
+TEST(Docs, RenderDocCommandsRunAsWritten) { runFile("docs/render.md"); }
+TEST(Docs, SweepDocCommandsRunAsWritten) { runFile("docs/sweep.md"); }
+TEST(Docs, VehiclesDocCommandsRunAsWritten) { runFile("docs/vehicles.md"); }
+
+}  // namespace
+}  // namespace vmsim
