@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
 
@@ -182,6 +183,26 @@ TEST(Docs, ShellBlocksAreFoundWithTheirDirectives) {
   ASSERT_EQ(b[0].directives.size(), 1u);
   EXPECT_EQ(directiveArg(b[0].directives[0], "set"), "sim.duration=1");
   EXPECT_EQ(b[1].commands, std::vector<std::string>{"./build/vmsim check a.yaml"});
+}
+
+// The files the tests below run; every other Markdown file of docs/ must have no command block
+// (docs/models.md, docs/architecture.md quote commands in text only), so a new doc with
+// commands cannot go untested.
+const char* const kRunFiles[] = {"README.md", "docs/render.md", "docs/sweep.md", "docs/vehicles.md"};
+
+TEST(Docs, EveryDocWithCommandBlocksIsRun) {
+  const std::string source = testing::repoPath("");
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(source) / "docs")) {
+    if (e.path().extension() != ".md") continue;
+    ++files;
+    const std::string rel = "docs/" + e.path().filename().string();
+    const bool run = std::find(std::begin(kRunFiles), std::end(kRunFiles), rel) != std::end(kRunFiles);
+    if (!run) {
+      EXPECT_TRUE(shellBlocks(e.path().string(), rel).empty()) << rel << " has ./build/ command blocks: add it to kRunFiles";
+    }
+  }
+  EXPECT_GE(files, 5);
 }
 
 TEST(Docs, ReadmeCommandsRunAsWritten) { runFile("README.md"); }
