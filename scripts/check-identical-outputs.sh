@@ -4,15 +4,28 @@
 #   runs:   log.csv byte for byte, summary.json ignoring only wall_time_s
 #   sweeps: results.csv and report.md byte for byte, each run's log.csv (--keep-logs) and
 #           summary.json (ignoring wall_time_s)
-# Usage: scripts/check-identical-outputs.sh OLD_VMSIM NEW_VMSIM
+# summary.json ignores wall_time_s and vmsim_version (they differ between runs / builds).
+# With --renamed FILE (a change that renamed or added columns on purpose, e.g.
+# scripts/renames-issue13.txt): every column of the old log.csv, renamed by FILE, must be in
+# the new one with the same text in every row (added columns are listed), every summary.json
+# key of the old output must have the same value (added keys are listed), and results.csv may
+# read '' where the old one read 'nan' (scripts/compare_shared_columns.py, python3).
+# Usage: scripts/check-identical-outputs.sh [--renamed FILE] OLD_VMSIM NEW_VMSIM
 # Exit 0 when everything is identical, 1 on any difference (each one printed), 2 on bad use.
 set -uo pipefail
+renamed=""
+if [[ $# -ge 1 && $1 == --renamed ]]; then
+  [[ $# -ge 2 && -f $2 ]] || { echo "$0: --renamed needs a file" >&2; exit 2; }
+  renamed=$(realpath "$2")
+  shift 2
+fi
 if [[ $# -ne 2 || ! -x "$1" || ! -x "$2" ]]; then
-  echo "usage: $0 OLD_VMSIM NEW_VMSIM (both executable)" >&2
+  echo "usage: $0 [--renamed FILE] OLD_VMSIM NEW_VMSIM (both executable)" >&2
   exit 2
 fi
 old=$(realpath "$1")
 new=$(realpath "$2")
+shared="python3 $(realpath "$(dirname "$0")")/compare_shared_columns.py"
 cd "$(dirname "$0")/.."
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -24,8 +37,8 @@ differ() {
   differences=$((differences + 1))
 }
 
-# summary.json without its wall_time_s line (the only field that depends on the machine).
-without_wall_time() { grep -v '"wall_time_s":' "$1"; }
+# summary.json without its wall_time_s and vmsim_version lines (the machine's, the build's).
+without_wall_time() { grep -v -e '"wall_time_s":' -e '"vmsim_version":' "$1"; }
 
 compare_run_dir() {  # label old_dir new_dir
   local label=$1 a=$2 b=$3
@@ -35,7 +48,17 @@ compare_run_dir() {  # label old_dir new_dir
       continue
     fi
     compared=$((compared + 1))
-    if [[ $f == log.csv ]]; then
+    if [[ -n $renamed ]]; then
+      local kind=summary
+      [[ $f == log.csv ]] && kind=log
+      $shared $kind "$a/$f" "$b/$f" "$renamed" > "$tmp/d" || differ "$label/$f"
+      # The lists of renamed/added names once per config, not for every run of a sweep.
+      if [[ $label == sweep* ]]; then
+        grep -v -e '^  renamed:' -e '^  added:' -e '^  summary added:' "$tmp/d"
+      else
+        cat "$tmp/d"
+      fi
+    elif [[ $f == log.csv ]]; then
       cmp -s "$a/$f" "$b/$f" || { differ "$label/log.csv"; cmp "$a/$f" "$b/$f" | head -1; }
     else
       diff <(without_wall_time "$a/$f") <(without_wall_time "$b/$f") > "$tmp/d" ||
@@ -62,7 +85,11 @@ for sweep in configs/sweeps/*.yaml; do
     a=$tmp/old/sweep_$name/$f b=$tmp/new/sweep_$name/$f
     if [[ ! -f $a || ! -f $b ]]; then differ "sweep $name/$f missing"; continue; fi
     compared=$((compared + 1))
-    cmp -s "$a" "$b" || { differ "sweep $name/$f"; diff "$a" "$b" | head -10; }
+    if [[ -n $renamed && $f == results.csv ]]; then
+      $shared results "$a" "$b" || differ "sweep $name/$f"
+    else
+      cmp -s "$a" "$b" || { differ "sweep $name/$f"; diff "$a" "$b" | head -10; }
+    fi
   done
   runs=0
   for run_dir in "$tmp/old/sweep_$name"/runs/*/; do
