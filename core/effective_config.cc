@@ -28,6 +28,12 @@ std::string absolutePath(const std::string& base_dir, const std::string& path) {
   return fs::absolute(p).lexically_normal().string();
 }
 
+// Defaults that do not apply when another key is given: the end effector is a site (model.site,
+// default "ee") or a body (model.body), never both.
+bool defaultOverridden(const YAML::Node& tree, const std::string& key) {
+  return key == "model.site" && lookup(tree, "model.body").IsDefined();
+}
+
 }  // namespace
 
 std::string effectiveConfigYaml(const Config& c, const std::string& header) {
@@ -37,6 +43,7 @@ std::string effectiveConfigYaml(const Config& c, const std::string& header) {
     YAML::Node value = lookup(c.tree, key);
     if (!value.IsDefined()) {
       if (e.default_yaml[0] == '\0') continue;  // optional without a default (e.g. model.dh)
+      if (defaultOverridden(c.tree, key)) continue;
       value = YAML::Load(e.default_yaml);
     }
     if ((e.type == ValueType::Path || e.type == ValueType::DhTable) && value.IsScalar()) {

@@ -50,6 +50,10 @@ TEST(Cli, EveryShippedConfigRunsAndWritesItsOutputs) {
     ASSERT_FALSE(s.is_discarded()) << c;
     EXPECT_EQ(s["status"], "ok") << c;
     EXPECT_TRUE(s["rms_position_error_m"].is_number()) << c;
+    // Its config.effective.yaml repeats the run: the same log.csv, byte for byte.
+    const auto again = runVmsim("run " + out + "/config.effective.yaml --out " + out + "/again -q");
+    EXPECT_EQ(again.exit_code, 0) << c << "\n" << again.output;
+    EXPECT_EQ(testing::readFileText(out + "/log.csv"), testing::readFileText(out + "/again/log.csv")) << c << ": config.effective.yaml gives another log";
   }
 }
 

@@ -48,6 +48,19 @@ TEST(EffectiveConfig, ReloadsToTheSameTypedConfigFromAnotherDirectory) {
   EXPECT_EQ(effectiveConfigYaml(b), effectiveConfigYaml(a));
 }
 
+TEST(EffectiveConfig, ABodyEndEffectorGetsNoDefaultSite) {
+  // model.site's default "ee" does not apply with model.body: both would be refused.
+  const Config a = loadConfigFile(repo("configs/urdf_arm.yaml"));
+  const std::string text = effectiveConfigYaml(a);
+  const YAML::Node y = YAML::Load(text);
+  EXPECT_FALSE(y["model"]["site"]) << text;
+  EXPECT_EQ(y["model"]["body"].as<std::string>(), "tool0");
+  const Config b = loadConfigString(text, "effective.yaml", "/nonexistent-dir");
+  EXPECT_EQ(b.model.body, a.model.body);
+  EXPECT_FALSE(b.model.site_given);
+  EXPECT_EQ(effectiveConfigYaml(b), text);
+}
+
 TEST(EffectiveConfig, InlineDhTableStaysInline) {
   const Config a = loadConfigFile(repo("configs/scara_dh.yaml"));
   const Config b = loadConfigString(effectiveConfigYaml(a), "effective.yaml", "/nonexistent-dir");
