@@ -7,6 +7,8 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include "sim/model/kinematic_chain.h"
+
 namespace vmsim::render {
 namespace {
 
@@ -37,6 +39,9 @@ LoggedRun::LoggedRun(const std::string& run_dir) : dir_(run_dir) {
   const std::vector<std::string>& arm = plant_->armJointNames();
   for (std::size_t j = 0; j < arm.size(); ++j) {
     qpos_columns_.push_back({plant_->armQposAddresses()[j], &col("q_" + arm[j])});
+  }
+  for (int j : plant_->uncontrolledJoints()) {
+    qpos_columns_.push_back({m->jnt_qposadr[j], &col(log_column::kUncontrolledPrefix + jointName(m, j))});
   }
   if (const Vehicle* v = plant_->vehicle()) {
     const int a = v->freeQposAdr();

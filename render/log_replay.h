@@ -2,6 +2,7 @@
 // (DIR/config.effective.yaml), its log (DIR/log.csv) and the state of every logged tick put
 // back into a Plant's mjData:
 //   arm joints        q_<joint>                         [rad | m]
+//   other joints      uncontrolled_q_<joint>            [rad | m] (off the chain: fingers)
 //   vehicle           vehicle_x, _y, _z [m], vehicle_qw, _qx, _qy, _qz (the free joint)
 //   wheels            wheel_angle_<joint> [rad]         (wheeled base)
 //   target (mocap)    target_x, _y, _z [m], target_qw, _qx, _qy, _qz
@@ -13,9 +14,9 @@
 #include <vector>
 
 #include "core/config.h"
-#include "sim/run_log.h"
 #include "sim/experiment.h"
 #include "sim/plant.h"
+#include "sim/run_log.h"
 
 namespace vmsim::render {
 

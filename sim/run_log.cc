@@ -12,6 +12,7 @@
 #include "core/text_file.h"
 #include "core/atomic_file.h"
 #include "core/rate_controller.h"
+#include "sim/model/kinematic_chain.h"
 #include "sim/plant.h"
 
 namespace vmsim {
@@ -85,6 +86,22 @@ std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* 
     }
   };
   blocks.push_back(std::move(arm));
+
+  // Joints off the controlled chain (fingers, a second arm): their positions, so that the log
+  // holds the whole configuration (vmsim replay, export). Absent when the model has none.
+  if (!plant.uncontrolledJoints().empty()) {
+    LogColumns other;
+    std::vector<int> adr;
+    for (int j : plant.uncontrolledJoints()) {
+      other.add(log_column::kUncontrolledPrefix + jointName(m, j), m->jnt_type[j] == mjJNT_SLIDE ? "m" : "rad",
+                "position of a joint the controller does not command (off the chain to the end effector)");
+      adr.push_back(m->jnt_qposadr[j]);
+    }
+    other.fill = [adr](const TickRecord& k, double* out) {
+      for (int a : adr) *out++ = k.data->qpos[a];
+    };
+    blocks.push_back(std::move(other));
+  }
 
   // zeta: the vehicle's DOFs (by their log names) first, then the arm joints.
   LogColumns zeta;

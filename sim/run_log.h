@@ -11,6 +11,7 @@
 //     nu_v_forward, nu_omega); floating dynamic: wrench_surge .. wrench_yaw; wheeled:
 //     vehicle_slip, wheel_angle_<joint>, dynamic: wheel_cmd_<joint>)
 //   | q_<arm joint> | qdot_<arm joint> (measured) | dynamic: tau_<arm joint> (applied)
+//   | uncontrolled_q_<joint> (hinge/slide joints off the chain, e.g. fingers; only if any)
 //   | zeta_<dof> (commanded, after limits; the vehicle's by their log names)
 //   | sigma_min | manipulability | condition | limit_scale
 //   | with a stack of more than one task: err_<task> per task (its error norm, task units),
@@ -37,6 +38,7 @@ inline constexpr const char* kOrientationError = "ori_err";
 inline constexpr const char* kSigmaMin = "sigma_min";
 inline constexpr const char* kManipulability = "manipulability";
 inline constexpr const char* kZetaPrefix = "zeta_";
+inline constexpr const char* kUncontrolledPrefix = "uncontrolled_q_";
 }  // namespace log_column
 
 class RateController;

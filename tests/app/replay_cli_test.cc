@@ -3,6 +3,7 @@
 // task: the orientation axes come from the logged quaternions) and a wheeled base (wheels,
 // vehicle quaternion, tracking camera); export writes one MuJoCo keyframe per step that
 // MuJoCo itself loads into the model.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -93,6 +94,45 @@ TEST(ExportCli, KeyframesLoadIntoTheModelWithTheLoggedJointAngles) {
     }
   }
   mj_deleteModel(m);
+}
+
+// A model with joints off the controlled chain (the Panda's fingers, held by their actuator in
+// dynamic mode, so they move a little): the log holds their positions (uncontrolled_q_<joint>)
+// and the exported keys carry them, so a replay puts the whole configuration back.
+TEST(ExportCli, KeysHoldTheLoggedPositionsOfUncontrolledJoints) {
+  const std::string d = tempDir("export_fingers");
+  const auto r = runVmsim("run " + repoPath("configs/panda_dynamic.yaml") + " --set sim.duration=0.5 -q --out " + d);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto e = runVmsim("export " + d + " --keyframes " + d + "/keys.xml --every 0");
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  char err[1000] = "";
+  mjModel* m = mj_loadXML(repoPath("mjcf/panda.xml").c_str(), nullptr, err, sizeof(err));
+  ASSERT_NE(m, nullptr) << err;
+  const int finger = mj_name2id(m, mjOBJ_JOINT, "finger_joint1");
+  ASSERT_GE(finger, 0);
+  const int adr = m->jnt_qposadr[finger], nq = m->nq;
+  mj_deleteModel(m);
+  // The last row of the log and the last key's qpos.
+  std::istringstream log(readFile(d + "/log.csv"));
+  std::string header, line, last;
+  std::getline(log, header);
+  while (std::getline(log, line)) last = line;
+  std::vector<std::string> names, values;
+  std::stringstream hs(header), ls(last);
+  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+  for (std::string c; std::getline(ls, c, ',');) values.push_back(c);
+  const auto col = std::find(names.begin(), names.end(), "uncontrolled_q_finger_joint1");
+  ASSERT_NE(col, names.end()) << header;
+  const double logged = std::stod(values[static_cast<std::size_t>(col - names.begin())]);
+  const std::string keys = readFile(d + "/keys.xml");
+  const std::size_t q = keys.rfind("qpos=\"");
+  ASSERT_NE(q, std::string::npos) << keys;
+  std::istringstream qs(keys.substr(q + 6, keys.find('"', q + 6) - q - 6));
+  std::vector<double> qpos;
+  for (double v; qs >> v;) qpos.push_back(v);
+  ASSERT_EQ(qpos.size(), static_cast<std::size_t>(nq));
+  EXPECT_DOUBLE_EQ(qpos[static_cast<std::size_t>(adr)], logged);
+  EXPECT_NE(logged, 0.04);  // the held finger moved from its keyframe value: the column is not a constant
 }
 
 }  // namespace
