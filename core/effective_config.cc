@@ -50,7 +50,11 @@ std::string effectiveConfigYaml(const Config& c, const std::string& header) {
       value = YAML::Node(absolutePath(c.base_dir, value.as<std::string>()));
     }
     const std::size_t dot = key.find('.');
-    out[key.substr(0, dot)][key.substr(dot + 1)] = value;
+    if (dot == std::string::npos) {
+      out[key] = value;  // a top-level key (tasks)
+    } else {
+      out[key.substr(0, dot)][key.substr(dot + 1)] = value;
+    }
   }
   YAML::Emitter em;
   em.SetSeqFormat(YAML::Flow);

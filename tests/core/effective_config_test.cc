@@ -61,6 +61,17 @@ TEST(EffectiveConfig, ABodyEndEffectorGetsNoDefaultSite) {
   EXPECT_EQ(effectiveConfigYaml(b), text);
 }
 
+TEST(EffectiveConfig, ATopLevelTaskStackStaysTopLevel) {
+  // tasks (issue 8) is a key of its own, not a section: it reloads to the same stack.
+  const Config a = loadConfigFile(repo("configs/uvms_task_priority.yaml"));
+  const std::string text = effectiveConfigYaml(a);
+  const YAML::Node y = YAML::Load(text);
+  ASSERT_TRUE(y["tasks"].IsSequence()) << text;
+  EXPECT_EQ(y["tasks"].size(), 3u);
+  const Config b = loadConfigString(text, "effective.yaml", "/nonexistent-dir");
+  EXPECT_EQ(effectiveConfigYaml(b), text);
+}
+
 TEST(EffectiveConfig, InlineDhTableStaysInline) {
   const Config a = loadConfigFile(repo("configs/scara_dh.yaml"));
   const Config b = loadConfigString(effectiveConfigYaml(a), "effective.yaml", "/nonexistent-dir");
