@@ -112,6 +112,7 @@ struct Config {
   bool gives(const std::string& key) const;
   // The value of `key` as YAML text (flow style), the schema default when not given.
   std::string valueText(const std::string& key) const;
+  std::vector<std::string> overrides;  // the --set "key=value" texts, in the order applied
 };
 
 // Loads, applies `overrides` ("key=value"), validates, and builds the typed config.

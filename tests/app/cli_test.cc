@@ -50,6 +50,10 @@ TEST(Cli, EveryShippedConfigRunsAndWritesItsOutputs) {
     ASSERT_FALSE(s.is_discarded()) << c;
     EXPECT_EQ(s["status"], "ok") << c;
     EXPECT_TRUE(s["rms_position_error_m"].is_number()) << c;
+    // Its config.effective.yaml repeats the run: the same log.csv, byte for byte.
+    const auto again = runVmsim("run " + out + "/config.effective.yaml --out " + out + "/again -q");
+    EXPECT_EQ(again.exit_code, 0) << c << "\n" << again.output;
+    EXPECT_EQ(testing::readFileText(out + "/log.csv"), testing::readFileText(out + "/again/log.csv")) << c << ": config.effective.yaml gives another log";
   }
 }
 
@@ -108,7 +112,7 @@ TEST(Cli, CtrlCStopsARunAndWritesWholeOutputs) {
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(out)) files.push_back(e.path().filename().string());
   std::sort(files.begin(), files.end());
-  EXPECT_EQ(files, (std::vector<std::string>{".vmsim.lock", "log.csv", "summary.json"}));  // the --out lock stays
+  EXPECT_EQ(files, (std::vector<std::string>{".vmsim.lock", "config.effective.yaml", "log.csv", "summary.json"}));  // the --out lock stays
   std::ifstream in(out + "/summary.json");
   const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
   ASSERT_FALSE(s.is_discarded());
