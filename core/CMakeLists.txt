@@ -4,6 +4,7 @@ add_library(vmsim_core STATIC
   atomic_file.cc
   config.cc
   config_schema.cc
+  csv_row_writer.cc
   dh.cc
   joint_limit_guard.cc
   joint_ranges.cc
@@ -38,5 +39,6 @@ add_library(vmsim_core STATIC
   velocity_limits.cc
 )
 target_include_directories(vmsim_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vmsim_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE vmsim_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(vmsim_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads PRIVATE vmsim_warnings)
 target_compile_definitions(vmsim_core PRIVATE VMSIM_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/configs/default.yaml")

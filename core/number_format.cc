@@ -12,7 +12,7 @@ void appendNumber(std::string* out, double v) {
   }
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof(buf), v);
-  out->append(buf, r.ptr);
+  out->append(buf, static_cast<size_t>(r.ptr - buf));  // (first, last) would go through _M_replace
 }
 
 std::string formatNumber(double v) {

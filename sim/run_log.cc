@@ -6,9 +6,9 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "core/number_format.h"
 #include "core/text_file.h"
 #include "core/atomic_file.h"
+#include "core/csv_row_writer.h"
 #include "core/rate_controller.h"
 #include "sim/plant.h"
 
@@ -78,7 +78,9 @@ std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* 
 RunLogWriter::RunLogWriter(std::string path, int log_every, const RateController* controller)
     : path_(std::move(path)), log_every_(log_every), controller_(controller) {}
 
-RunLogWriter::~RunLogWriter() = default;
+RunLogWriter::~RunLogWriter() {
+  if (rows_) rows_->finish();  // the writer thread is done with the stream before the file goes
+}
 
 void RunLogWriter::onStart(const Plant& plant, const Config&) {
   blocks_ = runLogColumns(plant, controller_);
@@ -90,7 +92,7 @@ void RunLogWriter::onStart(const Plant& plant, const Config&) {
   file_ = std::make_unique<AtomicFile>(path_);
   file_->stream() << header << '\n';
   row_.assign(columns, 0.0);
-  line_.reserve(32 * columns);
+  rows_ = std::make_unique<CsvRowWriter>(&file_->stream(), columns);
 }
 
 void RunLogWriter::onTick(const Plant&, const TickRecord& tick) {
@@ -100,17 +102,12 @@ void RunLogWriter::onTick(const Plant&, const TickRecord& tick) {
     b.fill(tick, out);
     out += b.names.size();
   }
-  line_.clear();
-  for (size_t i = 0; i < row_.size(); ++i) {
-    if (i) line_ += ',';
-    appendNumber(&line_, row_[i]);
-  }
-  line_ += '\n';
-  file_->stream() << line_;
+  rows_->push(row_.data());  // formatted and written on the writer thread
 }
 
 void RunLogWriter::onFinish(const Plant&, const RunResult&) {
   if (file_) {
+    rows_->finish();  // every row in the stream before the commit checks and renames it
     file_->commit();
     file_.reset();
   }

@@ -2,7 +2,8 @@
 // renderer) and the reader. Format: a header of column names, then one row per logged control
 // tick (every output.log_every-th), numbers in the shortest form that round-trips
 // (std::to_chars), so equal runs give byte-identical logs. Written to a temporary file and
-// renamed into place when the run finishes (core/atomic_file.h).
+// renamed into place when the run finishes (core/atomic_file.h). The rows are formatted on
+// a writer thread (core/csv_row_writer.h): a logged tick only copies its doubles into a ring.
 // Columns, in file order (units: m, rad, s; frames: world unless named):
 //   t | target_x/y/z | ee_x/y/z | pos_err | ori_err
 //   | the vehicle's own (Vehicle::logColumns: vehicle_x..vehicle_yaw = eta, nu_<name> measured,
@@ -38,6 +39,7 @@ class RateController;
 std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* controller = nullptr);
 
 class AtomicFile;
+class CsvRowWriter;
 
 // Writes log.csv during a run: onStart opens the temporary file and writes the header,
 // onTick writes every log_every-th tick's row, onFinish renames the file into place.
@@ -57,7 +59,7 @@ class RunLogWriter : public RunObserver {
   std::unique_ptr<AtomicFile> file_;
   std::vector<LogColumns> blocks_;
   std::vector<double> row_;
-  std::string line_;
+  std::unique_ptr<CsvRowWriter> rows_;  // formats and writes the rows on its own thread
 };
 
 // A log read back: column-major, columns selected by name.

@@ -18,6 +18,7 @@ vmsim_add_test_binary(core
   core/atomic_file_test.cc
   core/choices_test.cc
   core/config_test.cc
+  core/csv_row_writer_test.cc
   core/dh_test.cc
   core/floating_base_kinematics_test.cc
   core/geometric_jacobian_test.cc

@@ -1,0 +1,46 @@
+// Rows of doubles as CSV text on a writer thread (for log.csv): the numbers in the shortest
+// form that round-trips (core/number_format.h), comma-separated, one row per line, in the
+// order pushed, so the text is the same as formatting them in the caller's thread.
+// Why a thread: std::to_chars costs ~0.5k instructions a number, a third of a 6-DOF arm's
+// control tick with the log on. push() only copies the n doubles into a ring of kRingRows
+// preallocated rows (no allocation, no lock; it waits only while the ring is full); the
+// writer formats and writes them to the stream. finish() drains and stops the writer; the
+// stream is not touched by it afterwards (the owner commits or discards the file).
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <ostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace vmsim {
+
+class CsvRowWriter {
+ public:
+  CsvRowWriter(std::ostream* out, size_t columns);
+  ~CsvRowWriter();  // finish()
+  CsvRowWriter(const CsvRowWriter&) = delete;
+  CsvRowWriter& operator=(const CsvRowWriter&) = delete;
+
+  void push(const double* values);  // `columns` values
+  void finish();                    // every pushed row written; idempotent
+  size_t columns() const { return columns_; }
+
+  static constexpr size_t kRingRows = 4096;
+
+ private:
+  void writerLoop();
+
+  std::ostream* out_;
+  size_t columns_;
+  std::vector<double> ring_;         // kRingRows x columns_
+  std::atomic<size_t> produced_{0};  // rows pushed
+  std::atomic<size_t> consumed_{0};  // rows written by the writer
+  std::atomic<bool> stop_{false};
+  std::string text_;                 // the writer's buffer
+  std::thread writer_;
+};
+
+}  // namespace vmsim
