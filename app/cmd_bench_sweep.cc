@@ -13,6 +13,7 @@ CommandRunner addBenchSweepCommand(CLI::App& app) {
     std::vector<int> jobs{1, 2};
     std::vector<std::string> sets;
     int repeat = 1;
+    bool no_model_cache = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("bench-sweep", "Measure sweep throughput (runs/s) on 1, 2, ... worker threads and "
@@ -21,11 +22,13 @@ CommandRunner addBenchSweepCommand(CLI::App& app) {
   cmd->add_option("--jobs", a->jobs, "Thread counts to measure, in order")->delimiter(',')->capture_default_str()->check(CLI::Range(1, 4096));
   addSetOption(cmd, &a->sets, "Override a config key for every run (as for sweep)");
   cmd->add_option("--repeat", a->repeat, "Run the sweep's runs this many times per measurement")->capture_default_str()->check(CLI::Range(1, 100000));
+  cmd->add_flag("--no-model-cache", a->no_model_cache, "Compile the model in every run (the sweep shares one compiled model per distinct model)");
   return [a] {
     return guarded("bench-sweep", [a] {
       const SweepSpec spec = loadSweepFile(a->sweep, a->sets);
-      const SweepBenchFigures f = benchmarkSweep(spec, a->jobs, a->repeat);
-      std::cout << a->sweep << ": " << f.runs_in_sweep << " runs x " << a->repeat << "\n" << std::fixed;
+      const SweepBenchFigures f = benchmarkSweep(spec, a->jobs, a->repeat, !a->no_model_cache);
+      std::cout << a->sweep << ": " << f.runs_in_sweep << " runs x " << a->repeat
+                << (a->no_model_cache ? ", model compiled per run" : ", each model compiled once") << "\n" << std::fixed;
       std::cout << "  jobs   runs    wall [s]    runs/s   control ticks/s   speed-up  efficiency  peak RSS [MiB]\n";
       for (const SweepBenchPoint& p : f.points) {
         std::cout << "  " << std::setw(4) << p.jobs << std::setw(7) << p.runs << std::setprecision(3) << std::setw(12) << p.wall_s

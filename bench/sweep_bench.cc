@@ -27,7 +27,7 @@ long currentRssKib() {
 
 }  // namespace
 
-SweepBenchFigures benchmarkSweep(const SweepSpec& spec, const std::vector<int>& jobs_list, int repeat) {
+SweepBenchFigures benchmarkSweep(const SweepSpec& spec, const std::vector<int>& jobs_list, int repeat, bool share_models) {
   std::vector<SweepJob> jobs;
   for (int r = 0; r < std::max(1, repeat); ++r) {
     for (const SweepRun& run : spec.runs) jobs.push_back({run.index, loadSweepRunConfig(spec, run)});
@@ -39,6 +39,7 @@ SweepBenchFigures benchmarkSweep(const SweepSpec& spec, const std::vector<int>& 
   for (int j : jobs_list) {
     SweepRunnerOptions o;
     o.jobs = j;
+    o.share_models = share_models;
     const auto start = std::chrono::steady_clock::now();
     const std::vector<SweepRunRecord> records = runSweepJobs(jobs, o);
     SweepBenchPoint p;

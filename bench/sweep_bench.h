@@ -28,7 +28,9 @@ struct SweepBenchFigures {
   std::size_t runs_in_sweep = 0;
 };
 
-// Loads every run of `spec`, then for each entry of `jobs_list` runs them all `repeat` times.
-SweepBenchFigures benchmarkSweep(const SweepSpec& spec, const std::vector<int>& jobs_list, int repeat);
+// Loads every run of `spec`, then for each entry of `jobs_list` runs them all `repeat` times;
+// share_models: each distinct model compiled once per measurement (as vmsim sweep), else per run.
+SweepBenchFigures benchmarkSweep(const SweepSpec& spec, const std::vector<int>& jobs_list, int repeat,
+                                 bool share_models = true);
 
 }  // namespace vmsim

@@ -18,6 +18,7 @@ add_library(vmsim_sim STATIC
   model/model_file.cc
   model/model_report.cc
   model/xml_document.cc
+  model_cache.cc
   model_joint_ranges.cc
   mujoco_model.cc
   plant.cc

@@ -13,6 +13,7 @@
 #include "core/number_format.h"
 #include "core/rate_controller.h"
 #include "sim/controller_setup.h"
+#include "sim/model_cache.h"
 #include "sim/run_log.h"
 #include "sim/model/drive_plan.h"
 #include "sim/model/kinematic_chain.h"
@@ -102,7 +103,8 @@ ModelUse describeModelUse(const Plant& plant, const Config& config, const DriveP
 
 RunResult runExperiment(const Config& config, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  Plant plant(config);
+  const std::shared_ptr<const LoadedModel> compiled = options.models ? options.models->get(config) : nullptr;
+  Plant plant(config, compiled.get());
   const Target target(config.target);
   RateController controller = makeRateController(config, plant);
   if (const DrivePlan* plan = plant.drivePlan()) {

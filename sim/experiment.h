@@ -33,12 +33,17 @@ class RunObserver {
   virtual void onFinish(const Plant&, const RunResult&) {}
 };
 
+class ModelCache;
+
 struct RunOptions {
   std::string out_dir;                  // where log.csv and summary.json go; "" = write nothing
   bool write_log = true;
   bool write_summary = true;
   std::vector<RunObserver*> observers;
   const std::atomic<bool>* cancel = nullptr;  // set -> the run stops at the next tick
+  // Compiled models shared across runs (sweeps, bench): the run copies its model from here
+  // instead of compiling it again (sim/model_cache.h). nullptr = compile.
+  ModelCache* models = nullptr;
 };
 
 enum class RunStatus { Ok, Diverged, Cancelled };

@@ -7,7 +7,7 @@
 
 #include "sim/arm_drive.h"
 #include "sim/buoyancy.h"
-#include "sim/mjcf_from_dh.h"
+#include "sim/model_cache.h"
 #include "sim/model/kinematic_chain.h"
 #include "sim/model/model_file.h"
 #include "sim/model_joint_ranges.h"
@@ -28,15 +28,14 @@ auto asConfigError(const Config& c, const std::string& model_name, F&& f) -> dec
 
 }  // namespace
 
-Plant::Plant(const Config& c) {
-  if (!c.model.mjcf_path.empty()) {
-    LoadedModel lm = loadModelFile(c.model.mjcf_path);
+Plant::Plant(const Config& c, const LoadedModel* compiled) {
+  if (compiled) {
+    model_ = copyModel(compiled->model.get());
+    model_warnings_ = compiled->warnings;
+  } else {
+    LoadedModel lm = loadConfigModel(c);
     model_ = std::move(lm.model);
     model_warnings_ = std::move(lm.warnings);
-  } else {
-    DhMjcfOptions o;
-    o.convention = c.model.dh_convention;
-    model_ = loadMjcfString(mjcfFromDh(c.model.dh, o), c.model.dh_source);
   }
   const std::string model_name = c.model.mjcf_path.empty() ? c.model.dh_source : c.model.mjcf_path;
   mjModel* m = model_.get();

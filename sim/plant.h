@@ -27,6 +27,7 @@ namespace vmsim {
 
 class ArmDrive;
 struct DrivePlan;
+struct LoadedModel;
 
 // What Plant::step did.
 struct StepReport {
@@ -41,8 +42,9 @@ class Plant {
   // table), resolves the end effector (site, or body + offset) and the controlled joints
   // (model.joints, else the chain from the world or vehicle body to the end effector), sets
   // the time step and the initial state (keyframe, then vehicle.eta0, then model.q0).
+  // `compiled`: that model already loaded (sim/model_cache.h); the plant works on a copy of it.
   // Throws ConfigError / std::runtime_error.
-  explicit Plant(const Config& config);
+  explicit Plant(const Config& config, const LoadedModel* compiled = nullptr);
   ~Plant();
 
   const mjModel* model() const { return model_.get(); }

@@ -9,6 +9,7 @@
 #include <limits>
 #include <thread>
 
+#include "sim/model_cache.h"
 #include "sweep/sweep_metrics.h"
 
 namespace vmsim {
@@ -78,6 +79,7 @@ std::vector<SweepRunRecord> runSweepJobs(const std::vector<SweepJob>& jobs, cons
   for (std::size_t i = 0; i < jobs.size(); ++i) records[i].index = jobs[i].index;
   std::mutex done_mutex;
   std::size_t done = 0;
+  ModelCache models;  // each distinct model compiled once; every run starts from a copy
   parallelFor(jobs.size(), effectiveJobs(options.jobs), options.cancel, [&](std::size_t i) {
     const SweepJob& job = jobs[i];
     SweepRunRecord& rec = records[i];  // each slot written by one thread only
@@ -85,6 +87,7 @@ std::vector<SweepRunRecord> runSweepJobs(const std::vector<SweepJob>& jobs, cons
     MemoryObserver memory;
     RunOptions ro;
     ro.cancel = options.cancel;
+    if (options.share_models) ro.models = &models;
     ro.observers.push_back(&memory);
     if (!options.runs_dir.empty()) ro.out_dir = sweepRunDir(options.runs_dir, job.index);
     try {

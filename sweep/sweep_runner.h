@@ -35,6 +35,7 @@ struct SweepRunnerOptions {
   int jobs = 0;                                // worker threads; <= 0: all cores
   const std::atomic<bool>* cancel = nullptr;   // set: no new runs start, running ones stop at their next tick
   std::string runs_dir;                        // "": no per-run files; else <runs_dir>/<index>/{log.csv,summary.json}
+  bool share_models = true;                    // compile each distinct model once, runs copy it (sim/model_cache.h)
   // Called after each run, serialized (one call at a time), from a worker thread.
   std::function<void(const SweepRunRecord& record, std::size_t done, std::size_t total)> on_run_done;
 };

@@ -61,6 +61,7 @@ vmsim_add_test_binary(sim
   sim/model/library_arms_test.cc
   sim/model/mjcf_compat_test.cc
   sim/model/model_file_test.cc
+  sim/model_cache_test.cc
   sim/model_joint_ranges_test.cc
   sim/plant_test.cc
   sim/run_log_test.cc
