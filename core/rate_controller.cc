@@ -60,6 +60,7 @@ RateController::RateController(const RateControllerSettings& s, int nzeta)
   }
   cmd_.zeta.setZero(n_);
   cmd_.error.setZero(m_);
+  priority_.reserve(stack_.tasks);  // every active-set size preallocated: tick() does not allocate
 }
 
 const RateCommand& RateController::tick(const TaskInputs& in, double dt) {

@@ -5,7 +5,8 @@
 // The default stack is the ee task alone: zeta = J# (sigma_d_dot + K e), the seeds' law
 // (lecture 2), computed as the one-level case of the scheme; with limited joints and
 // controller.joint_limits on, the set-based joint_limits task sits above it.
-// Sized once (nzeta n); tick() allocates only when a set-based task's active set changes.
+// Sized once (nzeta n), every row count of a set-based task included: tick() does not
+// allocate (tests/no_alloc).
 #pragma once
 
 #include <memory>

@@ -23,8 +23,11 @@ void DlsSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, So
   a_.noalias() = j_w_inv_ * J.transpose();
   a_.diagonal().array() += lambda * lambda;
   llt_.compute(a_);
-  // zeta = W^-1 J^T a^-1 x_dot
-  out->zeta.noalias() = j_w_inv_.transpose() * llt_.solve(x_dot);
+  // zeta = W^-1 J^T a^-1 x_dot; a^-1 x_dot solved in place (llt_.solve(x_dot) inside the
+  // product would be a heap temporary every tick; the arithmetic is the same)
+  y_ = x_dot;
+  llt_.solveInPlace(y_);
+  out->zeta.noalias() = j_w_inv_.transpose() * y_;
   if (!out->zeta.allFinite()) out->zeta.setZero(n);
   const double sigma_min = out->singular_values.size() ? out->singular_values.minCoeff() : 0.0;
   out->status = (llt_.info() != Eigen::Success) ? SolveStatus::Failed

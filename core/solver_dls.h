@@ -22,6 +22,7 @@ class DlsSolver final : public VelocitySolver {
   Eigen::VectorXd w_inv_;
   Eigen::MatrixXd j_w_inv_;  // J W^-1, m x n
   Eigen::MatrixXd a_;        // J W^-1 J^T + lambda^2 I, m x m
+  Eigen::VectorXd y_;        // a^-1 x_dot, m
   Eigen::LLT<Eigen::MatrixXd> llt_;
 };
 

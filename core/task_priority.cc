@@ -6,10 +6,13 @@ namespace vmsim {
 
 TaskPriority::TaskPriority(PriorityScheme scheme, SolverMethod method, const SolverOptions& options, int nzeta,
                            int levels)
-    : scheme_(scheme), tolerance_(options.pinv_tolerance), n_(nzeta) {
+    : scheme_(scheme), method_(method), options_(options), tolerance_(options.pinv_tolerance), n_(nzeta) {
   if (levels < 1) throw std::invalid_argument("a task stack needs at least one task");
   levels_.resize(static_cast<size_t>(levels));
-  for (Level& l : levels_) l.solver = makeSolver(method, options);
+  for (Level& l : levels_) {
+    l.rows.resize(1);
+    l.rows[0].solver = makeSolver(method, options);
+  }
   N_.setIdentity(n_, n_);
   dzeta_.setZero(n_);
   if (method == SolverMethod::Wdls && options.weights.size() == n_) {
@@ -18,15 +21,51 @@ TaskPriority::TaskPriority(PriorityScheme scheme, SolverMethod method, const Sol
   }
 }
 
+TaskPriority::LevelRows& TaskPriority::rowsFor(Level* l, const Task& t) {
+  l->used = l->set_based ? static_cast<size_t>(t.dimension()) : 0;
+  while (l->rows.size() <= l->used) {  // only without reserve()
+    l->rows.emplace_back();
+    l->rows.back().solver = makeSolver(method_, options_);
+  }
+  return l->rows[l->used];
+}
+
+void TaskPriority::reserve(const std::vector<Task*>& tasks) {
+  if (tasks.size() != levels_.size()) throw std::invalid_argument("task stack: sized for another number of tasks");
+  for (size_t i = 0; i < levels_.size(); ++i) {
+    Level& l = levels_[i];
+    l.set_based = tasks[i]->setBased();
+    if (!l.set_based) continue;
+    const int max_rows = tasks[i]->maxDimension();
+    while (static_cast<int>(l.rows.size()) <= max_rows) {
+      l.rows.emplace_back();
+      l.rows.back().solver = makeSolver(method_, options_);
+    }
+    for (int m = 1; m <= max_rows; ++m) {  // a solve and a projector of each size, on zeros
+      LevelRows& b = l.rows[static_cast<size_t>(m)];
+      b.A.setZero(m, n_);
+      if (m == n_) b.A.setIdentity();  // square: so that the inverse solver sizes its LU too
+      b.x.setZero(m);
+      b.r.setZero(m);
+      b.solver->solve(b.A, b.x, &b.result);
+      b.A.setZero();
+      if (w_half_.size() != 0) b.A_scaled.setZero(m, n_);
+      b.svd.compute(b.A, Eigen::ComputeThinV);
+    }
+  }
+}
+
 void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* zeta) {
   ++solves_;
   bool first = true;  // no level solved yet: zeta = 0, N = I
   for (size_t i = 0; i < levels_.size(); ++i) {
-    Level& l = levels_[i];
+    Level& lv = levels_[i];
     const Task& t = *tasks[i];
-    l.solved = t.dimension() > 0;
-    l.projected = !first;
-    if (!l.solved) continue;
+    lv.set_based = t.setBased();
+    lv.solved = t.dimension() > 0;
+    lv.projected = !first;
+    if (!lv.solved) continue;
+    LevelRows& l = rowsFor(&lv, t);
     t.commandedVelocity(&l.x);
     const Eigen::MatrixXd& J = t.jacobian();
     if (!first) l.A.noalias() = J * N_;

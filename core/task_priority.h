@@ -15,7 +15,8 @@
 // on J_1 itself). Set-based tasks: the stack is first solved without their rows; they then
 // choose their active rows from that command, and the stack is solved again until no further
 // row is needed (at most once per set-based row).
-// Sized at construction; solve() allocates only when a set-based task's active set changes.
+// Sized at construction and by reserve(); after reserve(), solve() does not allocate, also when
+// a set-based task's active set changes (each row count of its level has its own buffers).
 #pragma once
 
 #include <memory>
@@ -35,31 +36,45 @@ class TaskPriority {
  public:
   TaskPriority(PriorityScheme scheme, SolverMethod method, const SolverOptions& options, int nzeta,
                int levels);
+  // Preallocates the buffers of every row count a set-based task of `tasks` can have (a solve
+  // of each size on zeros), so that solve() allocates nothing. Optional: without it the
+  // buffers are sized on first use.
+  void reserve(const std::vector<Task*>& tasks);
   // Solves the stack (each task already update()d) into zeta (n).
   void solve(const std::vector<Task*>& tasks, Eigen::VectorXd* zeta);
 
   // Level i of the last solve: the solver's result, whether it was solved on J_i N_{i-1}
   // with a projector from levels above (false: on J_i itself), and whether it took part.
-  const SolveResult& levelResult(int i) const { return level(i).result; }
+  const SolveResult& levelResult(int i) const { return level(i).current().result; }
   bool levelProjected(int i) const { return level(i).projected; }
   bool levelSolved(int i) const { return level(i).solved; }
   int solvesLastTick() const { return solves_; }  // 1 + re-solves for set-based rows
   PriorityScheme scheme() const { return scheme_; }
 
  private:
-  struct Level {
+  struct LevelRows {  // a level's solve at one row count
     std::unique_ptr<VelocitySolver> solver;
     SolveResult result;
     Eigen::MatrixXd A;              // J_i N_{i-1}
     Eigen::VectorXd x, r;           // x_i, and the residual x_i - J_i zeta_{i-1}
     Eigen::MatrixXd A_scaled;       // A W^-1/2 (wdls with weights)
     Eigen::JacobiSVD<Eigen::MatrixXd> svd;  // of A (or A W^-1/2), for the projector
-    bool projected = false, solved = false;
   };
+  struct Level {
+    // One entry for a task of fixed size; for a set-based task one per row count (index m).
+    std::vector<LevelRows> rows;
+    size_t used = 0;  // the entry of the last solve
+    bool set_based = false;
+    bool projected = false, solved = false;
+    const LevelRows& current() const { return rows[used]; }
+  };
+  LevelRows& rowsFor(Level* l, const Task& t);
   const Level& level(int i) const { return levels_.at(static_cast<size_t>(i)); }
   void solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* zeta);
 
   PriorityScheme scheme_;
+  SolverMethod method_;
+  SolverOptions options_;
   double tolerance_;
   int n_;
   std::vector<Level> levels_;

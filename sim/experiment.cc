@@ -55,18 +55,19 @@ TickRecord tickRecord(long k, double t, const TargetState& target, const Frame& 
 // Whether the run stops after tick `rec`: Diverged or Cancelled with the reason, else Ok.
 RunStatus stopCondition(const Config& config, const Plant& plant, const TickRecord& rec,
                         const std::atomic<bool>* cancel, std::string* reason) {
-  const std::string at = " at t = " + std::to_string(rec.t) + " s";
+  // The reason's text is built only when the run stops (no allocation on a normal tick).
+  auto at = [&rec] { return " at t = " + std::to_string(rec.t) + " s"; };
   if (!plant.stateIsFinite() || !std::isfinite(rec.pos_err) || !rec.zeta->allFinite()) {
-    *reason = "the simulation state became non-finite" + at;
+    *reason = "the simulation state became non-finite" + at();
     return RunStatus::Diverged;
   }
   if (rec.pos_err > config.sim.divergence_error) {
     *reason = "position error " + std::to_string(rec.pos_err) + " m exceeded sim.divergence_error = " +
-              std::to_string(config.sim.divergence_error) + " m" + at;
+              std::to_string(config.sim.divergence_error) + " m" + at();
     return RunStatus::Diverged;
   }
   if (cancel && cancel->load()) {
-    *reason = "cancelled" + at;
+    *reason = "cancelled" + at();
     return RunStatus::Cancelled;
   }
   return RunStatus::Ok;

@@ -94,3 +94,10 @@ vmsim_add_test_binary(app
   app/render_cli_test.cc
   app/sweep_cli_test.cc
 )
+
+# Allocation counting: replaces malloc and the global operator new, so it is its own small
+# binary (tests/no_alloc/).
+add_executable(no_alloc_tests no_alloc/tick_loop_allocation_test.cc)
+target_link_libraries(no_alloc_tests PRIVATE vmsim_sim GTest::gtest_main vmsim_warnings)
+target_compile_definitions(no_alloc_tests PRIVATE ${VMSIM_TEST_DEFS})
+gtest_discover_tests(no_alloc_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

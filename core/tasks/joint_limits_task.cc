@@ -19,6 +19,7 @@ JointLimitsTask::JointLimitsTask(const TaskModel& model, const JointRanges& rang
   side_.assign(static_cast<size_t>(ranges.size()), 0);
   active_.assign(static_cast<size_t>(ranges.size()), false);
   resizeRows(0);
+  reserveRows(ranges.size());  // every active set size swaps in without allocating
 }
 
 void JointLimitsTask::update(const TaskInputs& in) {

@@ -1,5 +1,6 @@
 #include "core/tasks/task.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace vmsim {
@@ -27,8 +28,37 @@ Task::Task(std::string name, int m, int nzeta, const Eigen::VectorXd& gain, cons
   jacobian_.setZero(m, nzeta);
 }
 
+void Task::swapRows(RowBuffers* b) {
+  error_.swap(b->error);  // Eigen swaps the data pointers of dynamic-size objects
+  feedforward_.swap(b->feedforward);
+  jacobian_.swap(b->jacobian);
+  law_.gain.swap(b->gain);
+}
+
+void Task::reserveRows(int max_rows) {
+  const int current = dimension();
+  spare_.assign(static_cast<size_t>(std::max(max_rows, current) + 1), RowBuffers{});
+  for (int m = 0; m < static_cast<int>(spare_.size()); ++m) {
+    if (m == current) continue;
+    RowBuffers& b = spare_[static_cast<size_t>(m)];
+    b.error.setZero(m);
+    b.feedforward.setZero(m);
+    b.gain.setZero(m);
+    b.jacobian.setZero(m, nzeta_);
+  }
+}
+
 void Task::resizeRows(int m) {
   if (m == dimension()) return;
+  const size_t cur = static_cast<size_t>(dimension()), next = static_cast<size_t>(m);
+  if (cur < spare_.size() && next < spare_.size()) {
+    swapRows(&spare_[cur]);   // the current buffers back to their slot (error_ & co. now empty)
+    swapRows(&spare_[next]);  // the m-row buffers in
+    error_.setZero();
+    feedforward_.setZero();
+    jacobian_.setZero();
+    return;
+  }
   error_.setZero(m);
   feedforward_.setZero(m);
   jacobian_.setZero(m, nzeta_);

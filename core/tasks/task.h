@@ -6,7 +6,8 @@
 // A set-based task (joint_limits) is an inequality: only its active rows take part, and the
 // priority scheme (core/task_priority.h) asks it which rows to activate.
 // Sizes: n = nzeta = nnu + n_arm, zeta = [nu; q_arm_dot]. Buffers are sized at construction;
-// update() does not allocate (a set-based task resizes only when its active set changes).
+// update() does not allocate: a set-based task keeps buffers of every row count from 0 to
+// maxDimension() (reserveRows) and swaps them in when its active set changes.
 #pragma once
 
 #include <string>
@@ -72,7 +73,10 @@ class Task {
  protected:
   // gain: size 1 (scalar) or m; throws std::invalid_argument naming `what` otherwise.
   Task(std::string name, int m, int nzeta, const Eigen::VectorXd& gain, const std::string& what);
-  void resizeRows(int m);  // set-based tasks: change the number of rows taking part
+  void resizeRows(int m);  // set-based tasks: change the number of rows taking part (zeroed)
+  // Set-based tasks: preallocates the buffers of every row count 0..max_rows, so that
+  // resizeRows() only swaps pointers (no allocation in the tick).
+  void reserveRows(int max_rows);
 
   std::string name_;
   ResolvedRateLaw law_;  // gain (m), feedforward on, open loop off by default
@@ -80,6 +84,16 @@ class Task {
   Eigen::VectorXd error_, feedforward_;
   Eigen::MatrixXd jacobian_;
   int nzeta_;
+
+ private:
+  // reserveRows: spare_[m] holds the buffers of m rows, except for the current row count,
+  // whose buffers are error_, feedforward_, jacobian_, law_.gain (its slot is empty).
+  struct RowBuffers {
+    Eigen::VectorXd error, feedforward, gain;
+    Eigen::MatrixXd jacobian;
+  };
+  void swapRows(RowBuffers* b);
+  std::vector<RowBuffers> spare_;
 };
 
 // Expands a gain list of size 1 or m to m entries (all > 0); throws std::invalid_argument.
