@@ -209,7 +209,15 @@ void Plant::integrateKinematic(const Eigen::VectorXd& zeta, double dt) {
 
 void Plant::beginTick(const TargetState& target) {
   showTarget(target);
-  refreshKinematics();
+  if (mode_ == SimMode::Dynamic) {
+    // The period's first mj_step1 (positions and velocities: kinematics, comPos, inertia,
+    // collisions, ...) now, not mj_kinematics + mj_comPos that it would compute again: the
+    // tick reads the same kinematics, and step() goes on with the drive and mj_step2.
+    mj_step1(model_.get(), data_.get());
+    step1_done_ = true;
+  } else {
+    refreshKinematics();
+  }
   if (vehicle_) vehicle_->sampleTick(data_.get());
 }
 
@@ -238,7 +246,8 @@ StepReport Plant::step(const Eigen::VectorXd& zeta, double dt) {
   r.unstable_time = d->time;  // MuJoCo resets d->time with the state when it is unstable
   for (long s = 0; s < steps && !r.unstable; ++s) {
     r.unstable_time = d->time;
-    mj_step1(m, d);
+    if (!step1_done_) mj_step1(m, d);  // beginTick did the first one
+    step1_done_ = false;
     drive_->apply(this, arm_cmd_, h);
     if (nnu() > 0) vehicle_->applyDynamic(m, d, nu_cmd_, h);
     mj_step2(m, d);
