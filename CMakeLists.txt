@@ -33,8 +33,8 @@ add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(sweep)
 add_subdirectory(render)
+add_subdirectory(bench)  # before app: app links the KDL comparison when bench defined it
 add_subdirectory(app)
-add_subdirectory(bench)
 
 if(VMSIM_BUILD_TESTS)
   enable_testing()

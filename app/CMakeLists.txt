@@ -15,6 +15,9 @@ add_library(vmsim_app STATIC
   sweep_outputs.cc
 )
 target_link_libraries(vmsim_app PUBLIC vmsim_sweep vmsim_bench vmsim_render CLI11::CLI11 PRIVATE vmsim_warnings)
+if(TARGET vmsim_bench_kdl)
+  target_link_libraries(vmsim_app PUBLIC vmsim_bench_kdl)  # vmsim bench --tick compares with KDL
+endif()
 add_executable(vmsim main.cc)
 target_link_libraries(vmsim PRIVATE vmsim_app vmsim_warnings)
 set_target_properties(vmsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

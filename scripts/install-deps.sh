@@ -13,6 +13,7 @@ packages=(
   ffmpeg                         # H.264 encoding (vmsim render) and ffprobe (tests)
   gnuplot-nox                    # plots (vmsim plot, sweep overlay)
   parallel                       # GNU parallel: the sharded-sweep test
+  liborocos-kdl-dev              # benchmark only: vmsim bench compares the controller tick with KDL's
 )
 
 missing=()

@@ -222,12 +222,12 @@ TEST(Cli, EveryCommandHasHelp) {
 TEST(Cli, BenchmarkCommandsRunAndPrintTheirFigures) {
   const auto b = runVmsim("bench " + repoPath("configs/wheeled_dynamic.yaml") + " --seconds 0.05");
   ASSERT_EQ(b.exit_code, 0) << b.output;
-  for (const char* s : {"bare mj_step", "closed loop", "control ticks/s", "per tick: controller"}) {
+  for (const char* s : {"bare mj_step", "closed loop, no log", "log.csv every tick", "x bare", "per tick: controller"}) {
     EXPECT_NE(b.output.find(s), std::string::npos) << s << "\n" << b.output;
   }
   const auto s = runVmsim("bench-sweep " + repoPath("configs/sweeps/tracking_gain.yaml") + " --jobs 1,2");
   ASSERT_EQ(s.exit_code, 0) << s.output;
-  for (const char* t : {"speed-up", "MuJoCo model + data", "peak RSS growth"}) {
+  for (const char* t : {"speed-up", "MuJoCo model + data", "peak RSS growth", "each model compiled once"}) {
     EXPECT_NE(s.output.find(t), std::string::npos) << t << "\n" << s.output;
   }
 }

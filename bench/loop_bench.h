@@ -1,0 +1,35 @@
+// The closed loop against bare mj_step, on the same model compiled once (sim/model_cache.h),
+// over the same number of physics steps from the same initial state (measured, never
+// asserted in tests):
+//   bare:        mj_step alone, zero control; gravity off where the run's low-level loop
+//                compensates it (a fixed-base arm with low_level.gravity_compensation), so
+//                that the bare arm does not fall into contacts and limits the run never sees;
+//   closed loop: runExperiment (target, controller, low-level loops, physics, metrics), with
+//                no files, and with log.csv written every tick (output.log_every = 1);
+// each best of `repeats`, the three interleaved, as physics steps per wall second. In
+// kinematic mode there is no mj_step: the loop figures are control ticks.
+// Peak RSS of whole runs (10 s and 1000 s of simulation, log on) is measured in child
+// processes, so earlier measurements do not set the peak.
+#pragma once
+
+#include "core/config.h"
+
+namespace vmsim {
+
+struct LoopBench {
+  long physics_steps = 0;          // per measurement
+  double bare_steps_per_s = 0;
+  double loop_steps_per_s = 0;     // no log
+  double logged_steps_per_s = 0;   // log.csv every tick
+  double loop_ratio() const { return bare_steps_per_s > 0 ? loop_steps_per_s / bare_steps_per_s : 0; }
+  double logged_ratio() const { return bare_steps_per_s > 0 ? logged_steps_per_s / bare_steps_per_s : 0; }
+  bool bare_gravity_off = false;
+};
+
+LoopBench benchmarkLoop(const Config& config, int repeats);
+
+// Peak resident set size [KiB] of one run of `config` lasting `duration` s with log.csv
+// written (to a temporary directory), in a child process. -1 if it could not be measured.
+long runPeakRssKib(const Config& config, double duration);
+
+}  // namespace vmsim
