@@ -209,15 +209,7 @@ void Plant::integrateKinematic(const Eigen::VectorXd& zeta, double dt) {
 
 void Plant::beginTick(const TargetState& target) {
   showTarget(target);
-  if (mode_ == SimMode::Dynamic) {
-    // The period's first mj_step1 (positions and velocities: kinematics, comPos, inertia,
-    // collisions, ...) now, not mj_kinematics + mj_comPos that it would compute again: the
-    // tick reads the same kinematics, and step() goes on with the drive and mj_step2.
-    mj_step1(model_.get(), data_.get());
-    step1_done_ = true;
-  } else {
-    refreshKinematics();
-  }
+  refreshKinematics();
   if (vehicle_) vehicle_->sampleTick(data_.get());
 }
 
@@ -246,8 +238,7 @@ StepReport Plant::step(const Eigen::VectorXd& zeta, double dt) {
   r.unstable_time = d->time;  // MuJoCo resets d->time with the state when it is unstable
   for (long s = 0; s < steps && !r.unstable; ++s) {
     r.unstable_time = d->time;
-    if (!step1_done_) mj_step1(m, d);  // beginTick did the first one
-    step1_done_ = false;
+    mj_step1(m, d);
     drive_->apply(this, arm_cmd_, h);
     if (nnu() > 0) vehicle_->applyDynamic(m, d, nu_cmd_, h);
     mj_step2(m, d);

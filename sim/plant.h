@@ -98,8 +98,7 @@ class Plant {
   void showTarget(const TargetState& s);
 
   // The start of a control tick: shows the target, refreshes kinematics and samples the
-  // vehicle's run statistics (distance, slip). Dynamic mode: the kinematics come from the
-  // period's first mj_step1, run here (step() then starts with the drive and mj_step2).
+  // vehicle's run statistics (distance, slip).
   void beginTick(const TargetState& target);
 
   // Applies zeta (held constant) over one control period dt in the config's sim.mode:
@@ -137,7 +136,6 @@ class Plant {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacp_, jacr_;
   std::vector<mjtNum> qvel_tmp_;
   SimMode mode_ = SimMode::Kinematic;
-  bool step1_done_ = false;  // dynamic: beginTick ran this period's first mj_step1
   std::unique_ptr<ArmDrive> drive_;  // dynamic mode's drive of the arm joints (sim/arm_drive.h)
   Eigen::VectorXd arm_cmd_, nu_cmd_;                    // step(): zeta split, sized once
 };
