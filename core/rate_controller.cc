@@ -61,6 +61,9 @@ RateController::RateController(const RateControllerSettings& s, int nzeta)
   cmd_.zeta.setZero(n_);
   cmd_.error.setZero(m_);
   priority_.reserve(stack_.tasks);  // every active-set size preallocated: tick() does not allocate
+  if (stack_.ee_level > 0) {  // the ee level can be projected: size its own SVD now
+    computeSingularValues(Eigen::MatrixXd::Zero(m_, n_), &svd_, &ee_values_, false);
+  }
 }
 
 const RateCommand& RateController::tick(const TaskInputs& in, double dt) {

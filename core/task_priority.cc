@@ -35,7 +35,18 @@ void TaskPriority::reserve(const std::vector<Task*>& tasks) {
   for (size_t i = 0; i < levels_.size(); ++i) {
     Level& l = levels_[i];
     l.set_based = tasks[i]->setBased();
-    if (!l.set_based) continue;
+    if (!l.set_based) {
+      // A level below a set-based one is solved on J_i N_{i-1} only once that task has rows:
+      // size its projected buffers now.
+      const int rows = tasks[i]->maxDimension();
+      LevelRows& b = l.rows[0];
+      if (i > 0 && b.A.rows() != rows) {
+        b.A.setZero(rows, n_);
+        b.r.setZero(rows);
+        if (w_half_.size() != 0) b.A_scaled.setZero(rows, n_);
+      }
+      continue;
+    }
     const int max_rows = tasks[i]->maxDimension();
     while (static_cast<int>(l.rows.size()) <= max_rows) {
       l.rows.emplace_back();

@@ -53,7 +53,10 @@ TaskInputs controllerInputs(const Plant& plant, const Matrix6Xd& J, const Target
   in.ee_jacobian = &J;
   in.ee = plant.endEffector();
   in.target = target;
-  *q = plant.armPositions();
+  // q straight from qpos into the caller's vector (plant.armPositions() would allocate a new one)
+  const std::vector<int>& adr = plant.armQposAddresses();
+  q->resize(static_cast<Eigen::Index>(adr.size()));
+  for (size_t i = 0; i < adr.size(); ++i) (*q)[static_cast<Eigen::Index>(i)] = plant.data()->qpos[adr[i]];
   in.q_arm = q;
   if (plant.vehicle()) in.vehicle_R = plant.vehicle()->rotation(plant.data());
   return in;
