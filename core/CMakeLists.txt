@@ -11,6 +11,7 @@ add_library(vmsim_core STATIC
   atomic_file.cc
   config.cc
   config_schema.cc
+  csv_row_writer.cc
   dh.cc
   dh_table_file.cc
   joint_limit_guard.cc
@@ -51,5 +52,6 @@ add_library(vmsim_core STATIC
 )
 add_dependencies(vmsim_core vmsim_version_source)
 target_include_directories(vmsim_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vmsim_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE vmsim_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(vmsim_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads PRIVATE vmsim_warnings)
 target_compile_definitions(vmsim_core PRIVATE VMSIM_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/configs/default.yaml")

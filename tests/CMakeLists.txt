@@ -18,6 +18,7 @@ vmsim_add_test_binary(core
   core/atomic_file_test.cc
   core/choices_test.cc
   core/config_test.cc
+  core/csv_row_writer_test.cc
   core/dh_test.cc
   core/effective_config_test.cc
   core/floating_base_kinematics_test.cc
@@ -63,6 +64,7 @@ vmsim_add_test_binary(sim
   sim/model/library_arms_test.cc
   sim/model/mjcf_compat_test.cc
   sim/model/model_file_test.cc
+  sim/model_cache_test.cc
   sim/model_joint_ranges_test.cc
   sim/plant_test.cc
   sim/planar_workspace_test.cc
@@ -114,3 +116,10 @@ add_test(NAME Slurm.DocumentedArrayJobMergesToTheUnshardedSweep
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:vmsim>)
 set_tests_properties(Slurm.DocumentedArrayJobMergesToTheUnshardedSweep PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 1500)
+
+# Allocation counting: replaces malloc and the global operator new, so it is its own small
+# binary (tests/no_alloc/).
+add_executable(no_alloc_tests no_alloc/tick_loop_allocation_test.cc)
+target_link_libraries(no_alloc_tests PRIVATE vmsim_sim GTest::gtest_main vmsim_warnings)
+target_compile_definitions(no_alloc_tests PRIVATE ${VMSIM_TEST_DEFS})
+gtest_discover_tests(no_alloc_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
