@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include <sys/resource.h>
@@ -51,8 +52,13 @@ LoopBench benchmarkLoop(const Config& config, int repeats) {
     files.out_dir = dir.string();
     files.write_summary = false;
     t0 = Clock::now();
-    runExperiment(logged, files);
+    const RunResult rl = runExperiment(logged, files);
     with_log = std::min(with_log, since(t0));
+    const long logged_steps = dynamic ? rl.physics_steps : rl.metrics.ticks;
+    if (logged_steps != b.physics_steps) {
+      throw std::runtime_error("vmsim bench: the logged run made " + std::to_string(logged_steps) + " steps, the unlogged " +
+                               std::to_string(b.physics_steps) + " (" + toString(rl.status) + ": " + rl.reason + ")");
+    }
 
     Plant plant(config, compiled.get());  // the run's initial state
     mjModel* m = plant.mutableModel();
