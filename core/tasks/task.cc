@@ -15,7 +15,8 @@ Eigen::VectorXd expandGain(const Eigen::VectorXd& gain, int m, const std::string
     throw std::invalid_argument(what + ": " + std::to_string(gain.size()) + " gains given, expected 1 or " +
                                 std::to_string(m));
   }
-  if (m > 0 && !(g.array() > 0).all()) throw std::invalid_argument(what + ": gains must be > 0");
+  // K = 0 is the feedforward-only law (controller.gain: 0); tasks[].gain is checked > 0 when parsed
+  if (m > 0 && !(g.array() >= 0).all()) throw std::invalid_argument(what + ": gains must be >= 0");
   return g;
 }
 

@@ -52,16 +52,27 @@ TEST(ControllerSetup, AWrongLengthNamesWhereItWasGivenTheKeyAndZeta) {
   }
 }
 
-// The default ee task's gain is controller.gain: a gain the task refuses names that key.
-TEST(ControllerSetup, AZeroGainNamesControllerGain) {
+// controller.gain: 0 (the schema allows it) is the feedforward-only law zeta = J# sigma_d_dot,
+// as before the task stack: computed independently with the solver on J and the target velocity.
+TEST(ControllerSetup, AZeroGainIsTheFeedforwardOnlyLaw) {
   const Config c = shippedConfig("planar_dls_inside.yaml", {"controller.gain=0"});
-  const Plant plant(c);
-  try {
-    makeRateController(c, plant);
-    FAIL() << "no error";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("--set controller.gain=0: key 'controller.gain': gains must be > 0", 0), 0u) << e.what();
-  }
+  Plant plant(c);
+  RateController controller = makeRateController(c, plant);
+  const Target target(c.target);
+  const TargetState ts = target.at(0.7);
+  plant.beginTick(ts);
+  Matrix6Xd J(6, plant.nzeta());
+  plant.jacobian(&J);
+  Eigen::VectorXd q;
+  const RateCommand& cmd = controller.tick(controllerInputs(plant, J, ts, &q), 0.01);
+  Eigen::MatrixXd Jt;
+  taskJacobian(c.task, J, &Jt);
+  Eigen::VectorXd sd;
+  taskVelocity(c.task, ts.v, ts.w, &sd);
+  SolveResult direct;
+  makeSolver(c.controller.method, c.controller.solver)->solve(Jt, sd, &direct);
+  EXPECT_GT(cmd.error.norm(), 1e-6);  // there is an error to feed back, and it is not
+  EXPECT_LT((cmd.zeta - direct.zeta).norm(), 1e-12) << cmd.zeta.transpose() << " vs " << direct.zeta.transpose();
 }
 
 }  // namespace
