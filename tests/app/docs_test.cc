@@ -189,6 +189,9 @@ TEST(Docs, ShellBlocksAreFoundWithTheirDirectives) {
 // (docs/models.md, docs/architecture.md quote commands in text only), so a new doc with
 // commands cannot go untested.
 const char* const kRunFiles[] = {"README.md", "docs/render.md", "docs/sweep.md", "docs/vehicles.md"};
+// Benchmark commands (minutes each; their figures depend on the machine, so they are measured,
+// never asserted): checked only that every config or sweep file they name exists.
+const char* const kBenchmarkFiles[] = {"docs/performance.md"};
 
 TEST(Docs, EveryDocWithCommandBlocksIsRun) {
   const std::string source = testing::repoPath("");
@@ -198,7 +201,19 @@ TEST(Docs, EveryDocWithCommandBlocksIsRun) {
     ++files;
     const std::string rel = "docs/" + e.path().filename().string();
     const bool run = std::find(std::begin(kRunFiles), std::end(kRunFiles), rel) != std::end(kRunFiles);
-    if (!run) {
+    const bool bench = std::find(std::begin(kBenchmarkFiles), std::end(kBenchmarkFiles), rel) != std::end(kBenchmarkFiles);
+    if (bench) {
+      for (const auto& block : shellBlocks(e.path().string(), rel)) {
+        for (const std::string& command : block.commands) {
+          std::istringstream words(command);
+          for (std::string w; words >> w;) {
+            if (w.rfind("configs/", 0) == 0) {
+              EXPECT_TRUE(fs::is_regular_file(fs::path(source) / w)) << rel << ": " << command;
+            }
+          }
+        }
+      }
+    } else if (!run) {
       EXPECT_TRUE(shellBlocks(e.path().string(), rel).empty()) << rel << " has ./build/ command blocks: add it to kRunFiles";
     }
   }
