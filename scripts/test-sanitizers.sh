@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer, in its own build
-# directory (build-asan, -O1 -fno-omit-frame-pointer; every UBSan finding is fatal), then the
+# directory (build-asan, -O1 -g1 -fno-omit-frame-pointer: line tables only, which halves the
+# compile time of -g and still gives file:line in reports; every UBSan finding is fatal), then the
 # fixed-seed fuzz batch on that build's vmsim. .ci/run calls it after scripts/test.sh.
 #   scripts/test-sanitizers.sh [FUZZ_CASES [FUZZ_SEED]]    (default 1000 cases, seed 1)
 # LeakSanitizer reports inside OSMesa / llvmpipe are suppressed by scripts/lsan.supp (each
@@ -9,10 +10,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cases="${1:-1000}"
 seed="${2:-1}"
-flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+# -Wno-maybe-uninitialized: GCC 12 warns falsely inside libstdc++'s <regex> and <functional>
+# under the sanitizers' instrumentation at -O1 (std::function in std::regex's state); every
+# other warning stays an error here as in the Release build.
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -Wno-maybe-uninitialized"
 launcher=(); command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVMSIM_WERROR=ON "${launcher[@]}" \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_FLAGS="$flags" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
 cmake --build build-asan -j"$(nproc)"
 echo "test-sanitizers: build done after ${SECONDS} s"
