@@ -118,8 +118,12 @@ set_tests_properties(Slurm.DocumentedArrayJobMergesToTheUnshardedSweep PROPERTIE
   SKIP_RETURN_CODE 77 TIMEOUT 1500)
 
 # Allocation counting: replaces malloc and the global operator new, so it is its own small
-# binary (tests/no_alloc/).
-add_executable(no_alloc_tests no_alloc/tick_loop_allocation_test.cc)
-target_link_libraries(no_alloc_tests PRIVATE vmsim_sim GTest::gtest_main vmsim_warnings)
-target_compile_definitions(no_alloc_tests PRIVATE ${VMSIM_TEST_DEFS})
-gtest_discover_tests(no_alloc_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# binary (tests/no_alloc/). The sanitizer build (scripts/test-sanitizers.sh) turns it off:
+# AddressSanitizer replaces malloc itself.
+option(VMSIM_NO_ALLOC_TESTS "Build the allocation-counting test binary" ON)
+if(VMSIM_NO_ALLOC_TESTS)
+  add_executable(no_alloc_tests no_alloc/tick_loop_allocation_test.cc)
+  target_link_libraries(no_alloc_tests PRIVATE vmsim_sim GTest::gtest_main vmsim_warnings)
+  target_compile_definitions(no_alloc_tests PRIVATE ${VMSIM_TEST_DEFS})
+  gtest_discover_tests(no_alloc_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()
