@@ -26,12 +26,7 @@ using testing::repoPath;
 using testing::runVmsim;
 namespace fs = std::filesystem;
 
-std::string tempDir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "/vmsim_cli_" + name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+std::string tempDir(const std::string& name) { return testing::freshTempDir("cli", name); }
 
 TEST(Cli, EveryShippedConfigRunsAndWritesItsOutputs) {
   std::vector<fs::path> configs;

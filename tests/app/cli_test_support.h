@@ -16,6 +16,8 @@
 #include <thread>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "tests/repo_path.h"
 
 extern char** environ;
@@ -138,6 +140,14 @@ inline bool hasFileStartingWith(const std::string& dir, const std::string& prefi
     if (e.path().filename().string().rfind(prefix, 0) == 0) return true;
   }
   return false;
+}
+
+// An empty directory <gtest temp dir>/vmsim_<prefix>_<name> (removed and made again).
+inline std::string freshTempDir(const std::string& prefix, const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/vmsim_" + prefix + "_" + name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
 }
 
 // The whole file, or "" if it cannot be read.

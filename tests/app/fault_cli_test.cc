@@ -33,12 +33,7 @@ using testing::repoPath;
 using testing::runVmsim;
 namespace fs = std::filesystem;
 
-std::string tempDir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "/vmsim_fault_" + name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+std::string tempDir(const std::string& name) { return testing::freshTempDir("fault", name); }
 
 // Every file under `dir` whose name has ".tmp." in it (vmsim's temporary files).
 std::vector<std::string> tempFilesUnder(const std::string& dir) {

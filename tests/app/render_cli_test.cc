@@ -29,12 +29,7 @@ using testing::runVmsim;
 namespace fs = std::filesystem;
 namespace rt = vmsim::render::testing;
 
-std::string tempDir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "/vmsim_render_cli_" + name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+std::string tempDir(const std::string& name) { return testing::freshTempDir("render_cli", name); }
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -20,19 +20,7 @@ using testing::repoPath;
 using testing::runVmsim;
 namespace fs = std::filesystem;
 
-std::string tempDir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "/vmsim_replay_cli_" + name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string tempDir(const std::string& name) { return testing::freshTempDir("replay_cli", name); }
 
 TEST(ReplayCli, FramesEqualThoseOfRenderForTheSameRun) {
   for (const char* config : {"default.yaml", "wheeled_dynamic.yaml"}) {
@@ -46,7 +34,7 @@ TEST(ReplayCli, FramesEqualThoseOfRenderForTheSameRun) {
     for (int i = 0; i < 4; ++i) {
       const std::string f = "/frames/frame_00000" + std::to_string(i) + ".png";
       ASSERT_TRUE(fs::is_regular_file(d2 + f)) << config << f;
-      EXPECT_EQ(readFile(d + f), readFile(d2 + f)) << config << f;
+      EXPECT_EQ(testing::readFileText(d + f), testing::readFileText(d2 + f)) << config << f;
     }
   }
 }
@@ -69,7 +57,7 @@ TEST(ExportCli, KeyframesLoadIntoTheModelWithTheLoggedJointAngles) {
   EXPECT_NE(e.output.find("3 keyframes"), std::string::npos) << e.output;  // t = 0, 0.5, 1
   // MuJoCo loads the model with the keys included; key 1 holds the log's q at t = 0.5.
   fs::copy_file(repoPath("mjcf/planar2.xml"), d + "/model.xml");
-  std::string xml = readFile(d + "/model.xml");
+  std::string xml = testing::readFileText(d + "/model.xml");
   xml.replace(xml.rfind("</mujoco>"), 9, "<include file=\"keys.xml\"/>\n</mujoco>");
   std::ofstream(d + "/model.xml") << xml;
   char err[1000] = "";
@@ -77,7 +65,7 @@ TEST(ExportCli, KeyframesLoadIntoTheModelWithTheLoggedJointAngles) {
   ASSERT_NE(m, nullptr) << err;
   ASSERT_EQ(m->nkey, 3);
   EXPECT_DOUBLE_EQ(m->key_time[1], 0.5);
-  std::istringstream log(readFile(d + "/log.csv"));
+  std::istringstream log(testing::readFileText(d + "/log.csv"));
   std::string header, line;
   std::getline(log, header);
   for (int k = 0; k <= 50; ++k) std::getline(log, line);  // row of t = 0.5 (dt = 0.01 s)
@@ -113,7 +101,7 @@ TEST(ExportCli, KeysHoldTheLoggedPositionsOfUncontrolledJoints) {
   const int adr = m->jnt_qposadr[finger], nq = m->nq;
   mj_deleteModel(m);
   // The last row of the log and the last key's qpos.
-  std::istringstream log(readFile(d + "/log.csv"));
+  std::istringstream log(testing::readFileText(d + "/log.csv"));
   std::string header, line, last;
   std::getline(log, header);
   while (std::getline(log, line)) last = line;
@@ -124,7 +112,7 @@ TEST(ExportCli, KeysHoldTheLoggedPositionsOfUncontrolledJoints) {
   const auto col = std::find(names.begin(), names.end(), "uncontrolled_q_finger_joint1");
   ASSERT_NE(col, names.end()) << header;
   const double logged = std::stod(values[static_cast<std::size_t>(col - names.begin())]);
-  const std::string keys = readFile(d + "/keys.xml");
+  const std::string keys = testing::readFileText(d + "/keys.xml");
   const std::size_t q = keys.rfind("qpos=\"");
   ASSERT_NE(q, std::string::npos) << keys;
   std::istringstream qs(keys.substr(q + 6, keys.find('"', q + 6) - q - 6));
