@@ -1,4 +1,5 @@
 #include "bench/kdl_tick_comparison.h"
+#include "bench/stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -22,8 +23,7 @@
 namespace vmsim {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+using Clock = BenchClock;
 
 KDL::Chain kdlChain(const std::vector<DhRow>& rows) {
   KDL::Chain chain;
@@ -127,13 +127,13 @@ KdlTickComparison compareTickWithKdl(const Config& config, const TickStates& sta
     r.vmsim_kinematics_us = std::min(r.vmsim_kinematics_us, v.kinematics_us);
     auto t0 = Clock::now();
     for (size_t k = 0; k < qs.size(); ++k) sink += kdl.tick(kq[k], kdesired[k], kv[k]);
-    r.kdl_us = std::min(r.kdl_us, since(t0) * per);
+    r.kdl_us = std::min(r.kdl_us, secondsSince(t0) * per);
     t0 = Clock::now();
     for (size_t k = 0; k < qs.size(); ++k) {
       kdl.fk.JntToCart(kq[k], kdl.pose);
       sink += kdl.pose.p.x();
     }
-    r.kdl_fk_us = std::min(r.kdl_fk_us, since(t0) * per);
+    r.kdl_fk_us = std::min(r.kdl_fk_us, secondsSince(t0) * per);
   }
   if (sink == 1234.5678) r.kdl_us += 0;  // keeps the loops
   return r;

@@ -1,4 +1,5 @@
 #include "bench/loop_bench.h"
+#include "bench/stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -19,8 +20,7 @@
 namespace vmsim {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+using Clock = BenchClock;
 
 std::filesystem::path benchDir(const std::string& what) {
   return std::filesystem::temp_directory_path() / ("vmsim_bench_" + what + "_" + std::to_string(::getpid()));
@@ -44,7 +44,7 @@ LoopBench benchmarkLoop(const Config& config, int repeats) {
     quiet.models = &models;
     auto t0 = Clock::now();
     const RunResult r = runExperiment(config, quiet);
-    loop = std::min(loop, since(t0));
+    loop = std::min(loop, secondsSince(t0));
     b.physics_steps = dynamic ? r.physics_steps : r.metrics.ticks;
 
     RunOptions files;
@@ -53,7 +53,7 @@ LoopBench benchmarkLoop(const Config& config, int repeats) {
     files.write_summary = false;
     t0 = Clock::now();
     const RunResult rl = runExperiment(logged, files);
-    with_log = std::min(with_log, since(t0));
+    with_log = std::min(with_log, secondsSince(t0));
     const long logged_steps = dynamic ? rl.physics_steps : rl.metrics.ticks;
     if (logged_steps != b.physics_steps) {
       throw std::runtime_error("vmsim bench: the logged run made " + std::to_string(logged_steps) + " steps, the unlogged " +
@@ -66,7 +66,7 @@ LoopBench benchmarkLoop(const Config& config, int repeats) {
     mjData* d = plant.data();
     t0 = Clock::now();
     for (long s = 0; s < b.physics_steps; ++s) mj_step(m, d);
-    bare = std::min(bare, since(t0));
+    bare = std::min(bare, secondsSince(t0));
   }
   std::filesystem::remove_all(dir);
   const double n = static_cast<double>(b.physics_steps);

@@ -1,4 +1,5 @@
 #include "bench/tick_bench.h"
+#include "bench/stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -14,8 +15,7 @@
 namespace vmsim {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+using Clock = BenchClock;
 
 void setArmQ(Plant* plant, const Eigen::VectorXd& q) {
   mjData* d = plant->data();
@@ -69,20 +69,20 @@ TickCost benchmarkTick(const Config& config, const TickStates& states, int repea
   for (int rep = 0; rep < repeats; ++rep) {
     auto t0 = Clock::now();
     for (size_t k = 0; k < n; ++k) sink += controller.tick(ins[k], dt).measures.sigma_min;
-    controller_us = std::min(controller_us, since(t0) * per);
+    controller_us = std::min(controller_us, secondsSince(t0) * per);
     t0 = Clock::now();
     for (size_t k = 0; k < n; ++k) {  // at the last state's kinematics: mj_jacSite's cost does not depend on q
       plant.jacobian(&J);
       sink += J(0, 0);
     }
-    jacobian_us = std::min(jacobian_us, since(t0) * per);
+    jacobian_us = std::min(jacobian_us, secondsSince(t0) * per);
     t0 = Clock::now();
     for (size_t k = 0; k < n; ++k) {
       setArmQ(&plant, states.q[k]);
       plant.refreshKinematics();
       sink += plant.data()->site_xpos[0];
     }
-    c.kinematics_us = std::min(c.kinematics_us, since(t0) * per);
+    c.kinematics_us = std::min(c.kinematics_us, secondsSince(t0) * per);
   }
   c.tick_us = controller_us + jacobian_us;
   if (sink == 1234.5678) c.tick_us += 0;  // keeps the loops
@@ -127,11 +127,11 @@ KinematicFloor benchmarkKinematicFloor(const Config& config, int ticks, int repe
       mj_comPos(m, d);
       mj_jacSite(m, d, jacp.data(), jacr.data(), plant.siteId());
     }
-    f.floor_us = std::min(f.floor_us, since(t0) / ticks * 1e6);
+    f.floor_us = std::min(f.floor_us, secondsSince(t0) / ticks * 1e6);
     // The whole loop (runExperiment, no files), less its set-up (plant + controller).
     t0 = Clock::now();
     { Plant p(c); RateController rc = makeRateController(c, p); }
-    const double setup = since(t0);
+    const double setup = secondsSince(t0);
     const RunResult r = runExperiment(c, RunOptions{});
     f.tick_us = std::min(f.tick_us, (r.wall_time - setup) / static_cast<double>(r.metrics.ticks) * 1e6);
   }

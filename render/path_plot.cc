@@ -17,11 +17,6 @@ namespace {
 constexpr const char* kWorkspaceGrey = "#8c8c8c";
 constexpr const char* kTargetGrey = "#555555";
 
-std::string joinPath(const std::string& dir, const std::string& name) {
-  if (dir.empty()) return name;
-  return dir.back() == '/' ? dir + name : dir + "/" + name;
-}
-
 std::string fmt(double v) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.3g", v);
@@ -50,12 +45,12 @@ std::vector<Eigen::Vector3d> points(const CsvLog& log, const std::string& prefix
 RunPath readRunPath(const std::string& label, const std::string& run_dir) {
   RunPath r;
   r.label = label;
-  const CsvLog log = readCsvLog(joinPath(run_dir, "log.csv"));
+  const CsvLog log = readCsvLog(runFile(run_dir, "log.csv"));
   if (log.rows() == 0) throw std::runtime_error("'" + log.path + "': no rows to draw the path from");
   r.ee = points(log, "ee_");
   r.target = points(log, "target_");
   if (log.has("vehicle_x")) r.vehicle = points(log, "vehicle_");
-  std::ifstream in(joinPath(run_dir, "summary.json"));
+  std::ifstream in(runFile(run_dir, "summary.json"));
   if (in) {
     const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
     if (j.is_object()) {
@@ -224,7 +219,7 @@ Figure pathFigure(const std::vector<std::pair<std::string, std::string>>& runs) 
 }
 
 void writePathPlot(const std::string& run_dir, const PlotOptions& o) {
-  writeFigure(pathFigure({{"", run_dir}}), joinPath(run_dir, "path.png"), o);
+  writeFigure(pathFigure({{"", run_dir}}), runFile(run_dir, "path.png"), o);
 }
 
 void writePathOverlayPlot(const std::vector<std::pair<std::string, std::string>>& runs,

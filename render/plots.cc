@@ -27,7 +27,7 @@ struct Terminal {
 };
 
 // gnuplot single-quoted string: a quote is written twice.
-std::string quoted(const std::string& s) {
+std::string gnuplotQuoted(const std::string& s) {
   std::string out = "'";
   for (char c : s) {
     if (c == '\'') out += "''";
@@ -101,7 +101,7 @@ std::string plotCommand(const PlotPanel& panel, std::size_t p, const std::vector
       s += "keyentry with " + std::string(series.style == SeriesStyle::kPoints ? "points" : "lines");
       if (series.style == SeriesStyle::kPoints) s += " pt " + std::to_string(series.point_type) + " ps " + number(series.point_size);
       else s += " lw " + number(series.line_width) + " dt " + std::to_string(std::max(series.dash, 1));
-      s += " lc rgb " + quoted(series.color.empty() ? "#000000" : series.color) + " title " + quoted(series.title);
+      s += " lc rgb " + gnuplotQuoted(series.color.empty() ? "#000000" : series.color) + " title " + gnuplotQuoted(series.title);
       continue;
     }
     s += "$D" + std::to_string(p) + "_" + std::to_string(i) + " using 1:2";
@@ -109,12 +109,12 @@ std::string plotCommand(const PlotPanel& panel, std::size_t p, const std::vector
     if (series.dash > 0) st.dash = series.dash;
     if (series.style == SeriesStyle::kPoints) {
       s += " with points pt " + std::to_string(series.point_type) + " ps " + number(series.point_size);
-      s += " lc rgb " + quoted(st.color);
+      s += " lc rgb " + gnuplotQuoted(st.color);
     } else {
       s += " with lines lw " + number(series.line_width) + " dt " + std::to_string(st.dash);
-      s += " lc rgb " + quoted(st.color);
+      s += " lc rgb " + gnuplotQuoted(st.color);
     }
-    s += series.title.empty() ? " notitle" : " title " + quoted(series.title);
+    s += series.title.empty() ? " notitle" : " title " + gnuplotQuoted(series.title);
   }
   return s + "\n";
 }
@@ -133,7 +133,7 @@ std::string figureBody(const Figure& f, const Terminal& term) {
   const double panel_h = (top - bottom - gap * static_cast<double>(n - 1)) / static_cast<double>(n);
 
   std::string s;
-  s += "set multiplot title " + quoted(f.title) + "\n";
+  s += "set multiplot title " + gnuplotQuoted(f.title) + "\n";
   s += "set grid\nset datafile missing 'NaN'\n";
   s += "set lmargin at screen " + fraction(left) + "\n";
   if (f.equal_axes) {
@@ -149,9 +149,9 @@ std::string figureBody(const Figure& f, const Terminal& term) {
     // The panel's legend: its top-left corner right of the panel, level with its top.
     s += "set key at screen " + fraction(right + 1.5 * term.char_w) + ", screen " + fraction(hi) +
          " left top vertical Left reverse noopaque nobox samplen 3\n";
-    s += "set ylabel " + quoted(panel.ylabel) + "\n";
+    s += "set ylabel " + gnuplotQuoted(panel.ylabel) + "\n";
     const bool last = p + 1 == n;
-    s += last ? "set format x '%g'\nset xlabel " + quoted(f.xlabel) + "\n" : "set format x ''\nunset xlabel\n";
+    s += last ? "set format x '%g'\nset xlabel " + gnuplotQuoted(f.xlabel) + "\n" : "set format x ''\nunset xlabel\n";
     s += panel.log_y ? "set logscale y\nset format y '%g'\n" : "unset logscale y\nset format y '%g'\n";
     s += plotCommand(panel, p, palette[p]);
   }
@@ -203,17 +203,17 @@ std::string figureScript(const Figure& f, const std::string& png_path, const std
   Terminal png{"if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
                "  set terminal pngcairo size " + size + " noenhanced font 'sans,11' linewidth 1.2\n"
                "} else {\n  set terminal png size " + size + " noenhanced\n}\n"
-               "set output " + quoted(png_path) + "\n",
+               "set output " + gnuplotQuoted(png_path) + "\n",
                8.0 / w, 18.0 / h};
   const double page_w = 6.5 * 72.0, page_h = page_w * h / w;  // [pt]
   const std::string page = number(page_w / 72.0) + "in," + number(page_h / 72.0) + "in";
   Terminal vec{"if (strstrt(GPVAL_TERMINALS, 'pdfcairo') > 0) {\n"
                "  set terminal pdfcairo size " + page + " noenhanced font 'sans,9' linewidth 1.0\n"
-               "  set output " + quoted(pdf_path) + "\n"
+               "  set output " + gnuplotQuoted(pdf_path) + "\n"
                "} else {\n"
                "  set terminal svg size " + number(page_w) + "," + number(page_h) +
                    " noenhanced font 'sans,9' dynamic\n"
-               "  set output " + quoted(svg_path) + "\n}\n",
+               "  set output " + gnuplotQuoted(svg_path) + "\n}\n",
                6.0 / page_w, 12.5 / page_h};
   std::string s = dataBlocks(f);
   s += png.setup + figureBody(f, png);

@@ -12,11 +12,6 @@
 namespace vmsim::render {
 namespace {
 
-std::string joinPath(const std::string& dir, const std::string& name) {
-  if (dir.empty()) return name;
-  return dir.back() == '/' ? dir + name : dir + "/" + name;
-}
-
 bool anyNonZero(const std::vector<double>& v) {
   for (double x : v) {
     if (x != 0.0 && std::isfinite(x)) return true;
@@ -46,7 +41,7 @@ const std::vector<std::string>& runPlotNames() {
 }
 
 std::string columnUnit(const std::string& run_dir, const std::string& column) {
-  std::ifstream in(joinPath(run_dir, "summary.json"));
+  std::ifstream in(runFile(run_dir, "summary.json"));
   if (in) {
     const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
     if (j.is_object() && j.contains("columns") && j["columns"].is_array()) {
@@ -66,7 +61,7 @@ std::string columnUnit(const std::string& run_dir, const std::string& column) {
 }
 
 std::vector<std::pair<std::string, Figure>> runFigures(const std::string& run_dir, const PlotOptions& o) {
-  const CsvLog log = readCsvLog(joinPath(run_dir, "log.csv"));
+  const CsvLog log = readCsvLog(runFile(run_dir, "log.csv"));
   const std::vector<double>& t = log.column("t");
 
   Figure error;
@@ -114,7 +109,7 @@ std::vector<std::pair<std::string, Figure>> runFigures(const std::string& run_di
 }
 
 void writeRunPlots(const std::string& run_dir, const PlotOptions& o) {
-  for (const auto& [name, figure] : runFigures(run_dir, o)) writeFigure(figure, joinPath(run_dir, name + ".png"), o);
+  for (const auto& [name, figure] : runFigures(run_dir, o)) writeFigure(figure, runFile(run_dir, name + ".png"), o);
 }
 
 void writeErrorOverlayPlot(const std::vector<std::pair<std::string, std::string>>& runs,

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -262,6 +263,10 @@ std::vector<std::string> CsvLog::namesWithPrefix(const std::string& prefix) cons
     if (n.rfind(prefix, 0) == 0) out.push_back(n);
   }
   return out;
+}
+
+std::string runFile(const std::string& run_dir, const std::string& name) {
+  return (std::filesystem::path(run_dir) / name).string();
 }
 
 CsvLog readCsvLog(const std::string& path) {

@@ -93,4 +93,8 @@ struct CsvLog {
 // Throws std::runtime_error naming `path` (and line) if missing, empty or malformed.
 CsvLog readCsvLog(const std::string& path);
 
+// The path of the file `name` (log.csv, summary.json, ...) in the run directory `run_dir`;
+// `name` itself when run_dir is empty.
+std::string runFile(const std::string& run_dir, const std::string& name);
+
 }  // namespace vmsim

@@ -114,8 +114,11 @@ add_test(NAME Fuzz.SmallFixedSeedBatch
 # reason (exit 77) where Slurm is missing or its daemons cannot start.
 add_test(NAME Slurm.DocumentedArrayJobMergesToTheUnshardedSweep
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:vmsim>)
+# COST: ctest starts the costliest tests first (on a fresh build it has no timings of its own), so
+# the minute-long Slurm test runs beside the others instead of alone at the end.
 set_tests_properties(Slurm.DocumentedArrayJobMergesToTheUnshardedSweep PROPERTIES
-  SKIP_RETURN_CODE 77 TIMEOUT 1500)
+  SKIP_RETURN_CODE 77 TIMEOUT 1500 COST 1000)
+set_tests_properties(Fuzz.SmallFixedSeedBatch PROPERTIES COST 100)
 
 # Allocation counting: replaces malloc and the global operator new, so it is its own small
 # binary (tests/no_alloc/). The sanitizer build (scripts/test-sanitizers.sh) turns it off:

@@ -26,7 +26,7 @@ using testing::repoPath;
 using testing::runVmsim;
 namespace fs = std::filesystem;
 
-std::string tempDir(const std::string& name) { return testing::freshTempDir("cli", name); }
+std::string cliDir(const std::string& name) { return testing::freshTempDir("cli", name); }
 
 TEST(Cli, EveryShippedConfigRunsAndWritesItsOutputs) {
   std::vector<fs::path> configs;
@@ -36,7 +36,7 @@ TEST(Cli, EveryShippedConfigRunsAndWritesItsOutputs) {
   std::sort(configs.begin(), configs.end());
   ASSERT_GE(configs.size(), 10u);
   for (const fs::path& c : configs) {
-    const std::string out = tempDir("cfg_" + c.stem().string());
+    const std::string out = cliDir("cfg_" + c.stem().string());
     const auto r = runVmsim("run " + c.string() + " --out " + out + " -q");
     EXPECT_EQ(r.exit_code, 0) << c << "\n" << r.output;
     EXPECT_TRUE(fs::exists(out + "/log.csv")) << c;
@@ -53,7 +53,7 @@ TEST(Cli, EveryShippedConfigRunsAndWritesItsOutputs) {
 }
 
 TEST(Cli, DefaultRunNeedsNoArguments) {
-  const std::string out = tempDir("default");
+  const std::string out = cliDir("default");
   const auto r = runVmsim("run --out " + out);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("status        ok"), std::string::npos) << r.output;
@@ -61,7 +61,7 @@ TEST(Cli, DefaultRunNeedsNoArguments) {
 }
 
 TEST(Cli, BadConfigsExitWithCodeTwoAndNameTheKey) {
-  const std::string dir = tempDir("bad");
+  const std::string dir = cliDir("bad");
   const std::string mjcf = repoPath("mjcf/planar2.xml");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"model:\n  mjcf: " + mjcf + "\ncontroller:\n  gian: 3\n", "bad.yaml:4:3: key 'controller.gian': unknown key 'controller.gian' (did you mean 'controller.gain'?)"},
@@ -90,7 +90,7 @@ TEST(Cli, BadConfigsExitWithCodeTwoAndNameTheKey) {
 }
 
 TEST(Cli, DivergedRunExitsWithCodeOne) {
-  const auto r = runVmsim("run " + repoPath("configs/planar_dls_outside.yaml") + " --set sim.divergence_error=0.3 --out " + tempDir("div"));
+  const auto r = runVmsim("run " + repoPath("configs/planar_dls_outside.yaml") + " --set sim.divergence_error=0.3 --out " + cliDir("div"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("diverged"), std::string::npos) << r.output;
 }
@@ -99,7 +99,7 @@ TEST(Cli, DivergedRunExitsWithCodeOne) {
 // every tick up to the stop (complete lines, t increasing by the control period), a summary
 // with status "cancelled", and no temporary file left behind.
 TEST(Cli, CtrlCStopsARunAndWritesWholeOutputs) {
-  const std::string out = tempDir("sigint");
+  const std::string out = cliDir("sigint");
   const int code = testing::interruptVmsim(
       {"run", repoPath("configs/uvms_dynamic.yaml"), "--set", "sim.duration=3600", "--out", out}, out + ".stderr",
       [&] { return testing::hasFileStartingWith(out, "log.csv.tmp"); });  // the run loop has started
@@ -129,7 +129,7 @@ TEST(Cli, CtrlCStopsARunAndWritesWholeOutputs) {
 // installs it first. To signal during start-up on any machine, vmsim's stdout is a full pipe
 // nobody reads: it cannot get past its first output line.
 TEST(Cli, ASignalAtStartUpExits130) {
-  const std::string dir = tempDir("startup_signal");
+  const std::string dir = cliDir("startup_signal");
   for (int sig : {SIGTERM, SIGINT}) {
     SCOPED_TRACE(sig);
     int fds[2];
@@ -162,7 +162,7 @@ TEST(Cli, ASecondCtrlCAbortsAndLeavesNoTemporaryFile) {
     std::vector<std::string> args;
     std::string started;  // the prefix of the temporary file that shows the run is under way
   };
-  const std::string out = tempDir("second_sigint");
+  const std::string out = cliDir("second_sigint");
   std::vector<Case> cases = {{{"run", repoPath("configs/planar2_tracking.yaml"), "--set", "sim.duration=3000", "--out", out + "/run"},
                               "log.csv.tmp"}};
   if (std::system("command -v ffmpeg > /dev/null") == 0) {
@@ -262,7 +262,7 @@ TEST(Cli, InspectReportsTheTaskJacobianMeasures) {
 }
 
 TEST(Cli, MjcfCommandWritesAModelMujocoLoads) {
-  const std::string dir = tempDir("mjcf");
+  const std::string dir = cliDir("mjcf");
   const auto r = runVmsim("mjcf " + repoPath("mjcf/arm6_dh.yaml") + " --name arm6 -o " + dir + "/arm6.xml");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream a(dir + "/arm6.xml"), b(repoPath("mjcf/arm6.xml"));
@@ -273,7 +273,7 @@ TEST(Cli, MjcfCommandWritesAModelMujocoLoads) {
 // The audit's injection through `vmsim mjcf`: a joint name or --name holding quotes used to
 // add attributes to the model (exit 0); now both are bad input, and nothing is written.
 TEST(Cli, MjcfRefusesNamesThatAreNotMjcfNames) {
-  const std::string dir = tempDir("mjcf_names");
+  const std::string dir = cliDir("mjcf_names");
   const std::string table = dir + "/evil.yaml";
   std::ofstream(table) << "joints:\n  - {a: 0.5, name: 'j1\" range=\"0 0.001\" limited=\"true'}\n";
   const auto r = runVmsim("mjcf " + table + " -o " + dir + "/evil.xml");
@@ -293,7 +293,7 @@ TEST(Cli, MjcfRefusesNamesThatAreNotMjcfNames) {
 // Each is now exit 2 at once, naming the file and why. `timeout` only stops a regression
 // from hanging the suite (124 would be its exit code).
 TEST(Cli, DevicesAndDirectoriesAreRefusedAsInputFiles) {
-  const std::string dir = tempDir("special_inputs");
+  const std::string dir = cliDir("special_inputs");
   const std::string t = "timeout 60 ";
   for (const char* cmd : {"check", "run", "inspect", "render"}) {
     SCOPED_TRACE(cmd);
@@ -325,7 +325,7 @@ TEST(Cli, DevicesAndDirectoriesAreRefusedAsInputFiles) {
 // The audit's sim.timestep: 1e-300: the run did nothing (0 ticks, a header-only log) and
 // said ok with exit 0. Now it is bad input, and nothing is written.
 TEST(Cli, ATimestepWhoseTickCountOverflowsIsBadInput) {
-  const std::string out = tempDir("tiny_timestep");
+  const std::string out = cliDir("tiny_timestep");
   const auto r = runVmsim("run " + repoPath("configs/planar2_tracking.yaml") + " --set sim.timestep=1e-300 --out " + out + "/o");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   // The schema's lower bound on sim.timestep (1e-6 s, docs/reliability.md) refuses it first.
@@ -337,7 +337,7 @@ TEST(Cli, ATimestepWhoseTickCountOverflowsIsBadInput) {
 // Messages of the audit: a vehicle body missing from a DH model said "not found in ;"; a
 // 97-row DH table failed inside MuJoCo's XML parser.
 TEST(Cli, MessagesNameTheDhModelAndTheRowLimit) {
-  const std::string dir = tempDir("dh_messages");
+  const std::string dir = cliDir("dh_messages");
   std::ofstream(dir + "/veh.yaml") << "model:\n  dh: " << repoPath("mjcf/planar2_dh.yaml") << "\nvehicle:\n  type: floating\n";
   const auto r = runVmsim("check " + dir + "/veh.yaml");
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -362,7 +362,7 @@ TEST(Cli, SchemaPrintsTheConfigReference) {
 
 // Bad model files are bad input (exit 2) with the model file and its line, for run and check.
 TEST(Cli, BadModelFilesExitWithCodeTwoAndNameFileAndLine) {
-  const std::string dir = tempDir("badmodel");
+  const std::string dir = cliDir("badmodel");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"<mujoco>\n<worldbody>\n<body>\n</worldbody>\n</mujoco>\n", "model.xml:3: not well-formed XML (XML_ERROR_MISMATCHED_ELEMENT)"},
       {"<mujoco>\n<include file=\"nowhere.xml\"/>\n</mujoco>\n", "model.xml:2: <include>: included file"},
@@ -400,7 +400,7 @@ TEST(Cli, InspectModelShowsJointsActuatorsKeyframesAndTheChain) {
 }
 
 TEST(Cli, RunPrintsTheControlledJointsKeyframeAndDrive) {
-  const std::string dir = tempDir("panda");
+  const std::string dir = cliDir("panda");
   const auto r = runVmsim("run " + repoPath("configs/panda_dynamic.yaml") + " --set sim.duration=0.2 --out " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* s : {"dofs          joint1, joint2, joint3, joint4, joint5, joint6, joint7  (end effector: site 'tcp')",
@@ -413,7 +413,7 @@ TEST(Cli, RunPrintsTheControlledJointsKeyframeAndDrive) {
 // Errors found after parsing (in the model) carry the line of the YAML key that named the
 // thing; a default names the key it applies to. Each message has file:line and the key.
 TEST(Cli, ErrorsFoundInTheModelNameTheLineOfTheKey) {
-  const std::string dir = tempDir("model_lines");
+  const std::string dir = cliDir("model_lines");
   const std::string planar = repoPath("mjcf/planar2.xml"), uvms = repoPath("mjcf/uvms.xml");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"model:\n  mjcf: " + planar + "\n  site: hand\n", "lines.yaml:3:9: key 'model.site': site 'hand' not found; sites are: "},
@@ -437,7 +437,7 @@ TEST(Cli, ErrorsFoundInTheModelNameTheLineOfTheKey) {
 
 // A DH table file's problems name the table's file and line, and the config key that named it.
 TEST(Cli, DhTableFileErrorsNameTheTableLine) {
-  const std::string dir = tempDir("dh_lines");
+  const std::string dir = cliDir("dh_lines");
   const std::string cfg = dir + "/arm.yaml";
   std::ofstream(cfg) << "model:\n  dh: table.yaml\n";
   const std::vector<std::pair<std::string, std::string>> cases = {

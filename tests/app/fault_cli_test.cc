@@ -33,7 +33,7 @@ using testing::repoPath;
 using testing::runVmsim;
 namespace fs = std::filesystem;
 
-std::string tempDir(const std::string& name) { return testing::freshTempDir("fault", name); }
+std::string faultDir(const std::string& name) { return testing::freshTempDir("fault", name); }
 
 // Every file under `dir` whose name has ".tmp." in it (vmsim's temporary files).
 std::vector<std::string> tempFilesUnder(const std::string& dir) {
@@ -85,7 +85,7 @@ bool waitFor(const std::function<bool()>& ready) {
 const std::string kPlanar = repoPath("configs/planar2_tracking.yaml");
 
 TEST(FaultCli, FullDiskRunExitsOneNamingTheFileLeavesNoTempAndKeepsTheEarlierLog) {
-  const std::string out = tempDir("fsize");
+  const std::string out = faultDir("fsize");
   ASSERT_EQ(runVmsim("run " + kPlanar + " --out " + out + " -q").exit_code, 0);
   const std::string earlier_log = testing::readFileText(out + "/log.csv");
   const std::string earlier_summary = testing::readFileText(out + "/summary.json");
@@ -105,7 +105,7 @@ TEST(FaultCli, FullDiskRunExitsOneNamingTheFileLeavesNoTempAndKeepsTheEarlierLog
 
 TEST(FaultCli, FullTmpfsSweepKeepsTheFinishedRunsAndLeavesNoTemp) {
   if (geteuid() != 0) GTEST_SKIP() << "mounting a small tmpfs needs root (the RLIMIT_FSIZE test covers full disks)";
-  const std::string mnt = tempDir("tmpfs");
+  const std::string mnt = faultDir("tmpfs");
   if (mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=96k") != 0) {
     GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
   }
@@ -125,7 +125,7 @@ TEST(FaultCli, FullTmpfsSweepKeepsTheFinishedRunsAndLeavesNoTemp) {
 }
 
 TEST(FaultCli, OutThatIsAFileIsBadInputAndTheFileIsUntouched) {
-  const std::string d = tempDir("outfile");
+  const std::string d = faultDir("outfile");
   const std::string file = d + "/not_a_dir";
   std::ofstream(file) << "keep me\n";
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -140,7 +140,7 @@ TEST(FaultCli, OutThatIsAFileIsBadInputAndTheFileIsUntouched) {
 }
 
 TEST(FaultCli, MissingOutIsCreatedWithItsParents) {
-  const std::string out = tempDir("missing") + "/a/b/c";
+  const std::string out = faultDir("missing") + "/a/b/c";
   const auto r = runVmsim("run " + kPlanar + " --out " + out + " -q");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out + "/log.csv"));
@@ -148,7 +148,7 @@ TEST(FaultCli, MissingOutIsCreatedWithItsParents) {
 }
 
 TEST(FaultCli, UnwritableOutExitsOneNamingTheDirectory) {
-  const std::string d = tempDir("unwritable");
+  const std::string d = faultDir("unwritable");
   const std::string ro = d + "/ro";
   fs::create_directories(ro);
   bool mounted = false;
@@ -166,7 +166,7 @@ TEST(FaultCli, UnwritableOutExitsOneNamingTheDirectory) {
 }
 
 TEST(FaultCli, KilledMidWriteLeavesTheEarlierLogAndTheNextRunCleansUp) {
-  const std::string out = tempDir("sigkill");
+  const std::string out = faultDir("sigkill");
   ASSERT_EQ(runVmsim("run " + kPlanar + " --out " + out + " -q").exit_code, 0);
   const std::string clean_log = testing::readFileText(out + "/log.csv");
   // A long run into the same directory, killed while log.csv.tmp.<pid> grows.
@@ -185,9 +185,9 @@ TEST(FaultCli, KilledMidWriteLeavesTheEarlierLogAndTheNextRunCleansUp) {
 }
 
 TEST(FaultCli, ASecondProcessOnTheSameOutIsRefusedAndTheFirstFinishesWhole) {
-  const std::string ref = tempDir("lock_ref");
+  const std::string ref = faultDir("lock_ref");
   ASSERT_EQ(runVmsim("run " + kPlanar + " --out " + ref + " -q --set sim.duration=3600 --set output.log_every=20").exit_code, 0);
-  const std::string out = tempDir("lock");
+  const std::string out = faultDir("lock");
   const pid_t first = spawnVmsim({"run", kPlanar, "--out", out, "-q", "--set", "sim.duration=3600", "--set", "output.log_every=20"}, out + "/../lock_first.log");
   ASSERT_TRUE(waitFor([&] { return hasFileStartingWith(out, "log.csv.tmp."); }));
   const std::string locked = "--out " + out + ": another vmsim process (pid " + std::to_string(first) + ") is writing this directory";

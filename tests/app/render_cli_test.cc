@@ -29,7 +29,7 @@ using testing::runVmsim;
 namespace fs = std::filesystem;
 namespace rt = vmsim::render::testing;
 
-std::string tempDir(const std::string& name) { return testing::freshTempDir("render_cli", name); }
+std::string renderCliDir(const std::string& name) { return testing::freshTempDir("render_cli", name); }
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -81,7 +81,7 @@ const char* kShort = "--set sim.duration=1 --fps 10 --size 160x120";
 TEST(RenderCli, Mp4IsH264Yuv420pWithTheFrameCountAndTheRunLogOfVmsimRun) {
   VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
   VMSIM_SKIP_WITHOUT("ffprobe", "ffmpeg");
-  const std::string d = tempDir("mp4");
+  const std::string d = renderCliDir("mp4");
   const std::string cfg = repoPath("configs/default.yaml");
   const auto r = runVmsim("render " + cfg + " " + kShort + " --out " + d);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -101,7 +101,7 @@ TEST(RenderCli, Mp4IsH264Yuv420pWithTheFrameCountAndTheRunLogOfVmsimRun) {
   EXPECT_EQ(kv["nb_read_frames"], "10");
 
   // Same run, same log: `vmsim run` with the same config and overrides.
-  const std::string d2 = tempDir("mp4_run");
+  const std::string d2 = renderCliDir("mp4_run");
   const auto r2 = runVmsim("run " + cfg + " --set sim.duration=1 --out " + d2 + " -q");
   ASSERT_EQ(r2.exit_code, 0) << r2.output;
   const std::string log_render = readFile(d + "/log.csv");
@@ -127,7 +127,7 @@ TEST(RenderCli, Mp4IsH264Yuv420pWithTheFrameCountAndTheRunLogOfVmsimRun) {
 TEST(RenderCli, CtrlCFinishesAPlayableVideoOfTheFramesSoFar) {
   VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
   VMSIM_SKIP_WITHOUT("ffprobe", "ffmpeg");
-  const std::string d = tempDir("sigint");
+  const std::string d = renderCliDir("sigint");
   const int code = testing::interruptVmsim({"render", repoPath("configs/default.yaml"), "--set", "sim.duration=600",
                                             "--size", "160x120", "--no-shadows", "--out", d},
                                            d + ".stderr", [&] { return testing::hasFileStartingWith(d, "log.csv.tmp"); });
@@ -147,7 +147,7 @@ TEST(RenderCli, CtrlCFinishesAPlayableVideoOfTheFramesSoFar) {
 }
 
 TEST(RenderCli, PngFramesHaveTheCountAndSizeAndTheTargetIsRedAtItsProjection) {
-  const std::string d = tempDir("png");
+  const std::string d = renderCliDir("png");
   const std::string cfg = repoPath("configs/default.yaml");
   const auto r = runVmsim("render " + cfg + " --set sim.duration=0.5 --fps 10 --size 320x240 --png -q --out " + d);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -193,7 +193,7 @@ TEST(RenderCli, PngFramesHaveTheCountAndSizeAndTheTargetIsRedAtItsProjection) {
 
 TEST(RenderCli, PlotAndRunPlotsWriteEveryFigureAsPngAndPdf) {
   VMSIM_SKIP_WITHOUT("gnuplot", "gnuplot-nox");
-  const std::string d = tempDir("plot");
+  const std::string d = renderCliDir("plot");
   const auto r = runVmsim("run " + repoPath("configs/default.yaml") + " --set sim.duration=1 -q --out " + d);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto p = runVmsim("plot " + d);
@@ -204,7 +204,7 @@ TEST(RenderCli, PlotAndRunPlotsWriteEveryFigureAsPngAndPdf) {
     EXPECT_EQ(img.height, 600) << name;
     EXPECT_EQ(readFile(d + "/" + name + ".pdf").rfind("%PDF-", 0), 0u) << name;
   }
-  const std::string d2 = tempDir("run_plots");
+  const std::string d2 = renderCliDir("run_plots");
   const auto r2 = runVmsim("run " + repoPath("configs/planar_dls_inside.yaml") +
                            " --set sim.duration=1 --plots --out " + d2);
   ASSERT_EQ(r2.exit_code, 0) << r2.output;
@@ -224,7 +224,7 @@ TEST(RenderCli, PlotOfAMissingDirOrLogExitsTwo) {
   const auto r = runVmsim("plot /nonexistent/vmsim_dir");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("does not exist"), std::string::npos) << r.output;
-  const std::string d = tempDir("plot_empty");
+  const std::string d = renderCliDir("plot_empty");
   const auto r2 = runVmsim("plot " + d);
   EXPECT_EQ(r2.exit_code, 2) << r2.output;
   EXPECT_NE(r2.output.find("log.csv"), std::string::npos) << r2.output;
@@ -232,7 +232,7 @@ TEST(RenderCli, PlotOfAMissingDirOrLogExitsTwo) {
 
 TEST(RenderCli, BadSizeFpsOrCameraExitTwoWithTheMessage) {
   VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
-  const std::string d = tempDir("bad");
+  const std::string d = renderCliDir("bad");
   const std::string cfg = repoPath("configs/default.yaml") + " --set sim.duration=0.2 --out " + d;
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--size 161x120", "must be even"},
@@ -257,7 +257,7 @@ TEST(RenderCli, BadSizeFpsOrCameraExitTwoWithTheMessage) {
 
 TEST(RenderCli, FollowAndModelCamerasRender) {
   VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
-  const std::string d = tempDir("follow");
+  const std::string d = renderCliDir("follow");
   const auto r = runVmsim("render " + repoPath("configs/uvms_kinematic.yaml") +
                           " --set sim.duration=0.3 --fps 10 --size 64x48 --camera follow --no-shadows -q --out " + d);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -268,8 +268,8 @@ TEST(RenderCli, FollowAndModelCamerasRender) {
 }
 
 TEST(RenderCli, WithoutFfmpegOnPathItIsAClearErrorAndNoVideo) {
-  const std::string d = tempDir("noffmpeg");
-  const std::string empty_path = tempDir("empty_path");
+  const std::string d = renderCliDir("noffmpeg");
+  const std::string empty_path = renderCliDir("empty_path");
   const std::string cmd = "env PATH=" + empty_path + " " + std::string(VMSIM_BINARY) + " render " +
                           repoPath("configs/default.yaml") + " " + kShort + " --out " + d + " 2>&1; echo \"rc=$?\"";
   const std::string out = capture(cmd);
@@ -284,7 +284,7 @@ TEST(RenderCli, WithoutFfmpegOnPathItIsAClearErrorAndNoVideo) {
 // vmsim reported success with a video.mp4 that has no moov box (unplayable). Now the render
 // fails (exit 1) naming the video, and no video.mp4 and no temporary file are left.
 TEST(RenderCli, AVideoThatDoesNotFitTheDiskIsAFailureAndLeavesNoVideo) {
-  const std::string mnt = tempDir("tiny_tmpfs");
+  const std::string mnt = renderCliDir("tiny_tmpfs");
   if (std::system(("mount -t tmpfs -o size=40k tmpfs '" + mnt + "' 2>/dev/null").c_str()) != 0) {
     GTEST_SKIP() << "cannot mount a 40 KB tmpfs here (needs root / CAP_SYS_ADMIN)";
   }

@@ -20,11 +20,11 @@ using testing::repoPath;
 using testing::runVmsim;
 namespace fs = std::filesystem;
 
-std::string tempDir(const std::string& name) { return testing::freshTempDir("replay_cli", name); }
+std::string replayCliDir(const std::string& name) { return testing::freshTempDir("replay_cli", name); }
 
 TEST(ReplayCli, FramesEqualThoseOfRenderForTheSameRun) {
   for (const char* config : {"default.yaml", "wheeled_dynamic.yaml"}) {
-    const std::string d = tempDir(std::string("render_") + config), d2 = tempDir(std::string("replay_") + config);
+    const std::string d = replayCliDir(std::string("render_") + config), d2 = replayCliDir(std::string("replay_") + config);
     const std::string args = " --set sim.duration=0.4 --fps 10 --size 96x64 --png --no-shadows -q";
     const auto r = runVmsim("render " + repoPath(std::string("configs/") + config) + args + " --out " + d);
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -40,7 +40,7 @@ TEST(ReplayCli, FramesEqualThoseOfRenderForTheSameRun) {
 }
 
 TEST(ReplayCli, ADirectoryWithoutARunIsBadInput) {
-  const std::string d = tempDir("empty");
+  const std::string d = replayCliDir("empty");
   const auto r = runVmsim("replay " + d + " --png");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("config.effective.yaml"), std::string::npos) << r.output;
@@ -49,7 +49,7 @@ TEST(ReplayCli, ADirectoryWithoutARunIsBadInput) {
 }
 
 TEST(ExportCli, KeyframesLoadIntoTheModelWithTheLoggedJointAngles) {
-  const std::string d = tempDir("export");
+  const std::string d = replayCliDir("export");
   const auto r = runVmsim("run " + repoPath("configs/planar_dls_inside.yaml") + " --set sim.duration=1 -q --out " + d);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto e = runVmsim("export " + d + " --keyframes " + d + "/keys.xml --every 0.5");
@@ -88,7 +88,7 @@ TEST(ExportCli, KeyframesLoadIntoTheModelWithTheLoggedJointAngles) {
 // dynamic mode, so they move a little): the log holds their positions (uncontrolled_q_<joint>)
 // and the exported keys carry them, so a replay puts the whole configuration back.
 TEST(ExportCli, KeysHoldTheLoggedPositionsOfUncontrolledJoints) {
-  const std::string d = tempDir("export_fingers");
+  const std::string d = replayCliDir("export_fingers");
   const auto r = runVmsim("run " + repoPath("configs/panda_dynamic.yaml") + " --set sim.duration=0.5 -q --out " + d);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto e = runVmsim("export " + d + " --keyframes " + d + "/keys.xml --every 0");

@@ -37,7 +37,7 @@ class LinearTask final : public Task {
   void update(const TaskInputs&) override {}
 };
 
-Eigen::MatrixXd randomMatrix(int m, int n, unsigned seed) {
+Eigen::MatrixXd gaussianMatrix(int m, int n, unsigned seed) {
   std::mt19937 rng(seed);
   return test::gaussianVector(&rng, m * n).reshaped(m, n);
 }
@@ -54,8 +54,8 @@ TEST(TaskPriority, OneLevelStackIsTheSolverBitForBit) {
   for (const auto& [method, name] : ChoiceTable<SolverMethod>::names) {
     for (PriorityScheme scheme : {PriorityScheme::Recursive, PriorityScheme::SingularityRobust}) {
       const int m = method == SolverMethod::Inverse ? 6 : 3;
-      const Eigen::MatrixXd J = randomMatrix(m, 6, 4);
-      const Eigen::VectorXd x = randomMatrix(m, 1, 5);
+      const Eigen::MatrixXd J = gaussianMatrix(m, 6, 4);
+      const Eigen::VectorXd x = gaussianMatrix(m, 1, 5);
       SolverOptions o;
       o.weights = Eigen::VectorXd::LinSpaced(6, 1, 3);
       SolveResult direct;
@@ -67,8 +67,8 @@ TEST(TaskPriority, OneLevelStackIsTheSolverBitForBit) {
 }
 
 TEST(TaskPriority, RecursivePinvKeepsEachLevelInTheNullSpaceOfTheLevelsAbove) {
-  const Eigen::MatrixXd J1 = randomMatrix(3, 9, 1), J2 = randomMatrix(2, 9, 2), J3 = randomMatrix(9, 9, 3);
-  const Eigen::VectorXd x1 = randomMatrix(3, 1, 4), x2 = randomMatrix(2, 1, 5), x3 = randomMatrix(9, 1, 6);
+  const Eigen::MatrixXd J1 = gaussianMatrix(3, 9, 1), J2 = gaussianMatrix(2, 9, 2), J3 = gaussianMatrix(9, 9, 3);
+  const Eigen::VectorXd x1 = gaussianMatrix(3, 1, 4), x2 = gaussianMatrix(2, 1, 5), x3 = gaussianMatrix(9, 1, 6);
   LinearTask t1(J1, x1), t2(J2, x2), t3(J3, x3);
   const Eigen::VectorXd z1 = solveStack(PriorityScheme::Recursive, SolverMethod::Pinv, {&t1}, 9);
   const Eigen::VectorXd z12 = solveStack(PriorityScheme::Recursive, SolverMethod::Pinv, {&t1, &t2}, 9);
@@ -83,9 +83,9 @@ TEST(TaskPriority, RecursivePinvKeepsEachLevelInTheNullSpaceOfTheLevelsAbove) {
 // Independent: an orthonormal basis Z of null(J1) from Eigen's LU kernel and QR; the level-2
 // optimum is zeta1 + Z y*, y* the minimum-norm least-squares solution of (J2 Z) y = x2 - J2 zeta1.
 TEST(TaskPriority, ConflictingLevelReachesTheLeastSquaresOptimumOfItsProjectedProblem) {
-  const Eigen::MatrixXd J1 = randomMatrix(3, 7, 11);
+  const Eigen::MatrixXd J1 = gaussianMatrix(3, 7, 11);
   const Eigen::MatrixXd J2 = Eigen::MatrixXd::Identity(7, 7);  // a posture: 7 rows, conflicts with J1
-  const Eigen::VectorXd x1 = randomMatrix(3, 1, 12), x2 = randomMatrix(7, 1, 13);
+  const Eigen::VectorXd x1 = gaussianMatrix(3, 1, 12), x2 = gaussianMatrix(7, 1, 13);
   LinearTask t1(J1, x1), t2(J2, x2);
   const Eigen::VectorXd zeta = solveStack(PriorityScheme::Recursive, SolverMethod::Pinv, {&t1, &t2}, 7);
 
@@ -109,8 +109,8 @@ TEST(TaskPriority, ConflictingLevelReachesTheLeastSquaresOptimumOfItsProjectedPr
 // compatible two-level stack with negligible damping reaches the weighted minimum-norm
 // solution of the stacked system, W^-1 J^T (J W^-1 J^T)^-1 x with J = [J1; J2] (independent).
 TEST(TaskPriority, WeightedLevelsStayInTheNullSpaceAndReachTheWeightedMinimumNorm) {
-  const Eigen::MatrixXd J1 = randomMatrix(3, 8, 21), J2 = randomMatrix(2, 8, 22);
-  const Eigen::VectorXd x1 = randomMatrix(3, 1, 23), x2 = randomMatrix(2, 1, 24);
+  const Eigen::MatrixXd J1 = gaussianMatrix(3, 8, 21), J2 = gaussianMatrix(2, 8, 22);
+  const Eigen::VectorXd x1 = gaussianMatrix(3, 1, 23), x2 = gaussianMatrix(2, 1, 24);
   SolverOptions o;
   o.weights = (Eigen::VectorXd(8) << 1, 10, 100, 0.5, 3, 30, 2, 7).finished();
   o.damping = 1e-7;
@@ -134,9 +134,9 @@ TEST(TaskPriority, WeightedLevelsStayInTheNullSpaceAndReachTheWeightedMinimumNor
 
 TEST(TaskPriority, SingularityRobustEqualsRecursiveWhenTheLevelsAreOrthogonal) {
   Eigen::MatrixXd J1 = Eigen::MatrixXd::Zero(2, 6), J2 = Eigen::MatrixXd::Zero(3, 6);
-  J1.leftCols(2) = randomMatrix(2, 2, 1);
-  J2.rightCols(4) = randomMatrix(3, 4, 2);  // J2 J1^T = 0
-  LinearTask t1(J1, randomMatrix(2, 1, 3)), t2(J2, randomMatrix(3, 1, 4));
+  J1.leftCols(2) = gaussianMatrix(2, 2, 1);
+  J2.rightCols(4) = gaussianMatrix(3, 4, 2);  // J2 J1^T = 0
+  LinearTask t1(J1, gaussianMatrix(2, 1, 3)), t2(J2, gaussianMatrix(3, 1, 4));
   EXPECT_LT((solveStack(PriorityScheme::Recursive, SolverMethod::Pinv, {&t1, &t2}, 6) -
              solveStack(PriorityScheme::SingularityRobust, SolverMethod::Pinv, {&t1, &t2}, 6)).norm(), 1e-12);
 }

@@ -16,8 +16,8 @@ using testing::fileExists;
 using testing::makeTempDir;
 using testing::runCommand;
 
-constexpr int kW = 160;
-constexpr int kH = 120;
+constexpr int kVideoW = 160;
+constexpr int kVideoH = 120;
 constexpr int kFrames = 24;
 
 std::vector<std::string> listDir(const std::string& dir) {
@@ -67,14 +67,14 @@ class VideoSinkTest : public ::testing::Test {
 TEST_F(VideoSinkTest, RendersMovingArmToBrowserPlayableH264WithExactFrameCount) {
   VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
   SceneOptions o;
-  o.width = kW;
-  o.height = kH;
+  o.width = kVideoW;
+  o.height = kVideoH;
   o.camera = parseCameraSpec("side");
   SceneRenderer r(m_, o);
   const std::string path = dir_ + "/video.mp4";
   std::vector<std::uint8_t> first, last;
   {
-    VideoSink sink(path, kW, kH, VideoOptions{});
+    VideoSink sink(path, kVideoW, kVideoH, VideoOptions{});
     for (int k = 0; k < kFrames; ++k) {
       d_->qpos[0] = 0.1 * k;  // shoulder sweeps the arm round
       mj_forward(m_, d_);
@@ -109,8 +109,8 @@ TEST_F(VideoSinkTest, RendersMovingArmToBrowserPlayableH264WithExactFrameCount) 
   }
   EXPECT_GT(hi - lo, 100) << "frame is blank";
   // Upside-down would put the blue sky at the bottom.
-  const std::uint8_t* top = &dec_first[(3 * kW + kW / 2) * 3];
-  const std::uint8_t* bottom = &dec_first[((kH - 3) * kW + kW / 2) * 3];
+  const std::uint8_t* top = &dec_first[(3 * kVideoW + kVideoW / 2) * 3];
+  const std::uint8_t* bottom = &dec_first[((kVideoH - 3) * kVideoW + kVideoW / 2) * 3];
   EXPECT_GT(top[2], 2 * top[0]);
   EXPECT_LT(bottom[2], 2 * bottom[0]);
 }
@@ -119,9 +119,9 @@ TEST_F(VideoSinkTest, RendersMovingArmToBrowserPlayableH264WithExactFrameCount) 
 // (what a full disk leaves) or without their moov box do not.
 TEST_F(VideoSinkTest, Mp4FileProblemAcceptsAWholeVideoAndRejectsCutOnes) {
   const std::string path = dir_ + "/whole.mp4";
-  std::vector<std::uint8_t> grey(kW * kH * 3, 128);
+  std::vector<std::uint8_t> grey(kVideoW * kVideoH * 3, 128);
   {
-    VideoSink sink(path, kW, kH);
+    VideoSink sink(path, kVideoW, kVideoH);
     for (int k = 0; k < 10; ++k) sink.write(grey.data());
     sink.close();
   }
@@ -148,7 +148,7 @@ TEST_F(VideoSinkTest, MissingFfmpegIsAClearErrorAndLeavesNoFile) {
   setenv("PATH", "", 1);
   const std::string path = dir_ + "/video.mp4";
   try {
-    VideoSink sink(path, kW, kH);
+    VideoSink sink(path, kVideoW, kVideoH);
     setenv("PATH", saved.c_str(), 1);
     FAIL() << "expected an exception";
   } catch (const std::runtime_error& e) {
@@ -176,7 +176,7 @@ TEST_F(VideoSinkTest, OddSizeIsAClearError) {
 TEST_F(VideoSinkTest, MissingDirectoryIsAClearError) {
   VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
   try {
-    VideoSink sink(dir_ + "/no/such/dir/v.mp4", kW, kH);
+    VideoSink sink(dir_ + "/no/such/dir/v.mp4", kVideoW, kVideoH);
     FAIL() << "expected an exception";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos) << e.what();
@@ -185,9 +185,9 @@ TEST_F(VideoSinkTest, MissingDirectoryIsAClearError) {
 
 TEST_F(VideoSinkTest, DestroyedWithoutCloseLeavesNoFile) {
   VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
-  std::vector<std::uint8_t> grey(kW * kH * 3, 128);
+  std::vector<std::uint8_t> grey(kVideoW * kVideoH * 3, 128);
   {
-    VideoSink sink(dir_ + "/abandoned.mp4", kW, kH);
+    VideoSink sink(dir_ + "/abandoned.mp4", kVideoW, kVideoH);
     for (int k = 0; k < 5; ++k) sink.write(grey.data());
   }
   EXPECT_TRUE(listDir(dir_).empty());
@@ -198,9 +198,9 @@ TEST_F(VideoSinkTest, FfmpegFailureIsReportedWithItsMessage) {
   // An invalid encoder option makes ffmpeg exit non-zero: close() throws, no file appears.
   VideoOptions bad;
   bad.preset = "no-such-preset";
-  std::vector<std::uint8_t> grey(kW * kH * 3, 128);
+  std::vector<std::uint8_t> grey(kVideoW * kVideoH * 3, 128);
   const std::string path = dir_ + "/bad.mp4";
-  VideoSink sink(path, kW, kH, bad);
+  VideoSink sink(path, kVideoW, kVideoH, bad);
   try {
     for (int k = 0; k < 200; ++k) sink.write(grey.data());
     sink.close();

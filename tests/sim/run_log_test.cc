@@ -22,13 +22,11 @@
 namespace vmsim {
 namespace {
 
-namespace testing {
-inline std::string makeTempDir() {
+std::string runLogTempDir() {
   char dir[] = "/tmp/vmsim_run_log_test_XXXXXX";
   if (mkdtemp(dir) == nullptr) throw std::runtime_error("mkdtemp failed");
   return dir;
 }
-}  // namespace testing
 
 std::string writeFile(const std::string& dir, const std::string& text) {
   const std::string path = dir + "/log.csv";
@@ -37,7 +35,7 @@ std::string writeFile(const std::string& dir, const std::string& text) {
 }
 
 TEST(CsvLog, SelectsColumnsByNameAndPrefix) {
-  const std::string dir = testing::makeTempDir();
+  const std::string dir = runLogTempDir();
   const CsvLog log =
       readCsvLog(writeFile(dir, "t,zeta_a,pos_err,zeta_b\n0,1,2,3\n0.5,-1e-3,2.5,nan\n"));
   EXPECT_EQ(log.rows(), 2u);
@@ -51,7 +49,7 @@ TEST(CsvLog, SelectsColumnsByNameAndPrefix) {
 }
 
 TEST(CsvLog, MalformedRowNamesFileAndLine) {
-  const std::string dir = testing::makeTempDir();
+  const std::string dir = runLogTempDir();
   const std::string path = writeFile(dir, "t,x\n0,1\n1,abc\n");
   try {
     readCsvLog(path);
@@ -68,7 +66,7 @@ TEST(CsvLog, MalformedRowNamesFileAndLine) {
 }
 
 TEST(CsvLog, MissingColumnListsAvailableColumns) {
-  const std::string dir = testing::makeTempDir();
+  const std::string dir = runLogTempDir();
   const CsvLog log = readCsvLog(writeFile(dir, "t,pos_err\n0,1\n"));
   try {
     log.column("sigma_min");
@@ -91,7 +89,7 @@ struct TickValues : RunObserver {
 };
 
 TEST(RunLogWriter, HeaderIsTheColumnBlocksAndRowsAreEveryLogEveryThTick) {
-  const std::string dir = testing::makeTempDir();
+  const std::string dir = runLogTempDir();
   const Config c = vmsim::testing::shippedConfig("wheeled_kinematic.yaml", {"sim.duration=0.5", "output.log_every=3"});
   std::vector<std::string> expected;
   {
@@ -169,7 +167,7 @@ TEST(RunLogColumns, EachConfigGetsItsStateColumnsWithUnits) {
 }
 
 TEST(RunLogColumns, QuaternionsAndMeasuredVelocitiesMatchIndependentValues) {
-  const std::string dir = testing::makeTempDir();
+  const std::string dir = runLogTempDir();
   RunOptions o;
   o.out_dir = dir;
   const Config c = vmsim::testing::shippedConfig("uvms_kinematic.yaml", {"sim.duration=1"});
@@ -198,7 +196,7 @@ TEST(RunLogColumns, QuaternionsAndMeasuredVelocitiesMatchIndependentValues) {
 // qfrc_applied + qfrc_actuator of the arm DOFs, the floating base's thruster wrench equals
 // the thrusters' ctrl times gear, and the wheel commands are the wheel servos' ctrl.
 TEST(RunLogColumns, DynamicModeActuatorColumnsAreWhatTheSimulationApplied) {
-  const std::string dir = testing::makeTempDir();
+  const std::string dir = runLogTempDir();
   const Config c = vmsim::testing::shippedConfig("uvms_dynamic.yaml", {"sim.duration=0.5"});
   struct Applied : RunObserver {
     std::vector<std::vector<double>> tau, wrench;

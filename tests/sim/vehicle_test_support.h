@@ -12,13 +12,10 @@
 #include "core/rotation.h"
 #include "sim/experiment.h"
 #include "sim/plant.h"
+#include "sim_test_support.h"
 #include "tests/repo_path.h"
 
 namespace vmsim::testing {
-
-inline Config shippedConfig(const std::string& name, const std::vector<std::string>& overrides = {}) {
-  return loadConfigFile(testing::repoPath("configs/" + name), overrides);
-}
 
 struct TickSample {
   double t = 0, pos_err = 0, slip = 0;
