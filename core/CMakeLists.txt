@@ -26,6 +26,7 @@ add_library(vmsim_core STATIC
   resolved_rate.cc
   rotation.cc
   run_size.cc
+  singular_values.cc
   solver.cc
   solver_dls.cc
   solver_inverse.cc

@@ -62,7 +62,7 @@ RateController::RateController(const RateControllerSettings& s, int nzeta)
   cmd_.error.setZero(m_);
   priority_.reserve(stack_.tasks);  // every active-set size preallocated: tick() does not allocate
   if (stack_.ee_level > 0) {  // the ee level can be projected: size its own SVD now
-    computeSingularValues(Eigen::MatrixXd::Zero(m_, n_), &svd_, &ee_values_, false);
+    ee_singular_values_.compute(Eigen::MatrixXd::Zero(m_, n_), &ee_values_.singular_values);
   }
 }
 
@@ -79,7 +79,7 @@ const RateCommand& RateController::tick(const TaskInputs& in, double dt) {
   cmd_.status = r.status;
   if (priority_.levelProjected(lvl) && s_.priority == PriorityScheme::Recursive) {
     // the ee level was solved on J N: measure the ee Jacobian itself
-    computeSingularValues(ee.jacobian(), &svd_, &ee_values_, false);
+    ee_singular_values_.compute(ee.jacobian(), &ee_values_.singular_values);
     cmd_.measures = measureJacobian(ee_values_.singular_values);
   } else {
     cmd_.measures = measureJacobian(r.singular_values);

@@ -19,6 +19,7 @@
 #include "core/jacobian_measures.h"
 #include "core/joint_limit_guard.h"
 #include "core/joint_ranges.h"
+#include "core/singular_values.h"
 #include "core/solver.h"
 #include "core/target.h"
 #include "core/task_config.h"
@@ -77,7 +78,7 @@ class RateController {
   TaskPriority priority_;
   JointLimitGuard guard_;
   Eigen::VectorXd limits_;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;  // the ee Jacobian's singular values when its level is projected
+  SingularValues ee_singular_values_;  // of the ee Jacobian when its level is projected
   SolveResult ee_values_;
   RateCommand cmd_;
 };

@@ -30,10 +30,4 @@ std::unique_ptr<VelocitySolver> makeSolver(SolverMethod method, const SolverOpti
                               choiceList<SolverMethod>(", "));
 }
 
-void computeSingularValues(const Eigen::MatrixXd& J, Eigen::JacobiSVD<Eigen::MatrixXd>* svd,
-                           SolveResult* out, bool with_uv) {
-  svd->compute(J, with_uv ? (Eigen::ComputeThinU | Eigen::ComputeThinV) : 0);
-  out->singular_values = svd->singularValues();
-}
-
 }  // namespace vmsim

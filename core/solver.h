@@ -7,7 +7,6 @@
 #include <string>
 
 #include <Eigen/Core>
-#include <Eigen/SVD>
 
 #include "core/choices.h"
 
@@ -41,9 +40,5 @@ class VelocitySolver {
 
 // Creates the solver for `method` (core/choices.h).
 std::unique_ptr<VelocitySolver> makeSolver(SolverMethod method, const SolverOptions& options);
-
-// Computes the singular values of J into out->singular_values with a reused SVD.
-void computeSingularValues(const Eigen::MatrixXd& J, Eigen::JacobiSVD<Eigen::MatrixXd>* svd,
-                           SolveResult* out, bool with_uv);
 
 }  // namespace vmsim

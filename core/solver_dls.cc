@@ -6,7 +6,7 @@
 namespace vmsim {
 
 void DlsSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) {
-  computeSingularValues(J, &svd_, out, false);
+  singular_values_.compute(J, &out->singular_values);
   const Eigen::Index n = J.cols();
   if (weighted_ && options_.weights.size() != 0) {
     if (options_.weights.size() != n) {

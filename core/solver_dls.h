@@ -6,6 +6,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "core/singular_values.h"
 #include "core/solver.h"
 
 namespace vmsim {
@@ -18,7 +19,7 @@ class DlsSolver final : public VelocitySolver {
  private:
   SolverOptions options_;
   bool weighted_;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
+  SingularValues singular_values_;  // of J, for the status and the measures
   Eigen::VectorXd w_inv_;
   Eigen::MatrixXd j_w_inv_;  // J W^-1, m x n
   Eigen::MatrixXd a_;        // J W^-1 J^T + lambda^2 I, m x m

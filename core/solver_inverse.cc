@@ -6,7 +6,7 @@ namespace vmsim {
 
 void InverseSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot,
                           SolveResult* out) {
-  computeSingularValues(J, &svd_, out, false);
+  singular_values_.compute(J, &out->singular_values);
   const double sigma_min = out->singular_values.size() ? out->singular_values.minCoeff() : 0.0;
   if (J.rows() != J.cols() || sigma_min < options_.singular_threshold) {
     out->zeta.setZero(J.cols());

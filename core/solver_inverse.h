@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 
+#include "core/singular_values.h"
 #include "core/solver.h"
 
 namespace vmsim {
@@ -15,7 +16,7 @@ class InverseSolver final : public VelocitySolver {
 
  private:
   SolverOptions options_;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
+  SingularValues singular_values_;  // of J, for the status and the measures
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
 };
 

@@ -3,7 +3,8 @@
 namespace vmsim {
 
 void PinvSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) {
-  computeSingularValues(J, &svd_, out, true);
+  svd_.compute(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  out->singular_values = svd_.singularValues();
   const Eigen::VectorXd& s = out->singular_values;
   // zeta = V S^+ U^T x_dot
   ut_x_.noalias() = svd_.matrixU().transpose() * x_dot;

@@ -2,6 +2,8 @@
 // pinv_tolerance dropped (seeds 4.2). Degraded when sigma_min < singular_threshold.
 #pragma once
 
+#include <Eigen/SVD>
+
 #include "core/solver.h"
 
 namespace vmsim {

@@ -4,7 +4,7 @@ namespace vmsim {
 
 void TransposeSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot,
                             SolveResult* out) {
-  computeSingularValues(J, &svd_, out, false);
+  singular_values_.compute(J, &out->singular_values);
   // zeta = alpha J^T x_dot
   out->zeta.noalias() = options_.transpose_gain * (J.transpose() * x_dot);
   const double sigma_min = out->singular_values.size() ? out->singular_values.minCoeff() : 0.0;

@@ -2,6 +2,7 @@
 // Always finite; Degraded when sigma_min < singular_threshold (for the record only).
 #pragma once
 
+#include "core/singular_values.h"
 #include "core/solver.h"
 
 namespace vmsim {
@@ -13,7 +14,7 @@ class TransposeSolver final : public VelocitySolver {
 
  private:
   SolverOptions options_;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
+  SingularValues singular_values_;  // of J, for the status and the measures
 };
 
 }  // namespace vmsim

@@ -31,6 +31,7 @@ vmsim_add_test_binary(core
   core/resolved_rate_test.cc
   core/rotation_test.cc
   core/run_size_test.cc
+  core/singular_values_test.cc
   core/solver_test.cc
   core/target_test.cc
   core/task_priority_test.cc
