@@ -222,7 +222,12 @@ void Plant::integrateKinematic(const Eigen::VectorXd& zeta, double dt) {
 
 void Plant::beginTick(const TargetState& target) {
   showTarget(target);
-  refreshKinematics();
+  if (mode_ == SimMode::Dynamic) {
+    mj_step1(model_.get(), data_.get());
+    step1_done_ = true;
+  } else {
+    refreshKinematics();
+  }
   if (vehicle_) vehicle_->sampleTick(data_.get());
 }
 
@@ -251,7 +256,8 @@ StepReport Plant::step(const Eigen::VectorXd& zeta, double dt) {
   r.unstable_time = d->time;  // MuJoCo resets d->time with the state when it is unstable
   for (long s = 0; s < steps && !r.unstable; ++s) {
     r.unstable_time = d->time;
-    mj_step1(m, d);
+    if (!step1_done_) mj_step1(m, d);
+    step1_done_ = false;
     drive_->apply(this, arm_cmd_, h);
     if (nnu() > 0) vehicle_->applyDynamic(m, d, nu_cmd_, h);
     mj_step2(m, d);
@@ -270,6 +276,7 @@ void Plant::holdVehicle() {
 }
 
 void Plant::refreshKinematics() {
+  step1_done_ = false;  // the state may have changed since beginTick's mj_step1
   mj_kinematics(model_.get(), data_.get());
   mj_comPos(model_.get(), data_.get());
 }

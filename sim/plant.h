@@ -99,7 +99,10 @@ class Plant {
   void showTarget(const TargetState& s);
 
   // The start of a control tick: shows the target, refreshes kinematics and samples the
-  // vehicle's run statistics (distance, slip).
+  // vehicle's run statistics (distance, slip). Dynamic mode: by the period's first mj_step1
+  // (the same positions as mj_kinematics + mj_comPos, and the velocity stage of the current
+  // state), which the next step() then does not repeat; changing the state in between
+  // (setArmPositions, integrateKinematic) makes step() run it again.
   void beginTick(const TargetState& target);
 
   // Applies zeta (held constant) over one control period dt in the config's sim.mode:
@@ -137,6 +140,7 @@ class Plant {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacp_, jacr_;
   std::vector<mjtNum> qvel_tmp_;
   SimMode mode_ = SimMode::Kinematic;
+  bool step1_done_ = false;  // beginTick ran the next physics step's mj_step1 on this state
   std::unique_ptr<ArmDrive> drive_;  // dynamic mode's drive of the arm joints (sim/arm_drive.h)
   Eigen::VectorXd arm_cmd_, nu_cmd_;                    // step(): zeta split, sized once
 };

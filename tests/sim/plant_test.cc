@@ -3,11 +3,13 @@
 // DH forward kinematics, at random configurations.
 #include "sim/plant.h"
 
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "core/geometric_jacobian.h"
+#include "core/target.h"
 #include "model/model_test_support.h"
 #include "sim_test_support.h"
 
@@ -16,6 +18,7 @@ namespace {
 
 using testing::inlineConfig;
 using testing::repoPath;
+using testing::shippedConfig;
 
 std::vector<DhRow> dhTableFile(const std::string& rel) {
   return parseDhRows(YAML::LoadFile(repoPath(rel))["joints"], rel);
@@ -143,6 +146,49 @@ TEST(Plant, StepInDynamicModeRunsThePhysicsStepsOfOnePeriod) {
   // 1 - exp(-80 * 0.1) = 0.99966: within 1 % of the command (the discrete loop's lag and the
   // arm's coupling account for the rest).
   EXPECT_LT((qdot - qdot_cmd).norm(), 0.01 * qdot_cmd.norm()) << qdot.transpose();
+}
+
+// Dynamic mode: beginTick runs the period's first mj_step1 and step() does not repeat it.
+// Against a plant whose tick only refreshes the kinematics (mj_kinematics + mj_comPos, then
+// step() runs its own mj_step1): the positions the controller reads are the same bit for bit,
+// the velocity stage (cvel) is now that of the current state as mj_forward computes it (before:
+// of one physics step earlier), and the physics is the same, bit for bit on a fixed base; on a
+// free joint up to rounding, because MuJoCo 2.2.2's mj_kinematics normalises the qpos
+// quaternion in place and the refreshing plant normalises it twice per tick (last bits).
+void expectSameStepsAsRefreshingPlant(const std::string& config, double qpos_tolerance) {
+  const Config c = shippedConfig(config);
+  Plant a(c), b(c);
+  const Target target(c.target);
+  const double dt = c.sim.timestep * c.sim.control_every;
+  const mjModel* m = a.model();
+  mjData* scratch = mj_makeData(m);
+  Eigen::VectorXd zeta(a.nzeta());
+  for (int k = 0; k < 40; ++k) {
+    const TargetState ts = target.at(k * dt);
+    a.beginTick(ts);
+    b.showTarget(ts);
+    b.refreshKinematics();
+    for (int i = 0; i < 3 * m->nsite; ++i) {
+      if (qpos_tolerance == 0) ASSERT_EQ(a.data()->site_xpos[i], b.data()->site_xpos[i]) << config << " tick " << k;
+      else ASSERT_NEAR(a.data()->site_xpos[i], b.data()->site_xpos[i], qpos_tolerance) << config << " tick " << k;
+    }
+    mj_copyData(scratch, m, a.data());
+    mj_forward(m, scratch);
+    for (int i = 0; i < 6 * m->nbody; ++i) ASSERT_NEAR(a.data()->cvel[i], scratch->cvel[i], 1e-12) << config << " tick " << k;
+    for (Eigen::Index i = 0; i < zeta.size(); ++i) zeta[i] = 0.05 * std::sin(0.3 * k + static_cast<double>(i));
+    ASSERT_EQ(a.step(zeta, dt).physics_steps, c.sim.control_every);
+    ASSERT_EQ(b.step(zeta, dt).physics_steps, c.sim.control_every);
+    for (int i = 0; i < m->nq; ++i) {
+      if (qpos_tolerance == 0) ASSERT_EQ(a.data()->qpos[i], b.data()->qpos[i]) << config << " tick " << k;
+      else ASSERT_NEAR(a.data()->qpos[i], b.data()->qpos[i], qpos_tolerance) << config << " tick " << k;
+    }
+  }
+  mj_deleteData(scratch);
+}
+
+TEST(Plant, BeginTickRunsThePeriodsFirstStep1AndLeavesThePhysicsAlone) {
+  expectSameStepsAsRefreshingPlant("arm6_dynamic.yaml", 0);
+  expectSameStepsAsRefreshingPlant("uvms_dynamic.yaml", 1e-13);
 }
 
 TEST(Plant, TargetMocapBodyFollowsTheTarget) {
