@@ -3,22 +3,48 @@
 #include <cmath>
 
 namespace vmsim {
+namespace {
+
+// The ascending eigenvalues of the k x k Gram matrix of J into *lambda; false if the solver
+// failed. K > 0: fixed-size (the common 6 / 3 / 2-row tasks, unrolled, no heap); K = 0: any k.
+template <int K>
+bool gramEigenvalues(const Eigen::MatrixXd& J, Eigen::MatrixXd* gram_buffer,
+                     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>* dynamic_solver, Eigen::VectorXd* lambda) {
+  if constexpr (K > 0) {
+    Eigen::Matrix<double, K, K> G;
+    if (J.rows() <= J.cols()) G.noalias() = J * J.transpose();
+    else G.noalias() = J.transpose() * J;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, K, K>> eig(G, Eigen::EigenvaluesOnly);
+    *lambda = eig.eigenvalues();
+    return eig.info() == Eigen::Success;
+  } else {
+    if (J.rows() <= J.cols()) gram_buffer->noalias() = J * J.transpose();
+    else gram_buffer->noalias() = J.transpose() * J;
+    dynamic_solver->compute(*gram_buffer, Eigen::EigenvaluesOnly);
+    *lambda = dynamic_solver->eigenvalues();
+    return dynamic_solver->info() == Eigen::Success;
+  }
+}
+
+}  // namespace
 
 void SingularValues::compute(const Eigen::MatrixXd& J, Eigen::VectorXd* out) {
   const Eigen::Index k = std::min(J.rows(), J.cols());
   out->resize(k);
   exact_ = false;
   if (k == 0) return;
-  // G = J J^T (m <= n) or J^T J (m > n), k x k
-  if (J.rows() <= J.cols()) gram_.noalias() = J * J.transpose();
-  else gram_.noalias() = J.transpose() * J;
-  eig_.compute(gram_, Eigen::EigenvaluesOnly);
-  const Eigen::VectorXd& lambda = eig_.eigenvalues();  // ascending
-  const double lambda_max = lambda[k - 1];
+  bool ok = false;
+  switch (k) {
+    case 6: ok = gramEigenvalues<6>(J, &gram_, &eig_, &lambda_); break;
+    case 3: ok = gramEigenvalues<3>(J, &gram_, &eig_, &lambda_); break;
+    case 2: ok = gramEigenvalues<2>(J, &gram_, &eig_, &lambda_); break;
+    default: ok = gramEigenvalues<0>(J, &gram_, &eig_, &lambda_); break;
+  }
+  const double lambda_max = lambda_[k - 1];
   const double limit = 1.0 / (kGramConditionLimit * kGramConditionLimit);
   // lambda_min / lambda_max = (sigma_k / sigma_1)^2; a NaN fails the comparison: exact path
-  if (eig_.info() == Eigen::Success && lambda_max > 0 && lambda[0] > limit * lambda_max) {
-    for (Eigen::Index i = 0; i < k; ++i) (*out)[i] = std::sqrt(lambda[k - 1 - i]);
+  if (ok && lambda_max > 0 && lambda_[0] > limit * lambda_max) {
+    for (Eigen::Index i = 0; i < k; ++i) (*out)[i] = std::sqrt(lambda_[k - 1 - i]);
     return;
   }
   exact_ = true;

@@ -28,8 +28,9 @@ class SingularValues {
   bool lastWasExact() const { return exact_; }
 
  private:
-  Eigen::MatrixXd gram_;  // k x k
+  Eigen::MatrixXd gram_;  // k x k (k other than 6, 3, 2: those are fixed-size on the stack)
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_;
+  Eigen::VectorXd lambda_;  // k, ascending
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
   bool exact_ = false;
 };
