@@ -95,7 +95,12 @@ CommandRunner addBenchCommand(CLI::App& app) {
         std::cout << path << " (" << toString(c.sim.mode) << ", " << toString(c.controller.method) << ", " << b.physics_steps
                   << (dynamic ? " physics steps" : " control ticks") << ", same model compiled once, best of " << a->repeats << ")\n"
                   << std::setprecision(0) << "  bare mj_step            " << std::setw(10) << b.bare_steps_per_s
-                  << " physics steps/s" << (b.bare_gravity_off ? "  (gravity off: the run's low-level loop holds the arm up)" : "")
+                  << " physics steps/s";
+        if (b.replayed) {
+          std::cout << std::setprecision(1) << std::scientific << "  (the run's own steps and inputs replayed; final qpos within "
+                    << b.replay_deviation << std::fixed << std::setprecision(0) << ")";
+        }
+        std::cout
                   << "\n  closed loop, no log     " << std::setw(10) << b.loop_steps_per_s << unit;
         if (dynamic) std::cout << std::setprecision(2) << "  = " << b.loop_ratio() << " x bare";
         std::cout << std::setprecision(0) << "\n  closed loop, log.csv every tick " << std::setw(10) << b.logged_steps_per_s << unit;

@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -16,6 +17,7 @@
 #include "sim/experiment.h"
 #include "sim/model_cache.h"
 #include "sim/plant.h"
+#include "sim/step_input_recorder.h"
 
 namespace vmsim {
 namespace {
@@ -26,6 +28,13 @@ std::filesystem::path benchDir(const std::string& what) {
   return std::filesystem::temp_directory_path() / ("vmsim_bench_" + what + "_" + std::to_string(::getpid()));
 }
 
+// Keeps the final state of a run (its qpos), to check that the replay reproduces the run.
+class FinalState : public RunObserver {
+ public:
+  void onFinish(const Plant& p, const RunResult&) override { qpos.assign(p.data()->qpos, p.data()->qpos + p.model()->nq); }
+  std::vector<mjtNum> qpos;
+};
+
 }  // namespace
 
 LoopBench benchmarkLoop(const Config& config, int repeats) {
@@ -35,17 +44,32 @@ LoopBench benchmarkLoop(const Config& config, int repeats) {
   logged.log_every = 1;
   const std::filesystem::path dir = benchDir("loop");
   LoopBench b;
-  b.bare_gravity_off = config.vehicle.type == VehicleType::None && config.low_level.gravity_compensation;
   const bool dynamic = config.sim.mode == SimMode::Dynamic;
+  b.replayed = dynamic;
+  // Dynamic mode: the run's physics steps with their recorded inputs (ctrl, applied forces,
+  // mocap), replayed by bare mj_step from the same initial state: the same states, contacts
+  // and gravity as the closed loop, nothing of vmsim's. Recorded in a run of its own.
+  StepInputRecorder inputs;
+  FinalState run_end;
+  if (dynamic) {
+    RunOptions recording;
+    recording.models = &models;
+    recording.step_inputs = &inputs;
+    recording.observers = {&run_end};
+    runExperiment(config, recording);
+  }
   double bare = std::numeric_limits<double>::infinity(), loop = bare, with_log = bare;
   for (int rep = 0; rep < repeats; ++rep) {
-    // The closed loop first tells how many physics steps (or ticks) a run has.
     RunOptions quiet;
     quiet.models = &models;
     auto t0 = Clock::now();
     const RunResult r = runExperiment(config, quiet);
     loop = std::min(loop, secondsSince(t0));
     b.physics_steps = dynamic ? r.physics_steps : r.metrics.ticks;
+    if (dynamic && inputs.steps() != b.physics_steps) {
+      throw std::runtime_error("vmsim bench: the recorded run made " + std::to_string(inputs.steps()) + " steps, the timed one " +
+                               std::to_string(b.physics_steps));
+    }
 
     RunOptions files;
     files.models = &models;
@@ -61,12 +85,24 @@ LoopBench benchmarkLoop(const Config& config, int repeats) {
     }
 
     Plant plant(config, compiled.get());  // the run's initial state
-    mjModel* m = plant.mutableModel();
-    if (b.bare_gravity_off) m->opt.disableflags |= mjDSBL_GRAVITY;
+    const mjModel* m = plant.model();
     mjData* d = plant.data();
     t0 = Clock::now();
-    for (long s = 0; s < b.physics_steps; ++s) mj_step(m, d);
+    if (dynamic) {
+      for (long s = 0; s < b.physics_steps; ++s) {
+        inputs.apply(m, d, s);
+        mj_step(m, d);
+      }
+    } else {  // kinematic mode has no physics steps: mj_step of the initial state, for scale only
+      for (long s = 0; s < b.physics_steps; ++s) mj_step(m, d);
+    }
     bare = std::min(bare, secondsSince(t0));
+    if (dynamic) {
+      b.replay_deviation = 0;
+      for (int i = 0; i < m->nq; ++i) {
+        b.replay_deviation = std::max(b.replay_deviation, std::abs(d->qpos[i] - run_end.qpos[static_cast<size_t>(i)]));
+      }
+    }
   }
   std::filesystem::remove_all(dir);
   const double n = static_cast<double>(b.physics_steps);

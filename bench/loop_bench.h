@@ -23,7 +23,11 @@ struct LoopBench {
   double logged_steps_per_s = 0;   // log.csv every tick
   double loop_ratio() const { return bare_steps_per_s > 0 ? loop_steps_per_s / bare_steps_per_s : 0; }
   double logged_ratio() const { return bare_steps_per_s > 0 ? logged_steps_per_s / bare_steps_per_s : 0; }
-  bool bare_gravity_off = false;
+  // Dynamic mode: bare mj_step replayed the closed loop's own physics steps (their recorded
+  // inputs, sim/step_input_recorder.h); replay_deviation = max |qpos| difference of the
+  // replay's final state from the run's (0 up to rounding when the replay is faithful).
+  bool replayed = false;
+  double replay_deviation = 0;
 };
 
 LoopBench benchmarkLoop(const Config& config, int repeats);

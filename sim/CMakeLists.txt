@@ -24,6 +24,7 @@ add_library(vmsim_sim STATIC
   planar_workspace.cc
   plant.cc
   run_log.cc
+  step_input_recorder.cc
   vehicle.cc
   vehicle_velocity_controller.cc
   wheeled_base.cc

@@ -119,6 +119,7 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const std::shared_ptr<const LoadedModel> compiled = options.models ? options.models->get(config) : nullptr;
   Plant plant(config, compiled.get());
+  plant.recordStepInputs(options.step_inputs);
   const Target target(config.target);
   RateController controller = makeRateController(config, plant);
   if (const DrivePlan* plan = plant.drivePlan()) {

@@ -48,6 +48,8 @@ struct RunOptions {
   // Compiled models shared across runs (sweeps, bench): the run copies its model from here
   // instead of compiling it again (sim/model_cache.h). nullptr = compile.
   ModelCache* models = nullptr;
+  // Dynamic mode: each physics step's inputs are appended here (vmsim bench's replay).
+  StepInputRecorder* step_inputs = nullptr;
 };
 
 enum class RunStatus { Ok, Diverged, Cancelled };

@@ -260,6 +260,7 @@ StepReport Plant::step(const Eigen::VectorXd& zeta, double dt) {
     step1_done_ = false;
     drive_->apply(this, arm_cmd_, h);
     if (nnu() > 0) vehicle_->applyDynamic(m, d, nu_cmd_, h);
+    if (step_inputs_) step_inputs_->record(m, d);
     mj_step2(m, d);
     holdVehicle();  // locked: pin the free joint (no-op otherwise)
     if (vehicle_) vehicle_->samplePhysicsStep(d);

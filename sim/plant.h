@@ -21,6 +21,7 @@
 #include "sim/model/end_effector.h"
 #include "sim/model/keyframe.h"
 #include "sim/mujoco_model.h"
+#include "sim/step_input_recorder.h"
 #include "sim/vehicle.h"
 
 namespace vmsim {
@@ -111,6 +112,8 @@ class Plant {
   // vehicle's applyDynamic -> mj_step2 -> holdVehicle(). Stops early when MuJoCo reports an
   // instability (it has then reset the state to qpos0).
   StepReport step(const Eigen::VectorXd& zeta, double dt);
+  // step() appends each physics step's inputs to `r` (nullptr: off; vmsim bench's replay).
+  void recordStepInputs(StepInputRecorder* r) { step_inputs_ = r; }
 
   // Kinematic mode: integrates zeta (constant over dt) exactly (the arm joints linearly, the
   // vehicle by its own motion model), then refreshes kinematics.
@@ -140,6 +143,7 @@ class Plant {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacp_, jacr_;
   std::vector<mjtNum> qvel_tmp_;
   SimMode mode_ = SimMode::Kinematic;
+  StepInputRecorder* step_inputs_ = nullptr;
   bool step1_done_ = false;  // beginTick ran the next physics step's mj_step1 on this state
   std::unique_ptr<ArmDrive> drive_;  // dynamic mode's drive of the arm joints (sim/arm_drive.h)
   Eigen::VectorXd arm_cmd_, nu_cmd_;                    // step(): zeta split, sized once

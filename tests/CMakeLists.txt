@@ -70,6 +70,7 @@ vmsim_add_test_binary(sim
   sim/plant_test.cc
   sim/planar_workspace_test.cc
   sim/run_log_test.cc
+  sim/step_input_recorder_test.cc
   sim/vehicle_test.cc
   sim/wheeled_base_test.cc
 )
