@@ -10,6 +10,8 @@
 # the new one with the same text in every row (added columns are listed), every summary.json
 # key of the old output must have the same value (added keys are listed), and results.csv may
 # read '' where the old one read 'nan' (scripts/compare_shared_columns.py, python3).
+# A file that differs is followed by how far apart it is: per log.csv column (or summary.json
+# key) the largest absolute and relative difference (scripts/numeric_differences.py).
 # Usage: scripts/check-identical-outputs.sh [--renamed FILE] OLD_VMSIM NEW_VMSIM
 # Exit 0 when everything is identical, 1 on any difference (each one printed), 2 on bad use.
 set -uo pipefail
@@ -26,6 +28,7 @@ fi
 old=$(realpath "$1")
 new=$(realpath "$2")
 shared="python3 $(realpath "$(dirname "$0")")/compare_shared_columns.py"
+numeric="python3 $(realpath "$(dirname "$0")")/numeric_differences.py"
 cd "$(dirname "$0")/.."
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -59,10 +62,10 @@ compare_run_dir() {  # label old_dir new_dir
         cat "$tmp/d"
       fi
     elif [[ $f == log.csv ]]; then
-      cmp -s "$a/$f" "$b/$f" || { differ "$label/log.csv"; cmp "$a/$f" "$b/$f" | head -1; }
+      cmp -s "$a/$f" "$b/$f" || { differ "$label/log.csv"; $numeric "$a/$f" "$b/$f" | head -40; }
     else
       diff <(without_wall_time "$a/$f") <(without_wall_time "$b/$f") > "$tmp/d" ||
-        { differ "$label/summary.json"; head -20 "$tmp/d"; }
+        { differ "$label/summary.json"; $numeric "$a/$f" "$b/$f" | head -20; }
     fi
   done
 }
