@@ -1,10 +1,20 @@
 # One test binary per layer; each tests/<layer>/<file>_test.cc mirrors <layer>/<file>.cc.
 set(VMSIM_TEST_DEFS VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VMSIM_BINARY="$<TARGET_FILE:vmsim>")
+# The tests' own code is compiled at -O1 in a Release build (the code under test keeps -O3):
+# a test translation unit compiles in half the time (gtest's macros at -O3 were the slowest
+# part of a fresh CI build), and the tests' arithmetic (reference values, finite differences)
+# is the same at either level (no FMA contraction on the x86-64 baseline, no -ffast-math).
+# The sanitizer build sets -O0 here (scripts/test-sanitizers.sh): 2.2x faster to compile
+# under ASan than -O1; the code under test keeps its own level.
+set(VMSIM_TEST_COMPILE_OPTIONS "$<$<CONFIG:Release>:-O1>" CACHE STRING
+    "Compile options of the test binaries' own sources (the libraries under test keep theirs)")
+set(VMSIM_TEST_OPT ${VMSIM_TEST_COMPILE_OPTIONS})
 
 # vmsim_add_test_binary(<layer> <test sources...>): <layer>_tests linked against vmsim_<layer>.
 function(vmsim_add_test_binary layer)
   add_executable(${layer}_tests ${ARGN})
   target_link_libraries(${layer}_tests PRIVATE vmsim_${layer} GTest::gtest_main vmsim_warnings)
+  target_compile_options(${layer}_tests PRIVATE ${VMSIM_TEST_OPT})
   target_compile_definitions(${layer}_tests PRIVATE ${VMSIM_TEST_DEFS})
   if(layer STREQUAL "app")
     add_dependencies(${layer}_tests vmsim)  # app tests run the binary
@@ -129,6 +139,7 @@ option(VMSIM_NO_ALLOC_TESTS "Build the allocation-counting test binary" ON)
 if(VMSIM_NO_ALLOC_TESTS)
   add_executable(no_alloc_tests no_alloc/tick_loop_allocation_test.cc)
   target_link_libraries(no_alloc_tests PRIVATE vmsim_sim GTest::gtest_main vmsim_warnings)
+  target_compile_options(no_alloc_tests PRIVATE ${VMSIM_TEST_OPT})
   target_compile_definitions(no_alloc_tests PRIVATE ${VMSIM_TEST_DEFS})
   gtest_discover_tests(no_alloc_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
