@@ -7,19 +7,24 @@ namespace {
 
 // The ascending eigenvalues of the k x k Gram matrix of J into *lambda; false if the solver
 // failed. K > 0: fixed-size (the common 6 / 3 / 2-row tasks, unrolled, no heap); K = 0: any k.
+// G = J J^T (m <= n) or J^T J (m > n), k x k.
+template <typename Gram>
+void formGram(const Eigen::MatrixXd& J, Gram* G) {
+  if (J.rows() <= J.cols()) G->noalias() = J * J.transpose();
+  else G->noalias() = J.transpose() * J;
+}
+
 template <int K>
 bool gramEigenvalues(const Eigen::MatrixXd& J, Eigen::MatrixXd* gram_buffer,
                      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>* dynamic_solver, Eigen::VectorXd* lambda) {
   if constexpr (K > 0) {
     Eigen::Matrix<double, K, K> G;
-    if (J.rows() <= J.cols()) G.noalias() = J * J.transpose();
-    else G.noalias() = J.transpose() * J;
+    formGram(J, &G);
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, K, K>> eig(G, Eigen::EigenvaluesOnly);
     *lambda = eig.eigenvalues();
     return eig.info() == Eigen::Success;
   } else {
-    if (J.rows() <= J.cols()) gram_buffer->noalias() = J * J.transpose();
-    else gram_buffer->noalias() = J.transpose() * J;
+    formGram(J, gram_buffer);
     dynamic_solver->compute(*gram_buffer, Eigen::EigenvaluesOnly);
     *lambda = dynamic_solver->eigenvalues();
     return dynamic_solver->info() == Eigen::Success;

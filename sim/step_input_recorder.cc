@@ -21,12 +21,6 @@ size_t StepInputRecorder::stride(const mjModel* m) {
   return static_cast<size_t>(m->nu + m->nv + 6 * m->nbody + 7 * m->nmocap);
 }
 
-void StepInputRecorder::reserve(const mjModel* m, long steps) {
-  stride_ = stride(m);
-  values_.clear();
-  values_.reserve(stride_ * static_cast<size_t>(std::max(0L, steps)));
-}
-
 void StepInputRecorder::record(const mjModel* m, const mjData* d) {
   if (stride_ == 0) stride_ = stride(m);
   forEachField(m, d, [this](const mjtNum* p, size_t n) { values_.insert(values_.end(), p, p + n); });

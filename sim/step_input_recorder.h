@@ -15,8 +15,6 @@ namespace vmsim {
 
 class StepInputRecorder {
  public:
-  // Sizes the record for `steps` physics steps of model m (allocates once).
-  void reserve(const mjModel* m, long steps);
   // Appends the inputs of the step about to be integrated.
   void record(const mjModel* m, const mjData* d);
   long steps() const;
