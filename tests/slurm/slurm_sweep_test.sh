@@ -159,16 +159,16 @@ compare "4 shards under Slurm"
 cd "$T"
 
 # --- 2. a running shard cancelled with scancel, requeued, resumed ------------------------------
-# The same script in a second work directory whose sweep file runs 120 s per run instead of
+# The same script in a second work directory whose sweep file runs 40 s per run instead of
 # 10 s (the shipped shards finish in about a second: too quick to cancel one mid-run).
 mkdir -p "$T/work2/build" && cd "$T/work2"
 ln -s "$vmsim" build/vmsim
 ln -s "$repo/mjcf" mjcf
 cp -r "$repo/configs" configs
-printf 'set:\n  sim.duration: 120   # s (the Slurm cancel test)\n' >>"$sweep"
+printf 'set:\n  sim.duration: 40    # s (the Slurm cancel test)\n' >>"$sweep"
 cp ../work/shards.sh .
 timeout 900 ./build/vmsim sweep "$sweep" -q --keep-logs --jobs 2 --out ref >ref.log 2>&1 \
-  || { cat ref.log; fail "the unsharded 120 s sweep failed"; }
+  || { cat ref.log; fail "the unsharded 40 s sweep failed"; }
 jid=$(sbatch --parsable shards.sh) || fail "sbatch failed"
 shard0="out/sweeps/$name.shard0"
 hit=0
