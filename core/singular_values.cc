@@ -5,8 +5,6 @@
 namespace vmsim {
 namespace {
 
-// The ascending eigenvalues of the k x k Gram matrix of J into *lambda; false if the solver
-// failed. K > 0: fixed-size (the common 6 / 3 / 2-row tasks, unrolled, no heap); K = 0: any k.
 // G = J J^T (m <= n) or J^T J (m > n), k x k.
 template <typename Gram>
 void formGram(const Eigen::MatrixXd& J, Gram* G) {
@@ -14,37 +12,45 @@ void formGram(const Eigen::MatrixXd& J, Gram* G) {
   else G->noalias() = J.transpose() * J;
 }
 
+}  // namespace
+
+// The ascending eigenvalues of the K x K Gram matrix (fixed size: unrolled, no heap).
 template <int K>
-bool gramEigenvalues(const Eigen::MatrixXd& J, Eigen::MatrixXd* gram_buffer,
-                     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>* dynamic_solver, Eigen::VectorXd* lambda) {
-  if constexpr (K > 0) {
-    Eigen::Matrix<double, K, K> G;
-    formGram(J, &G);
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, K, K>> eig(G, Eigen::EigenvaluesOnly);
-    *lambda = eig.eigenvalues();
-    return eig.info() == Eigen::Success;
-  } else {
-    formGram(J, gram_buffer);
-    dynamic_solver->compute(*gram_buffer, Eigen::EigenvaluesOnly);
-    *lambda = dynamic_solver->eigenvalues();
-    return dynamic_solver->info() == Eigen::Success;
-  }
+void SingularValues::computeFromGram(const Eigen::MatrixXd& J, const Eigen::Matrix<double, K, K>& G,
+                                     Eigen::VectorXd* out) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, K, K>> eig(G, Eigen::EigenvaluesOnly);
+  lambda_ = eig.eigenvalues();
+  out->resize(K);
+  finish(J, eig.info() == Eigen::Success, out);
 }
 
-}  // namespace
+template void SingularValues::computeFromGram<6>(const Eigen::MatrixXd&, const Eigen::Matrix<double, 6, 6>&,
+                                                 Eigen::VectorXd*);
+template void SingularValues::computeFromGram<3>(const Eigen::MatrixXd&, const Eigen::Matrix<double, 3, 3>&,
+                                                 Eigen::VectorXd*);
+template void SingularValues::computeFromGram<2>(const Eigen::MatrixXd&, const Eigen::Matrix<double, 2, 2>&,
+                                                 Eigen::VectorXd*);
 
 void SingularValues::compute(const Eigen::MatrixXd& J, Eigen::VectorXd* out) {
   const Eigen::Index k = std::min(J.rows(), J.cols());
   out->resize(k);
   exact_ = false;
   if (k == 0) return;
-  bool ok = false;
   switch (k) {
-    case 6: ok = gramEigenvalues<6>(J, &gram_, &eig_, &lambda_); break;
-    case 3: ok = gramEigenvalues<3>(J, &gram_, &eig_, &lambda_); break;
-    case 2: ok = gramEigenvalues<2>(J, &gram_, &eig_, &lambda_); break;
-    default: ok = gramEigenvalues<0>(J, &gram_, &eig_, &lambda_); break;
+    case 6: { Eigen::Matrix<double, 6, 6> G; formGram(J, &G); computeFromGram<6>(J, G, out); return; }
+    case 3: { Eigen::Matrix<double, 3, 3> G; formGram(J, &G); computeFromGram<3>(J, G, out); return; }
+    case 2: { Eigen::Matrix<double, 2, 2> G; formGram(J, &G); computeFromGram<2>(J, G, out); return; }
+    default: break;
   }
+  formGram(J, &gram_);
+  eig_.compute(gram_, Eigen::EigenvaluesOnly);
+  lambda_ = eig_.eigenvalues();
+  finish(J, eig_.info() == Eigen::Success, out);
+}
+
+void SingularValues::finish(const Eigen::MatrixXd& J, bool ok, Eigen::VectorXd* out) {
+  const Eigen::Index k = out->size();
+  exact_ = false;
   const double lambda_max = lambda_[k - 1];
   const double limit = 1.0 / (kGramConditionLimit * kGramConditionLimit);
   // lambda_min / lambda_max = (sigma_k / sigma_1)^2; a NaN fails the comparison: exact path

@@ -24,6 +24,10 @@ class SingularValues {
 
   // Computes the singular values of J into *out (size min(m, n), descending).
   void compute(const Eigen::MatrixXd& J, Eigen::VectorXd* out);
+  // The same from the Gram matrix G (J J^T for m <= n, else J^T J) that the caller has
+  // already formed, K = min(m, n) in {6, 3, 2}; J is read only by the exact fallback.
+  template <int K>
+  void computeFromGram(const Eigen::MatrixXd& J, const Eigen::Matrix<double, K, K>& G, Eigen::VectorXd* out);
   // Whether the last compute() fell back to the exact SVD (ill-conditioned or zero J).
   bool lastWasExact() const { return exact_; }
 
@@ -33,6 +37,7 @@ class SingularValues {
   Eigen::VectorXd lambda_;  // k, ascending
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
   bool exact_ = false;
+  void finish(const Eigen::MatrixXd& J, bool ok, Eigen::VectorXd* out);  // lambda_ -> *out
 };
 
 }  // namespace vmsim

@@ -5,10 +5,43 @@
 
 namespace vmsim {
 
+// G = J J^T once: the singular values from its eigenvalues, the solve from its damped
+// Cholesky factor, all M x M on the stack.
+template <int M>
+void DlsSolver::solveFixed(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) {
+  Eigen::Matrix<double, M, M> G;
+  G.noalias() = J * J.transpose();
+  singular_values_.computeFromGram<M>(J, G, &out->singular_values);
+  const double lambda = options_.damping;
+  G.diagonal().array() += lambda * lambda;  // a = J J^T + lambda^2 I
+  const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(G);
+  Eigen::Matrix<double, M, 1> y = x_dot;  // a^-1 x_dot
+  llt.solveInPlace(y);
+  out->zeta.noalias() = J.transpose() * y;
+  if (!out->zeta.allFinite()) out->zeta.setZero(J.cols());
+  setStatus(llt.info() == Eigen::Success, out);
+}
+
+void DlsSolver::setStatus(bool factored, SolveResult* out) const {
+  const double sigma_min = out->singular_values.size() ? out->singular_values.minCoeff() : 0.0;
+  out->status = !factored ? SolveStatus::Failed
+                : sigma_min < options_.singular_threshold ? SolveStatus::Degraded
+                                                          : SolveStatus::Ok;
+}
+
 void DlsSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) {
-  singular_values_.compute(J, &out->singular_values);
   const Eigen::Index n = J.cols();
-  if (weighted_ && options_.weights.size() != 0) {
+  const bool weights = weighted_ && options_.weights.size() != 0;
+  if (!weights && J.rows() <= n) {
+    switch (J.rows()) {
+      case 6: solveFixed<6>(J, x_dot, out); return;
+      case 3: solveFixed<3>(J, x_dot, out); return;
+      case 2: solveFixed<2>(J, x_dot, out); return;
+      default: break;
+    }
+  }
+  singular_values_.compute(J, &out->singular_values);
+  if (weights) {
     if (options_.weights.size() != n) {
       throw std::invalid_argument("wdls: " + std::to_string(options_.weights.size()) +
                                   " weights given for " + std::to_string(n) + " DOFs");
@@ -29,10 +62,7 @@ void DlsSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, So
   llt_.solveInPlace(y_);
   out->zeta.noalias() = j_w_inv_.transpose() * y_;
   if (!out->zeta.allFinite()) out->zeta.setZero(n);
-  const double sigma_min = out->singular_values.size() ? out->singular_values.minCoeff() : 0.0;
-  out->status = (llt_.info() != Eigen::Success) ? SolveStatus::Failed
-                : sigma_min < options_.singular_threshold ? SolveStatus::Degraded
-                                                          : SolveStatus::Ok;
+  setStatus(llt_.info() == Eigen::Success, out);
 }
 
 }  // namespace vmsim

@@ -1,7 +1,8 @@
 // Damped least squares (seeds 4.2), optionally weighted per DOF:
 //   zeta = W^-1 J^T (J W^-1 J^T + lambda^2 I)^-1 x_dot,   W = diag(weights) (W = I unweighted).
 // A large weight makes a DOF expensive (it moves less). Always finite for lambda > 0;
-// Degraded when sigma_min < singular_threshold.
+// Degraded when sigma_min < singular_threshold. Unweighted with m = 6, 3 or 2 rows (m <= n):
+// one fixed-size Gram matrix G = J J^T serves the singular values and a = G + lambda^2 I.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -17,6 +18,10 @@ class DlsSolver final : public VelocitySolver {
   void solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) override;
 
  private:
+  template <int M>
+  void solveFixed(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out);
+  void setStatus(bool factored, SolveResult* out) const;
+
   SolverOptions options_;
   bool weighted_;
   SingularValues singular_values_;  // of J, for the status and the measures

@@ -15,6 +15,7 @@ TaskPriority::TaskPriority(PriorityScheme scheme, SolverMethod method, const Sol
   }
   N_.setIdentity(n_, n_);
   dzeta_.setZero(n_);
+  if (method == SolverMethod::Wdls && options.weights.size() == n_) P_.setZero(n_, n_);
   if (method == SolverMethod::Wdls && options.weights.size() == n_) {
     w_half_ = options.weights.cwiseSqrt();
     w_half_inv_ = w_half_.cwiseInverse();
@@ -45,6 +46,7 @@ void TaskPriority::reserve(const std::vector<Task*>& tasks) {
         b.r.setZero(rows);
         if (w_half_.size() != 0) b.A_scaled.setZero(rows, n_);
       }
+      sizeProjector(&b, rows);
       continue;
     }
     const int max_rows = tasks[i]->maxDimension();
@@ -61,8 +63,53 @@ void TaskPriority::reserve(const std::vector<Task*>& tasks) {
       b.solver->solve(b.A, b.x, &b.result);
       b.A.setZero();
       if (w_half_.size() != 0) b.A_scaled.setZero(m, n_);
-      b.svd.compute(b.A, Eigen::ComputeThinV);
+      sizeProjector(&b, m);
     }
+  }
+}
+
+void TaskPriority::sizeProjector(LevelRows* l, int rows) {
+  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(rows, n_);
+  l->row_space_values.compute(zero, &l->b_values);
+  l->gram.setZero(rows, rows);
+  l->Y.setZero(rows, n_);
+  l->llt = Eigen::LLT<Eigen::MatrixXd>(rows);
+  l->svd.compute(zero, Eigen::ComputeThinV);
+}
+
+void TaskPriority::subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd& B, const Eigen::VectorXd* values,
+                                             bool weighted) {
+  const Eigen::Index m = B.rows();
+  if (!values) {
+    l->row_space_values.compute(B, &l->b_values);
+    values = &l->b_values;
+  }
+  const Eigen::VectorXd& s = *values;  // descending
+  // Full row rank (every singular value above pinv_tolerance, as the SVD path would keep them
+  // all) and well conditioned: P = Y^T Y with Y = L^-1 B, L L^T = B B^T.
+  if (m > 0 && m <= B.cols() && s.size() == m && s[m - 1] > tolerance_ && s[0] <= kProjectorConditionLimit * s[m - 1]) {
+    l->gram.noalias() = B.lazyProduct(B.transpose());
+    l->llt.compute(l->gram);
+    if (l->llt.info() == Eigen::Success) {
+      l->Y = B;
+      l->llt.matrixL().solveInPlace(l->Y);
+      if (weighted) {
+        P_.noalias() = l->Y.transpose().lazyProduct(l->Y);
+        N_.noalias() -= w_half_inv_.asDiagonal() * P_ * w_half_.asDiagonal();
+      } else {
+        N_.noalias() -= l->Y.transpose().lazyProduct(l->Y);
+      }
+      return;
+    }
+  }
+  // N_i = N_{i-1} - V_r V_r^T (row space of B, singular values above pinv_tolerance)
+  l->svd.compute(B, Eigen::ComputeThinV);
+  const Eigen::VectorXd& sv = l->svd.singularValues();
+  for (Eigen::Index c = 0; c < sv.size(); ++c) {
+    if (!(sv[c] > tolerance_)) continue;
+    const auto v = l->svd.matrixV().col(c);
+    if (weighted) N_.noalias() -= w_half_inv_.cwiseProduct(v) * w_half_.cwiseProduct(v).transpose();
+    else N_.noalias() -= v * v.transpose();
   }
 }
 
@@ -79,7 +126,7 @@ void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* z
     LevelRows& l = rowsFor(&lv, t);
     t.commandedVelocity(&l.x);
     const Eigen::MatrixXd& J = t.jacobian();
-    if (!first) l.A.noalias() = J * N_;
+    if (!first) l.A.noalias() = J.lazyProduct(N_);  // small: coefficient-wise, no GEMM packing
     const Eigen::MatrixXd& A = first ? J : l.A;  // J_i N_{i-1}
     if (scheme_ == PriorityScheme::Recursive) {
       // zeta_i = zeta_{i-1} + (J_i N_{i-1})# (x_i - J_i zeta_{i-1})
@@ -105,15 +152,11 @@ void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* z
     if (below) {
       const bool weighted = w_half_.size() != 0;
       if (weighted) l.A_scaled.noalias() = A * w_half_inv_.asDiagonal();
-      l.svd.compute(weighted ? l.A_scaled : A, Eigen::ComputeThinV);
       if (first) N_.setIdentity(n_, n_);
-      const Eigen::VectorXd& s = l.svd.singularValues();
-      for (Eigen::Index c = 0; c < s.size(); ++c) {
-        if (!(s[c] > tolerance_)) continue;
-        const auto v = l.svd.matrixV().col(c);
-        if (weighted) N_.noalias() -= w_half_inv_.cwiseProduct(v) * w_half_.cwiseProduct(v).transpose();
-        else N_.noalias() -= v * v.transpose();
-      }
+      // recursive, unweighted: the level was solved on B = A itself, its singular values serve
+      const bool solved_on_b = scheme_ == PriorityScheme::Recursive && !weighted;
+      subtractRowSpaceProjector(&l, weighted ? l.A_scaled : A, solved_on_b ? &l.result.singular_values : nullptr,
+                                weighted);
     }
     first = false;
   }

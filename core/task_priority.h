@@ -15,6 +15,12 @@
 // on J_1 itself). Set-based tasks: the stack is first solved without their rows; they then
 // choose their active rows from that command, and the stack is solved again until no further
 // row is needed (at most once per set-based row).
+// The projector P_i = V_r V_r^T onto the row space of B = J_i N_{i-1} (or B W^-1/2) comes from
+// a Cholesky factor of B B^T when B has full row rank and is well conditioned: with
+// B B^T = L L^T, the rows of Y = L^-1 B are an orthonormal basis of that row space and
+// P_i = Y^T Y (Cholesky QR: B (I - P_i) = 0 to rounding, P_i orthogonal to about eps cond(B)^2,
+// at most ~2e-12 below kProjectorConditionLimit; no SVD, the tick's largest cost before). Otherwise (rank deficient, a singular value at or below
+// pinv_tolerance, or ill conditioned) from the rank-revealing SVD of B as written above.
 // Sized at construction and by reserve(); after reserve(), solve() does not allocate, also when
 // a set-based task's active set changes (each row count of its level has its own buffers).
 #pragma once
@@ -23,10 +29,12 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/SVD>
 
 #include "core/choices.h"
+#include "core/singular_values.h"
 #include "core/solver.h"
 #include "core/tasks/task.h"
 
@@ -34,6 +42,9 @@ namespace vmsim {
 
 class TaskPriority {
  public:
+  // Above this condition number of B the projector comes from the SVD of B.
+  static constexpr double kProjectorConditionLimit = 1e2;
+
   TaskPriority(PriorityScheme scheme, SolverMethod method, const SolverOptions& options, int nzeta,
                int levels);
   // Preallocates the buffers of every row count a set-based task of `tasks` can have (a solve
@@ -58,7 +69,13 @@ class TaskPriority {
     Eigen::MatrixXd A;              // J_i N_{i-1}
     Eigen::VectorXd x, r;           // x_i, and the residual x_i - J_i zeta_{i-1}
     Eigen::MatrixXd A_scaled;       // A W^-1/2 (wdls with weights)
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd;  // of A (or A W^-1/2), for the projector
+    // The projector's inputs: the singular values of B (when the level's solve did not give
+    // them), B B^T, its Cholesky factor, Y = L^-1 B (m x n); the SVD where those do not serve.
+    SingularValues row_space_values;
+    Eigen::VectorXd b_values;
+    Eigen::MatrixXd gram, Y;
+    Eigen::LLT<Eigen::MatrixXd> llt;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd;  // of B, rank-revealing fallback
   };
   struct Level {
     // One entry for a task of fixed size; for a set-based task one per row count (index m).
@@ -71,6 +88,9 @@ class TaskPriority {
   LevelRows& rowsFor(Level* l, const Task& t);
   const Level& level(int i) const { return levels_.at(static_cast<size_t>(i)); }
   void solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* zeta);
+  // N_ -= P(B) (weighted: W^-1/2 P W^1/2). values: the singular values of B if known, else null.
+  void subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd& B, const Eigen::VectorXd* values, bool weighted);
+  void sizeProjector(LevelRows* l, int rows);
 
   PriorityScheme scheme_;
   SolverMethod method_;
@@ -79,6 +99,7 @@ class TaskPriority {
   int n_;
   std::vector<Level> levels_;
   Eigen::MatrixXd N_;      // n x n
+  Eigen::MatrixXd P_;      // n x n, the weighted projector (wdls with weights)
   Eigen::VectorXd w_half_, w_half_inv_;
   Eigen::VectorXd dzeta_;  // n
   int solves_ = 0;

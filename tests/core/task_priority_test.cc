@@ -80,6 +80,35 @@ TEST(TaskPriority, RecursivePinvKeepsEachLevelInTheNullSpaceOfTheLevelsAbove) {
   EXPECT_LT((J2 * (z123 - z12)).norm(), 1e-12);
 }
 
+// The projector of a level is the orthogonal projector onto the row space of its Jacobian on
+// each of its paths: the Cholesky factor of J J^T (condition 3), the SVD (condition 3e5, above
+// kProjectorConditionLimit; and rank 2). With a posture level J2 = I below, the recursive pinv
+// stack gives zeta = z1 + N1 (x2 - z1), N1 = I - J1^+ J1 from Eigen's complete orthogonal
+// decomposition (independent of both paths). Measured: 5e-16, 2.3e-11 (the level-1 solve's own
+// eps cond) and 4e-16 relative.
+TEST(TaskPriority, TheNullSpaceProjectorIsOrthogonalOnTheCholeskyAndTheSvdPath) {
+  const Eigen::MatrixXd base = gaussianMatrix(3, 7, 21);
+  Eigen::MatrixXd ill = base;
+  ill.row(2) = base.row(1) + 1e-5 * base.row(2);  // full rank, condition ~3e5
+  Eigen::MatrixXd deficient = base;
+  deficient.row(2) = 2.0 * base.row(0) - base.row(1);  // rank 2
+  const Eigen::VectorXd x2 = gaussianMatrix(7, 1, 23);
+  for (const Eigen::MatrixXd& J1 : {base, ill, deficient}) {
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(J1);
+    const Eigen::VectorXd s = svd.singularValues();
+    const Eigen::VectorXd x1 = J1 * gaussianMatrix(7, 1, 22);  // consistent, also for rank 2
+    LinearTask t1(J1, x1), t2(Eigen::MatrixXd::Identity(7, 7), x2);
+    const Eigen::VectorXd zeta = solveStack(PriorityScheme::Recursive, SolverMethod::Pinv, {&t1, &t2}, 7);
+    const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(J1);
+    const Eigen::VectorXd z1 = cod.solve(x1);
+    const Eigen::MatrixXd N1 = Eigen::MatrixXd::Identity(7, 7) - cod.pseudoInverse() * J1;
+    const Eigen::VectorXd expected = z1 + N1 * (x2 - z1);
+    EXPECT_LT((zeta - expected).norm(), 1e-9 * expected.norm())
+        << "condition " << s[0] / s[2] << ", singular values " << s.transpose();
+    EXPECT_LT((J1 * (zeta - z1)).norm(), 1e-9 * expected.norm());  // level 2 moves in null(J1)
+  }
+}
+
 // Independent: an orthonormal basis Z of null(J1) from Eigen's LU kernel and QR; the level-2
 // optimum is zeta1 + Z y*, y* the minimum-norm least-squares solution of (J2 Z) y = x2 - J2 zeta1.
 TEST(TaskPriority, ConflictingLevelReachesTheLeastSquaresOptimumOfItsProjectedProblem) {
