@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
+  ninja-build                    # the build tool scripts/build.sh uses (keeps both cores busy)
   libmujoco-dev libqhull-dev     # MuJoCo 2.2.2; its CMake config needs libqhull_r headers
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libpng-dev
   libtinyxml2-dev                # XML parser for vmsim's model checks and newer-MJCF rewrites

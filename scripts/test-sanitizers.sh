@@ -15,8 +15,9 @@ seed="${2:-1}"
 # other warning stays an error here as in the Release build.
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -Wno-maybe-uninitialized"
 launcher=(); command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-# A unity build as in scripts/build.sh; the tests' own sources at -O0 (tests/CMakeLists.txt).
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVMSIM_WERROR=ON -DVMSIM_NO_ALLOC_TESTS=OFF "${launcher[@]}" \
+# A unity build with Ninja as in scripts/build.sh; the tests' own sources at -O0 (tests/CMakeLists.txt).
+source scripts/cmake-generator.sh build-asan
+cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVMSIM_WERROR=ON -DVMSIM_NO_ALLOC_TESTS=OFF "${launcher[@]}" \
   -DCMAKE_UNITY_BUILD=ON -DVMSIM_TEST_COMPILE_OPTIONS=-O0 \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
