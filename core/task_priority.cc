@@ -73,7 +73,7 @@ void TaskPriority::sizeProjector(LevelRows* l, int rows) {
   l->row_space_values.compute(zero, &l->b_values);
   l->gram.setZero(rows, rows);
   l->Y.setZero(rows, n_);
-  l->llt = Eigen::LLT<Eigen::MatrixXd>(rows);
+  l->llt.compute(Eigen::MatrixXd::Identity(rows, rows));  // sizes the factor (LLT(rows) leaves its info unset)
   l->svd.compute(zero, Eigen::ComputeThinV);
 }
 
