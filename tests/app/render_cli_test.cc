@@ -284,6 +284,9 @@ TEST(RenderCli, WithoutFfmpegOnPathItIsAClearErrorAndNoVideo) {
 // vmsim reported success with a video.mp4 that has no moov box (unplayable). Now the render
 // fails (exit 1) naming the video, and no video.mp4 and no temporary file are left.
 TEST(RenderCli, AVideoThatDoesNotFitTheDiskIsAFailureAndLeavesNoVideo) {
+  // A run that died between mount and umount leaves the tmpfs mounted at this fixed path,
+  // which freshTempDir could not remove: unmount a leftover first (a no-op when none).
+  std::system(("umount '" + ::testing::TempDir() + "/vmsim_render_cli_tiny_tmpfs' 2>/dev/null").c_str());
   const std::string mnt = renderCliDir("tiny_tmpfs");
   if (std::system(("mount -t tmpfs -o size=40k tmpfs '" + mnt + "' 2>/dev/null").c_str()) != 0) {
     GTEST_SKIP() << "cannot mount a 40 KB tmpfs here (needs root / CAP_SYS_ADMIN)";
