@@ -15,10 +15,10 @@ TaskPriority::TaskPriority(PriorityScheme scheme, SolverMethod method, const Sol
   }
   N_.setIdentity(n_, n_);
   dzeta_.setZero(n_);
-  if (method == SolverMethod::Wdls && options.weights.size() == n_) P_.setZero(n_, n_);
   if (method == SolverMethod::Wdls && options.weights.size() == n_) {
     w_half_ = options.weights.cwiseSqrt();
     w_half_inv_ = w_half_.cwiseInverse();
+    P_.setZero(n_, n_);
   }
 }
 

@@ -18,9 +18,10 @@
 // The projector P_i = V_r V_r^T onto the row space of B = J_i N_{i-1} (or B W^-1/2) comes from
 // a Cholesky factor of B B^T when B has full row rank and is well conditioned: with
 // B B^T = L L^T, the rows of Y = L^-1 B are an orthonormal basis of that row space and
-// P_i = Y^T Y (Cholesky QR: B (I - P_i) = 0 to rounding, P_i orthogonal to about eps cond(B)^2,
-// at most ~2e-12 below kProjectorConditionLimit; no SVD, the tick's largest cost before). Otherwise (rank deficient, a singular value at or below
-// pinv_tolerance, or ill conditioned) from the rank-revealing SVD of B as written above.
+// P_i = Y^T Y (Cholesky QR: B (I - P_i) = 0 to rounding, P_i orthogonal to about
+// eps cond(B)^2, at most ~2e-12 below kProjectorConditionLimit; no SVD, the tick's largest
+// cost before). Otherwise (rank deficient, a singular value at or below pinv_tolerance, or ill
+// conditioned) from the rank-revealing SVD of B as written above.
 // Sized at construction and by reserve(); after reserve(), solve() does not allocate, also when
 // a set-based task's active set changes (each row count of its level has its own buffers).
 #pragma once
