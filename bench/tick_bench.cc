@@ -68,7 +68,7 @@ TickCost benchmarkTick(const Config& config, const TickStates& states, int repea
   double sink = 0;
   for (int rep = 0; rep < repeats; ++rep) {
     auto t0 = Clock::now();
-    for (size_t k = 0; k < n; ++k) sink += controller.tick(ins[k], dt).measures.sigma_min;
+    for (size_t k = 0; k < n; ++k) sink += controller.tick(ins[k], dt).zeta[0];
     controller_us = std::min(controller_us, secondsSince(t0) * per);
     t0 = Clock::now();
     for (size_t k = 0; k < n; ++k) {  // at the last state's kinematics: mj_jacSite's cost does not depend on q

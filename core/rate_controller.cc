@@ -61,9 +61,10 @@ RateController::RateController(const RateControllerSettings& s, int nzeta)
   cmd_.zeta.setZero(n_);
   cmd_.error.setZero(m_);
   priority_.reserve(stack_.tasks);  // every active-set size preallocated: tick() does not allocate
-  if (stack_.ee_level > 0) {  // the ee level can be projected: size its own SVD now
-    ee_singular_values_.compute(Eigen::MatrixXd::Zero(m_, n_), &ee_values_.singular_values);
-  }
+  // measures() and sigmaMinCertainlyAtLeast() may work on the ee Jacobian: size them now
+  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(m_, n_);
+  ee_singular_values_.certainlyAtLeast(zero, 1.0);
+  ee_singular_values_.compute(zero, &ee_values_.singular_values);
 }
 
 const RateCommand& RateController::tick(const TaskInputs& in, double dt) {
@@ -74,19 +75,37 @@ const RateCommand& RateController::tick(const TaskInputs& in, double dt) {
   cmd_.error = ee.error();
   cmd_.pos_err = ee.positionError();
   cmd_.ori_err = ee.orientationError();
-  const int lvl = stack_.ee_level;
-  const SolveResult& r = priority_.levelResult(lvl);
-  cmd_.status = r.status;
-  if (priority_.levelProjected(lvl) && s_.priority == PriorityScheme::Recursive) {
-    // the ee level was solved on J N: measure the ee Jacobian itself
-    ee_singular_values_.compute(ee.jacobian(), &ee_values_.singular_values);
-    cmd_.measures = measureJacobian(ee_values_.singular_values);
-  } else {
-    cmd_.measures = measureJacobian(r.singular_values);
-  }
+  cmd_.status = priority_.levelResult(stack_.ee_level).status;
+  measured_ = false;
   cmd_.limit_scale = scaleToVelocityLimits(limits_, &cmd_.zeta);
   cmd_.range_guard_acted = s_.joint_limits && guard_.active() && guard_.apply(*in.q_arm, dt, &cmd_.zeta);
   return cmd_;
+}
+
+const Eigen::VectorXd* RateController::eeLevelValues() const {
+  const int lvl = stack_.ee_level;
+  // a recursive scheme solves a projected ee level on J N, not on J
+  if (priority_.levelProjected(lvl) && s_.priority == PriorityScheme::Recursive) return nullptr;
+  const SolveResult& r = priority_.levelResult(lvl);
+  return r.has_singular_values ? &r.singular_values : nullptr;
+}
+
+const JacobianMeasures& RateController::measures() {
+  if (measured_) return measures_;
+  const Eigen::VectorXd* values = eeLevelValues();
+  if (!values) {
+    ee_singular_values_.compute(stack_.ee->jacobian(), &ee_values_.singular_values);
+    values = &ee_values_.singular_values;
+  }
+  measures_ = measureJacobian(*values);
+  measured_ = true;
+  return measures_;
+}
+
+bool RateController::sigmaMinCertainlyAtLeast(double s) {
+  if (measured_) return measures_.sigma_min >= s;
+  if (const Eigen::VectorXd* values = eeLevelValues()) return measureJacobian(*values).sigma_min >= s;
+  return ee_singular_values_.certainlyAtLeast(stack_.ee->jacobian(), s);
 }
 
 }  // namespace vmsim

@@ -54,7 +54,6 @@ struct RateCommand {
   double limit_scale = 1;     // factor applied by the velocity limits (1 = none)
   bool range_guard_acted = false;  // the joint-range guarantee reduced the command
   SolveStatus status = SolveStatus::Ok;  // of the ee task's level
-  JacobianMeasures measures;  // of the ee task Jacobian
 };
 
 class RateController {
@@ -64,6 +63,15 @@ class RateController {
   // positions, vehicle orientation; dt: the control period [s] the command is held for.
   const RateCommand& tick(const TaskInputs& in, double dt);
   int taskDim() const { return m_; }
+
+  // The measures of the last tick's ee task Jacobian (sigma_min, manipulability, condition):
+  // computed on the first call after a tick (from the singular values its solver found, or
+  // from the Jacobian), so only the ticks that log them pay for them.
+  const JacobianMeasures& measures();
+  // Whether that Jacobian's sigma_min is certainly >= s, without the measures where a Cholesky
+  // test decides it (SingularValues::certainlyAtLeast); where it returns false, measures()
+  // tells. For a run's smallest sigma_min: only ticks that may lower it compute it.
+  bool sigmaMinCertainlyAtLeast(double s);
 
   // The stack, for logs: names, error norms, active rows of set-based tasks.
   const std::vector<Task*>& tasks() const { return stack_.tasks; }
@@ -78,9 +86,13 @@ class RateController {
   TaskPriority priority_;
   JointLimitGuard guard_;
   Eigen::VectorXd limits_;
-  SingularValues ee_singular_values_;  // of the ee Jacobian when its level is projected
+  SingularValues ee_singular_values_;  // of the ee Jacobian where its level's solver has none for it
   SolveResult ee_values_;
   RateCommand cmd_;
+  JacobianMeasures measures_;  // of the last tick, once measures() computed them
+  bool measured_ = false;
+  // The ee level's own singular values, where they are those of the ee Jacobian; else null.
+  const Eigen::VectorXd* eeLevelValues() const;
 };
 
 // The stack a settings object describes: its tasks, or the default (the ee task, with the

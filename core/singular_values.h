@@ -9,8 +9,13 @@
 // above it, near a singularity where sigma_min decides Degraded/Failed, the values come from
 // an exact JacobiSVD of J as before. Buffers are reused: after the first compute of a size,
 // compute() does not allocate (tests/no_alloc).
+// Where only "is sigma_min >= s?" matters (a solver's status, the run's smallest sigma_min),
+// certainlyAtLeast() answers it without the eigenproblem: one Cholesky factorisation of
+// G - (s (1 + kCertificateMargin))^2 I. A `true` is certain, and then the values compute()
+// would give have sigma_min >= s as well; `false` means "not certain": compute the values.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -28,11 +33,22 @@ class SingularValues {
   // already formed, K = min(m, n) in {6, 3, 2}; J is read only by the exact fallback.
   template <int K>
   void computeFromGram(const Eigen::MatrixXd& J, const Eigen::Matrix<double, K, K>& G, Eigen::VectorXd* out);
+  // Whether sigma_min of the J with Gram matrix G (K x K, J J^T for m <= n, else J^T J) is
+  // certainly >= s: G - (s (1 + kCertificateMargin))^2 I is positive definite by Cholesky.
+  // Decisive only while that shift is >= kCertificateShiftFloor trace(G), far above Cholesky's
+  // backward error (~5e-15 trace(G)); below it, and for a NaN G, false. s <= 0: true.
+  template <int K>
+  static bool certainlyAtLeast(const Eigen::Matrix<double, K, K>& G, double s);
+  // The same from J itself (its Gram matrix formed here), any m x n.
+  bool certainlyAtLeast(const Eigen::MatrixXd& J, double s);
+  static constexpr double kCertificateMargin = 1e-5;
+  static constexpr double kCertificateShiftFloor = 1e-8;
   // Whether the last compute() fell back to the exact SVD (ill-conditioned or zero J).
   bool lastWasExact() const { return exact_; }
 
  private:
   Eigen::MatrixXd gram_;  // k x k (k other than 6, 3, 2: those are fixed-size on the stack)
+  Eigen::LLT<Eigen::MatrixXd> certificate_llt_;  // k x k, for certainlyAtLeast(J, s) of those k
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_;
   Eigen::VectorXd lambda_;  // k, ascending
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_;

@@ -18,7 +18,10 @@ const char* toString(SolveStatus s);
 
 struct SolveResult {
   Eigen::VectorXd zeta;             // n; zero when the solve failed (never NaN)
-  Eigen::VectorXd singular_values;  // min(m, n), descending
+  Eigen::VectorXd singular_values;  // min(m, n), descending; valid only where has_singular_values
+  // false where the solver decided its status without them (unweighted dls, 6/3/2 rows: sigma_min
+  // certainly above singular_threshold); whoever needs them computes them from J then.
+  bool has_singular_values = true;
   SolveStatus status = SolveStatus::Ok;
 };
 

@@ -5,13 +5,15 @@
 
 namespace vmsim {
 
-// G = J J^T once: the singular values from its eigenvalues, the solve from its damped
-// Cholesky factor, all M x M on the stack.
+// G = J J^T once: the status from a Cholesky certificate on it (the singular values from its
+// eigenvalues only where sigma_min may be below singular_threshold), the solve from its
+// damped Cholesky factor, all M x M on the stack.
 template <int M>
 void DlsSolver::solveFixed(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) {
   Eigen::Matrix<double, M, M> G;
   G.noalias() = J * J.transpose();
-  singular_values_.computeFromGram<M>(J, G, &out->singular_values);
+  out->has_singular_values = !SingularValues::certainlyAtLeast<M>(G, options_.singular_threshold);
+  if (out->has_singular_values) singular_values_.computeFromGram<M>(J, G, &out->singular_values);
   const double lambda = options_.damping;
   G.diagonal().array() += lambda * lambda;  // a = J J^T + lambda^2 I
   const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(G);
@@ -23,6 +25,10 @@ void DlsSolver::solveFixed(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_do
 }
 
 void DlsSolver::setStatus(bool factored, SolveResult* out) const {
+  if (!out->has_singular_values) {  // sigma_min certainly >= singular_threshold
+    out->status = factored ? SolveStatus::Ok : SolveStatus::Failed;
+    return;
+  }
   const double sigma_min = out->singular_values.size() ? out->singular_values.minCoeff() : 0.0;
   out->status = !factored ? SolveStatus::Failed
                 : sigma_min < options_.singular_threshold ? SolveStatus::Degraded
@@ -41,6 +47,7 @@ void DlsSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, So
     }
   }
   singular_values_.compute(J, &out->singular_values);
+  out->has_singular_values = true;
   if (weights) {
     if (options_.weights.size() != n) {
       throw std::invalid_argument("wdls: " + std::to_string(options_.weights.size()) +

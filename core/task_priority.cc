@@ -154,7 +154,8 @@ void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* z
       if (weighted) l.A_scaled.noalias() = A * w_half_inv_.asDiagonal();
       if (first) N_.setIdentity(n_, n_);
       // recursive, unweighted: the level was solved on B = A itself, its singular values serve
-      const bool solved_on_b = scheme_ == PriorityScheme::Recursive && !weighted;
+      // (where its solver computed them)
+      const bool solved_on_b = scheme_ == PriorityScheme::Recursive && !weighted && l.result.has_singular_values;
       subtractRowSpaceProjector(&l, weighted ? l.A_scaled : A, solved_on_b ? &l.result.singular_values : nullptr,
                                 weighted);
     }

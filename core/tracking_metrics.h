@@ -25,6 +25,7 @@ class TrackingMetrics {
   void add(double t, double pos_err, double ori_err, double peak_abs_zeta, double sigma_min,
            bool saturated, bool degraded);
   TrackingSummary summary() const;
+  double minSigmaMin() const { return s_.min_sigma_min; }  // so far (+inf before the first tick)
 
  private:
   double settle_threshold_;

@@ -36,7 +36,7 @@ const char* toString(RunStatus s) {
 namespace {
 
 TickRecord tickRecord(long k, double t, const TargetState& target, const Frame& ee, const RateCommand& cmd,
-                      const Eigen::VectorXd& zeta, const mjData* d) {
+                      const Eigen::VectorXd& zeta, const mjData* d, RateController* controller) {
   TickRecord rec;
   rec.index = k;
   rec.t = t;
@@ -45,14 +45,12 @@ TickRecord tickRecord(long k, double t, const TargetState& target, const Frame& 
   rec.pos_err = cmd.pos_err;
   rec.ori_err = cmd.ori_err;
   rec.zeta = &zeta;
-  rec.sigma_min = cmd.measures.sigma_min;
-  rec.manipulability = cmd.measures.manipulability;
-  rec.condition = cmd.measures.condition;
   rec.limit_scale = cmd.limit_scale;
   rec.status = cmd.status;
   rec.saturated = cmd.limit_scale < 1.0;
   rec.range_guard_acted = cmd.range_guard_acted;
   rec.data = d;
+  rec.controller = controller;
   return rec;
 }
 
@@ -177,9 +175,13 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
     const TaskInputs in = controllerInputs(plant, J, ts, &q_arm);
     const RateCommand& cmd = controller.tick(in, dt_control);
     zeta = cmd.zeta;
-    TickRecord rec = tickRecord(k, t, ts, in.ee, cmd, zeta, plant.data());
+    TickRecord rec = tickRecord(k, t, ts, in.ee, cmd, zeta, plant.data(), &controller);
     rec.joint_margin = ranges.margin(q_arm);
-    metrics.add(t, rec.pos_err, rec.ori_err, zeta.cwiseAbs().maxCoeff(), rec.sigma_min, rec.saturated,
+    // the run's smallest sigma_min: only a tick that may lower it computes its measures
+    const double sigma_min = controller.sigmaMinCertainlyAtLeast(metrics.minSigmaMin())
+                                 ? std::numeric_limits<double>::infinity()
+                                 : controller.measures().sigma_min;
+    metrics.add(t, rec.pos_err, rec.ori_err, zeta.cwiseAbs().maxCoeff(), sigma_min, rec.saturated,
                 rec.status != SolveStatus::Ok);
     for (Eigen::Index i = 0; i < ntasks; ++i) {
       task_err[i] = tasks[static_cast<size_t>(i)]->errorNorm();

@@ -126,9 +126,10 @@ std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* 
   measures.add("condition", "", "sigma_max / sigma_min of the task Jacobian");
   measures.add("limit_scale", "", "factor the velocity limits scaled zeta by (1 = not limited)");
   measures.fill = [](const TickRecord& k, double* out) {
-    out[0] = k.sigma_min;
-    out[1] = k.manipulability;
-    out[2] = k.condition;
+    const JacobianMeasures& jm = k.measures();
+    out[0] = jm.sigma_min;
+    out[1] = jm.manipulability;
+    out[2] = jm.condition;
     out[3] = k.limit_scale;
   };
   blocks.push_back(std::move(measures));

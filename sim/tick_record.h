@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
+#include "core/jacobian_measures.h"
+#include "core/rate_controller.h"
 #include "core/solver.h"
 #include "core/target.h"
 #include "core/task_space.h"
@@ -19,13 +21,21 @@ struct TickRecord {
   double pos_err = 0;        // |p_d - p| [m]
   double ori_err = 0;        // |rotvec(R_d R^T)| [rad]
   const Eigen::VectorXd* zeta = nullptr;  // nzeta, after limits
-  double sigma_min = 0, manipulability = 0, condition = 0;
   double limit_scale = 1;    // factor applied by the velocity limits (1 = none)
   SolveStatus status = SolveStatus::Ok;
   bool saturated = false;
   bool range_guard_acted = false;  // the joint-range guarantee reduced this tick's command
   double joint_margin = 0;   // closest arm joint to a range end [rad | m] (inf: no ranges)
   const mjData* data = nullptr;  // the simulation state at t (MuJoCo's, world frame)
+  RateController* controller = nullptr;  // the controller of this tick (null: a replayed log)
+
+  // sigma_min, manipulability and condition of this tick's ee task Jacobian, computed on the
+  // first call (RateController::measures): only the ticks an observer logs pay for them.
+  // Zero without a controller.
+  const JacobianMeasures& measures() const {
+    static const JacobianMeasures none;
+    return controller ? controller->measures() : none;
+  }
 };
 
 }  // namespace vmsim

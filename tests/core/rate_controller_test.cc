@@ -55,6 +55,38 @@ TEST(RateController, WithoutRangesTheDefaultStackIsTheSeedsLawBitForBit) {
   }
 }
 
+// measures() of the ee Jacobian against an independent JacobiSVD, for each solver, at two
+// poses (the cache is per tick); sigmaMinCertainlyAtLeast() before them (the Cholesky test
+// for dls, the solver's own values for the others) claims just below sigma_min, never above.
+TEST(RateController, MeasuresAreThoseOfTheEeJacobianAndTheSigmaMinTestAgreesWithThem) {
+  const DhChain chain(test::arm7Rows());
+  for (SolverMethod method : {SolverMethod::Dls, SolverMethod::Pinv, SolverMethod::Transpose, SolverMethod::Wdls}) {
+    for (TaskSpace space : {TaskSpace::Pose, TaskSpace::Position}) {
+      const Eigen::VectorXd q0 = Eigen::VectorXd::Constant(7, 0.3);
+      RateControllerSettings s = arm7Settings(space, q0, JointRanges::unlimited(7));
+      s.method = method;
+      RateController c(s, 7);
+      TargetState target;
+      target.p = Eigen::Vector3d(0.3, 0.2, 0.8);
+      for (double dq : {0.0, 0.4}) {
+        const Eigen::VectorXd q = q0 + Eigen::VectorXd::LinSpaced(7, 0.0, dq);
+        Matrix6Xd J;
+        Eigen::VectorXd qs;
+        c.tick(test::armInputs(chain, q, target, &J, &qs), 0.01);
+        const Eigen::MatrixXd Jt = space == TaskSpace::Pose ? Eigen::MatrixXd(J) : Eigen::MatrixXd(J.topRows(3));
+        const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(Jt).singularValues();
+        const double smin = sv.minCoeff();
+        EXPECT_TRUE(c.sigmaMinCertainlyAtLeast(smin * (1 - 1e-3))) << toString(method);
+        EXPECT_FALSE(c.sigmaMinCertainlyAtLeast(smin * (1 + 1e-6))) << toString(method);
+        const JacobianMeasures& m = c.measures();
+        EXPECT_NEAR(m.sigma_min, smin, 1e-12 * smin) << toString(method) << " dq " << dq;
+        EXPECT_NEAR(m.manipulability, sv.prod(), 1e-12 * sv.prod()) << toString(method);
+        EXPECT_NEAR(m.condition, sv.maxCoeff() / smin, 1e-10 * sv.maxCoeff() / smin) << toString(method);
+      }
+    }
+  }
+}
+
 struct Outcome {
   double final_err = 0;
   double worst_excursion = 0;  // max over ticks and joints of how far outside [lo, hi] (<= 0 inside)

@@ -1,6 +1,7 @@
 #include "core/singular_values.h"
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <Eigen/Dense>
@@ -111,6 +112,63 @@ TEST(SingularValues, MatchesJacobiSvdOnArmJacobians) {
     }
   }
   EXPECT_GT(gram, 150);  // most random poses are well conditioned: the fast path is the common one
+}
+
+// The Cholesky certificate sigma_min >= s: never wrong (a `true` holds for the singular values
+// J was built from and for those compute() gives), and it decides wherever s is a little
+// (1e-4 relative) below sigma_min and the condition is moderate; just above sigma_min it
+// never claims. Shapes with k = 6, 3, 2 (fixed size) and k = 4 (dynamic).
+TEST(SingularValues, CertificateIsNeverWrongAndDecidesJustBelowSigmaMin) {
+  std::mt19937 rng(11);
+  const int shapes[][2] = {{6, 6}, {6, 9}, {3, 7}, {2, 5}, {7, 3}, {4, 8}};
+  int decided = 0, cases = 0;
+  for (const auto& shape : shapes) {
+    const int m = shape[0], n = shape[1], k = std::min(m, n);
+    for (double kappa : {1.0, 10.0, 300.0, 1e3, 1e5}) {
+      for (double scale : {1e-3, 1.0, 50.0}) {
+        Eigen::VectorXd s(k);
+        for (int i = 0; i < k; ++i) s[i] = scale * std::pow(kappa, -static_cast<double>(i) / std::max(1, k - 1));
+        const Eigen::MatrixXd J = withSingularValues(m, n, s, &rng);
+        SingularValues sv;
+        Eigen::VectorXd computed;
+        sv.compute(J, &computed);
+        const double sigma_min = s[k - 1];
+        for (double rel : {-0.5, -1e-3, -1e-4, -1e-7, 0.0, 1e-9, 1e-6, 1e-3, 0.5}) {
+          const double bound = sigma_min * (1 + rel);
+          ++cases;
+          const bool certain = sv.certainlyAtLeast(J, bound);
+          if (certain) {
+            EXPECT_GE(sigma_min, bound) << m << "x" << n << " kappa " << kappa << " rel " << rel;
+            EXPECT_GE(computed.minCoeff(), bound) << m << "x" << n << " kappa " << kappa << " rel " << rel;
+            ++decided;
+          }
+          if (rel >= 0) {
+            EXPECT_FALSE(certain) << m << "x" << n << " kappa " << kappa << " rel " << rel;
+          }
+          if (rel <= -1e-4 && kappa <= 1e3) {
+            EXPECT_TRUE(certain) << m << "x" << n << " kappa " << kappa << " rel " << rel;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(decided, cases / 4);
+}
+
+TEST(SingularValues, CertificateEdgeCases) {
+  SingularValues sv;
+  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(6, 7);
+  EXPECT_TRUE(sv.certainlyAtLeast(zero, 0.0));   // sigma >= 0 always
+  EXPECT_TRUE(sv.certainlyAtLeast(zero, -1.0));
+  EXPECT_FALSE(sv.certainlyAtLeast(zero, 1e-300));
+  Eigen::MatrixXd J = Eigen::MatrixXd::Identity(6, 7);
+  EXPECT_TRUE(sv.certainlyAtLeast(J, 0.99));
+  EXPECT_FALSE(sv.certainlyAtLeast(J, std::numeric_limits<double>::infinity()));
+  J(2, 3) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(sv.certainlyAtLeast(J, 0.5));
+  // Far below the floor (s^2 < 1e-8 trace) the test cannot decide: no claim, even where true.
+  EXPECT_FALSE(sv.certainlyAtLeast(Eigen::MatrixXd::Identity(3, 3), 1e-5));
+  EXPECT_FALSE(sv.certainlyAtLeast(Eigen::MatrixXd(0, 4), 1.0));
 }
 
 }  // namespace

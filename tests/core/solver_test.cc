@@ -126,6 +126,37 @@ TEST(DlsSolver, StaysBoundedAtSingularity) {
   }
 }
 
+// The status against sigma_min of the exact SVD, just below and above singular_threshold: the
+// fixed-size path (6, 3, 2 rows) decides Ok by its Cholesky certificate without the singular
+// values; where sigma_min may be below the threshold it computes them (and reports Degraded
+// exactly where the SVD's sigma_min is below it). 4 rows: the general path, values always.
+TEST(DlsSolver, StatusMatchesTheExactSigmaMinAtTheThresholdAndOkNeedsNoValues) {
+  SolverOptions o;
+  o.singular_threshold = 0.02;
+  auto solver = makeSolver(SolverMethod::Dls, o);
+  for (int m : {6, 3, 2, 4}) {
+    const int n = m + 2;
+    const Eigen::JacobiSVD<Eigen::MatrixXd> base(randomMatrix(m, n, static_cast<unsigned>(40 + m)),
+                                                 Eigen::ComputeThinU | Eigen::ComputeThinV);
+    for (double rel : {-0.1, -1e-6, 1e-6, 0.1}) {
+      Eigen::VectorXd s = Eigen::VectorXd::LinSpaced(m, 1.5, 0.5);
+      s[m - 1] = o.singular_threshold * (1 + rel);
+      const Eigen::MatrixXd J = base.matrixU() * s.asDiagonal() * base.matrixV().transpose();
+      const double exact_min = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
+      SolveResult r;
+      solver->solve(J, randomMatrix(m, 1, 3), &r);
+      EXPECT_EQ(r.status, exact_min < o.singular_threshold ? SolveStatus::Degraded : SolveStatus::Ok) << m << " " << rel;
+      if (rel < 0) {
+        ASSERT_TRUE(r.has_singular_values) << m;
+        EXPECT_NEAR(r.singular_values.minCoeff(), exact_min, 1e-9 * exact_min) << m;
+      }
+      if (rel == 0.1) {
+        EXPECT_EQ(r.has_singular_values, m == 4) << m;  // certified: no eigenproblem
+      }
+    }
+  }
+}
+
 TEST(WeightedDlsSolver, EqualsWeightedTikhonovMinimiser) {
   SolverOptions o;
   o.damping = 0.2;

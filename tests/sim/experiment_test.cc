@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -134,6 +135,37 @@ TEST(Experiment, InverseAndPinvReportTheSingularityInsteadOfNaN) {
 
 // Jacobian transpose on a static target: V = |e|^2 / 2 has V' = -e^T J J^T K e <= 0, so the
 // error never grows and converges to a reachable target.
+// summary.json's min_sigma_min is the minimum over every tick although a tick computes its
+// measures only where the Cholesky test cannot rule out a new minimum: against the minimum of
+// every tick's measures (an observer asks for them after the metrics took theirs), for a DH
+// arm (dls, certified ticks), a planar arm driven into its singularity (degraded ticks), a
+// projected ee level (task priority) and pinv (the solver's own values); and with log_every 7.
+TEST(Experiment, SmallestSigmaMinIsTheMinimumOverEveryTick) {
+  struct Measures : RunObserver {
+    double min = std::numeric_limits<double>::infinity();
+    long ticks = 0;
+    void onTick(const Plant&, const TickRecord& r) override {
+      min = std::min(min, r.measures().sigma_min);
+      ++ticks;
+    }
+  };
+  const std::vector<Config> configs = {
+      shippedConfig("default.yaml", {"sim.duration=3"}),
+      shippedConfig("planar_dls_outside.yaml"),
+      shippedConfig("uvms_task_priority.yaml", {"sim.duration=2"}),
+      shippedConfig("planar_inverse_outside.yaml", {"controller.method=pinv"}),
+      shippedConfig("default.yaml", {"sim.duration=3", "output.log_every=7"})};
+  for (const Config& c : configs) {
+    Measures every;
+    RunOptions o;
+    o.observers = {&every};
+    const RunResult r = runExperiment(c, o);
+    EXPECT_GT(every.ticks, 100) << c.source;
+    EXPECT_EQ(r.metrics.min_sigma_min, every.min) << c.source;
+    EXPECT_GT(r.metrics.min_sigma_min, 0) << c.source;
+  }
+}
+
 TEST(Experiment, TransposeConvergesToAReachableStaticTarget) {
   RunResult r;
   const Recorder rec = runRecorded(shippedConfig("planar_transpose_inside.yaml", {"sim.duration=15"}), &r);
