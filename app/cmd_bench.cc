@@ -27,13 +27,15 @@ Config arm6DhConfig() {
 }
 
 void printTickSection(int repeats) {
-  std::cout << "controller tick (mj_jacSite + error + law + solve + measures + limits; the kinematics, which the\n"
-            << "simulation step computes anyway, apart), best of " << repeats << ":\n";
+  std::cout << "controller tick (mj_jacSite + error + law + solve + status + limits; the kinematics, which the\n"
+            << "simulation step computes anyway, apart; 'logged': + the measures sigma_min, manipulability, condition\n"
+            << "that a logged tick computes), best of " << repeats << ":\n";
 #ifdef VMSIM_HAVE_KDL
   const Config arm6 = arm6DhConfig();
   const KdlTickComparison k = compareTickWithKdl(arm6, recordTickStates(arm6, 1000), repeats);
-  std::cout << std::setprecision(2) << "  arm6 (DH, pose task, dls): vmsim " << k.vmsim_us << " us, Orocos KDL (FK + diff + "
-            << "ChainIkSolverVel_wdls::CartToJnt + getSigma) " << k.kdl_us << " us: KDL / vmsim = " << k.ratio() << "x\n"
+  std::cout << std::setprecision(2) << "  arm6 (DH, pose task, dls): vmsim " << k.vmsim_us << " us (logged " << k.vmsim_logged_us
+            << " us), Orocos KDL (FK + diff + ChainIkSolverVel_wdls::CartToJnt + getSigma) " << k.kdl_us
+            << " us: KDL / vmsim = " << k.ratio() << "x (logged " << k.loggedRatio() << "x)\n"
             << "    (kinematics mj_kinematics + mj_comPos " << k.vmsim_kinematics_us << " us; KDL's FK alone " << k.kdl_fk_us
             << " us; same Jacobian to " << std::scientific << std::setprecision(1) << k.max_jacobian_diff
             << ", same command to " << k.max_zeta_diff << std::fixed << ")\n";
@@ -47,11 +49,13 @@ void printTickSection(int repeats) {
     std::cout << std::setprecision(2) << "    " << std::setw(2) << n << " joints: vmsim tick " << std::setw(6);
 #ifdef VMSIM_HAVE_KDL
     const KdlTickComparison kc = compareTickWithKdl(c, states, repeats);
-    std::cout << kc.vmsim_us << " us, kinematics " << std::setw(6) << kc.vmsim_kinematics_us << " us, KDL " << std::setw(7)
-              << kc.kdl_us << " us (" << kc.ratio() << "x)\n";
+    std::cout << kc.vmsim_us << " us (logged " << std::setw(6) << kc.vmsim_logged_us << "), kinematics " << std::setw(6)
+              << kc.vmsim_kinematics_us << " us, KDL " << std::setw(7) << kc.kdl_us << " us (" << kc.ratio() << "x, logged "
+              << kc.loggedRatio() << "x)\n";
 #else
     const TickCost t = benchmarkTick(c, states, repeats);
-    std::cout << t.tick_us << " us, kinematics " << std::setw(6) << t.kinematics_us << " us\n";
+    std::cout << t.tick_us << " us (logged " << std::setw(6) << t.logged_tick_us << "), kinematics " << std::setw(6)
+              << t.kinematics_us << " us\n";
 #endif
   }
   const KinematicFloor f = benchmarkKinematicFloor(loadConfigFile(defaultConfigPath()), 5000, repeats);
@@ -107,7 +111,8 @@ CommandRunner addBenchCommand(CLI::App& app) {
         if (dynamic) std::cout << std::setprecision(2) << "  = " << b.logged_ratio() << " x bare";
         const TickCost t = benchmarkTick(c, recordTickStates(c, 200), a->repeats);
         std::cout << std::setprecision(2) << "\n  per tick: controller    " << std::setw(10) << t.tick_us
-                  << " us (mj_jacSite + error + law + solve + measures + limits; kinematics " << t.kinematics_us << " us)\n";
+                  << " us (mj_jacSite + error + law + solve + status + limits; + the measures of a logged tick "
+                  << t.logged_tick_us << " us; kinematics " << t.kinematics_us << " us)\n";
       }
       if (a->tick) printTickSection(a->repeats);
       if (a->rss) {

@@ -118,12 +118,13 @@ KdlTickComparison compareTickWithKdl(const Config& config, const TickStates& sta
   }
 
   const double inf = std::numeric_limits<double>::infinity();
-  r.vmsim_us = r.vmsim_kinematics_us = r.kdl_us = r.kdl_fk_us = inf;
+  r.vmsim_us = r.vmsim_logged_us = r.vmsim_kinematics_us = r.kdl_us = r.kdl_fk_us = inf;
   const double per = 1e6 / static_cast<double>(qs.size());
   double sink = 0;
   for (int rep = 0; rep < repeats; ++rep) {  // side by side, best of `repeats`
     const TickCost v = benchmarkTick(config, states, 1);
     r.vmsim_us = std::min(r.vmsim_us, v.tick_us);
+    r.vmsim_logged_us = std::min(r.vmsim_logged_us, v.logged_tick_us);
     r.vmsim_kinematics_us = std::min(r.vmsim_kinematics_us, v.kinematics_us);
     auto t0 = Clock::now();
     for (size_t k = 0; k < qs.size(); ++k) sink += kdl.tick(kq[k], kdesired[k], kv[k]);

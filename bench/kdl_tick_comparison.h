@@ -1,8 +1,9 @@
 // The controller tick of vmsim against Orocos KDL's on the same DH arm (benchmark only; built
 // when liborocos-kdl-dev is installed). One tick, both sides, from the joint positions q to
 // the commanded joint rates: the end-effector pose, the 6-D pose error e, x_dot = v_d + K e,
-// the Jacobian, the damped least-squares solve, the singular-value measures and the
-// velocity limits.
+// the Jacobian, the damped least-squares solve, the status and the velocity limits; vmsim
+// also with the singular-value measures (a logged tick), which KDL's SVD gives as part of
+// its solve.
 //   vmsim: mj_jacSite + RateController::tick (method dls), reading the pose and kinematics
 //          that the simulation step has computed (bench/tick_bench.h; their cost,
 //          mj_kinematics + mj_comPos, is reported apart);
@@ -20,12 +21,14 @@ namespace vmsim {
 struct KdlTickComparison {
   int dof = 0;
   double vmsim_us = 0;             // the tick: mj_jacSite + RateController::tick
+  double vmsim_logged_us = 0;      // the same + RateController::measures() (a logged tick)
   double vmsim_kinematics_us = 0;  // mj_kinematics + mj_comPos (not in vmsim_us)
   double kdl_us = 0;               // the tick: FK + diff + CartToJnt + getSigma + limits
   double kdl_fk_us = 0;            // of which ChainFkSolverPos_recursive
   double max_jacobian_diff = 0; // max |J_vmsim - J_kdl| over the states (same arm: ~1e-15)
   double max_zeta_diff = 0;     // max |zeta_vmsim - zeta_kdl| (same DLS formula: ~1e-12)
   double ratio() const { return vmsim_us > 0 ? kdl_us / vmsim_us : 0; }
+  double loggedRatio() const { return vmsim_logged_us > 0 ? kdl_us / vmsim_logged_us : 0; }
 };
 
 // `config` must give the arm as a DH table (model.dh), a pose task and method dls; its target

@@ -62,7 +62,7 @@ TickCost benchmarkTick(const Config& config, const TickStates& states, int repea
   TickCost c;
   c.dof = plant.nzeta();
   const double inf = std::numeric_limits<double>::infinity();
-  double controller_us = inf, jacobian_us = inf;
+  double controller_us = inf, measured_us = inf, jacobian_us = inf;
   c.kinematics_us = inf;
   const double per = 1e6 / static_cast<double>(n);
   double sink = 0;
@@ -70,6 +70,12 @@ TickCost benchmarkTick(const Config& config, const TickStates& states, int repea
     auto t0 = Clock::now();
     for (size_t k = 0; k < n; ++k) sink += controller.tick(ins[k], dt).zeta[0];
     controller_us = std::min(controller_us, secondsSince(t0) * per);
+    t0 = Clock::now();
+    for (size_t k = 0; k < n; ++k) {
+      controller.tick(ins[k], dt);
+      sink += controller.measures().sigma_min;
+    }
+    measured_us = std::min(measured_us, secondsSince(t0) * per);
     t0 = Clock::now();
     for (size_t k = 0; k < n; ++k) {  // at the last state's kinematics: mj_jacSite's cost does not depend on q
       plant.jacobian(&J);
@@ -85,6 +91,7 @@ TickCost benchmarkTick(const Config& config, const TickStates& states, int repea
     c.kinematics_us = std::min(c.kinematics_us, secondsSince(t0) * per);
   }
   c.tick_us = controller_us + jacobian_us;
+  c.logged_tick_us = measured_us + jacobian_us;
   if (sink == 1234.5678) c.tick_us += 0;  // keeps the loops
   return c;
 }

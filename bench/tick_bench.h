@@ -1,8 +1,9 @@
 // Per-tick costs of vmsim's controller (measured, never asserted in tests):
 //  - the controller tick over a recorded sequence of states: plant.jacobian (mj_jacSite +
-//    column selection) + RateController::tick (error, law, solve, measures, limits), the
+//    column selection) + RateController::tick (error, law, solve, status, limits), the
 //    kinematics (mj_kinematics + mj_comPos) that the simulation step computes anyway timed
-//    apart; best of `repeats`;
+//    apart; and the same with RateController::measures() on every tick, as a run that logs
+//    every tick computes them (sigma_min, manipulability, condition); best of `repeats`;
 //  - DH chains of any number of joints (dhChainConfig), for the cost against DOF;
 //  - the kinematic-mode floor: mj_kinematics + mj_comPos + mj_jacSite alone.
 #pragma once
@@ -26,6 +27,7 @@ TickStates recordTickStates(const Config& config, int ticks);
 struct TickCost {
   int dof = 0;
   double tick_us = 0;        // plant.jacobian + RateController::tick [us]
+  double logged_tick_us = 0; // the same + RateController::measures() [us]
   double kinematics_us = 0;  // mj_kinematics + mj_comPos at the same states [us]
 };
 TickCost benchmarkTick(const Config& config, const TickStates& states, int repeats);
