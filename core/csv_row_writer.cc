@@ -11,8 +11,8 @@ namespace {
 constexpr size_t kRowsPerWrite = 64;
 }  // namespace
 
-CsvRowWriter::CsvRowWriter(std::ostream* out, size_t columns)
-    : out_(out), columns_(columns), ring_(kRingRows * columns) {
+CsvRowWriter::CsvRowWriter(std::ostream* out, size_t columns, size_t payload, RowDeriver* deriver)
+    : out_(out), columns_(columns), width_(columns + payload), deriver_(deriver), ring_(kRingRows * width_) {
   text_.reserve(kRowsPerWrite * 32 * std::max<size_t>(columns_, 1));
   writer_ = std::thread([this] { writerLoop(); });
 }
@@ -24,7 +24,7 @@ void CsvRowWriter::push(const double* values) {
   while (row - consumed_.load(std::memory_order_acquire) >= kRingRows) {
     std::this_thread::sleep_for(std::chrono::microseconds(50));  // ring full: the writer is behind
   }
-  std::copy(values, values + columns_, ring_.begin() + static_cast<std::ptrdiff_t>((row % kRingRows) * columns_));
+  std::copy(values, values + width_, ring_.begin() + static_cast<std::ptrdiff_t>((row % kRingRows) * width_));
   produced_.store(row + 1, std::memory_order_release);
 }
 
@@ -42,7 +42,8 @@ void CsvRowWriter::writerLoop() {
     const size_t end = std::min(available, row + kRowsPerWrite);
     text_.clear();
     for (; row < end; ++row) {
-      const double* v = ring_.data() + (row % kRingRows) * columns_;
+      double* v = ring_.data() + (row % kRingRows) * width_;
+      if (deriver_) deriver_->derive(v);  // the slot is the writer's until consumed_ passes it
       for (size_t i = 0; i < columns_; ++i) {
         if (i) text_ += ',';
         appendNumber(&text_, v[i]);

@@ -64,7 +64,7 @@ RateController::RateController(const RateControllerSettings& s, int nzeta)
   // measures() and sigmaMinCertainlyAtLeast() may work on the ee Jacobian: size them now
   const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(m_, n_);
   ee_singular_values_.certainlyAtLeast(zero, 1.0);
-  ee_singular_values_.compute(zero, &ee_values_.singular_values);
+  ee_singular_values_.compute(zero, &ee_values_);
 }
 
 const RateCommand& RateController::tick(const TaskInputs& in, double dt) {
@@ -90,14 +90,23 @@ const Eigen::VectorXd* RateController::eeLevelValues() const {
   return r.has_singular_values ? &r.singular_values : nullptr;
 }
 
+JacobianMeasures measuresOf(const Eigen::VectorXd* values, const Eigen::MatrixXd& J, SingularValues* sv,
+                            Eigen::VectorXd* scratch) {
+  if (values) return measureJacobian(*values);
+  sv->compute(J, scratch);
+  return measureJacobian(*scratch);
+}
+
+RateController::MeasuresSource RateController::measuresSource() const {
+  MeasuresSource m;
+  m.values = eeLevelValues();
+  m.jacobian = &stack_.ee->jacobian();
+  return m;
+}
+
 const JacobianMeasures& RateController::measures() {
   if (measured_) return measures_;
-  const Eigen::VectorXd* values = eeLevelValues();
-  if (!values) {
-    ee_singular_values_.compute(stack_.ee->jacobian(), &ee_values_.singular_values);
-    values = &ee_values_.singular_values;
-  }
-  measures_ = measureJacobian(*values);
+  measures_ = measuresOf(eeLevelValues(), stack_.ee->jacobian(), &ee_singular_values_, &ee_values_);
   measured_ = true;
   return measures_;
 }

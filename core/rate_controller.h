@@ -68,6 +68,14 @@ class RateController {
   // computed on the first call after a tick (from the singular values its solver found, or
   // from the Jacobian), so only the ticks that log them pay for them.
   const JacobianMeasures& measures();
+  // Where measures() takes them from this tick, for another thread to compute them the same
+  // way (log.csv's writer): the ee level's own singular values (values), else the ee task
+  // Jacobian (jacobian, m x n); measuresOf() computes them.
+  struct MeasuresSource {
+    const Eigen::VectorXd* values = nullptr;
+    const Eigen::MatrixXd* jacobian = nullptr;
+  };
+  MeasuresSource measuresSource() const;
   // Whether that Jacobian's sigma_min is certainly >= s, without the measures where a Cholesky
   // test decides it (SingularValues::certainlyAtLeast); where it returns false, measures()
   // tells. For a run's smallest sigma_min: only ticks that may lower it compute it.
@@ -87,13 +95,18 @@ class RateController {
   JointLimitGuard guard_;
   Eigen::VectorXd limits_;
   SingularValues ee_singular_values_;  // of the ee Jacobian where its level's solver has none for it
-  SolveResult ee_values_;
+  Eigen::VectorXd ee_values_;  // their values
   RateCommand cmd_;
   JacobianMeasures measures_;  // of the last tick, once measures() computed them
   bool measured_ = false;
   // The ee level's own singular values, where they are those of the ee Jacobian; else null.
   const Eigen::VectorXd* eeLevelValues() const;
 };
+
+// The measures from a RateController::MeasuresSource's values, or from the Jacobian J (m x n)
+// by `sv` (its buffers reused): the same numbers as RateController::measures().
+JacobianMeasures measuresOf(const Eigen::VectorXd* values, const Eigen::MatrixXd& J, SingularValues* sv,
+                            Eigen::VectorXd* scratch);
 
 // The stack a settings object describes: its tasks, or the default (the ee task, with the
 // joint_limits task above it when joint_limits is on and a controlled joint has a range).

@@ -20,6 +20,13 @@ struct LogColumns {
   std::vector<std::string> units, meanings;
   // Writes names.size() values to out[0 .. names.size()-1]; must not allocate.
   std::function<void(const TickRecord& tick, double* out)> fill;
+  // Optional, for values too costly for the control thread: capture() copies `payload`
+  // doubles of the tick (control thread, no allocation), and derive() computes the values of
+  // the columns fill() left from them, on log.csv's writer thread (one row at a time, in
+  // order; it may keep buffers). Both or neither.
+  std::size_t payload = 0;
+  std::function<void(const TickRecord& tick, double* payload)> capture;
+  std::function<void(const double* payload, double* out)> derive;
 
   void add(std::string name, std::string unit, std::string meaning) {
     units.resize(names.size());

@@ -1,10 +1,12 @@
 #include "sim/run_log.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -34,6 +36,40 @@ double* putQuaternion(const Eigen::Matrix3d& R, double* out) {
   *out++ = q.y();
   *out++ = q.z();
   return out;
+}
+
+// The measures block's payload: [kind, data]: kind 0: the ee level's k = min(m, n) singular
+// values; kind 1: the ee task Jacobian, m x n column-major. The writer thread computes the
+// measures from it with RateController's own measuresOf(), so the numbers are the same.
+void addMeasuresOnTheWriterThread(LogColumns* block, int m, int n) {
+  const Eigen::Index rows = m, cols = n, k = std::min(rows, cols);
+  block->payload = 1 + static_cast<size_t>(rows * cols);
+  block->capture = [k](const TickRecord& tick, double* payload) {
+    const RateController::MeasuresSource src = tick.controller->measuresSource();
+    const Eigen::VectorXd* from = src.values;
+    const double* data = from ? from->data() : src.jacobian->data();
+    const Eigen::Index count = from ? k : src.jacobian->size();
+    payload[0] = from ? 0 : 1;
+    std::copy(data, data + count, payload + 1);
+  };
+  struct Buffers {  // the writer thread's, sized here: derive() does not allocate
+    Eigen::MatrixXd J;
+    Eigen::VectorXd values, scratch;
+    SingularValues sv;
+  };
+  auto b = std::make_shared<Buffers>();
+  b->J = Eigen::MatrixXd::Zero(rows, cols);
+  b->values.setZero(k);
+  b->sv.compute(b->J, &b->scratch);
+  block->derive = [b, k](const double* payload, double* out) {
+    const bool values = payload[0] == 0;
+    if (values) b->values = Eigen::Map<const Eigen::VectorXd>(payload + 1, k);
+    else b->J = Eigen::Map<const Eigen::MatrixXd>(payload + 1, b->J.rows(), b->J.cols());
+    const JacobianMeasures jm = measuresOf(values ? &b->values : nullptr, b->J, &b->sv, &b->scratch);
+    out[0] = jm.sigma_min;
+    out[1] = jm.manipulability;
+    out[2] = jm.condition;
+  };
 }
 
 }  // namespace
@@ -125,13 +161,19 @@ std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* 
   measures.add(log_column::kManipulability, "", "sqrt(det(J J^T)) of the task Jacobian");
   measures.add("condition", "", "sigma_max / sigma_min of the task Jacobian");
   measures.add("limit_scale", "", "factor the velocity limits scaled zeta by (1 = not limited)");
-  measures.fill = [](const TickRecord& k, double* out) {
-    const JacobianMeasures& jm = k.measures();
-    out[0] = jm.sigma_min;
-    out[1] = jm.manipulability;
-    out[2] = jm.condition;
-    out[3] = k.limit_scale;
-  };
+  if (controller) {
+    // The three measures on the writer thread, from what measures() would use this tick.
+    addMeasuresOnTheWriterThread(&measures, controller->taskDim(), plant.nzeta());
+    measures.fill = [](const TickRecord& k, double* out) { out[3] = k.limit_scale; };
+  } else {
+    measures.fill = [](const TickRecord& k, double* out) {
+      const JacobianMeasures& jm = k.measures();
+      out[0] = jm.sigma_min;
+      out[1] = jm.manipulability;
+      out[2] = jm.condition;
+      out[3] = k.limit_scale;
+    };
+  }
   blocks.push_back(std::move(measures));
   if (!controller) return blocks;
 
@@ -194,20 +236,41 @@ void RunLogWriter::onStart(const Plant& plant, const Config&) {
   for (const LogColumns& b : blocks_) {
     for (const std::string& n : b.names) header += (columns++ ? "," : "") + n;
   }
+  size_t payload = 0;
+  for (const LogColumns& b : blocks_) payload += b.payload;
   file_ = std::make_unique<AtomicFile>(path_);
   file_->stream() << header << '\n';
-  row_.assign(columns, 0.0);
-  rows_ = std::make_unique<CsvRowWriter>(&file_->stream(), columns);
+  columns_ = columns;
+  row_.assign(columns + payload, 0.0);
+  RowDeriver* deriver = payload ? this : nullptr;  // a private base: converted here
+  rows_ = std::make_unique<CsvRowWriter>(&file_->stream(), columns, payload, deriver);
 }
 
 void RunLogWriter::onTick(const Plant&, const TickRecord& tick) {
   if (!file_ || tick.index % log_every_ != 0) return;
   double* out = row_.data();
+  double* payload = row_.data() + columns_;
   for (const LogColumns& b : blocks_) {
     b.fill(tick, out);
     out += b.names.size();
+    if (b.payload) {
+      b.capture(tick, payload);
+      payload += b.payload;
+    }
   }
   rows_->push(row_.data());  // formatted and written on the writer thread
+}
+
+void RunLogWriter::derive(double* row) {  // the writer thread
+  double* out = row;
+  const double* payload = row + columns_;
+  for (const LogColumns& b : blocks_) {
+    if (b.payload) {
+      b.derive(payload, out);
+      payload += b.payload;
+    }
+    out += b.names.size();
+  }
 }
 
 void RunLogWriter::onFinish(const Plant&, const RunResult&) {

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "core/csv_row_writer.h"
 #include "sim/experiment.h"
 #include "sim/log_columns.h"
 
@@ -53,11 +54,10 @@ int logColumnCount(const Plant& plant, const RateController* controller = nullpt
 std::vector<LogColumnInfo> logColumnTable(const std::vector<LogColumns>& blocks);
 
 class AtomicFile;
-class CsvRowWriter;
 
 // Writes log.csv during a run: onStart opens the temporary file and writes the header,
 // onTick writes every log_every-th tick's row, onFinish renames the file into place.
-class RunLogWriter : public RunObserver {
+class RunLogWriter : public RunObserver, private RowDeriver {
  public:
   // controller: for the task columns (outlives the writer's run); nullptr: none.
   RunLogWriter(std::string path, int log_every, const RateController* controller = nullptr);
@@ -72,7 +72,9 @@ class RunLogWriter : public RunObserver {
   const RateController* controller_;
   std::unique_ptr<AtomicFile> file_;
   std::vector<LogColumns> blocks_;
-  std::vector<double> row_;
+  size_t columns_ = 0;
+  std::vector<double> row_;  // columns_ values, then the blocks' payloads
+  void derive(double* row) override;  // the blocks' derive(), on the writer thread
   std::unique_ptr<CsvRowWriter> rows_;  // formats and writes the rows on its own thread
 };
 

@@ -5,6 +5,7 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -49,6 +50,39 @@ TEST(CsvRowWriter, DestroyedWithoutFinishWritesEverything) {
     w.push(row);
   }
   EXPECT_EQ(out.str(), "0.5,1e-300\n");
+}
+
+// A row's payload: the deriver fills column 1 from it on the writer thread (not the
+// pushing one), over ring laps; the payload itself is not written.
+TEST(CsvRowWriter, APayloadDerivesColumnsOnTheWriterThreadAndIsNotWritten) {
+  struct Doubler : RowDeriver {
+    std::thread::id thread;
+    long rows = 0;
+    void derive(double* row) override {  // columns [a, _], payload [b, c]: column 1 = b * c
+      row[1] = row[2] * row[3];
+      thread = std::this_thread::get_id();
+      ++rows;
+    }
+  } doubler;
+  std::ostringstream out;
+  std::string expected;
+  const size_t rows = CsvRowWriter::kRingRows + 77;
+  {
+    CsvRowWriter w(&out, 2, 2, &doubler);
+    for (size_t r = 0; r < rows; ++r) {
+      const double a = static_cast<double>(r), b = 0.5 + static_cast<double>(r % 9), c = -1.25;
+      const double row[4] = {a, std::numeric_limits<double>::quiet_NaN(), b, c};  // column 1 left to derive
+      w.push(row);
+      appendNumber(&expected, a);
+      expected += ',';
+      appendNumber(&expected, b * c);
+      expected += '\n';
+    }
+    w.finish();
+  }
+  EXPECT_EQ(out.str(), expected);
+  EXPECT_EQ(doubler.rows, static_cast<long>(rows));
+  EXPECT_NE(doubler.thread, std::this_thread::get_id());
 }
 
 }  // namespace

@@ -240,5 +240,39 @@ TEST(RunLogColumns, DynamicModeActuatorColumnsAreWhatTheSimulationApplied) {
   std::filesystem::remove_all(dir);
 }
 
+// log.csv's sigma_min, manipulability and condition, computed on the writer thread from what
+// the tick copied, are the numbers RateController::measures() gives on the control thread
+// (read back exactly: the shortest round-trip form): dls on the 6-DOF arm (the Jacobian
+// copied), pinv (its own singular values copied), a projected ee level (task priority), and a
+// planar arm at its singularity (degraded ticks).
+TEST(RunLogWriter, MeasureColumnsFromTheWriterThreadEqualTheControllersOwn) {
+  struct Measures : RunObserver {
+    std::vector<JacobianMeasures> ticks;
+    void onTick(const Plant&, const TickRecord& r) override { ticks.push_back(r.measures()); }
+  };
+  const std::vector<Config> configs = {
+      testing::shippedConfig("default.yaml", {"sim.duration=1"}),
+      testing::shippedConfig("default.yaml", {"sim.duration=1", "controller.method=pinv"}),
+      testing::shippedConfig("uvms_task_priority.yaml", {"sim.duration=1"}),
+      testing::shippedConfig("planar_dls_outside.yaml", {"sim.duration=3"})};
+  const std::string dir = runLogTempDir();
+  for (const Config& c : configs) {
+    Measures m;
+    RunOptions o;
+    o.out_dir = dir;
+    o.observers = {&m};
+    runExperiment(c, o);
+    const CsvLog log = readCsvLog(dir + "/log.csv");
+    ASSERT_EQ(log.rows(), m.ticks.size()) << c.source;
+    ASSERT_GT(log.rows(), 50u) << c.source;
+    for (size_t k = 0; k < log.rows(); ++k) {
+      EXPECT_EQ(log.column("sigma_min")[k], m.ticks[k].sigma_min) << c.source << " tick " << k;
+      EXPECT_EQ(log.column("manipulability")[k], m.ticks[k].manipulability) << c.source << " tick " << k;
+      EXPECT_EQ(log.column("condition")[k], m.ticks[k].condition) << c.source << " tick " << k;
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace vmsim
