@@ -185,7 +185,18 @@ for _ in $(seq 300); do
 done
 echo "shard 0: $state_before with $( [ -f "$shard0/progress.csv" ] && echo $(( $(wc -l <"$shard0/progress.csv") - 1 )) || echo 0) runs journaled when cancelled; now $st"
 if [ "$hit" -eq 1 ] && [ "$st" = "JobState=CANCELLED" ]; then
-  [ -f "$shard0/progress.csv" ] || fail "the cancelled shard left no progress.csv to resume from"
+  # The job reads CANCELLED as soon as scancel signals it; a shard whose last run ended just
+  # then completes (sweep.json complete, its journal removed: nothing is left to resume).
+  # Wait for vmsim to exit before looking.
+  for _ in $(seq 300); do pgrep -f -- "--out out/sweeps/$name.shard0" >/dev/null || break; sleep 0.1; done
+  if [ ! -f "$shard0/progress.csv" ]; then
+    if grep -q '"complete": true' "$shard0/sweep.json" 2>/dev/null; then
+      echo "note: shard 0 completed its last run as scancel reached it; the requeue below reruns a finished shard"
+    else
+      ls -la "$shard0" >&2; cat "$shard0/sweep.json" >&2 2>/dev/null; cat slurm-"${jid}_0".out >&2 2>/dev/null
+      fail "the cancelled shard left no progress.csv to resume from"
+    fi
+  fi
 else
   echo "note: shard 0 finished before scancel reached it; the requeue below reruns a finished shard"
 fi
