@@ -311,10 +311,12 @@ def make_case(corpus, seed, i, work, vmsim):
         name, text = rng.choice(corpus.sweeps)
         path = os.path.join(cdir, "sweeps", "fuzz%d_%s" % (i, name))
         write(path, mutate_text(rng, text, big=False))
-        argv = [vmsim, "sweep", path, "--out", out, "-q", "--no-plot", "--jobs", "1"]
+        # Every run of a case is tiny (a mutated grid may hold up to 1000 values: 1000 runs of
+        # the shipped 10-20 s would be minutes of real work, not a hang); 70 % also coarsen the
+        # timestep, the others keep the sweep's own.
+        argv = [vmsim, "sweep", path, "--out", out, "-q", "--no-plot", "--jobs", "1"] + SHORT
         if rng.random() < 0.7:
-            # Most stop before any run (--shard of no run); the others run tiny durations.
-            argv += SHORT + ["--set", "sim.timestep=0.01"]
+            argv += ["--set", "sim.timestep=0.01"]
         return "sweep", argv, path
     name, text = rng.choice(corpus.dh)
     path = os.path.join(work, "dh", "fuzz%d_%s" % (i, name))
