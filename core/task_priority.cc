@@ -1,5 +1,7 @@
 #include "core/task_priority.h"
 
+#include <algorithm>
+
 #include <stdexcept>
 
 namespace vmsim {
@@ -70,7 +72,7 @@ void TaskPriority::reserve(const std::vector<Task*>& tasks) {
 
 void TaskPriority::sizeProjector(LevelRows* l, int rows) {
   const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(rows, n_);
-  l->row_space_values.compute(zero, &l->b_values);
+  l->row_space_values.certainlyAtLeast(zero, 1.0);  // sizes its Gram matrix and factor
   l->gram.setZero(rows, rows);
   l->Y.setZero(rows, n_);
   l->llt.compute(Eigen::MatrixXd::Identity(rows, rows));  // sizes the factor (LLT(rows) leaves its info unset)
@@ -80,14 +82,22 @@ void TaskPriority::sizeProjector(LevelRows* l, int rows) {
 void TaskPriority::subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd& B, const Eigen::VectorXd* values,
                                              bool weighted) {
   const Eigen::Index m = B.rows();
-  if (!values) {
-    l->row_space_values.compute(B, &l->b_values);
-    values = &l->b_values;
-  }
-  const Eigen::VectorXd& s = *values;  // descending
   // Full row rank (every singular value above pinv_tolerance, as the SVD path would keep them
-  // all) and well conditioned: P = Y^T Y with Y = L^-1 B, L L^T = B B^T.
-  if (m > 0 && m <= B.cols() && s.size() == m && s[m - 1] > tolerance_ && s[0] <= kProjectorConditionLimit * s[m - 1]) {
+  // all) and well conditioned: P = Y^T Y with Y = L^-1 B, L L^T = B B^T. From the level's
+  // singular values where its solver found them: sigma_max <= 1e2 sigma_min; else without
+  // them, by the Cholesky test of the sufficient sigma_min >= max(tol, |B|_F / 1e2)
+  // (sigma_max <= |B|_F): no eigenproblem.
+  bool cholesky = false;
+  if (m > 0 && m <= B.cols()) {
+    if (values) {
+      const Eigen::VectorXd& s = *values;  // descending
+      cholesky = s.size() == m && s[m - 1] > tolerance_ && s[0] <= kProjectorConditionLimit * s[m - 1];
+    } else {
+      const double bound = std::max(tolerance_, B.norm() / kProjectorConditionLimit);
+      cholesky = l->row_space_values.certainlyAtLeast(B, bound);
+    }
+  }
+  if (cholesky) {
     l->gram.noalias() = B.lazyProduct(B.transpose());
     l->llt.compute(l->gram);
     if (l->llt.info() == Eigen::Success) {

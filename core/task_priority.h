@@ -20,7 +20,9 @@
 // B B^T = L L^T, the rows of Y = L^-1 B are an orthonormal basis of that row space and
 // P_i = Y^T Y (Cholesky QR: B (I - P_i) = 0 to rounding, P_i orthogonal to about
 // eps cond(B)^2, at most ~2e-12 below kProjectorConditionLimit; no SVD, the tick's largest
-// cost before). Otherwise (rank deficient, a singular value at or below pinv_tolerance, or ill
+// cost before). Where the level's solver has no singular values of B (unweighted dls that
+// certified its status), the condition is the sufficient sigma_min >= max(pinv_tolerance,
+// |B|_F / kProjectorConditionLimit), decided by one Cholesky test. Otherwise (rank deficient, a singular value at or below pinv_tolerance, or ill
 // conditioned) from the rank-revealing SVD of B as written above.
 // Sized at construction and by reserve(); after reserve(), solve() does not allocate, also when
 // a set-based task's active set changes (each row count of its level has its own buffers).
@@ -70,10 +72,10 @@ class TaskPriority {
     Eigen::MatrixXd A;              // J_i N_{i-1}
     Eigen::VectorXd x, r;           // x_i, and the residual x_i - J_i zeta_{i-1}
     Eigen::MatrixXd A_scaled;       // A W^-1/2 (wdls with weights)
-    // The projector's inputs: the singular values of B (when the level's solve did not give
-    // them), B B^T, its Cholesky factor, Y = L^-1 B (m x n); the SVD where those do not serve.
+    // The projector's inputs: the Cholesky test of B's conditioning (when the level's solve
+    // gave no singular values of B), B B^T, its Cholesky factor, Y = L^-1 B (m x n); the SVD
+    // where those do not serve.
     SingularValues row_space_values;
-    Eigen::VectorXd b_values;
     Eigen::MatrixXd gram, Y;
     Eigen::LLT<Eigen::MatrixXd> llt;
     Eigen::JacobiSVD<Eigen::MatrixXd> svd;  // of B, rank-revealing fallback

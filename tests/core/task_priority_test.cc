@@ -109,6 +109,46 @@ TEST(TaskPriority, TheNullSpaceProjectorIsOrthogonalOnTheCholeskyAndTheSvdPath) 
   }
 }
 
+// With dls, a level whose solver certified its status has no singular values for the
+// projector: its conditioning is decided by the Cholesky test instead. Whatever path that
+// picks, the level below moves only in the null space of the level above: J1 (zeta - z1) = 0,
+// z1 the one-level dls command; for a well-conditioned J1 (the test's Cholesky path), one of
+// condition ~60 (between |B|_F / sigma_min and sigma_max / sigma_min), one certified but of
+// condition 1e4, an ill-conditioned and a rank-deficient one (their solver computes the
+// values: degraded).
+TEST(TaskPriority, WithDlsTheCertifiedLevelsProjectorKeepsTheLevelBelowInItsNullSpace) {
+  const Eigen::MatrixXd base = gaussianMatrix(3, 7, 21);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(base, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::MatrixXd cond60 = svd.matrixU() * Eigen::Vector3d(3.0, 2.9, 0.05).asDiagonal() * svd.matrixV().transpose();
+  // sigma_min 3e-3 > singular_threshold (certified Ok, no values) at condition 1e4: the
+  // projector must not take Cholesky QR (orthogonal only to ~eps 1e8) here
+  const Eigen::MatrixXd certified_ill = svd.matrixU() * Eigen::Vector3d(30.0, 29.0, 0.003).asDiagonal() * svd.matrixV().transpose();
+  Eigen::MatrixXd ill = base;
+  ill.row(2) = base.row(1) + 1e-5 * base.row(2);
+  Eigen::MatrixXd deficient = base;
+  deficient.row(2) = 2.0 * base.row(0) - base.row(1);
+  const Eigen::VectorXd x2 = gaussianMatrix(7, 1, 23);
+  SolverOptions o;
+  o.damping = 0.01;
+  for (const Eigen::MatrixXd& J1 : {base, cond60, certified_ill, ill, deficient}) {
+    const Eigen::VectorXd x1 = J1 * gaussianMatrix(7, 1, 22);
+    LinearTask t1(J1, x1), t2(Eigen::MatrixXd::Identity(7, 7), x2);
+    const Eigen::VectorXd z1 = solveStack(PriorityScheme::Recursive, SolverMethod::Dls, {&t1}, 7, o);
+    const Eigen::VectorXd zeta = solveStack(PriorityScheme::Recursive, SolverMethod::Dls, {&t1, &t2}, 7, o);
+    const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(J1).singularValues();
+    EXPECT_GT((zeta - z1).norm(), 0.1) << "the level below moved: singular values " << s.transpose();
+    EXPECT_LT((J1 * (zeta - z1)).norm(), 1e-10 * (zeta - z1).norm()) << "singular values " << s.transpose();
+    // Level 2 (J2 = I) solves dls on A = N1: N1 (N1 + lambda^2 I)^-1 r = N1 r / (1 + lambda^2)
+    // for the orthogonal projector N1 (here from Eigen's COD). This checks the projector, not
+    // which path made it: forcing Cholesky QR on every case still meets it (errors 1e-12 to
+    // 2e-10, measured), as B (I - Y^T Y) = 0 holds to rounding at any condition.
+    const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(J1);
+    const Eigen::MatrixXd N1 = Eigen::MatrixXd::Identity(7, 7) - cod.pseudoInverse() * J1;
+    const Eigen::VectorXd expected = z1 + N1 * (x2 - z1) / (1 + o.damping * o.damping);
+    EXPECT_LT((zeta - expected).norm(), 1e-9 * (zeta - z1).norm()) << "singular values " << s.transpose();
+  }
+}
+
 // Independent: an orthonormal basis Z of null(J1) from Eigen's LU kernel and QR; the level-2
 // optimum is zeta1 + Z y*, y* the minimum-norm least-squares solution of (J2 Z) y = x2 - J2 zeta1.
 TEST(TaskPriority, ConflictingLevelReachesTheLeastSquaresOptimumOfItsProjectedProblem) {
