@@ -318,6 +318,18 @@ bool Config::gives(const std::string& key) const { return static_cast<bool>(look
 std::string Config::describeKey(const std::string& key) const {
   const YAML::Node n = lookupKey(tree, key);
   if (n) return origins.describe(key, n);
+  // A default: name the line of the nearest section the file gives that would hold the key
+  // (the document's start for a key whose whole section is absent).
+  for (std::string section = key; !section.empty();) {
+    const size_t dot = section.rfind('.');
+    section = dot == std::string::npos ? std::string() : section.substr(0, dot);
+    const YAML::Node s = section.empty() ? tree : lookupKey(tree, section);
+    if (!s || s.Mark().is_null()) continue;
+    const std::string where = origins.file + ":" + std::to_string(s.Mark().line + 1) + ":" +
+                              std::to_string(s.Mark().column + 1) + ": ";
+    const std::string in = section.empty() ? "" : "in section '" + section + "': ";
+    return where + in + "key '" + key + "' (default)";
+  }
   return origins.file + ": key '" + key + "' (default)";
 }
 

@@ -38,6 +38,16 @@ TEST(Config, DefaultsComeFromTheSchema) {
 
 // The typed structs' own defaults (what code that builds a Config or TargetSpec by hand
 // gets) are the schema's: a config that sets nothing equals the default-constructed structs.
+// A key the file does not give is named at the line of the section that would hold it (or
+// the document's start where the whole section is absent), so every message has file:line.
+TEST(Config, ADefaultKeyIsNamedAtItsSectionsLine) {
+  const Config c = loadConfigString("model:\n  dh:\n    - {type: revolute, a: 1}\nsim:\n  duration: 1\n", "t.yaml", "/tmp");
+  EXPECT_EQ(c.describeKey("sim.duration"), "t.yaml:5:13: key 'sim.duration'");
+  EXPECT_EQ(c.describeKey("sim.timestep"), "t.yaml:5:3: in section 'sim': key 'sim.timestep' (default)");
+  EXPECT_EQ(c.describeKey("model.site"), "t.yaml:2:3: in section 'model': key 'model.site' (default)");
+  EXPECT_EQ(c.describeKey("target.radius"), "t.yaml:1:1: key 'target.radius' (default)");
+}
+
 TEST(Config, TypedDefaultsEqualTheSchemaDefaults) {
   const Config c = load("");
   const SimConfig sim;
