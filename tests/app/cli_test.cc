@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <regex>
 #include <thread>
 
 #include <fcntl.h>
@@ -218,11 +219,32 @@ TEST(Cli, EveryCommandHasHelp) {
 
 // The benchmark commands run on a vehicle model and a sweep and print their figures (the
 // figures themselves are measured, not asserted: see README / docs).
+// Figures are never asserted; what is: the bare baseline replays the run's own physics steps
+// and inputs to the run's final qpos (wheeled_dynamic: within 2.2e-16, one rounding), the
+// ratios are numbers, and with KDL both sides of the tick comparison agree on the Jacobian and
+// the command.
 TEST(Cli, BenchmarkCommandsRunAndPrintTheirFigures) {
-  const auto b = runVmsim("bench " + repoPath("configs/wheeled_dynamic.yaml") + " --seconds 0.05");
+  const auto b = runVmsim("bench " + repoPath("configs/wheeled_dynamic.yaml") + " --seconds 0.05 --repeat 1 --tick");
   ASSERT_EQ(b.exit_code, 0) << b.output;
-  for (const char* s : {"bare mj_step", "closed loop, no log", "log.csv every tick", "x bare", "per tick: controller"}) {
+  for (const char* s : {"bare mj_step", "closed loop, no log", "log.csv every tick", "x bare", "per tick: controller",
+                        "logged"}) {
     EXPECT_NE(b.output.find(s), std::string::npos) << s << "\n" << b.output;
+  }
+  std::smatch replay;
+  ASSERT_TRUE(std::regex_search(b.output, replay, std::regex(R"(final qpos within ([0-9.e+-]+)\))"))) << b.output;
+  EXPECT_LT(std::stod(replay[1]), 1e-12) << b.output;
+  const std::regex ratio(R"(= (\d+\.\d+) x bare)");
+  int ratios = 0;
+  for (std::sregex_iterator it(b.output.begin(), b.output.end(), ratio), end; it != end; ++it, ++ratios) {
+    EXPECT_GT(std::stod((*it)[1]), 0.0);
+  }
+  EXPECT_EQ(ratios, 2) << b.output;  // no log, log every tick
+  std::smatch kdl;
+  if (std::regex_search(b.output, kdl, std::regex(R"(same Jacobian to ([0-9.e+-]+), same command to ([0-9.e+-]+)\))"))) {
+    EXPECT_LT(std::stod(kdl[1]), 1e-12) << b.output;
+    EXPECT_LT(std::stod(kdl[2]), 1e-9) << b.output;
+  } else {
+    EXPECT_NE(b.output.find("built without Orocos KDL"), std::string::npos) << b.output;
   }
   const auto s = runVmsim("bench-sweep " + repoPath("configs/sweeps/tracking_gain.yaml") + " --jobs 1,2");
   ASSERT_EQ(s.exit_code, 0) << s.output;
