@@ -66,7 +66,7 @@ KEYS = ["model", "model.mjcf", "model.dh", "model.site", "model.joints", "model.
 def huge_value(rng, big=True):
     kind = rng.randrange(5)
     if kind == 0:
-        return "[" + ", ".join("1" for _ in range(rng.choice([100, 10000, 100000] if big else [100, 1000]))) + "]"
+        return "[" + ", ".join("1" for _ in range(rng.choice([100, 10000, 100000] if big else [100, 200]))) + "]"
     if kind == 1:
         return "x" * rng.choice([1000, 100000, 2000000])
     if kind == 2:
@@ -77,7 +77,8 @@ def huge_value(rng, big=True):
 
 
 def random_value(rng, big=True):
-    """big=False: no list longer than 1000 (a sweep grid of 1e5 values is 1e5 runs to validate)."""
+    """big=False: no list longer than 200 (a sweep grid of 1e5 values is 1e5 runs to validate; 1000
+    values crossed with 3 runs were 3000 runs, a minute of real work even at 0.05 s each)."""
     if rng.random() < 0.05:
         return huge_value(rng, big)
     return rng.choice(VALUES)
@@ -311,7 +312,7 @@ def make_case(corpus, seed, i, work, vmsim):
         name, text = rng.choice(corpus.sweeps)
         path = os.path.join(cdir, "sweeps", "fuzz%d_%s" % (i, name))
         write(path, mutate_text(rng, text, big=False))
-        # Every run of a case is tiny (a mutated grid may hold up to 1000 values: 1000 runs of
+        # Every run of a case is tiny (a mutated grid may hold up to 200 values: 600 runs of
         # the shipped 10-20 s would be minutes of real work, not a hang); 70 % also coarsen the
         # timestep, the others keep the sweep's own.
         argv = [vmsim, "sweep", path, "--out", out, "-q", "--no-plot", "--jobs", "1"] + SHORT
