@@ -33,50 +33,53 @@ template void SingularValues::computeFromGram<2>(const Eigen::MatrixXd&, const E
 
 namespace {
 
-// The shift s'^2 = (s (1 + margin))^2 of the certificate, or a negative value where it cannot
-// decide (below the floor, or a NaN G).
-double certificateShift(double trace, double s) {
-  const double shifted = s * (1.0 + SingularValues::kCertificateMargin);
-  const double shift = shifted * shifted;
-  return shift >= SingularValues::kCertificateShiftFloor * trace ? shift : -1.0;
-}
-
-}  // namespace
-
+// Whether G - (s (1 + margin))^2 I is positive definite by Cholesky, where that shift is at or
+// above the floor (else, and for a NaN G, false). `shifted` and `llt` are the caller's buffers.
 // Cholesky succeeds on G - shift I: L L^T = G - shift I + E with |E| <= ~6 eps trace(G) (the
 // computed factor's backward error), so lambda_min(G) >= shift - 5e-15 trace(G) >=
 // shift (1 - 5e-7), i.e. sigma_min >= s (1 + 1e-5)(1 - 3e-7); the values compute() gives
 // are within ~1e-10 relative of the true ones there, so they are >= s too.
+template <typename Matrix, typename Factor>
+bool shiftedIsPositiveDefinite(const Matrix& G, double s, Matrix* shifted, Factor* llt) {
+  const double scaled = s * (1.0 + SingularValues::kCertificateMargin);
+  const double shift = scaled * scaled;
+  if (!(shift >= SingularValues::kCertificateShiftFloor * G.trace())) return false;
+  *shifted = G;
+  shifted->diagonal().array() -= shift;
+  llt->compute(*shifted);
+  return llt->info() == Eigen::Success;
+}
+
+}  // namespace
+
 template <int K>
 bool SingularValues::certainlyAtLeast(const Eigen::Matrix<double, K, K>& G, double s) {
   if (s <= 0) return true;  // singular values are >= 0
-  const double shift = certificateShift(G.trace(), s);
-  if (!(shift > 0)) return false;
-  Eigen::Matrix<double, K, K> A = G;
-  A.diagonal().array() -= shift;
-  return Eigen::LLT<Eigen::Matrix<double, K, K>>(A).info() == Eigen::Success;
+  Eigen::Matrix<double, K, K> shifted;
+  Eigen::LLT<Eigen::Matrix<double, K, K>> llt;
+  return shiftedIsPositiveDefinite(G, s, &shifted, &llt);
 }
 
 template bool SingularValues::certainlyAtLeast<6>(const Eigen::Matrix<double, 6, 6>&, double);
 template bool SingularValues::certainlyAtLeast<3>(const Eigen::Matrix<double, 3, 3>&, double);
 template bool SingularValues::certainlyAtLeast<2>(const Eigen::Matrix<double, 2, 2>&, double);
 
+bool SingularValues::certainlyAtLeastFromGram(const Eigen::MatrixXd& G, double s) {
+  if (s <= 0) return true;
+  if (G.rows() == 0) return false;
+  return shiftedIsPositiveDefinite(G, s, &certificate_shifted_, &certificate_llt_);
+}
+
 bool SingularValues::certainlyAtLeast(const Eigen::MatrixXd& J, double s) {
   if (s <= 0) return true;
-  const Eigen::Index k = std::min(J.rows(), J.cols());
-  if (k == 0) return false;
-  switch (k) {
+  switch (std::min(J.rows(), J.cols())) {
     case 6: { Eigen::Matrix<double, 6, 6> G; formGram(J, &G); return certainlyAtLeast<6>(G, s); }
     case 3: { Eigen::Matrix<double, 3, 3> G; formGram(J, &G); return certainlyAtLeast<3>(G, s); }
     case 2: { Eigen::Matrix<double, 2, 2> G; formGram(J, &G); return certainlyAtLeast<2>(G, s); }
     default: break;
   }
   formGram(J, &gram_);
-  const double shift = certificateShift(gram_.trace(), s);
-  if (!(shift > 0)) return false;
-  gram_.diagonal().array() -= shift;
-  certificate_llt_.compute(gram_);
-  return certificate_llt_.info() == Eigen::Success;
+  return certainlyAtLeastFromGram(gram_, s);
 }
 
 void SingularValues::compute(const Eigen::MatrixXd& J, Eigen::VectorXd* out) {

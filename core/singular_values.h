@@ -41,6 +41,8 @@ class SingularValues {
   static bool certainlyAtLeast(const Eigen::Matrix<double, K, K>& G, double s);
   // The same from J itself (its Gram matrix formed here), any m x n.
   bool certainlyAtLeast(const Eigen::MatrixXd& J, double s);
+  // The same from a Gram matrix G of any size the caller has formed (its buffers reused).
+  bool certainlyAtLeastFromGram(const Eigen::MatrixXd& G, double s);
   static constexpr double kCertificateMargin = 1e-5;
   static constexpr double kCertificateShiftFloor = 1e-8;
   // Whether the last compute() fell back to the exact SVD (ill-conditioned or zero J).
@@ -48,7 +50,8 @@ class SingularValues {
 
  private:
   Eigen::MatrixXd gram_;  // k x k (k other than 6, 3, 2: those are fixed-size on the stack)
-  Eigen::LLT<Eigen::MatrixXd> certificate_llt_;  // k x k, for certainlyAtLeast(J, s) of those k
+  Eigen::MatrixXd certificate_shifted_;          // G - shift I, for the dynamic-size certificate
+  Eigen::LLT<Eigen::MatrixXd> certificate_llt_;  // its factor
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_;
   Eigen::VectorXd lambda_;  // k, ascending
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_;

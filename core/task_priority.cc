@@ -1,6 +1,7 @@
 #include "core/task_priority.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <stdexcept>
 
@@ -72,8 +73,8 @@ void TaskPriority::reserve(const std::vector<Task*>& tasks) {
 
 void TaskPriority::sizeProjector(LevelRows* l, int rows) {
   const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(rows, n_);
-  l->row_space_values.certainlyAtLeast(zero, 1.0);  // sizes its Gram matrix and factor
   l->gram.setZero(rows, rows);
+  l->row_space_values.certainlyAtLeastFromGram(l->gram, 1.0);  // sizes the test's buffers
   l->Y.setZero(rows, n_);
   l->llt.compute(Eigen::MatrixXd::Identity(rows, rows));  // sizes the factor (LLT(rows) leaves its info unset)
   l->svd.compute(zero, Eigen::ComputeThinV);
@@ -92,13 +93,14 @@ void TaskPriority::subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd
     if (values) {
       const Eigen::VectorXd& s = *values;  // descending
       cholesky = s.size() == m && s[m - 1] > tolerance_ && s[0] <= kProjectorConditionLimit * s[m - 1];
+      if (cholesky) l->gram.noalias() = B.lazyProduct(B.transpose());
     } else {
-      const double bound = std::max(tolerance_, B.norm() / kProjectorConditionLimit);
-      cholesky = l->row_space_values.certainlyAtLeast(B, bound);
+      l->gram.noalias() = B.lazyProduct(B.transpose());  // for the test and the factor
+      const double frobenius = std::sqrt(l->gram.trace());  // |B|_F
+      cholesky = l->row_space_values.certainlyAtLeastFromGram(l->gram, std::max(tolerance_, frobenius / kProjectorConditionLimit));
     }
   }
   if (cholesky) {
-    l->gram.noalias() = B.lazyProduct(B.transpose());
     l->llt.compute(l->gram);
     if (l->llt.info() == Eigen::Success) {
       l->Y = B;
