@@ -46,8 +46,9 @@ void DlsSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, So
       default: break;
     }
   }
-  singular_values_.compute(J, &out->singular_values);
-  out->has_singular_values = true;
+  // the status: certain without the values where nobody reads them (else they are computed)
+  out->has_singular_values = values_read_ || !singular_values_.certainlyAtLeast(J, options_.singular_threshold);
+  if (out->has_singular_values) singular_values_.compute(J, &out->singular_values);
   if (weights) {
     if (options_.weights.size() != n) {
       throw std::invalid_argument("wdls: " + std::to_string(options_.weights.size()) +

@@ -3,6 +3,10 @@
 // A large weight makes a DOF expensive (it moves less). Always finite for lambda > 0;
 // Degraded when sigma_min < singular_threshold. Unweighted with m = 6, 3 or 2 rows (m <= n):
 // one fixed-size Gram matrix G = J J^T serves the singular values and a = G + lambda^2 I.
+// The status comes from a Cholesky certificate (SingularValues::certainlyAtLeast) where it
+// can, the singular values of J only where sigma_min may be below singular_threshold: always
+// on the 6/3/2-row path, on the others (any m, weighted) where setSingularValuesRead(false)
+// said nobody reads the values beyond the status; there they are computed as before.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -16,6 +20,7 @@ class DlsSolver final : public VelocitySolver {
  public:
   DlsSolver(const SolverOptions& o, bool weighted) : options_(o), weighted_(weighted) {}
   void solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) override;
+  void setSingularValuesRead(bool read) override { values_read_ = read; }
 
  private:
   template <int M>
@@ -24,6 +29,7 @@ class DlsSolver final : public VelocitySolver {
 
   SolverOptions options_;
   bool weighted_;
+  bool values_read_ = true;
   SingularValues singular_values_;  // of J, for the status and the measures
   Eigen::VectorXd w_inv_;
   Eigen::MatrixXd j_w_inv_;  // J W^-1, m x n

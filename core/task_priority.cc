@@ -49,6 +49,7 @@ void TaskPriority::reserve(const std::vector<Task*>& tasks) {
         b.r.setZero(rows);
         if (w_half_.size() != 0) b.A_scaled.setZero(rows, n_);
       }
+      if (rows > 0) sizeSolver(&b, rows);
       sizeProjector(&b, rows);
       continue;
     }
@@ -60,14 +61,26 @@ void TaskPriority::reserve(const std::vector<Task*>& tasks) {
     for (int m = 1; m <= max_rows; ++m) {  // a solve and a projector of each size, on zeros
       LevelRows& b = l.rows[static_cast<size_t>(m)];
       b.A.setZero(m, n_);
-      if (m == n_) b.A.setIdentity();  // square: so that the inverse solver sizes its LU too
       b.x.setZero(m);
       b.r.setZero(m);
-      b.solver->solve(b.A, b.x, &b.result);
+      sizeSolver(&b, m);
       b.A.setZero();
       if (w_half_.size() != 0) b.A_scaled.setZero(m, n_);
       sizeProjector(&b, m);
     }
+  }
+}
+
+void TaskPriority::sizeSolver(LevelRows* l, int rows) {
+  // On zeros both of a solver's status paths run (the certificate fails on J = 0, the values
+  // follow), so whichever a tick takes finds its buffers sized.
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows, n_);
+  const Eigen::VectorXd x = Eigen::VectorXd::Zero(rows);
+  l->solver->setSingularValuesRead(false);
+  l->solver->solve(a, x, &l->result);
+  if (rows == n_) {  // square: so that the inverse solver sizes its LU too
+    a.setIdentity();
+    l->solver->solve(a, x, &l->result);
   }
 }
 
@@ -136,6 +149,13 @@ void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* z
     lv.projected = !first;
     if (!lv.solved) continue;
     LevelRows& l = rowsFor(&lv, t);
+    bool below = false;  // a level below: this one's projector is needed
+    for (size_t k = i + 1; k < levels_.size(); ++k) below = below || tasks[k]->maxDimension() > 0;
+    const bool weighted = w_half_.size() != 0;
+    // recursive, unweighted: the level is solved on B itself, and its projector reads the
+    // solver's singular values of B where the solver computed them
+    const bool values_serve_projector = below && scheme_ == PriorityScheme::Recursive && !weighted;
+    l.solver->setSingularValuesRead(values_serve_projector);
     t.commandedVelocity(&l.x);
     const Eigen::MatrixXd& J = t.jacobian();
     if (!first) l.A.noalias() = J.lazyProduct(N_);  // small: coefficient-wise, no GEMM packing
@@ -159,16 +179,11 @@ void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* z
     if (first) *zeta = dzeta_;
     else *zeta += dzeta_;
     // N_i = N_{i-1} - V_r V_r^T (row space of J_i N_{i-1}); not needed after the last level
-    bool below = false;
-    for (size_t k = i + 1; k < levels_.size(); ++k) below = below || tasks[k]->maxDimension() > 0;
     if (below) {
-      const bool weighted = w_half_.size() != 0;
       if (weighted) l.A_scaled.noalias() = A * w_half_inv_.asDiagonal();
       if (first) N_.setIdentity(n_, n_);
-      // recursive, unweighted: the level was solved on B = A itself, its singular values serve
-      // (where its solver computed them)
-      const bool solved_on_b = scheme_ == PriorityScheme::Recursive && !weighted && l.result.has_singular_values;
-      subtractRowSpaceProjector(&l, weighted ? l.A_scaled : A, solved_on_b ? &l.result.singular_values : nullptr,
+      const bool values_known = values_serve_projector && l.result.has_singular_values;
+      subtractRowSpaceProjector(&l, weighted ? l.A_scaled : A, values_known ? &l.result.singular_values : nullptr,
                                 weighted);
     }
     first = false;

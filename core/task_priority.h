@@ -93,6 +93,7 @@ class TaskPriority {
   void solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* zeta);
   // N_ -= P(B) (weighted: W^-1/2 P W^1/2). values: the singular values of B if known, else null.
   void subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd& B, const Eigen::VectorXd* values, bool weighted);
+  void sizeSolver(LevelRows* l, int rows);
   void sizeProjector(LevelRows* l, int rows);
 
   PriorityScheme scheme_;

@@ -2,7 +2,9 @@
 // the closed-form identities of the seeds' formulas), on fixed random matrices.
 #include "core/solver.h"
 
+#include <algorithm>
 #include <random>
+#include <string>
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -152,6 +154,46 @@ TEST(DlsSolver, StatusMatchesTheExactSigmaMinAtTheThresholdAndOkNeedsNoValues) {
       }
       if (rel == 0.1) {
         EXPECT_EQ(r.has_singular_values, m == 4) << m;  // certified: no eigenproblem
+      }
+    }
+  }
+}
+
+// The general paths (4 rows; more rows than DOFs; weighted) where the caller says nobody reads
+// the values beyond the status (setSingularValuesRead(false), TaskPriority's last level): the
+// status is still that of the exact SVD's sigma_min, certified Ok without the values, and the
+// command is bit for bit the one of a solve that computed them.
+TEST(DlsSolver, UnreadValuesOnTheGeneralPathsKeepTheStatusAndTheCommand) {
+  SolverOptions o;
+  o.singular_threshold = 0.02;
+  o.weights = Eigen::VectorXd::LinSpaced(6, 0.5, 3.0);
+  struct Case { SolverMethod method; int m, n; };
+  for (const Case c : {Case{SolverMethod::Dls, 4, 6}, Case{SolverMethod::Dls, 7, 5}, Case{SolverMethod::Wdls, 6, 6},
+                       Case{SolverMethod::Wdls, 3, 6}}) {
+    auto reading = makeSolver(c.method, o);
+    auto unread = makeSolver(c.method, o);
+    unread->setSingularValuesRead(false);
+    const int k = std::min(c.m, c.n);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> base(randomMatrix(c.m, c.n, static_cast<unsigned>(60 + c.m)),
+                                                 Eigen::ComputeThinU | Eigen::ComputeThinV);
+    for (double rel : {-0.1, -1e-6, 1e-6, 0.1}) {
+      Eigen::VectorXd s = Eigen::VectorXd::LinSpaced(k, 1.5, 0.5);
+      s[k - 1] = o.singular_threshold * (1 + rel);
+      const Eigen::MatrixXd J = base.matrixU() * s.asDiagonal() * base.matrixV().transpose();
+      const double exact_min = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
+      const Eigen::VectorXd x = randomMatrix(c.m, 1, 5);
+      SolveResult with, without;
+      reading->solve(J, x, &with);
+      unread->solve(J, x, &without);
+      const std::string what = std::to_string(c.m) + "x" + std::to_string(c.n) + " " + std::to_string(rel);
+      EXPECT_EQ(without.status, exact_min < o.singular_threshold ? SolveStatus::Degraded : SolveStatus::Ok) << what;
+      EXPECT_EQ(without.status, with.status) << what;
+      EXPECT_TRUE(with.has_singular_values) << what;
+      EXPECT_EQ(without.has_singular_values, rel < 0.1) << what;  // 0.1: certified; 1e-6: within the margin
+      ASSERT_EQ(without.zeta.size(), with.zeta.size()) << what;
+      for (Eigen::Index i = 0; i < with.zeta.size(); ++i) EXPECT_EQ(without.zeta[i], with.zeta[i]) << what << " " << i;
+      if (without.has_singular_values) {
+        for (Eigen::Index i = 0; i < k; ++i) EXPECT_EQ(without.singular_values[i], with.singular_values[i]) << what;
       }
     }
   }
