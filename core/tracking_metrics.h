@@ -1,6 +1,7 @@
 // Run metrics accumulated once per control tick (no allocation per tick).
 #pragma once
 
+#include <algorithm>
 #include <limits>
 
 namespace vmsim {
@@ -26,6 +27,8 @@ class TrackingMetrics {
            bool saturated, bool degraded);
   TrackingSummary summary() const;
   double minSigmaMin() const { return s_.min_sigma_min; }  // so far (+inf before the first tick)
+  // Ticks whose sigma_min another thread took (log.csv's writer): their minimum, folded in.
+  void lowerSigmaMin(double sigma_min) { s_.min_sigma_min = std::min(s_.min_sigma_min, sigma_min); }
 
  private:
   double settle_threshold_;

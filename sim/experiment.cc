@@ -177,8 +177,9 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
     zeta = cmd.zeta;
     TickRecord rec = tickRecord(k, t, ts, in.ee, cmd, zeta, plant.data(), &controller);
     rec.joint_margin = ranges.margin(q_arm);
-    // the run's smallest sigma_min: only a tick that may lower it computes its measures
-    const double sigma_min = controller.sigmaMinCertainlyAtLeast(metrics.minSigmaMin())
+    // the run's smallest sigma_min: log.csv's writer takes the logged ticks'; of the others
+    // only a tick that may lower it computes its measures
+    const double sigma_min = (log && log->derivesSigmaMin(k)) || controller.sigmaMinCertainlyAtLeast(metrics.minSigmaMin())
                                  ? std::numeric_limits<double>::infinity()
                                  : controller.measures().sigma_min;
     metrics.add(t, rec.pos_err, rec.ori_err, zeta.cwiseAbs().maxCoeff(), sigma_min, rec.saturated,
@@ -208,6 +209,7 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
       break;
     }
   }
+  if (log) metrics.lowerSigmaMin(log->drainMinSigmaMin());
   result.metrics = metrics.summary();
   if (tasks.size() > 1) {
     const double n = static_cast<double>(std::max(1L, result.metrics.ticks));

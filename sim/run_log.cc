@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -223,7 +224,8 @@ std::vector<LogColumnInfo> logColumnTable(const std::vector<LogColumns>& blocks)
 }
 
 RunLogWriter::RunLogWriter(std::string path, int log_every, const RateController* controller)
-    : path_(std::move(path)), log_every_(log_every), controller_(controller) {}
+    : path_(std::move(path)), log_every_(log_every), controller_(controller),
+      min_sigma_min_(std::numeric_limits<double>::infinity()) {}
 
 RunLogWriter::~RunLogWriter() {
   if (rows_) rows_->finish();  // the writer thread is done with the stream before the file goes
@@ -234,7 +236,10 @@ void RunLogWriter::onStart(const Plant& plant, const Config&) {
   std::string header;
   size_t columns = 0;
   for (const LogColumns& b : blocks_) {
-    for (const std::string& n : b.names) header += (columns++ ? "," : "") + n;
+    for (const std::string& n : b.names) {
+      if (n == log_column::kSigmaMin && b.derive) sigma_column_ = static_cast<long>(columns);
+      header += (columns++ ? "," : "") + n;
+    }
   }
   size_t payload = 0;
   for (const LogColumns& b : blocks_) payload += b.payload;
@@ -271,6 +276,12 @@ void RunLogWriter::derive(double* row) {  // the writer thread
     }
     out += b.names.size();
   }
+  if (sigma_column_ >= 0) min_sigma_min_ = std::min(min_sigma_min_, row[sigma_column_]);
+}
+
+double RunLogWriter::drainMinSigmaMin() {
+  if (rows_) rows_->finish();  // joins the writer: its rows and min_sigma_min_ are done
+  return min_sigma_min_;
 }
 
 void RunLogWriter::onFinish(const Plant&, const RunResult&) {

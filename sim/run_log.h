@@ -65,6 +65,12 @@ class RunLogWriter : public RunObserver, private RowDeriver {
   void onStart(const Plant& plant, const Config& config) override;
   void onTick(const Plant& plant, const TickRecord& tick) override;
   void onFinish(const Plant& plant, const RunResult& result) override;
+  // Whether tick `index`'s row is logged with its sigma_min computed on the writer thread
+  // (the run's min_sigma_min need not compute it on the control thread).
+  bool derivesSigmaMin(long index) const { return sigma_column_ >= 0 && index % log_every_ == 0; }
+  // Waits until every pushed row is written, then returns the smallest sigma_min of those
+  // rows (+inf for none). The file is committed by onFinish() as before.
+  double drainMinSigmaMin();
 
  private:
   std::string path_;
@@ -76,6 +82,8 @@ class RunLogWriter : public RunObserver, private RowDeriver {
   std::vector<double> row_;  // columns_ values, then the blocks' payloads
   void derive(double* row) override;  // the blocks' derive(), on the writer thread
   std::unique_ptr<CsvRowWriter> rows_;  // formats and writes the rows on its own thread
+  long sigma_column_ = -1;  // the derived sigma_min column, -1 where there is none
+  double min_sigma_min_;    // of the derived rows; the writer thread's until drained
 };
 
 // A log read back: column-major, columns selected by name.

@@ -1,6 +1,7 @@
 // The experiment loop against the seeds' theory of resolved-rate control.
 #include "sim/experiment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -140,6 +141,8 @@ TEST(Experiment, InverseAndPinvReportTheSingularityInsteadOfNaN) {
 // every tick's measures (an observer asks for them after the metrics took theirs), for a DH
 // arm (dls, certified ticks), a planar arm driven into its singularity (degraded ticks), a
 // projected ee level (task priority) and pinv (the solver's own values); and with log_every 7.
+// Each run also with log.csv written: its writer thread then takes the logged ticks' sigma_min
+// (the control thread computes only the others'), and the minimum must be the same.
 TEST(Experiment, SmallestSigmaMinIsTheMinimumOverEveryTick) {
   struct Measures : RunObserver {
     double min = std::numeric_limits<double>::infinity();
@@ -155,15 +158,28 @@ TEST(Experiment, SmallestSigmaMinIsTheMinimumOverEveryTick) {
       shippedConfig("uvms_task_priority.yaml", {"sim.duration=2"}),
       shippedConfig("planar_inverse_outside.yaml", {"controller.method=pinv"}),
       shippedConfig("default.yaml", {"sim.duration=3", "output.log_every=7"})};
+  const std::string dir = ::testing::TempDir() + "/vmsim_sigma_min";
   for (const Config& c : configs) {
-    Measures every;
-    RunOptions o;
-    o.observers = {&every};
-    const RunResult r = runExperiment(c, o);
-    EXPECT_GT(every.ticks, 100) << c.source;
-    EXPECT_EQ(r.metrics.min_sigma_min, every.min) << c.source;
-    EXPECT_GT(r.metrics.min_sigma_min, 0) << c.source;
+    for (bool logged : {false, true}) {
+      Measures every;
+      RunOptions o;
+      o.observers = {&every};
+      if (logged) o.out_dir = dir;
+      const RunResult r = runExperiment(c, o);
+      const std::string what = c.source + (logged ? " (log.csv)" : "");
+      EXPECT_GT(every.ticks, 100) << what;
+      EXPECT_EQ(r.metrics.min_sigma_min, every.min) << what;
+      EXPECT_GT(r.metrics.min_sigma_min, 0) << what;
+      if (logged) {  // the log's own column read back (shortest round-trip text): every tick, or every 7th
+        const CsvLog log = readCsvLog(dir + "/log.csv");
+        const std::vector<double>& col = log.column("sigma_min");
+        const double logged_min = *std::min_element(col.begin(), col.end());
+        if (c.log_every == 1) EXPECT_EQ(logged_min, every.min) << what;
+        else EXPECT_GE(logged_min, every.min) << what;
+      }
+    }
   }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Experiment, TransposeConvergesToAReachableStaticTarget) {
