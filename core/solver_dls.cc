@@ -46,29 +46,30 @@ void DlsSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, So
       default: break;
     }
   }
-  // the status: certain without the values where nobody reads them (else they are computed)
-  out->has_singular_values = values_read_ || !singular_values_.certainlyAtLeast(J, options_.singular_threshold);
-  if (out->has_singular_values) singular_values_.compute(J, &out->singular_values);
   if (weights) {
     if (options_.weights.size() != n) {
       throw std::invalid_argument("wdls: " + std::to_string(options_.weights.size()) +
                                   " weights given for " + std::to_string(n) + " DOFs");
     }
     w_inv_ = options_.weights.cwiseInverse();
-  } else {
-    w_inv_.setOnes(n);
+    j_w_inv_.noalias() = J * w_inv_.asDiagonal();
   }
+  const Eigen::MatrixXd& j_w_inv = weights ? j_w_inv_ : J;  // J W^-1 (W = I: J itself)
+  a_.noalias() = j_w_inv * J.transpose();  // J W^-1 J^T; unweighted: J J^T, the Gram matrix for m <= n
+  // the status: certain without the values where nobody reads them (else they are computed)
+  if (values_read_) out->has_singular_values = true;
+  else if (!weights && J.rows() <= n) out->has_singular_values = !singular_values_.certainlyAtLeastFromGram(a_, options_.singular_threshold);
+  else out->has_singular_values = !singular_values_.certainlyAtLeast(J, options_.singular_threshold);
+  if (out->has_singular_values) singular_values_.compute(J, &out->singular_values);
   const double lambda = options_.damping;
   // a = J W^-1 J^T + lambda^2 I
-  j_w_inv_.noalias() = J * w_inv_.asDiagonal();
-  a_.noalias() = j_w_inv_ * J.transpose();
   a_.diagonal().array() += lambda * lambda;
   llt_.compute(a_);
   // zeta = W^-1 J^T a^-1 x_dot; a^-1 x_dot solved in place (llt_.solve(x_dot) inside the
   // product would be a heap temporary every tick; the arithmetic is the same)
   y_ = x_dot;
   llt_.solveInPlace(y_);
-  out->zeta.noalias() = j_w_inv_.transpose() * y_;
+  out->zeta.noalias() = j_w_inv.transpose() * y_;
   if (!out->zeta.allFinite()) out->zeta.setZero(n);
   setStatus(llt_.info() == Eigen::Success, out);
 }
