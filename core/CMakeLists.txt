@@ -19,6 +19,7 @@ add_library(vmsim_core STATIC
   effective_config.cc
   floating_base_kinematics.cc
   geometric_jacobian.cc
+  in_order_products.cc
   jacobian_measures.cc
   number_format.cc
   output_lock.cc

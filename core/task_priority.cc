@@ -1,5 +1,7 @@
 #include "core/task_priority.h"
 
+#include "core/in_order_products.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -117,10 +119,14 @@ void TaskPriority::subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd
     l->llt.compute(l->gram);
     if (l->llt.info() == Eigen::Success) {
       l->Y = B;
-      l->llt.matrixL().solveInPlace(l->Y);
+      const bool in_order = m <= kInOrderRows;  // core/in_order_products.h
+      if (in_order) forwardSubstituteInOrder(l->llt.matrixLLT(), &l->Y);  // its lower triangle is L
+      else l->llt.matrixL().solveInPlace(l->Y);
       if (weighted) {
         P_.noalias() = l->Y.transpose().lazyProduct(l->Y);
         N_.noalias() -= w_half_inv_.asDiagonal() * P_ * w_half_.asDiagonal();
+      } else if (in_order) {
+        subtractGramInOrder(l->Y, &N_);
       } else {
         N_.noalias() -= l->Y.transpose().lazyProduct(l->Y);
       }
@@ -158,7 +164,7 @@ void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* z
     l.solver->setSingularValuesRead(values_serve_projector);
     t.commandedVelocity(&l.x);
     const Eigen::MatrixXd& J = t.jacobian();
-    if (!first) l.A.noalias() = J.lazyProduct(N_);  // small: coefficient-wise, no GEMM packing
+    if (!first) multiplyInOrder(J, N_, &l.A);  // small: coefficient-wise, no GEMM packing
     const Eigen::MatrixXd& A = first ? J : l.A;  // J_i N_{i-1}
     if (scheme_ == PriorityScheme::Recursive) {
       // zeta_i = zeta_{i-1} + (J_i N_{i-1})# (x_i - J_i zeta_{i-1})

@@ -33,6 +33,7 @@ vmsim_add_test_binary(core
   core/effective_config_test.cc
   core/floating_base_kinematics_test.cc
   core/geometric_jacobian_test.cc
+  core/in_order_products_test.cc
   core/jacobian_measures_test.cc
   core/joint_limit_guard_test.cc
   core/joint_ranges_test.cc

@@ -1,0 +1,75 @@
+// The in-order loops against the Eigen expressions they replace, bit for bit, on random
+// matrices of the task-priority tick's shapes (m rows of n = 5..14 DOFs), with exact zeros
+// among the entries: a build whose compiler flags let the two orders part (FMA contraction,
+// reassociation) fails here rather than changing log.csv's last digits unnoticed.
+#include "core/in_order_products.h"
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+namespace vmsim {
+namespace {
+
+Eigen::MatrixXd randomMatrix(Eigen::Index rows, Eigen::Index cols, std::mt19937* rng) {
+  std::normal_distribution<double> g;
+  Eigen::MatrixXd M(rows, cols);
+  for (Eigen::Index i = 0; i < M.size(); ++i) M(i) = (*rng)() % 7 == 0 ? 0.0 : g(*rng);
+  return M;
+}
+
+// The same doubles, bit for bit (also the sign of a zero).
+void expectIdentical(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const std::string& what) {
+  ASSERT_EQ(a.rows(), b.rows()) << what;
+  ASSERT_EQ(a.cols(), b.cols()) << what;
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    ASSERT_TRUE(a(i) == b(i) && std::signbit(a(i)) == std::signbit(b(i)))
+        << what << " coefficient " << i << ": " << a(i) << " vs " << b(i);
+  }
+}
+
+TEST(InOrderProducts, MultiplyIsEigensLazyProductBitForBit) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 400; ++trial) {
+    const int m = 1 + trial % 8, n = 5 + trial % 10;  // 7 and 8 rows: Eigen's own product
+    const Eigen::MatrixXd J = randomMatrix(m, n, &rng), N = randomMatrix(n, n, &rng);
+    Eigen::MatrixXd expected(m, n), got;
+    expected.noalias() = J.lazyProduct(N);
+    multiplyInOrder(J, N, &got);
+    expectIdentical(got, expected, std::to_string(m) + "x" + std::to_string(n));
+  }
+}
+
+TEST(InOrderProducts, ForwardSubstitutionIsEigensTriangularSolveBitForBit) {
+  std::mt19937 rng(8);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int m = 1 + trial % static_cast<int>(kInOrderRows), n = 5 + trial % 10;
+    const Eigen::MatrixXd B = randomMatrix(m, n, &rng);
+    Eigen::MatrixXd G = B * B.transpose();
+    G.diagonal().array() += 0.1;
+    const Eigen::LLT<Eigen::MatrixXd> llt(G);
+    Eigen::MatrixXd expected = B, got = B;
+    llt.matrixL().solveInPlace(expected);
+    forwardSubstituteInOrder(llt.matrixLLT(), &got);  // its upper part holds other numbers: not read
+    expectIdentical(got, expected, std::to_string(m) + "x" + std::to_string(n));
+  }
+}
+
+TEST(InOrderProducts, SubtractGramIsEigensLazyProductBitForBit) {
+  std::mt19937 rng(9);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int m = 1 + trial % static_cast<int>(kInOrderRows), n = 5 + trial % 10;
+    const Eigen::MatrixXd Y = randomMatrix(m, n, &rng), N = randomMatrix(n, n, &rng);
+    Eigen::MatrixXd expected = N, got = N;
+    expected.noalias() -= Y.transpose().lazyProduct(Y);
+    subtractGramInOrder(Y, &got);
+    expectIdentical(got, expected, std::to_string(m) + "x" + std::to_string(n));
+  }
+}
+
+}  // namespace
+}  // namespace vmsim
