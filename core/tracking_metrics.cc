@@ -13,7 +13,7 @@ void TrackingMetrics::add(double t, double pos_err, double ori_err, double peak_
   s_.max_position_error = std::max(s_.max_position_error, pos_err);
   s_.final_position_error = pos_err;
   s_.peak_speed = std::max(s_.peak_speed, peak_abs_zeta);
-  s_.min_sigma_min = std::min(s_.min_sigma_min, sigma_min);
+  lowerSigmaMin(sigma_min);
   if (saturated) ++s_.saturated_ticks;
   if (degraded) ++s_.degraded_ticks;
   const bool exceeded = pos_err >= settle_threshold_;

@@ -27,7 +27,8 @@ class TrackingMetrics {
            bool saturated, bool degraded);
   TrackingSummary summary() const;
   double minSigmaMin() const { return s_.min_sigma_min; }  // so far (+inf before the first tick)
-  // Ticks whose sigma_min another thread took (log.csv's writer): their minimum, folded in.
+  // Folds a sigma_min into the minimum (add() does for its tick; also the minimum of the ticks
+  // whose sigma_min another thread took, log.csv's writer).
   void lowerSigmaMin(double sigma_min) { s_.min_sigma_min = std::min(s_.min_sigma_min, sigma_min); }
 
  private:

@@ -6,7 +6,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -224,8 +223,7 @@ std::vector<LogColumnInfo> logColumnTable(const std::vector<LogColumns>& blocks)
 }
 
 RunLogWriter::RunLogWriter(std::string path, int log_every, const RateController* controller)
-    : path_(std::move(path)), log_every_(log_every), controller_(controller),
-      min_sigma_min_(std::numeric_limits<double>::infinity()) {}
+    : path_(std::move(path)), log_every_(log_every), controller_(controller) {}
 
 RunLogWriter::~RunLogWriter() {
   if (rows_) rows_->finish();  // the writer thread is done with the stream before the file goes
@@ -252,7 +250,7 @@ void RunLogWriter::onStart(const Plant& plant, const Config&) {
 }
 
 void RunLogWriter::onTick(const Plant&, const TickRecord& tick) {
-  if (!file_ || tick.index % log_every_ != 0) return;
+  if (!logs(tick.index)) return;
   double* out = row_.data();
   double* payload = row_.data() + columns_;
   for (const LogColumns& b : blocks_) {

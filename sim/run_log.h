@@ -22,6 +22,7 @@
 // applied.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,7 +68,7 @@ class RunLogWriter : public RunObserver, private RowDeriver {
   void onFinish(const Plant& plant, const RunResult& result) override;
   // Whether tick `index`'s row is logged with its sigma_min computed on the writer thread
   // (the run's min_sigma_min need not compute it on the control thread).
-  bool derivesSigmaMin(long index) const { return sigma_column_ >= 0 && index % log_every_ == 0; }
+  bool derivesSigmaMin(long index) const { return sigma_column_ >= 0 && logs(index); }
   // Waits until every pushed row is written, then returns the smallest sigma_min of those
   // rows (+inf for none). The file is committed by onFinish() as before.
   double drainMinSigmaMin();
@@ -83,7 +84,8 @@ class RunLogWriter : public RunObserver, private RowDeriver {
   void derive(double* row) override;  // the blocks' derive(), on the writer thread
   std::unique_ptr<CsvRowWriter> rows_;  // formats and writes the rows on its own thread
   long sigma_column_ = -1;  // the derived sigma_min column, -1 where there is none
-  double min_sigma_min_;    // of the derived rows; the writer thread's until drained
+  double min_sigma_min_ = std::numeric_limits<double>::infinity();  // of the derived rows; the writer thread's until drained
+  bool logs(long index) const { return file_ && index % log_every_ == 0; }  // tick `index` has a row
 };
 
 // A log read back: column-major, columns selected by name.

@@ -21,6 +21,16 @@ Eigen::MatrixXd randomMatrix(int m, int n, unsigned seed) {
   return A;
 }
 
+// A random m x n matrix (the SVD of randomMatrix(m, n, seed)) with its singular values set to
+// LinSpaced(min(m, n), 1.5, 0.5), the smallest replaced by sigma_min.
+Eigen::MatrixXd withSingularValues(int m, int n, unsigned seed, double sigma_min) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> base(randomMatrix(m, n, seed), Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const int k = std::min(m, n);
+  Eigen::VectorXd s = Eigen::VectorXd::LinSpaced(k, 1.5, 0.5);
+  s[k - 1] = sigma_min;
+  return base.matrixU() * s.asDiagonal() * base.matrixV().transpose();
+}
+
 // The stretched planar 2-link arm (theta2 = 0): rank 1, det J = a1 a2 sin(0) = 0.
 Eigen::MatrixXd stretchedPlanarJacobian() {
   Eigen::MatrixXd J(2, 2);
@@ -138,12 +148,8 @@ TEST(DlsSolver, StatusMatchesTheExactSigmaMinAtTheThresholdAndOkNeedsNoValues) {
   auto solver = makeSolver(SolverMethod::Dls, o);
   for (int m : {6, 3, 2, 4}) {
     const int n = m + 2;
-    const Eigen::JacobiSVD<Eigen::MatrixXd> base(randomMatrix(m, n, static_cast<unsigned>(40 + m)),
-                                                 Eigen::ComputeThinU | Eigen::ComputeThinV);
     for (double rel : {-0.1, -1e-6, 1e-6, 0.1}) {
-      Eigen::VectorXd s = Eigen::VectorXd::LinSpaced(m, 1.5, 0.5);
-      s[m - 1] = o.singular_threshold * (1 + rel);
-      const Eigen::MatrixXd J = base.matrixU() * s.asDiagonal() * base.matrixV().transpose();
+      const Eigen::MatrixXd J = withSingularValues(m, n, static_cast<unsigned>(40 + m), o.singular_threshold * (1 + rel));
       const double exact_min = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
       SolveResult r;
       solver->solve(J, randomMatrix(m, 1, 3), &r);
@@ -174,12 +180,9 @@ TEST(DlsSolver, UnreadValuesOnTheGeneralPathsKeepTheStatusAndTheCommand) {
     auto unread = makeSolver(c.method, o);
     unread->setSingularValuesRead(false);
     const int k = std::min(c.m, c.n);
-    const Eigen::JacobiSVD<Eigen::MatrixXd> base(randomMatrix(c.m, c.n, static_cast<unsigned>(60 + c.m)),
-                                                 Eigen::ComputeThinU | Eigen::ComputeThinV);
     for (double rel : {-0.1, -1e-6, 1e-6, 0.1}) {
-      Eigen::VectorXd s = Eigen::VectorXd::LinSpaced(k, 1.5, 0.5);
-      s[k - 1] = o.singular_threshold * (1 + rel);
-      const Eigen::MatrixXd J = base.matrixU() * s.asDiagonal() * base.matrixV().transpose();
+      const Eigen::MatrixXd J =
+          withSingularValues(c.m, c.n, static_cast<unsigned>(60 + c.m), o.singular_threshold * (1 + rel));
       const double exact_min = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
       const Eigen::VectorXd x = randomMatrix(c.m, 1, 5);
       SolveResult with, without;
