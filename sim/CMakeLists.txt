@@ -8,6 +8,7 @@ add_library(vmsim_sim STATIC
   experiment.cc
   floating_base.cc
   joint_velocity_controller.cc
+  mass_matrix_rows.cc
   mjcf_from_dh.cc
   model/actuator_inventory.cc
   model/drive_plan.cc

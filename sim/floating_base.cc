@@ -85,11 +85,11 @@ void FloatingBase::integrateKinematic(const mjModel*, mjData* d, const Eigen::Re
   }
 }
 
-void FloatingBase::applyDynamic(const mjModel* m, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu_cmd,
+void FloatingBase::applyDynamic(const mjModel* /*m*/, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu_cmd,
                                 double dt) {
   Vector6d nu;
   measuredNu(d, nu);
-  controller_->apply(m, d, nu, nu_cmd, rotation(d), dt);
+  controller_->apply(d, nu, nu_cmd, rotation(d), dt);
 }
 
 LogColumns FloatingBase::logColumns() const {

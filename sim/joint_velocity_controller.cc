@@ -8,8 +8,9 @@ JointVelocityController::JointVelocityController(const LowLevelConfig& config, c
     : config_(config),
       integral_(Eigen::VectorXd::Zero(plant.armDof())),
       applied_(Eigen::VectorXd::Zero(plant.armDof())),
+      inertia_(plant.model(), plant.armDofAddresses()),
       acc_(static_cast<size_t>(plant.model()->nv), 0.0),
-      tau_(static_cast<size_t>(plant.model()->nv), 0.0) {}
+      tau_(static_cast<size_t>(plant.armDof()), 0.0) {}
 
 void JointVelocityController::reset() { integral_.setZero(); }
 
@@ -20,21 +21,20 @@ void JointVelocityController::apply(Plant* plant, const Eigen::VectorXd& qdot_cm
 }
 
 void JointVelocityController::torques(Plant* plant, const Eigen::VectorXd& qdot_cmd, double dt, Eigen::VectorXd* out) {
-  const mjModel* m = plant->model();
   mjData* d = plant->data();
   const std::vector<int>& dofs = plant->armDofAddresses();
-  std::fill(acc_.begin(), acc_.end(), 0.0);
-  for (size_t i = 0; i < dofs.size(); ++i) {
+  for (size_t i = 0; i < dofs.size(); ++i) {  // acc_'s other entries stay 0
     const Eigen::Index k = static_cast<Eigen::Index>(i);
     const double err = qdot_cmd[k] - d->qvel[dofs[i]];
     integral_[k] += err * dt;
     acc_[static_cast<size_t>(dofs[i])] = config_.kv * err + config_.ki * integral_[k];
   }
-  // tau = M(q) acc (+ bias): the desired acceleration mapped through the mass matrix.
-  mj_mulM(m, d, tau_.data(), acc_.data());
+  // tau = M(q) acc (+ bias): the desired acceleration mapped through the mass matrix (the
+  // arm's rows only, as mj_mulM sums them).
+  inertia_.multiply(d, acc_.data(), tau_.data());
   for (size_t i = 0; i < dofs.size(); ++i) {
     const int dof = dofs[i];
-    double tau = tau_[static_cast<size_t>(dof)];
+    double tau = tau_[i];
     if (config_.gravity_compensation) tau += d->qfrc_bias[dof];
     (*out)[static_cast<Eigen::Index>(i)] = std::clamp(tau, -config_.torque_limit, config_.torque_limit);
   }

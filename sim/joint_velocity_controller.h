@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "core/config.h"
+#include "sim/mass_matrix_rows.h"
 #include "sim/plant.h"
 
 namespace vmsim {
@@ -28,7 +29,9 @@ class JointVelocityController {
   LowLevelConfig config_;
   Eigen::VectorXd integral_;        // armDof
   Eigen::VectorXd applied_;         // armDof: the torques apply() writes
-  std::vector<mjtNum> acc_, tau_;   // nv
+  MassMatrixRows inertia_;          // M's arm rows
+  std::vector<mjtNum> acc_;         // nv: the arm's entries set, the others 0
+  std::vector<mjtNum> tau_;         // armDof: M acc, the arm's rows
 };
 
 }  // namespace vmsim

@@ -10,8 +10,8 @@ VehicleVelocityController::VehicleVelocityController(const mjModel* m, int dofad
       thrusters_(thrusters),
       kv_(kv),
       ki_(ki),
-      acc_(static_cast<size_t>(m->nv), 0.0),
-      tau_(static_cast<size_t>(m->nv), 0.0) {}
+      inertia_(m, {dofadr, dofadr + 1, dofadr + 2, dofadr + 3, dofadr + 4, dofadr + 5}),
+      acc_(static_cast<size_t>(m->nv), 0.0) {}
 
 void VehicleVelocityController::reset() {
   integral_.setZero();
@@ -19,7 +19,7 @@ void VehicleVelocityController::reset() {
   wrench_.setZero();
 }
 
-void VehicleVelocityController::apply(const mjModel* m, mjData* d, const Vector6d& nu, const Vector6d& nu_cmd,
+void VehicleVelocityController::apply(mjData* d, const Vector6d& nu, const Vector6d& nu_cmd,
                                       const Eigen::Matrix3d& R, double dt) {
   const Vector6d e = nu_cmd - nu;
   for (int k = 0; k < 6; ++k) {
@@ -28,18 +28,17 @@ void VehicleVelocityController::apply(const mjModel* m, mjData* d, const Vector6
   const Vector6d a_nu = kv_ * e + ki_ * integral_;
   // Free-joint acceleration in qvel coordinates: linear part in the world frame.
   const Eigen::Vector3d a_lin = R * a_nu.head<3>();
-  std::fill(acc_.begin(), acc_.end(), 0.0);
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 3; ++k) {  // acc_'s other entries stay 0
     acc_[static_cast<size_t>(dofadr_ + k)] = a_lin[k];
     acc_[static_cast<size_t>(dofadr_ + 3 + k)] = a_nu[3 + k];
   }
-  // tau = M acc; only the free joint's rows are used (M_vv a).
-  mj_mulM(m, d, tau_.data(), acc_.data());
-  const Eigen::Vector3d f_world(tau_[static_cast<size_t>(dofadr_)], tau_[static_cast<size_t>(dofadr_ + 1)],
-                                tau_[static_cast<size_t>(dofadr_ + 2)]);
+  // tau = M acc, the free joint's rows only (M_vv a), as mj_mulM sums them
+  std::array<mjtNum, 6> tau;
+  inertia_.multiply(d, acc_.data(), tau.data());
+  const Eigen::Vector3d f_world(tau[0], tau[1], tau[2]);
   Vector6d w;
   w.head<3>() = R.transpose() * f_world;
-  for (int k = 0; k < 3; ++k) w[3 + k] = tau_[static_cast<size_t>(dofadr_ + 3 + k)];
+  for (int k = 0; k < 3; ++k) w[3 + k] = tau[static_cast<size_t>(3 + k)];
   for (int k = 0; k < 6; ++k) {
     const Thruster& t = thrusters_[static_cast<size_t>(k)];
     const double raw = w[k] / t.gear;

@@ -19,6 +19,7 @@
 #include <mujoco/mujoco.h>
 
 #include "core/vehicle_pose.h"
+#include "sim/mass_matrix_rows.h"
 
 namespace vmsim {
 
@@ -35,7 +36,7 @@ class VehicleVelocityController {
                             double kv, double ki);
   void reset();
   // nu (measured) and nu_cmd: body twists (6); R: vehicle orientation. Writes d->ctrl.
-  void apply(const mjModel* m, mjData* d, const Vector6d& nu, const Vector6d& nu_cmd,
+  void apply(mjData* d, const Vector6d& nu, const Vector6d& nu_cmd,
              const Eigen::Matrix3d& R, double dt);
   const Vector6d& lastWrench() const { return wrench_; }  // body frame [N; N m], after clipping
 
@@ -46,7 +47,8 @@ class VehicleVelocityController {
   Vector6d integral_ = Vector6d::Zero();
   std::array<bool, 6> saturated_{};
   Vector6d wrench_ = Vector6d::Zero();
-  std::vector<mjtNum> acc_, tau_;  // nv
+  MassMatrixRows inertia_;     // M's free-joint rows
+  std::vector<mjtNum> acc_;    // nv: the free joint's entries set, the others 0
 };
 
 }  // namespace vmsim

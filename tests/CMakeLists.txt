@@ -67,6 +67,7 @@ vmsim_add_test_binary(sim
   sim/experiment_tasks_test.cc
   sim/experiment_test.cc
   sim/floating_base_test.cc
+  sim/mass_matrix_rows_test.cc
   sim/mjcf_from_dh_test.cc
   sim/model/actuator_inventory_test.cc
   sim/model/drive_plan_test.cc
