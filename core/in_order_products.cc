@@ -1,5 +1,7 @@
 #include "core/in_order_products.h"
 
+#include <cstdint>
+
 namespace vmsim {
 
 namespace {
@@ -34,6 +36,49 @@ void multiplyInOrder(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N, Eigen::
     case 5: multiplyInOrderRows<5>(J, N, A); return;
     case 6: multiplyInOrderRows<6>(J, N, A); return;
     default: A->noalias() = J.lazyProduct(N); return;
+  }
+}
+
+namespace {
+
+// G = B B^T with R rows: a column's R sums in registers, each in k order.
+template <int R>
+void gramInOrderRows(const Eigen::MatrixXd& B, Eigen::MatrixXd* G) {
+  const Eigen::Index n = B.cols();
+  const double* __restrict b = B.data();  // B(i, k) = b[i + k R]
+  for (int j = 0; j < R; ++j) {
+    double* __restrict g = G->col(j).data();
+    // Eigen's two-row packets of this column: from its first 16-byte aligned coefficient
+    const int peel = static_cast<int>((reinterpret_cast<std::uintptr_t>(g) / sizeof(double)) % 2);
+    const int packets_end = peel + 2 * ((R - peel) / 2);
+    double acc[R];
+    for (int i = 0; i < R; ++i) acc[i] = b[i] * b[j];
+    for (int i = peel; i < packets_end; ++i) acc[i] = 0.0 + acc[i];
+    for (Eigen::Index k = 1; k < n; ++k) {
+      const double bjk = b[j + k * R];
+      for (int i = 0; i < R; ++i) acc[i] += b[i + k * R] * bjk;
+    }
+    for (int i = 0; i < R; ++i) g[i] = acc[i];
+  }
+}
+
+}  // namespace
+
+void gramInOrder(const Eigen::MatrixXd& B, Eigen::MatrixXd* G) {
+  const Eigen::Index m = B.rows();
+  G->resize(m, m);  // a no-op once sized
+  if (B.cols() == 0) {
+    G->setZero();
+    return;
+  }
+  switch (m) {
+    case 0: return;
+    case 1: gramInOrderRows<1>(B, G); return;
+    case 2: gramInOrderRows<2>(B, G); return;
+    case 3: gramInOrderRows<3>(B, G); return;
+    case 4: gramInOrderRows<4>(B, G); return;
+    case 5: gramInOrderRows<5>(B, G); return;
+    default: G->noalias() = B.lazyProduct(B.transpose()); return;  // the expression itself
   }
 }
 

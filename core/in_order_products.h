@@ -13,6 +13,15 @@ namespace vmsim {
 // (any m; the sums of a column of A in registers up to 6 rows). A is resized to m x n_cols(N).
 void multiplyInOrder(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N, Eigen::MatrixXd* A);
 
+// G = B B^T (m x m), as G.noalias() = B.lazyProduct(B.transpose()) and as B * B.transpose(),
+// as a loop up to kInOrderGramRows rows (above, Eigen's GEMM orders the sums differently, and
+// the lazy expression itself runs). Each coefficient summed in k order. Eigen computes the rows of a column of G
+// two at a time from its first 16-byte aligned coefficient on, and those sums start from 0
+// (0 + B(i,0) B(j,0): a -0 becomes +0); the other rows start from the first product. The
+// same here, from G's own addresses, so that signed zeros agree too. G is resized.
+void gramInOrder(const Eigen::MatrixXd& B, Eigen::MatrixXd* G);
+constexpr Eigen::Index kInOrderGramRows = 5;
+
 // Rows up to which the two below follow Eigen's order (above it Eigen blocks and pairs the
 // sums differently: callers use Eigen's own code there).
 constexpr Eigen::Index kInOrderRows = 3;

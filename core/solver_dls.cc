@@ -1,5 +1,7 @@
 #include "core/solver_dls.h"
 
+#include "core/in_order_products.h"
+
 #include <stdexcept>
 #include <string>
 
@@ -55,7 +57,10 @@ void DlsSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, So
     j_w_inv_.noalias() = J * w_inv_.asDiagonal();
   }
   const Eigen::MatrixXd& j_w_inv = weights ? j_w_inv_ : J;  // J W^-1 (W = I: J itself)
-  a_.noalias() = j_w_inv * J.transpose();  // J W^-1 J^T; unweighted: J J^T, the Gram matrix for m <= n
+  // J W^-1 J^T; unweighted: J J^T, the Gram matrix for m <= n (as a loop up to
+  // kInOrderGramRows rows, in the product's own order: core/in_order_products.h)
+  if (!weights && J.rows() <= kInOrderGramRows) gramInOrder(J, &a_);
+  else a_.noalias() = j_w_inv * J.transpose();
   // the status: certain without the values where nobody reads them (else they are computed)
   if (values_read_) out->has_singular_values = true;
   else if (!weights && J.rows() <= n) out->has_singular_values = !singular_values_.certainlyAtLeastFromGram(a_, options_.singular_threshold);

@@ -108,9 +108,9 @@ void TaskPriority::subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd
     if (values) {
       const Eigen::VectorXd& s = *values;  // descending
       cholesky = s.size() == m && s[m - 1] > tolerance_ && s[0] <= kProjectorConditionLimit * s[m - 1];
-      if (cholesky) l->gram.noalias() = B.lazyProduct(B.transpose());
+      if (cholesky) gramInOrder(B, &l->gram);  // B B^T
     } else {
-      l->gram.noalias() = B.lazyProduct(B.transpose());  // for the test and the factor
+      gramInOrder(B, &l->gram);  // B B^T, for the test and the factor
       const double frobenius = std::sqrt(l->gram.trace());  // |B|_F
       cholesky = l->row_space_values.certainlyAtLeastFromGram(l->gram, std::max(tolerance_, frobenius / kProjectorConditionLimit));
     }
@@ -187,7 +187,10 @@ void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* z
     // N_i = N_{i-1} - V_r V_r^T (row space of J_i N_{i-1}); not needed after the last level
     if (below) {
       if (weighted) l.A_scaled.noalias() = A * w_half_inv_.asDiagonal();
-      if (first) N_.setIdentity(n_, n_);
+      if (first) {  // N_0 = I (n x n, sized at construction)
+        N_.setZero();
+        N_.diagonal().setOnes();
+      }
       const bool values_known = values_serve_projector && l.result.has_singular_values;
       subtractRowSpaceProjector(&l, weighted ? l.A_scaled : A, values_known ? &l.result.singular_values : nullptr,
                                 weighted);

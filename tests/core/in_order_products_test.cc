@@ -44,6 +44,43 @@ TEST(InOrderProducts, MultiplyIsEigensLazyProductBitForBit) {
   }
 }
 
+// Mostly zeros of both signs, so that whole sums are zeros and their signs tell the orders
+// (and where a sum starts from 0) apart.
+Eigen::MatrixXd sparseSignedMatrix(Eigen::Index rows, Eigen::Index cols, std::mt19937* rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd M(rows, cols);
+  for (Eigen::Index i = 0; i < M.size(); ++i) {
+    const double r = u(*rng);
+    M(i) = r < -0.4 ? 0.0 : r < 0.0 ? -0.0 : u(*rng) * std::pow(10.0, 3 * u(*rng));
+  }
+  return M;
+}
+
+TEST(InOrderProducts, GramIsEigensProductBitForBitSignedZerosIncluded) {
+  std::mt19937 rng(9);
+  for (int m = 1; m <= kInOrderGramRows; ++m) {
+    for (int n = 1; n <= 14; ++n) {
+      for (int trial = 0; trial < 40; ++trial) {
+        const Eigen::MatrixXd B = trial < 20 ? sparseSignedMatrix(m, n, &rng) : randomMatrix(m, n, &rng);
+        const std::string what = std::to_string(m) + "x" + std::to_string(n) + " trial " + std::to_string(trial);
+        Eigen::MatrixXd lazy(m, m), product(m, m), got;
+        lazy.noalias() = B.lazyProduct(B.transpose());
+        gramInOrder(B, &got);
+        expectIdentical(got, lazy, what + " (lazyProduct)");
+        product.noalias() = B * B.transpose();
+        expectIdentical(got, product, what + " (operator*)");
+      }
+    }
+  }
+  for (int n = 15; n <= 64; ++n) {  // long chains (48-joint DH benches), up to the rows bound
+    const Eigen::MatrixXd B = randomMatrix(kInOrderGramRows, n, &rng);
+    Eigen::MatrixXd product(B.rows(), B.rows()), got;
+    product.noalias() = B * B.transpose();
+    gramInOrder(B, &got);
+    expectIdentical(got, product, "5x" + std::to_string(n));
+  }
+}
+
 TEST(InOrderProducts, ForwardSubstitutionIsEigensTriangularSolveBitForBit) {
   std::mt19937 rng(8);
   for (int trial = 0; trial < 300; ++trial) {
