@@ -104,11 +104,17 @@ CommandRunner addBenchCommand(CLI::App& app) {
           std::cout << std::setprecision(1) << std::scientific << "  (the run's own steps and inputs replayed; final qpos within "
                     << b.replay_deviation << std::fixed << std::setprecision(0) << ")";
         }
-        std::cout
-                  << "\n  closed loop, no log     " << std::setw(10) << b.loop_steps_per_s << unit;
-        if (dynamic) std::cout << std::setprecision(2) << "  = " << b.loop_ratio() << " x bare";
-        std::cout << std::setprecision(0) << "\n  closed loop, log.csv every tick " << std::setw(10) << b.logged_steps_per_s << unit;
-        if (dynamic) std::cout << std::setprecision(2) << "  = " << b.logged_ratio() << " x bare";
+        const auto loopLine = [&](const char* what, double loop, double ratio, double run, double run_ratio, double setup_ms) {
+          std::cout << std::setprecision(0) << "\n  closed loop, " << what << std::setw(10) << loop << unit;
+          if (dynamic) std::cout << std::setprecision(2) << "  = " << ratio << " x bare";
+          std::cout << std::setprecision(0) << "  (whole run, set-up included: " << run << unit;
+          if (dynamic) std::cout << std::setprecision(2) << " = " << run_ratio << " x bare";
+          std::cout << std::setprecision(1) << "; set-up " << setup_ms << " ms)";
+        };
+        std::cout << "\n  (closed loop: from the first tick to the last step, log.csv's last row written)";
+        loopLine("no log     ", b.loop_steps_per_s, b.loop_ratio(), b.run_steps_per_s, b.run_ratio(), b.setup_ms);
+        loopLine("log.csv every tick ", b.logged_steps_per_s, b.logged_ratio(), b.logged_run_steps_per_s, b.logged_run_ratio(),
+                 b.logged_setup_ms);
         const TickCost t = benchmarkTick(c, recordTickStates(c, 200), a->repeats);
         std::cout << std::setprecision(2) << "\n  per tick: controller    " << std::setw(10) << t.tick_us
                   << " us (mj_jacSite + error + law + solve + status + limits; + the measures of a logged tick "

@@ -35,6 +35,19 @@ class FinalState : public RunObserver {
   std::vector<mjtNum> qpos;
 };
 
+// The run's loop alone: from the observers' onStart (the plant, controller and log.csv's
+// writer set up) to their onFinish, after log.csv's writer has written its last row. Added
+// after the run's own observers, so the log's start is outside and its finish inside.
+class LoopClock : public RunObserver {
+ public:
+  void onStart(const Plant&, const Config&) override { start_ = Clock::now(); }
+  void onFinish(const Plant&, const RunResult&) override { seconds = secondsSince(start_); }
+  double seconds = 0;
+
+ private:
+  Clock::time_point start_;
+};
+
 }  // namespace
 
 LoopBench benchmarkLoop(const Config& config, int repeats) {
@@ -58,13 +71,16 @@ LoopBench benchmarkLoop(const Config& config, int repeats) {
     recording.observers = {&run_end};
     runExperiment(config, recording);
   }
-  double bare = std::numeric_limits<double>::infinity(), loop = bare, with_log = bare;
+  double bare = std::numeric_limits<double>::infinity(), loop = bare, with_log = bare, run = bare, logged_run = bare;
   for (int rep = 0; rep < repeats; ++rep) {
     RunOptions quiet;
     quiet.models = &models;
+    LoopClock loop_clock;
+    quiet.observers = {&loop_clock};
     auto t0 = Clock::now();
     const RunResult r = runExperiment(config, quiet);
-    loop = std::min(loop, secondsSince(t0));
+    run = std::min(run, secondsSince(t0));
+    loop = std::min(loop, loop_clock.seconds);
     b.physics_steps = dynamic ? r.physics_steps : r.metrics.ticks;
     if (dynamic && inputs.steps() != b.physics_steps) {
       throw std::runtime_error("vmsim bench: the recorded run made " + std::to_string(inputs.steps()) + " steps, the timed one " +
@@ -75,9 +91,11 @@ LoopBench benchmarkLoop(const Config& config, int repeats) {
     files.models = &models;
     files.out_dir = dir.string();
     files.write_summary = false;
+    files.observers = {&loop_clock};
     t0 = Clock::now();
     const RunResult rl = runExperiment(logged, files);
-    with_log = std::min(with_log, secondsSince(t0));
+    logged_run = std::min(logged_run, secondsSince(t0));
+    with_log = std::min(with_log, loop_clock.seconds);
     const long logged_steps = dynamic ? rl.physics_steps : rl.metrics.ticks;
     if (logged_steps != b.physics_steps) {
       throw std::runtime_error("vmsim bench: the logged run made " + std::to_string(logged_steps) + " steps, the unlogged " +
@@ -109,6 +127,10 @@ LoopBench benchmarkLoop(const Config& config, int repeats) {
   b.bare_steps_per_s = n / bare;
   b.loop_steps_per_s = n / loop;
   b.logged_steps_per_s = n / with_log;
+  b.run_steps_per_s = n / run;
+  b.logged_run_steps_per_s = n / logged_run;
+  b.setup_ms = 1e3 * (run - loop);
+  b.logged_setup_ms = 1e3 * (logged_run - with_log);
   return b;
 }
 

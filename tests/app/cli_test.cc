@@ -238,7 +238,8 @@ TEST(Cli, BenchmarkCommandsRunAndPrintTheirFigures) {
   for (std::sregex_iterator it(b.output.begin(), b.output.end(), ratio), end; it != end; ++it, ++ratios) {
     EXPECT_GT(std::stod((*it)[1]), 0.0);
   }
-  EXPECT_EQ(ratios, 2) << b.output;  // no log, log every tick
+  EXPECT_EQ(ratios, 4) << b.output;  // no log, log every tick: the loop, and the whole run with its set-up
+  EXPECT_NE(b.output.find("whole run, set-up included"), std::string::npos) << b.output;
   std::smatch kdl;
   if (std::regex_search(b.output, kdl, std::regex(R"(same Jacobian to ([0-9.e+-]+), same command to ([0-9.e+-]+)\))"))) {
     EXPECT_LT(std::stod(kdl[1]), 1e-12) << b.output;
