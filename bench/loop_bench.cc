@@ -90,6 +90,11 @@ LoopBench benchmarkLoop(const Config& config, int repeats) {
     RunOptions files;
     files.models = &models;
     files.out_dir = dir.string();
+    // Each logged run writes into a directory without a log.csv, as a run into a new output
+    // directory does: replacing the last repeat's file by rename makes ext4 start writing
+    // the new one back at the rename (auto_da_alloc), inside the timed run (measured:
+    // 2-4 points of the ratio; docs/performance.md).
+    std::filesystem::remove(dir / "log.csv");
     files.write_summary = false;
     files.observers = {&loop_clock};
     t0 = Clock::now();

@@ -5,7 +5,8 @@
 //                compensates it (a fixed-base arm with low_level.gravity_compensation), so
 //                that the bare arm does not fall into contacts and limits the run never sees;
 //   closed loop: runExperiment (target, controller, low-level loops, physics, metrics), with
-//                no files, and with log.csv written every tick (output.log_every = 1),
+//                no files, and with log.csv written every tick (output.log_every = 1) into
+//                a directory without one (the previous repeat's removed before, untimed),
 //                timed from the run's first tick to its end (log.csv's last row written), as
 //                bare is timed after its plant is built; and the whole runExperiment call,
 //                its set-up included (the plant's model copy and mjData, the controller,
