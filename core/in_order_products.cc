@@ -1,6 +1,8 @@
 #include "core/in_order_products.h"
 
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 
 namespace vmsim {
 
@@ -42,8 +44,8 @@ void multiplyInOrder(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N, Eigen::
 namespace {
 
 // G = B B^T with R rows: a column's R sums in registers, each in k order.
-template <int R>
-void gramInOrderRows(const Eigen::MatrixXd& B, Eigen::MatrixXd* G) {
+template <int R, typename Gram>
+void gramInOrderRows(const Eigen::MatrixXd& B, Gram* G) {
   const Eigen::Index n = B.cols();
   const double* __restrict b = B.data();  // B(i, k) = b[i + k R]
   for (int j = 0; j < R; ++j) {
@@ -81,6 +83,20 @@ void gramInOrder(const Eigen::MatrixXd& B, Eigen::MatrixXd* G) {
     default: G->noalias() = B.lazyProduct(B.transpose()); return;  // the expression itself
   }
 }
+
+namespace {
+
+template <int R, typename Gram>
+void fixedGramInOrder(const Eigen::MatrixXd& B, Gram* G) {
+  if (B.rows() != R) throw std::invalid_argument("gramInOrder: " + std::to_string(B.rows()) + " rows for a " + std::to_string(R) + " x " + std::to_string(R) + " result");
+  if (B.cols() == 0) G->setZero();
+  else gramInOrderRows<R>(B, G);
+}
+
+}  // namespace
+
+void gramInOrder(const Eigen::MatrixXd& B, Eigen::Matrix2d* G) { fixedGramInOrder<2>(B, G); }
+void gramInOrder(const Eigen::MatrixXd& B, Eigen::Matrix3d* G) { fixedGramInOrder<3>(B, G); }
 
 void forwardSubstituteInOrder(const Eigen::MatrixXd& L, Eigen::MatrixXd* Y) {
   const Eigen::Index m = Y->rows();

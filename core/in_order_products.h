@@ -21,6 +21,10 @@ void multiplyInOrder(const Eigen::MatrixXd& J, const Eigen::MatrixXd& N, Eigen::
 // same here, from G's own addresses, so that signed zeros agree too. G is resized.
 void gramInOrder(const Eigen::MatrixXd& B, Eigen::MatrixXd* G);
 constexpr Eigen::Index kInOrderGramRows = 5;
+// The same into a fixed-size G (B has 2 or 3 rows), as G.noalias() = B * B.transpose() (the dls
+// solver's fixed-size paths): the same rule, from G's own (stack) addresses.
+void gramInOrder(const Eigen::MatrixXd& B, Eigen::Matrix2d* G);
+void gramInOrder(const Eigen::MatrixXd& B, Eigen::Matrix3d* G);
 
 // Rows up to which the two below follow Eigen's order (above it Eigen blocks and pairs the
 // sums differently: callers use Eigen's own code there).

@@ -13,7 +13,8 @@ namespace vmsim {
 template <int M>
 void DlsSolver::solveFixed(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) {
   Eigen::Matrix<double, M, M> G;
-  G.noalias() = J * J.transpose();
+  if constexpr (M <= 3) gramInOrder(J, &G);  // J J^T in the product's own order (core/in_order_products.h)
+  else G.noalias() = J * J.transpose();
   out->has_singular_values = !SingularValues::certainlyAtLeast<M>(G, options_.singular_threshold);
   if (out->has_singular_values) singular_values_.computeFromGram<M>(J, G, &out->singular_values);
   const double lambda = options_.damping;

@@ -5,6 +5,8 @@
 #include "core/in_order_products.h"
 
 #include <cmath>
+#include <cstdint>
+#include <stdexcept>
 #include <random>
 #include <string>
 
@@ -79,6 +81,42 @@ TEST(InOrderProducts, GramIsEigensProductBitForBitSignedZerosIncluded) {
     gramInOrder(B, &got);
     expectIdentical(got, product, "5x" + std::to_string(n));
   }
+}
+
+// A fixed-size result on the stack is 16-byte aligned or not, as it falls: both placements,
+// each against Eigen's own product into that same object (Matrix2d is always aligned: Eigen
+// declares it so).
+template <typename Gram>
+void expectFixedGramAsEigen(const Eigen::MatrixXd& B, Gram* G, const std::string& what) {
+  G->noalias() = B * B.transpose();
+  const Eigen::MatrixXd expected = *G;
+  G->setConstant(7.0);
+  gramInOrder(B, G);
+  expectIdentical(Eigen::MatrixXd(*G), expected, what);
+}
+
+template <int M, typename Gram>
+void fixedGramTrials(std::mt19937* rng) {
+  struct alignas(16) Aligned { Gram g; } aligned;
+  struct alignas(16) Offset { double pad; Gram g; } offset;  // g at 8 bytes past a 16-byte boundary
+  const bool may_be_offset = alignof(Gram) < 16;
+  ASSERT_EQ(reinterpret_cast<std::uintptr_t>(aligned.g.data()) % 16, 0u);
+  ASSERT_EQ(reinterpret_cast<std::uintptr_t>(offset.g.data()) % 16, may_be_offset ? 8u : 0u);
+  for (int n = 1; n <= 14; ++n) {
+    for (int trial = 0; trial < 40; ++trial) {
+      const Eigen::MatrixXd B = trial < 20 ? sparseSignedMatrix(M, n, rng) : randomMatrix(M, n, rng);
+      const std::string what = std::to_string(M) + "x" + std::to_string(n) + " trial " + std::to_string(trial);
+      expectFixedGramAsEigen(B, &aligned.g, what + " (aligned)");
+      expectFixedGramAsEigen(B, &offset.g, what + " (offset)");
+    }
+  }
+  EXPECT_THROW(gramInOrder(Eigen::MatrixXd::Ones(M + 1, 4), &aligned.g), std::invalid_argument);
+}
+
+TEST(InOrderProducts, FixedSizeGramIsEigensProductBitForBitAtEitherAlignment) {
+  std::mt19937 rng(10);
+  fixedGramTrials<2, Eigen::Matrix2d>(&rng);
+  fixedGramTrials<3, Eigen::Matrix3d>(&rng);
 }
 
 TEST(InOrderProducts, ForwardSubstitutionIsEigensTriangularSolveBitForBit) {
