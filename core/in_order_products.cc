@@ -47,6 +47,10 @@ namespace {
 template <int R, typename Gram>
 void gramInOrderRows(const Eigen::MatrixXd& B, Gram* G) {
   const Eigen::Index n = B.cols();
+  if (n == 0) {  // no products: Eigen's zeros
+    G->setZero();
+    return;
+  }
   const double* __restrict b = B.data();  // B(i, k) = b[i + k R]
   for (int j = 0; j < R; ++j) {
     double* __restrict g = G->col(j).data();
@@ -69,10 +73,6 @@ void gramInOrderRows(const Eigen::MatrixXd& B, Gram* G) {
 void gramInOrder(const Eigen::MatrixXd& B, Eigen::MatrixXd* G) {
   const Eigen::Index m = B.rows();
   G->resize(m, m);  // a no-op once sized
-  if (B.cols() == 0) {
-    G->setZero();
-    return;
-  }
   switch (m) {
     case 0: return;
     case 1: gramInOrderRows<1>(B, G); return;
@@ -88,9 +88,11 @@ namespace {
 
 template <int R, typename Gram>
 void fixedGramInOrder(const Eigen::MatrixXd& B, Gram* G) {
-  if (B.rows() != R) throw std::invalid_argument("gramInOrder: " + std::to_string(B.rows()) + " rows for a " + std::to_string(R) + " x " + std::to_string(R) + " result");
-  if (B.cols() == 0) G->setZero();
-  else gramInOrderRows<R>(B, G);
+  if (B.rows() != R) {
+    throw std::invalid_argument("gramInOrder: " + std::to_string(B.rows()) + " rows for a " + std::to_string(R) + " x " +
+                                std::to_string(R) + " result");
+  }
+  gramInOrderRows<R>(B, G);
 }
 
 }  // namespace
