@@ -65,9 +65,11 @@ void FloatingBase::columns(const mjData* d, const Eigen::Vector3d& p_ee, Eigen::
   J = floatingBaseColumns(rotation(d), position(d), p_ee);
 }
 
-void FloatingBase::measuredNu(const mjData* d, Eigen::Ref<Eigen::VectorXd> nu) const {
+void FloatingBase::measuredNu(const mjData* d, Eigen::Ref<Eigen::VectorXd> nu) const { bodyTwist(d, rotation(d), nu); }
+
+void FloatingBase::bodyTwist(const mjData* d, const Eigen::Matrix3d& R, Eigen::Ref<Eigen::VectorXd> nu) const {
   const mjtNum* v = d->qvel + dofadr_;
-  nu.head<3>() = rotation(d).transpose() * Eigen::Vector3d(v[0], v[1], v[2]);  // world -> body
+  nu.head<3>() = R.transpose() * Eigen::Vector3d(v[0], v[1], v[2]);  // world -> body
   nu.tail<3>() = Eigen::Vector3d(v[3], v[4], v[5]);                           // already body frame
 }
 
@@ -87,9 +89,10 @@ void FloatingBase::integrateKinematic(const mjModel*, mjData* d, const Eigen::Re
 
 void FloatingBase::applyDynamic(const mjModel* /*m*/, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu_cmd,
                                 double dt) {
+  const Eigen::Matrix3d R = rotation(d);  // once a physics step, for the twist and the thrust
   Vector6d nu;
-  measuredNu(d, nu);
-  controller_->apply(d, nu, nu_cmd, rotation(d), dt);
+  bodyTwist(d, R, nu);
+  controller_->apply(d, nu, nu_cmd, R, dt);
 }
 
 LogColumns FloatingBase::logColumns() const {

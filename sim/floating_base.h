@@ -31,6 +31,9 @@ class FloatingBase final : public Vehicle {
   const VehicleVelocityController& controller() const { return *controller_; }
 
  private:
+  // nu from qvel with the vehicle's orientation R already at hand (measuredNu computes it).
+  void bodyTwist(const mjData* d, const Eigen::Matrix3d& R, Eigen::Ref<Eigen::VectorXd> nu) const;
+
   std::array<Thruster, 6> thrusters_;
   std::unique_ptr<VehicleVelocityController> controller_;
 };
