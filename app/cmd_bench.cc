@@ -6,7 +6,7 @@
 #include "app/commands.h"
 #include "bench/loop_bench.h"
 #include "bench/tick_bench.h"
-#include "core/config.h"
+#include "core/config/config.h"
 #ifdef VMSIM_HAVE_KDL
 #include "bench/kdl_tick_comparison.h"
 #endif

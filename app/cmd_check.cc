@@ -2,9 +2,9 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "core/config.h"
-#include "core/run_size.h"
-#include "sim/run_log.h"
+#include "core/config/config.h"
+#include "core/config/run_size.h"
+#include "sim/log/run_log.h"
 #include "sim/controller_setup.h"
 #include "sim/plant.h"
 

@@ -9,10 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "core/config.h"
-#include "core/jacobian_measures.h"
-#include "core/rotation.h"
-#include "core/task_space.h"
+#include "core/config/config.h"
+#include "core/solvers/jacobian_measures.h"
+#include "core/kinematics/rotation.h"
+#include "core/kinematics/task_space.h"
 #include "sim/model/model_report.h"
 #include "sim/plant.h"
 

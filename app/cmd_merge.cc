@@ -4,7 +4,7 @@
 
 #include "app/commands.h"
 #include "app/sweep_outputs.h"
-#include "core/output_lock.h"
+#include "core/io/output_lock.h"
 #include "sweep/sweep.h"
 #include "sweep/sweep_merge.h"
 

@@ -2,11 +2,11 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "core/config.h"
-#include "core/atomic_file.h"
-#include "core/dh_table_file.h"
-#include "sim/mjcf_from_dh.h"
-#include "sim/mujoco_model.h"
+#include "core/config/config.h"
+#include "core/io/atomic_file.h"
+#include "core/config/dh_table_file.h"
+#include "sim/model/mjcf_from_dh.h"
+#include "sim/model/mujoco_model.h"
 
 namespace vmsim::app {
 

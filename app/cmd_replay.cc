@@ -9,15 +9,15 @@
 
 #include "app/commands.h"
 #include "app/render_args.h"
-#include "core/number_format.h"
+#include "core/io/number_format.h"
 #include "render/log_replay.h"
 #include "render/png_writer.h"
 #include "render/progress_bar.h"
 #include "render/render_observer.h"
 #include "render/subprocess.h"
 #include "render/video_sink.h"
-#include "core/atomic_file.h"
-#include "sim/mujoco_model.h"
+#include "core/io/atomic_file.h"
+#include "sim/model/mujoco_model.h"
 
 namespace vmsim::app {
 

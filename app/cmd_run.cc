@@ -6,8 +6,8 @@
 #include "app/interrupt_guard.h"
 #include "app/render_args.h"
 #include "app/run_report.h"
-#include "core/config.h"
-#include "core/output_lock.h"
+#include "core/config/config.h"
+#include "core/io/output_lock.h"
 #include "sim/experiment.h"
 
 namespace vmsim::app {

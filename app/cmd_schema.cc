@@ -1,7 +1,7 @@
 #include <iostream>
 
 #include "app/commands.h"
-#include "core/config_schema.h"
+#include "core/config/config_schema.h"
 
 namespace vmsim::app {
 

@@ -13,7 +13,7 @@
 #include "app/commands.h"
 #include "app/interrupt_guard.h"
 #include "app/sweep_outputs.h"
-#include "core/number_format.h"
+#include "core/io/number_format.h"
 #include "render/progress_bar.h"
 #include "sweep/sweep.h"
 

@@ -8,7 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/config.h"
+#include "core/config/config.h"
 
 namespace vmsim::app {
 
@@ -36,7 +36,7 @@ CommandRunner addExportCommand(CLI::App& app);  // app/cmd_replay.cc
 // argument after it is not taken as another override.
 CLI::Option* addSetOption(CLI::App* cmd, std::vector<std::string>* sets, const std::string& help);
 
-// Adds `--allow-large`: run even when the run-size preflight (core/run_size.h) refuses.
+// Adds `--allow-large`: run even when the run-size preflight (core/config/run_size.h) refuses.
 CLI::Option* addAllowLargeFlag(CLI::App* cmd, bool* allow);
 
 // What `vmsim check` checks, before a run writes anything: the model, site and joints (the

@@ -2,7 +2,7 @@
 #include <stdexcept>
 
 #include "app/commands.h"
-#include "core/config_schema.h"
+#include "core/config/config_schema.h"
 
 namespace vmsim::app {
 

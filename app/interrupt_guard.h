@@ -6,7 +6,7 @@
 //    the run loop polls at every control tick: what is finished gets written, nothing is left
 //    half-written); a second one aborts at once, exit 130.
 // An abort kills the child processes and removes the temporary files being written
-// (core/abort_cleanup.h). The handler only touches lock-free atomics and calls write(2),
+// (core/io/abort_cleanup.h). The handler only touches lock-free atomics and calls write(2),
 // kill(2), unlink(2) and _exit(2), all async-signal-safe.
 #pragma once
 
@@ -16,7 +16,7 @@
 
 #include <unistd.h>
 
-#include "core/abort_cleanup.h"
+#include "core/io/abort_cleanup.h"
 
 namespace vmsim::app {
 

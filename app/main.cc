@@ -5,7 +5,7 @@
 #include "app/commands.h"
 #include "app/interrupt_guard.h"
 #include "core/version.h"
-#include "sim/mujoco_model.h"
+#include "sim/model/mujoco_model.h"
 
 int main(int argc, char** argv) {
   using namespace vmsim::app;

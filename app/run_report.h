@@ -4,7 +4,7 @@
 #include <ostream>
 #include <string>
 
-#include "core/config.h"
+#include "core/config/config.h"
 #include "sim/experiment.h"
 
 namespace vmsim::app {

@@ -16,7 +16,7 @@
 #include <kdl/jacobian.hpp>
 #include <kdl/jntarray.hpp>
 
-#include "core/rate_controller.h"
+#include "core/control/rate_controller.h"
 #include "sim/controller_setup.h"
 #include "sim/plant.h"
 

@@ -14,7 +14,7 @@
 #pragma once
 
 #include "bench/tick_bench.h"
-#include "core/config.h"
+#include "core/config/config.h"
 
 namespace vmsim {
 

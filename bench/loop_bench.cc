@@ -15,7 +15,7 @@
 #include <unistd.h>
 
 #include "sim/experiment.h"
-#include "sim/model_cache.h"
+#include "sim/model/model_cache.h"
 #include "sim/plant.h"
 #include "sim/step_input_recorder.h"
 

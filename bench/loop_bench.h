@@ -1,4 +1,4 @@
-// The closed loop against bare mj_step, on the same model compiled once (sim/model_cache.h),
+// The closed loop against bare mj_step, on the same model compiled once (sim/model/model_cache.h),
 // over the same number of physics steps from the same initial state (measured, never
 // asserted in tests):
 //   bare:        mj_step alone, zero control; gravity off where the run's low-level loop
@@ -17,7 +17,7 @@
 // processes, so earlier measurements do not set the peak.
 #pragma once
 
-#include "core/config.h"
+#include "core/config/config.h"
 
 namespace vmsim {
 

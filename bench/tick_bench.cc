@@ -7,7 +7,7 @@
 #include <limits>
 #include <string>
 
-#include "core/rate_controller.h"
+#include "core/control/rate_controller.h"
 #include "sim/controller_setup.h"
 #include "sim/experiment.h"
 #include "sim/plant.h"

@@ -12,8 +12,8 @@
 
 #include <Eigen/Core>
 
-#include "core/config.h"
-#include "core/target.h"
+#include "core/config/config.h"
+#include "core/control/target.h"
 
 namespace vmsim {
 

@@ -31,7 +31,7 @@ struct ChoiceTable<SolverMethod> {
                                                        {SolverMethod::Wdls, "wdls"}};
 };
 
-// task.space: what the resolved-rate controller controls (core/task_space.h).
+// task.space: what the resolved-rate controller controls (core/kinematics/task_space.h).
 enum class TaskSpace { Position, Pose, Planar };
 template <>
 struct ChoiceTable<TaskSpace> {
@@ -39,7 +39,7 @@ struct ChoiceTable<TaskSpace> {
       {TaskSpace::Position, "position"}, {TaskSpace::Pose, "pose"}, {TaskSpace::Planar, "planar"}};
 };
 
-// target.path: how the target moves (core/target.h).
+// target.path: how the target moves (core/control/target.h).
 enum class TargetPath { Static, Line, Circle, Figure8, Waypoints };
 template <>
 struct ChoiceTable<TargetPath> {
@@ -50,7 +50,7 @@ struct ChoiceTable<TargetPath> {
                                                      {TargetPath::Waypoints, "waypoints"}};
 };
 
-// target.orientation: fixed, or following the path tangent (core/target.h).
+// target.orientation: fixed, or following the path tangent (core/control/target.h).
 enum class OrientationMode { Fixed, Follow };
 template <>
 struct ChoiceTable<OrientationMode> {
@@ -58,7 +58,7 @@ struct ChoiceTable<OrientationMode> {
                                                           {OrientationMode::Follow, "follow"}};
 };
 
-// vehicle.type: the base carrying the arm (sim/vehicle.h, docs/vehicles.md).
+// vehicle.type: the base carrying the arm (sim/vehicles/vehicle.h, docs/vehicles.md).
 enum class VehicleType { None, Floating, Wheeled };
 template <>
 struct ChoiceTable<VehicleType> {
@@ -74,7 +74,7 @@ struct ChoiceTable<SimMode> {
                                                   {SimMode::Dynamic, "dynamic"}};
 };
 
-// controller.priority: how a task stack is solved (core/task_priority.h).
+// controller.priority: how a task stack is solved (core/control/task_priority.h).
 enum class PriorityScheme { Recursive, SingularityRobust };
 template <>
 struct ChoiceTable<PriorityScheme> {
@@ -82,7 +82,7 @@ struct ChoiceTable<PriorityScheme> {
                                                          {PriorityScheme::SingularityRobust, "singularity_robust"}};
 };
 
-// tasks[].type: one task of the stack (core/tasks/, core/task_config.h).
+// tasks[].type: one task of the stack (core/tasks/, core/config/task_config.h).
 enum class TaskType { JointLimits, Ee, VehicleAttitude, VehicleHeading, Posture, Manipulability };
 template <>
 struct ChoiceTable<TaskType> {

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "core/config.h"
+#include "core/config/config.h"
 #include "sim/experiment.h"
 #include "sim/plant.h"
-#include "sim/run_log.h"
+#include "sim/log/run_log.h"
 
 namespace vmsim::render {
 

@@ -9,7 +9,7 @@
 #include <Eigen/SVD>
 #include <nlohmann/json.hpp>
 
-#include "sim/run_log.h"
+#include "sim/log/run_log.h"
 
 namespace vmsim::render {
 namespace {

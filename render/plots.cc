@@ -7,9 +7,9 @@
 #include <sys/stat.h>
 #include <utility>
 
-#include "core/atomic_file.h"
+#include "core/io/atomic_file.h"
 #include "render/subprocess.h"
-#include "sim/run_log.h"
+#include "sim/log/run_log.h"
 
 namespace vmsim::render {
 namespace {

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <sys/stat.h>
 
-#include "core/atomic_file.h"
+#include "core/io/atomic_file.h"
 
 namespace vmsim::render {
 

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "core/target.h"
-#include "sim/mujoco_model.h"
+#include "core/control/target.h"
+#include "sim/model/mujoco_model.h"
 
 namespace vmsim::render {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/run_log.h"
+#include "sim/log/run_log.h"
 #include "render/path_plot.h"
 
 namespace vmsim::render {

@@ -1,6 +1,6 @@
 #include "render/subprocess.h"
 
-#include "core/abort_cleanup.h"
+#include "core/io/abort_cleanup.h"
 
 #include <cerrno>
 #include <csignal>

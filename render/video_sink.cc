@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/atomic_file.h"
+#include "core/io/atomic_file.h"
 
 namespace vmsim::render {
 

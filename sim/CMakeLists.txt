@@ -1,34 +1,36 @@
 # sim: the MuJoCo plant, vehicles, low-level controllers, the experiment loop and its writers.
-# model/: reading robot models (MJCF, URDF, the newer-MJCF rewrite table, chains, actuators).
+# model/: reading robot models (MJCF, URDF, DH, the newer-MJCF rewrite table, chains, actuators,
+#   the compiled-model cache); vehicles/: the vehicle kinds and their low-level loops;
+#   drives/: dynamic mode's arm drives; log/: log.csv's columns, writer and reader.
 find_package(tinyxml2 REQUIRED)
 add_library(vmsim_sim STATIC
-  arm_drive.cc
-  buoyancy.cc
   controller_setup.cc
+  drives/arm_drive.cc
+  drives/joint_velocity_controller.cc
+  drives/mass_matrix_rows.cc
   experiment.cc
-  floating_base.cc
-  joint_velocity_controller.cc
-  mass_matrix_rows.cc
-  mjcf_from_dh.cc
+  log/run_log.cc
   model/actuator_inventory.cc
   model/drive_plan.cc
   model/end_effector.cc
   model/keyframe.cc
   model/kinematic_chain.cc
   model/mjcf_compat.cc
+  model/mjcf_from_dh.cc
+  model/model_cache.cc
   model/model_file.cc
+  model/model_joint_ranges.cc
   model/model_report.cc
+  model/mujoco_model.cc
   model/xml_document.cc
-  model_cache.cc
-  model_joint_ranges.cc
-  mujoco_model.cc
   planar_workspace.cc
   plant.cc
-  run_log.cc
   step_input_recorder.cc
-  vehicle.cc
-  vehicle_velocity_controller.cc
-  wheeled_base.cc
+  vehicles/buoyancy.cc
+  vehicles/floating_base.cc
+  vehicles/vehicle.cc
+  vehicles/vehicle_velocity_controller.cc
+  vehicles/wheeled_base.cc
 )
 target_link_libraries(vmsim_sim PUBLIC vmsim_core mujoco::mujoco nlohmann_json::nlohmann_json tinyxml2::tinyxml2
   PRIVATE vmsim_warnings)

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/model_joint_ranges.h"
+#include "sim/model/model_joint_ranges.h"
 
 namespace vmsim {
 

@@ -5,8 +5,8 @@
 // written for the free vehicle also runs locked.
 #pragma once
 
-#include "core/config.h"
-#include "core/rate_controller.h"
+#include "core/config/config.h"
+#include "core/control/rate_controller.h"
 #include "sim/plant.h"
 
 namespace vmsim {

@@ -9,16 +9,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/atomic_file.h"
-#include "core/effective_config.h"
-#include "core/number_format.h"
-#include "core/rate_controller.h"
-#include "core/run_size.h"
+#include "core/io/atomic_file.h"
+#include "core/config/effective_config.h"
+#include "core/io/number_format.h"
+#include "core/control/rate_controller.h"
+#include "core/config/run_size.h"
 #include "core/version.h"
 #include "sim/controller_setup.h"
-#include "sim/mujoco_model.h"
-#include "sim/model_cache.h"
-#include "sim/run_log.h"
+#include "sim/model/mujoco_model.h"
+#include "sim/model/model_cache.h"
+#include "sim/log/run_log.h"
 #include "sim/model/drive_plan.h"
 #include "sim/model/kinematic_chain.h"
 

@@ -13,13 +13,13 @@
 
 #include <Eigen/Core>
 
-#include "core/config.h"
-#include "core/solver.h"
-#include "core/target.h"
-#include "core/task_space.h"
-#include "core/tracking_metrics.h"
-#include "core/vehicle_pose.h"
-#include "sim/log_columns.h"
+#include "core/config/config.h"
+#include "core/solvers/solver.h"
+#include "core/control/target.h"
+#include "core/kinematics/task_space.h"
+#include "core/control/tracking_metrics.h"
+#include "core/kinematics/vehicle_pose.h"
+#include "sim/log/log_columns.h"
 #include "sim/planar_workspace.h"
 #include "sim/plant.h"
 #include "sim/tick_record.h"
@@ -44,9 +44,9 @@ struct RunOptions {
   bool write_summary = true;
   std::vector<RunObserver*> observers;
   const std::atomic<bool>* cancel = nullptr;  // set -> the run stops at the next tick
-  bool allow_large = false;             // skip the run-size limits (core/run_size.h, --allow-large)
+  bool allow_large = false;             // skip the run-size limits (core/config/run_size.h, --allow-large)
   // Compiled models shared across runs (sweeps, bench): the run copies its model from here
-  // instead of compiling it again (sim/model_cache.h). nullptr = compile.
+  // instead of compiling it again (sim/model/model_cache.h). nullptr = compile.
   ModelCache* models = nullptr;
   // Dynamic mode: each physics step's inputs are appended here (vmsim bench's replay).
   StepInputRecorder* step_inputs = nullptr;
@@ -89,11 +89,11 @@ struct RunResult {
   long joint_limit_ticks = 0;           // ticks where it reduced the command
   double min_joint_margin = 0;          // closest approach to a range end [rad | m]; < 0: outside
   std::optional<PlanarWorkspace> workspace;  // planar revolute arm on a fixed base (at q0)
-  std::vector<LogColumnInfo> log_columns;    // of log.csv (sim/run_log.h), for summary.json
+  std::vector<LogColumnInfo> log_columns;    // of log.csv (sim/log/run_log.h), for summary.json
 };
 
 // Runs the experiment. Throws ConfigError / std::runtime_error for bad input (a run over the
-// size limits of core/run_size.h is refused before anything is written); a diverging
+// size limits of core/config/run_size.h is refused before anything is written); a diverging
 // simulation is a result (status Diverged), not an exception.
 RunResult runExperiment(const Config& config, const RunOptions& options);
 

@@ -3,15 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/config_where.h"
-#include "core/rotation.h"
+#include "core/config/config_where.h"
+#include "core/kinematics/rotation.h"
 
-#include "sim/arm_drive.h"
-#include "sim/buoyancy.h"
-#include "sim/model_cache.h"
+#include "sim/drives/arm_drive.h"
+#include "sim/vehicles/buoyancy.h"
+#include "sim/model/model_cache.h"
 #include "sim/model/kinematic_chain.h"
 #include "sim/model/model_file.h"
-#include "sim/model_joint_ranges.h"
+#include "sim/model/model_joint_ranges.h"
 
 namespace vmsim {
 
@@ -60,7 +60,7 @@ Plant::Plant(const Config& c, const LoadedModel* compiled) {
   data_.reset(mj_makeData(m));
   keyframe_ = asConfigError(c, model_name, "model.keyframe", [&] { return chooseKeyframe(m, c.model.keyframe, !c.model.q0.empty()); });
   applyKeyframe(m, data_.get(), keyframe_);  // before buoyancy: a reset clears xfrc_applied
-  applyBuoyancy(m, data_.get());  // fluid models only (sim/buoyancy.h)
+  applyBuoyancy(m, data_.get());  // fluid models only (sim/vehicles/buoyancy.h)
 
   EndEffectorSpec spec;
   spec.site = c.model.site;

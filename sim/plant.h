@@ -1,7 +1,7 @@
 // The MuJoCo plant: model + data, the controlled DOFs and the end-effector site.
 // Quasi-velocities zeta = [nu; q_dot_arm] (nu: the vehicle's DOFs, none for a fixed base).
 // The twist Jacobian is 6 x nzeta, world frame, linear rows first, at the end-effector site;
-// the vehicle's nnu() columns come first (sim/vehicle.h), then one column per arm joint.
+// the vehicle's nnu() columns come first (sim/vehicles/vehicle.h), then one column per arm joint.
 // A locked vehicle (vehicle.lock) has no DOFs in zeta (nnu() = 0) and is held at its
 // initial pose: kinematic mode never moves it; dynamic mode pins its free joint after every
 // physics step (holdVehicle()).
@@ -13,16 +13,16 @@
 
 #include <Eigen/Core>
 
-#include "core/config.h"
-#include "core/geometric_jacobian.h"
-#include "core/joint_ranges.h"
-#include "core/target.h"
-#include "core/task_space.h"
+#include "core/config/config.h"
+#include "core/kinematics/geometric_jacobian.h"
+#include "core/control/joint_ranges.h"
+#include "core/control/target.h"
+#include "core/kinematics/task_space.h"
 #include "sim/model/end_effector.h"
 #include "sim/model/keyframe.h"
-#include "sim/mujoco_model.h"
+#include "sim/model/mujoco_model.h"
 #include "sim/step_input_recorder.h"
-#include "sim/vehicle.h"
+#include "sim/vehicles/vehicle.h"
 
 namespace vmsim {
 
@@ -43,7 +43,7 @@ class Plant {
   // table), resolves the end effector (site, or body + offset) and the controlled joints
   // (model.joints, else the chain from the world or vehicle body to the end effector), sets
   // the time step and the initial state (keyframe, then vehicle.eta0, then model.q0).
-  // `compiled`: that model already loaded (sim/model_cache.h); the plant works on a copy of it.
+  // `compiled`: that model already loaded (sim/model/model_cache.h); the plant works on a copy of it.
   // Throws ConfigError / std::runtime_error.
   explicit Plant(const Config& config, const LoadedModel* compiled = nullptr);
   ~Plant();
@@ -108,7 +108,7 @@ class Plant {
 
   // Applies zeta (held constant) over one control period dt in the config's sim.mode:
   // kinematic: integrateKinematic(zeta, dt); dynamic: dt / timestep physics steps, each
-  // mj_step1 -> the arm drive (sim/arm_drive.h: torque loop or the model's actuators) and the
+  // mj_step1 -> the arm drive (sim/drives/arm_drive.h: torque loop or the model's actuators) and the
   // vehicle's applyDynamic -> mj_step2 -> holdVehicle(). Stops early when MuJoCo reports an
   // instability (it has then reset the state to qpos0).
   StepReport step(const Eigen::VectorXd& zeta, double dt);
@@ -145,7 +145,7 @@ class Plant {
   SimMode mode_ = SimMode::Kinematic;
   StepInputRecorder* step_inputs_ = nullptr;
   bool step1_done_ = false;  // beginTick ran the next physics step's mj_step1 on this state
-  std::unique_ptr<ArmDrive> drive_;  // dynamic mode's drive of the arm joints (sim/arm_drive.h)
+  std::unique_ptr<ArmDrive> drive_;  // dynamic mode's drive of the arm joints (sim/drives/arm_drive.h)
   Eigen::VectorXd arm_cmd_, nu_cmd_;                    // step(): zeta split, sized once
 };
 

@@ -1,15 +1,15 @@
 // What one control tick computed, for observers (sim/experiment.h) and log columns
-// (sim/log_columns.h): the state at time t, before the command is applied.
+// (sim/log/log_columns.h): the state at time t, before the command is applied.
 #pragma once
 
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
-#include "core/jacobian_measures.h"
-#include "core/rate_controller.h"
-#include "core/solver.h"
-#include "core/target.h"
-#include "core/task_space.h"
+#include "core/solvers/jacobian_measures.h"
+#include "core/control/rate_controller.h"
+#include "core/solvers/solver.h"
+#include "core/control/target.h"
+#include "core/kinematics/task_space.h"
 
 namespace vmsim {
 

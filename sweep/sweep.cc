@@ -11,11 +11,11 @@
 #include <signal.h>
 #include <unistd.h>
 
-#include "core/config_schema.h"
-#include "core/number_format.h"
-#include "core/run_size.h"
-#include "core/text_file.h"
-#include "core/atomic_file.h"
+#include "core/config/config_schema.h"
+#include "core/io/number_format.h"
+#include "core/config/run_size.h"
+#include "core/io/text_file.h"
+#include "core/io/atomic_file.h"
 #include "sweep/sweep_metrics.h"
 
 namespace vmsim {
@@ -30,7 +30,7 @@ void checkSweepOutputDir(const std::string& dir) {
     throw ConfigError(dir + ": the sweep output directory is a file, not a directory; choose another --out");
   }
   if (fs::exists(fs::path(dir) / kSweepDirMarker, ec)) return;
-  bool empty = true;  // but for the --out lock file (core/output_lock.h), which any vmsim may leave
+  bool empty = true;  // but for the --out lock file (core/io/output_lock.h), which any vmsim may leave
   for (const auto& e : fs::directory_iterator(dir, ec)) empty = empty && e.path().filename() == OutputLock::kFileName;
   if (empty && !ec) return;
   throw ConfigError(dir + ": this directory holds files that vmsim did not write (it has no " + kSweepDirMarker +
@@ -58,7 +58,7 @@ void writeSweepOutputs(const std::string& dir, const SweepTable& table, const Sw
 namespace {
 
 // True for a temporary file of vmsim's own in a sweep directory, "<output>.tmp.<pid>.<n>[.ext]"
-// (core/atomic_file.h), whose process is gone (killed, it could not remove it).
+// (core/io/atomic_file.h), whose process is gone (killed, it could not remove it).
 bool isStaleTempFile(const std::string& name) {
   static const std::regex atomic(
       R"(^(log\.csv|summary\.json|config\.effective\.yaml|results\.csv|report\.md|sweep\.json|timing\.csv|progress\.csv|progress\.json|)"

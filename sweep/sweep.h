@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "core/output_lock.h"
+#include "core/io/output_lock.h"
 #include "sweep/sweep_results.h"
 #include "sweep/sweep_runner.h"
 #include "sweep/sweep_spec.h"
@@ -33,7 +33,7 @@ struct SweepSettings {
   bool link_plot = true;                      // report.md links error_norm.png (the caller draws it)
   bool preflight = true;                      // build each run's plant and one tick before running any
   const std::atomic<bool>* cancel = nullptr;  // Ctrl-C: finished runs are kept, running ones recorded as cancelled
-  bool allow_large = false;                   // skip the run-size limits of core/run_size.h (--allow-large)
+  bool allow_large = false;                   // skip the run-size limits of core/config/run_size.h (--allow-large)
   bool resume = false;                        // keep the runs in <out>/progress.csv, run the others
   std::function<void(const SweepRunRecord&, std::size_t done, std::size_t total)> on_run_done;
 };
@@ -47,7 +47,7 @@ struct SweepOutcome {
   double wall_time = 0;                 // [s] of the runs (without loading and writing)
   std::string runs_dir;                 // "<out>/runs" when logs were written, else ""
   std::size_t resumed = 0;              // runs taken from <out>/progress.csv (resume)
-  // The lock on <out> (core/output_lock.h), taken once every run has passed the preflight and
+  // The lock on <out> (core/io/output_lock.h), taken once every run has passed the preflight and
   // held while the outcome lives, so the caller's outputs (the plot) are written under it too.
   std::shared_ptr<const OutputLock> lock;
 };

@@ -1,10 +1,10 @@
 #include "sweep/sweep_merge.h"
 
-#include "core/text_file.h"
+#include "core/io/text_file.h"
 
 #include <filesystem>
 
-#include "core/config_schema.h"
+#include "core/config/config_schema.h"
 
 namespace vmsim {
 namespace fs = std::filesystem;

@@ -1,7 +1,7 @@
 #include "sweep/sweep_results.h"
 
 #include "core/version.h"
-#include "sim/mujoco_model.h"
+#include "sim/model/mujoco_model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,9 +16,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/number_format.h"
+#include "core/io/number_format.h"
 #include "sweep/sweep_metrics.h"
-#include "core/text_file.h"
+#include "core/io/text_file.h"
 
 namespace vmsim {
 namespace {

@@ -9,7 +9,7 @@
 #include <limits>
 #include <thread>
 
-#include "sim/model_cache.h"
+#include "sim/model/model_cache.h"
 #include "sweep/sweep_metrics.h"
 
 namespace vmsim {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/config.h"
+#include "core/config/config.h"
 #include "sim/experiment.h"
 
 namespace vmsim {
@@ -36,7 +36,7 @@ struct SweepRunnerOptions {
   const std::atomic<bool>* cancel = nullptr;   // set: no new runs start, running ones stop at their next tick
   bool allow_large = false;                    // skip the run-size limits (--allow-large)
   std::string runs_dir;                        // "": no per-run files; else <runs_dir>/<index>/{log.csv,summary.json}
-  bool share_models = true;                    // compile each distinct model once, runs copy it (sim/model_cache.h)
+  bool share_models = true;                    // compile each distinct model once, runs copy it (sim/model/model_cache.h)
   // Called after each run, serialized (one call at a time), from a worker thread.
   std::function<void(const SweepRunRecord& record, std::size_t done, std::size_t total)> on_run_done;
 };

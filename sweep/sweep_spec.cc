@@ -9,10 +9,10 @@
 #include <functional>
 #include <sstream>
 
-#include "core/config.h"
-#include "core/config_where.h"
+#include "core/config/config.h"
+#include "core/config/config_where.h"
 #include "sweep/sweep_metrics.h"
-#include "core/text_file.h"
+#include "core/io/text_file.h"
 
 namespace vmsim {
 namespace fs = std::filesystem;

@@ -24,51 +24,51 @@ function(vmsim_add_test_binary layer)
 endfunction()
 
 vmsim_add_test_binary(core
-  core/abort_cleanup_test.cc
-  core/atomic_file_test.cc
+  core/io/abort_cleanup_test.cc
+  core/io/atomic_file_test.cc
   core/choices_test.cc
-  core/config_test.cc
-  core/csv_row_writer_test.cc
-  core/dh_test.cc
-  core/effective_config_test.cc
-  core/floating_base_kinematics_test.cc
-  core/geometric_jacobian_test.cc
-  core/in_order_products_test.cc
-  core/jacobian_measures_test.cc
-  core/joint_limit_guard_test.cc
-  core/joint_ranges_test.cc
-  core/output_lock_test.cc
-  core/rate_controller_test.cc
-  core/resolved_rate_test.cc
-  core/rotation_test.cc
-  core/run_size_test.cc
-  core/singular_values_test.cc
-  core/solver_test.cc
-  core/target_test.cc
-  core/task_priority_test.cc
+  core/config/config_test.cc
+  core/io/csv_row_writer_test.cc
+  core/kinematics/dh_test.cc
+  core/config/effective_config_test.cc
+  core/kinematics/floating_base_kinematics_test.cc
+  core/kinematics/geometric_jacobian_test.cc
+  core/solvers/in_order_products_test.cc
+  core/solvers/jacobian_measures_test.cc
+  core/control/joint_limit_guard_test.cc
+  core/control/joint_ranges_test.cc
+  core/io/output_lock_test.cc
+  core/control/rate_controller_test.cc
+  core/control/resolved_rate_test.cc
+  core/kinematics/rotation_test.cc
+  core/config/run_size_test.cc
+  core/solvers/singular_values_test.cc
+  core/solvers/solver_test.cc
+  core/control/target_test.cc
+  core/control/task_priority_test.cc
   core/tasks/ee_task_test.cc
   core/tasks/joint_limits_task_test.cc
   core/tasks/manipulability_task_test.cc
   core/tasks/posture_task_test.cc
   core/tasks/vehicle_attitude_task_test.cc
   core/tasks/vehicle_heading_task_test.cc
-  core/task_space_test.cc
-  core/text_file_test.cc
-  core/tracking_metrics_test.cc
-  core/unicycle_test.cc
-  core/vehicle_pose_test.cc
-  core/velocity_limits_test.cc
+  core/kinematics/task_space_test.cc
+  core/io/text_file_test.cc
+  core/control/tracking_metrics_test.cc
+  core/kinematics/unicycle_test.cc
+  core/kinematics/vehicle_pose_test.cc
+  core/control/velocity_limits_test.cc
 )
 
 vmsim_add_test_binary(sim
-  sim/arm_drive_test.cc
-  sim/buoyancy_test.cc
+  sim/drives/arm_drive_test.cc
+  sim/vehicles/buoyancy_test.cc
   sim/controller_setup_test.cc
   sim/experiment_tasks_test.cc
   sim/experiment_test.cc
-  sim/floating_base_test.cc
-  sim/mass_matrix_rows_test.cc
-  sim/mjcf_from_dh_test.cc
+  sim/vehicles/floating_base_test.cc
+  sim/drives/mass_matrix_rows_test.cc
+  sim/model/mjcf_from_dh_test.cc
   sim/model/actuator_inventory_test.cc
   sim/model/drive_plan_test.cc
   sim/model/end_effector_test.cc
@@ -77,14 +77,14 @@ vmsim_add_test_binary(sim
   sim/model/library_arms_test.cc
   sim/model/mjcf_compat_test.cc
   sim/model/model_file_test.cc
-  sim/model_cache_test.cc
-  sim/model_joint_ranges_test.cc
+  sim/model/model_cache_test.cc
+  sim/model/model_joint_ranges_test.cc
   sim/plant_test.cc
   sim/planar_workspace_test.cc
-  sim/run_log_test.cc
+  sim/log/run_log_test.cc
   sim/step_input_recorder_test.cc
-  sim/vehicle_test.cc
-  sim/wheeled_base_test.cc
+  sim/vehicles/vehicle_test.cc
+  sim/vehicles/wheeled_base_test.cc
 )
 
 vmsim_add_test_binary(sweep

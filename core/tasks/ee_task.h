@@ -1,5 +1,5 @@
 // The end-effector task of the seeds (lecture 2): sigma = the task-space part of the ee
-// frame (core/task_space.h: position 3, pose 6, planar 2), e = sigma_d - sigma,
+// frame (core/kinematics/task_space.h: position 3, pose 6, planar 2), e = sigma_d - sigma,
 // J = the task rows of the 6 x n twist Jacobian, feedforward = the target's task velocity.
 // Alone in a stack this is today's resolved-rate controller: zeta = J# (sigma_d_dot + K e).
 #pragma once

@@ -13,7 +13,7 @@
 
 #include <vector>
 
-#include "core/joint_ranges.h"
+#include "core/control/joint_ranges.h"
 #include "core/tasks/task.h"
 
 namespace vmsim {

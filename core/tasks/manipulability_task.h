@@ -1,5 +1,5 @@
 // Manipulability: ascend w = sqrt(det(J_t J_t^T)) of the ee task (Yoshikawa), with J_t the
-// task rows (core/task_space.h) of the arm's columns of the ee twist Jacobian:
+// task rows (core/kinematics/task_space.h) of the arm's columns of the ee twist Jacobian:
 //   e = grad_q w (n_arm),  J = [0_{n_arm x nnu}  I_{n_arm}],  x = K grad_q w
 // (the projected-gradient method as a task; below the ee task only the null-space part acts).
 // The gradient is analytic: dw/dq_k = w sum(((J_t J_t^T)^-1 J_t) .* dJ_t/dq_k), with the

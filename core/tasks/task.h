@@ -2,9 +2,9 @@
 // e_i = sigma_i,d - sigma_i (m_i), a Jacobian J_i over the quasi-velocities zeta (m_i x n,
 // sigma_i_dot = J_i zeta), a feedforward sigma_i,d_dot (m_i; zero where it has no moving
 // reference) and a gain K_i = diag(gain) > 0 [1/s]; its commanded task velocity is the seeds'
-// resolved-rate law x_i = sigma_i,d_dot + K_i e_i (core/resolved_rate.h).
+// resolved-rate law x_i = sigma_i,d_dot + K_i e_i (core/control/resolved_rate.h).
 // A set-based task (joint_limits) is an inequality: only its active rows take part, and the
-// priority scheme (core/task_priority.h) asks it which rows to activate.
+// priority scheme (core/control/task_priority.h) asks it which rows to activate.
 // Sizes: n = nzeta = nnu + n_arm, zeta = [nu; q_arm_dot]. Buffers are sized at construction;
 // update() does not allocate: a set-based task keeps buffers of every row count from 0 to
 // maxDimension() (reserveRows) and swaps them in when its active set changes.
@@ -15,10 +15,10 @@
 
 #include <Eigen/Core>
 
-#include "core/geometric_jacobian.h"
-#include "core/resolved_rate.h"
-#include "core/target.h"
-#include "core/task_space.h"
+#include "core/kinematics/geometric_jacobian.h"
+#include "core/control/resolved_rate.h"
+#include "core/control/target.h"
+#include "core/kinematics/task_space.h"
 
 namespace vmsim {
 

@@ -3,7 +3,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "core/config_schema.h"
+#include "core/config/config_schema.h"
 #include "core/tasks/joint_limits_task.h"
 #include "core/tasks/manipulability_task.h"
 #include "core/tasks/posture_task.h"

@@ -1,12 +1,12 @@
-// Builds the tasks of a stack from their specs (core/task_config.h) for one model: the one
+// Builds the tasks of a stack from their specs (core/config/task_config.h) for one model: the one
 // factory of the task types. Names are unique: the type's name, then "<type>_2", ...
 #pragma once
 
 #include <memory>
 #include <vector>
 
-#include "core/joint_ranges.h"
-#include "core/task_config.h"
+#include "core/control/joint_ranges.h"
+#include "core/config/task_config.h"
 #include "core/tasks/ee_task.h"
 #include "core/tasks/task.h"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/vehicle_pose.h"
+#include "core/kinematics/vehicle_pose.h"
 
 namespace vmsim {
 

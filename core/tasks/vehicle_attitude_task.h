@@ -1,5 +1,5 @@
 // Vehicle attitude (floating base): selected roll-pitch-yaw angles of the vehicle frame
-// toward rpy_d (R = Rz(psi) Ry(theta) Rx(phi), core/vehicle_pose.h), e.g. levelling the hull:
+// toward rpy_d (R = Rz(psi) Ry(theta) Rx(phi), core/kinematics/vehicle_pose.h), e.g. levelling the hull:
 //   e = rpy_d - rpy (selected rows; yaw wrapped to (-pi, pi]),
 //   J = rows of E(rpy)^-1 J_w,  J_w = the vehicle's angular velocity over zeta (3 x n, world)
 //   = the angular rows of the ee Jacobian's vehicle columns (arm joints do not turn the hull),

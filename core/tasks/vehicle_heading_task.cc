@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "core/tasks/vehicle_attitude_task.h"
-#include "core/vehicle_pose.h"
+#include "core/kinematics/vehicle_pose.h"
 
 namespace vmsim {
 

@@ -1,5 +1,5 @@
 // Vehicle heading (floating or wheeled base): the angle psi of the vehicle's forward (body x)
-// axis x = R e_x projected on the world xy plane (core/vehicle_pose.h headingOf) toward psi_d:
+// axis x = R e_x projected on the world xy plane (core/kinematics/vehicle_pose.h headingOf) toward psi_d:
 //   e = wrap(psi_d - psi) (1),  psi = atan2(x_y, x_x),  x_dot = w x x, so
 //   psi_dot = [-x_x x_z, -x_y x_z, x_x^2 + x_y^2] / (x_x^2 + x_y^2) . w,
 //   J = that row times J_w (the vehicle's world angular velocity over zeta, as in

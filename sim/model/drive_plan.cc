@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/config_schema.h"
+#include "core/config/config_schema.h"
 #include "sim/model/kinematic_chain.h"
 
 namespace vmsim {

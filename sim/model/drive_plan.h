@@ -17,7 +17,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "core/config.h"
+#include "core/config/config.h"
 #include "sim/model/actuator_inventory.h"
 
 namespace vmsim {

@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "core/number_format.h"
-#include "sim/mujoco_model.h"
+#include "core/io/number_format.h"
+#include "sim/model/mujoco_model.h"
 
 namespace vmsim {
 

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
-#include "core/task_space.h"
+#include "core/kinematics/task_space.h"
 
 namespace vmsim {
 

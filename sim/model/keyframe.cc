@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "sim/mujoco_model.h"
+#include "sim/model/mujoco_model.h"
 
 namespace vmsim {
 

@@ -4,8 +4,8 @@
 #include <map>
 #include <set>
 
-#include "core/config_schema.h"
-#include "core/number_format.h"
+#include "core/config/config_schema.h"
+#include "core/io/number_format.h"
 
 namespace vmsim {
 namespace {

@@ -8,8 +8,8 @@
 #include <memory>
 #include <set>
 
-#include "core/config_schema.h"
-#include "core/text_file.h"
+#include "core/config/config_schema.h"
+#include "core/io/text_file.h"
 #include "sim/model/mjcf_compat.h"
 #include "sim/model/xml_document.h"
 

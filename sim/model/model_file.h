@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/mujoco_model.h"
+#include "sim/model/mujoco_model.h"
 
 namespace vmsim {
 

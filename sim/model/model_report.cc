@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "core/number_format.h"
+#include "core/io/number_format.h"
 #include "sim/model/actuator_inventory.h"
 #include "sim/model/kinematic_chain.h"
 

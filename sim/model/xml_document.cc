@@ -1,7 +1,7 @@
 #include "sim/model/xml_document.h"
 
-#include "core/config_schema.h"
-#include "core/text_file.h"
+#include "core/config/config_schema.h"
+#include "core/io/text_file.h"
 
 namespace vmsim {
 namespace {

@@ -16,9 +16,9 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
-#include "cli_test_support.h"
-#include "core/config.h"
-#include "core/geometric_jacobian.h"
+#include "tests/app/cli_test_support.h"
+#include "core/config/config.h"
+#include "core/kinematics/geometric_jacobian.h"
 
 namespace vmsim {
 namespace {

@@ -23,7 +23,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cli_test_support.h"
+#include "tests/app/cli_test_support.h"
 
 namespace vmsim {
 namespace {

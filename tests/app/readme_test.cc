@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "cli_test_support.h"
+#include "tests/app/cli_test_support.h"
 
 namespace vmsim {
 namespace {

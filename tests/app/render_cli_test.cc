@@ -14,10 +14,10 @@
 #include "tests/required_tools.h"
 #include <nlohmann/json.hpp>
 
-#include "../render/render_test_support.h"
-#include "cli_test_support.h"
-#include "core/config.h"
-#include "core/target.h"
+#include "tests/render/render_test_support.h"
+#include "tests/app/cli_test_support.h"
+#include "core/config/config.h"
+#include "core/control/target.h"
 #include "render/render_observer.h"
 #include "sim/plant.h"
 
@@ -302,7 +302,7 @@ TEST(RenderCli, AVideoThatDoesNotFitTheDiskIsAFailureAndLeavesNoVideo) {
   EXPECT_NE(out.find("video.mp4"), std::string::npos) << out;
   for (const std::string& f : left) {
     EXPECT_NE(f, "video.mp4") << out;
-    EXPECT_EQ(f.find(".tmp."), std::string::npos) << "temporary file left: " << f;  // core/atomic_file.h temp names
+    EXPECT_EQ(f.find(".tmp."), std::string::npos) << "temporary file left: " << f;  // core/io/atomic_file.h temp names
   }
 }
 

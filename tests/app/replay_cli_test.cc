@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
-#include "cli_test_support.h"
+#include "tests/app/cli_test_support.h"
 
 namespace vmsim {
 namespace {

@@ -13,10 +13,10 @@
 
 #include "tests/required_tools.h"
 
-#include "cli_test_support.h"
+#include "tests/app/cli_test_support.h"
 #include "render/subprocess.h"
 #include "sweep/sweep_results.h"
-#include "../sweep/sweep_test_support.h"
+#include "tests/sweep/sweep_test_support.h"
 
 namespace vmsim {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/config_schema.h"
+#include "core/config/config_schema.h"
 
 namespace vmsim {
 namespace {

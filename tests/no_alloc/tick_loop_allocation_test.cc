@@ -20,8 +20,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/config.h"
-#include "core/rate_controller.h"
+#include "core/config/config.h"
+#include "core/control/rate_controller.h"
 #include "sim/controller_setup.h"
 #include "sim/experiment.h"
 #include "sim/plant.h"

@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/config.h"
-#include "core/target.h"
-#include "render_test_support.h"
+#include "core/config/config.h"
+#include "core/control/target.h"
+#include "tests/render/render_test_support.h"
 #include "sim/experiment.h"
 #include "sim/plant.h"
 #include "tests/repo_path.h"

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "vehicle_test_support.h"
+#include "tests/sim/vehicle_test_support.h"
 
 namespace vmsim {
 namespace {

@@ -9,11 +9,11 @@
 
 #include <gtest/gtest.h>
 
-#include "core/vehicle_pose.h"
+#include "core/kinematics/vehicle_pose.h"
 #include "sim/controller_setup.h"
 #include "sim/experiment.h"
-#include "sim/run_log.h"
-#include "sim_test_support.h"
+#include "sim/log/run_log.h"
+#include "tests/sim/sim_test_support.h"
 
 namespace vmsim {
 namespace {

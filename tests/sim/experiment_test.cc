@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "sim_test_support.h"
+#include "tests/sim/sim_test_support.h"
 
 namespace vmsim {
 namespace {

@@ -8,10 +8,10 @@
 
 #include <gtest/gtest.h>
 
-#include "core/geometric_jacobian.h"
-#include "core/target.h"
-#include "model/model_test_support.h"
-#include "sim_test_support.h"
+#include "core/kinematics/geometric_jacobian.h"
+#include "core/control/target.h"
+#include "tests/sim/model/model_test_support.h"
+#include "tests/sim/sim_test_support.h"
 
 namespace vmsim {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "core/config.h"
+#include "core/config/config.h"
 #include "tests/repo_path.h"
 
 namespace vmsim::testing {

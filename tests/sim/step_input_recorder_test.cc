@@ -6,7 +6,7 @@
 
 #include "sim/experiment.h"
 #include "sim/plant.h"
-#include "sim_test_support.h"
+#include "tests/sim/sim_test_support.h"
 
 namespace vmsim {
 namespace {

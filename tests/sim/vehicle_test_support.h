@@ -8,11 +8,11 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
-#include "core/config.h"
-#include "core/rotation.h"
+#include "core/config/config.h"
+#include "core/kinematics/rotation.h"
 #include "sim/experiment.h"
 #include "sim/plant.h"
-#include "sim_test_support.h"
+#include "tests/sim/sim_test_support.h"
 #include "tests/repo_path.h"
 
 namespace vmsim::testing {

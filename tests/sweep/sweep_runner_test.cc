@@ -11,10 +11,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "core/number_format.h"
+#include "core/io/number_format.h"
 #include "sweep/sweep.h"
 #include "sweep/sweep_merge.h"
-#include "sweep_test_support.h"
+#include "tests/sweep/sweep_test_support.h"
 
 namespace vmsim {
 namespace {
@@ -235,7 +235,7 @@ TEST(SweepRunner, ResumeRemovesTheTemporaryFilesOfAKilledSweep) {
   const std::string out = dir / "killed";
   for (const char* d : {"/runs/0000", "/runs/0001", "/runs/0002"}) std::filesystem::create_directories(out + d);
   testing::writeText(out + "/" + kSweepDirMarker, "");
-  // core/atomic_file.h names temporaries "<output>.tmp.<pid>.<n>[.ext]".
+  // core/io/atomic_file.h names temporaries "<output>.tmp.<pid>.<n>[.ext]".
   const std::vector<std::string> stale = {"/runs/0001/log.csv.tmp." + dead + ".0", "/runs/0000/summary.json.tmp." + dead + ".1",
                                           "/progress.csv.tmp." + dead + ".2", "/error_norm.png.tmp." + dead + ".3.png"};
   const std::vector<std::string> kept = {"/runs/0002/log.csv.tmp.1.0",  // pid 1 is alive: not ours to remove

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sweep_test_support.h"
+#include "tests/sweep/sweep_test_support.h"
 
 namespace vmsim {
 namespace {

@@ -17,7 +17,7 @@
 #include <gtest/gtest.h>
 
 #include "sweep/sweep.h"
-#include "sweep_test_support.h"
+#include "tests/sweep/sweep_test_support.h"
 
 namespace vmsim {
 namespace {

@@ -1,10 +1,10 @@
 // The ee task is today's resolved-rate law: error, Jacobian rows and feedforward as
-// core/task_space.h computes them, x = sigma_d_dot + K e.
+// core/kinematics/task_space.h computes them, x = sigma_d_dot + K e.
 #include "core/tasks/ee_task.h"
 
 #include <gtest/gtest.h>
 
-#include "core/rotation.h"
+#include "core/kinematics/rotation.h"
 #include "tests/core/tasks/task_test_support.h"
 
 namespace vmsim {

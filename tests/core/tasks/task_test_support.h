@@ -8,10 +8,10 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "core/config.h"
-#include "core/dh.h"
-#include "core/geometric_jacobian.h"
-#include "core/joint_ranges.h"
+#include "core/config/config.h"
+#include "core/kinematics/dh.h"
+#include "core/kinematics/geometric_jacobian.h"
+#include "core/control/joint_ranges.h"
 #include "core/tasks/task.h"
 
 namespace vmsim::test {

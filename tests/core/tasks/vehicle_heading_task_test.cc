@@ -8,10 +8,10 @@
 
 #include <gtest/gtest.h>
 
-#include "core/floating_base_kinematics.h"
-#include "core/rotation.h"
-#include "core/unicycle.h"
-#include "core/vehicle_pose.h"
+#include "core/kinematics/floating_base_kinematics.h"
+#include "core/kinematics/rotation.h"
+#include "core/kinematics/unicycle.h"
+#include "core/kinematics/vehicle_pose.h"
 #include "tests/core/tasks/task_test_support.h"
 
 namespace vmsim {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "model_test_support.h"
+#include "tests/sim/model/model_test_support.h"
 #include "sim/model/model_file.h"
 
 namespace vmsim {

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include "core/config.h"
-#include "core/geometric_jacobian.h"
+#include "core/config/config.h"
+#include "core/kinematics/geometric_jacobian.h"
 #include "sim/model/keyframe.h"
 #include "sim/model/kinematic_chain.h"
 #include "sim/model/model_file.h"

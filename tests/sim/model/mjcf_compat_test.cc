@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/config_schema.h"
-#include "model_test_support.h"
+#include "core/config/config_schema.h"
+#include "tests/sim/model/model_test_support.h"
 #include "sim/model/model_file.h"
 
 namespace vmsim {

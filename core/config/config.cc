@@ -1,0 +1,458 @@
+#include "core/config/config.h"
+#include "core/config/config_where.h"
+#include "core/config/dh_table_file.h"
+#include "core/io/number_format.h"
+#include "core/io/text_file.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace vmsim {
+namespace fs = std::filesystem;
+
+const char* toString(LowLevelDrive d) {
+  switch (d) {
+    case LowLevelDrive::Auto: return "auto";
+    case LowLevelDrive::Actuators: return "actuators";
+    case LowLevelDrive::Torque: return "torque";
+  }
+  return "auto";
+}
+
+bool parseLowLevelDrive(const std::string& text, LowLevelDrive* out) {
+  for (LowLevelDrive d : {LowLevelDrive::Auto, LowLevelDrive::Actuators, LowLevelDrive::Torque}) {
+    if (text == toString(d)) {
+      *out = d;
+      return true;
+    }
+  }
+  return false;
+}
+
+namespace {
+
+// Value at a dotted key, or the schema default.
+YAML::Node valueOf(const YAML::Node& root, const std::string& key) {
+  YAML::Node n = YAML::Clone(root);
+  std::stringstream ss(key);
+  std::string part;
+  bool found = true;
+  while (std::getline(ss, part, '.')) {
+    if (!n.IsMap() || !n[part]) {
+      found = false;
+      break;
+    }
+    n = n[part];
+  }
+  if (found) return n;
+  const SchemaEntry* e = findSchemaEntry(key);
+  if (!e) throw std::logic_error("config key not in schema: " + key);
+  return std::string(e->default_yaml).empty() ? YAML::Node() : YAML::Load(e->default_yaml);
+}
+
+// Numbers through the schema's reader (what validation accepted always converts).
+double toNumber(const YAML::Node& n) {
+  double v = 0;
+  if (!readNumber(n, &v)) throw std::logic_error("a validated number does not convert: " + n.Scalar());
+  return v;
+}
+double num(const YAML::Node& r, const std::string& k) { return toNumber(valueOf(r, k)); }
+int whole(const YAML::Node& r, const std::string& k) { return static_cast<int>(toNumber(valueOf(r, k))); }
+bool flag(const YAML::Node& r, const std::string& k) { return valueOf(r, k).as<bool>(); }
+std::string text(const YAML::Node& r, const std::string& k) {
+  YAML::Node n = valueOf(r, k);
+  return n && !n.IsNull() ? n.as<std::string>() : std::string();  // no default: ""
+}
+std::vector<double> numbers(const YAML::Node& r, const std::string& k) {
+  YAML::Node n = valueOf(r, k);
+  if (!n) return {};
+  if (n.IsScalar()) return {toNumber(n)};
+  std::vector<double> out;
+  for (const auto& item : n) out.push_back(toNumber(item));
+  return out;
+}
+Eigen::Vector3d vec3(const YAML::Node& r, const std::string& k) {
+  const std::vector<double> v = numbers(r, k);
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+std::string resolvePath(const std::string& base_dir, const std::string& p) {
+  fs::path path(p);
+  if (path.is_relative()) path = fs::path(base_dir) / path;
+  return path.lexically_normal().string();
+}
+
+double dhNumber(const YAML::Node& row, const char* key, const std::string& where, size_t i) {
+  if (!row[key]) return 0.0;
+  double v = 0;
+  if (!readNumber(row[key], &v)) {
+    throw ConfigError(markText(where, row[key]) + ": DH row " + std::to_string(i + 1) + ": key '" + key + "': '" +
+                      (row[key].IsScalar() ? clipForMessage(row[key].Scalar()) : std::string("(a list or mapping)")) +
+                      "' is not a finite number (m or rad)");
+  }
+  return v;
+}
+
+// A model file (MJCF, DH table) must be a regular input file: a device or a directory would
+// hang or fail inside MuJoCo / yaml-cpp. `where` ends in "file '".
+void checkModelFile(const std::string& where, const std::string& path) {
+  const std::string why = inputFileProblem(path);
+  if (why == "does not exist") throw ConfigError(where + path + "' does not exist");
+  if (!why.empty()) throw ConfigError(where + path + "' " + why + "; " + kInputFileRule);
+}
+
+// `range: [lo, hi]` of a DH row (rad for revolute, m for prismatic joints), lo < hi.
+void parseDhRange(const YAML::Node& n, const std::string& where, size_t i, DhRow* row) {
+  const std::string at = markText(where, n) + ": DH row " + std::to_string(i + 1) + ": key 'range'";
+  std::vector<double> v;
+  double x = 0;
+  if (n.IsSequence()) {
+    for (const auto& item : n) {
+      if (!readNumber(item, &x)) break;
+      v.push_back(x);
+    }
+  }
+  if (!n.IsSequence() || v.size() != n.size() || v.size() != 2 || !(v[0] < v[1])) {
+    throw ConfigError(at + ": '" + clipForMessage(valueText(n)) +
+                      "' is not 2 finite numbers [lo, hi] with lo < hi (rad, or m for a prismatic joint)");
+  }
+  row->lo = v[0];
+  row->hi = v[1];
+}
+
+// A vehicle task needs a vehicle that moves: attitude a floating one, heading either kind.
+void checkTasksFitVehicle(const Config& c, const std::vector<TaskSpec>& tasks) {
+  for (const TaskSpec& t : tasks) {
+    const bool attitude = t.type == TaskType::VehicleAttitude, heading = t.type == TaskType::VehicleHeading;
+    if (!attitude && !heading) continue;
+    const std::string have = std::string("vehicle.type is '") + toString(c.vehicle.type) + "'" + (c.vehicle.lock ? " and locked" : "");
+    if (attitude && (c.vehicle.type != VehicleType::Floating || c.vehicle.lock)) {
+      throw ConfigError(t.where + ": a vehicle_attitude task needs a floating vehicle that moves (vehicle.type floating, vehicle.lock false); " + have);
+    }
+    if (heading && (c.vehicle.type == VehicleType::None || c.vehicle.lock)) {
+      throw ConfigError(t.where + ": a vehicle_heading task needs a vehicle that moves (vehicle.type floating or wheeled, vehicle.lock false); " + have);
+    }
+  }
+}
+
+Config build(YAML::Node root, const ValueOrigins& origins, const std::string& base_dir) {
+  validateConfigTree(root, origins);
+  Config c;
+  c.source = origins.file;
+  c.base_dir = base_dir;
+  c.tree = root;
+  c.origins = origins;
+
+  // model
+  const bool has_mjcf = root["model"] && root["model"]["mjcf"];
+  const bool has_urdf = root["model"] && root["model"]["urdf"];
+  const bool has_dh = root["model"] && root["model"]["dh"];
+  const int models = int(has_mjcf) + int(has_urdf) + int(has_dh);
+  if (models != 1) {
+    const YAML::Node at = root["model"] ? (has_dh ? root["model"]["dh"] : root["model"]) : root;
+    throw ConfigError(markText(origins.file, at) + ": key 'model': give exactly one of 'model.mjcf' (an MJCF file), 'model.urdf' (a URDF file) or 'model.dh' (a DH table)" +
+                      (models > 1 ? std::string("; more than one is given") : root["model"] ? "; none is given" : "; the config has no 'model' section"));
+  }
+  if (has_mjcf || has_urdf) {
+    c.model.file_key = has_mjcf ? "model.mjcf" : "model.urdf";
+    c.model.mjcf_path = resolvePath(base_dir, text(root, c.model.file_key));
+    checkModelFile(origins.describe(c.model.file_key, root["model"][has_mjcf ? "mjcf" : "urdf"]) + ": file '", c.model.mjcf_path);
+  } else {
+    YAML::Node dh = root["model"]["dh"];
+    if (dh.IsScalar()) {
+      const std::string path = resolvePath(base_dir, dh.Scalar());
+      checkModelFile(origins.describe("model.dh", dh) + ": DH table file '", path);
+      const DhTableFile table = loadDhTableFile(path, origins.describe("model.dh", dh));
+      c.model.dh_convention = table.convention;
+      c.model.dh = table.rows;
+      c.model.dh_source = path;
+    } else {
+      c.model.dh = parseDhRows(dh, origins.file);  // inline rows: their marks are in the config file
+      c.model.dh_source = origins.file;
+    }
+  }
+  c.model.site = text(root, "model.site");
+  c.model.site_given = root["model"] && root["model"]["site"];
+  c.model.body = text(root, "model.body");
+  c.model.offset = numbers(root, "model.offset");
+  c.model.keyframe = text(root, "model.keyframe");
+  c.model.joints = valueOf(root, "model.joints").as<std::vector<std::string>>();
+  c.model.q0 = numbers(root, "model.q0");
+
+  // sim
+  parseChoice(text(root, "sim.mode"), &c.sim.mode);
+  c.sim.duration = num(root, "sim.duration");
+  c.sim.timestep = num(root, "sim.timestep");
+  c.sim.control_every = whole(root, "sim.control_every");
+  c.sim.divergence_error = num(root, "sim.divergence_error");
+  try {
+    (void)controlTicks(c.sim);
+  } catch (const ConfigError& e) {
+    const YAML::Node& tree = root;  // const: looking up does not add keys
+    const bool given = tree["sim"] && tree["sim"]["timestep"];
+    throw ConfigError((given ? origins.describe("sim.timestep", tree["sim"]["timestep"]) : origins.file) + ": " + e.what());
+  }
+  parseLowLevelDrive(text(root, "low_level.drive"), &c.low_level.drive);
+  c.low_level.kv = num(root, "low_level.kv");
+  c.low_level.ki = num(root, "low_level.ki");
+  c.low_level.gravity_compensation = flag(root, "low_level.gravity_compensation");
+  c.low_level.torque_limit = num(root, "low_level.torque_limit");
+
+  // vehicle
+  VehicleConfig& veh = c.vehicle;
+  parseChoice(text(root, "vehicle.type"), &veh.type);
+  veh.body = text(root, "vehicle.body");
+  veh.lock = flag(root, "vehicle.lock");
+  veh.eta0 = numbers(root, "vehicle.eta0");
+  if (!veh.eta0.empty() && veh.eta0.size() != 6) {
+    throw ConfigError(origins.describe("vehicle.eta0", valueOf(root, "vehicle.eta0")) + ": expected 6 numbers [x, y, z, roll, pitch, yaw] (m, rad), got " +
+                      std::to_string(veh.eta0.size()));
+  }
+  veh.wheel_joints = valueOf(root, "vehicle.wheel_joints").as<std::vector<std::string>>();
+  if (veh.type == VehicleType::Wheeled && veh.wheel_joints.size() != 2) {
+    throw ConfigError(origins.describe("vehicle.wheel_joints", valueOf(root, "vehicle.wheel_joints")) +
+                      ": vehicle.type 'wheeled' needs exactly 2 wheel joints [left, right], got " + std::to_string(veh.wheel_joints.size()));
+  }
+  if (veh.type != VehicleType::Wheeled && !veh.wheel_joints.empty()) {
+    throw ConfigError(origins.describe("vehicle.wheel_joints", valueOf(root, "vehicle.wheel_joints")) +
+                      ": wheel joints are only used with vehicle.type 'wheeled' (the type is '" + toString(veh.type) + "')");
+  }
+  veh.wheel_radius = num(root, "vehicle.wheel_radius");
+  veh.track_width = num(root, "vehicle.track_width");
+  veh.wheel_ki = num(root, "vehicle.wheel_ki");
+  veh.kv = num(root, "vehicle.kv");
+  veh.ki = num(root, "vehicle.ki");
+
+  // task and target
+  parseChoice(text(root, "task.space"), &c.task);
+  TargetSpec& t = c.target;
+  parseChoice(text(root, "target.path"), &t.path);
+  t.point = vec3(root, "target.point");
+  t.velocity = vec3(root, "target.velocity");
+  t.radius = num(root, "target.radius");
+  const std::vector<double> amp = numbers(root, "target.amplitude");
+  if (amp.size() != 2) {
+    throw ConfigError(origins.describe("target.amplitude", valueOf(root, "target.amplitude")) +
+                      ": expected 2 numbers [along u, along v] in m, got " + std::to_string(amp.size()));
+  }
+  t.amplitude = Eigen::Vector2d(amp[0], amp[1]);
+  t.normal = vec3(root, "target.normal");
+  if (t.normal.norm() < 1e-12) {
+    throw ConfigError(origins.describe("target.normal", valueOf(root, "target.normal")) + ": the normal must be non-zero");
+  }
+  t.period = num(root, "target.period");
+  t.phase = num(root, "target.phase");
+  for (const auto& w : valueOf(root, "target.waypoints")) {
+    std::vector<double> p;
+    for (const auto& x : w["p"]) p.push_back(toNumber(x));
+    t.waypoints.push_back({toNumber(w["t"]), Eigen::Vector3d(p[0], p[1], p[2])});
+  }
+  if (t.path == TargetPath::Waypoints && t.waypoints.empty()) {
+    throw ConfigError(c.describeKey("target.path") + ": path 'waypoints' needs at least one waypoint {t, p} in target.waypoints");
+  }
+  parseChoice(text(root, "target.orientation"), &t.orientation);
+  t.rpy = vec3(root, "target.rpy");
+  try {
+    Target check(t);
+  } catch (const std::invalid_argument& ex) {
+    throw ConfigError(markText(origins.file, root["target"] ? root["target"] : root) + ": key 'target': " + ex.what());
+  }
+
+  // controller
+  ControllerConfig& k = c.controller;
+  parseChoice(text(root, "controller.method"), &k.method);
+  k.gain = numbers(root, "controller.gain");
+  const int m = taskDimension(c.task);
+  if (k.gain.size() != 1 && static_cast<int>(k.gain.size()) != m) {
+    throw ConfigError(origins.describe("controller.gain", valueOf(root, "controller.gain")) + ": " +
+                      std::to_string(k.gain.size()) + " gains given; task '" + toString(c.task) +
+                      "' needs a scalar or " + std::to_string(m));
+  }
+  k.feedforward = flag(root, "controller.feedforward");
+  k.open_loop = flag(root, "controller.open_loop");
+  k.solver.damping = num(root, "controller.damping");
+  k.solver.pinv_tolerance = num(root, "controller.pinv_tolerance");
+  k.solver.singular_threshold = num(root, "controller.singular_threshold");
+  k.solver.transpose_gain = num(root, "controller.transpose_gain");
+  const std::vector<double> w = numbers(root, "controller.weights");
+  k.solver.weights = Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
+  k.speed_limit = numbers(root, "controller.speed_limit");
+  parseChoice(text(root, "controller.priority"), &k.priority);
+  k.joint_limits = flag(root, "controller.joint_limits");
+
+  // the task stack
+  if (root["tasks"]) {
+    c.tasks = parseTaskList(root["tasks"], origins);
+    checkTasksFitVehicle(c, c.tasks);
+    if (c.tasks.size() > 1 && k.method == SolverMethod::Inverse) {
+      throw ConfigError(origins.describe("controller.method", valueOf(root, "controller.method")) +
+                        ": 'inverse' solves square Jacobians only, and the levels below the first of a task stack are "
+                        "projected (not square); use pinv, dls, wdls or transpose with `tasks`");
+    }
+  }
+  c.settle_threshold = num(root, "metrics.settle_threshold");
+  c.log_every = whole(root, "output.log_every");
+  return c;
+}
+
+// The node at a dotted key of the tree; a null node when absent.
+YAML::Node lookupKey(const YAML::Node& root, const std::string& key) {
+  YAML::Node n = root;
+  std::stringstream ss(key);
+  std::string part;
+  while (std::getline(ss, part, '.')) {
+    if (!n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node& cn = n;  // const: a missing key is not inserted
+    const YAML::Node child = cn[part];
+    if (!child) return YAML::Node(YAML::NodeType::Undefined);
+    n.reset(child);
+  }
+  return n;
+}
+
+}  // namespace
+
+bool Config::gives(const std::string& key) const { return static_cast<bool>(lookupKey(tree, key)); }
+
+std::string Config::describeKey(const std::string& key) const {
+  const YAML::Node n = lookupKey(tree, key);
+  if (n) return origins.describe(key, n);
+  // A default: name the line of the nearest section the file gives that would hold the key
+  // (the document's start for a key whose whole section is absent).
+  for (std::string section = key; !section.empty();) {
+    const size_t dot = section.rfind('.');
+    section = dot == std::string::npos ? std::string() : section.substr(0, dot);
+    const YAML::Node s = section.empty() ? tree : lookupKey(tree, section);
+    if (!s || s.Mark().is_null()) continue;
+    const std::string where = origins.file + ":" + std::to_string(s.Mark().line + 1) + ":" +
+                              std::to_string(s.Mark().column + 1) + ": ";
+    const std::string in = section.empty() ? "" : "in section '" + section + "': ";
+    return where + in + "key '" + key + "' (default)";
+  }
+  return origins.file + ": key '" + key + "' (default)";
+}
+
+std::string describeKeyOr(const Config& c, const std::string& key, const std::string& instead) {
+  if (c.gives(key) || !c.gives(instead)) return c.describeKey(key);
+  return c.describeKey(instead) + " (with the default " + key + ": " + c.valueText(key) + ")";
+}
+
+std::string Config::valueText(const std::string& key) const {
+  const YAML::Node n = lookupKey(tree, key);
+  if (!n) {
+    const SchemaEntry* e = findSchemaEntry(key);
+    return e ? e->default_yaml : "";
+  }
+  return n.IsScalar() ? n.Scalar() : vmsim::valueText(n);
+}
+
+DhConvention parseDhConvention(const YAML::Node& table_file, const std::string& where) {
+  const YAML::Node n = table_file["convention"];
+  if (!n) return DhConvention::Standard;
+  const std::string v = n.IsScalar() ? n.Scalar() : "";
+  if (v == "standard") return DhConvention::Standard;
+  if (v == "modified") return DhConvention::Modified;
+  throw ConfigError(markText(where, n) + ": key 'convention': '" + v +
+                    "' is not valid; choices are: standard (the seeds' DH), modified (Craig's, e.g. Franka's Panda table)");
+}
+
+std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where) {
+  if (!rows.IsSequence() || rows.size() == 0) {
+    throw ConfigError(markText(where, rows) + ": key 'joints': a DH table must be a non-empty list of rows {type, d, a, alpha, theta, name}");
+  }
+  if (rows.size() > static_cast<size_t>(kMaxDhRows)) {
+    throw ConfigError(markText(where, rows) + ": key 'joints': the DH table has " + std::to_string(rows.size()) +
+                      " rows; at most " + std::to_string(kMaxDhRows) + " are allowed (the MJCF nests one body per row, and "
+                      "MuJoCo's XML parser refuses elements nested 100 deep)");
+  }
+  std::vector<DhRow> out;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const YAML::Node& r = rows[i];
+    const std::string at = where + ":" + std::to_string(r.Mark().line + 1);
+    if (!r.IsMap()) throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": key 'joints': a row must be a mapping {type, d, a, alpha, theta}");
+    for (const auto& kv : r) {
+      if (!kv.first.IsScalar()) throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": key '?': a key must be a name");
+      const std::string key = kv.first.Scalar();
+      if (key != "type" && key != "d" && key != "a" && key != "alpha" && key != "theta" && key != "name" && key != "range") {
+        const std::string near = nearestWord(key, {"type", "d", "a", "alpha", "theta", "name", "range"});
+        throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": unknown key '" + clipForMessage(key) + "'" +
+                          (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                          "; valid keys are: type, d, a, alpha, theta, name, range");
+      }
+    }
+    DhRow row;
+    if (r["type"] && !r["type"].IsScalar()) throw ConfigError(markText(where, r["type"]) + ": DH row " + std::to_string(i + 1) + ": key 'type': expected revolute or prismatic");
+    if (r["name"] && !r["name"].IsScalar()) throw ConfigError(markText(where, r["name"]) + ": DH row " + std::to_string(i + 1) + ": key 'name': expected a joint name");
+    const std::string type = r["type"] ? r["type"].Scalar() : "revolute";
+    if (type == "revolute") row.type = JointType::Revolute;
+    else if (type == "prismatic") row.type = JointType::Prismatic;
+    else throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": key 'type': '" + clipForMessage(type) + "' is not valid; choices are: revolute, prismatic");
+    row.d = dhNumber(r, "d", where, i);
+    row.a = dhNumber(r, "a", where, i);
+    row.alpha = dhNumber(r, "alpha", where, i);
+    row.theta = dhNumber(r, "theta", where, i);
+    if (r["name"]) {
+      row.name = r["name"].IsScalar() ? r["name"].Scalar() : std::string();
+      if (!isMjcfName(row.name)) {  // it goes into the generated MJCF: never markup
+        throw ConfigError(markText(where, r["name"]) + ": DH row " + std::to_string(i + 1) +
+                          ": key 'name': joint name '" + clipForMessage(row.name) + "' is not valid; " + kMjcfNameRule);
+      }
+    }
+    if (r["range"]) parseDhRange(r["range"], where, i, &row);
+    out.push_back(row);
+  }
+  return out;
+}
+
+long controlTicks(const SimConfig& sim) {
+  const double dt_control = sim.timestep * sim.control_every;
+  const double ticks = std::round(sim.duration / dt_control);
+  const double steps = ticks * sim.control_every;
+  if (!(dt_control > 0) || !std::isfinite(ticks) || !(steps <= kMaxPhysicsSteps)) {
+    std::ostringstream s;
+    s.precision(6);
+    s << "keys 'sim.duration', 'sim.timestep', 'sim.control_every': " << sim.duration << " s at a timestep of "
+      << sim.timestep << " s x " << sim.control_every << " is " << steps << " physics steps; a run counts at most 2^53 = "
+      << static_cast<long long>(kMaxPhysicsSteps) << " (raise sim.timestep or shorten sim.duration)";
+    throw ConfigError(s.str());
+  }
+  return static_cast<long>(ticks);
+}
+
+Config loadConfigString(const std::string& text_in, const std::string& source_name,
+                        const std::string& base_dir, const std::vector<std::string>& overrides) {
+  ValueOrigins origins;
+  origins.file = source_name;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text_in);
+  } catch (const YAML::Exception& ex) {
+    throw ConfigError(source_name + ":" + std::to_string(ex.mark.line + 1) + ":" +
+                      std::to_string(ex.mark.column + 1) + ": YAML syntax error: " + ex.msg);
+  }
+  if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) {
+    throw ConfigError(markText(source_name, root) + ": key '(top level)': the config must be a mapping of sections (model, sim, task, target, controller, ...)");
+  }
+  for (const std::string& o : overrides) applyOverride(root, o, &origins);
+  Config c = build(root, origins, base_dir);
+  c.overrides = overrides;
+  return c;
+}
+
+Config loadConfigFile(const std::string& path, const std::vector<std::string>& overrides) {
+  const std::string text = readInputFile(path, "config file");
+  const std::string dir = fs::absolute(fs::path(path)).parent_path().string();
+  return loadConfigString(text, path, dir, overrides);
+}
+
+std::string defaultConfigPath() {
+#ifdef VMSIM_DEFAULT_CONFIG
+  return VMSIM_DEFAULT_CONFIG;
+#else
+  return "configs/default.yaml";
+#endif
+}
+
+}  // namespace vmsim

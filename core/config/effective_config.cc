@@ -1,0 +1,69 @@
+#include "core/config/effective_config.h"
+
+#include <filesystem>
+#include <sstream>
+
+namespace vmsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The node at a dotted key of `root`, or an undefined node.
+YAML::Node lookup(const YAML::Node& root, const std::string& key) {
+  YAML::Node node = YAML::Clone(root);
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!node.IsMap() || !node[part]) return YAML::Node(YAML::NodeType::Undefined);
+    node = node[part];
+    if (dot == std::string::npos) return node;
+    start = dot + 1;
+  }
+}
+
+std::string absolutePath(const std::string& base_dir, const std::string& path) {
+  fs::path p(path);
+  if (p.is_relative()) p = fs::path(base_dir) / p;
+  return fs::absolute(p).lexically_normal().string();
+}
+
+// Defaults that do not apply when another key is given: the end effector is a site (model.site,
+// default "ee") or a body (model.body), never both.
+bool defaultOverridden(const YAML::Node& tree, const std::string& key) {
+  return key == "model.site" && lookup(tree, "model.body").IsDefined();
+}
+
+}  // namespace
+
+std::string effectiveConfigYaml(const Config& c, const std::string& header) {
+  YAML::Node out(YAML::NodeType::Map);
+  for (const SchemaEntry& e : configSchema()) {
+    const std::string key = e.key;
+    YAML::Node value = lookup(c.tree, key);
+    if (!value.IsDefined()) {
+      if (e.default_yaml[0] == '\0') continue;  // optional without a default (e.g. model.dh)
+      if (defaultOverridden(c.tree, key)) continue;
+      value = YAML::Load(e.default_yaml);
+    }
+    if ((e.type == ValueType::Path || e.type == ValueType::DhTable) && value.IsScalar()) {
+      value = YAML::Node(absolutePath(c.base_dir, value.as<std::string>()));
+    }
+    const std::size_t dot = key.find('.');
+    if (dot == std::string::npos) {
+      out[key] = value;  // a top-level key (tasks)
+    } else {
+      out[key.substr(0, dot)][key.substr(dot + 1)] = value;
+    }
+  }
+  YAML::Emitter em;
+  em.SetSeqFormat(YAML::Flow);
+  em << out;
+  std::ostringstream text;
+  std::istringstream lines(header);
+  for (std::string line; std::getline(lines, line);) text << "# " << line << "\n";
+  text << em.c_str() << "\n";
+  return text.str();
+}
+
+}  // namespace vmsim

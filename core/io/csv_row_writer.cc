@@ -1,0 +1,65 @@
+#include "core/io/csv_row_writer.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "core/io/number_format.h"
+
+namespace vmsim {
+
+namespace {
+constexpr size_t kRowsPerWrite = 64;
+}  // namespace
+
+CsvRowWriter::CsvRowWriter(std::ostream* out, size_t columns, size_t payload, RowDeriver* deriver)
+    : out_(out), columns_(columns), width_(columns + payload), deriver_(deriver), ring_(kRingRows * width_) {
+  text_.reserve(kRowsPerWrite * 32 * std::max<size_t>(columns_, 1));
+  writer_ = std::thread([this] { writerLoop(); });
+}
+
+CsvRowWriter::~CsvRowWriter() { finish(); }
+
+void CsvRowWriter::push(const double* values) {
+  const size_t row = produced_.load(std::memory_order_relaxed);
+  while (row - consumed_.load(std::memory_order_acquire) >= kRingRows) {
+    std::this_thread::sleep_for(std::chrono::microseconds(50));  // ring full: the writer is behind
+  }
+  std::copy(values, values + width_, ring_.begin() + static_cast<std::ptrdiff_t>((row % kRingRows) * width_));
+  produced_.store(row + 1, std::memory_order_release);
+}
+
+void CsvRowWriter::writerLoop() {
+  size_t row = 0;
+  for (;;) {
+    // stop_ before produced_: rows pushed before finish() set stop_ are all seen.
+    const bool stopping = stop_.load(std::memory_order_acquire);
+    const size_t available = produced_.load(std::memory_order_acquire);
+    if (row == available) {
+      if (stopping) return;
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      continue;
+    }
+    const size_t end = std::min(available, row + kRowsPerWrite);
+    text_.clear();
+    for (; row < end; ++row) {
+      double* v = ring_.data() + (row % kRingRows) * width_;
+      if (deriver_) deriver_->derive(v);  // the slot is the writer's until consumed_ passes it
+      for (size_t i = 0; i < columns_; ++i) {
+        if (i) text_ += ',';
+        appendNumber(&text_, v[i]);
+      }
+      text_ += '\n';
+    }
+    *out_ << text_;
+    consumed_.store(row, std::memory_order_release);
+  }
+}
+
+void CsvRowWriter::finish() {
+  if (writer_.joinable()) {
+    stop_.store(true, std::memory_order_release);
+    writer_.join();
+  }
+}
+
+}  // namespace vmsim

@@ -1,0 +1,50 @@
+// The velocity-solver interface: given a task Jacobian J (m x n) and a task velocity
+// x_dot (m), find quasi-velocities zeta (n) with J zeta ~= x_dot.
+// Status codes follow KDL: 0 ok, positive = degraded (near a singularity), negative = failed.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "core/choices.h"
+
+namespace vmsim {
+
+enum class SolveStatus { Ok = 0, Degraded = 1, Failed = -1 };
+
+const char* toString(SolveStatus s);
+
+struct SolveResult {
+  Eigen::VectorXd zeta;             // n; zero when the solve failed (never NaN)
+  Eigen::VectorXd singular_values;  // min(m, n), descending; valid only where has_singular_values
+  // false where the solver decided its status without them (dls: sigma_min certainly above
+  // singular_threshold; core/solvers/solver_dls.h says where); whoever needs them computes them from J.
+  bool has_singular_values = true;
+  SolveStatus status = SolveStatus::Ok;
+};
+
+// Options shared by the solvers. Units follow J (m/rad per unit of zeta).
+struct SolverOptions {
+  double singular_threshold = 1e-3;  // sigma_min below this -> Degraded (or Failed for inverse)
+  double pinv_tolerance = 1e-6;      // pinv: singular values below this are dropped
+  double damping = 0.05;             // dls: lambda
+  double transpose_gain = 1.0;       // transpose: zeta = alpha J^T x_dot
+  Eigen::VectorXd weights;           // weighted dls: per-DOF weights w_i > 0 (size n), empty = 1
+};
+
+class VelocitySolver {
+ public:
+  virtual ~VelocitySolver() = default;
+  // Solves for zeta. `out` is reused between ticks (no allocation once sized).
+  virtual void solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) = 0;
+  // Whether the caller reads out->singular_values for more than the status (a task-priority
+  // projector does). Where not, a solver may decide its status without them; default: read.
+  virtual void setSingularValuesRead(bool read) { (void)read; }
+};
+
+// Creates the solver for `method` (core/choices.h).
+std::unique_ptr<VelocitySolver> makeSolver(SolverMethod method, const SolverOptions& options);
+
+}  // namespace vmsim

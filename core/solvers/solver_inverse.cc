@@ -1,0 +1,22 @@
+#include "core/solvers/solver_inverse.h"
+
+#include <Eigen/LU>
+
+namespace vmsim {
+
+void InverseSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot,
+                          SolveResult* out) {
+  singular_values_.compute(J, &out->singular_values);
+  const double sigma_min = out->singular_values.size() ? out->singular_values.minCoeff() : 0.0;
+  if (J.rows() != J.cols() || sigma_min < options_.singular_threshold) {
+    out->zeta.setZero(J.cols());
+    out->status = SolveStatus::Failed;
+    return;
+  }
+  // zeta = J^-1 x_dot
+  lu_.compute(J);
+  out->zeta = lu_.solve(x_dot);
+  out->status = SolveStatus::Ok;
+}
+
+}  // namespace vmsim

@@ -1,0 +1,385 @@
+#include "sim/log/run_log.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+
+#include "core/io/number_format.h"
+#include "core/io/text_file.h"
+#include "core/io/atomic_file.h"
+#include "core/io/csv_row_writer.h"
+#include "core/control/rate_controller.h"
+#include "sim/model/kinematic_chain.h"
+#include "sim/plant.h"
+
+namespace vmsim {
+
+namespace {
+
+void addQuaternion(LogColumns* c, const std::string& prefix, const std::string& what) {
+  for (const char* a : {"qw", "qx", "qy", "qz"}) {
+    c->add(prefix + a, "", what + " orientation, unit quaternion (w, x, y, z), world frame");
+  }
+}
+
+double* putQuaternion(const Eigen::Matrix3d& R, double* out) {
+  const Eigen::Quaterniond q(R);
+  *out++ = q.w();
+  *out++ = q.x();
+  *out++ = q.y();
+  *out++ = q.z();
+  return out;
+}
+
+// The measures block's payload: [kind, data]: kind 0: the ee level's k = min(m, n) singular
+// values; kind 1: the ee task Jacobian, m x n column-major. The writer thread computes the
+// measures from it with RateController's own measuresOf(), so the numbers are the same.
+void addMeasuresOnTheWriterThread(LogColumns* block, int m, int n) {
+  const Eigen::Index rows = m, cols = n, k = std::min(rows, cols);
+  block->payload = 1 + static_cast<size_t>(rows * cols);
+  block->capture = [k](const TickRecord& tick, double* payload) {
+    const RateController::MeasuresSource src = tick.controller->measuresSource();
+    const Eigen::VectorXd* from = src.values;
+    const double* data = from ? from->data() : src.jacobian->data();
+    const Eigen::Index count = from ? k : src.jacobian->size();
+    payload[0] = from ? 0 : 1;
+    std::copy(data, data + count, payload + 1);
+  };
+  struct Buffers {  // the writer thread's, sized here: derive() does not allocate
+    Eigen::MatrixXd J;
+    Eigen::VectorXd values, scratch;
+    SingularValues sv;
+  };
+  auto b = std::make_shared<Buffers>();
+  b->J = Eigen::MatrixXd::Zero(rows, cols);
+  b->values.setZero(k);
+  b->sv.compute(b->J, &b->scratch);
+  block->derive = [b, k](const double* payload, double* out) {
+    const bool values = payload[0] == 0;
+    if (values) b->values = Eigen::Map<const Eigen::VectorXd>(payload + 1, k);
+    else b->J = Eigen::Map<const Eigen::MatrixXd>(payload + 1, b->J.rows(), b->J.cols());
+    const JacobianMeasures jm = measuresOf(values ? &b->values : nullptr, b->J, &b->sv, &b->scratch);
+    out[0] = jm.sigma_min;
+    out[1] = jm.manipulability;
+    out[2] = jm.condition;
+  };
+}
+
+}  // namespace
+
+std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* controller) {
+  const mjModel* m = plant.model();
+  std::vector<LogColumns> blocks;
+  LogColumns task;
+  task.add(log_column::kTime, "s", "time of the control tick");
+  for (const char* a : {"x", "y", "z"}) task.add(std::string("target_") + a, "m", "target position, world frame");
+  addQuaternion(&task, "target_", "target");
+  for (const char* a : {"x", "y", "z"}) task.add(std::string("ee_") + a, "m", "end-effector position, world frame");
+  addQuaternion(&task, "ee_", "end-effector");
+  task.add(log_column::kPositionError, "m", "|p_d - p|");
+  task.add(log_column::kOrientationError, "rad", "|rotvec(R_d R^T)| (computed for every task)");
+  task.fill = [](const TickRecord& k, double* out) {
+    *out++ = k.t;
+    for (int a = 0; a < 3; ++a) *out++ = k.target.p[a];
+    out = putQuaternion(k.target.R, out);
+    for (int a = 0; a < 3; ++a) *out++ = k.ee.p[a];
+    out = putQuaternion(k.ee.R, out);
+    *out++ = k.pos_err;
+    *out = k.ori_err;
+  };
+  blocks.push_back(std::move(task));
+  if (const Vehicle* vehicle = plant.vehicle()) blocks.push_back(vehicle->logColumns());
+
+  // Arm joints: positions, measured velocities, dynamic mode: the generalized force applied.
+  std::vector<bool> slide;
+  for (int j : plant.armJointIds()) slide.push_back(m->jnt_type[j] == mjJNT_SLIDE);
+  const auto unit = [&](size_t j, const char* linear, const char* angular) { return slide[j] ? linear : angular; };
+  const std::vector<std::string>& joints = plant.armJointNames();
+  const bool dynamic = plant.mode() == SimMode::Dynamic;
+  LogColumns arm;
+  for (size_t j = 0; j < joints.size(); ++j) arm.add("q_" + joints[j], unit(j, "m", "rad"), "arm joint position");
+  for (size_t j = 0; j < joints.size(); ++j) {
+    arm.add("qdot_" + joints[j], unit(j, "m/s", "rad/s"), "arm joint velocity, measured (qvel)");
+  }
+  if (dynamic) {
+    for (size_t j = 0; j < joints.size(); ++j) {
+      arm.add("tau_" + joints[j], unit(j, "N", "N m"),
+              "joint torque (force) applied by the last physics step: torque loop (qfrc_applied) + "
+              "the model's actuators (qfrc_actuator)");
+    }
+  }
+  arm.fill = [qadr = plant.armQposAddresses(), vadr = plant.armDofAddresses(), dynamic](const TickRecord& k,
+                                                                                     double* out) {
+    for (int a : qadr) *out++ = k.data->qpos[a];
+    for (int a : vadr) *out++ = k.data->qvel[a];
+    if (dynamic) {
+      for (int a : vadr) *out++ = k.data->qfrc_applied[a] + k.data->qfrc_actuator[a];
+    }
+  };
+  blocks.push_back(std::move(arm));
+
+  // Joints off the controlled chain (fingers, a second arm): their positions, so that the log
+  // holds the whole configuration (vmsim replay, export). Absent when the model has none.
+  if (!plant.uncontrolledJoints().empty()) {
+    LogColumns other;
+    std::vector<int> adr;
+    for (int j : plant.uncontrolledJoints()) {
+      other.add(log_column::kUncontrolledPrefix + jointName(m, j), m->jnt_type[j] == mjJNT_SLIDE ? "m" : "rad",
+                "position of a joint the controller does not command (off the chain to the end effector)");
+      adr.push_back(m->jnt_qposadr[j]);
+    }
+    other.fill = [adr](const TickRecord& k, double* out) {
+      for (int a : adr) *out++ = k.data->qpos[a];
+    };
+    blocks.push_back(std::move(other));
+  }
+
+  // zeta: the vehicle's DOFs (by their log names) first, then the arm joints.
+  LogColumns zeta;
+  const size_t nnu = static_cast<size_t>(plant.nnu());
+  for (size_t k = 0; k < nnu; ++k) {
+    zeta.add(log_column::kZetaPrefix + plant.vehicle()->nuLogNames()[k], plant.vehicle()->nuUnits()[k],
+             "commanded vehicle quasi-velocity (after limits)");
+  }
+  for (size_t j = 0; j < joints.size(); ++j) {
+    zeta.add(log_column::kZetaPrefix + joints[j], unit(j, "m/s", "rad/s"), "commanded joint velocity (after limits)");
+  }
+  zeta.fill = [](const TickRecord& k, double* out) {
+    for (Eigen::Index a = 0; a < k.zeta->size(); ++a) out[a] = (*k.zeta)[a];
+  };
+  blocks.push_back(std::move(zeta));
+
+  LogColumns measures;
+  measures.add(log_column::kSigmaMin, "", "smallest singular value of the task Jacobian (m, or m and rad rows)");
+  measures.add(log_column::kManipulability, "", "sqrt(det(J J^T)) of the task Jacobian");
+  measures.add("condition", "", "sigma_max / sigma_min of the task Jacobian");
+  measures.add("limit_scale", "", "factor the velocity limits scaled zeta by (1 = not limited)");
+  if (controller) {
+    // The three measures on the writer thread, from what measures() would use this tick.
+    addMeasuresOnTheWriterThread(&measures, controller->taskDim(), plant.nzeta());
+    measures.fill = [](const TickRecord& k, double* out) { out[3] = k.limit_scale; };
+  } else {
+    measures.fill = [](const TickRecord& k, double* out) {
+      const JacobianMeasures& jm = k.measures();
+      out[0] = jm.sigma_min;
+      out[1] = jm.manipulability;
+      out[2] = jm.condition;
+      out[3] = k.limit_scale;
+    };
+  }
+  blocks.push_back(std::move(measures));
+  if (!controller) return blocks;
+
+  // The task stack: read from the tasks after the tick (they hold its errors and active sets).
+  if (controller->tasks().size() > 1) {
+    LogColumns tasks;
+    std::vector<const Task*> set_based;
+    for (const Task* t : controller->tasks()) {
+      tasks.add("err_" + t->name(), "", "error norm of the task (its own units: m, rad or mixed)");
+    }
+    for (const Task* t : controller->tasks()) {
+      if (!t->setBased()) continue;
+      tasks.add("active_" + t->name(), "", "active rows of the set-based task");
+      set_based.push_back(t);
+    }
+    tasks.fill = [all = controller->tasks(), set_based](const TickRecord&, double* out) {
+      for (const Task* t : all) *out++ = t->errorNorm();
+      for (const Task* t : set_based) *out++ = t->activeCount();
+    };
+    blocks.push_back(std::move(tasks));
+  }
+  if (controller->guaranteeOn()) {
+    LogColumns guard;
+    guard.add("joint_margin", "rad | m", "closest approach of a controlled joint to a range end (< 0: outside)");
+    guard.add("range_guard", "", "1: the joint-range guarantee reduced the command at this tick");
+    guard.fill = [](const TickRecord& k, double* out) {
+      out[0] = k.joint_margin;
+      out[1] = k.range_guard_acted ? 1 : 0;
+    };
+    blocks.push_back(std::move(guard));
+  }
+  return blocks;
+}
+
+int logColumnCount(const Plant& plant, const RateController* controller) {
+  size_t n = 0;
+  for (const LogColumns& b : runLogColumns(plant, controller)) n += b.names.size();
+  return static_cast<int>(n);
+}
+
+std::vector<LogColumnInfo> logColumnTable(const std::vector<LogColumns>& blocks) {
+  std::vector<LogColumnInfo> table;
+  for (const LogColumns& b : blocks) {
+    for (size_t i = 0; i < b.names.size(); ++i) table.push_back({b.names[i], b.unit(i), b.meaning(i)});
+  }
+  return table;
+}
+
+RunLogWriter::RunLogWriter(std::string path, int log_every, const RateController* controller)
+    : path_(std::move(path)), log_every_(log_every), controller_(controller) {}
+
+RunLogWriter::~RunLogWriter() {
+  if (rows_) rows_->finish();  // the writer thread is done with the stream before the file goes
+}
+
+void RunLogWriter::onStart(const Plant& plant, const Config&) {
+  blocks_ = runLogColumns(plant, controller_);
+  std::string header;
+  size_t columns = 0;
+  for (const LogColumns& b : blocks_) {
+    for (const std::string& n : b.names) {
+      if (n == log_column::kSigmaMin && b.derive) sigma_column_ = static_cast<long>(columns);
+      header += (columns++ ? "," : "") + n;
+    }
+  }
+  size_t payload = 0;
+  for (const LogColumns& b : blocks_) payload += b.payload;
+  file_ = std::make_unique<AtomicFile>(path_);
+  file_->stream() << header << '\n';
+  columns_ = columns;
+  row_.assign(columns + payload, 0.0);
+  RowDeriver* deriver = payload ? this : nullptr;  // a private base: converted here
+  rows_ = std::make_unique<CsvRowWriter>(&file_->stream(), columns, payload, deriver);
+}
+
+void RunLogWriter::onTick(const Plant&, const TickRecord& tick) {
+  if (!logs(tick.index)) return;
+  double* out = row_.data();
+  double* payload = row_.data() + columns_;
+  for (const LogColumns& b : blocks_) {
+    b.fill(tick, out);
+    out += b.names.size();
+    if (b.payload) {
+      b.capture(tick, payload);
+      payload += b.payload;
+    }
+  }
+  rows_->push(row_.data());  // formatted and written on the writer thread
+}
+
+void RunLogWriter::derive(double* row) {  // the writer thread
+  double* out = row;
+  const double* payload = row + columns_;
+  for (const LogColumns& b : blocks_) {
+    if (b.payload) {
+      b.derive(payload, out);
+      payload += b.payload;
+    }
+    out += b.names.size();
+  }
+  if (sigma_column_ >= 0) min_sigma_min_ = std::min(min_sigma_min_, row[sigma_column_]);
+}
+
+double RunLogWriter::drainMinSigmaMin() {
+  if (rows_) rows_->finish();  // joins the writer: its rows and min_sigma_min_ are done
+  return min_sigma_min_;
+}
+
+void RunLogWriter::onFinish(const Plant&, const RunResult&) {
+  if (file_) {
+    rows_->finish();  // every row in the stream before the commit checks and renames it
+    file_->commit();
+    file_.reset();
+  }
+}
+
+// --- reader ---
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const char* ws = " \t\r\n";
+  const std::size_t b = s.find_first_not_of(ws);
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(ws) - b + 1);
+}
+
+std::vector<std::string> splitCommas(const std::string& line) {
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    fields.push_back(trim(line.substr(start, comma - start)));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return fields;
+}
+
+}  // namespace
+bool CsvLog::has(const std::string& name) const {
+  for (const auto& n : names) {
+    if (n == name) return true;
+  }
+  return false;
+}
+
+const std::vector<double>& CsvLog::column(const std::string& name) const {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return columns[i];
+  }
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw std::runtime_error("'" + path + "': no column '" + name + "'; columns are: " + list);
+}
+
+std::vector<std::string> CsvLog::namesWithPrefix(const std::string& prefix) const {
+  std::vector<std::string> out;
+  for (const auto& n : names) {
+    if (n.rfind(prefix, 0) == 0) out.push_back(n);
+  }
+  return out;
+}
+
+std::string runFile(const std::string& run_dir, const std::string& name) {
+  return (std::filesystem::path(run_dir) / name).string();
+}
+
+CsvLog readCsvLog(const std::string& path) {
+  // A log of a run an hour long at every tick is well under 4 GiB; a device or FIFO would hang.
+  const std::string problem = inputFileProblem(path, 4ull << 30);
+  if (!problem.empty() && problem != "does not exist") throw std::runtime_error("cannot read log '" + path + "': it " + problem);
+  std::ifstream in(path);
+  if (!in) {
+    throw std::runtime_error("cannot open log '" + path + "': " + std::strerror(errno));
+  }
+  CsvLog log;
+  log.path = path;
+  std::string line;
+  if (!std::getline(in, line) || trim(line).empty()) {
+    throw std::runtime_error("log '" + path + "' is empty (expected a header line)");
+  }
+  log.names = splitCommas(trim(line));
+  log.columns.assign(log.names.size(), {});
+  long line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim(line).empty()) continue;
+    const std::vector<std::string> fields = splitCommas(trim(line));
+    if (fields.size() != log.names.size()) {
+      throw std::runtime_error("log '" + path + "' line " + std::to_string(line_no) + ": " +
+                               std::to_string(fields.size()) + " fields, header has " +
+                               std::to_string(log.names.size()));
+    }
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      char* end = nullptr;
+      const double value = std::strtod(fields[i].c_str(), &end);
+      if (fields[i].empty() || end == nullptr || *end != '\0') {
+        throw std::runtime_error("log '" + path + "' line " + std::to_string(line_no) +
+                                 ", column '" + log.names[i] + "': not a number: '" +
+                                 fields[i] + "'");
+      }
+      log.columns[i].push_back(value);
+    }
+  }
+  return log;
+}
+
+}  // namespace vmsim

@@ -1,0 +1,46 @@
+#include "sim/model/model_cache.h"
+
+#include <stdexcept>
+
+#include "sim/model/mjcf_from_dh.h"
+
+namespace vmsim {
+namespace {
+
+std::string dhMjcf(const Config& c) {
+  DhMjcfOptions o;
+  o.convention = c.model.dh_convention;
+  return mjcfFromDh(c.model.dh, o);
+}
+
+}  // namespace
+
+LoadedModel loadConfigModel(const Config& c) {
+  if (!c.model.mjcf_path.empty()) return loadModelFile(c.model.mjcf_path);
+  LoadedModel lm;
+  lm.model = loadMjcfString(dhMjcf(c), c.model.dh_source);
+  return lm;
+}
+
+ModelPtr copyModel(const mjModel* m) {
+  ModelPtr copy(mj_copyModel(nullptr, m));
+  if (!copy) throw std::runtime_error("mj_copyModel failed (out of memory?)");
+  return copy;
+}
+
+std::shared_ptr<const LoadedModel> ModelCache::get(const Config& c) {
+  const std::string key = c.model.mjcf_path.empty() ? "dh:" + dhMjcf(c) : "file:" + c.model.mjcf_path;
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = models_.find(key);
+  if (it == models_.end()) {
+    it = models_.emplace(key, std::make_shared<const LoadedModel>(loadConfigModel(c))).first;
+  }
+  return it->second;
+}
+
+std::size_t ModelCache::size() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return models_.size();
+}
+
+}  // namespace vmsim

@@ -1,0 +1,127 @@
+#include "sim/vehicles/vehicle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Geometry>
+
+#include "core/config/config_where.h"
+#include "sim/vehicles/floating_base.h"
+#include "sim/model/mujoco_model.h"
+#include "sim/vehicles/wheeled_base.h"
+
+namespace vmsim {
+
+Vehicle::Vehicle(const mjModel* m, const Config& c, VehicleType type, const std::vector<NuDof>& dofs)
+    : type_(type), dynamic_(c.sim.mode == SimMode::Dynamic) {
+  for (const NuDof& n : dofs) {
+    nu_names_.push_back(n.name);
+    nu_log_names_.push_back(n.log_name);
+    nu_units_.push_back(n.unit);
+  }
+  const std::string& name = c.vehicle.body;
+  body_id_ = mj_name2id(m, mjOBJ_BODY, name.c_str());
+  if (body_id_ < 0) {
+    const std::string model = c.model.mjcf_path.empty() ? "the MJCF generated from the DH table " + c.model.dh_source
+                                                        : c.model.mjcf_path;
+    throw ConfigError(describeKeyOr(c, "vehicle.body", "vehicle.type") + ": body '" + name + "' not found in " + model +
+                      "; bodies are: " + objectNames(m, mjOBJ_BODY));
+  }
+  for (int k = 0; k < m->body_jntnum[body_id_]; ++k) {
+    const int j = m->body_jntadr[body_id_] + k;
+    if (m->jnt_type[j] == mjJNT_FREE) joint_id_ = j;
+  }
+  if (joint_id_ < 0 || m->body_parentid[body_id_] != 0) {
+    throw ConfigError(describeKeyOr(c, "vehicle.body", "vehicle.type") + ": body '" + name +
+                      "' needs a free joint (<freejoint/>) and must be a child of the world body");
+  }
+  qposadr_ = m->jnt_qposadr[joint_id_];
+  dofadr_ = m->jnt_dofadr[joint_id_];
+  own_joints_.push_back(joint_id_);
+}
+
+Eigen::Vector3d Vehicle::position(const mjData* d) const {
+  const mjtNum* q = d->qpos + qposadr_;
+  return Eigen::Vector3d(q[0], q[1], q[2]);
+}
+
+Eigen::Matrix3d Vehicle::rotation(const mjData* d) const {
+  const mjtNum* q = d->qpos + qposadr_ + 3;
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+}
+
+Vector6d Vehicle::pose(const mjData* d) const { return vehiclePose(position(d), rotation(d)); }
+
+void Vehicle::setPose(mjData* d, const Eigen::Vector3d& p, const Eigen::Matrix3d& R) const {
+  mjtNum* q = d->qpos + qposadr_;
+  const Eigen::Quaterniond quat = Eigen::Quaterniond(R).normalized();
+  q[0] = p.x(); q[1] = p.y(); q[2] = p.z();
+  q[3] = quat.w(); q[4] = quat.x(); q[5] = quat.y(); q[6] = quat.z();
+}
+
+double VehicleSummary::field(const std::string& name) const {
+  for (const auto& [n, v] : fields) {
+    if (n == name) return v;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+LogColumns Vehicle::logColumns() const {
+  LogColumns c;
+  for (const char* a : {"x", "y", "z"}) c.add(std::string("vehicle_") + a, "m", "vehicle body origin, world frame (eta)");
+  for (const char* a : {"qw", "qx", "qy", "qz"}) {
+    c.add(std::string("vehicle_") + a, "", "vehicle body orientation, unit quaternion (w, x, y, z) of its free joint, world frame");
+  }
+  for (const char* a : {"roll", "pitch", "yaw"}) {
+    c.add(std::string("vehicle_") + a, "rad", "vehicle orientation, R = Rz(yaw) Ry(pitch) Rx(roll) (eta)");
+  }
+  const std::string meaning = type_ == VehicleType::Wheeled ? "measured forward speed of the axle midpoint / turn rate"
+                                                            : "measured body twist of the vehicle (body frame)";
+  for (int k = 0; k < nnu(); ++k) c.add("nu_" + nu_log_names_[static_cast<size_t>(k)], nu_units_[static_cast<size_t>(k)], meaning);
+  c.fill = [this](const TickRecord& k, double* out) {
+    const Vector6d eta = pose(k.data);
+    for (int a = 0; a < 3; ++a) *out++ = eta[a];
+    for (int a = 3; a < 7; ++a) *out++ = k.data->qpos[qposadr_ + a];
+    for (int a = 3; a < 6; ++a) *out++ = eta[a];
+    Eigen::Map<Eigen::VectorXd> nu(out, nnu());
+    measuredNu(k.data, nu);
+  };
+  return c;
+}
+
+void Vehicle::startRun(const mjData* d) {
+  last_ref_ = referencePoint(d);
+  distance_ = 0;
+  peak_slip_ = 0;
+}
+
+void Vehicle::sampleTick(const mjData* d) {
+  samplePhysicsStep(d);
+  const Eigen::Vector3d ref = referencePoint(d);
+  distance_ += (ref - last_ref_).norm();
+  last_ref_ = ref;
+}
+
+void Vehicle::samplePhysicsStep(const mjData* d) { peak_slip_ = std::max(peak_slip_, std::abs(lateralSlip(d))); }
+
+VehicleSummary Vehicle::summary(const mjData* d, bool locked) const {
+  VehicleSummary s;
+  s.present = true;
+  s.type = type_;
+  s.locked = locked;
+  s.final_pose = pose(d);
+  s.distance = distance_;
+  return s;
+}
+
+std::unique_ptr<Vehicle> makeVehicle(const mjModel* m, const Config& c) {
+  switch (c.vehicle.type) {
+    case VehicleType::None: return nullptr;
+    case VehicleType::Floating: return std::make_unique<FloatingBase>(m, c);
+    case VehicleType::Wheeled: return std::make_unique<WheeledBase>(m, c);
+  }
+  return nullptr;
+}
+
+}  // namespace vmsim

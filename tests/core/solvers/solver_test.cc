@@ -1,0 +1,248 @@
+// The velocity solvers against independent computations (Eigen's own decompositions and
+// the closed-form identities of the seeds' formulas), on fixed random matrices.
+#include "core/solvers/solver.h"
+
+#include <algorithm>
+#include <random>
+#include <string>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+namespace vmsim {
+namespace {
+
+Eigen::MatrixXd randomMatrix(int m, int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  Eigen::MatrixXd A(m, n);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < n; ++j) A(i, j) = g(rng);
+  return A;
+}
+
+// A random m x n matrix (the SVD of randomMatrix(m, n, seed)) with its singular values set to
+// LinSpaced(min(m, n), 1.5, 0.5), the smallest replaced by sigma_min.
+Eigen::MatrixXd withSingularValues(int m, int n, unsigned seed, double sigma_min) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> base(randomMatrix(m, n, seed), Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const int k = std::min(m, n);
+  Eigen::VectorXd s = Eigen::VectorXd::LinSpaced(k, 1.5, 0.5);
+  s[k - 1] = sigma_min;
+  return base.matrixU() * s.asDiagonal() * base.matrixV().transpose();
+}
+
+// The stretched planar 2-link arm (theta2 = 0): rank 1, det J = a1 a2 sin(0) = 0.
+Eigen::MatrixXd stretchedPlanarJacobian() {
+  Eigen::MatrixXd J(2, 2);
+  J << 0, 0, 1.75, 0.75;
+  return J;
+}
+
+TEST(InverseSolver, SolvesSquareFullRankExactly) {
+  const Eigen::MatrixXd J = randomMatrix(6, 6, 1);
+  const Eigen::VectorXd x = randomMatrix(6, 1, 2);
+  auto s = makeSolver(SolverMethod::Inverse, {});
+  SolveResult r;
+  s->solve(J, x, &r);
+  EXPECT_EQ(r.status, SolveStatus::Ok);
+  EXPECT_LT((J * r.zeta - x).norm(), 1e-10);
+  EXPECT_EQ(r.singular_values.size(), 6);
+}
+
+TEST(InverseSolver, ReportsSingularityInsteadOfNaN) {
+  auto s = makeSolver(SolverMethod::Inverse, {});
+  SolveResult r;
+  s->solve(stretchedPlanarJacobian(), Eigen::Vector2d(1.0, 0.0), &r);
+  EXPECT_EQ(r.status, SolveStatus::Failed);
+  EXPECT_TRUE(r.zeta.allFinite());
+  EXPECT_TRUE(r.zeta.isZero());
+  EXPECT_NEAR(r.singular_values.minCoeff(), 0.0, 1e-12);
+}
+
+TEST(InverseSolver, RefusesNonSquareJacobian) {
+  auto s = makeSolver(SolverMethod::Inverse, {});
+  SolveResult r;
+  s->solve(randomMatrix(3, 6, 3), Eigen::Vector3d(1, 2, 3), &r);
+  EXPECT_EQ(r.status, SolveStatus::Failed);
+  EXPECT_EQ(r.zeta.size(), 6);
+}
+
+TEST(PinvSolver, EqualsEigenCompleteOrthogonalDecompositionPseudoInverse) {
+  for (auto [m, n] : {std::pair{3, 6}, std::pair{6, 6}, std::pair{6, 4}}) {
+    const Eigen::MatrixXd J = randomMatrix(m, n, static_cast<unsigned>(10 * m + n));
+    const Eigen::VectorXd x = randomMatrix(m, 1, 7);
+    auto s = makeSolver(SolverMethod::Pinv, {});
+    SolveResult r;
+    s->solve(J, x, &r);
+    const Eigen::MatrixXd Jpinv = J.completeOrthogonalDecomposition().pseudoInverse();
+    EXPECT_LT((r.zeta - Jpinv * x).norm(), 1e-10) << m << "x" << n;
+    EXPECT_EQ(r.status, SolveStatus::Ok);
+  }
+}
+
+TEST(PinvSolver, DropsSingularDirectionAndReportsDegraded) {
+  auto s = makeSolver(SolverMethod::Pinv, {});
+  SolveResult r;
+  // Stretched arm: the singular direction is x (radial); motion along y is still possible.
+  s->solve(stretchedPlanarJacobian(), Eigen::Vector2d(1.0, 0.5), &r);
+  EXPECT_EQ(r.status, SolveStatus::Degraded);
+  EXPECT_TRUE(r.zeta.allFinite());
+  EXPECT_NEAR((stretchedPlanarJacobian() * r.zeta).y(), 0.5, 1e-12);
+}
+
+TEST(TransposeSolver, IsScaledTranspose) {
+  SolverOptions o;
+  o.transpose_gain = 0.5;
+  const Eigen::MatrixXd J = randomMatrix(3, 5, 4);
+  const Eigen::VectorXd x = randomMatrix(3, 1, 5);
+  auto s = makeSolver(SolverMethod::Transpose, o);
+  SolveResult r;
+  s->solve(J, x, &r);
+  EXPECT_LT((r.zeta - 0.5 * J.transpose() * x).norm(), 1e-14);
+  // zeta = alpha J^T x, so the task-space velocity it gives along x is x^T J zeta =
+  // alpha |J^T x|^2 (> 0 for J^T x != 0: a descent direction for |x - J zeta|^2).
+  const double alpha_norm2 = 0.5 * (J.transpose() * x).squaredNorm();
+  ASSERT_GT(alpha_norm2, 1e-3);  // J^T x != 0 for these random J and x
+  EXPECT_NEAR(x.dot(J * r.zeta), alpha_norm2, 1e-12 * alpha_norm2);
+}
+
+TEST(DlsSolver, EqualsSeedsFormulaAndTikhonovForm) {
+  SolverOptions o;
+  o.damping = 0.3;
+  const Eigen::MatrixXd J = randomMatrix(3, 6, 6);
+  const Eigen::VectorXd x = randomMatrix(3, 1, 8);
+  auto s = makeSolver(SolverMethod::Dls, o);
+  SolveResult r;
+  s->solve(J, x, &r);
+  const double l2 = o.damping * o.damping;
+  // Seeds 4.2: zeta = J^T (J J^T + lambda^2 I)^-1 x
+  const Eigen::VectorXd seeds = J.transpose() * (J * J.transpose() + l2 * Eigen::MatrixXd::Identity(3, 3)).inverse() * x;
+  // The same as the minimiser of |J z - x|^2 + lambda^2 |z|^2: (J^T J + lambda^2 I)^-1 J^T x
+  const Eigen::VectorXd tikhonov = (J.transpose() * J + l2 * Eigen::MatrixXd::Identity(6, 6)).ldlt().solve(J.transpose() * x);
+  EXPECT_LT((r.zeta - seeds).norm(), 1e-12);
+  EXPECT_LT((r.zeta - tikhonov).norm(), 1e-12);
+}
+
+TEST(DlsSolver, StaysBoundedAtSingularity) {
+  // |zeta| <= |x| max_sigma sigma / (sigma^2 + lambda^2) <= |x| / (2 lambda).
+  for (double lambda : {0.01, 0.1, 0.5}) {
+    SolverOptions o;
+    o.damping = lambda;
+    auto s = makeSolver(SolverMethod::Dls, o);
+    SolveResult r;
+    const Eigen::Vector2d x(1.0, 0.0);
+    s->solve(stretchedPlanarJacobian(), x, &r);
+    EXPECT_TRUE(r.zeta.allFinite());
+    EXPECT_LE(r.zeta.norm(), x.norm() / (2 * lambda) + 1e-12);
+    EXPECT_EQ(r.status, SolveStatus::Degraded);
+  }
+}
+
+// The status against sigma_min of the exact SVD, just below and above singular_threshold: the
+// fixed-size path (6, 3, 2 rows) decides Ok by its Cholesky certificate without the singular
+// values; where sigma_min may be below the threshold it computes them (and reports Degraded
+// exactly where the SVD's sigma_min is below it). 4 rows: the general path, values always.
+TEST(DlsSolver, StatusMatchesTheExactSigmaMinAtTheThresholdAndOkNeedsNoValues) {
+  SolverOptions o;
+  o.singular_threshold = 0.02;
+  auto solver = makeSolver(SolverMethod::Dls, o);
+  for (int m : {6, 3, 2, 4}) {
+    const int n = m + 2;
+    for (double rel : {-0.1, -1e-6, 1e-6, 0.1}) {
+      const Eigen::MatrixXd J = withSingularValues(m, n, static_cast<unsigned>(40 + m), o.singular_threshold * (1 + rel));
+      const double exact_min = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
+      SolveResult r;
+      solver->solve(J, randomMatrix(m, 1, 3), &r);
+      EXPECT_EQ(r.status, exact_min < o.singular_threshold ? SolveStatus::Degraded : SolveStatus::Ok) << m << " " << rel;
+      if (rel < 0) {
+        ASSERT_TRUE(r.has_singular_values) << m;
+        EXPECT_NEAR(r.singular_values.minCoeff(), exact_min, 1e-9 * exact_min) << m;
+      }
+      if (rel == 0.1) {
+        EXPECT_EQ(r.has_singular_values, m == 4) << m;  // certified: no eigenproblem
+      }
+    }
+  }
+}
+
+// The general paths (4 rows; more rows than DOFs; weighted) where the caller says nobody reads
+// the values beyond the status (setSingularValuesRead(false), TaskPriority's last level): the
+// status is still that of the exact SVD's sigma_min, certified Ok without the values, and the
+// command is bit for bit the one of a solve that computed them.
+TEST(DlsSolver, UnreadValuesOnTheGeneralPathsKeepTheStatusAndTheCommand) {
+  SolverOptions o;
+  o.singular_threshold = 0.02;
+  o.weights = Eigen::VectorXd::LinSpaced(6, 0.5, 3.0);
+  struct Case { SolverMethod method; int m, n; };
+  for (const Case c : {Case{SolverMethod::Dls, 4, 6}, Case{SolverMethod::Dls, 7, 5}, Case{SolverMethod::Wdls, 6, 6},
+                       Case{SolverMethod::Wdls, 3, 6}}) {
+    auto reading = makeSolver(c.method, o);
+    auto unread = makeSolver(c.method, o);
+    unread->setSingularValuesRead(false);
+    const int k = std::min(c.m, c.n);
+    for (double rel : {-0.1, -1e-6, 1e-6, 0.1}) {
+      const Eigen::MatrixXd J =
+          withSingularValues(c.m, c.n, static_cast<unsigned>(60 + c.m), o.singular_threshold * (1 + rel));
+      const double exact_min = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
+      const Eigen::VectorXd x = randomMatrix(c.m, 1, 5);
+      SolveResult with, without;
+      reading->solve(J, x, &with);
+      unread->solve(J, x, &without);
+      const std::string what = std::to_string(c.m) + "x" + std::to_string(c.n) + " " + std::to_string(rel);
+      EXPECT_EQ(without.status, exact_min < o.singular_threshold ? SolveStatus::Degraded : SolveStatus::Ok) << what;
+      EXPECT_EQ(without.status, with.status) << what;
+      EXPECT_TRUE(with.has_singular_values) << what;
+      EXPECT_EQ(without.has_singular_values, rel < 0.1) << what;  // 0.1: certified; 1e-6: within the margin
+      ASSERT_EQ(without.zeta.size(), with.zeta.size()) << what;
+      for (Eigen::Index i = 0; i < with.zeta.size(); ++i) EXPECT_EQ(without.zeta[i], with.zeta[i]) << what << " " << i;
+      if (without.has_singular_values) {
+        for (Eigen::Index i = 0; i < k; ++i) EXPECT_EQ(without.singular_values[i], with.singular_values[i]) << what;
+      }
+    }
+  }
+}
+
+TEST(WeightedDlsSolver, EqualsWeightedTikhonovMinimiser) {
+  SolverOptions o;
+  o.damping = 0.2;
+  o.weights = Eigen::VectorXd(5);
+  o.weights << 10, 10, 1, 1, 0.5;
+  const Eigen::MatrixXd J = randomMatrix(3, 5, 9);
+  const Eigen::VectorXd x = randomMatrix(3, 1, 10);
+  auto s = makeSolver(SolverMethod::Wdls, o);
+  SolveResult r;
+  s->solve(J, x, &r);
+  // argmin |J z - x|^2 + lambda^2 z^T W z = (J^T J + lambda^2 W)^-1 J^T x
+  const Eigen::MatrixXd W = o.weights.asDiagonal();
+  const Eigen::VectorXd expected = (J.transpose() * J + 0.04 * W).ldlt().solve(J.transpose() * x);
+  EXPECT_LT((r.zeta - expected).norm(), 1e-12);
+}
+
+TEST(WeightedDlsSolver, HeavierWeightMovesLess) {
+  Eigen::MatrixXd J(1, 2);
+  J << 1, 1;  // two redundant DOFs doing the same thing
+  SolverOptions o;
+  o.damping = 0.01;
+  o.weights = Eigen::Vector2d(1.0, 9.0);
+  auto s = makeSolver(SolverMethod::Wdls, o);
+  SolveResult r;
+  s->solve(J, Eigen::VectorXd::Constant(1, 1.0), &r);
+  // Minimum weighted norm: z_i proportional to 1 / w_i.
+  EXPECT_NEAR(r.zeta[0] / r.zeta[1], 9.0, 1e-9);
+}
+
+TEST(MakeSolver, EveryMethodOfTheNameTableHasItsSolver) {
+  // Unknown names never reach makeSolver: the schema rejects them (tests/app/cli_test.cc).
+  const Eigen::MatrixXd J = randomMatrix(3, 3, 11);
+  const Eigen::VectorXd x = randomMatrix(3, 1, 12);
+  for (const ChoiceName<SolverMethod>& c : ChoiceTable<SolverMethod>::names) {
+    auto s = makeSolver(c.value, {});
+    ASSERT_NE(s, nullptr) << c.name;
+    SolveResult r;
+    s->solve(J, x, &r);
+    EXPECT_EQ(r.zeta.size(), 3) << c.name;
+  }
+}
+
+}  // namespace
+}  // namespace vmsim
