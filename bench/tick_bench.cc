@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/control/rate_controller.h"
+#include "core/solvers/jacobian_measures.h"
 #include "sim/controller_setup.h"
 #include "sim/experiment.h"
 #include "sim/plant.h"
@@ -66,6 +67,7 @@ TickCost benchmarkTick(const Config& config, const TickStates& states, int repea
   c.kinematics_us = inf;
   const double per = 1e6 / static_cast<double>(n);
   double sink = 0;
+  JacobianMeasurer measurer;  // what a logged tick's row costs on log.csv's writer thread
   for (int rep = 0; rep < repeats; ++rep) {
     auto t0 = Clock::now();
     for (size_t k = 0; k < n; ++k) sink += controller.tick(ins[k], dt).zeta[0];
@@ -73,7 +75,7 @@ TickCost benchmarkTick(const Config& config, const TickStates& states, int repea
     t0 = Clock::now();
     for (size_t k = 0; k < n; ++k) {
       controller.tick(ins[k], dt);
-      sink += controller.measures().sigma_min;
+      sink += measurer.of(controller.eeJacobian()).sigma_min;
     }
     measured_us = std::min(measured_us, secondsSince(t0) * per);
     t0 = Clock::now();

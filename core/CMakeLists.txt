@@ -31,7 +31,6 @@ add_library(vmsim_control STATIC
   kinematics/task_space.cc
   kinematics/unicycle.cc
   kinematics/vehicle_pose.cc
-  solvers/in_order_products.cc
   solvers/jacobian_measures.cc
   solvers/singular_values.cc
   solvers/solver.cc

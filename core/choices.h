@@ -94,6 +94,14 @@ struct ChoiceTable<TaskType> {
                                                    {TaskType::Manipulability, "manipulability"}};
 };
 
+// low_level.drive: what drives the controlled joints in dynamic mode (sim/model/drive_plan.h).
+enum class LowLevelDrive { Auto, Actuators, Torque };
+template <>
+struct ChoiceTable<LowLevelDrive> {
+  static constexpr ChoiceName<LowLevelDrive> names[] = {
+      {LowLevelDrive::Auto, "auto"}, {LowLevelDrive::Actuators, "actuators"}, {LowLevelDrive::Torque, "torque"}};
+};
+
 // The name of a choice value ("unknown" for a value outside the table).
 template <class E>
 const char* choiceName(E value) {
@@ -134,5 +142,6 @@ inline const char* toString(VehicleType v) { return choiceName(v); }
 inline const char* toString(SimMode v) { return choiceName(v); }
 inline const char* toString(PriorityScheme v) { return choiceName(v); }
 inline const char* toString(TaskType v) { return choiceName(v); }
+inline const char* toString(LowLevelDrive v) { return choiceName(v); }
 
 }  // namespace vmsim

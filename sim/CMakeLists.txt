@@ -10,6 +10,7 @@ add_library(vmsim_sim STATIC
   drives/mass_matrix_rows.cc
   experiment.cc
   log/run_log.cc
+  log/run_summary.cc
   model/actuator_inventory.cc
   model/drive_plan.cc
   model/end_effector.cc

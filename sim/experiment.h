@@ -101,7 +101,4 @@ RunResult runExperiment(const Config& config, const RunOptions& options);
 // versions, the source file and the --set overrides.
 std::string effectiveConfigHeaderAndYaml(const Config& config);
 
-// summary.json text for a result (stable key order; NaN -> null).
-std::string summaryJson(const Config& config, const RunResult& result);
-
 }  // namespace vmsim

@@ -20,37 +20,23 @@ namespace {
 // The key that named the model, for messages about what the model lacks.
 const char* modelKey(const Config& c) { return c.model.mjcf_path.empty() ? "model.dh" : "model.mjcf"; }
 
-// Problems the sim/model readers report as std::invalid_argument, as the config's error at the
-// line of the key they name ("key 'model.body': ..."; else `key`), or of the model's key when
-// the file does not give it (a default).
+// The model readers' and the vehicles' KeyError as the config's error at the line of its key,
+// or of `fallback` when the file does not give the key (a default).
 template <class F>
-auto asConfigError(const Config& c, const std::string& model_name, const std::string& key, F&& f) -> decltype(f()) {
+auto withKeyLines(const Config& c, const std::string& model_name, const char* fallback, F&& f) -> decltype(f()) {
   try {
     return f();
-  } catch (const std::invalid_argument& e) {
-    std::string what = e.what(), named = key;
-    const std::string tag = "key '";
-    const size_t end = what.find("': ");
-    if (what.rfind(tag, 0) == 0 && end != std::string::npos) {
-      named = what.substr(tag.size(), end - tag.size());
-      what = what.substr(end + 3);
-    }
-    throw ConfigError(describeKeyOr(c, named, modelKey(c)) + ": " + what + " (in " + model_name + ")");
+  } catch (const KeyError& e) {
+    throw ConfigError(describeKeyOr(c, e.key(), fallback) + ": " + e.what() + " (in " + model_name + ")");
   }
 }
 
 }  // namespace
 
 Plant::Plant(const Config& c, const LoadedModel* compiled) {
-  if (compiled) {
-    model_ = copyModel(compiled->model.get());
-    model_warnings_ = compiled->warnings;
-  } else {
-    LoadedModel lm = loadConfigModel(c);
-    model_ = std::move(lm.model);
-    model_warnings_ = std::move(lm.warnings);
-  }
-  const std::string model_name = c.model.mjcf_path.empty() ? c.model.dh_source : c.model.mjcf_path;
+  loadModel(c, compiled);
+  const std::string model_name =
+      c.model.mjcf_path.empty() ? "the MJCF generated from the DH table " + c.model.dh_source : c.model.mjcf_path;
   mjModel* m = model_.get();
   m->opt.timestep = c.sim.timestep;
   if (c.sim.mode == SimMode::Dynamic && m->opt.integrator == mjINT_RK4) {
@@ -58,62 +44,105 @@ Plant::Plant(const Config& c, const LoadedModel* compiled) {
                       "(it splits mj_step into mj_step1/mj_step2); " + model_name + " uses RK4");
   }
   data_.reset(mj_makeData(m));
-  keyframe_ = asConfigError(c, model_name, "model.keyframe", [&] { return chooseKeyframe(m, c.model.keyframe, !c.model.q0.empty()); });
+  keyframe_ = withKeyLines(c, model_name, modelKey(c), [&] { return chooseKeyframe(m, c.model.keyframe, !c.model.q0.empty()); });
   applyKeyframe(m, data_.get(), keyframe_);  // before buoyancy: a reset clears xfrc_applied
   applyBuoyancy(m, data_.get());  // fluid models only (sim/vehicles/buoyancy.h)
-
-  EndEffectorSpec spec;
-  spec.site = c.model.site;
-  spec.site_given = c.model.site_given;
-  spec.body = c.model.body;
-  spec.offset = Eigen::Vector3d(c.model.offset[0], c.model.offset[1], c.model.offset[2]);
-  ee_ = asConfigError(c, model_name, c.model.body.empty() ? "model.site" : "model.body", [&] { return std::make_unique<EndEffector>(m, spec); });
+  ee_ = withKeyLines(c, model_name, modelKey(c), [&] { return std::make_unique<EndEffector>(m, endEffectorSpec(c.model)); });
   site_id_ = ee_->siteId();
   const int target_body = mj_name2id(m, mjOBJ_BODY, "target");
   if (target_body >= 0) target_mocap_ = m->body_mocapid[target_body];
-
-  vehicle_ = makeVehicle(m, c);
+  vehicle_ = withKeyLines(c, model_name, "vehicle.type", [&] { return makeVehicle(m, c.vehicle, c.sim.mode); });
   locked_ = c.vehicle.lock;
-  auto vehicleJoint = [&](int j) {
-    if (!vehicle_) return false;
-    const std::vector<int>& own = vehicle_->ownJoints();
-    return std::find(own.begin(), own.end(), j) != own.end();
-  };
   if (c.model.joints.empty()) {
-    // The chain from the world (or the vehicle body) to the end effector's body.
-    const int root = vehicle_ ? vehicle_->bodyId() : 0;
-    try {
-      for (int j : chainJoints(m, root, ee_->bodyId())) {
-        if (!vehicleJoint(j)) arm_joint_ids_.push_back(j);
-      }
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError(describeKeyOr(c, c.model.body.empty() ? "model.site" : "model.body", modelKey(c)) + ": the end effector (" +
-                        ee_->describe() + ") is not carried by the vehicle body '" + c.vehicle.body + "' (" + e.what() + ")");
-    }
-    if (arm_joint_ids_.empty()) {
-      throw ConfigError(c.describeKey(modelKey(c)) + ": " + model_name + " has no hinge or slide joints on the path from " +
-                        (vehicle_ ? "the vehicle body '" + c.vehicle.body + "'" : std::string("the world")) + " to the end effector (" +
-                        ee_->describe() + "); joints are: " + objectNames(m, mjOBJ_JOINT) + " (set model.joints, model.site or model.body)");
-    }
-    std::vector<int> excluded = arm_joint_ids_;
-    if (vehicle_) excluded.insert(excluded.end(), vehicle_->ownJoints().begin(), vehicle_->ownJoints().end());
-    uncontrolled_ = jointsOffChain(m, arm_joint_ids_, excluded);
+    chainArmJoints(c, model_name);
   } else {
-    for (const std::string& name : c.model.joints) {
-      const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
-      if (j < 0) {
-        throw ConfigError(c.describeKey("model.joints") + ": joint '" + name + "' not found in " + model_name +
-                          "; joints are: " + objectNames(m, mjOBJ_JOINT));
-      }
-      if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) {
-        throw ConfigError(c.describeKey("model.joints") + ": joint '" + name + "' is not a hinge or slide joint");
-      }
-      if (vehicleJoint(j)) {
-        throw ConfigError(c.describeKey("model.joints") + ": joint '" + name + "' belongs to the vehicle (a wheel), not the arm");
-      }
-      arm_joint_ids_.push_back(j);
-    }
+    namedArmJoints(c, model_name);
   }
+  indexArmJoints();
+  setInitialState(c);
+  jacp_.resize(3, m->nv);
+  jacr_.resize(3, m->nv);
+  qvel_tmp_.assign(static_cast<size_t>(m->nv), 0.0);
+  mode_ = c.sim.mode;
+  if (mode_ == SimMode::Dynamic) {
+    // One drive of the arm joints: the torque loop or the model's own actuators.
+    drive_ = std::make_unique<ArmDrive>(c.low_level, this,
+                                        planDrive(m, arm_joint_ids_, vehicleActuators(), c.low_level.drive, c.describeKey("low_level.drive")));
+  }
+  arm_cmd_.setZero(armDof());
+  nu_cmd_.setZero(nnu());
+  mj_forward(m, data_.get());
+  if (vehicle_) vehicle_->startRun(data_.get());
+}
+
+void Plant::loadModel(const Config& c, const LoadedModel* compiled) {
+  if (compiled) {
+    model_ = copyModel(compiled->model.get());
+    model_warnings_ = compiled->warnings;
+    return;
+  }
+  LoadedModel lm = loadConfigModel(c);
+  model_ = std::move(lm.model);
+  model_warnings_ = std::move(lm.warnings);
+}
+
+EndEffectorSpec Plant::endEffectorSpec(const ModelConfig& mc) {
+  EndEffectorSpec spec;
+  spec.site = mc.site;
+  spec.site_given = mc.site_given;
+  spec.body = mc.body;
+  spec.offset = Eigen::Vector3d(mc.offset[0], mc.offset[1], mc.offset[2]);
+  return spec;
+}
+
+bool Plant::isVehicleJoint(int j) const {
+  if (!vehicle_) return false;
+  const std::vector<int>& own = vehicle_->ownJoints();
+  return std::find(own.begin(), own.end(), j) != own.end();
+}
+
+// The chain from the world (or the vehicle body) to the end effector's body.
+void Plant::chainArmJoints(const Config& c, const std::string& model_name) {
+  const mjModel* m = model_.get();
+  const int root = vehicle_ ? vehicle_->bodyId() : 0;
+  try {
+    for (int j : chainJoints(m, root, ee_->bodyId())) {
+      if (!isVehicleJoint(j)) arm_joint_ids_.push_back(j);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(describeKeyOr(c, c.model.body.empty() ? "model.site" : "model.body", modelKey(c)) + ": the end effector (" +
+                      ee_->describe() + ") is not carried by the vehicle body '" + c.vehicle.body + "' (" + e.what() + ")");
+  }
+  if (arm_joint_ids_.empty()) {
+    throw ConfigError(c.describeKey(modelKey(c)) + ": " + model_name + " has no hinge or slide joints on the path from " +
+                      (vehicle_ ? "the vehicle body '" + c.vehicle.body + "'" : std::string("the world")) + " to the end effector (" +
+                      ee_->describe() + "); joints are: " + objectNames(m, mjOBJ_JOINT) + " (set model.joints, model.site or model.body)");
+  }
+  std::vector<int> excluded = arm_joint_ids_;
+  if (vehicle_) excluded.insert(excluded.end(), vehicle_->ownJoints().begin(), vehicle_->ownJoints().end());
+  uncontrolled_ = jointsOffChain(m, arm_joint_ids_, excluded);
+}
+
+void Plant::namedArmJoints(const Config& c, const std::string& model_name) {
+  const mjModel* m = model_.get();
+  for (const std::string& name : c.model.joints) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+    if (j < 0) {
+      throw ConfigError(c.describeKey("model.joints") + ": joint '" + name + "' not found in " + model_name +
+                        "; joints are: " + objectNames(m, mjOBJ_JOINT));
+    }
+    if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) {
+      throw ConfigError(c.describeKey("model.joints") + ": joint '" + name + "' is not a hinge or slide joint");
+    }
+    if (isVehicleJoint(j)) {
+      throw ConfigError(c.describeKey("model.joints") + ": joint '" + name + "' belongs to the vehicle (a wheel), not the arm");
+    }
+    arm_joint_ids_.push_back(j);
+  }
+}
+
+void Plant::indexArmJoints() {
+  const mjModel* m = model_.get();
   if (vehicle_ && !locked_) dof_names_ = vehicle_->nuNames();
   for (int j : arm_joint_ids_) {
     arm_qposadr_.push_back(m->jnt_qposadr[j]);
@@ -122,6 +151,10 @@ Plant::Plant(const Config& c, const LoadedModel* compiled) {
     arm_names_.push_back(n && *n ? n : "joint" + std::to_string(j));
     dof_names_.push_back(arm_names_.back());
   }
+}
+
+// After the keyframe: vehicle.eta0, then model.q0.
+void Plant::setInitialState(const Config& c) {
   if (vehicle_ && !c.vehicle.eta0.empty()) {
     const std::vector<double>& e = c.vehicle.eta0;
     vehicle_->setPose(data_.get(), Eigen::Vector3d(e[0], e[1], e[2]), rotationFromRpy(e[3], e[4], e[5]));
@@ -136,19 +169,6 @@ Plant::Plant(const Config& c, const LoadedModel* compiled) {
     }
     setArmPositions(Eigen::Map<const Eigen::VectorXd>(c.model.q0.data(), static_cast<Eigen::Index>(c.model.q0.size())));
   }
-  jacp_.resize(3, m->nv);
-  jacr_.resize(3, m->nv);
-  qvel_tmp_.assign(static_cast<size_t>(m->nv), 0.0);
-  mode_ = c.sim.mode;
-  if (mode_ == SimMode::Dynamic) {
-    // One drive of the arm joints: the torque loop or the model's own actuators.
-    drive_ = std::make_unique<ArmDrive>(c.low_level, this,
-                                        planDrive(m, arm_joint_ids_, vehicleActuators(), c.low_level.drive, c.describeKey("low_level.drive")));
-  }
-  arm_cmd_.setZero(armDof());
-  nu_cmd_.setZero(nnu());
-  mj_forward(m, data_.get());
-  if (vehicle_) vehicle_->startRun(data_.get());
 }
 
 Plant::~Plant() = default;

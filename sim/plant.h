@@ -126,6 +126,15 @@ class Plant {
   bool stateIsFinite() const;
 
  private:
+  // The constructor's steps, in order.
+  void loadModel(const Config& c, const LoadedModel* compiled);
+  static EndEffectorSpec endEffectorSpec(const ModelConfig& mc);
+  void chainArmJoints(const Config& c, const std::string& model_name);  // model.joints empty
+  void namedArmJoints(const Config& c, const std::string& model_name);  // model.joints given
+  void indexArmJoints();  // addresses and names of the arm joints, dof_names_
+  void setInitialState(const Config& c);
+  bool isVehicleJoint(int j) const;
+
   ModelPtr model_;
   DataPtr data_;
   int site_id_ = -1;

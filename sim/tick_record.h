@@ -5,7 +5,6 @@
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
-#include "core/solvers/jacobian_measures.h"
 #include "core/control/rate_controller.h"
 #include "core/solvers/solver.h"
 #include "core/control/target.h"
@@ -29,13 +28,6 @@ struct TickRecord {
   const mjData* data = nullptr;  // the simulation state at t (MuJoCo's, world frame)
   RateController* controller = nullptr;  // the controller of this tick (null: a replayed log)
 
-  // sigma_min, manipulability and condition of this tick's ee task Jacobian, computed on the
-  // first call (RateController::measures): only the ticks an observer logs pay for them.
-  // Zero without a controller.
-  const JacobianMeasures& measures() const {
-    static const JacobianMeasures none;
-    return controller ? controller->measures() : none;
-  }
 };
 
 }  // namespace vmsim

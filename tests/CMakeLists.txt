@@ -33,7 +33,6 @@ vmsim_add_test_binary(core
   core/config/effective_config_test.cc
   core/kinematics/floating_base_kinematics_test.cc
   core/kinematics/geometric_jacobian_test.cc
-  core/solvers/in_order_products_test.cc
   core/solvers/jacobian_measures_test.cc
   core/control/joint_limit_guard_test.cc
   core/control/joint_ranges_test.cc

@@ -11,25 +11,6 @@
 namespace vmsim {
 namespace fs = std::filesystem;
 
-const char* toString(LowLevelDrive d) {
-  switch (d) {
-    case LowLevelDrive::Auto: return "auto";
-    case LowLevelDrive::Actuators: return "actuators";
-    case LowLevelDrive::Torque: return "torque";
-  }
-  return "auto";
-}
-
-bool parseLowLevelDrive(const std::string& text, LowLevelDrive* out) {
-  for (LowLevelDrive d : {LowLevelDrive::Auto, LowLevelDrive::Actuators, LowLevelDrive::Torque}) {
-    if (text == toString(d)) {
-      *out = d;
-      return true;
-    }
-  }
-  return false;
-}
-
 namespace {
 
 // Value at a dotted key, or the schema default.
@@ -122,9 +103,9 @@ void parseDhRange(const YAML::Node& n, const std::string& where, size_t i, DhRow
 }
 
 // A vehicle task needs a vehicle that moves: attitude a floating one, heading either kind.
-void checkTasksFitVehicle(const Config& c, const std::vector<TaskSpec>& tasks) {
-  for (const TaskSpec& t : tasks) {
-    const bool attitude = t.type == TaskType::VehicleAttitude, heading = t.type == TaskType::VehicleHeading;
+void checkTasksFitVehicle(const Config& c, const std::vector<TaskConfig>& tasks) {
+  for (const TaskConfig& t : tasks) {
+    const bool attitude = t.params.type == TaskType::VehicleAttitude, heading = t.params.type == TaskType::VehicleHeading;
     if (!attitude && !heading) continue;
     const std::string have = std::string("vehicle.type is '") + toString(c.vehicle.type) + "'" + (c.vehicle.lock ? " and locked" : "");
     if (attitude && (c.vehicle.type != VehicleType::Floating || c.vehicle.lock)) {
@@ -193,7 +174,7 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
     const bool given = tree["sim"] && tree["sim"]["timestep"];
     throw ConfigError((given ? origins.describe("sim.timestep", tree["sim"]["timestep"]) : origins.file) + ": " + e.what());
   }
-  parseLowLevelDrive(text(root, "low_level.drive"), &c.low_level.drive);
+  parseChoice(text(root, "low_level.drive"), &c.low_level.drive);
   c.low_level.kv = num(root, "low_level.kv");
   c.low_level.ki = num(root, "low_level.ki");
   c.low_level.gravity_compensation = flag(root, "low_level.gravity_compensation");
@@ -253,10 +234,9 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   }
   parseChoice(text(root, "target.orientation"), &t.orientation);
   t.rpy = vec3(root, "target.rpy");
-  try {
-    Target check(t);
-  } catch (const std::invalid_argument& ex) {
-    throw ConfigError(markText(origins.file, root["target"] ? root["target"] : root) + ": key 'target': " + ex.what());
+  if (t.orientation == OrientationMode::Follow && !alwaysMoves(t)) {
+    throw ConfigError(c.describeKey("target.orientation") + ": orientation 'follow' needs a path that always moves "
+                      "(line with non-zero velocity, circle or figure8); target.path is '" + toString(t.path) + "'");
   }
 
   // controller

@@ -11,11 +11,10 @@
 #include "core/choices.h"
 #include "core/config/config_schema.h"
 #include "core/kinematics/dh.h"
-#include "core/solvers/solver.h"
-#include "core/control/target.h"
 #include "core/config/task_config.h"
-#include "core/control/task_priority.h"
+#include "core/control/target.h"
 #include "core/kinematics/task_space.h"
+#include "core/solvers/solver.h"
 
 namespace vmsim {
 
@@ -50,11 +49,6 @@ constexpr double kMaxPhysicsSteps = 9007199254740992.0;  // 2^53
 // Throws ConfigError naming the three keys when that or the physics steps exceed
 // kMaxPhysicsSteps (or are not finite).
 long controlTicks(const SimConfig& sim);
-
-// Dynamic mode: what drives the controlled joints (sim/model/drive_plan.h).
-enum class LowLevelDrive { Auto, Actuators, Torque };
-const char* toString(LowLevelDrive d);
-bool parseLowLevelDrive(const std::string& text, LowLevelDrive* out);
 
 struct LowLevelConfig {
   LowLevelDrive drive = LowLevelDrive::Auto;
@@ -98,7 +92,7 @@ struct Config {
   VehicleConfig vehicle;
   TaskSpace task = TaskSpace::Position;
   TargetSpec target;
-  std::vector<TaskSpec> tasks;  // the `tasks:` stack, highest priority first; empty = default
+  std::vector<TaskConfig> tasks;  // the `tasks:` stack, highest priority first; empty = default
   ControllerConfig controller;
   double settle_threshold = 0.01;  // [m]
   int log_every = 1;

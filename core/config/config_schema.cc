@@ -2,6 +2,7 @@
 #include "core/config/config_where.h"
 
 #include "core/choices.h"
+#include "core/config/task_config.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,7 +33,7 @@ const std::vector<SchemaEntry> kSchema = {
   {"sim.control_every", VT::Integer, "5", "steps", "Physics steps per control tick: control period = timestep * control_every.", 1, 100000},
   {"sim.divergence_error", VT::Number, "10", "m", "The run fails (exit 1) when the position error exceeds this or the state is not finite.", 0, kInf, true},
   // low-level (dynamic mode)
-  {"low_level.drive", VT::Choice, "auto", "", "Dynamic mode: what drives the controlled joints. auto: the model's own actuators when every controlled joint has exactly one position-like, velocity or motor actuator, else the torque loop; actuators: the model's (an error if they do not fit); torque: vmsim's torque loop, the model's actuators on those joints switched off (docs/models.md).", -kInf, kInf, false, "auto|actuators|torque"},
+  {"low_level.drive", VT::Choice, "auto", "", "Dynamic mode: what drives the controlled joints. auto: the model's own actuators when every controlled joint has exactly one position-like, velocity or motor actuator, else the torque loop; actuators: the model's (an error if they do not fit); torque: vmsim's torque loop, the model's actuators on those joints switched off (docs/models.md).", -kInf, kInf, false, choiceList<LowLevelDrive>("|")},
   {"low_level.kv", VT::Number, "80", "1/s", "Dynamic mode: velocity-loop gain; joint torque = qfrc_bias + M(q) (kv (qdot_cmd - qdot) + ki integral).", 0, 1e6, true},
   {"low_level.ki", VT::Number, "400", "1/s^2", "Dynamic mode: integral gain of the velocity loop.", 0, 1e8},
   {"low_level.gravity_compensation", VT::Bool, "true", "", "Dynamic mode: add MuJoCo's bias forces qfrc_bias (gravity, Coriolis) to the torque."},
@@ -62,10 +63,10 @@ const std::vector<SchemaEntry> kSchema = {
   {"controller.transpose_gain", VT::Number, "1", "", "transpose: zeta = alpha J^T x_dot.", 0, kInf, true},
   {"controller.weights", VT::NumberList, "[]", "", "wdls: per-DOF weights w_i > 0 (large = expensive, moves less); empty = all 1.", 0, kInf, true},
   {"controller.priority", VT::Choice, "recursive", "", "How the `tasks` stack is solved (docs/task_priority.md): recursive (each level with controller.method on J_i N_{i-1}, compensating the levels above; Siciliano & Slotine) or singularity_robust (each level solved alone, then projected; Chiaverini 1997: bounded through algorithmic singularities, lower levels not compensated).", -kInf, kInf, false, choiceList<PriorityScheme>("|")},
-  {"controller.joint_limits", VT::Bool, "true", "", "The hard joint-range guarantee: with limited controlled joints (MJCF ranges, DH `range`), each control period's command is reduced so that no joint can leave its range during it; and, when `tasks` is absent, the set-based joint_limits task (margin 0.1) sits above the ee task. false reproduces the behaviour without ranges."},
+  {"controller.joint_limits", VT::Bool, "true", "", "The hard joint-range guarantee: with limited controlled joints (MJCF ranges, DH `range`), each control period's command is reduced so that no joint can leave its range during it; and, when `tasks` is absent, the set-based joint_limits task (its default keys) sits above the ee task. false reproduces the behaviour without ranges."},
   {"controller.speed_limit", VT::NumberOrList, "1e9", "rad/s | m/s", "Per-DOF speed limit (scalar or one per DOF); the whole command is scaled to keep its direction.", 0, kInf, true},
   // tasks
-  {"tasks", VT::TaskList, "", "", "The task stack in priority order, highest first (docs/task_priority.md): a list of {type: joint_limits|ee|vehicle_attitude|vehicle_heading|posture|manipulability, ...}. joint_limits {margin: 0.1, gain: 2} (set-based: acts within margin of a range end); ee {} (task.space, target, controller.gain); vehicle_attitude {axes: [roll, pitch], rpy: [0, 0, 0], gain: 1} (floating base); vehicle_heading {yaw: 0, gain: 1} (floating or wheeled); posture {q: [...] (default model.q0), gain: 0.5}; manipulability {gain: 0.2}. Gains: scalar or one per task row [1/s]. Absent = [{type: ee}], with joint_limits above it when a controlled joint is limited and controller.joint_limits is on."},
+  {"tasks", VT::TaskList, "", "", taskListDescription().c_str()},
   // vehicle (q = [eta; q_arm], zeta = [nu; q_arm_dot]; see docs/vehicles.md)
   {"vehicle.type", VT::Choice, "none", "", "The base carrying the arm: none (fixed), floating (a body on a free joint, e.g. an underwater vehicle; nu = body twist [u v w p q r]), wheeled (differential drive on a free joint; nu = (v, omega) of the axle midpoint). nu comes first in zeta.", -kInf, kInf, false, choiceList<VehicleType>("|")},
   {"vehicle.body", VT::String, "vehicle", "", "The vehicle body of the MJCF; it must have a free joint."},

@@ -5,36 +5,89 @@
 
 namespace vmsim {
 
-namespace {
-
-struct TypeInfo {
-  TaskType type;
-  std::vector<std::string> keys;  // besides `type`
-};
-
-const std::vector<TypeInfo>& typeTable() {
-  static const std::vector<TypeInfo> table = {
-      {TaskType::JointLimits, {"margin", "gain"}},
-      {TaskType::Ee, {}},
-      {TaskType::VehicleAttitude, {"axes", "rpy", "gain"}},
-      {TaskType::VehicleHeading, {"yaw", "gain"}},
-      {TaskType::Posture, {"q", "gain"}},
-      {TaskType::Manipulability, {"gain"}},
+const std::vector<TaskTypeInfo>& taskTypeTable() {
+  static const std::vector<TaskTypeInfo> table = {
+      {TaskType::JointLimits,
+       {{"margin", "0.1", "rad | m", "zone width at each range end (capped at half the range)"},
+        {"gain", "2", "1/s", "gain out of the zone"}},
+       "set-based: acts within margin of a range end"},
+      {TaskType::Ee, {}, "task.space, target, controller.gain"},
+      {TaskType::VehicleAttitude,
+       {{"axes", "[roll, pitch]", "", "the angles held, 1 to 3 of roll, pitch, yaw"},
+        {"rpy", "[0, 0, 0]", "rad", "the angles' desired values"},
+        {"gain", "1", "1/s", "gain"}},
+       "floating base"},
+      {TaskType::VehicleHeading, {{"yaw", "0", "rad", "desired heading"}, {"gain", "1", "1/s", "gain"}},
+       "floating or wheeled"},
+      {TaskType::Posture,
+       {{"q", "", "rad | m", "desired arm positions (default model.q0)"}, {"gain", "0.5", "1/s", "gain"}},
+       "arm joints toward q"},
+      {TaskType::Manipulability, {{"gain", "0.2", "1/s", "gain"}}, "ascend sqrt(det J J^T) of the ee task"},
   };
   return table;
 }
 
-std::string join(const std::vector<std::string>& v) {
+const TaskTypeInfo& taskTypeInfo(TaskType type) {
+  const auto& t = taskTypeTable();
+  return *std::find_if(t.begin(), t.end(), [&](const TaskTypeInfo& i) { return i.type == type; });
+}
+
+const std::string& taskListDescription() {
+  static const std::string text = [] {
+    std::string s = "The task stack in priority order, highest first (docs/task_priority.md): a list of {type: " +
+                    choiceList<TaskType>("|") + ", ...}.";
+    for (const TaskTypeInfo& t : taskTypeTable()) {
+      s += std::string(" ") + toString(t.type) + " {";
+      for (size_t k = 0; k < t.keys.size(); ++k) {
+        const TaskKey& key = t.keys[k];
+        s += std::string(k ? ", " : "") + key.name + ": " + (*key.default_yaml ? key.default_yaml : "[...]");
+      }
+      s += std::string("} (") + t.meaning + ");";
+    }
+    s.back() = '.';
+    return s + " Gains: scalar or one per task row [1/s]. Absent = [{type: ee}], with joint_limits above it when a "
+               "controlled joint is limited and controller.joint_limits is on.";
+  }();
+  return text;
+}
+
+namespace {
+
+std::string join(const std::vector<TaskKey>& keys) {
   std::string s;
-  for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
+  for (const TaskKey& k : keys) s += (s.empty() ? "" : ", ") + std::string(k.name);
   return s;
 }
 
-
+// One element of the list; every message names tasks[i].key with its line.
 class TaskParser {
  public:
   TaskParser(const ValueOrigins& o, size_t index) : origins_(o), key_("tasks[" + std::to_string(index) + "]") {}
 
+  TaskConfig parse(const YAML::Node& n) const {
+    if (!n.IsMap()) fail("", n, "'" + valueText(n) + "' is not a task {type: ..., ...}; types are: " + choiceList<TaskType>(", "));
+    if (!n["type"]) fail("", n, "a task needs a 'type'; types are: " + choiceList<TaskType>(", "));
+    TaskConfig c;
+    c.params.type = parseType(n["type"]);
+    c.where = where("", n);
+    checkKeys(n, taskTypeInfo(c.params.type));
+    readKeys(defaultsOf(c.params.type), &c);  // the table's defaults, read as a user's values would be
+    c.gain_where.clear();
+    c.q_where.clear();
+    readKeys(n, &c);
+    return c;
+  }
+
+  // A task node of `type` with every key of the table at its default.
+  static YAML::Node defaultsOf(TaskType type) {
+    YAML::Node n(YAML::NodeType::Map);
+    for (const TaskKey& k : taskTypeInfo(type).keys) {
+      if (*k.default_yaml) n[k.name] = YAML::Load(k.default_yaml);
+    }
+    return n;
+  }
+
+ private:
   [[noreturn]] void fail(const std::string& sub, const YAML::Node& n, const std::string& what) const {
     throw ConfigError(where(sub, n) + ": " + what);
   }
@@ -46,19 +99,64 @@ class TaskParser {
     return origins_.describe(key, n);
   }
 
+  TaskType parseType(const YAML::Node& type) const {
+    TaskType t = TaskType::Ee;
+    if (type.IsScalar() && parseChoice(type.Scalar(), &t)) return t;
+    std::vector<std::string> names;
+    for (const TaskTypeInfo& i : taskTypeTable()) names.push_back(toString(i.type));
+    const std::string v = type.IsScalar() ? type.Scalar() : valueText(type);
+    const std::string near = nearestWord(v, names);
+    fail("type", type, "unknown task type '" + v + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                           "; types are: " + choiceList<TaskType>(", "));
+  }
+
+  void checkKeys(const YAML::Node& n, const TaskTypeInfo& info) const {
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar()) fail("", kv.first, "a key must be a name, not '" + clipForMessage(valueText(kv.first)) + "'");
+      const std::string k = kv.first.Scalar();
+      if (k == "type") continue;
+      const auto known = std::find_if(info.keys.begin(), info.keys.end(), [&](const TaskKey& t) { return k == t.name; });
+      if (known != info.keys.end()) continue;
+      std::vector<std::string> names;
+      for (const TaskKey& t : info.keys) names.push_back(t.name);
+      const std::string near = nearestWord(k, names);
+      fail(k, kv.first, "unknown key '" + k + "' for a " + toString(info.type) + " task" +
+                            (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; its keys are: " +
+                            (info.keys.empty() ? std::string("none (ee uses task.space, target and controller.gain)") : join(info.keys)));
+    }
+  }
+
+  void readKeys(const YAML::Node& n, TaskConfig* c) const {
+    TaskParams& p = c->params;
+    if (n["gain"]) {
+      p.gain = vector(numbers(n["gain"], "gain", "1/s", true));
+      if (!(p.gain.array() > 0).all()) fail("gain", n["gain"], "gains must be > 0 [1/s], got " + valueText(n["gain"]));
+      c->gain_where = where("gain", n["gain"]);
+    }
+    if (n["margin"]) {
+      p.margin = number(n["margin"], "margin", "rad | m");
+      if (!(p.margin > 0)) fail("margin", n["margin"], "the margin must be > 0 [rad | m], got " + valueText(n["margin"]));
+    }
+    if (n["axes"]) p.axes = axes(n["axes"]);
+    if (n["rpy"]) {
+      const std::vector<double> v = numbers(n["rpy"], "rpy", "rad", false);
+      if (v.size() != 3) fail("rpy", n["rpy"], "expected 3 numbers [roll, pitch, yaw] (rad), got " + valueText(n["rpy"]));
+      p.rpy = Eigen::Vector3d(v[0], v[1], v[2]);
+    }
+    if (n["yaw"]) p.yaw = number(n["yaw"], "yaw", "rad");
+    if (n["q"]) {
+      p.q = vector(numbers(n["q"], "q", "rad | m", false));
+      c->q_where = where("q", n["q"]);
+    }
+  }
+
+  static Eigen::VectorXd vector(const std::vector<double>& v) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  }
+
   double number(const YAML::Node& n, const std::string& sub, const char* unit) const {
     double v = 0;
-    bool ok = n.IsScalar();
-    if (ok) {
-      try {
-        size_t pos = 0;
-        v = std::stod(n.Scalar(), &pos);
-        ok = pos == n.Scalar().size() && std::isfinite(v);
-      } catch (const std::exception&) {
-        ok = false;
-      }
-    }
-    if (!ok) fail(sub, n, "'" + valueText(n) + "' is not a number [" + unit + "]");
+    if (!readTaskNumber(n, &v)) fail(sub, n, "'" + valueText(n) + "' is not a number [" + unit + "]");
     return v;
   }
 
@@ -72,104 +170,62 @@ class TaskParser {
     return v;
   }
 
-  TaskSpec parse(const YAML::Node& n) const {
-    if (!n.IsMap()) fail("", n, "'" + valueText(n) + "' is not a task {type: ..., ...}; types are: " + choiceList<TaskType>(", "));
-    if (!n["type"]) fail("", n, "a task needs a 'type'; types are: " + choiceList<TaskType>(", "));
-    TaskSpec s;
-    const YAML::Node type = n["type"];
-    std::vector<std::string> names;
-    for (const TypeInfo& t : typeTable()) names.push_back(toString(t.type));
-    if (!type.IsScalar() || !parseChoice(type.Scalar(), &s.type)) {
-      const std::string v = type.IsScalar() ? type.Scalar() : valueText(type);
-      const std::string near = nearestWord(v, names);
-      fail("type", type, "unknown task type '" + v + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                             "; types are: " + choiceList<TaskType>(", "));
+  std::vector<int> axes(const YAML::Node& a) const {
+    const std::vector<std::string> valid{"roll", "pitch", "yaw"};
+    if (!a.IsSequence() || a.size() == 0 || a.size() > 3) fail("axes", a, "'" + valueText(a) + "' is not a list of 1 to 3 of: roll, pitch, yaw");
+    std::vector<int> out;
+    for (const auto& item : a) {
+      const auto it = item.IsScalar() ? std::find(valid.begin(), valid.end(), item.Scalar()) : valid.end();
+      if (it == valid.end()) fail("axes", item, "'" + valueText(item) + "' is not an axis; axes are: roll, pitch, yaw");
+      const int idx = static_cast<int>(it - valid.begin());
+      if (std::find(out.begin(), out.end(), idx) != out.end()) fail("axes", item, "axis '" + item.Scalar() + "' is given twice");
+      out.push_back(idx);
     }
-    s.where = where("", n);
-    const TypeInfo& info = *std::find_if(typeTable().begin(), typeTable().end(), [&](const TypeInfo& t) { return t.type == s.type; });
-    for (const auto& kv : n) {
-      if (!kv.first.IsScalar()) fail("", kv.first, "a key must be a name, not '" + clipForMessage(valueText(kv.first)) + "'");
-      const std::string k = kv.first.Scalar();
-      if (k == "type") continue;
-      if (std::find(info.keys.begin(), info.keys.end(), k) == info.keys.end()) {
-        const std::string near = nearestWord(k, info.keys);
-        fail(k, kv.first, "unknown key '" + k + "' for a " + toString(info.type) + " task" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                             "; its keys are: " + (info.keys.empty() ? std::string("none (ee uses task.space, target and controller.gain)") : join(info.keys)));
-      }
-    }
-    if (n["gain"]) {
-      s.gain = numbers(n["gain"], "gain", "1/s", true);
-      for (double g : s.gain) if (!(g > 0)) fail("gain", n["gain"], "gains must be > 0 [1/s], got " + valueText(n["gain"]));
-      s.gain_where = where("gain", n["gain"]);
-    }
-    if (n["margin"]) {
-      s.margin = number(n["margin"], "margin", "rad | m");
-      if (!(s.margin > 0)) fail("margin", n["margin"], "the margin must be > 0 [rad | m], got " + valueText(n["margin"]));
-    }
-    if (n["axes"]) {
-      const YAML::Node a = n["axes"];
-      const std::vector<std::string> valid{"roll", "pitch", "yaw"};
-      if (!a.IsSequence() || a.size() == 0 || a.size() > 3) fail("axes", a, "'" + valueText(a) + "' is not a list of 1 to 3 of: roll, pitch, yaw");
-      s.axes.clear();
-      for (const auto& item : a) {
-        const auto it = item.IsScalar() ? std::find(valid.begin(), valid.end(), item.Scalar()) : valid.end();
-        if (it == valid.end()) fail("axes", item, "'" + valueText(item) + "' is not an axis; axes are: roll, pitch, yaw");
-        const int idx = static_cast<int>(it - valid.begin());
-        if (std::find(s.axes.begin(), s.axes.end(), idx) != s.axes.end()) fail("axes", item, "axis '" + item.Scalar() + "' is given twice");
-        s.axes.push_back(idx);
-      }
-    }
-    if (n["rpy"]) {
-      const std::vector<double> v = numbers(n["rpy"], "rpy", "rad", false);
-      if (v.size() != 3) fail("rpy", n["rpy"], "expected 3 numbers [roll, pitch, yaw] (rad), got " + valueText(n["rpy"]));
-      s.rpy = Eigen::Vector3d(v[0], v[1], v[2]);
-    }
-    if (n["yaw"]) s.yaw = number(n["yaw"], "yaw", "rad");
-    if (n["q"]) {
-      s.q = numbers(n["q"], "q", "rad | m", false);
-      s.q_where = where("q", n["q"]);
-    }
-    return s;
+    return out;
   }
 
- private:
+  // A finite decimal number, nothing after it.
+  static bool readTaskNumber(const YAML::Node& n, double* v) {
+    if (!n.IsScalar()) return false;
+    try {
+      size_t pos = 0;
+      *v = std::stod(n.Scalar(), &pos);
+      return pos == n.Scalar().size() && std::isfinite(*v);
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+
   const ValueOrigins& origins_;
   std::string key_;
 };
 
 }  // namespace
 
-std::vector<TaskSpec> parseTaskList(const YAML::Node& tasks, const ValueOrigins& origins) {
+TaskParams defaultTaskParams(TaskType type) {
+  YAML::Node n(YAML::NodeType::Map);
+  n["type"] = toString(type);
+  ValueOrigins origins;
+  origins.file = "the task defaults";
+  return TaskParser(origins, 0).parse(n).params;
+}
+
+std::vector<TaskConfig> parseTaskList(const YAML::Node& tasks, const ValueOrigins& origins) {
   if (!tasks.IsSequence() || tasks.size() == 0) {
     throw ConfigError(origins.describe("tasks", tasks) + ": expected a non-empty list of tasks {type: ..., ...} in priority order; types are: " +
                       choiceList<TaskType>(", "));
   }
-  std::vector<TaskSpec> out;
+  std::vector<TaskConfig> out;
   int ee = 0;
   for (size_t i = 0; i < tasks.size(); ++i) {
     out.push_back(TaskParser(origins, i).parse(tasks[i]));
-    if (out.back().type == TaskType::Ee && ++ee > 1) {
+    if (out.back().params.type == TaskType::Ee && ++ee > 1) {
       throw ConfigError(origins.describe("tasks[" + std::to_string(i) + "].type", tasks[i]["type"]) + ": the ee task is given twice; a stack has one ee task");
     }
   }
   if (ee == 0) {
     throw ConfigError(origins.describe("tasks", tasks) + ": the stack has no ee task; add {type: ee} at its priority (the end effector is what a run tracks)");
   }
-  return out;
-}
-
-std::vector<TaskSpec> defaultTaskList(bool joint_limits) {
-  std::vector<TaskSpec> out;
-  if (joint_limits) {
-    TaskSpec jl;
-    jl.type = TaskType::JointLimits;
-    jl.where = "the default joint_limits task";
-    out.push_back(jl);
-  }
-  TaskSpec ee;
-  ee.type = TaskType::Ee;
-  ee.where = "the default ee task";
-  out.push_back(ee);
   return out;
 }
 

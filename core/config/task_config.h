@@ -1,44 +1,52 @@
 // The `tasks:` list of a config (docs/task_priority.md): the stack in priority order, highest
-// first, each element {type: <task type>, <its keys>}. Absent = [{type: ee}] (plus the
-// joint_limits task when the model has limited joints and controller.joint_limits is on).
-//   joint_limits {margin: m|rad > 0 = 0.1, gain: 2}   set-based, within margin of a range end
-//   ee {}                                             task.space + target + controller.gain
-//   vehicle_attitude {axes: [roll, pitch], rpy: [0, 0, 0] rad, gain: 1}   floating base
-//   vehicle_heading {yaw: 0 rad, gain: 1}             floating or wheeled base
-//   posture {q: [...] (default model q0), gain: 0.5}  arm joints toward q
-//   manipulability {gain: 0.2}                        ascend sqrt(det J J^T) of the ee task
-// gain: a scalar or one value per task row, > 0 [1/s].
+// first, each element {type: <task type>, <its keys>}. Every key of every task type, with its
+// default, unit and meaning, is in one table (taskTypeTable); the parser fills each task's
+// parameters from it, so the control core receives them complete (core/tasks/task_params.h).
+// Absent = the default stack, decided where the model is known (sim/controller_setup.h).
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
 #include "core/choices.h"
 #include "core/config/config_schema.h"
+#include "core/tasks/task_params.h"
 
 namespace vmsim {
 
-
-struct TaskSpec {
-  TaskType type = TaskType::Ee;
-  std::vector<double> gain;          // empty = the type's default (ee: controller.gain)
-  double margin = 0.1;               // joint_limits [rad | m]
-  std::vector<int> axes{0, 1};       // vehicle_attitude: indices into (roll, pitch, yaw)
-  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  // vehicle_attitude [rad]
-  double yaw = 0;                    // vehicle_heading [rad]
-  std::vector<double> q;             // posture [rad | m]; empty = q0
-  std::string where;                 // "file:line: tasks[i]" for messages about this task
-  std::string gain_where, q_where;   // where its gain / q was given
+// A task of the config: its parameters (defaults filled) and where the user gave them.
+struct TaskConfig {
+  TaskParams params;                // posture's q empty: the model's q0 (filled with the model)
+  std::string where;                // "file:line:col: key 'tasks[i]'" (or the default stack's name)
+  std::string gain_where, q_where;  // where its gain / q was given ("" = the default)
 };
 
-// Validates and parses the `tasks` node (a non-empty list). Throws ConfigError naming
-// file:line, the key (tasks[i].key), the value and what is allowed.
-std::vector<TaskSpec> parseTaskList(const YAML::Node& tasks, const ValueOrigins& origins);
+// A key of a task type: name, default (YAML text; "" = none), unit, meaning.
+struct TaskKey {
+  const char* name;
+  const char* default_yaml;
+  const char* unit;
+  const char* meaning;
+};
+struct TaskTypeInfo {
+  TaskType type;
+  std::vector<TaskKey> keys;  // besides `type`
+  const char* meaning;
+};
+// Every task type in the order of core/choices.h.
+const std::vector<TaskTypeInfo>& taskTypeTable();
+const TaskTypeInfo& taskTypeInfo(TaskType type);
 
-// The default stack: [{type: ee}], with joint_limits on top when `joint_limits` is set.
-std::vector<TaskSpec> defaultTaskList(bool joint_limits);
+// The parameters of a task of `type` with every key at its default.
+TaskParams defaultTaskParams(TaskType type);
+
+// Validates and parses the `tasks` node (a non-empty list with exactly one ee task). Throws
+// ConfigError naming file:line, the key (tasks[i].key), the value and what is allowed.
+std::vector<TaskConfig> parseTaskList(const YAML::Node& tasks, const ValueOrigins& origins);
+
+// The schema's description of `tasks`, generated from taskTypeTable.
+const std::string& taskListDescription();
 
 }  // namespace vmsim

@@ -1,19 +1,18 @@
 #include "core/control/joint_limit_guard.h"
 
+#include "core/expects.h"
+
 #include <algorithm>
-#include <stdexcept>
 
 namespace vmsim {
 
 JointLimitGuard::JointLimitGuard(const JointRanges& r, int nnu, double braking_time, double band)
     : ranges_(r), nnu_(nnu), braking_time_(braking_time), band_(band) {
-  if (braking_time < 0 || band < 0) throw std::invalid_argument("joint-limit guard: braking time and band must be >= 0");
+  VMSIM_EXPECTS(braking_time >= 0 && band >= 0, "joint-limit guard: braking time and band >= 0");
 }
 
 bool JointLimitGuard::apply(const Eigen::VectorXd& q, double dt, Eigen::VectorXd* zeta) const {
-  if (q.size() != ranges_.size() || zeta->size() != nnu_ + ranges_.size()) {
-    throw std::invalid_argument("joint-limit guard: size mismatch");
-  }
+  VMSIM_EXPECTS(q.size() == ranges_.size() && zeta->size() == nnu_ + ranges_.size(), "joint-limit guard: sizes of the arm");
   const double T = dt + braking_time_;
   bool acted = false;
   for (int j = 0; j < ranges_.size(); ++j) {

@@ -1,38 +1,34 @@
 #include "core/control/target.h"
 
+#include "core/expects.h"
+
 #include <cmath>
-#include <stdexcept>
 
 #include "core/kinematics/rotation.h"
 
 namespace vmsim {
 
+bool periodic(TargetPath path) { return path == TargetPath::Circle || path == TargetPath::Figure8; }
+
+bool alwaysMoves(const TargetSpec& spec) {
+  return periodic(spec.path) || (spec.path == TargetPath::Line && spec.velocity.norm() >= 1e-12);
+}
+
 Target::Target(const TargetSpec& spec) : spec_(spec) {
-  if (spec_.normal.norm() < 1e-12) throw std::invalid_argument("target normal must be non-zero");
+  VMSIM_EXPECTS(spec_.normal.norm() >= 1e-12, "a non-zero target normal");
   n_ = spec_.normal.normalized();
   // u: any unit vector orthogonal to n (world x projected, else world y).
   Eigen::Vector3d seed = std::abs(n_.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   u_ = (seed - seed.dot(n_) * n_).normalized();
   v_ = n_.cross(u_);
-  if ((spec_.path == TargetPath::Circle || spec_.path == TargetPath::Figure8) && !(spec_.period > 0)) {
-    throw std::invalid_argument("target period must be > 0 s");
-  }
+  VMSIM_EXPECTS(!periodic(spec_.path) || spec_.period > 0, "a periodic path's period > 0");
   if (spec_.path == TargetPath::Waypoints) {
-    if (spec_.waypoints.empty()) throw std::invalid_argument("waypoints target needs at least one waypoint");
+    VMSIM_EXPECTS(!spec_.waypoints.empty(), "a waypoints path of at least one waypoint");
     for (size_t i = 1; i < spec_.waypoints.size(); ++i) {
-      if (!(spec_.waypoints[i].t > spec_.waypoints[i - 1].t)) {
-        throw std::invalid_argument("waypoint times must be strictly increasing (waypoint " +
-                                    std::to_string(i) + ")");
-      }
+      VMSIM_EXPECTS(spec_.waypoints[i].t > spec_.waypoints[i - 1].t, "waypoint times increasing strictly");
     }
   }
-  if (spec_.orientation == OrientationMode::Follow &&
-      (spec_.path == TargetPath::Static || spec_.path == TargetPath::Waypoints ||
-       (spec_.path == TargetPath::Line && spec_.velocity.norm() < 1e-12))) {
-    throw std::invalid_argument(
-        "orientation 'follow' needs a path that always moves (line with non-zero velocity, "
-        "circle or figure8)");
-  }
+  VMSIM_EXPECTS(spec_.orientation != OrientationMode::Follow || alwaysMoves(spec_), "orientation follow on a path that always moves");
   R_offset_ = rotationFromRpy(spec_.rpy.x(), spec_.rpy.y(), spec_.rpy.z());
 }
 

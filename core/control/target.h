@@ -40,7 +40,15 @@ struct TargetSpec {
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       // fixed orientation, or offset on follow
 };
 
-// Throws std::invalid_argument on an inconsistent spec (zero normal, period <= 0, ...).
+// Whether a path repeats with target.period (circle, figure8).
+bool periodic(TargetPath path);
+// Whether the target never stands still (what orientation 'follow' needs): a line with a
+// non-zero velocity, a circle or a figure8.
+bool alwaysMoves(const TargetSpec& spec);
+
+// Preconditions (the config layer checks them with the key's line; asserted here): a non-zero
+// normal, period > 0 on a periodic path, waypoints (t increasing), follow on a path that
+// always moves.
 class Target {
  public:
   explicit Target(const TargetSpec& spec);

@@ -1,18 +1,17 @@
 #include "core/control/task_priority.h"
 
-#include "core/solvers/in_order_products.h"
-
 #include <algorithm>
 #include <cmath>
 
-#include <stdexcept>
+
+#include "core/expects.h"
 
 namespace vmsim {
 
 TaskPriority::TaskPriority(PriorityScheme scheme, SolverMethod method, const SolverOptions& options, int nzeta,
                            int levels)
     : scheme_(scheme), method_(method), options_(options), tolerance_(options.pinv_tolerance), n_(nzeta) {
-  if (levels < 1) throw std::invalid_argument("a task stack needs at least one task");
+  VMSIM_EXPECTS(levels >= 1, "a task stack of at least one task");
   levels_.resize(static_cast<size_t>(levels));
   for (Level& l : levels_) {
     l.rows.resize(1);
@@ -20,7 +19,8 @@ TaskPriority::TaskPriority(PriorityScheme scheme, SolverMethod method, const Sol
   }
   N_.setIdentity(n_, n_);
   dzeta_.setZero(n_);
-  if (method == SolverMethod::Wdls && options.weights.size() == n_) {
+  if (method == SolverMethod::Wdls && options.weights.size() != 0) {
+    VMSIM_EXPECTS(options.weights.size() == n_, "wdls: one weight per DOF of zeta");
     w_half_ = options.weights.cwiseSqrt();
     w_half_inv_ = w_half_.cwiseInverse();
     P_.setZero(n_, n_);
@@ -37,7 +37,7 @@ TaskPriority::LevelRows& TaskPriority::rowsFor(Level* l, const Task& t) {
 }
 
 void TaskPriority::reserve(const std::vector<Task*>& tasks) {
-  if (tasks.size() != levels_.size()) throw std::invalid_argument("task stack: sized for another number of tasks");
+  VMSIM_EXPECTS(tasks.size() == levels_.size(), "the stack it was sized for");
   for (size_t i = 0; i < levels_.size(); ++i) {
     Level& l = levels_[i];
     l.set_based = tasks[i]->setBased();
@@ -78,7 +78,6 @@ void TaskPriority::sizeSolver(LevelRows* l, int rows) {
   // follow), so whichever a tick takes finds its buffers sized.
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows, n_);
   const Eigen::VectorXd x = Eigen::VectorXd::Zero(rows);
-  l->solver->setSingularValuesRead(false);
   l->solver->solve(a, x, &l->result);
   if (rows == n_) {  // square: so that the inverse solver sizes its LU too
     a.setIdentity();
@@ -95,38 +94,26 @@ void TaskPriority::sizeProjector(LevelRows* l, int rows) {
   l->svd.compute(zero, Eigen::ComputeThinV);
 }
 
-void TaskPriority::subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd& B, const Eigen::VectorXd* values,
-                                             bool weighted) {
+void TaskPriority::subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd& B, bool weighted) {
   const Eigen::Index m = B.rows();
   // Full row rank (every singular value above pinv_tolerance, as the SVD path would keep them
-  // all) and well conditioned: P = Y^T Y with Y = L^-1 B, L L^T = B B^T. From the level's
-  // singular values where its solver found them: sigma_max <= 1e2 sigma_min; else without
-  // them, by the Cholesky test of the sufficient sigma_min >= max(tol, |B|_F / 1e2)
-  // (sigma_max <= |B|_F): no eigenproblem.
+  // all) and well conditioned: P = Y^T Y with Y = L^-1 B, L L^T = B B^T, decided by the
+  // Cholesky test of the sufficient sigma_min >= max(tol, |B|_F / 1e2) (sigma_max <= |B|_F):
+  // no eigenproblem.
   bool cholesky = false;
   if (m > 0 && m <= B.cols()) {
-    if (values) {
-      const Eigen::VectorXd& s = *values;  // descending
-      cholesky = s.size() == m && s[m - 1] > tolerance_ && s[0] <= kProjectorConditionLimit * s[m - 1];
-      if (cholesky) gramInOrder(B, &l->gram);  // B B^T
-    } else {
-      gramInOrder(B, &l->gram);  // B B^T, for the test and the factor
-      const double frobenius = std::sqrt(l->gram.trace());  // |B|_F
-      cholesky = l->row_space_values.certainlyAtLeastFromGram(l->gram, std::max(tolerance_, frobenius / kProjectorConditionLimit));
-    }
+    l->gram.noalias() = B.lazyProduct(B.transpose());  // B B^T, for the test and the factor
+    const double frobenius = std::sqrt(l->gram.trace());  // |B|_F
+    cholesky = l->row_space_values.certainlyAtLeastFromGram(l->gram, std::max(tolerance_, frobenius / kProjectorConditionLimit));
   }
   if (cholesky) {
     l->llt.compute(l->gram);
     if (l->llt.info() == Eigen::Success) {
       l->Y = B;
-      const bool in_order = m <= kInOrderRows;  // core/solvers/in_order_products.h
-      if (in_order) forwardSubstituteInOrder(l->llt.matrixLLT(), &l->Y);  // its lower triangle is L
-      else l->llt.matrixL().solveInPlace(l->Y);
+      l->llt.matrixL().solveInPlace(l->Y);
       if (weighted) {
         P_.noalias() = l->Y.transpose().lazyProduct(l->Y);
         N_.noalias() -= w_half_inv_.asDiagonal() * P_ * w_half_.asDiagonal();
-      } else if (in_order) {
-        subtractGramInOrder(l->Y, &N_);
       } else {
         N_.noalias() -= l->Y.transpose().lazyProduct(l->Y);
       }
@@ -158,13 +145,9 @@ void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* z
     bool below = false;  // a level below: this one's projector is needed
     for (size_t k = i + 1; k < levels_.size(); ++k) below = below || tasks[k]->maxDimension() > 0;
     const bool weighted = w_half_.size() != 0;
-    // recursive, unweighted: the level is solved on B itself, and its projector reads the
-    // solver's singular values of B where the solver computed them
-    const bool values_serve_projector = below && scheme_ == PriorityScheme::Recursive && !weighted;
-    l.solver->setSingularValuesRead(values_serve_projector);
     t.commandedVelocity(&l.x);
     const Eigen::MatrixXd& J = t.jacobian();
-    if (!first) multiplyInOrder(J, N_, &l.A);  // small: coefficient-wise, no GEMM packing
+    if (!first) l.A.noalias() = J.lazyProduct(N_);  // small: coefficient-wise, no GEMM packing
     const Eigen::MatrixXd& A = first ? J : l.A;  // J_i N_{i-1}
     if (scheme_ == PriorityScheme::Recursive) {
       // zeta_i = zeta_{i-1} + (J_i N_{i-1})# (x_i - J_i zeta_{i-1})
@@ -191,9 +174,7 @@ void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* z
         N_.setZero();
         N_.diagonal().setOnes();
       }
-      const bool values_known = values_serve_projector && l.result.has_singular_values;
-      subtractRowSpaceProjector(&l, weighted ? l.A_scaled : A, values_known ? &l.result.singular_values : nullptr,
-                                weighted);
+      subtractRowSpaceProjector(&l, weighted ? l.A_scaled : A, weighted);
     }
     first = false;
   }
@@ -201,7 +182,7 @@ void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* z
 }
 
 void TaskPriority::solve(const std::vector<Task*>& tasks, Eigen::VectorXd* zeta) {
-  if (tasks.size() != levels_.size()) throw std::invalid_argument("task stack: sized for another number of tasks");
+  VMSIM_EXPECTS(tasks.size() == levels_.size(), "the stack it was sized for");
   solves_ = 0;
   bool set_based = false;
   for (Task* t : tasks) {

@@ -19,11 +19,10 @@
 // a Cholesky factor of B B^T when B has full row rank and is well conditioned: with
 // B B^T = L L^T, the rows of Y = L^-1 B are an orthonormal basis of that row space and
 // P_i = Y^T Y (Cholesky QR: B (I - P_i) = 0 to rounding, P_i orthogonal to about
-// eps cond(B)^2, at most ~2e-12 below kProjectorConditionLimit; no SVD, the tick's largest
-// cost before). Where the level's solver has no singular values of B (unweighted dls that
-// certified its status), the condition is the sufficient sigma_min >= max(pinv_tolerance,
-// |B|_F / kProjectorConditionLimit), decided by one Cholesky test. Otherwise (rank deficient, a singular value at or below pinv_tolerance, or ill
-// conditioned) from the rank-revealing SVD of B as written above.
+// eps cond(B)^2, at most ~2e-12 below kProjectorConditionLimit; no SVD). "Well conditioned" is
+// the sufficient sigma_min >= max(pinv_tolerance, |B|_F / kProjectorConditionLimit), decided by
+// one Cholesky test (core/solvers/singular_values.h). Otherwise (rank deficient, a singular value
+// at or below pinv_tolerance, or ill conditioned) from the rank-revealing SVD of B as written above.
 // Sized at construction and by reserve(); after reserve(), solve() does not allocate, also when
 // a set-based task's active set changes (each row count of its level has its own buffers).
 #pragma once
@@ -72,8 +71,8 @@ class TaskPriority {
     Eigen::MatrixXd A;              // J_i N_{i-1}
     Eigen::VectorXd x, r;           // x_i, and the residual x_i - J_i zeta_{i-1}
     Eigen::MatrixXd A_scaled;       // A W^-1/2 (wdls with weights)
-    // The projector's inputs: the Cholesky test of B's conditioning (when the level's solve
-    // gave no singular values of B), B B^T, its Cholesky factor, Y = L^-1 B (m x n); the SVD
+    // The projector's inputs: the Cholesky test of B's conditioning, B B^T, its Cholesky
+    // factor, Y = L^-1 B (m x n); the SVD
     // where those do not serve.
     SingularValues row_space_values;
     Eigen::MatrixXd gram, Y;
@@ -91,8 +90,8 @@ class TaskPriority {
   LevelRows& rowsFor(Level* l, const Task& t);
   const Level& level(int i) const { return levels_.at(static_cast<size_t>(i)); }
   void solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* zeta);
-  // N_ -= P(B) (weighted: W^-1/2 P W^1/2). values: the singular values of B if known, else null.
-  void subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd& B, const Eigen::VectorXd* values, bool weighted);
+  // N_ -= P(B) (weighted: W^-1/2 P W^1/2).
+  void subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd& B, bool weighted);
   void sizeSolver(LevelRows* l, int rows);
   void sizeProjector(LevelRows* l, int rows);
 

@@ -5,15 +5,14 @@
 
 namespace vmsim {
 
-void TrackingMetrics::add(double t, double pos_err, double ori_err, double peak_abs_zeta,
-                          double sigma_min, bool saturated, bool degraded) {
+void TrackingMetrics::add(double t, double pos_err, double ori_err, double peak_abs_zeta, bool saturated,
+                          bool degraded) {
   ++s_.ticks;
   sum_sq_pos_ += pos_err * pos_err;
   sum_sq_ori_ += ori_err * ori_err;
   s_.max_position_error = std::max(s_.max_position_error, pos_err);
   s_.final_position_error = pos_err;
   s_.peak_speed = std::max(s_.peak_speed, peak_abs_zeta);
-  lowerSigmaMin(sigma_min);
   if (saturated) ++s_.saturated_ticks;
   if (degraded) ++s_.degraded_ticks;
   const bool exceeded = pos_err >= settle_threshold_;

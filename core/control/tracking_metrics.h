@@ -23,12 +23,10 @@ struct TrackingSummary {
 class TrackingMetrics {
  public:
   explicit TrackingMetrics(double settle_threshold) : settle_threshold_(settle_threshold) {}
-  void add(double t, double pos_err, double ori_err, double peak_abs_zeta, double sigma_min,
-           bool saturated, bool degraded);
+  void add(double t, double pos_err, double ori_err, double peak_abs_zeta, bool saturated, bool degraded);
   TrackingSummary summary() const;
-  double minSigmaMin() const { return s_.min_sigma_min; }  // so far (+inf before the first tick)
-  // Folds a sigma_min into the minimum (add() does for its tick; also the minimum of the ticks
-  // whose sigma_min another thread took, log.csv's writer).
+  // Folds a sigma_min into the run's smallest (+inf before the first): the measures are
+  // computed off the control thread (sim/log/run_log.h), which hands over their minimum.
   void lowerSigmaMin(double sigma_min) { s_.min_sigma_min = std::min(s_.min_sigma_min, sigma_min); }
 
  private:

@@ -1,12 +1,13 @@
 #include "core/control/velocity_limits.h"
 
-#include <stdexcept>
+#include "core/expects.h"
+
 
 namespace vmsim {
 
 double scaleToVelocityLimits(const Eigen::VectorXd& limits, Eigen::VectorXd* zeta) {
   if (limits.size() == 0) return 1.0;
-  if (limits.size() != zeta->size()) throw std::invalid_argument("velocity limits: size mismatch");
+  VMSIM_EXPECTS(limits.size() == zeta->size(), "velocity limits: one per DOF of zeta");
   double s = 1.0;
   for (Eigen::Index i = 0; i < zeta->size(); ++i) {
     const double z = std::abs((*zeta)[i]);

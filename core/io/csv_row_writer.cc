@@ -12,19 +12,21 @@ constexpr size_t kRowsPerWrite = 64;
 }  // namespace
 
 CsvRowWriter::CsvRowWriter(std::ostream* out, size_t columns, size_t payload, RowDeriver* deriver)
-    : out_(out), columns_(columns), width_(columns + payload), deriver_(deriver), ring_(kRingRows * width_) {
+    : out_(out), columns_(columns), width_(columns + payload), deriver_(deriver), ring_(kRingRows * width_),
+      write_(kRingRows, 0) {
   text_.reserve(kRowsPerWrite * 32 * std::max<size_t>(columns_, 1));
   writer_ = std::thread([this] { writerLoop(); });
 }
 
 CsvRowWriter::~CsvRowWriter() { finish(); }
 
-void CsvRowWriter::push(const double* values) {
+void CsvRowWriter::push(const double* values, bool write) {
   const size_t row = produced_.load(std::memory_order_relaxed);
   while (row - consumed_.load(std::memory_order_acquire) >= kRingRows) {
     std::this_thread::sleep_for(std::chrono::microseconds(50));  // ring full: the writer is behind
   }
   std::copy(values, values + width_, ring_.begin() + static_cast<std::ptrdiff_t>((row % kRingRows) * width_));
+  write_[row % kRingRows] = write && out_ != nullptr;
   produced_.store(row + 1, std::memory_order_release);
 }
 
@@ -44,13 +46,14 @@ void CsvRowWriter::writerLoop() {
     for (; row < end; ++row) {
       double* v = ring_.data() + (row % kRingRows) * width_;
       if (deriver_) deriver_->derive(v);  // the slot is the writer's until consumed_ passes it
+      if (!write_[row % kRingRows]) continue;
       for (size_t i = 0; i < columns_; ++i) {
         if (i) text_ += ',';
         appendNumber(&text_, v[i]);
       }
       text_ += '\n';
     }
-    *out_ << text_;
+    if (!text_.empty()) *out_ << text_;
     consumed_.store(row, std::memory_order_release);
   }
 }

@@ -9,7 +9,9 @@
 // A row may carry `payload` more doubles after its columns, from which a RowDeriver fills
 // some of the columns on the writer thread before they are formatted (log.csv's
 // singular-value measures from the Jacobian the tick copied: the control thread does not
-// wait for them). The payload is not written.
+// wait for them). The payload is not written. A row pushed with write = false is only derived
+// (a tick that is not logged still counts in the run's measures); with no stream (out null)
+// every row must be such a row.
 #pragma once
 
 #include <atomic>
@@ -31,12 +33,13 @@ class RowDeriver {
 
 class CsvRowWriter {
  public:
+  // out: the stream rows are written to, or null (derive only).
   CsvRowWriter(std::ostream* out, size_t columns, size_t payload = 0, RowDeriver* deriver = nullptr);
   ~CsvRowWriter();  // finish()
   CsvRowWriter(const CsvRowWriter&) = delete;
   CsvRowWriter& operator=(const CsvRowWriter&) = delete;
 
-  void push(const double* values);  // `columns` values, then `payload` more
+  void push(const double* values, bool write = true);  // `columns` values, then `payload` more
   void finish();                    // every pushed row written; idempotent
   size_t columns() const { return columns_; }
 
@@ -50,6 +53,7 @@ class CsvRowWriter {
   size_t width_;                     // columns_ + payload
   RowDeriver* deriver_;              // may be null; used by the writer thread only
   std::vector<double> ring_;         // kRingRows x width_
+  std::vector<char> write_;          // kRingRows: whether the row in that slot is written
   std::atomic<size_t> produced_{0};  // rows pushed
   std::atomic<size_t> consumed_{0};  // rows written by the writer
   std::atomic<bool> stop_{false};

@@ -1,7 +1,8 @@
 #include "core/kinematics/dh.h"
 
+#include "core/expects.h"
+
 #include <cctype>
-#include <stdexcept>
 
 namespace vmsim {
 
@@ -42,7 +43,7 @@ Eigen::Isometry3d dhTransform(double d, double theta, double a, double alpha) {
 DhChain::DhChain(std::vector<DhRow> rows, const Eigen::Isometry3d& base,
                  const Eigen::Isometry3d& tool, DhConvention convention)
     : rows_(std::move(rows)), base_(base), tool_(tool), convention_(convention) {
-  if (rows_.empty()) throw std::invalid_argument("DH table is empty: at least one joint is needed");
+  VMSIM_EXPECTS(!rows_.empty(), "a DH chain of at least one joint");
 }
 
 std::string DhChain::jointName(int i) const {
@@ -51,10 +52,7 @@ std::string DhChain::jointName(int i) const {
 }
 
 std::vector<Eigen::Isometry3d> DhChain::frames(const Eigen::VectorXd& q) const {
-  if (q.size() != dof()) {
-    throw std::invalid_argument("DH chain has " + std::to_string(dof()) + " joints but q has " +
-                                std::to_string(q.size()) + " entries");
-  }
+  VMSIM_EXPECTS(q.size() == dof(), "one position per DH joint");
   std::vector<Eigen::Isometry3d> T;
   T.reserve(rows_.size() + 2);
   T.push_back(base_);

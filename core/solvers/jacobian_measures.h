@@ -2,9 +2,13 @@
 // sigma_1 >= ... >= sigma_k, k = min(m, n):
 //   manipulability w = sqrt(det(J J^T)) = prod sigma_i (for m <= n), smallest singular value,
 //   condition number sigma_1 / sigma_k (+inf when sigma_k = 0).
+// The one way vmsim computes the logged measures (log.csv's sigma_min, manipulability,
+// condition and summary.json's min_sigma_min): JacobianMeasurer on the ee task Jacobian.
 #pragma once
 
 #include <Eigen/Core>
+
+#include "core/solvers/singular_values.h"
 
 namespace vmsim {
 
@@ -15,5 +19,19 @@ struct JacobianMeasures {
 };
 
 JacobianMeasures measureJacobian(const Eigen::VectorXd& singular_values);
+
+// The measures of a Jacobian from its singular values (core/solvers/singular_values.h), with
+// buffers reused: after the first call of a size, of() does not allocate.
+class JacobianMeasurer {
+ public:
+  JacobianMeasures of(const Eigen::MatrixXd& J) {
+    singular_values_.compute(J, &values_);
+    return measureJacobian(values_);
+  }
+
+ private:
+  SingularValues singular_values_;
+  Eigen::VectorXd values_;
+};
 
 }  // namespace vmsim

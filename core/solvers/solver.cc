@@ -1,6 +1,7 @@
 #include "core/solvers/solver.h"
 
-#include <stdexcept>
+#include "core/expects.h"
+
 
 #include "core/solvers/solver_dls.h"
 #include "core/solvers/solver_inverse.h"
@@ -26,8 +27,7 @@ std::unique_ptr<VelocitySolver> makeSolver(SolverMethod method, const SolverOpti
     case SolverMethod::Dls: return std::make_unique<DlsSolver>(o, false);
     case SolverMethod::Wdls: return std::make_unique<DlsSolver>(o, true);
   }
-  throw std::invalid_argument(std::string("unknown solver method; methods are: ") +
-                              choiceList<SolverMethod>(", "));
+  VMSIM_EXPECTS(false, "a solver method of the name table");
 }
 
 }  // namespace vmsim

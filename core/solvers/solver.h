@@ -17,11 +17,7 @@ enum class SolveStatus { Ok = 0, Degraded = 1, Failed = -1 };
 const char* toString(SolveStatus s);
 
 struct SolveResult {
-  Eigen::VectorXd zeta;             // n; zero when the solve failed (never NaN)
-  Eigen::VectorXd singular_values;  // min(m, n), descending; valid only where has_singular_values
-  // false where the solver decided its status without them (dls: sigma_min certainly above
-  // singular_threshold; core/solvers/solver_dls.h says where); whoever needs them computes them from J.
-  bool has_singular_values = true;
+  Eigen::VectorXd zeta;  // n; zero when the solve failed (never NaN)
   SolveStatus status = SolveStatus::Ok;
 };
 
@@ -39,9 +35,6 @@ class VelocitySolver {
   virtual ~VelocitySolver() = default;
   // Solves for zeta. `out` is reused between ticks (no allocation once sized).
   virtual void solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) = 0;
-  // Whether the caller reads out->singular_values for more than the status (a task-priority
-  // projector does). Where not, a solver may decide its status without them; default: read.
-  virtual void setSingularValuesRead(bool read) { (void)read; }
 };
 
 // Creates the solver for `method` (core/choices.h).

@@ -6,8 +6,8 @@ namespace vmsim {
 
 void InverseSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot,
                           SolveResult* out) {
-  singular_values_.compute(J, &out->singular_values);
-  const double sigma_min = out->singular_values.size() ? out->singular_values.minCoeff() : 0.0;
+  singular_values_.compute(J, &values_);
+  const double sigma_min = values_.size() ? values_.minCoeff() : 0.0;
   if (J.rows() != J.cols() || sigma_min < options_.singular_threshold) {
     out->zeta.setZero(J.cols());
     out->status = SolveStatus::Failed;

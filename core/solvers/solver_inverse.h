@@ -16,7 +16,8 @@ class InverseSolver final : public VelocitySolver {
 
  private:
   SolverOptions options_;
-  SingularValues singular_values_;  // of J, for the status and the measures
+  SingularValues singular_values_;  // of J, for the status
+  Eigen::VectorXd values_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
 };
 

@@ -4,8 +4,7 @@ namespace vmsim {
 
 void PinvSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) {
   svd_.compute(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  out->singular_values = svd_.singularValues();
-  const Eigen::VectorXd& s = out->singular_values;
+  const Eigen::VectorXd& s = svd_.singularValues();
   // zeta = V S^+ U^T x_dot
   ut_x_.noalias() = svd_.matrixU().transpose() * x_dot;
   for (Eigen::Index i = 0; i < s.size(); ++i) {

@@ -14,7 +14,8 @@ class TransposeSolver final : public VelocitySolver {
 
  private:
   SolverOptions options_;
-  SingularValues singular_values_;  // of J, for the status and the measures
+  SingularValues singular_values_;  // of J, for the status
+  Eigen::VectorXd values_;
 };
 
 }  // namespace vmsim

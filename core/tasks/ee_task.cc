@@ -3,7 +3,7 @@
 namespace vmsim {
 
 EeTask::EeTask(const EeTaskSettings& s, int nzeta)
-    : Task("ee", taskDimension(s.space), nzeta, s.gain, "controller.gain"), space_(s.space) {
+    : Task("ee", taskDimension(s.space), nzeta, s.gain), space_(s.space) {
   law_.feedforward = s.feedforward;
   law_.open_loop = s.open_loop;
 }

@@ -1,15 +1,17 @@
 #include "core/tasks/joint_limits_task.h"
 
 #include <cmath>
-#include <stdexcept>
+
+#include "core/expects.h"
 
 namespace vmsim {
 
 JointLimitsTask::JointLimitsTask(const TaskModel& model, const JointRanges& ranges, double margin,
                                  const Eigen::VectorXd& gain)
-    : Task("joint_limits", model.narm(), model.nzeta, gain, "joint_limits gain"), ranges_(ranges), nnu_(model.nnu) {
-  if (ranges.size() != model.narm()) throw std::invalid_argument("joint_limits: ranges sized for another arm");
-  if (!(margin > 0)) throw std::invalid_argument("joint_limits: margin must be > 0");
+    : Task("joint_limits", model.narm(), model.nzeta, gain), ranges_(ranges), nnu_(model.nnu) {
+  VMSIM_EXPECTS(ranges.size() == model.narm(), "joint_limits: one range per arm joint");
+  VMSIM_EXPECTS(ranges.anyLimited(), "joint_limits: a limited joint");
+  VMSIM_EXPECTS(margin > 0, "joint_limits: margin > 0");
   margin_.resize(ranges.size());
   for (int j = 0; j < ranges.size(); ++j) {
     margin_[j] = ranges.limited(j) ? std::min(margin, 0.5 * (ranges.hi[j] - ranges.lo[j])) : 0.0;

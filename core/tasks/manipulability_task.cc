@@ -1,7 +1,8 @@
 #include "core/tasks/manipulability_task.h"
 
+#include "core/expects.h"
+
 #include <cmath>
-#include <stdexcept>
 
 #include <Eigen/Geometry>
 
@@ -38,9 +39,9 @@ double manipulabilityGradient(TaskSpace space, const Eigen::Ref<const Matrix6Xd>
 }
 
 ManipulabilityTask::ManipulabilityTask(const TaskModel& model, TaskSpace space, const Eigen::VectorXd& gain)
-    : Task("manipulability", model.narm(), model.nzeta, gain, "manipulability gain"),
+    : Task("manipulability", model.narm(), model.nzeta, gain),
       space_(space), revolute_(model.revolute), nnu_(model.nnu) {
-  if (static_cast<int>(revolute_.size()) != model.narm()) throw std::invalid_argument("manipulability: joint types sized for another arm");
+  VMSIM_EXPECTS(static_cast<int>(revolute_.size()) == model.narm(), "manipulability: one joint type per arm joint");
   jacobian_.rightCols(model.narm()).setIdentity();
 }
 

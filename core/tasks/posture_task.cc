@@ -1,15 +1,12 @@
 #include "core/tasks/posture_task.h"
 
-#include <stdexcept>
+#include "core/expects.h"
 
 namespace vmsim {
 
 PostureTask::PostureTask(const TaskModel& model, const Eigen::VectorXd& q_d, const Eigen::VectorXd& gain)
-    : Task("posture", model.narm(), model.nzeta, gain, "posture gain"), q_d_(q_d) {
-  if (q_d.size() != model.narm()) {
-    throw std::invalid_argument("posture: q has " + std::to_string(q_d.size()) + " values for " +
-                                std::to_string(model.narm()) + " arm joints");
-  }
+    : Task("posture", model.narm(), model.nzeta, gain), q_d_(q_d) {
+  VMSIM_EXPECTS(q_d.size() == model.narm(), "posture: one position per arm joint");
   jacobian_.rightCols(model.narm()).setIdentity();
 }
 

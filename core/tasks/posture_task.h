@@ -10,7 +10,7 @@ namespace vmsim {
 
 class PostureTask final : public Task {
  public:
-  // q_d: n_arm entries; throws std::invalid_argument on a size mismatch.
+  // q_d: n_arm entries (asserted).
   PostureTask(const TaskModel& model, const Eigen::VectorXd& q_d, const Eigen::VectorXd& gain);
   void update(const TaskInputs& in) override;
 

@@ -1,28 +1,21 @@
 #include "core/tasks/task.h"
 
 #include <algorithm>
-#include <stdexcept>
+
+#include "core/expects.h"
 
 namespace vmsim {
 
-Eigen::VectorXd expandGain(const Eigen::VectorXd& gain, int m, const std::string& what) {
-  Eigen::VectorXd g;
-  if (gain.size() == 1) {
-    g = Eigen::VectorXd::Constant(m, gain[0]);
-  } else if (gain.size() == m) {
-    g = gain;
-  } else {
-    throw std::invalid_argument(what + ": " + std::to_string(gain.size()) + " gains given, expected 1 or " +
-                                std::to_string(m));
-  }
-  // K = 0 is the feedforward-only law (controller.gain: 0); tasks[].gain is checked > 0 when parsed
-  if (m > 0 && !(g.array() >= 0).all()) throw std::invalid_argument(what + ": gains must be >= 0");
+Eigen::VectorXd expandGain(const Eigen::VectorXd& gain, int m) {
+  VMSIM_EXPECTS(gain.size() == 1 || gain.size() == m, "a gain of 1 entry or one per task row");
+  Eigen::VectorXd g = gain.size() == 1 ? Eigen::VectorXd::Constant(m, gain[0]) : gain;
+  // K = 0 is the feedforward-only law (controller.gain: 0)
+  VMSIM_EXPECTS(m == 0 || (g.array() >= 0).all(), "gains >= 0");
   return g;
 }
 
-Task::Task(std::string name, int m, int nzeta, const Eigen::VectorXd& gain, const std::string& what)
-    : name_(std::move(name)), nzeta_(nzeta) {
-  gain_full_ = expandGain(gain, m, what);
+Task::Task(std::string name, int m, int nzeta, const Eigen::VectorXd& gain) : name_(std::move(name)), nzeta_(nzeta) {
+  gain_full_ = expandGain(gain, m);
   law_.gain = gain_full_;
   error_.setZero(m);
   feedforward_.setZero(m);

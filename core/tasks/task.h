@@ -71,8 +71,8 @@ class Task {
   virtual int activeCount() const { return dimension(); }
 
  protected:
-  // gain: size 1 (scalar) or m; throws std::invalid_argument naming `what` otherwise.
-  Task(std::string name, int m, int nzeta, const Eigen::VectorXd& gain, const std::string& what);
+  // gain: size 1 (scalar) or m, each >= 0 (asserted).
+  Task(std::string name, int m, int nzeta, const Eigen::VectorXd& gain);
   void resizeRows(int m);  // set-based tasks: change the number of rows taking part (zeroed)
   // Set-based tasks: preallocates the buffers of every row count 0..max_rows, so that
   // resizeRows() only swaps pointers (no allocation in the tick).
@@ -96,7 +96,7 @@ class Task {
   std::vector<RowBuffers> spare_;
 };
 
-// Expands a gain list of size 1 or m to m entries (all > 0); throws std::invalid_argument.
-Eigen::VectorXd expandGain(const Eigen::VectorXd& gain, int m, const std::string& what);
+// Expands a gain list of size 1 or m to m entries (each >= 0; asserted).
+Eigen::VectorXd expandGain(const Eigen::VectorXd& gain, int m);
 
 }  // namespace vmsim

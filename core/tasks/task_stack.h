@@ -1,14 +1,18 @@
-// Builds the tasks of a stack from their specs (core/config/task_config.h) for one model: the one
-// factory of the task types. Names are unique: the type's name, then "<type>_2", ...
+// Builds the tasks of a stack from their parameters (core/tasks/task_params.h) for one model:
+// the one factory of the task types. Names are unique: the type's name, then "<type>_2", ...
+// Preconditions (checked by the config layer with the user's file and line; asserted here):
+// exactly one ee task; joint_limits only with a limited joint; vehicle_attitude only on a
+// floating vehicle that moves, vehicle_heading on any vehicle that moves; a posture's q has
+// n_arm entries.
 #pragma once
 
 #include <memory>
 #include <vector>
 
 #include "core/control/joint_ranges.h"
-#include "core/config/task_config.h"
 #include "core/tasks/ee_task.h"
 #include "core/tasks/task.h"
+#include "core/tasks/task_params.h"
 
 namespace vmsim {
 
@@ -19,9 +23,7 @@ struct TaskStack {
   int ee_level = 0;          // its index in `tasks`
 };
 
-// Throws ConfigError naming the spec's `where` when a task does not fit the model (a vehicle
-// task without a vehicle, a posture of the wrong length, joint_limits without limited joints).
-TaskStack makeTaskStack(const std::vector<TaskSpec>& specs, const TaskModel& model, const JointRanges& ranges,
+TaskStack makeTaskStack(const std::vector<TaskParams>& tasks, const TaskModel& model, const JointRanges& ranges,
                         const EeTaskSettings& ee);
 
 }  // namespace vmsim

@@ -1,7 +1,8 @@
 #include "core/tasks/vehicle_attitude_task.h"
 
 #include <cmath>
-#include <stdexcept>
+
+#include "core/expects.h"
 
 #include "core/kinematics/vehicle_pose.h"
 
@@ -24,12 +25,10 @@ Eigen::Matrix3d rpyRatesFromAngularVelocity(const Eigen::Vector3d& rpy) {
 
 VehicleAttitudeTask::VehicleAttitudeTask(const TaskModel& model, const std::vector<int>& axes,
                                          const Eigen::Vector3d& rpy_d, const Eigen::VectorXd& gain)
-    : Task("vehicle_attitude", static_cast<int>(axes.size()), model.nzeta, gain, "vehicle_attitude gain"),
+    : Task("vehicle_attitude", static_cast<int>(axes.size()), model.nzeta, gain),
       axes_(axes), rpy_d_(rpy_d), nnu_(model.nnu) {
-  if (!model.floating || model.nnu != 6) {
-    throw std::invalid_argument("vehicle_attitude needs a free floating vehicle (vehicle.type floating, not locked)");
-  }
-  if (axes.empty() || axes.size() > 3) throw std::invalid_argument("vehicle_attitude: give 1 to 3 axes");
+  VMSIM_EXPECTS(model.floating && model.nnu == 6, "vehicle_attitude: a floating vehicle that moves");
+  VMSIM_EXPECTS(!axes.empty() && axes.size() <= 3, "vehicle_attitude: 1 to 3 axes");
 }
 
 void VehicleAttitudeTask::update(const TaskInputs& in) {

@@ -1,6 +1,6 @@
 #include "core/tasks/vehicle_heading_task.h"
 
-#include <stdexcept>
+#include "core/expects.h"
 
 #include "core/tasks/vehicle_attitude_task.h"
 #include "core/kinematics/vehicle_pose.h"
@@ -8,10 +8,8 @@
 namespace vmsim {
 
 VehicleHeadingTask::VehicleHeadingTask(const TaskModel& model, double yaw_d, const Eigen::VectorXd& gain)
-    : Task("vehicle_heading", 1, model.nzeta, gain, "vehicle_heading gain"), yaw_d_(yaw_d), nnu_(model.nnu) {
-  if (model.nnu == 0) {
-    throw std::invalid_argument("vehicle_heading needs a vehicle that moves (vehicle.type floating or wheeled, not locked)");
-  }
+    : Task("vehicle_heading", 1, model.nzeta, gain), yaw_d_(yaw_d), nnu_(model.nnu) {
+  VMSIM_EXPECTS(model.nnu > 0, "vehicle_heading: a vehicle that moves");
 }
 
 void VehicleHeadingTask::update(const TaskInputs& in) {

@@ -16,6 +16,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/csv_row_writer.h"
 #include "core/control/rate_controller.h"
+#include "core/solvers/jacobian_measures.h"
 #include "sim/model/kinematic_chain.h"
 #include "sim/plant.h"
 
@@ -38,34 +39,24 @@ double* putQuaternion(const Eigen::Matrix3d& R, double* out) {
   return out;
 }
 
-// The measures block's payload: [kind, data]: kind 0: the ee level's k = min(m, n) singular
-// values; kind 1: the ee task Jacobian, m x n column-major. The writer thread computes the
-// measures from it with RateController's own measuresOf(), so the numbers are the same.
+// The measures block's payload: the ee task Jacobian, m x n column-major, copied by the tick;
+// the writer thread computes its measures (core/solvers/jacobian_measures.h).
 void addMeasuresOnTheWriterThread(LogColumns* block, int m, int n) {
-  const Eigen::Index rows = m, cols = n, k = std::min(rows, cols);
-  block->payload = 1 + static_cast<size_t>(rows * cols);
-  block->capture = [k](const TickRecord& tick, double* payload) {
-    const RateController::MeasuresSource src = tick.controller->measuresSource();
-    const Eigen::VectorXd* from = src.values;
-    const double* data = from ? from->data() : src.jacobian->data();
-    const Eigen::Index count = from ? k : src.jacobian->size();
-    payload[0] = from ? 0 : 1;
-    std::copy(data, data + count, payload + 1);
+  block->payload = static_cast<size_t>(m) * static_cast<size_t>(n);
+  block->capture = [](const TickRecord& tick, double* payload) {
+    const Eigen::MatrixXd& J = tick.controller->eeJacobian();
+    std::copy(J.data(), J.data() + J.size(), payload);
   };
   struct Buffers {  // the writer thread's, sized here: derive() does not allocate
     Eigen::MatrixXd J;
-    Eigen::VectorXd values, scratch;
-    SingularValues sv;
+    JacobianMeasurer measurer;
   };
   auto b = std::make_shared<Buffers>();
-  b->J = Eigen::MatrixXd::Zero(rows, cols);
-  b->values.setZero(k);
-  b->sv.compute(b->J, &b->scratch);
-  block->derive = [b, k](const double* payload, double* out) {
-    const bool values = payload[0] == 0;
-    if (values) b->values = Eigen::Map<const Eigen::VectorXd>(payload + 1, k);
-    else b->J = Eigen::Map<const Eigen::MatrixXd>(payload + 1, b->J.rows(), b->J.cols());
-    const JacobianMeasures jm = measuresOf(values ? &b->values : nullptr, b->J, &b->sv, &b->scratch);
+  b->J = Eigen::MatrixXd::Zero(m, n);
+  b->measurer.of(b->J);
+  block->derive = [b](const double* payload, double* out) {
+    b->J = Eigen::Map<const Eigen::MatrixXd>(payload, b->J.rows(), b->J.cols());
+    const JacobianMeasures jm = b->measurer.of(b->J);
     out[0] = jm.sigma_min;
     out[1] = jm.manipulability;
     out[2] = jm.condition;
@@ -162,15 +153,12 @@ std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* 
   measures.add("condition", "", "sigma_max / sigma_min of the task Jacobian");
   measures.add("limit_scale", "", "factor the velocity limits scaled zeta by (1 = not limited)");
   if (controller) {
-    // The three measures on the writer thread, from what measures() would use this tick.
+    // The three measures on the writer thread, from the ee task Jacobian of this tick.
     addMeasuresOnTheWriterThread(&measures, controller->taskDim(), plant.nzeta());
     measures.fill = [](const TickRecord& k, double* out) { out[3] = k.limit_scale; };
-  } else {
+  } else {  // no controller (a log read back): no measures
     measures.fill = [](const TickRecord& k, double* out) {
-      const JacobianMeasures& jm = k.measures();
-      out[0] = jm.sigma_min;
-      out[1] = jm.manipulability;
-      out[2] = jm.condition;
+      out[0] = out[1] = out[2] = 0;
       out[3] = k.limit_scale;
     };
   }
@@ -241,27 +229,30 @@ void RunLogWriter::onStart(const Plant& plant, const Config&) {
   }
   size_t payload = 0;
   for (const LogColumns& b : blocks_) payload += b.payload;
-  file_ = std::make_unique<AtomicFile>(path_);
-  file_->stream() << header << '\n';
+  if (!path_.empty()) {
+    file_ = std::make_unique<AtomicFile>(path_);
+    file_->stream() << header << '\n';
+  }
   columns_ = columns;
   row_.assign(columns + payload, 0.0);
   RowDeriver* deriver = payload ? this : nullptr;  // a private base: converted here
-  rows_ = std::make_unique<CsvRowWriter>(&file_->stream(), columns, payload, deriver);
+  if (file_ || deriver) rows_ = std::make_unique<CsvRowWriter>(file_ ? &file_->stream() : nullptr, columns, payload, deriver);
 }
 
 void RunLogWriter::onTick(const Plant&, const TickRecord& tick) {
-  if (!logs(tick.index)) return;
+  const bool logged = logs(tick.index);
+  if (!rows_ || (!logged && sigma_column_ < 0)) return;
   double* out = row_.data();
   double* payload = row_.data() + columns_;
   for (const LogColumns& b : blocks_) {
-    b.fill(tick, out);
+    if (logged) b.fill(tick, out);
     out += b.names.size();
     if (b.payload) {
       b.capture(tick, payload);
       payload += b.payload;
     }
   }
-  rows_->push(row_.data());  // formatted and written on the writer thread
+  rows_->push(row_.data(), logged);  // derived, then formatted and written on the writer thread
 }
 
 void RunLogWriter::derive(double* row) {  // the writer thread

@@ -57,20 +57,20 @@ std::vector<LogColumnInfo> logColumnTable(const std::vector<LogColumns>& blocks)
 class AtomicFile;
 
 // Writes log.csv during a run: onStart opens the temporary file and writes the header,
-// onTick writes every log_every-th tick's row, onFinish renames the file into place.
+// onTick writes every log_every-th tick's row, onFinish renames the file into place. With a
+// controller it also computes the singular-value measures of every tick's ee task Jacobian on
+// the writer thread (the logged ticks' columns and the run's smallest sigma_min): the one
+// place vmsim computes them. path "": no file, the measures only.
 class RunLogWriter : public RunObserver, private RowDeriver {
  public:
-  // controller: for the task columns (outlives the writer's run); nullptr: none.
+  // controller: for the task and measure columns (outlives the writer's run); nullptr: none.
   RunLogWriter(std::string path, int log_every, const RateController* controller = nullptr);
   ~RunLogWriter() override;  // an uncommitted log (the run threw) is removed
   void onStart(const Plant& plant, const Config& config) override;
   void onTick(const Plant& plant, const TickRecord& tick) override;
   void onFinish(const Plant& plant, const RunResult& result) override;
-  // Whether tick `index`'s row is logged with its sigma_min computed on the writer thread
-  // (the run's min_sigma_min need not compute it on the control thread).
-  bool derivesSigmaMin(long index) const { return sigma_column_ >= 0 && logs(index); }
-  // Waits until every pushed row is written, then returns the smallest sigma_min of those
-  // rows (+inf for none). The file is committed by onFinish() as before.
+  // Waits until every tick's row is derived and written, then returns the smallest sigma_min
+  // of all ticks (+inf for none, or without a controller). The file is committed by onFinish().
   double drainMinSigmaMin();
 
  private:
@@ -84,7 +84,7 @@ class RunLogWriter : public RunObserver, private RowDeriver {
   void derive(double* row) override;  // the blocks' derive(), on the writer thread
   std::unique_ptr<CsvRowWriter> rows_;  // formats and writes the rows on its own thread
   long sigma_column_ = -1;  // the derived sigma_min column, -1 where there is none
-  double min_sigma_min_ = std::numeric_limits<double>::infinity();  // of the derived rows; the writer thread's until drained
+  double min_sigma_min_ = std::numeric_limits<double>::infinity();  // of every tick; the writer thread's until drained
   bool logs(long index) const { return file_ && index % log_every_ == 0; }  // tick `index` has a row
 };
 

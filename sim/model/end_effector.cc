@@ -1,7 +1,6 @@
 #include "sim/model/end_effector.h"
 
-#include <stdexcept>
-
+#include "core/config/config_error.h"
 #include "core/io/number_format.h"
 #include "sim/model/mujoco_model.h"
 
@@ -9,10 +8,10 @@ namespace vmsim {
 
 EndEffector::EndEffector(const mjModel* m, const EndEffectorSpec& s) {
   if (!s.body.empty()) {
-    if (s.site_given) throw std::invalid_argument("give either model.site (a site) or model.body (a body, with model.offset), not both");
+    if (s.site_given) throw KeyError("model.body", "give either model.site (a site) or model.body (a body, with model.offset), not both");
     body_ = mj_name2id(m, mjOBJ_BODY, s.body.c_str());
     if (body_ <= 0) {
-      throw std::invalid_argument("key 'model.body': body '" + s.body + "' not found" + (body_ == 0 ? " (the world cannot be the end effector)" : "") +
+      throw KeyError("model.body", "body '" + s.body + "' not found" + (body_ == 0 ? " (the world cannot be the end effector)" : "") +
                                   "; bodies are: " + objectNames(m, mjOBJ_BODY));
     }
     offset_ = s.offset;
@@ -22,14 +21,14 @@ EndEffector::EndEffector(const mjModel* m, const EndEffectorSpec& s) {
     }
     return;
   }
-  if (s.offset.squaredNorm() > 0) throw std::invalid_argument("key 'model.offset': an offset needs model.body (a site has its own position)");
+  if (s.offset.squaredNorm() > 0) throw KeyError("model.offset", "an offset needs model.body (a site has its own position)");
   site_ = mj_name2id(m, mjOBJ_SITE, s.site.c_str());
   if (site_ < 0) {
-    std::string what = "key 'model.site': site '" + s.site + "' not found; sites are: " + objectNames(m, mjOBJ_SITE);
+    std::string what = "site '" + s.site + "' not found; sites are: " + objectNames(m, mjOBJ_SITE);
     what += m->nsite == 0 ? ". The model has no sites (a URDF has none): set model.body to the end-effector body (a link), "
                             "optionally with model.offset [x, y, z] m in its frame; bodies are: " + objectNames(m, mjOBJ_BODY)
                           : "; or set model.body (with model.offset) for a point of a body";
-    throw std::invalid_argument(what);
+    throw KeyError("model.site", what);
   }
   body_ = m->site_bodyid[site_];
   description_ = "site '" + s.site + "'";

@@ -22,8 +22,8 @@ struct EndEffectorSpec {
 
 class EndEffector {
  public:
-  // Resolves the spec on the model. Throws std::invalid_argument listing the candidates
-  // (sites, bodies) and what to set.
+  // Resolves the spec on the model. Throws KeyError (model.site, model.body or model.offset)
+  // listing the candidates (sites, bodies) and what to set.
   EndEffector(const mjModel* m, const EndEffectorSpec& spec);
 
   int bodyId() const { return body_; }

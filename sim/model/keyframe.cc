@@ -1,7 +1,6 @@
 #include "sim/model/keyframe.h"
 
-#include <stdexcept>
-
+#include "core/config/config_error.h"
 #include "sim/model/mujoco_model.h"
 
 namespace vmsim {
@@ -11,7 +10,7 @@ InitialKeyframe chooseKeyframe(const mjModel* m, const std::string& requested, b
   if (!requested.empty()) {
     k.id = mj_name2id(m, mjOBJ_KEY, requested.c_str());
     if (k.id < 0) {
-      throw std::invalid_argument("key 'model.keyframe': keyframe '" + requested + "' not found; keyframes are: " + objectNames(m, mjOBJ_KEY));
+      throw KeyError("model.keyframe", "keyframe '" + requested + "' not found; keyframes are: " + objectNames(m, mjOBJ_KEY));
     }
     k.name = requested;
     k.source = "model.keyframe";

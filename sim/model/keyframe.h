@@ -16,7 +16,7 @@ struct InitialKeyframe {
 };
 
 // Which keyframe starts the run. `requested` empty: "home" if the model has one and
-// `q0_given` is false. Throws std::invalid_argument listing the model's keyframes when a
+// `q0_given` is false. Throws KeyError (model.keyframe) listing the model's keyframes when a
 // requested keyframe does not exist.
 InitialKeyframe chooseKeyframe(const mjModel* m, const std::string& requested, bool q0_given);
 

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "core/config/config_where.h"
 #include "core/kinematics/floating_base_kinematics.h"
 
 namespace vmsim {
@@ -13,10 +12,11 @@ const char* const kAxisNames[6] = {"surge (gear 1 0 0 0 0 0)", "sway (gear 0 1 0
 
 }  // namespace
 
-FloatingBase::FloatingBase(const mjModel* m, const Config& c)
-    : Vehicle(m, c, VehicleType::Floating,
+FloatingBase::FloatingBase(const mjModel* m, const VehicleConfig& v, SimMode mode)
+    : Vehicle(m, v, mode, VehicleType::Floating,
               {{"u", "surge", "m/s"}, {"v", "sway", "m/s"}, {"w", "heave", "m/s"},
-               {"p", "roll_rate", "rad/s"}, {"q", "pitch_rate", "rad/s"}, {"r", "yaw_rate", "rad/s"}}) {
+               {"p", "roll_rate", "rad/s"}, {"q", "pitch_rate", "rad/s"}, {"r", "yaw_rate", "rad/s"}},
+              "measured body twist of the vehicle (body frame)") {
   // Thrusters: site actuators on a site of the vehicle body at its origin, one unit axis each.
   for (int a = 0; a < m->nu; ++a) {
     if (m->actuator_trntype[a] != mjTRN_SITE) continue;
@@ -36,13 +36,13 @@ FloatingBase::FloatingBase(const mjModel* m, const Config& c)
                            std::abs(sq[0] - 1.0) + std::abs(sq[1]) + std::abs(sq[2]) + std::abs(sq[3]) < 1e-9;
     const char* name = mj_id2name(m, mjOBJ_ACTUATOR, a);
     if (nonzero != 1 || !at_origin || m->actuator_trnid[2 * a + 1] >= 0) {
-      throw ConfigError(describeKeyOr(c, "vehicle.body", "vehicle.type") + ": actuator '" + (name ? name : "?") +
+      throw KeyError("vehicle.body", std::string("actuator '") + (name ? name : "?") +
                         "' drives a site of the vehicle but is not a thruster: it needs a site at the body origin "
                         "(pos 0 0 0, no rotation), no refsite, and a gear with exactly one non-zero entry");
     }
     Thruster& t = thrusters_[static_cast<size_t>(axis)];
     if (t.actuator >= 0) {
-      throw ConfigError(describeKeyOr(c, "vehicle.body", "vehicle.type") + ": two thruster actuators for " + kAxisNames[axis]);
+      throw KeyError("vehicle.body", std::string("two thruster actuators for ") + kAxisNames[axis]);
     }
     t.actuator = a;
     t.gear = g[axis];
@@ -52,13 +52,13 @@ FloatingBase::FloatingBase(const mjModel* m, const Config& c)
     }
   }
   for (int k = 0; k < 6; ++k) {
-    if (thrusters_[static_cast<size_t>(k)].actuator < 0 && c.sim.mode == SimMode::Dynamic) {
-      throw ConfigError(c.describeKey("vehicle.type") + ": floating base '" + c.vehicle.body +
+    if (thrusters_[static_cast<size_t>(k)].actuator < 0 && mode == SimMode::Dynamic) {
+      throw KeyError("vehicle.type", "floating base '" + v.body +
                         "' has no thruster for " + kAxisNames[k] +
                         "; add <motor site=\"S\" gear=\"...\"/> with S a site at the vehicle origin");
     }
   }
-  controller_ = std::make_unique<VehicleVelocityController>(m, dofadr_, thrusters_, c.vehicle.kv, c.vehicle.ki);
+  controller_ = std::make_unique<VehicleVelocityController>(m, dofadr_, thrusters_, v.kv, v.ki);
 }
 
 void FloatingBase::columns(const mjData* d, const Eigen::Vector3d& p_ee, Eigen::Ref<Matrix6Xd> J) const {

@@ -16,7 +16,7 @@ namespace vmsim {
 
 class FloatingBase final : public Vehicle {
  public:
-  FloatingBase(const mjModel* m, const Config& c);
+  FloatingBase(const mjModel* m, const VehicleConfig& v, SimMode mode);
 
   void columns(const mjData* d, const Eigen::Vector3d& p_ee, Eigen::Ref<Matrix6Xd> J) const override;
   void measuredNu(const mjData* d, Eigen::Ref<Eigen::VectorXd> nu) const override;
@@ -25,6 +25,8 @@ class FloatingBase final : public Vehicle {
   void applyDynamic(const mjModel* m, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu_cmd,
                     double dt) override;
   void reset() override { controller_->reset(); }
+  bool turnsFreely() const override { return true; }
+  bool restsOnGround() const override { return false; }
   LogColumns logColumns() const override;  // + dynamic mode: wrench_surge .. wrench_yaw [N, N m]
 
   const std::array<Thruster, 6>& thrusters() const { return thrusters_; }

@@ -6,35 +6,30 @@
 
 #include <Eigen/Geometry>
 
-#include "core/config/config_where.h"
+#include "core/config/config_error.h"
 #include "sim/vehicles/floating_base.h"
 #include "sim/model/mujoco_model.h"
 #include "sim/vehicles/wheeled_base.h"
 
 namespace vmsim {
 
-Vehicle::Vehicle(const mjModel* m, const Config& c, VehicleType type, const std::vector<NuDof>& dofs)
-    : type_(type), dynamic_(c.sim.mode == SimMode::Dynamic) {
+Vehicle::Vehicle(const mjModel* m, const VehicleConfig& v, SimMode mode, VehicleType type, const std::vector<NuDof>& dofs,
+                 std::string nu_meaning)
+    : type_(type), dynamic_(mode == SimMode::Dynamic), nu_meaning_(std::move(nu_meaning)) {
   for (const NuDof& n : dofs) {
     nu_names_.push_back(n.name);
     nu_log_names_.push_back(n.log_name);
     nu_units_.push_back(n.unit);
   }
-  const std::string& name = c.vehicle.body;
+  const std::string& name = v.body;
   body_id_ = mj_name2id(m, mjOBJ_BODY, name.c_str());
-  if (body_id_ < 0) {
-    const std::string model = c.model.mjcf_path.empty() ? "the MJCF generated from the DH table " + c.model.dh_source
-                                                        : c.model.mjcf_path;
-    throw ConfigError(describeKeyOr(c, "vehicle.body", "vehicle.type") + ": body '" + name + "' not found in " + model +
-                      "; bodies are: " + objectNames(m, mjOBJ_BODY));
-  }
+  if (body_id_ < 0) throw KeyError("vehicle.body", "body '" + name + "' not found; bodies are: " + objectNames(m, mjOBJ_BODY));
   for (int k = 0; k < m->body_jntnum[body_id_]; ++k) {
     const int j = m->body_jntadr[body_id_] + k;
     if (m->jnt_type[j] == mjJNT_FREE) joint_id_ = j;
   }
   if (joint_id_ < 0 || m->body_parentid[body_id_] != 0) {
-    throw ConfigError(describeKeyOr(c, "vehicle.body", "vehicle.type") + ": body '" + name +
-                      "' needs a free joint (<freejoint/>) and must be a child of the world body");
+    throw KeyError("vehicle.body", "body '" + name + "' needs a free joint (<freejoint/>) and must be a child of the world body");
   }
   qposadr_ = m->jnt_qposadr[joint_id_];
   dofadr_ = m->jnt_dofadr[joint_id_];
@@ -76,9 +71,9 @@ LogColumns Vehicle::logColumns() const {
   for (const char* a : {"roll", "pitch", "yaw"}) {
     c.add(std::string("vehicle_") + a, "rad", "vehicle orientation, R = Rz(yaw) Ry(pitch) Rx(roll) (eta)");
   }
-  const std::string meaning = type_ == VehicleType::Wheeled ? "measured forward speed of the axle midpoint / turn rate"
-                                                            : "measured body twist of the vehicle (body frame)";
-  for (int k = 0; k < nnu(); ++k) c.add("nu_" + nu_log_names_[static_cast<size_t>(k)], nu_units_[static_cast<size_t>(k)], meaning);
+  for (int k = 0; k < nnu(); ++k) {
+    c.add("nu_" + nu_log_names_[static_cast<size_t>(k)], nu_units_[static_cast<size_t>(k)], nu_meaning_);
+  }
   c.fill = [this](const TickRecord& k, double* out) {
     const Vector6d eta = pose(k.data);
     for (int a = 0; a < 3; ++a) *out++ = eta[a];
@@ -115,11 +110,11 @@ VehicleSummary Vehicle::summary(const mjData* d, bool locked) const {
   return s;
 }
 
-std::unique_ptr<Vehicle> makeVehicle(const mjModel* m, const Config& c) {
-  switch (c.vehicle.type) {
+std::unique_ptr<Vehicle> makeVehicle(const mjModel* m, const VehicleConfig& v, SimMode mode) {
+  switch (v.type) {
     case VehicleType::None: return nullptr;
-    case VehicleType::Floating: return std::make_unique<FloatingBase>(m, c);
-    case VehicleType::Wheeled: return std::make_unique<WheeledBase>(m, c);
+    case VehicleType::Floating: return std::make_unique<FloatingBase>(m, v, mode);
+    case VehicleType::Wheeled: return std::make_unique<WheeledBase>(m, v, mode);
   }
   return nullptr;
 }

@@ -55,6 +55,10 @@ class Vehicle {
   int freeDofAdr() const { return dofadr_; }
   // Joints that belong to the vehicle (its free joint, wheels): never arm joints.
   const std::vector<int>& ownJoints() const { return own_joints_; }
+  // Whether nu holds all three rotations of the body (a floating base: attitude tasks apply).
+  virtual bool turnsFreely() const = 0;
+  // Whether the vehicle rests on the ground (a wheeled base: a camera looks down on it).
+  virtual bool restsOnGround() const = 0;
 
   // Body frame in the world (from qpos; no kinematics needed).
   Eigen::Vector3d position(const mjData* d) const;
@@ -99,19 +103,23 @@ class Vehicle {
   virtual VehicleSummary summary(const mjData* d, bool locked) const;
 
  protected:
-  // Resolves the body and its free joint; throws ConfigError naming `vehicle.body`.
-  Vehicle(const mjModel* m, const Config& c, VehicleType type, const std::vector<NuDof>& dofs);
+  // Resolves the body and its free joint; throws KeyError (vehicle.body). nu_meaning: of the
+  // nu_ log columns.
+  Vehicle(const mjModel* m, const VehicleConfig& v, SimMode mode, VehicleType type, const std::vector<NuDof>& dofs,
+          std::string nu_meaning);
 
   VehicleType type_;
   bool dynamic_ = false;  // sim.mode dynamic
   std::vector<std::string> nu_names_, nu_log_names_, nu_units_;
+  std::string nu_meaning_;
   int body_id_ = -1, joint_id_ = -1, qposadr_ = -1, dofadr_ = -1;
   std::vector<int> own_joints_;
   Eigen::Vector3d last_ref_ = Eigen::Vector3d::Zero();  // reference point at the last sample
   double distance_ = 0, peak_slip_ = 0;                  // [m], [m/s]
 };
 
-// The vehicle of the config, or nullptr for vehicle.type none. Throws ConfigError.
-std::unique_ptr<Vehicle> makeVehicle(const mjModel* m, const Config& c);
+// The vehicle of the config, or nullptr for vehicle.type none. Throws KeyError naming the
+// vehicle key a value of the model does not fit.
+std::unique_ptr<Vehicle> makeVehicle(const mjModel* m, const VehicleConfig& v, SimMode mode);
 
 }  // namespace vmsim

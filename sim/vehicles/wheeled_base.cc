@@ -5,7 +5,6 @@
 
 #include <Eigen/Geometry>
 
-#include "core/config/config_where.h"
 #include "sim/model/mujoco_model.h"
 
 namespace vmsim {
@@ -19,20 +18,22 @@ Eigen::Vector3d headingVector(double psi) { return Eigen::Vector3d(std::cos(psi)
 
 }  // namespace
 
-WheeledBase::WheeledBase(const mjModel* m, const Config& c) : Vehicle(m, c, VehicleType::Wheeled, {{"v", "v_forward", "m/s"}, {"omega", "omega", "rad/s"}}) {
-  const std::string key = c.describeKey("vehicle.wheel_joints") + ": ";
+WheeledBase::WheeledBase(const mjModel* m, const VehicleConfig& v, SimMode mode)
+    : Vehicle(m, v, mode, VehicleType::Wheeled, {{"v", "v_forward", "m/s"}, {"omega", "omega", "rad/s"}},
+              "measured forward speed of the axle midpoint / turn rate") {
+  const char* key = "vehicle.wheel_joints";
   std::array<Eigen::Vector3d, 2> anchor;  // chassis frame
   std::array<double, 2> geom_radius{0, 0};
   for (size_t i = 0; i < 2; ++i) {
-    const std::string& name = c.vehicle.wheel_joints[i];
+    const std::string& name = v.wheel_joints[i];
     Wheel& w = wheels_[i];
     w.name = name;
     w.joint = mj_name2id(m, mjOBJ_JOINT, name.c_str());
-    if (w.joint < 0) throw ConfigError(key + "joint '" + name + "' not found; joints are: " + objectNames(m, mjOBJ_JOINT));
-    if (m->jnt_type[w.joint] != mjJNT_HINGE) throw ConfigError(key + "joint '" + name + "' is not a hinge joint");
+    if (w.joint < 0) throw KeyError(key, "joint '" + name + "' not found; joints are: " + objectNames(m, mjOBJ_JOINT));
+    if (m->jnt_type[w.joint] != mjJNT_HINGE) throw KeyError(key, "joint '" + name + "' is not a hinge joint");
     const int body = m->jnt_bodyid[w.joint];
     if (m->body_parentid[body] != body_id_) {
-      throw ConfigError(key + "joint '" + name + "' must be on a child body of the chassis '" + c.vehicle.body + "'");
+      throw KeyError(key, "joint '" + name + "' must be on a child body of the chassis '" + v.body + "'");
     }
     w.qposadr = m->jnt_qposadr[w.joint];
     w.dofadr = m->jnt_dofadr[w.joint];
@@ -40,7 +41,7 @@ WheeledBase::WheeledBase(const mjModel* m, const Config& c) : Vehicle(m, c, Vehi
     const Eigen::Matrix3d R_cw = quatToMatrix(m->body_quat + 4 * body);
     const Eigen::Vector3d axis = R_cw * Eigen::Vector3d(m->jnt_axis[3 * w.joint], m->jnt_axis[3 * w.joint + 1], m->jnt_axis[3 * w.joint + 2]);
     if (std::abs(std::abs(axis.y()) - 1.0) > 1e-6) {
-      throw ConfigError(key + "wheel joint '" + name + "' must turn about the chassis y axis (its axis is [" +
+      throw KeyError(key, "wheel joint '" + name + "' must turn about the chassis y axis (its axis is [" +
                         std::to_string(axis.x()) + ", " + std::to_string(axis.y()) + ", " + std::to_string(axis.z()) + "])");
     }
     w.sign = axis.y() > 0 ? 1.0 : -1.0;  // rotation about +y rolls the wheel towards +x
@@ -54,7 +55,7 @@ WheeledBase::WheeledBase(const mjModel* m, const Config& c) : Vehicle(m, c, Vehi
                              m->actuator_biasprm[mjNBIAS * w.actuator + 1] == 0 &&
                              m->actuator_biasprm[mjNBIAS * w.actuator + 2] < 0;
     if (!is_velocity) {
-      throw ConfigError(key + "wheel joint '" + name + "' needs a <velocity joint=\"" + name +
+      throw KeyError(key, "wheel joint '" + name + "' needs a <velocity joint=\"" + name +
                         "\" kv=\"...\"/> actuator (ctrl = wheel speed in rad/s)");
     }
     w.gear = m->actuator_gear[6 * w.actuator];
@@ -70,18 +71,18 @@ WheeledBase::WheeledBase(const mjModel* m, const Config& c) : Vehicle(m, c, Vehi
     own_joints_.push_back(w.joint);
   }
   axle_c_ = 0.5 * (anchor[0] + anchor[1]);
-  wheel_ki_ = c.vehicle.wheel_ki;
-  track_ = c.vehicle.track_width > 0 ? c.vehicle.track_width : (anchor[0] - anchor[1]).norm();
-  if (c.vehicle.wheel_radius > 0) {
-    radius_ = c.vehicle.wheel_radius;
+  wheel_ki_ = v.wheel_ki;
+  track_ = v.track_width > 0 ? v.track_width : (anchor[0] - anchor[1]).norm();
+  if (v.wheel_radius > 0) {
+    radius_ = v.wheel_radius;
   } else if (geom_radius[0] > 0) {
     radius_ = geom_radius[0];
   } else {
-    throw ConfigError(describeKeyOr(c, "vehicle.wheel_radius", "vehicle.type") + ": the wheel '" + c.vehicle.wheel_joints[0] +
+    throw KeyError("vehicle.wheel_radius", "the wheel '" + v.wheel_joints[0] +
                       "' has no colliding cylinder/sphere geom to take the radius from; set vehicle.wheel_radius");
   }
   if (anchor[0].y() < anchor[1].y()) {
-    throw ConfigError(key + "the first wheel must be the left one (larger chassis y); swap them");
+    throw KeyError(key, "the first wheel must be the left one (larger chassis y); swap them");
   }
 }
 

@@ -21,7 +21,9 @@ namespace vmsim {
 
 class WheeledBase final : public Vehicle {
  public:
-  WheeledBase(const mjModel* m, const Config& c);
+  WheeledBase(const mjModel* m, const VehicleConfig& v, SimMode mode);
+  bool turnsFreely() const override { return false; }
+  bool restsOnGround() const override { return true; }
 
   Eigen::Vector3d referencePoint(const mjData* d) const override;  // axle midpoint A
   void columns(const mjData* d, const Eigen::Vector3d& p_ee, Eigen::Ref<Matrix6Xd> J) const override;

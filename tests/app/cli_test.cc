@@ -364,8 +364,8 @@ TEST(Cli, MessagesNameTheDhModelAndTheRowLimit) {
   std::ofstream(dir + "/veh.yaml") << "model:\n  dh: " << repoPath("mjcf/planar2_dh.yaml") << "\nvehicle:\n  type: floating\n";
   const auto r = runVmsim("check " + dir + "/veh.yaml");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("body 'vehicle' not found in the MJCF generated from the DH table " + repoPath("mjcf/planar2_dh.yaml") +
-                          "; bodies are:"),
+  EXPECT_NE(r.output.find("body 'vehicle' not found; bodies are:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(in the MJCF generated from the DH table " + repoPath("mjcf/planar2_dh.yaml") + ")"),
             std::string::npos) << r.output;
   std::ofstream table(dir + "/long.yaml");
   table << "joints:\n";

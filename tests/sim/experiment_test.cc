@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+
+#include "core/solvers/jacobian_measures.h"
 #include <nlohmann/json.hpp>
 
 #include "tests/sim/sim_test_support.h"
@@ -136,19 +138,18 @@ TEST(Experiment, InverseAndPinvReportTheSingularityInsteadOfNaN) {
 
 // Jacobian transpose on a static target: V = |e|^2 / 2 has V' = -e^T J J^T K e <= 0, so the
 // error never grows and converges to a reachable target.
-// summary.json's min_sigma_min is the minimum over every tick although a tick computes its
-// measures only where the Cholesky test cannot rule out a new minimum: against the minimum of
-// every tick's measures (an observer asks for them after the metrics took theirs), for a DH
-// arm (dls, certified ticks), a planar arm driven into its singularity (degraded ticks), a
-// projected ee level (task priority) and pinv (the solver's own values); and with log_every 7.
-// Each run also with log.csv written: its writer thread then takes the logged ticks' sigma_min
-// (the control thread computes only the others'), and the minimum must be the same.
+// summary.json's min_sigma_min is the minimum over every tick, computed off the control thread:
+// against the minimum of every tick's measures computed here, for a DH arm (dls), a planar arm
+// driven into its singularity (degraded ticks), a projected ee level (task priority) and pinv;
+// and with log_every 7. Each run with log.csv written and without it (the measures are then
+// computed on the writer's thread alone).
 TEST(Experiment, SmallestSigmaMinIsTheMinimumOverEveryTick) {
   struct Measures : RunObserver {
+    JacobianMeasurer measurer;
     double min = std::numeric_limits<double>::infinity();
     long ticks = 0;
     void onTick(const Plant&, const TickRecord& r) override {
-      min = std::min(min, r.measures().sigma_min);
+      min = std::min(min, measurer.of(r.controller->eeJacobian()).sigma_min);
       ++ticks;
     }
   };

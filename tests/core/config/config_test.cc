@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/control/rate_controller.h"
 #include "tests/repo_path.h"
 
 namespace vmsim {
@@ -91,11 +92,56 @@ TEST(Config, TypedDefaultsEqualTheSchemaDefaults) {
   EXPECT_EQ(c.controller.solver.pinv_tolerance, k.solver.pinv_tolerance);
   EXPECT_EQ(c.controller.solver.singular_threshold, k.solver.singular_threshold);
   EXPECT_EQ(c.controller.solver.transpose_gain, k.solver.transpose_gain);
+  EXPECT_EQ(c.controller.priority, k.priority);
+  EXPECT_EQ(c.controller.joint_limits, k.joint_limits);
+  EXPECT_EQ(c.low_level.drive, ll.drive);
+  // the control core's own parameter structs (core/control/rate_controller.h)
+  const RateControllerSettings rc;
+  EXPECT_EQ(c.task, rc.task);
+  EXPECT_EQ(c.controller.method, rc.method);
+  EXPECT_EQ(c.controller.gain, std::vector<double>(rc.gain.data(), rc.gain.data() + rc.gain.size()));
+  EXPECT_EQ(c.controller.feedforward, rc.feedforward);
+  EXPECT_EQ(c.controller.open_loop, rc.open_loop);
+  EXPECT_EQ(c.controller.priority, rc.priority);
+  EXPECT_EQ(c.controller.joint_limits, rc.range_guarantee);
+  const SolverOptions so;
+  EXPECT_EQ(c.controller.solver.damping, so.damping);
+  EXPECT_EQ(c.controller.solver.pinv_tolerance, so.pinv_tolerance);
+  EXPECT_EQ(c.controller.solver.singular_threshold, so.singular_threshold);
+  EXPECT_EQ(c.controller.solver.transpose_gain, so.transpose_gain);
   const Config defaults;
   EXPECT_EQ(c.task, defaults.task);
   EXPECT_EQ(c.settle_threshold, defaults.settle_threshold);
   EXPECT_EQ(c.log_every, defaults.log_every);
   EXPECT_EQ(c.model.site, defaults.model.site);
+}
+
+// The task table's defaults (core/config/task_config.h) fill every key a task does not give;
+// the schema's description of `tasks` is written from the same table.
+TEST(Config, TaskDefaultsComeFromTheTaskTable) {
+  const TaskParams jl = defaultTaskParams(TaskType::JointLimits);
+  EXPECT_EQ(jl.margin, 0.1);
+  EXPECT_EQ(jl.gain, Eigen::VectorXd::Constant(1, 2.0));
+  const TaskParams att = defaultTaskParams(TaskType::VehicleAttitude);
+  EXPECT_EQ(att.axes, (std::vector<int>{0, 1}));
+  EXPECT_EQ(att.gain, Eigen::VectorXd::Constant(1, 1.0));
+  EXPECT_EQ(defaultTaskParams(TaskType::Posture).gain, Eigen::VectorXd::Constant(1, 0.5));
+  EXPECT_EQ(defaultTaskParams(TaskType::Posture).q.size(), 0);  // the model's q0, filled with the model
+  const Config c = load("tasks:\n  - {type: joint_limits, gain: 3}\n  - {type: ee}\n");
+  EXPECT_EQ(c.tasks[0].params.margin, 0.1);  // not given: the table's
+  EXPECT_EQ(c.tasks[0].params.gain, Eigen::VectorXd::Constant(1, 3.0));
+  const std::string& text = taskListDescription();
+  EXPECT_NE(text.find("joint_limits {margin: 0.1, gain: 2}"), std::string::npos) << text;
+  EXPECT_NE(text.find("manipulability {gain: 0.2}"), std::string::npos) << text;
+}
+
+// Orientation 'follow' needs a path that always moves: refused at the key's line (the Target
+// itself only asserts it).
+TEST(Config, FollowOnAPathThatStopsIsRefusedAtItsLine) {
+  const std::string e = errorOf("target:\n  path: static\n  orientation: follow\n");
+  EXPECT_EQ(e.rfind("test.yaml:5:16: key 'target.orientation'", 0), 0u) << e;
+  EXPECT_NE(e.find("target.path is 'static'"), std::string::npos) << e;
+  EXPECT_EQ(errorOf("target:\n  path: line\n  velocity: [0.1, 0, 0]\n  orientation: follow\n"), "(no error)");
 }
 
 TEST(Config, OverridesUseTheSameValidation) {
@@ -270,9 +316,10 @@ TEST(Config, TasksListIsParsedInPriorityOrderWithErrorsNamingLineAndKey) {
   const Config c = load("tasks:\n  - {type: posture, q: [0.1, 0.2], gain: 0.5}\n  - {type: ee}\n  - {type: manipulability}\n"
                         "controller:\n  priority: singularity_robust\n  joint_limits: false\n");
   ASSERT_EQ(c.tasks.size(), 3u);
-  EXPECT_EQ(c.tasks[0].type, TaskType::Posture);
-  EXPECT_EQ(c.tasks[0].q, (std::vector<double>{0.1, 0.2}));
-  EXPECT_EQ(c.tasks[1].type, TaskType::Ee);
+  EXPECT_EQ(c.tasks[0].params.type, TaskType::Posture);
+  EXPECT_EQ(c.tasks[0].params.q, Eigen::Vector2d(0.1, 0.2));
+  EXPECT_EQ(c.tasks[1].params.type, TaskType::Ee);
+  EXPECT_EQ(c.tasks[2].params.gain, Eigen::VectorXd::Constant(1, 0.2));  // the table's default
   EXPECT_EQ(c.controller.priority, PriorityScheme::SingularityRobust);
   EXPECT_FALSE(c.controller.joint_limits);
   EXPECT_TRUE(load("").tasks.empty());

@@ -5,6 +5,7 @@
 // where the target is reachable inside the ranges, avoidance settles it where the guarantee
 // alone loses it.
 #include "core/control/rate_controller.h"
+#include "core/solvers/jacobian_measures.h"
 
 #include <cmath>
 #include <random>
@@ -24,6 +25,7 @@ RateControllerSettings arm7Settings(TaskSpace space, const Eigen::VectorXd& q0, 
   s.model.q0 = q0;
   s.model.revolute.assign(7, true);
   s.ranges = ranges;
+  s.speed_limit = Eigen::VectorXd();
   return s;
 }
 
@@ -55,11 +57,12 @@ TEST(RateController, WithoutRangesTheDefaultStackIsTheSeedsLawBitForBit) {
   }
 }
 
-// measures() of the ee Jacobian against an independent JacobiSVD, for each solver, at two
-// poses (the cache is per tick); sigmaMinCertainlyAtLeast() before them (the Cholesky test
-// for dls, the solver's own values for the others) claims just below sigma_min, never above.
-TEST(RateController, MeasuresAreThoseOfTheEeJacobianAndTheSigmaMinTestAgreesWithThem) {
+// The ee Jacobian the controller exposes after a tick is the task rows of that tick's twist
+// Jacobian (what log.csv's measures are of), and JacobianMeasurer's measures of it are those of
+// an independent JacobiSVD, for each solver, at two poses.
+TEST(RateController, EeJacobianIsTheTicksTaskRowsAndItsMeasuresAreItsSingularValues) {
   const DhChain chain(test::arm7Rows());
+  JacobianMeasurer measurer;
   for (SolverMethod method : {SolverMethod::Dls, SolverMethod::Pinv, SolverMethod::Transpose, SolverMethod::Wdls}) {
     for (TaskSpace space : {TaskSpace::Pose, TaskSpace::Position}) {
       const Eigen::VectorXd q0 = Eigen::VectorXd::Constant(7, 0.3);
@@ -74,11 +77,10 @@ TEST(RateController, MeasuresAreThoseOfTheEeJacobianAndTheSigmaMinTestAgreesWith
         Eigen::VectorXd qs;
         c.tick(test::armInputs(chain, q, target, &J, &qs), 0.01);
         const Eigen::MatrixXd Jt = space == TaskSpace::Pose ? Eigen::MatrixXd(J) : Eigen::MatrixXd(J.topRows(3));
+        EXPECT_EQ(c.eeJacobian(), Jt) << toString(method);
         const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(Jt).singularValues();
         const double smin = sv.minCoeff();
-        EXPECT_TRUE(c.sigmaMinCertainlyAtLeast(smin * (1 - 1e-3))) << toString(method);
-        EXPECT_FALSE(c.sigmaMinCertainlyAtLeast(smin * (1 + 1e-6))) << toString(method);
-        const JacobianMeasures& m = c.measures();
+        const JacobianMeasures m = measurer.of(c.eeJacobian());
         EXPECT_NEAR(m.sigma_min, smin, 1e-12 * smin) << toString(method) << " dq " << dq;
         EXPECT_NEAR(m.manipulability, sv.prod(), 1e-12 * sv.prod()) << toString(method);
         EXPECT_NEAR(m.condition, sv.maxCoeff() / smin, 1e-10 * sv.maxCoeff() / smin) << toString(method);
@@ -96,7 +98,13 @@ struct Outcome {
 Outcome runToTarget(const DhChain& chain, const JointRanges& ranges, TaskSpace space, bool avoidance,
                     Eigen::VectorXd q, const Eigen::Isometry3d& goal, double duration) {
   RateControllerSettings s = arm7Settings(space, q, ranges);
-  if (!avoidance) s.tasks = defaultTaskList(false);  // [ee] with the guarantee alone
+  if (avoidance) {  // [joint_limits, ee]; without: [ee] with the guarantee alone
+    TaskParams limits;
+    limits.type = TaskType::JointLimits;
+    limits.margin = 0.1;
+    limits.gain = Eigen::VectorXd::Constant(1, 2.0);
+    s.tasks.insert(s.tasks.begin(), limits);
+  }
   RateController c(s, 7);
   TargetState target;
   target.p = goal.translation();

@@ -24,7 +24,7 @@ TEST(ResolvedRateLaw, SizeMismatchIsAnError) {
   ResolvedRateLaw law;
   law.gain = Eigen::Vector2d(1, 1);
   Eigen::VectorXd x;
-  EXPECT_THROW(law.commandedTaskVelocity(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), &x), std::invalid_argument);
+  EXPECT_THROW(law.commandedTaskVelocity(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), &x), std::logic_error);
 }
 
 }  // namespace

@@ -88,18 +88,18 @@ TEST(Target, WaypointsArePiecewiseLinearAndHeld) {
   EXPECT_TRUE(target.at(9.0).v.isZero());
 }
 
-TEST(Target, InconsistentSpecsAreErrors) {
+TEST(Target, InconsistentSpecsArePreconditionViolations) {
   TargetSpec spec;
   spec.normal = Eigen::Vector3d::Zero();
-  EXPECT_THROW(Target{spec}, std::invalid_argument);
+  EXPECT_THROW(Target{spec}, std::logic_error);
   spec = TargetSpec();
   spec.path = TargetPath::Waypoints;
   spec.waypoints = {{1.0, {0, 0, 0}}, {1.0, {1, 0, 0}}};
-  EXPECT_THROW(Target{spec}, std::invalid_argument);
+  EXPECT_THROW(Target{spec}, std::logic_error);
   spec = TargetSpec();
   spec.path = TargetPath::Static;
   spec.orientation = OrientationMode::Follow;
-  EXPECT_THROW(Target{spec}, std::invalid_argument);
+  EXPECT_THROW(Target{spec}, std::logic_error);
 }
 
 }  // namespace

@@ -27,7 +27,7 @@ namespace {
 class LinearTask final : public Task {
  public:
   LinearTask(const Eigen::MatrixXd& J, const Eigen::VectorXd& x)
-      : Task("linear", static_cast<int>(J.rows()), static_cast<int>(J.cols()), Eigen::VectorXd::Ones(1), "gain") {
+      : Task("linear", static_cast<int>(J.rows()), static_cast<int>(J.cols()), Eigen::VectorXd::Ones(1)) {
     set(J, x);
   }
   void set(const Eigen::MatrixXd& J, const Eigen::VectorXd& x) {
@@ -109,18 +109,10 @@ TEST(TaskPriority, TheNullSpaceProjectorIsOrthogonalOnTheCholeskyAndTheSvdPath) 
   }
 }
 
-// With dls, a level whose solver certified its status has no singular values for the
-// projector: its conditioning is decided by the Cholesky test instead. Whatever path that
-// picks, the level below moves only in the null space of the level above: J1 (zeta - z1) = 0,
-// z1 the one-level dls command; for a well-conditioned J1 (the test's Cholesky path), one of
-// condition ~60 (between |B|_F / sigma_min and sigma_max / sigma_min), one certified but of
-// condition 1e4, an ill-conditioned and a rank-deficient one (their solver computes the
-// values: degraded).
-// Which levels' dls solvers compute singular values on the general path (4 and 5 rows):
-// a level whose projector reads them (recursive, unweighted, a level below) has them; the
-// last level, whose values nobody reads, certifies its Ok without them; and a last level near
-// its singularity still computes them and reports Degraded as the exact SVD says.
-TEST(TaskPriority, OnlyLevelsWhoseProjectorReadsThemComputeSingularValuesWhereCertified) {
+// A level's status is that of the exact SVD of what it solves: a projected level J2 N1 well
+// away from its singularity is Ok; with J2's last row nearly in J1's row space its sigma_min
+// falls below singular_threshold and it reports Degraded.
+TEST(TaskPriority, ALevelIsDegradedExactlyWhereItsProjectedSigmaMinIsBelowTheThreshold) {
   const Eigen::MatrixXd J1 = gaussianMatrix(4, 11, 31);
   const Eigen::MatrixXd J2 = gaussianMatrix(5, 11, 32);
   LinearTask t1(J1, gaussianMatrix(4, 1, 33)), t2(J2, gaussianMatrix(5, 1, 34));
@@ -130,22 +122,17 @@ TEST(TaskPriority, OnlyLevelsWhoseProjectorReadsThemComputeSingularValuesWhereCe
   p.reserve({&t1, &t2});
   Eigen::VectorXd zeta;
   p.solve({&t1, &t2}, &zeta);
-  EXPECT_TRUE(p.levelResult(0).has_singular_values);
   EXPECT_EQ(p.levelResult(0).status, SolveStatus::Ok);
-  EXPECT_FALSE(p.levelResult(1).has_singular_values);
   EXPECT_EQ(p.levelResult(1).status, SolveStatus::Ok);
-  // level 2 on J2 N1 with sigma_min below the threshold: J2's last row nearly in J1's row space
   Eigen::MatrixXd near = J2;
   near.row(4) = J1.row(0) + 1e-5 * J2.row(4);
   t2.set(near, gaussianMatrix(5, 1, 34));
   p.solve({&t1, &t2}, &zeta);
-  ASSERT_TRUE(p.levelResult(1).has_singular_values);
   Eigen::MatrixXd N1 = Eigen::MatrixXd::Identity(11, 11) -
                        Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(J1).pseudoInverse() * J1;
   const double exact_min = Eigen::JacobiSVD<Eigen::MatrixXd>(near * N1).singularValues().minCoeff();
   ASSERT_LT(exact_min, o.singular_threshold);
   EXPECT_EQ(p.levelResult(1).status, SolveStatus::Degraded);
-  EXPECT_NEAR(p.levelResult(1).singular_values.minCoeff(), exact_min, 1e-9);
 }
 
 TEST(TaskPriority, WithDlsTheCertifiedLevelsProjectorKeepsTheLevelBelowInItsNullSpace) {

@@ -10,7 +10,10 @@ namespace {
 TEST(TrackingMetrics, RmsMaxFinalAndSettleTime) {
   TrackingMetrics m(0.1);
   const double errs[] = {0.5, 0.3, 0.05, 0.2, 0.05, 0.01};
-  for (int k = 0; k < 6; ++k) m.add(0.1 * k, errs[k], 0.0, 1.0 + k, 0.5 - 0.01 * k, k == 2, false);
+  for (int k = 0; k < 6; ++k) {
+    m.add(0.1 * k, errs[k], 0.0, 1.0 + k, k == 2, false);
+    m.lowerSigmaMin(0.5 - 0.01 * k);
+  }
   const TrackingSummary s = m.summary();
   double sq = 0;
   for (double e : errs) sq += e * e;
@@ -26,15 +29,15 @@ TEST(TrackingMetrics, RmsMaxFinalAndSettleTime) {
 
 TEST(TrackingMetrics, NeverSettledIsNaN) {
   TrackingMetrics m(0.1);
-  m.add(0.0, 0.05, 0, 0, 1, false, false);
-  m.add(0.1, 0.5, 0, 0, 1, false, false);
+  m.add(0.0, 0.05, 0, 0, false, false);
+  m.add(0.1, 0.5, 0, 0, false, false);
   EXPECT_TRUE(std::isnan(m.summary().settle_time));
 }
 
 TEST(TrackingMetrics, AlwaysBelowTheThresholdSettlesAtTheFirstTick) {
   TrackingMetrics m(0.1);
-  m.add(0.0, 0.05, 0, 0, 1, false, false);
-  m.add(0.1, 0.02, 0, 0, 1, false, false);
+  m.add(0.0, 0.05, 0, 0, false, false);
+  m.add(0.1, 0.02, 0, 0, false, false);
   EXPECT_EQ(m.summary().settle_time, 0.0);
 }
 

@@ -49,8 +49,8 @@ TEST(DhChain, FramesHoldBaseEveryJointFrameAndTool) {
 
 TEST(DhChain, WrongSizeOfQIsAnError) {
   DhChain chain({{JointType::Revolute, 0, 1, 0, 0, ""}});
-  EXPECT_THROW(chain.frames(Eigen::Vector2d::Zero()), std::invalid_argument);
-  EXPECT_THROW(DhChain({}), std::invalid_argument);
+  EXPECT_THROW(chain.frames(Eigen::Vector2d::Zero()), std::logic_error);
+  EXPECT_THROW(DhChain({}), std::logic_error);
 }
 
 

@@ -46,7 +46,6 @@ TEST(InverseSolver, SolvesSquareFullRankExactly) {
   s->solve(J, x, &r);
   EXPECT_EQ(r.status, SolveStatus::Ok);
   EXPECT_LT((J * r.zeta - x).norm(), 1e-10);
-  EXPECT_EQ(r.singular_values.size(), 6);
 }
 
 TEST(InverseSolver, ReportsSingularityInsteadOfNaN) {
@@ -56,7 +55,6 @@ TEST(InverseSolver, ReportsSingularityInsteadOfNaN) {
   EXPECT_EQ(r.status, SolveStatus::Failed);
   EXPECT_TRUE(r.zeta.allFinite());
   EXPECT_TRUE(r.zeta.isZero());
-  EXPECT_NEAR(r.singular_values.minCoeff(), 0.0, 1e-12);
 }
 
 TEST(InverseSolver, RefusesNonSquareJacobian) {
@@ -138,66 +136,28 @@ TEST(DlsSolver, StaysBoundedAtSingularity) {
   }
 }
 
-// The status against sigma_min of the exact SVD, just below and above singular_threshold: the
-// fixed-size path (6, 3, 2 rows) decides Ok by its Cholesky certificate without the singular
-// values; where sigma_min may be below the threshold it computes them (and reports Degraded
-// exactly where the SVD's sigma_min is below it). 4 rows: the general path, values always.
-TEST(DlsSolver, StatusMatchesTheExactSigmaMinAtTheThresholdAndOkNeedsNoValues) {
-  SolverOptions o;
-  o.singular_threshold = 0.02;
-  auto solver = makeSolver(SolverMethod::Dls, o);
-  for (int m : {6, 3, 2, 4}) {
-    const int n = m + 2;
-    for (double rel : {-0.1, -1e-6, 1e-6, 0.1}) {
-      const Eigen::MatrixXd J = withSingularValues(m, n, static_cast<unsigned>(40 + m), o.singular_threshold * (1 + rel));
-      const double exact_min = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
-      SolveResult r;
-      solver->solve(J, randomMatrix(m, 1, 3), &r);
-      EXPECT_EQ(r.status, exact_min < o.singular_threshold ? SolveStatus::Degraded : SolveStatus::Ok) << m << " " << rel;
-      if (rel < 0) {
-        ASSERT_TRUE(r.has_singular_values) << m;
-        EXPECT_NEAR(r.singular_values.minCoeff(), exact_min, 1e-9 * exact_min) << m;
-      }
-      if (rel == 0.1) {
-        EXPECT_EQ(r.has_singular_values, m == 4) << m;  // certified: no eigenproblem
-      }
-    }
-  }
-}
-
-// The general paths (4 rows; more rows than DOFs; weighted) where the caller says nobody reads
-// the values beyond the status (setSingularValuesRead(false), TaskPriority's last level): the
-// status is still that of the exact SVD's sigma_min, certified Ok without the values, and the
-// command is bit for bit the one of a solve that computed them.
-TEST(DlsSolver, UnreadValuesOnTheGeneralPathsKeepTheStatusAndTheCommand) {
+// The status against sigma_min of the exact SVD, just below and above singular_threshold, on
+// every path: the fixed-size ones (6, 3, 2 rows, certificate on G = J J^T), the general one
+// (4 rows; more rows than DOFs) and the weighted one (the status is about J itself).
+TEST(DlsSolver, StatusMatchesTheExactSigmaMinAtTheThresholdOnEveryPath) {
   SolverOptions o;
   o.singular_threshold = 0.02;
   o.weights = Eigen::VectorXd::LinSpaced(6, 0.5, 3.0);
   struct Case { SolverMethod method; int m, n; };
-  for (const Case c : {Case{SolverMethod::Dls, 4, 6}, Case{SolverMethod::Dls, 7, 5}, Case{SolverMethod::Wdls, 6, 6},
+  for (const Case c : {Case{SolverMethod::Dls, 6, 8}, Case{SolverMethod::Dls, 3, 5}, Case{SolverMethod::Dls, 2, 4},
+                       Case{SolverMethod::Dls, 4, 6}, Case{SolverMethod::Dls, 7, 5}, Case{SolverMethod::Wdls, 6, 6},
                        Case{SolverMethod::Wdls, 3, 6}}) {
-    auto reading = makeSolver(c.method, o);
-    auto unread = makeSolver(c.method, o);
-    unread->setSingularValuesRead(false);
-    const int k = std::min(c.m, c.n);
+    SolverOptions oc = o;
+    if (c.method == SolverMethod::Dls) oc.weights = Eigen::VectorXd();
+    auto solver = makeSolver(c.method, oc);
     for (double rel : {-0.1, -1e-6, 1e-6, 0.1}) {
       const Eigen::MatrixXd J =
-          withSingularValues(c.m, c.n, static_cast<unsigned>(60 + c.m), o.singular_threshold * (1 + rel));
+          withSingularValues(c.m, c.n, static_cast<unsigned>(40 + c.m), o.singular_threshold * (1 + rel));
       const double exact_min = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
-      const Eigen::VectorXd x = randomMatrix(c.m, 1, 5);
-      SolveResult with, without;
-      reading->solve(J, x, &with);
-      unread->solve(J, x, &without);
-      const std::string what = std::to_string(c.m) + "x" + std::to_string(c.n) + " " + std::to_string(rel);
-      EXPECT_EQ(without.status, exact_min < o.singular_threshold ? SolveStatus::Degraded : SolveStatus::Ok) << what;
-      EXPECT_EQ(without.status, with.status) << what;
-      EXPECT_TRUE(with.has_singular_values) << what;
-      EXPECT_EQ(without.has_singular_values, rel < 0.1) << what;  // 0.1: certified; 1e-6: within the margin
-      ASSERT_EQ(without.zeta.size(), with.zeta.size()) << what;
-      for (Eigen::Index i = 0; i < with.zeta.size(); ++i) EXPECT_EQ(without.zeta[i], with.zeta[i]) << what << " " << i;
-      if (without.has_singular_values) {
-        for (Eigen::Index i = 0; i < k; ++i) EXPECT_EQ(without.singular_values[i], with.singular_values[i]) << what;
-      }
+      SolveResult r;
+      solver->solve(J, randomMatrix(c.m, 1, 3), &r);
+      EXPECT_EQ(r.status, exact_min < o.singular_threshold ? SolveStatus::Degraded : SolveStatus::Ok)
+          << toString(c.method) << " " << c.m << "x" << c.n << " " << rel;
     }
   }
 }

@@ -76,7 +76,7 @@ TEST(VehicleAttitudeTask, NeedsAFreeFloatingBase) {
   TaskModel m;
   m.nzeta = 4;
   m.nnu = 2;  // wheeled
-  EXPECT_THROW(VehicleAttitudeTask(m, {0, 1}, Eigen::Vector3d::Zero(), Eigen::VectorXd::Ones(1)), std::invalid_argument);
+  EXPECT_THROW(VehicleAttitudeTask(m, {0, 1}, Eigen::Vector3d::Zero(), Eigen::VectorXd::Ones(1)), std::logic_error);
 }
 
 TEST(WrapAngle, MapsIntoMinusPiPi) {

@@ -68,7 +68,7 @@ TEST(VehicleHeadingTask, OnTheWheeledBaseTheHeadingRateIsOmega) {
 TEST(VehicleHeadingTask, NeedsAMovingVehicle) {
   TaskModel m;
   m.nzeta = 3;
-  EXPECT_THROW(VehicleHeadingTask(m, 0.0, Eigen::VectorXd::Ones(1)), std::invalid_argument);
+  EXPECT_THROW(VehicleHeadingTask(m, 0.0, Eigen::VectorXd::Ones(1)), std::logic_error);
 }
 
 }  // namespace

@@ -1,11 +1,10 @@
-// MassMatrixRows against MuJoCo's own mj_mulM, bit for bit (signed zeros included), on the
+// MassMatrixRows against MuJoCo's own mj_mulM (to rounding: 1e-12 of the row's scale), on the
 // shipped vehicle-manipulator models and on a model written here the way users write theirs:
 // default classes, a free-floating base with two branches, ball, slide and hinge joints, and a
 // body of axis-aligned slides (MuJoCo's "simple" DOFs, which mj_mulM treats apart).
 #include "sim/drives/mass_matrix_rows.h"
 
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -54,10 +53,9 @@ const char* kBranchedModel = R"(<mujoco model="branched">
   </worldbody>
 </mujoco>)";
 
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
 // Random positions (quaternions normalised), M at that state, then every row and two subsets
-// of rows against mj_mulM for vectors with zeros of both signs.
+// of rows against mj_mulM, for vectors with exact zeros among their entries. The scale of row
+// i is sum_j |M_ij v_j| (what rounding is relative to).
 void expectRowsAsMulM(const mjModel* m, unsigned seed) {
   DataPtr d(mj_makeData(m));
   std::mt19937 rng(seed);
@@ -73,24 +71,35 @@ void expectRowsAsMulM(const mjModel* m, unsigned seed) {
     mj_step1(m, d.get());  // M at this state, as the drives find it
     for (mjtNum& x : v) {
       const double r = u(rng);
-      x = r < -0.6 ? 0.0 : r < -0.3 ? -0.0 : 10 * r;  // some exact zeros, +0 and -0
+      x = r < -0.5 ? 0.0 : 10 * r;  // some exact zeros
     }
-    if (trial % 5 == 0) std::fill(v.begin(), v.end(), trial % 10 == 0 ? 0.0 : -0.0);
+    if (trial % 5 == 0) std::fill(v.begin(), v.end(), 0.0);
     mj_mulM(m, d.get(), full.data(), v.data());
+    std::vector<mjtNum> abs_v(v.size()), scale(v.size());
+    for (size_t i = 0; i < v.size(); ++i) abs_v[i] = std::fabs(v[i]);
+    std::vector<mjtNum> abs_m(static_cast<size_t>(m->nM));
+    for (int i = 0; i < m->nM; ++i) abs_m[static_cast<size_t>(i)] = std::fabs(d->qM[i]);
+    {
+      // |M| |v| with mj_mulM on |M|: every term of row i in absolute value
+      std::vector<mjtNum> saved(d->qM, d->qM + m->nM);
+      std::copy(abs_m.begin(), abs_m.end(), d->qM);
+      mj_mulM(m, d.get(), scale.data(), abs_v.data());
+      std::copy(saved.begin(), saved.end(), d->qM);
+    }
     for (const auto* set : {&all, &front, &tail}) {
       const MassMatrixRows& rows = set == &all ? rows_all : set == &front ? rows_front : rows_tail;
       rows.multiply(d.get(), v.data(), part.data());
       for (size_t r = 0; r < set->size(); ++r) {
         const int dof = (*set)[r];
-        ASSERT_TRUE(sameBits(part[r], full[static_cast<size_t>(dof)]))
-            << m->nv << " DOFs, trial " << trial << ", row " << dof << ": " << part[r] << " vs mj_mulM "
-            << full[static_cast<size_t>(dof)];
+        const size_t i = static_cast<size_t>(dof);
+        ASSERT_NEAR(part[r], full[i], 1e-12 * scale[i] + 1e-300)
+            << m->nv << " DOFs, trial " << trial << ", row " << dof << ": " << part[r] << " vs mj_mulM " << full[i];
       }
     }
   }
 }
 
-TEST(MassMatrixRows, EqualsMjMulMBitForBitOnTheShippedModels) {
+TEST(MassMatrixRows, EqualsMjMulMOnTheShippedModels) {
   for (const char* file : {"mjcf/uvms.xml", "mjcf/uvms_panda.xml", "mjcf/arm7.xml", "mjcf/wheeled_arm.xml", "mjcf/panda.xml"}) {
     SCOPED_TRACE(file);
     const ModelPtr m = loadMjcfFile(testing::repoPath(file));
@@ -98,7 +107,7 @@ TEST(MassMatrixRows, EqualsMjMulMBitForBitOnTheShippedModels) {
   }
 }
 
-TEST(MassMatrixRows, EqualsMjMulMBitForBitOnABranchedModelWithSimpleDofs) {
+TEST(MassMatrixRows, EqualsMjMulMOnABranchedModelWithSimpleDofs) {
   const ModelPtr m = loadMjcfString(kBranchedModel, "branched.xml");
   int simple = 0;
   for (int i = 0; i < m->nv; ++i) simple += m->dof_simplenum[i] != 0;

@@ -11,7 +11,11 @@
 #include <stdexcept>
 
 #include <Eigen/Geometry>
+#include <limits>
+
 #include <gtest/gtest.h>
+
+#include "core/solvers/jacobian_measures.h"
 
 #include "core/kinematics/rotation.h"
 
@@ -240,15 +244,16 @@ TEST(RunLogColumns, DynamicModeActuatorColumnsAreWhatTheSimulationApplied) {
   std::filesystem::remove_all(dir);
 }
 
-// log.csv's sigma_min, manipulability and condition, computed on the writer thread from what
-// the tick copied, are the numbers RateController::measures() gives on the control thread
-// (read back exactly: the shortest round-trip form): dls on the 6-DOF arm (the Jacobian
-// copied), pinv (its own singular values copied), a projected ee level (task priority), and a
-// planar arm at its singularity (degraded ticks).
-TEST(RunLogWriter, MeasureColumnsFromTheWriterThreadEqualTheControllersOwn) {
+// log.csv's sigma_min, manipulability and condition, computed on the writer thread from the
+// ee task Jacobian the tick copied, are the measures of that tick's Jacobian computed here on
+// the control thread (read back exactly: the shortest round-trip form): dls on the 6-DOF arm,
+// pinv, a projected ee level (task priority), and a planar arm at its singularity (degraded
+// ticks). With output.log_every > 1 the run's min_sigma_min is still that of every tick.
+TEST(RunLogWriter, MeasureColumnsFromTheWriterThreadAreThoseOfEveryTicksEeJacobian) {
   struct Measures : RunObserver {
+    JacobianMeasurer measurer;
     std::vector<JacobianMeasures> ticks;
-    void onTick(const Plant&, const TickRecord& r) override { ticks.push_back(r.measures()); }
+    void onTick(const Plant&, const TickRecord& r) override { ticks.push_back(measurer.of(r.controller->eeJacobian())); }
   };
   const std::vector<Config> configs = {
       testing::shippedConfig("default.yaml", {"sim.duration=1"}),
@@ -256,19 +261,26 @@ TEST(RunLogWriter, MeasureColumnsFromTheWriterThreadEqualTheControllersOwn) {
       testing::shippedConfig("uvms_task_priority.yaml", {"sim.duration=1"}),
       testing::shippedConfig("planar_dls_outside.yaml", {"sim.duration=3"})};
   const std::string dir = runLogTempDir();
-  for (const Config& c : configs) {
-    Measures m;
-    RunOptions o;
-    o.out_dir = dir;
-    o.observers = {&m};
-    runExperiment(c, o);
-    const CsvLog log = readCsvLog(dir + "/log.csv");
-    ASSERT_EQ(log.rows(), m.ticks.size()) << c.source;
-    ASSERT_GT(log.rows(), 50u) << c.source;
-    for (size_t k = 0; k < log.rows(); ++k) {
-      EXPECT_EQ(log.column("sigma_min")[k], m.ticks[k].sigma_min) << c.source << " tick " << k;
-      EXPECT_EQ(log.column("manipulability")[k], m.ticks[k].manipulability) << c.source << " tick " << k;
-      EXPECT_EQ(log.column("condition")[k], m.ticks[k].condition) << c.source << " tick " << k;
+  for (int every : {1, 7}) {
+    for (Config c : configs) {
+      c.log_every = every;
+      Measures m;
+      RunOptions o;
+      o.out_dir = dir;
+      o.observers = {&m};
+      const RunResult r = runExperiment(c, o);
+      const CsvLog log = readCsvLog(dir + "/log.csv");
+      ASSERT_EQ(log.rows(), (m.ticks.size() + static_cast<size_t>(every) - 1) / static_cast<size_t>(every)) << c.source;
+      ASSERT_GT(m.ticks.size(), 50u) << c.source;
+      double min = std::numeric_limits<double>::infinity();
+      for (const JacobianMeasures& t : m.ticks) min = std::min(min, t.sigma_min);
+      EXPECT_EQ(r.metrics.min_sigma_min, min) << c.source << " every " << every;
+      for (size_t row = 0; row < log.rows(); ++row) {
+        const size_t k = row * static_cast<size_t>(every);
+        EXPECT_EQ(log.column("sigma_min")[row], m.ticks[k].sigma_min) << c.source << " tick " << k;
+        EXPECT_EQ(log.column("manipulability")[row], m.ticks[k].manipulability) << c.source << " tick " << k;
+        EXPECT_EQ(log.column("condition")[row], m.ticks[k].condition) << c.source << " tick " << k;
+      }
     }
   }
   std::filesystem::remove_all(dir);

@@ -57,7 +57,8 @@ TEST(EndEffector, ModelWithoutSitesSaysToUseABody) {
   try {
     EndEffector(lm.model.get(), EndEffectorSpec{});
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const KeyError& e) {
+    EXPECT_EQ(e.key(), "model.site");
     const std::string what = e.what();
     EXPECT_NE(what.find("sites are: (none)"), std::string::npos) << what;
     EXPECT_NE(what.find("set model.body"), std::string::npos) << what;
@@ -65,7 +66,7 @@ TEST(EndEffector, ModelWithoutSitesSaysToUseABody) {
   }
   EndEffectorSpec spec;
   spec.body = "nope";
-  EXPECT_THROW(EndEffector(lm.model.get(), spec), std::invalid_argument);
+  EXPECT_THROW(EndEffector(lm.model.get(), spec), KeyError);
 }
 
 }  // namespace

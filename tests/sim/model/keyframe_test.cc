@@ -19,7 +19,8 @@ TEST(Keyframe, HomeIsTheDefaultOnlyWithoutQ0AndANamedKeyframeWins) {
   try {
     chooseKeyframe(m, "rest", false);
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const KeyError& e) {
+    EXPECT_EQ(e.key(), "model.keyframe");
     EXPECT_NE(std::string(e.what()).find("keyframes are: home, reach"), std::string::npos) << e.what();
   }
 }

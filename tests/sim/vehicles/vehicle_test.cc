@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "sim/log/run_summary.h"
 #include "tests/sim/vehicle_test_support.h"
 
 namespace vmsim {
