@@ -140,6 +140,37 @@ class Parser {
   }
 
   SweepSpec parse(const std::string& text, const std::vector<std::string>& extra) {
+    const YAML::Node root = loadTopLevel(text);
+    SweepSpec s;
+    s.path = source_;
+    parseBase(root, &s);
+    s.name = parseName(root);
+    if (root["rank_by"]) s.rank_by = parseRankBy(root["rank_by"]);
+    if (root["set"]) s.common = overrides(root["set"]);
+    const std::vector<Variant> variants = parseRuns(root);
+    const Grid grid = parseGrid(root, variants);
+    s.varied_keys = variedKeys(variants, grid);
+    addCommandLineOverrides(extra, &s);
+    expand(variants, grid, &s);
+    s.fingerprint = fingerprint(s);
+    return s;
+  }
+
+ private:
+  // An entry of `runs:` (one unnamed entry when there is no `runs:`).
+  struct Variant {
+    std::string label;
+    std::vector<SweepOverride> set;
+  };
+  // The flattened `grid:`: each key with its non-empty list of alternatives, in file order,
+  // and the key's node (for messages).
+  struct Grid {
+    std::vector<std::pair<std::string, YAML::Node>> keys;
+    std::vector<YAML::Node> key_nodes;
+  };
+
+  // The file as YAML: a mapping with only the top-level keys kTopKeys.
+  YAML::Node loadTopLevel(const std::string& text) const {
     YAML::Node root;
     try {
       root = YAML::Load(text);
@@ -149,108 +180,119 @@ class Parser {
     }
     if (!root.IsMap()) fail(root, "(top level)", "a sweep file is a mapping with keys: " + join(kTopKeys, ", "));
     checkKeys(root, kTopKeys, "sweep");
+    return root;
+  }
 
-    SweepSpec s;
-    s.path = source_;
-    // base
+  // base: required, a readable config file, resolved against the sweep file's directory.
+  void parseBase(const YAML::Node& root, SweepSpec* s) const {
     if (!root["base"]) fail(root, "base", "missing: the base config, relative to the sweep file (base: ../config.yaml)");
     const YAML::Node base = root["base"];
     if (!base.IsScalar() || base.Scalar().empty()) fail(base, "base", "expected a config file path");
-    s.base_written = base.Scalar();
-    fs::path bp(s.base_written);
+    s->base_written = base.Scalar();
+    fs::path bp(s->base_written);
     if (bp.is_relative()) bp = fs::path(base_dir_) / bp;
-    s.base_path = bp.lexically_normal().string();
-    const std::string base_problem = inputFileProblem(s.base_path);
+    s->base_path = bp.lexically_normal().string();
+    const std::string base_problem = inputFileProblem(s->base_path);
     if (!base_problem.empty()) {
-      fail(base, "base", "config file '" + s.base_path + "' " + base_problem +
+      fail(base, "base", "config file '" + s->base_path + "' " + base_problem +
                              (base_problem == "does not exist" ? "" : std::string("; ") + kInputFileRule));
     }
-    // name
-    // The name is a directory name (out/sweeps/<name>): a plain file-name component, never a path.
-    s.name = fs::path(source_).stem().string();
+  }
+
+  // name: a directory name (out/sweeps/<name>), a plain file-name component, never a path;
+  // default: the sweep file's stem.
+  std::string parseName(const YAML::Node& root) const {
+    std::string name = fs::path(source_).stem().string();
     if (root["name"]) {
       if (!root["name"].IsScalar() || root["name"].Scalar().empty()) fail(root["name"], "name", "expected a text");
-      s.name = root["name"].Scalar();
-      if (!isPlainSweepName(s.name)) {
-        fail(root["name"], "name", "'" + clipForMessage(s.name) + "' is not a plain name; " + kSweepNameRule);
+      name = root["name"].Scalar();
+      if (!isPlainSweepName(name)) {
+        fail(root["name"], "name", "'" + clipForMessage(name) + "' is not a plain name; " + kSweepNameRule);
       }
-    } else if (!isPlainSweepName(s.name)) {
-      throw ConfigError(source_ + ": the sweep's name (its file name without .yaml) '" + clipForMessage(s.name) +
+    } else if (!isPlainSweepName(name)) {
+      throw ConfigError(source_ + ": the sweep's name (its file name without .yaml) '" + clipForMessage(name) +
                         "' is not a plain name; give a 'name:' (" + kSweepNameRule + ")");
     }
-    // rank_by
-    if (root["rank_by"]) {
-      const YAML::Node r = root["rank_by"];
-      const std::string v = r.IsScalar() ? r.Scalar() : valueText(r);
-      if (!r.IsScalar() || findSweepMetric(v) < 0) {
-        std::vector<std::string> names;
-        for (const SweepMetric& m : sweepMetrics()) names.push_back(m.name);
-        const std::string near = nearestWord(v, names);
-        fail(r, "rank_by", "'" + clipForMessage(v) + "' is not a metric" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                               "; metrics are: " + sweepMetricNames());
-      }
-      s.rank_by = v;
+    return name;
+  }
+
+  // rank_by: one of sweepMetrics().
+  std::string parseRankBy(const YAML::Node& r) const {
+    const std::string v = r.IsScalar() ? r.Scalar() : valueText(r);
+    if (!r.IsScalar() || findSweepMetric(v) < 0) {
+      std::vector<std::string> names;
+      for (const SweepMetric& m : sweepMetrics()) names.push_back(m.name);
+      const std::string near = nearestWord(v, names);
+      fail(r, "rank_by", "'" + clipForMessage(v) + "' is not a metric" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                             "; metrics are: " + sweepMetricNames());
     }
-    // set
-    if (root["set"]) {
-      std::vector<std::pair<std::string, YAML::Node>> kvs;
-      std::vector<YAML::Node> keys;
-      flatten(root["set"], "", false, &kvs, &keys);
-      for (const auto& [k, v] : kvs) s.common.push_back({k, valueText(v), origin(v)});
-    }
-    // runs
-    struct Variant {
-      std::string label;
-      std::vector<SweepOverride> set;
-    };
+    return v;
+  }
+
+  // A `set:` mapping (the top level's or a run's) as overrides, keys checked, in file order.
+  std::vector<SweepOverride> overrides(const YAML::Node& set) const {
+    std::vector<std::pair<std::string, YAML::Node>> kvs;
+    std::vector<YAML::Node> keys;
+    flatten(set, "", false, &kvs, &keys);
+    std::vector<SweepOverride> out;
+    for (const auto& [k, v] : kvs) out.push_back({k, valueText(v), origin(v)});
+    return out;
+  }
+
+  // runs: a non-empty list of {label, set}; without it, one unnamed entry.
+  std::vector<Variant> parseRuns(const YAML::Node& root) const {
+    if (!root["runs"]) return {Variant{}};
+    const YAML::Node runs = root["runs"];
+    if (!runs.IsSequence() || runs.size() == 0) fail(runs, "runs", "expected a non-empty list of {label, set}");
     std::vector<Variant> variants;
-    if (root["runs"]) {
-      const YAML::Node runs = root["runs"];
-      if (!runs.IsSequence() || runs.size() == 0) fail(runs, "runs", "expected a non-empty list of {label, set}");
-      for (size_t i = 0; i < runs.size(); ++i) {
-        const YAML::Node r = runs[i];
-        const std::string at = "runs[" + std::to_string(i) + "]";
-        if (!r.IsMap()) fail(r, at, "expected a mapping {label: text, set: {key: value, ...}}");
-        checkKeys(r, kRunKeys, "run");
-        Variant v;
-        if (r["label"]) {
-          if (!r["label"].IsScalar()) fail(r["label"], at + ".label", "expected a text");
-          v.label = r["label"].Scalar();
-        }
-        if (r["set"]) {
-          std::vector<std::pair<std::string, YAML::Node>> kvs;
-          std::vector<YAML::Node> keys;
-          flatten(r["set"], "", false, &kvs, &keys);
-          for (const auto& [k, val] : kvs) v.set.push_back({k, valueText(val), origin(val)});
-        }
-        variants.push_back(std::move(v));
+    for (size_t i = 0; i < runs.size(); ++i) {
+      const YAML::Node r = runs[i];
+      const std::string at = "runs[" + std::to_string(i) + "]";
+      if (!r.IsMap()) fail(r, at, "expected a mapping {label: text, set: {key: value, ...}}");
+      checkKeys(r, kRunKeys, "run");
+      Variant v;
+      if (r["label"]) {
+        if (!r["label"].IsScalar()) fail(r["label"], at + ".label", "expected a text");
+        v.label = r["label"].Scalar();
       }
-    } else {
-      variants.push_back({});
+      if (r["set"]) v.set = overrides(r["set"]);
+      variants.push_back(std::move(v));
     }
-    // grid
-    std::vector<std::pair<std::string, YAML::Node>> grid;
-    std::vector<YAML::Node> grid_key_nodes;
-    if (root["grid"]) flatten(root["grid"], "", true, &grid, &grid_key_nodes);
-    for (size_t g = 0; g < grid.size(); ++g) {
+    return variants;
+  }
+
+  // grid: keys to lists of alternatives; a key is varied by the runs or by the grid, not both.
+  Grid parseGrid(const YAML::Node& root, const std::vector<Variant>& variants) const {
+    Grid grid;
+    if (root["grid"]) flatten(root["grid"], "", true, &grid.keys, &grid.key_nodes);
+    for (size_t g = 0; g < grid.keys.size(); ++g) {
       for (const Variant& v : variants) {
         for (const SweepOverride& o : v.set) {
-          if (o.key == grid[g].first) {
-            fail(grid_key_nodes[g], grid[g].first, "set both by a run (" + o.origin + ") and by the grid; vary it in one place");
+          if (o.key == grid.keys[g].first) {
+            fail(grid.key_nodes[g], grid.keys[g].first,
+                 "set both by a run (" + o.origin + ") and by the grid; vary it in one place");
           }
         }
       }
     }
+    return grid;
+  }
 
-    // The varied keys (results.csv columns): run keys in order of appearance, then grid keys.
+  // The varied keys (results.csv columns): run keys in order of appearance, then grid keys.
+  static std::vector<std::string> variedKeys(const std::vector<Variant>& variants, const Grid& grid) {
+    std::vector<std::string> keys;
     for (const Variant& v : variants) {
       for (const SweepOverride& o : v.set) {
-        if (std::find(s.varied_keys.begin(), s.varied_keys.end(), o.key) == s.varied_keys.end()) s.varied_keys.push_back(o.key);
+        if (std::find(keys.begin(), keys.end(), o.key) == keys.end()) keys.push_back(o.key);
       }
     }
-    for (const auto& g : grid) s.varied_keys.push_back(g.first);
+    for (const auto& g : grid.keys) keys.push_back(g.first);
+    return keys;
+  }
 
-    // Command-line overrides: added to `common`, checked as keys here.
+  // Command-line overrides ("key=value"): added to `common`, checked as keys here; they may
+  // not name a varied key.
+  void addCommandLineOverrides(const std::vector<std::string>& extra, SweepSpec* s) const {
     for (const std::string& a : extra) {
       const size_t eq = a.find('=');
       if (eq == std::string::npos || eq == 0) throw ConfigError("--set " + clipForMessage(a) + ": expected KEY=VALUE, e.g. --set sim.duration=2");
@@ -259,23 +301,18 @@ class Parser {
         const std::string near = nearestWord(key, schemaKeys());
         throw ConfigError("--set " + clipForMessage(a) + ": unknown config key '" + clipForMessage(key) + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
       }
-      if (std::find(s.varied_keys.begin(), s.varied_keys.end(), key) != s.varied_keys.end()) {
+      if (std::find(s->varied_keys.begin(), s->varied_keys.end(), key) != s->varied_keys.end()) {
         throw ConfigError("--set " + clipForMessage(a) + ": key '" + clipForMessage(key) + "' is varied by the sweep " + source_ + "; it cannot be set for all runs");
       }
-      s.common.push_back({key, a.substr(eq + 1), "--set " + a});
+      s->common.push_back({key, a.substr(eq + 1), "--set " + a});
     }
+  }
 
-    // Leaf names for labels ("gain" for controller.gain), unless two varied keys share one.
-    auto shortName = [&](const std::string& key) {
-      const std::string leaf = key.substr(key.rfind('.') + 1);
-      int same = 0;
-      for (const std::string& k : s.varied_keys) same += k.substr(k.rfind('.') + 1) == leaf ? 1 : 0;
-      return same > 1 ? key : leaf;
-    };
-
-    // Expand: variants outer, grid inner (last key fastest).
+  // Expands to s->runs: variants outer, grid inner (the last grid key varying fastest), at
+  // most kMaxRuns. A run's overrides: common, then its variant's set, then its grid values.
+  void expand(const std::vector<Variant>& variants, const Grid& grid, SweepSpec* s) const {
     size_t combos = 1;
-    for (const auto& g : grid) combos *= g.second.size();
+    for (const auto& g : grid.keys) combos *= g.second.size();
     const size_t kMaxRuns = 1000000;
     if (combos * variants.size() > kMaxRuns) {
       throw ConfigError(source_ + ": the sweep expands to " + std::to_string(combos * variants.size()) + " runs; the limit is " +
@@ -284,33 +321,49 @@ class Parser {
     for (const Variant& v : variants) {
       for (size_t c = 0; c < combos; ++c) {
         SweepRun run;
-        run.index = s.runs.size();
-        run.overrides = s.common;
+        run.index = s->runs.size();
+        run.overrides = s->common;
         std::vector<std::string> parts;
         if (!v.label.empty()) parts.push_back(v.label);
         for (const SweepOverride& o : v.set) {
           run.overrides.push_back(o);
-          if (v.label.empty()) parts.push_back(shortName(o.key) + "=" + o.value);
+          if (v.label.empty()) parts.push_back(shortName(o.key, s->varied_keys) + "=" + o.value);
         }
-        // Mixed radix: the last grid key is the fastest digit.
-        std::vector<size_t> digit(grid.size());
-        size_t rest = c;
-        for (size_t g = grid.size(); g-- > 0;) {
-          digit[g] = rest % grid[g].second.size();
-          rest /= grid[g].second.size();
-        }
-        for (size_t g = 0; g < grid.size(); ++g) {
-          const YAML::Node value = grid[g].second[digit[g]];
-          run.overrides.push_back({grid[g].first, valueText(value), origin(value)});
-          parts.push_back(shortName(grid[g].first) + "=" + valueText(value));
+        const std::vector<size_t> digit = gridDigits(grid, c);
+        for (size_t g = 0; g < grid.keys.size(); ++g) {
+          const YAML::Node value = grid.keys[g].second[digit[g]];
+          run.overrides.push_back({grid.keys[g].first, valueText(value), origin(value)});
+          parts.push_back(shortName(grid.keys[g].first, s->varied_keys) + "=" + valueText(value));
         }
         run.label = parts.empty() ? "base" : join(parts, ", ");
-        s.runs.push_back(std::move(run));
+        s->runs.push_back(std::move(run));
       }
     }
+  }
 
-    // Fingerprint: what determines the results (the base text, the base's MJCF model file,
-    // every run's overrides, rank_by). Files the MJCF includes are not read.
+  // Grid combination c as one alternative per grid key, in mixed radix: the last key is the
+  // fastest digit.
+  static std::vector<size_t> gridDigits(const Grid& grid, size_t c) {
+    std::vector<size_t> digit(grid.keys.size());
+    size_t rest = c;
+    for (size_t g = grid.keys.size(); g-- > 0;) {
+      digit[g] = rest % grid.keys[g].second.size();
+      rest /= grid.keys[g].second.size();
+    }
+    return digit;
+  }
+
+  // The leaf name for labels ("gain" for controller.gain), unless two varied keys share one.
+  static std::string shortName(const std::string& key, const std::vector<std::string>& varied_keys) {
+    const std::string leaf = key.substr(key.rfind('.') + 1);
+    int same = 0;
+    for (const std::string& k : varied_keys) same += k.substr(k.rfind('.') + 1) == leaf ? 1 : 0;
+    return same > 1 ? key : leaf;
+  }
+
+  // What determines the results, hashed: the base text, the base's MJCF model file, every
+  // run's label and overrides, rank_by. Files the MJCF includes are not read.
+  static std::string fingerprint(const SweepSpec& s) {
     Fnv f;
     f.add("vmsim-sweep-1");
     f.add(fileText(s.base_path));
@@ -325,11 +378,9 @@ class Parser {
       f.add(r.label);
       for (const SweepOverride& o : r.overrides) f.add(o.assignment());
     }
-    s.fingerprint = f.hex();
-    return s;
+    return f.hex();
   }
 
- private:
   std::string source_, base_dir_;
 };
 
