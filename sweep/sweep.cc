@@ -144,111 +144,123 @@ SweepTable readProgress(const Progress& p, const SweepSpec& spec, const Shard& s
   return done;
 }
 
-}  // namespace
+// This shard's runs: their configs, each loaded and checked before anything runs (all
+// shards see the same errors), and each one's values of the varied keys (results.csv cells).
+struct ShardJobs {
+  std::vector<SweepJob> jobs;                            // in index order
+  std::vector<std::vector<std::string>> varied_values;   // per job, in spec.varied_keys order
+};
 
-SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
-  if (!settings.out_dir.empty()) checkSweepOutputDir(settings.out_dir);  // before any run, nothing written yet
-  // 1. Every run's config, validated before anything runs (all shards see the same errors).
-  std::vector<SweepJob> jobs;
-  std::vector<std::vector<std::string>> varied_values;
+ShardJobs loadShardJobs(const SweepSpec& spec, const Shard& shard) {
+  ShardJobs s;
   for (const SweepRun& run : spec.runs) {
     Config c = loadSweepRunConfig(spec, run);
-    if (!settings.shard.contains(run.index)) continue;
+    if (!shard.contains(run.index)) continue;
     std::vector<std::string> values;
     for (const std::string& key : spec.varied_keys) values.push_back(configValueText(c, key));
-    varied_values.push_back(std::move(values));
-    jobs.push_back({run.index, std::move(c)});
+    s.varied_values.push_back(std::move(values));
+    s.jobs.push_back({run.index, std::move(c)});
   }
-  const std::size_t selected = jobs.size();
+  return s;
+}
 
-  // 2. Resume: leave out the runs an earlier, interrupted try finished.
-  const Progress progress(settings.out_dir);
+// Resume (settings.resume with an output directory): takes out of `todo` the runs an earlier,
+// interrupted try finished, and returns their rows (else an empty table).
+SweepTable leaveOutFinished(const Progress& progress, const SweepSpec& spec, const SweepSettings& settings,
+                            ShardJobs* todo) {
   SweepTable resumed;
   resumed.columns = sweepColumns(spec.varied_keys);
-  if (settings.resume && !settings.out_dir.empty()) {
-    resumed = readProgress(progress, spec, settings.shard);
-    std::vector<bool> finished(spec.runs.size(), false);
-    for (size_t r = 0; r < resumed.rows.size(); ++r) finished[resumed.rowIndex(r)] = true;
-    std::vector<SweepJob> todo;
-    std::vector<std::vector<std::string>> todo_values;
-    for (size_t i = 0; i < jobs.size(); ++i) {
-      if (finished[jobs[i].index]) continue;
-      todo.push_back(std::move(jobs[i]));
-      todo_values.push_back(std::move(varied_values[i]));
-    }
-    jobs = std::move(todo);
-    varied_values = std::move(todo_values);
+  if (!settings.resume || settings.out_dir.empty()) return resumed;
+  resumed = readProgress(progress, spec, settings.shard);
+  std::vector<bool> finished(spec.runs.size(), false);
+  for (size_t r = 0; r < resumed.rows.size(); ++r) finished[resumed.rowIndex(r)] = true;
+  ShardJobs left;
+  for (size_t i = 0; i < todo->jobs.size(); ++i) {
+    if (finished[todo->jobs[i].index]) continue;
+    left.jobs.push_back(std::move(todo->jobs[i]));
+    left.varied_values.push_back(std::move(todo->varied_values[i]));
   }
-  SweepOutcome out;
-  out.resumed = resumed.rows.size();
-  out.jobs = std::max(1, std::min(effectiveJobs(settings.jobs), static_cast<int>(jobs.size())));
+  *todo = std::move(left);
+  return resumed;
+}
 
-  // 3. Preflight: the plant, the solver and one control tick of each run, so a bad site,
-  //    joint or solver setting is an error before any run (the runs would fail the same way).
-  if (settings.preflight) {
-    parallelFor(jobs.size(), out.jobs, settings.cancel, [&](std::size_t i) {
-      Config c = jobs[i].config;
-      c.sim.duration = 0;
-      const SweepRun& run = spec.runs[jobs[i].index];
-      try {
-        const RunResult probe = runExperiment(c, RunOptions{});
-        checkRunSize(jobs[i].config, settings.write_logs ? probe.log_column_count : 0, settings.allow_large);
-      } catch (const ConfigError& e) {
-        throw ConfigError(spec.path + ": run " + std::to_string(run.index) + " (" + run.label + "): " + e.what());
-      } catch (const std::exception& e) {
-        throw std::runtime_error(spec.path + ": run " + std::to_string(run.index) + " (" + run.label +
-                                 ") cannot start: " + e.what());
-      }
-    });
-  }
-
-  // 4. The runs, journaled to progress.csv as they finish.
-  std::ofstream journal;
-  if (!settings.out_dir.empty()) {
-    claimSweepOutputDir(settings.out_dir);  // only a directory of ours has files removed below
-    // The lock on it: a second vmsim (or shard) on the same --out is refused (exit 2).
-    out.lock = std::make_shared<const OutputLock>(settings.out_dir);
-    removeStaleTempFiles(settings.out_dir);   // of a killed try (resume keeps runs/ otherwise)
-    // An earlier sweep's outputs in the same directory must not pass for this one's (if this
-    // sweep is killed before it writes, or writes no plot or logs).
-    std::error_code ec;
-    for (const char* f : {"results.csv", "report.md", "sweep.json", "timing.csv", "error_norm.png", "error_norm.pdf",
-                          "error_norm.svg", "path.png", "path.pdf", "path.svg"}) {
-      fs::remove(fs::path(settings.out_dir) / f, ec);
+// Preflight: the plant, the solver and one control tick of each run (sim.duration 0), and
+// its run size, so a bad site, joint or solver setting is an error before any run (the runs
+// would fail the same way). Throws ConfigError or std::runtime_error naming the run.
+void preflightJobs(const SweepSpec& spec, const std::vector<SweepJob>& jobs, const SweepSettings& settings,
+                   int threads) {
+  parallelFor(jobs.size(), threads, settings.cancel, [&](std::size_t i) {
+    Config c = jobs[i].config;
+    c.sim.duration = 0;
+    const SweepRun& run = spec.runs[jobs[i].index];
+    try {
+      const RunResult probe = runExperiment(c, RunOptions{});
+      checkRunSize(jobs[i].config, settings.write_logs ? probe.log_column_count : 0, settings.allow_large);
+    } catch (const ConfigError& e) {
+      throw ConfigError(spec.path + ": run " + std::to_string(run.index) + " (" + run.label + "): " + e.what());
+    } catch (const std::exception& e) {
+      throw std::runtime_error(spec.path + ": run " + std::to_string(run.index) + " (" + run.label +
+                               ") cannot start: " + e.what());
     }
-    if (!settings.resume) fs::remove_all(fs::path(settings.out_dir) / "runs", ec);  // resumed runs keep their logs
-    writeFileAtomically(progress.json.string(), progressJson(spec, settings.shard));
-    writeFileAtomically(progress.csv.string(), sweepCsv(resumed));  // the header and the resumed rows
-    journal.open(progress.csv, std::ios::binary | std::ios::app);
-    if (!journal) throw std::runtime_error(progress.csv.string() + ": cannot open for appending");
+  });
+}
+
+// Makes settings.out_dir ready for the runs: claimed and locked (out->lock), the stale files
+// of killed tries and an earlier sweep's outputs removed, the progress journal started with
+// the resumed rows. Returns the journal (progress.csv), open for appending.
+std::ofstream startOutputDir(const SweepSpec& spec, const SweepSettings& settings, const Progress& progress,
+                             const SweepTable& resumed, SweepOutcome* out) {
+  claimSweepOutputDir(settings.out_dir);  // only a directory of ours has files removed below
+  // The lock on it: a second vmsim (or shard) on the same --out is refused (exit 2).
+  out->lock = std::make_shared<const OutputLock>(settings.out_dir);
+  removeStaleTempFiles(settings.out_dir);   // of a killed try (resume keeps runs/ otherwise)
+  // An earlier sweep's outputs in the same directory must not pass for this one's (if this
+  // sweep is killed before it writes, or writes no plot or logs).
+  std::error_code ec;
+  for (const char* f : {"results.csv", "report.md", "sweep.json", "timing.csv", "error_norm.png", "error_norm.pdf",
+                        "error_norm.svg", "path.png", "path.pdf", "path.svg"}) {
+    fs::remove(fs::path(settings.out_dir) / f, ec);
   }
-  std::vector<std::size_t> position(spec.runs.size(), 0);  // run index -> position in jobs
-  for (size_t i = 0; i < jobs.size(); ++i) position[jobs[i].index] = i;
+  if (!settings.resume) fs::remove_all(fs::path(settings.out_dir) / "runs", ec);  // resumed runs keep their logs
+  writeFileAtomically(progress.json.string(), progressJson(spec, settings.shard));
+  writeFileAtomically(progress.csv.string(), sweepCsv(resumed));  // the header and the resumed rows
+  std::ofstream journal(progress.csv, std::ios::binary | std::ios::app);
+  if (!journal) throw std::runtime_error(progress.csv.string() + ": cannot open for appending");
+  return journal;
+}
+
+// Runs the jobs into out->records, out->wall_time [s], out->cancelled (and out->runs_dir with
+// settings.write_logs): each finished run's row appended to `journal` when it is open (but for
+// cancelled ones), and reported to settings.on_run_done counting the resumed runs too.
+void runJobs(const SweepSpec& spec, const SweepSettings& settings, const ShardJobs& todo, std::size_t selected,
+             std::ofstream* journal, SweepOutcome* out) {
+  std::vector<std::size_t> position(spec.runs.size(), 0);  // run index -> position in todo
+  for (size_t i = 0; i < todo.jobs.size(); ++i) position[todo.jobs[i].index] = i;
   SweepRunnerOptions ro;
   ro.allow_large = settings.allow_large;
-  ro.jobs = out.jobs;
+  ro.jobs = out->jobs;
   ro.cancel = settings.cancel;
   ro.on_run_done = [&](const SweepRunRecord& r, std::size_t done, std::size_t) {
-    if (journal.is_open() && r.status != "cancelled") {
-      const std::string csv = sweepCsv(makeSweepTable(spec, {r}, {varied_values[position[r.index]]}));
-      journal << csv.substr(csv.find('\n') + 1) << std::flush;  // the row without the header
+    if (journal->is_open() && r.status != "cancelled") {
+      const std::string csv = sweepCsv(makeSweepTable(spec, {r}, {todo.varied_values[position[r.index]]}));
+      *journal << csv.substr(csv.find('\n') + 1) << std::flush;  // the row without the header
     }
-    if (settings.on_run_done) settings.on_run_done(r, out.resumed + done, selected);
+    if (settings.on_run_done) settings.on_run_done(r, out->resumed + done, selected);
   };
   if (!settings.out_dir.empty() && settings.write_logs) {
-    out.runs_dir = (fs::path(settings.out_dir) / "runs").string();
-    ensureDirectory(out.runs_dir);
-    ro.runs_dir = out.runs_dir;
+    out->runs_dir = (fs::path(settings.out_dir) / "runs").string();
+    ensureDirectory(out->runs_dir);
+    ro.runs_dir = out->runs_dir;
   }
   const auto start = std::chrono::steady_clock::now();
-  out.records = runSweepJobs(jobs, ro);
-  out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  out.cancelled = settings.cancel && settings.cancel->load();
+  out->records = runSweepJobs(todo.jobs, ro);
+  out->wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out->cancelled = settings.cancel && settings.cancel->load();
+}
 
-  // 5. The deterministic outputs.
-  out.table = makeSweepTable(spec, out.records, varied_values);
-  if (!resumed.rows.empty()) out.table = mergeSweepTables({resumed, out.table}, {progress.csv.string(), "this run"});
-  SweepInfo& info = out.info;
+// sweep.json's description of the outcome; complete: every selected run recorded, none cancelled.
+SweepInfo sweepInfo(const SweepSpec& spec, const SweepSettings& settings, std::size_t selected, const SweepOutcome& out) {
+  SweepInfo info;
   info.name = spec.name;
   info.sweep_file = spec.path;
   info.base = spec.base_written;
@@ -263,23 +275,64 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
   bool any_cancelled = false;
   for (const SweepRunRecord& r : out.records) any_cancelled = any_cancelled || r.status == "cancelled";
   info.complete = info.runs_recorded == info.runs_selected && !any_cancelled;
-  if (!settings.out_dir.empty()) {
-    writeSweepOutputs(settings.out_dir, out.table, info, settings.link_plot);
-    std::string timing = "index,status,wall_time_s,model_bytes\n";
-    for (const SweepRunRecord& r : out.records) {
-      if (!r.started()) continue;
-      timing += std::to_string(r.index) + "," + r.status + "," + formatNumber(r.wall_time) + "," + std::to_string(r.model_bytes) + "\n";
-    }
-    writeFileAtomically((fs::path(settings.out_dir) / "timing.csv").string(), timing);
-    journal.close();
-    bool any_failed = false;
-    for (std::size_t r = 0; r < out.table.rows.size(); ++r) any_failed = any_failed || out.table.text(r, "status") == "failed";
-    if (info.complete && !any_failed) {  // nothing left to resume (failed runs: --resume reruns them)
-      std::error_code ec;
-      fs::remove(progress.csv, ec);
-      fs::remove(progress.json, ec);
-    }
+  return info;
+}
+
+// timing.csv: the started runs' wall time [s] and MuJoCo memory [bytes] (vary between runs).
+std::string timingCsv(const std::vector<SweepRunRecord>& records) {
+  std::string timing = "index,status,wall_time_s,model_bytes\n";
+  for (const SweepRunRecord& r : records) {
+    if (!r.started()) continue;
+    timing += std::to_string(r.index) + "," + r.status + "," + formatNumber(r.wall_time) + "," + std::to_string(r.model_bytes) + "\n";
   }
+  return timing;
+}
+
+// Writes the outputs into settings.out_dir (results.csv, report.md, sweep.json, timing.csv),
+// closes the journal, and removes the progress once nothing is left to resume (failed runs:
+// --resume reruns them).
+void finishOutputDir(const SweepSettings& settings, const Progress& progress, const SweepOutcome& out,
+                     std::ofstream* journal) {
+  writeSweepOutputs(settings.out_dir, out.table, out.info, settings.link_plot);
+  writeFileAtomically((fs::path(settings.out_dir) / "timing.csv").string(), timingCsv(out.records));
+  journal->close();
+  bool any_failed = false;
+  for (std::size_t r = 0; r < out.table.rows.size(); ++r) any_failed = any_failed || out.table.text(r, "status") == "failed";
+  if (out.info.complete && !any_failed) {
+    std::error_code ec;
+    fs::remove(progress.csv, ec);
+    fs::remove(progress.json, ec);
+  }
+}
+
+}  // namespace
+
+SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
+  if (!settings.out_dir.empty()) checkSweepOutputDir(settings.out_dir);  // before any run, nothing written yet
+  // 1. Every run's config, validated before anything runs (all shards see the same errors).
+  ShardJobs todo = loadShardJobs(spec, settings.shard);
+  const std::size_t selected = todo.jobs.size();
+
+  // 2. Resume: leave out the runs an earlier, interrupted try finished.
+  const Progress progress(settings.out_dir);
+  const SweepTable resumed = leaveOutFinished(progress, spec, settings, &todo);
+  SweepOutcome out;
+  out.resumed = resumed.rows.size();
+  out.jobs = std::max(1, std::min(effectiveJobs(settings.jobs), static_cast<int>(todo.jobs.size())));
+
+  // 3. Preflight: one control tick of each run, so a bad run is an error before any run.
+  if (settings.preflight) preflightJobs(spec, todo.jobs, settings, out.jobs);
+
+  // 4. The runs, journaled to progress.csv as they finish.
+  std::ofstream journal;
+  if (!settings.out_dir.empty()) journal = startOutputDir(spec, settings, progress, resumed, &out);
+  runJobs(spec, settings, todo, selected, &journal, &out);
+
+  // 5. The deterministic outputs.
+  out.table = makeSweepTable(spec, out.records, todo.varied_values);
+  if (!resumed.rows.empty()) out.table = mergeSweepTables({resumed, out.table}, {progress.csv.string(), "this run"});
+  out.info = sweepInfo(spec, settings, selected, out);
+  if (!settings.out_dir.empty()) finishOutputDir(settings, progress, out, &journal);
   return out;
 }
 
