@@ -14,6 +14,7 @@ add_library(vmsim_app STATIC
   guarded_command.cc
   run_report.cc
   sweep_outputs.cc
+  sweep_report.cc
 )
 target_link_libraries(vmsim_app PUBLIC vmsim_sweep vmsim_bench vmsim_render CLI11::CLI11 PRIVATE vmsim_warnings)
 if(TARGET vmsim_bench_kdl)

@@ -1,41 +1,98 @@
-#include <atomic>
-#include <csignal>
-#include <cstring>
+#include <cstddef>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
-#include <map>
 #include <memory>
-#include <mutex>
-
-#include <unistd.h>
+#include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "app/interrupt_guard.h"
 #include "app/sweep_outputs.h"
-#include "core/io/number_format.h"
+#include "app/sweep_report.h"
 #include "render/progress_bar.h"
 #include "sweep/sweep.h"
 
 namespace vmsim::app {
+namespace {
+
+struct SweepArgs {
+  std::string sweep;
+  std::string out;
+  int jobs = 0;
+  std::string shard;
+  std::vector<std::string> sets;
+  bool keep_logs = false;
+  bool no_plot = false;
+  bool log_y = false;
+  std::size_t plot_max = 20;
+  bool strict = false;
+  bool quiet = false;
+  bool resume = false;
+  bool allow_large = false;
+};
+
+// runSweep's settings from the command line (but for cancel and on_run_done).
+SweepSettings sweepSettings(const SweepArgs& a, const SweepSpec& spec) {
+  SweepSettings s;
+  s.out_dir = a.out.empty() ? (std::filesystem::path("out/sweeps") / spec.name).string() : a.out;
+  s.jobs = a.jobs;
+  if (!a.shard.empty()) s.shard = parseShard(a.shard);
+  const bool plot = !a.no_plot;
+  s.write_logs = plot || a.keep_logs;  // the figures are drawn from the run logs
+  s.link_plot = plot;
+  s.resume = a.resume;
+  s.allow_large = a.allow_large;
+  return s;
+}
+
+// The runs of the shard (the progress bar's total).
+std::size_t selectedRunCount(const SweepSpec& spec, const Shard& shard) {
+  std::size_t selected = 0;
+  for (const SweepRun& r : spec.runs) selected += shard.contains(r.index) ? 1 : 0;
+  return selected;
+}
+
+// 130 when cancelled; 1 with --strict when a run is not ok, or when the figures failed; else 0.
+int sweepExitCode(const SweepOutcome& out, bool strict, const SweepPlotsDrawn& plots) {
+  if (out.cancelled) return kExitInterrupted;
+  if (strict) {
+    for (const SweepRunRecord& r : out.records) {
+      if (r.status != "ok") return kExitRunFailed;
+    }
+  }
+  return plots.failed ? kExitRunFailed : kExitOk;
+}
+
+int runSweepCommand(const SweepArgs& a) {
+  const SweepSpec spec = loadSweepFile(a.sweep, a.sets);
+  SweepSettings s = sweepSettings(a, spec);
+  InterruptGuard interrupt(
+      "\nvmsim sweep: interrupted; stopping the running runs and writing the finished ones (Ctrl-C again to abort)\n");
+  s.cancel = interrupt.flag();
+  render::ProgressBar bar(static_cast<long>(selectedRunCount(spec, s.shard)), "sweep " + spec.name,
+                          a.quiet ? -1 : 2);  // -1: off
+  s.on_run_done = [&bar, &spec](const SweepRunRecord& r, std::size_t done, std::size_t) {
+    printRunProblem(std::cerr, r, spec.runs[r.index].label, bar.enabled());  // problems are printed even with -q
+    bar.update(static_cast<long>(done));
+  };
+  const SweepOutcome out = runSweep(spec, s);
+  bar.finish();
+
+  SweepPlotsDrawn plots;
+  if (!a.no_plot) plots = drawSweepPlotsAfterRuns(out.table, spec.rank_by, s.out_dir, a.plot_max, a.log_y, std::cerr);
+  if (!a.keep_logs) removePlotOnlyRunLogs(out);
+  const SweepStatusCounts by_status = sweepStatusCounts(out);
+  if (!a.quiet) {
+    printSweepReport(std::cout, spec, s.shard, out, by_status, {s.out_dir, !a.no_plot && plots.listed(), a.keep_logs});
+  }
+  printSweepNotes(std::cerr, out, by_status, s.out_dir);
+  return sweepExitCode(out, a.strict, plots);
+}
+
+}  // namespace
 
 CommandRunner addSweepCommand(CLI::App& app) {
-  struct Args {
-    std::string sweep;
-    std::string out;
-    int jobs = 0;
-    std::string shard;
-    std::vector<std::string> sets;
-    bool keep_logs = false;
-    bool no_plot = false;
-    bool log_y = false;
-    std::size_t plot_max = 20;
-    bool strict = false;
-    bool quiet = false;
-    bool resume = false;
-    bool allow_large = false;
-  };
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<SweepArgs>();
   CLI::App* cmd = app.add_subcommand(
       "sweep", "Run a parameter sweep (a base config plus a grid or list of overrides) on worker threads: writes "
                "OUT/results.csv, OUT/report.md (ranked), OUT/error_norm.png and path.png (all runs' error norms and "
@@ -55,95 +112,7 @@ CommandRunner addSweepCommand(CLI::App& app) {
                                       "holds and run the others (same sweep file, --set and --shard)");
   addAllowLargeFlag(cmd, &a->allow_large);
   cmd->add_flag("-q,--quiet", a->quiet, "Print only problems");
-  return [a] {
-    return guarded("sweep", [a] {
-      const SweepSpec spec = loadSweepFile(a->sweep, a->sets);
-      SweepSettings s;
-      s.out_dir = a->out.empty() ? (std::filesystem::path("out/sweeps") / spec.name).string() : a->out;
-      s.jobs = a->jobs;
-      if (!a->shard.empty()) s.shard = parseShard(a->shard);
-      const bool plot = !a->no_plot;
-      s.write_logs = plot || a->keep_logs;
-      s.link_plot = plot;
-      s.resume = a->resume;
-      s.allow_large = a->allow_large;
-      InterruptGuard interrupt(
-          "\nvmsim sweep: interrupted; stopping the running runs and writing the finished ones (Ctrl-C again to abort)\n");
-      s.cancel = interrupt.flag();
-      std::size_t selected = 0;
-      for (const SweepRun& r : spec.runs) selected += s.shard.contains(r.index) ? 1 : 0;
-      render::ProgressBar bar(static_cast<long>(selected), "sweep " + spec.name, a->quiet ? -1 : 2);  // -1: off
-      s.on_run_done = [&bar, &spec](const SweepRunRecord& r, std::size_t done, std::size_t) {
-        if (r.status != "ok" && r.status != "cancelled") {  // problems are printed even with -q
-          std::cerr << (bar.enabled() ? "\r\x1b[K" : "") << "vmsim sweep: run " << r.index << " (" << spec.runs[r.index].label
-                    << "): " << r.status << ": " << r.reason << "\n";
-        }
-        bar.update(static_cast<long>(done));
-      };
-      const SweepOutcome out = runSweep(spec, s);
-      bar.finish();
-
-      int code = kExitOk;
-      std::string plot_note;
-      if (plot && !out.table.rows.empty()) {
-        try {
-          plot_note = drawSweepPlots(out.table, spec.rank_by, {s.out_dir}, s.out_dir, a->plot_max, a->log_y);
-        } catch (const std::exception& e) {
-          std::cerr << "vmsim sweep: error: error_norm.png, path.png not written: " << e.what() << "\n";
-          code = kExitRunFailed;
-        }
-        if (!plot_note.empty()) std::cerr << "vmsim sweep: error_norm.png, path.png not drawn: " << plot_note << "\n";
-      }
-      if (!out.runs_dir.empty() && !a->keep_logs && !out.cancelled) {  // cancelled: kept for --resume's plot
-        std::error_code ec;
-        std::filesystem::remove_all(out.runs_dir, ec);
-      }
-
-      std::map<std::string, std::size_t> by_status;
-      for (std::size_t r = 0; r < out.table.rows.size(); ++r) by_status[out.table.text(r, "status")]++;  // resumed too
-      for (const SweepRunRecord& r : out.records) {
-        if (!r.started()) by_status["not started"]++;
-      }
-      if (!a->quiet) {
-        std::cout << "sweep " << spec.name << ": " << out.info.runs_recorded << " of " << out.info.runs_selected << " runs";
-        if (s.shard.count > 1) std::cout << " (shard " << s.shard.text() << " of " << spec.runs.size() << ")";
-        if (out.resumed > 0) std::cout << " (" << out.resumed << " resumed from progress.csv)";
-        std::cout << " on " << out.jobs << (out.jobs == 1 ? " thread" : " threads") << " in " << std::fixed << std::setprecision(2)
-                  << out.wall_time << " s (" << std::setprecision(1)
-                  << (out.wall_time > 0 ? static_cast<double>(out.info.runs_recorded - out.resumed) / out.wall_time : 0.0)
-                  << " runs/s):";
-        bool first = true;
-        for (const auto& [status, n] : by_status) {
-          std::cout << (first ? " " : ", ") << n << " " << status;
-          first = false;
-        }
-        std::cout << "\n";
-        const std::vector<std::size_t> ranked = rankRows(out.table, spec.rank_by);
-        if (!ranked.empty() && out.table.text(ranked[0], "status") == "ok") {
-          std::cout << "  best: run " << out.table.text(ranked[0], "index") << " (" << out.table.text(ranked[0], "label")
-                    << "): " << spec.rank_by << " = " << out.table.text(ranked[0], spec.rank_by) << "\n";
-        }
-        std::cout << "  wrote " << s.out_dir << "/results.csv, report.md, sweep.json, timing.csv"
-                  << (plot && plot_note.empty() && code == kExitOk ? ", error_norm.png/.pdf, path.png/.pdf" : "")
-                  << (a->keep_logs ? ", runs/<index>/" : "") << "\n";
-      }
-      if (!out.cancelled && by_status.count("failed") > 0) {
-        std::cerr << "vmsim sweep: " << by_status["failed"] << " runs failed; once their cause is fixed (a full disk?), "
-                  << "rerun with --resume to run only them again\n";
-      }
-      if (out.cancelled) {
-        std::cerr << "vmsim sweep: cancelled: " << out.info.runs_recorded << " of " << out.info.runs_selected
-                  << " runs recorded in " << s.out_dir << "/results.csv; rerun with --resume to run the rest\n";
-        return static_cast<int>(kExitInterrupted);
-      }
-      if (a->strict) {
-        for (const SweepRunRecord& r : out.records) {
-          if (r.status != "ok") return static_cast<int>(kExitRunFailed);
-        }
-      }
-      return code;
-    });
-  };
+  return [a] { return guarded("sweep", [a] { return runSweepCommand(*a); }); };
 }
 
 }  // namespace vmsim::app

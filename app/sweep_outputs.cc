@@ -1,3 +1,4 @@
+#include <exception>
 #include <filesystem>
 
 #include "app/sweep_outputs.h"
@@ -42,6 +43,26 @@ std::string drawSweepPlots(const SweepTable& table, const std::string& rank_by, 
   render::writeErrorOverlayPlot(logs, (fs::path(out_dir) / "error_norm.png").string(), o);
   render::writePathOverlayPlot(dirs, (fs::path(out_dir) / "path.png").string(), o);
   return "";
+}
+
+SweepPlotsDrawn drawSweepPlotsAfterRuns(const SweepTable& table, const std::string& rank_by, const std::string& out_dir,
+                                        std::size_t max_curves, bool log_y, std::ostream& err) {
+  SweepPlotsDrawn d;
+  if (table.rows.empty()) return d;
+  try {
+    d.not_drawn = drawSweepPlots(table, rank_by, {out_dir}, out_dir, max_curves, log_y);
+  } catch (const std::exception& e) {
+    err << "vmsim sweep: error: error_norm.png, path.png not written: " << e.what() << "\n";
+    d.failed = true;
+  }
+  if (!d.not_drawn.empty()) err << "vmsim sweep: error_norm.png, path.png not drawn: " << d.not_drawn << "\n";
+  return d;
+}
+
+void removePlotOnlyRunLogs(const SweepOutcome& outcome) {
+  if (outcome.runs_dir.empty() || outcome.cancelled) return;
+  std::error_code ec;
+  fs::remove_all(outcome.runs_dir, ec);
 }
 
 }  // namespace vmsim::app
