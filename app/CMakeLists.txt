@@ -12,6 +12,7 @@ add_library(vmsim_app STATIC
   cmd_schema.cc
   cmd_sweep.cc
   guarded_command.cc
+  inspect_report.cc
   run_report.cc
   sweep_outputs.cc
   sweep_report.cc
