@@ -13,6 +13,7 @@ add_library(vmsim_app STATIC
   cmd_sweep.cc
   guarded_command.cc
   inspect_report.cc
+  render_args.cc
   run_report.cc
   sweep_outputs.cc
   sweep_report.cc

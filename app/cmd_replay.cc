@@ -23,83 +23,79 @@ namespace vmsim::app {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+struct ReplayArgs {
+  std::string dir;
+  std::string out;
+  VideoArgs video;
+  bool quiet = false;
+};
+
+// Where the frames go: OUT/frames/ with --png, else OUT/video.mp4 through ffmpeg (throws
+// std::runtime_error when it is not on PATH); *written: the path that names them in messages.
+std::unique_ptr<render::FrameSink> openReplaySink(const std::string& out, const VideoArgs& video, FrameSize size,
+                                                  std::string* written) {
+  *written = (fs::path(out) / "video.mp4").string();
+  if (video.png) {
+    *written = (fs::path(out) / "frames").string();
+    ensureDirectory(*written);
+    auto sink = std::make_unique<render::PngSequenceSink>(*written, size.width, size.height);
+    *written += "/frame_NNNNNN.png";
+    return sink;
+  }
+  if (render::findExecutable("ffmpeg").empty()) {
+    throw std::runtime_error("cannot write " + *written + ": the 'ffmpeg' executable was not found on PATH (or use --png)");
+  }
+  render::VideoOptions vo;
+  vo.fps = video.fps;
+  return std::make_unique<render::VideoSink>(*written, size.width, size.height, vo);
+}
+
+int runReplayCommand(const ReplayArgs& a) {
+  const FrameSize size = parseFrameSize(a.video.size);
+  checkFps(a.video.fps);
+  if (!fs::is_directory(a.dir)) throw std::invalid_argument("run directory '" + a.dir + "' does not exist");
+  installMujocoHooks();
+  render::LoggedRun run(a.dir);
+  const std::string out = a.out.empty() ? a.dir : a.out;
+  ensureDirectory(out);
+  std::string written;
+  const std::unique_ptr<render::FrameSink> sink = openReplaySink(out, a.video, size, &written);
+  const long frames = render::renderFrameCount(run.config().sim.duration, a.video.fps);
+  render::ProgressBar bar(a.quiet ? 0 : frames, "replay", a.quiet ? -1 : 2);
+  render::RenderObserver observer(sink.get(), renderSettings(a.video, size), &bar);
+  // The same calls the run made: the initial pose, then every logged tick, then the end.
+  run.plant().refreshKinematics();  // the initial pose, as the run had it at onStart
+  observer.onStart(run.plant(), run.config());
+  for (std::size_t r = 0; r < run.rows(); ++r) {
+    run.applyRow(r);
+    observer.onTick(run.plant(), run.tick(r));
+  }
+  observer.onFinish(run.plant(), run.result());
+  sink->close();
+  bar.finish();
+  if (!a.quiet) {
+    std::cout << "replay " << a.dir << ": " << run.rows() << " logged ticks -> " << observer.framesWritten()
+              << " frames at " << formatNumber(a.video.fps) << " fps, " << size.width << "x" << size.height << " -> "
+              << written << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
 CommandRunner addReplayCommand(CLI::App& app) {
-  struct Args {
-    std::string dir;
-    std::string out;
-    double fps = 30.0;
-    std::string size = "640x480";
-    std::string camera = "free";
-    bool no_shadows = false;
-    bool png = false;
-    bool quiet = false;
-  };
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<ReplayArgs>();
   CLI::App* cmd = app.add_subcommand(
       "replay",
       "Render the video of a finished run from DIR/log.csv and DIR/config.effective.yaml without simulating "
       "again: OUT/video.mp4, the frames `vmsim render` draws for the same config (same --fps, --size, --camera)");
   cmd->add_option("dir", a->dir, "Run directory (the --out of `vmsim run` or `vmsim render`)")->required();
   cmd->add_option("--out", a->out, "Output directory (default: DIR)");
-  cmd->add_option("--fps", a->fps, "Frames per second of the video (> 0)")->capture_default_str();
-  cmd->add_option("--size", a->size, "Frame size WIDTHxHEIGHT in pixels, both even")->capture_default_str();
-  cmd->add_option("--camera", a->camera, "free, follow, follow:<body> or a camera of the model (as for render)")
-      ->capture_default_str();
-  cmd->add_flag("--no-shadows", a->no_shadows, "Render without shadows and reflections (faster)");
-  cmd->add_flag("--png", a->png, "Write PNG frames OUT/frames/frame_000000.png ... instead of video.mp4");
+  addVideoOptions(cmd, &a->video);
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing on success");
-  return [a] {
-    return guarded("replay", [a] {
-      const FrameSize size = parseFrameSize(a->size);
-      checkFps(a->fps);
-      if (!fs::is_directory(a->dir)) throw std::invalid_argument("run directory '" + a->dir + "' does not exist");
-      installMujocoHooks();
-      render::LoggedRun run(a->dir);
-      const std::string out = a->out.empty() ? a->dir : a->out;
-      ensureDirectory(out);
-      std::unique_ptr<render::FrameSink> sink;
-      std::string video = (fs::path(out) / "video.mp4").string();
-      if (a->png) {
-        video = (fs::path(out) / "frames").string();
-        ensureDirectory(video);
-        sink = std::make_unique<render::PngSequenceSink>(video, size.width, size.height);
-        video += "/frame_NNNNNN.png";
-      } else {
-        if (render::findExecutable("ffmpeg").empty()) {
-          throw std::runtime_error("cannot write " + video + ": the 'ffmpeg' executable was not found on PATH (or use --png)");
-        }
-        render::VideoOptions vo;
-        vo.fps = a->fps;
-        sink = std::make_unique<render::VideoSink>(video, size.width, size.height, vo);
-      }
-      render::RenderSettings rs;
-      rs.width = size.width;
-      rs.height = size.height;
-      rs.fps = a->fps;
-      rs.camera = a->camera;
-      rs.shadows = !a->no_shadows;
-      rs.reflections = !a->no_shadows;
-      const long frames = render::renderFrameCount(run.config().sim.duration, a->fps);
-      render::ProgressBar bar(a->quiet ? 0 : frames, "replay", a->quiet ? -1 : 2);
-      render::RenderObserver observer(sink.get(), rs, &bar);
-      // The same calls the run made: the initial pose, then every logged tick, then the end.
-      run.plant().refreshKinematics();  // the initial pose, as the run had it at onStart
-      observer.onStart(run.plant(), run.config());
-      for (std::size_t r = 0; r < run.rows(); ++r) {
-        run.applyRow(r);
-        observer.onTick(run.plant(), run.tick(r));
-      }
-      observer.onFinish(run.plant(), run.result());
-      sink->close();
-      bar.finish();
-      if (!a->quiet) {
-        std::cout << "replay " << a->dir << ": " << run.rows() << " logged ticks -> " << observer.framesWritten()
-                  << " frames at " << formatNumber(a->fps) << " fps, " << size.width << "x" << size.height << " -> "
-                  << video << "\n";
-      }
-      return kExitOk;
-    });
-  };
+  return [a] { return guarded("replay", [a] { return runReplayCommand(*a); }); };
 }
 
 CommandRunner addExportCommand(CLI::App& app) {

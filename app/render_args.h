@@ -1,10 +1,13 @@
-// Shared by `vmsim render`, `vmsim plot` and `vmsim run --plots`: checked frame size / fps
-// from the command line, and the run plots.
+// Shared by `vmsim render`, `vmsim replay`, `vmsim plot` and `vmsim run --plots`: the video
+// options (declared once for render and replay), checked frame size / fps from the command
+// line, and the run plots.
 #pragma once
 
 #include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "render/render_observer.h"
 
 namespace vmsim::app {
 
@@ -18,6 +21,21 @@ constexpr int kMaxFrameWidth = 7680;    // [px]
 constexpr int kMaxFrameHeight = 4320;   // [px]
 constexpr double kMaxFps = 240.0;
 constexpr long kMaxFrames = 1000000;
+
+// The video options of render and replay: the same values draw the same frames.
+struct VideoArgs {
+  double fps = 30.0;              // frames per second of the video
+  std::string size = "640x480";   // WIDTHxHEIGHT [px] (parseFrameSize)
+  std::string camera = "free";    // free, follow, follow:<body> or a camera of the model
+  bool png = false;               // PNG frames OUT/frames/frame_NNNNNN.png instead of OUT/video.mp4
+  bool no_shadows = false;        // no shadows and no reflections (faster)
+};
+
+// --fps, --size, --camera, --png, --no-shadows.
+void addVideoOptions(CLI::App* cmd, VideoArgs* video);
+
+// The RenderObserver's settings for the video options at `size` (parseFrameSize(video.size)).
+render::RenderSettings renderSettings(const VideoArgs& video, FrameSize size);
 
 // "WIDTHxHEIGHT", both even and within the limits above; throws std::invalid_argument
 // (exit 2) with the text and the rule.

@@ -2,6 +2,7 @@
 #include <iomanip>
 
 #include "app/run_report.h"
+#include "core/io/number_format.h"
 
 namespace vmsim::app {
 
@@ -41,6 +42,12 @@ void printRunReport(std::ostream& out, const Config& c, const RunResult& r, cons
   out << "  " << m.ticks << " control ticks, " << r.physics_steps << " physics steps, " << std::setprecision(2)
       << r.sim_time << " s simulated in " << std::setprecision(3) << r.wall_time << " s\n";
   if (!out_dir.empty()) out << "  wrote " << out_dir << "/log.csv, summary.json, config.effective.yaml\n";
+}
+
+void printRenderReport(std::ostream& out, long frames, double fps, FrameSize size, const std::string& written, bool plots) {
+  out << "frames        " << frames << " at " << formatNumber(fps) << " fps, " << size.width << "x" << size.height << " -> "
+      << written << "\n";
+  if (plots) out << "plots         " << runPlotFiles() << "\n";
 }
 
 }  // namespace vmsim::app

@@ -1,14 +1,19 @@
-// The short human summary printed after a run.
+// The short human summary printed after a run (and after a render).
 #pragma once
 
 #include <ostream>
 #include <string>
 
+#include "app/render_args.h"
 #include "core/config/config.h"
 #include "sim/experiment.h"
 
 namespace vmsim::app {
 
 void printRunReport(std::ostream& out, const Config& config, const RunResult& r, const std::string& out_dir);
+
+// What `vmsim render` adds after printRunReport: the frames written (at fps, of `size`) and
+// where (`written`), and with --plots the figures.
+void printRenderReport(std::ostream& out, long frames, double fps, FrameSize size, const std::string& written, bool plots);
 
 }  // namespace vmsim::app

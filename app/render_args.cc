@@ -1,0 +1,90 @@
+#include "app/render_args.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <stdexcept>
+
+#include "render/run_plots.h"
+#include "sim/log/run_log.h"
+
+namespace vmsim::app {
+
+namespace fs = std::filesystem;
+
+void addVideoOptions(CLI::App* cmd, VideoArgs* video) {
+  cmd->add_option("--fps", video->fps, "Frames per second of the video (> 0)")->capture_default_str();
+  cmd->add_option("--size", video->size, "Frame size WIDTHxHEIGHT in pixels, both even")->capture_default_str();
+  cmd->add_option("--camera", video->camera,
+                  "free (frames the arm and the target's path), follow (the vehicle, else the first free "
+                  "body, else the arm's base), follow:<body>, or a camera of the model")
+      ->capture_default_str();
+  cmd->add_flag("--png", video->png, "Write PNG frames OUT/frames/frame_000000.png ... instead of video.mp4");
+  cmd->add_flag("--no-shadows", video->no_shadows, "Render without shadows and reflections (faster)");
+}
+
+render::RenderSettings renderSettings(const VideoArgs& video, FrameSize size) {
+  render::RenderSettings rs;
+  rs.width = size.width;
+  rs.height = size.height;
+  rs.fps = video.fps;
+  rs.camera = video.camera;
+  rs.shadows = !video.no_shadows;
+  rs.reflections = !video.no_shadows;
+  return rs;
+}
+
+FrameSize parseFrameSize(const std::string& text) {
+  static const std::regex re("^([0-9]{1,5})x([0-9]{1,5})$");
+  std::smatch m;
+  if (!std::regex_match(text, m, re)) {
+    throw std::invalid_argument("--size '" + text + "': expected WIDTHxHEIGHT in pixels, e.g. 640x480");
+  }
+  FrameSize s{std::stoi(m[1].str()), std::stoi(m[2].str())};
+  if (s.width < kMinFrameSide || s.height < kMinFrameSide || s.width > kMaxFrameWidth ||
+      s.height > kMaxFrameHeight) {
+    throw std::invalid_argument("--size '" + text + "': width must be in " + std::to_string(kMinFrameSide) + ".." +
+                                std::to_string(kMaxFrameWidth) + " and height in " + std::to_string(kMinFrameSide) +
+                                ".." + std::to_string(kMaxFrameHeight) + " pixels");
+  }
+  if (s.width % 2 != 0 || s.height % 2 != 0) {
+    throw std::invalid_argument("--size '" + text + "': width and height must be even (H.264 yuv420p)");
+  }
+  return s;
+}
+
+void checkFps(double fps) {
+  if (!std::isfinite(fps) || fps <= 0.0 || fps > kMaxFps) {
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%g", fps);
+    throw std::invalid_argument(std::string("--fps ") + buf + ": must be > 0 and <= " +
+                                std::to_string(static_cast<int>(kMaxFps)) + " frames per second");
+  }
+}
+
+void writePlotsFor(const std::string& run_dir, bool log_y) {
+  try {
+    (void)readCsvLog((fs::path(run_dir) / "log.csv").string());
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(e.what());
+  }
+  render::PlotOptions po;
+  po.log_y = log_y;
+  render::writeRunPlots(run_dir, po);
+}
+
+std::string runPlotFiles() {
+  std::string list;
+  for (const std::string& name : render::runPlotNames()) list += (list.empty() ? "" : ", ") + name + ".png/.pdf";
+  return list;
+}
+
+void addPlotOptions(CLI::App* cmd, bool* plots, bool* log_y) {
+  if (plots != nullptr) {
+    cmd->add_flag("--plots", *plots, "Also write into OUT the figures of `vmsim plot`: " + runPlotFiles());
+  }
+  cmd->add_flag("--log-y,--log-scale", *log_y, "Logarithmic y axis for the error plot (error_norm.png)");
+}
+
+}  // namespace vmsim::app
