@@ -48,6 +48,68 @@ class LoopClock : public RunObserver {
   Clock::time_point start_;
 };
 
+// The best (least) seconds of each measurement over the repeats.
+struct BestTimes {
+  double bare = std::numeric_limits<double>::infinity();  // mj_step alone
+  double loop = bare, logged_loop = bare;  // the run's loop alone (LoopClock), without and with log.csv
+  double run = bare, logged_run = bare;    // the whole runExperiment call, without and with log.csv
+};
+
+// The physics steps of a run (dynamic mode), or its control ticks (kinematic mode).
+long stepsOf(const RunResult& r, bool dynamic) { return dynamic ? r.physics_steps : r.metrics.ticks; }
+
+// One timed runExperiment (`options` with the LoopClock added after its observers): the whole
+// call's seconds into *best_run and its loop's into *best_loop, each kept when less.
+RunResult timeRun(const Config& config, RunOptions options, double* best_run, double* best_loop) {
+  LoopClock loop_clock;
+  options.observers.push_back(&loop_clock);
+  const auto t0 = Clock::now();
+  RunResult r = runExperiment(config, options);
+  *best_run = std::min(*best_run, secondsSince(t0));
+  *best_loop = std::min(*best_loop, loop_clock.seconds);
+  return r;
+}
+
+// Bare mj_step from the run's initial state for `steps` steps, timed into *best: in dynamic
+// mode with the recorded inputs applied before each step, and then the largest |qpos|
+// difference from the run's final state into *deviation; in kinematic mode (no physics
+// steps) of the initial state, for scale only.
+void timeBareSteps(const Config& config, const LoadedModel* compiled, long steps, const StepInputRecorder* inputs,
+                   const std::vector<mjtNum>& run_end_qpos, double* best, double* deviation) {
+  const bool dynamic = config.sim.mode == SimMode::Dynamic;
+  Plant plant(config, compiled);  // the run's initial state
+  const mjModel* m = plant.model();
+  mjData* d = plant.data();
+  const auto t0 = Clock::now();
+  if (dynamic) {
+    for (long s = 0; s < steps; ++s) {
+      inputs->apply(m, d, s);
+      mj_step(m, d);
+    }
+  } else {
+    for (long s = 0; s < steps; ++s) mj_step(m, d);
+  }
+  *best = std::min(*best, secondsSince(t0));
+  if (dynamic) {
+    *deviation = 0;
+    for (int i = 0; i < m->nq; ++i) {
+      *deviation = std::max(*deviation, std::abs(d->qpos[i] - run_end_qpos[static_cast<size_t>(i)]));
+    }
+  }
+}
+
+// The rates [steps/s] of `steps` steps in the best times, and the set-up's share [ms].
+void setRates(long steps, const BestTimes& t, LoopBench* b) {
+  const double n = static_cast<double>(steps);
+  b->bare_steps_per_s = n / t.bare;
+  b->loop_steps_per_s = n / t.loop;
+  b->logged_steps_per_s = n / t.logged_loop;
+  b->run_steps_per_s = n / t.run;
+  b->logged_run_steps_per_s = n / t.logged_run;
+  b->setup_ms = 1e3 * (t.run - t.loop);
+  b->logged_setup_ms = 1e3 * (t.logged_run - t.logged_loop);
+}
+
 }  // namespace
 
 LoopBench benchmarkLoop(const Config& config, int repeats) {
@@ -71,17 +133,11 @@ LoopBench benchmarkLoop(const Config& config, int repeats) {
     recording.observers = {&run_end};
     runExperiment(config, recording);
   }
-  double bare = std::numeric_limits<double>::infinity(), loop = bare, with_log = bare, run = bare, logged_run = bare;
+  BestTimes best;
   for (int rep = 0; rep < repeats; ++rep) {
     RunOptions quiet;
     quiet.models = &models;
-    LoopClock loop_clock;
-    quiet.observers = {&loop_clock};
-    auto t0 = Clock::now();
-    const RunResult r = runExperiment(config, quiet);
-    run = std::min(run, secondsSince(t0));
-    loop = std::min(loop, loop_clock.seconds);
-    b.physics_steps = dynamic ? r.physics_steps : r.metrics.ticks;
+    b.physics_steps = stepsOf(timeRun(config, quiet, &best.run, &best.loop), dynamic);
     if (dynamic && inputs.steps() != b.physics_steps) {
       throw std::runtime_error("vmsim bench: the recorded run made " + std::to_string(inputs.steps()) + " steps, the timed one " +
                                std::to_string(b.physics_steps));
@@ -96,46 +152,17 @@ LoopBench benchmarkLoop(const Config& config, int repeats) {
     // 2-4 points of the ratio; docs/performance.md).
     std::filesystem::remove(dir / "log.csv");
     files.write_summary = false;
-    files.observers = {&loop_clock};
-    t0 = Clock::now();
-    const RunResult rl = runExperiment(logged, files);
-    logged_run = std::min(logged_run, secondsSince(t0));
-    with_log = std::min(with_log, loop_clock.seconds);
-    const long logged_steps = dynamic ? rl.physics_steps : rl.metrics.ticks;
-    if (logged_steps != b.physics_steps) {
-      throw std::runtime_error("vmsim bench: the logged run made " + std::to_string(logged_steps) + " steps, the unlogged " +
-                               std::to_string(b.physics_steps) + " (" + toString(rl.status) + ": " + rl.reason + ")");
+    const RunResult rl = timeRun(logged, files, &best.logged_run, &best.logged_loop);
+    if (stepsOf(rl, dynamic) != b.physics_steps) {
+      throw std::runtime_error("vmsim bench: the logged run made " + std::to_string(stepsOf(rl, dynamic)) +
+                               " steps, the unlogged " + std::to_string(b.physics_steps) + " (" + toString(rl.status) +
+                               ": " + rl.reason + ")");
     }
 
-    Plant plant(config, compiled.get());  // the run's initial state
-    const mjModel* m = plant.model();
-    mjData* d = plant.data();
-    t0 = Clock::now();
-    if (dynamic) {
-      for (long s = 0; s < b.physics_steps; ++s) {
-        inputs.apply(m, d, s);
-        mj_step(m, d);
-      }
-    } else {  // kinematic mode has no physics steps: mj_step of the initial state, for scale only
-      for (long s = 0; s < b.physics_steps; ++s) mj_step(m, d);
-    }
-    bare = std::min(bare, secondsSince(t0));
-    if (dynamic) {
-      b.replay_deviation = 0;
-      for (int i = 0; i < m->nq; ++i) {
-        b.replay_deviation = std::max(b.replay_deviation, std::abs(d->qpos[i] - run_end.qpos[static_cast<size_t>(i)]));
-      }
-    }
+    timeBareSteps(config, compiled.get(), b.physics_steps, &inputs, run_end.qpos, &best.bare, &b.replay_deviation);
   }
   std::filesystem::remove_all(dir);
-  const double n = static_cast<double>(b.physics_steps);
-  b.bare_steps_per_s = n / bare;
-  b.loop_steps_per_s = n / loop;
-  b.logged_steps_per_s = n / with_log;
-  b.run_steps_per_s = n / run;
-  b.logged_run_steps_per_s = n / logged_run;
-  b.setup_ms = 1e3 * (run - loop);
-  b.logged_setup_ms = 1e3 * (logged_run - with_log);
+  setRates(b.physics_steps, best, &b);
   return b;
 }
 
