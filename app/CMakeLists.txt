@@ -12,8 +12,11 @@ add_library(vmsim_app STATIC
   cmd_schema.cc
   cmd_sweep.cc
   guarded_command.cc
+  inspect_report.cc
+  render_args.cc
   run_report.cc
   sweep_outputs.cc
+  sweep_report.cc
 )
 target_link_libraries(vmsim_app PUBLIC vmsim_sweep vmsim_bench vmsim_render CLI11::CLI11 PRIVATE vmsim_warnings)
 if(TARGET vmsim_bench_kdl)
