@@ -14,6 +14,10 @@
 //   <!-- docs-test: expect-in PATH TEXT --> TEXT appears in the file PATH the block wrote
 // Blocks run in document order, README first, then docs/ by name; each file's blocks share
 // the scratch directory (a block may use what an earlier one wrote).
+// docs/performance.md's benchmark commands take minutes as written and their figures depend
+// on the machine (measured, never asserted): its blocks run once, short, with `--seconds` and
+// `--repeat` of `vmsim bench` / `vmsim bench-sweep` replaced by 0.05 and 1 (quickBench), so the
+// commands stay runnable as written.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -128,7 +132,19 @@ std::string withSets(const std::string& cmd, const std::vector<std::string>& set
   return main + comment;
 }
 
-void runFile(const std::string& rel) {
+// The quick form of a benchmark command: vmsim bench / bench-sweep with --seconds 0.05 (bench)
+// and --repeat 1; any other command as it is.
+std::string quickBench(const std::string& cmd) {
+  static const std::regex bench(R"(^\./build/vmsim (bench|bench-sweep) )"), seconds(R"(--seconds \S+)"), repeat(R"(--repeat \S+)");
+  std::smatch m;
+  if (!std::regex_search(cmd, m, bench)) return cmd;
+  std::string q = std::regex_replace(std::regex_replace(cmd, seconds, "--seconds 0.05"), repeat, "--repeat 1");
+  if (q.find("--repeat ") == std::string::npos) q += " --repeat 1";
+  if (m.str(1) == "bench" && q.find("--seconds ") == std::string::npos) q += " --seconds 0.05";
+  return q;
+}
+
+void runFile(const std::string& rel, bool quick = false) {
   const std::string source = testing::repoPath("");
   const fs::path scratch = fs::path(::testing::TempDir()) / ("vmsim_docs_" + fs::path(rel).stem().string());
   fs::remove_all(scratch);
@@ -151,7 +167,7 @@ void runFile(const std::string& rel) {
     if (skip) continue;
     ++run;
     std::string script = "cd '" + scratch.string() + "'";
-    for (const std::string& c : b.commands) script += " && { " + withSets(c, sets) + "\n}";
+    for (const std::string& c : b.commands) script += " && { " + withSets(quick ? quickBench(c) : c, sets) + "\n}";
     std::ofstream(scratch / "block.sh") << script << "\n";  // a && b: the exit code of the first failing command
     const testing::CommandResult r = testing::runShell("bash '" + (scratch / "block.sh").string() + "'");
     const std::string where = b.file + ":" + std::to_string(b.line);
@@ -180,6 +196,10 @@ TEST(Docs, ShellBlocksAreFoundWithTheirDirectives) {
   EXPECT_EQ(b[0].commands[0], "./build/vmsim run a.yaml --out x   # note");
   EXPECT_EQ(withSets(b[0].commands[0], {"sim.duration=1"}), "./build/vmsim run a.yaml --out x --set sim.duration=1   # note");
   EXPECT_EQ(withSets(b[0].commands[1], {"sim.duration=1"}), "./build/vmsim plot x");
+  EXPECT_EQ(quickBench("./build/vmsim bench --seconds 20 --repeat 30 configs/a.yaml"), "./build/vmsim bench --seconds 0.05 --repeat 1 configs/a.yaml");
+  EXPECT_EQ(quickBench("./build/vmsim bench --tick"), "./build/vmsim bench --tick --repeat 1 --seconds 0.05");
+  EXPECT_EQ(quickBench("./build/vmsim bench-sweep s.yaml --repeat 250 --jobs 2"), "./build/vmsim bench-sweep s.yaml --repeat 1 --jobs 2");
+  EXPECT_EQ(quickBench("./build/vmsim run a.yaml --seconds 20"), "./build/vmsim run a.yaml --seconds 20");
   ASSERT_EQ(b[0].directives.size(), 1u);
   EXPECT_EQ(directiveArg(b[0].directives[0], "set"), "sim.duration=1");
   EXPECT_EQ(b[1].commands, std::vector<std::string>{"./build/vmsim check a.yaml"});
@@ -190,7 +210,8 @@ TEST(Docs, ShellBlocksAreFoundWithTheirDirectives) {
 // commands cannot go untested.
 const char* const kRunFiles[] = {"README.md", "docs/render.md", "docs/sweep.md", "docs/vehicles.md"};
 // Benchmark commands (minutes each; their figures depend on the machine, so they are measured,
-// never asserted): checked only that every config or sweep file they name exists.
+// never asserted): every config or sweep file they name exists, also in skipped blocks, and
+// the blocks run in their quick form (BenchmarkDocCommandsRunShort).
 const char* const kBenchmarkFiles[] = {"docs/performance.md"};
 
 TEST(Docs, EveryDocWithCommandBlocksIsRun) {
@@ -224,6 +245,9 @@ TEST(Docs, ReadmeCommandsRunAsWritten) { runFile("README.md"); }
 TEST(Docs, RenderDocCommandsRunAsWritten) { runFile("docs/render.md"); }
 TEST(Docs, SweepDocCommandsRunAsWritten) { runFile("docs/sweep.md"); }
 TEST(Docs, VehiclesDocCommandsRunAsWritten) { runFile("docs/vehicles.md"); }
+TEST(Docs, BenchmarkDocCommandsRunShort) {
+  for (const char* rel : kBenchmarkFiles) runFile(rel, /*quick=*/true);
+}
 
 }  // namespace
 }  // namespace vmsim
