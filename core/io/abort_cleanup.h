@@ -3,7 +3,7 @@
 // otherwise go on writing, or re-create, their temporary file). Registration is lock-free
 // and cleanUpForAbort() is async-signal-safe (atomics, kill(2), waitid(2), unlink(2) only).
 // At most kAbortCleanupSlots files and as many children at once; beyond that, registration
-// returns false and the abort leaves that one (as it did before this registry).
+// returns false and the abort leaves that one behind.
 #pragma once
 
 #include <string>

@@ -191,7 +191,7 @@ TEST(FaultCli, ASecondProcessOnTheSameOutIsRefusedAndTheFirstFinishesWhole) {
   const pid_t first = spawnVmsim({"run", kPlanar, "--out", out, "-q", "--set", "sim.duration=3600", "--set", "output.log_every=20"}, out + "/../lock_first.log");
   ASSERT_TRUE(waitFor([&] { return hasFileStartingWith(out, "log.csv.tmp."); }));
   const std::string locked = "--out " + out + ": another vmsim process (pid " + std::to_string(first) + ") is writing this directory";
-  // A sweep refuses a directory it did not mark before it would lock it (issue 14).
+  // A sweep refuses a directory it did not mark before it would lock it (docs/sweep.md, "Whose directory").
   const std::vector<std::pair<std::string, std::string>> seconds = {
       {"run " + kPlanar, locked}, {"render --png " + kPlanar, locked},
       {"sweep " + repoPath("configs/sweeps/tracking_gain.yaml"), "this directory holds files that vmsim did not write"}};

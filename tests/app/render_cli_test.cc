@@ -280,9 +280,9 @@ TEST(RenderCli, WithoutFfmpegOnPathItIsAClearErrorAndNoVideo) {
   for (const auto& e : fs::directory_iterator(d)) ADD_FAILURE() << "left behind: " << e.path();
 }
 
-// The audit's full disk: on a 40 KB tmpfs the video does not fit, yet ffmpeg exited 0 and
-// vmsim reported success with a video.mp4 that has no moov box (unplayable). Now the render
-// fails (exit 1) naming the video, and no video.mp4 and no temporary file are left.
+// A full disk: on a 40 KB tmpfs the video does not fit, and ffmpeg can still exit 0, leaving
+// an MP4 without its moov box (unplayable). The render fails (exit 1) naming the video, and no
+// video.mp4 and no temporary file are left.
 TEST(RenderCli, AVideoThatDoesNotFitTheDiskIsAFailureAndLeavesNoVideo) {
   // A run that died between mount and umount leaves the tmpfs mounted at this fixed path,
   // which freshTempDir could not remove: unmount a leftover first (a no-op when none).

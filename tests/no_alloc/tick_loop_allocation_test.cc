@@ -60,7 +60,7 @@ int posix_memalign(void** p, std::size_t alignment, std::size_t n) {
 }
 }
 
-// The global operator new, replaced too (it is what the brief of this test names): malloc above.
+// The global operator new, replaced too (what C++ code allocates with): malloc above.
 void* operator new(std::size_t n) {
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();

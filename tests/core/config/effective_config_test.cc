@@ -62,7 +62,7 @@ TEST(EffectiveConfig, ABodyEndEffectorGetsNoDefaultSite) {
 }
 
 TEST(EffectiveConfig, ATopLevelTaskStackStaysTopLevel) {
-  // tasks (issue 8) is a key of its own, not a section: it reloads to the same stack.
+  // tasks (the task stack) is a key of its own, not a section: it reloads to the same stack.
   const Config a = loadConfigFile(repo("configs/uvms_task_priority.yaml"));
   const std::string text = effectiveConfigYaml(a);
   const YAML::Node y = YAML::Load(text);
