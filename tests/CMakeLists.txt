@@ -115,6 +115,7 @@ vmsim_add_test_binary(app
   app/readme_test.cc
   app/render_cli_test.cc
   app/replay_cli_test.cc
+  app/repo_hygiene_test.cc
   app/sweep_cli_test.cc
 )
 

@@ -19,6 +19,8 @@
 // `--repeat` of `vmsim bench` / `vmsim bench-sweep` replaced by 0.05 and 1 (quickBench), so the
 // commands stay runnable as written.
 #include <algorithm>
+#include <cctype>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -239,6 +241,82 @@ TEST(Docs, EveryDocWithCommandBlocksIsRun) {
     }
   }
   EXPECT_GE(files, 5);
+}
+
+// Expands {a,b} alternatives: "core/io/atomic_file.{h,cc}" is core/io/atomic_file.h and .cc.
+std::vector<std::string> expandBraces(const std::string& p) {
+  const std::size_t open = p.find('{'), close = open == std::string::npos ? open : p.find('}', open);
+  if (close == std::string::npos) return {p};
+  std::vector<std::string> out;
+  const std::string alternatives = p.substr(open + 1, close - open - 1);
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = alternatives.find(',', start);
+    for (const std::string& q : expandBraces(p.substr(0, open) + alternatives.substr(start, comma - start) + p.substr(close + 1))) {
+      out.push_back(q);
+    }
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
+// Whether a path the docs name is in the repository: a file or a directory, a source named
+// without its extension (sweep/sweep_spec), or a glob (tests/core/tasks/*_test.cc) that
+// matches a file.
+bool repositoryHas(const fs::path& root, const std::string& rel) {
+  const std::size_t star = rel.find('*');
+  if (star == std::string::npos) {
+    return fs::exists(root / rel) || fs::exists(root / (rel + ".h")) || fs::exists(root / (rel + ".cc"));
+  }
+  const std::size_t slash = rel.rfind('/', star);
+  const std::string dir = rel.substr(0, slash);
+  if (!fs::is_directory(root / dir)) return false;
+  std::string pattern;
+  for (const char c : rel.substr(slash + 1)) {
+    if (c == '*') pattern += "[^/]*";
+    else if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/' || c == '-') pattern += c;
+    else pattern += std::string("\\") + c;
+  }
+  const std::regex glob(pattern);
+  for (const auto& e : fs::recursive_directory_iterator(root / dir)) {
+    if (std::regex_match(fs::relative(e.path(), root / dir).generic_string(), glob)) return true;
+  }
+  return false;
+}
+
+// The repository paths in README.md and docs/*.md (core/..., sim/..., tests/..., configs/...,
+// braces and globs included) exist, so a move or a rename of a file cannot leave the docs
+// pointing at nothing. Placeholders are left out: <name>, and all-capital components (NAME.yaml).
+TEST(Docs, EveryRepositoryPathTheDocsNameExists) {
+  const fs::path root = testing::repoPath("");
+  static const std::regex path(R"((core|sim|render|sweep|app|bench|tests|scripts|configs|mjcf)/[A-Za-z0-9_./*{},<>-]*)");
+  static const std::regex placeholder(R"((^|/)[A-Z][A-Z0-9_]*(\.[a-z]+)?(/|$))");
+  std::vector<std::string> files = {"README.md"};
+  for (const auto& e : fs::directory_iterator(root / "docs")) {
+    if (e.path().extension() == ".md") files.push_back("docs/" + e.path().filename().string());
+  }
+  int checked = 0;
+  for (const std::string& rel : files) {
+    std::istringstream in(readAll((root / rel).string()));
+    int n = 0;
+    for (std::string line; std::getline(in, line);) {
+      ++n;
+      for (auto it = std::sregex_iterator(line.begin(), line.end(), path); it != std::sregex_iterator(); ++it) {
+        const std::size_t at = static_cast<std::size_t>(it->position(0));
+        const char before = at > 0 ? line[at - 1] : ' ';
+        if (std::isalnum(static_cast<unsigned char>(before)) || std::strchr("_./-", before) != nullptr) continue;  // build/tests/..., vmsim/...
+        std::string p = it->str(0);
+        while (!p.empty() && (p.back() == '.' || p.back() == ',')) p.pop_back();
+        if (p.find_first_of("<>") != std::string::npos) continue;
+        for (std::string q : expandBraces(p)) {
+          while (!q.empty() && (q.back() == '.' || q.back() == ',')) q.pop_back();
+          if (std::regex_search(q, placeholder)) continue;
+          ++checked;
+          EXPECT_TRUE(repositoryHas(root, q)) << rel << ":" << n << ": " << q << " is not in the repository\n    " << line;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 100);
 }
 
 TEST(Docs, ReadmeCommandsRunAsWritten) { runFile("README.md"); }
