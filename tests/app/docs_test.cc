@@ -14,7 +14,13 @@
 //   <!-- docs-test: expect-in PATH TEXT --> TEXT appears in the file PATH the block wrote
 // Blocks run in document order, README first, then docs/ by name; each file's blocks share
 // the scratch directory (a block may use what an earlier one wrote).
+// docs/performance.md's benchmark commands take minutes as written and their figures depend
+// on the machine (measured, never asserted): its blocks run once, short, with `--seconds` and
+// `--repeat` of `vmsim bench` / `vmsim bench-sweep` replaced by 0.05 and 1 (quickBench), so the
+// commands stay runnable as written.
 #include <algorithm>
+#include <cctype>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -128,7 +134,19 @@ std::string withSets(const std::string& cmd, const std::vector<std::string>& set
   return main + comment;
 }
 
-void runFile(const std::string& rel) {
+// The quick form of a benchmark command: vmsim bench / bench-sweep with --seconds 0.05 (bench)
+// and --repeat 1; any other command as it is.
+std::string quickBench(const std::string& cmd) {
+  static const std::regex bench(R"(^\./build/vmsim (bench|bench-sweep) )"), seconds(R"(--seconds \S+)"), repeat(R"(--repeat \S+)");
+  std::smatch m;
+  if (!std::regex_search(cmd, m, bench)) return cmd;
+  std::string q = std::regex_replace(std::regex_replace(cmd, seconds, "--seconds 0.05"), repeat, "--repeat 1");
+  if (q.find("--repeat ") == std::string::npos) q += " --repeat 1";
+  if (m.str(1) == "bench" && q.find("--seconds ") == std::string::npos) q += " --seconds 0.05";
+  return q;
+}
+
+void runFile(const std::string& rel, bool quick = false) {
   const std::string source = testing::repoPath("");
   const fs::path scratch = fs::path(::testing::TempDir()) / ("vmsim_docs_" + fs::path(rel).stem().string());
   fs::remove_all(scratch);
@@ -151,7 +169,7 @@ void runFile(const std::string& rel) {
     if (skip) continue;
     ++run;
     std::string script = "cd '" + scratch.string() + "'";
-    for (const std::string& c : b.commands) script += " && { " + withSets(c, sets) + "\n}";
+    for (const std::string& c : b.commands) script += " && { " + withSets(quick ? quickBench(c) : c, sets) + "\n}";
     std::ofstream(scratch / "block.sh") << script << "\n";  // a && b: the exit code of the first failing command
     const testing::CommandResult r = testing::runShell("bash '" + (scratch / "block.sh").string() + "'");
     const std::string where = b.file + ":" + std::to_string(b.line);
@@ -180,6 +198,10 @@ TEST(Docs, ShellBlocksAreFoundWithTheirDirectives) {
   EXPECT_EQ(b[0].commands[0], "./build/vmsim run a.yaml --out x   # note");
   EXPECT_EQ(withSets(b[0].commands[0], {"sim.duration=1"}), "./build/vmsim run a.yaml --out x --set sim.duration=1   # note");
   EXPECT_EQ(withSets(b[0].commands[1], {"sim.duration=1"}), "./build/vmsim plot x");
+  EXPECT_EQ(quickBench("./build/vmsim bench --seconds 20 --repeat 30 configs/a.yaml"), "./build/vmsim bench --seconds 0.05 --repeat 1 configs/a.yaml");
+  EXPECT_EQ(quickBench("./build/vmsim bench --tick"), "./build/vmsim bench --tick --repeat 1 --seconds 0.05");
+  EXPECT_EQ(quickBench("./build/vmsim bench-sweep s.yaml --repeat 250 --jobs 2"), "./build/vmsim bench-sweep s.yaml --repeat 1 --jobs 2");
+  EXPECT_EQ(quickBench("./build/vmsim run a.yaml --seconds 20"), "./build/vmsim run a.yaml --seconds 20");
   ASSERT_EQ(b[0].directives.size(), 1u);
   EXPECT_EQ(directiveArg(b[0].directives[0], "set"), "sim.duration=1");
   EXPECT_EQ(b[1].commands, std::vector<std::string>{"./build/vmsim check a.yaml"});
@@ -190,7 +212,8 @@ TEST(Docs, ShellBlocksAreFoundWithTheirDirectives) {
 // commands cannot go untested.
 const char* const kRunFiles[] = {"README.md", "docs/render.md", "docs/sweep.md", "docs/vehicles.md"};
 // Benchmark commands (minutes each; their figures depend on the machine, so they are measured,
-// never asserted): checked only that every config or sweep file they name exists.
+// never asserted): every config or sweep file they name exists, also in skipped blocks, and
+// the blocks run in their quick form (BenchmarkDocCommandsRunShort).
 const char* const kBenchmarkFiles[] = {"docs/performance.md"};
 
 TEST(Docs, EveryDocWithCommandBlocksIsRun) {
@@ -220,10 +243,89 @@ TEST(Docs, EveryDocWithCommandBlocksIsRun) {
   EXPECT_GE(files, 5);
 }
 
+// Expands {a,b} alternatives: "core/io/atomic_file.{h,cc}" is core/io/atomic_file.h and .cc.
+std::vector<std::string> expandBraces(const std::string& p) {
+  const std::size_t open = p.find('{'), close = open == std::string::npos ? open : p.find('}', open);
+  if (close == std::string::npos) return {p};
+  std::vector<std::string> out;
+  const std::string alternatives = p.substr(open + 1, close - open - 1);
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = alternatives.find(',', start);
+    for (const std::string& q : expandBraces(p.substr(0, open) + alternatives.substr(start, comma - start) + p.substr(close + 1))) {
+      out.push_back(q);
+    }
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
+// Whether a path the docs name is in the repository: a file or a directory, a source named
+// without its extension (sweep/sweep_spec), or a glob (tests/core/tasks/*_test.cc) that
+// matches a file.
+bool repositoryHas(const fs::path& root, const std::string& rel) {
+  const std::size_t star = rel.find('*');
+  if (star == std::string::npos) {
+    return fs::exists(root / rel) || fs::exists(root / (rel + ".h")) || fs::exists(root / (rel + ".cc"));
+  }
+  const std::size_t slash = rel.rfind('/', star);
+  const std::string dir = rel.substr(0, slash);
+  if (!fs::is_directory(root / dir)) return false;
+  std::string pattern;
+  for (const char c : rel.substr(slash + 1)) {
+    if (c == '*') pattern += "[^/]*";
+    else if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/' || c == '-') pattern += c;
+    else pattern += std::string("\\") + c;
+  }
+  const std::regex glob(pattern);
+  for (const auto& e : fs::recursive_directory_iterator(root / dir)) {
+    if (std::regex_match(fs::relative(e.path(), root / dir).generic_string(), glob)) return true;
+  }
+  return false;
+}
+
+// The repository paths in README.md and docs/*.md (core/..., sim/..., tests/..., configs/...,
+// braces and globs included) exist, so a move or a rename of a file cannot leave the docs
+// pointing at nothing. Placeholders are left out: <name>, and all-capital components (NAME.yaml).
+TEST(Docs, EveryRepositoryPathTheDocsNameExists) {
+  const fs::path root = testing::repoPath("");
+  static const std::regex path(R"((core|sim|render|sweep|app|bench|tests|scripts|configs|mjcf)/[A-Za-z0-9_./*{},<>-]*)");
+  static const std::regex placeholder(R"((^|/)[A-Z][A-Z0-9_]*(\.[a-z]+)?(/|$))");
+  std::vector<std::string> files = {"README.md"};
+  for (const auto& e : fs::directory_iterator(root / "docs")) {
+    if (e.path().extension() == ".md") files.push_back("docs/" + e.path().filename().string());
+  }
+  int checked = 0;
+  for (const std::string& rel : files) {
+    std::istringstream in(readAll((root / rel).string()));
+    int n = 0;
+    for (std::string line; std::getline(in, line);) {
+      ++n;
+      for (auto it = std::sregex_iterator(line.begin(), line.end(), path); it != std::sregex_iterator(); ++it) {
+        const std::size_t at = static_cast<std::size_t>(it->position(0));
+        const char before = at > 0 ? line[at - 1] : ' ';
+        if (std::isalnum(static_cast<unsigned char>(before)) || std::strchr("_./-", before) != nullptr) continue;  // build/tests/..., vmsim/...
+        std::string p = it->str(0);
+        while (!p.empty() && (p.back() == '.' || p.back() == ',')) p.pop_back();
+        if (p.find_first_of("<>") != std::string::npos) continue;
+        for (std::string q : expandBraces(p)) {
+          while (!q.empty() && (q.back() == '.' || q.back() == ',')) q.pop_back();
+          if (std::regex_search(q, placeholder)) continue;
+          ++checked;
+          EXPECT_TRUE(repositoryHas(root, q)) << rel << ":" << n << ": " << q << " is not in the repository\n    " << line;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
 TEST(Docs, ReadmeCommandsRunAsWritten) { runFile("README.md"); }
 TEST(Docs, RenderDocCommandsRunAsWritten) { runFile("docs/render.md"); }
 TEST(Docs, SweepDocCommandsRunAsWritten) { runFile("docs/sweep.md"); }
 TEST(Docs, VehiclesDocCommandsRunAsWritten) { runFile("docs/vehicles.md"); }
+TEST(Docs, BenchmarkDocCommandsRunShort) {
+  for (const char* rel : kBenchmarkFiles) runFile(rel, /*quick=*/true);
+}
 
 }  // namespace
 }  // namespace vmsim
