@@ -33,11 +33,11 @@ void printTickSection(int repeats) {
 #ifdef VMSIM_HAVE_KDL
   const Config arm6 = arm6DhConfig();
   const KdlTickComparison k = compareTickWithKdl(arm6, recordTickStates(arm6, 1000), repeats);
-  std::cout << std::setprecision(2) << "  arm6 (DH, pose task, dls): vmsim " << k.vmsim_us << " us (logged " << k.vmsim_logged_us
-            << " us), Orocos KDL (FK + diff + ChainIkSolverVel_wdls::CartToJnt + getSigma) " << k.kdl_us
-            << " us: KDL / vmsim = " << k.ratio() << "x (logged " << k.loggedRatio() << "x)\n"
-            << "    (kinematics mj_kinematics + mj_comPos " << k.vmsim_kinematics_us << " us; KDL's FK alone " << k.kdl_fk_us
-            << " us; same Jacobian to " << std::scientific << std::setprecision(1) << k.max_jacobian_diff
+  std::cout << std::setprecision(2) << "  arm6 (DH, pose task, dls): vmsim " << k.vmsim_us << " us (logged "
+            << k.vmsim_logged_us << " us), Orocos KDL (FK + diff + ChainIkSolverVel_wdls::CartToJnt + getSigma) "
+            << k.kdl_us << " us: KDL / vmsim = " << k.ratio() << "x (logged " << k.loggedRatio() << "x)\n"
+            << "    (kinematics mj_kinematics + mj_comPos " << k.vmsim_kinematics_us << " us; KDL's FK alone "
+            << k.kdl_fk_us << " us; same Jacobian to " << std::scientific << std::setprecision(1) << k.max_jacobian_diff
             << ", same command to " << k.max_zeta_diff << std::fixed << ")\n";
 #else
   std::cout << "  (built without Orocos KDL: no KDL comparison; scripts/install-deps.sh installs liborocos-kdl-dev)\n";
@@ -50,8 +50,8 @@ void printTickSection(int repeats) {
 #ifdef VMSIM_HAVE_KDL
     const KdlTickComparison kc = compareTickWithKdl(c, states, repeats);
     std::cout << kc.vmsim_us << " us (logged " << std::setw(6) << kc.vmsim_logged_us << "), kinematics " << std::setw(6)
-              << kc.vmsim_kinematics_us << " us, KDL " << std::setw(7) << kc.kdl_us << " us (" << kc.ratio() << "x, logged "
-              << kc.loggedRatio() << "x)\n";
+              << kc.vmsim_kinematics_us << " us, KDL " << std::setw(7) << kc.kdl_us << " us (" << kc.ratio()
+              << "x, logged " << kc.loggedRatio() << "x)\n";
 #else
     const TickCost t = benchmarkTick(c, states, repeats);
     std::cout << t.tick_us << " us (logged " << std::setw(6) << t.logged_tick_us << "), kinematics " << std::setw(6)
@@ -59,8 +59,9 @@ void printTickSection(int repeats) {
 #endif
   }
   const KinematicFloor f = benchmarkKinematicFloor(loadConfigFile(defaultConfigPath()), 5000, repeats);
-  std::cout << std::setprecision(2) << "  kinematic mode, default experiment: floor (mj_kinematics + mj_comPos + mj_jacSite) "
-            << f.floor_us << " us, whole control tick " << f.tick_us << " us (" << f.tick_us / f.floor_us << "x the floor)\n";
+  std::cout << std::setprecision(2)
+            << "  kinematic mode, default experiment: floor (mj_kinematics + mj_comPos + mj_jacSite) " << f.floor_us
+            << " us, whole control tick " << f.tick_us << " us (" << f.tick_us / f.floor_us << "x the floor)\n";
 }
 
 }  // namespace
@@ -75,15 +76,21 @@ CommandRunner addBenchCommand(CLI::App& app) {
     bool rss = false;
   };
   auto a = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("bench", "Measure the closed loop against bare mj_step on the same model (log off and on), "
-                                              "the controller tick (--tick: against Orocos KDL, against DOF) and memory (--rss); "
-                                              "figures in docs/performance.md");
-  cmd->add_option("configs", a->configs, "Configs to measure (default: the default experiment)")->check(CLI::ExistingFile);
+  CLI::App* cmd =
+      app.add_subcommand("bench",
+                         "Measure the closed loop against bare mj_step on the same model (log off and on), "
+                         "the controller tick (--tick: against Orocos KDL, against DOF) and memory (--rss); "
+                         "figures in docs/performance.md");
+  cmd->add_option("configs", a->configs, "Configs to measure (default: the default experiment)")
+      ->check(CLI::ExistingFile);
   addSetOption(cmd, &a->sets, "Override a config key (as for run)");
   cmd->add_option("--seconds", a->seconds, "Simulated seconds per measurement (default: the config's sim.duration)")
       ->check(CLI::Range(0.01, 100000.0));
-  cmd->add_option("--repeat", a->repeats, "Measurements per figure; the best counts")->capture_default_str()->check(CLI::Range(1, 100));
-  cmd->add_flag("--tick", a->tick, "Also the controller tick: against Orocos KDL, against DOF, against the kinematic floor");
+  cmd->add_option("--repeat", a->repeats, "Measurements per figure; the best counts")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  cmd->add_flag("--tick", a->tick,
+                "Also the controller tick: against Orocos KDL, against DOF, against the kinematic floor");
   cmd->add_flag("--rss", a->rss, "Also the peak RSS of a 10 s and a 1000 s run of the first config (log on)");
   return [a] {
     return guarded("bench", [a] {
@@ -96,15 +103,18 @@ CommandRunner addBenchCommand(CLI::App& app) {
         const LoopBench b = benchmarkLoop(c, a->repeats);
         const bool dynamic = c.sim.mode == SimMode::Dynamic;
         const char* unit = dynamic ? " physics steps/s" : " control ticks/s";
-        std::cout << path << " (" << toString(c.sim.mode) << ", " << toString(c.controller.method) << ", " << b.physics_steps
-                  << (dynamic ? " physics steps" : " control ticks") << ", same model compiled once, best of " << a->repeats << ")\n"
+        std::cout << path << " (" << toString(c.sim.mode) << ", " << toString(c.controller.method) << ", "
+                  << b.physics_steps << (dynamic ? " physics steps" : " control ticks")
+                  << ", same model compiled once, best of " << a->repeats << ")\n"
                   << std::setprecision(0) << "  bare mj_step            " << std::setw(10) << b.bare_steps_per_s
                   << " physics steps/s";
         if (b.replayed) {
-          std::cout << std::setprecision(1) << std::scientific << "  (the run's own steps and inputs replayed; final qpos within "
-                    << b.replay_deviation << std::fixed << std::setprecision(0) << ")";
+          std::cout << std::setprecision(1) << std::scientific
+                    << "  (the run's own steps and inputs replayed; final qpos within " << b.replay_deviation
+                    << std::fixed << std::setprecision(0) << ")";
         }
-        const auto loopLine = [&](const char* what, double loop, double ratio, double run, double run_ratio, double setup_ms) {
+        const auto loopLine = [&](const char* what, double loop, double ratio, double run, double run_ratio,
+                                  double setup_ms) {
           std::cout << std::setprecision(0) << "\n  closed loop, " << what << std::setw(10) << loop << unit;
           if (dynamic) std::cout << std::setprecision(2) << "  = " << ratio << " x bare";
           std::cout << std::setprecision(0) << "  (whole run, set-up included: " << run << unit;
@@ -113,8 +123,8 @@ CommandRunner addBenchCommand(CLI::App& app) {
         };
         std::cout << "\n  (closed loop: from the first tick to the last step, log.csv's last row written)";
         loopLine("no log     ", b.loop_steps_per_s, b.loop_ratio(), b.run_steps_per_s, b.run_ratio(), b.setup_ms);
-        loopLine("log.csv every tick ", b.logged_steps_per_s, b.logged_ratio(), b.logged_run_steps_per_s, b.logged_run_ratio(),
-                 b.logged_setup_ms);
+        loopLine("log.csv every tick ", b.logged_steps_per_s, b.logged_ratio(), b.logged_run_steps_per_s,
+                 b.logged_run_ratio(), b.logged_setup_ms);
         const TickCost t = benchmarkTick(c, recordTickStates(c, 200), a->repeats);
         std::cout << std::setprecision(2) << "\n  per tick: controller    " << std::setw(10) << t.tick_us
                   << " us (mj_jacSite + error + law + solve + status + limits; + the measures of a logged tick "
@@ -125,8 +135,8 @@ CommandRunner addBenchCommand(CLI::App& app) {
         const Config c = loadConfigFile(configs.front(), a->sets);
         const long short_run = runPeakRssKib(c, 10), long_run = runPeakRssKib(c, 1000);
         std::cout << std::setprecision(1) << "peak RSS, " << configs.front() << " with log.csv: 10 s run "
-                  << static_cast<double>(short_run) / 1024.0 << " MiB, 1000 s run " << static_cast<double>(long_run) / 1024.0
-                  << " MiB\n";
+                  << static_cast<double>(short_run) / 1024.0 << " MiB, 1000 s run "
+                  << static_cast<double>(long_run) / 1024.0 << " MiB\n";
       }
       return kExitOk;
     });

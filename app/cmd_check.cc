@@ -4,14 +4,14 @@
 #include "app/commands.h"
 #include "core/config/config.h"
 #include "core/config/run_size.h"
-#include "sim/log/run_log.h"
 #include "sim/controller_setup.h"
+#include "sim/log/run_log.h"
 #include "sim/plant.h"
 
 namespace vmsim::app {
 
 void preflightRun(const Config& c, bool allow_large) {
-  const Plant plant(c);          // loads the model, resolves site and joints
+  const Plant plant(c);                                            // loads the model, resolves site and joints
   const RateController controller = makeRateController(c, plant);  // gains, weights and limits against zeta
   checkRunSize(c, logColumnCount(plant, &controller), allow_large);
 }
@@ -23,7 +23,8 @@ CommandRunner addCheckCommand(CLI::App& app) {
     bool allow_large = false;
   };
   auto a = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("check", "Validate a config (keys, types, ranges, model, site, joints) without running it");
+  CLI::App* cmd =
+      app.add_subcommand("check", "Validate a config (keys, types, ranges, model, site, joints) without running it");
   cmd->add_option("config", a->config, "Experiment config (YAML)")->required()->check(CLI::ExistingFile);
   addSetOption(cmd, &a->sets, "Override a config key (as for run)");
   addAllowLargeFlag(cmd, &a->allow_large);
@@ -32,8 +33,9 @@ CommandRunner addCheckCommand(CLI::App& app) {
       const Config c = loadConfigFile(a->config, a->sets);
       preflightRun(c, a->allow_large);
       const Plant plant(c);
-      std::cout << a->config << ": ok (" << plant.nzeta() << " DOFs, end effector " << plant.endEffectorSpec().describe() << ", "
-                << toString(c.sim.mode) << " mode, " << toString(c.controller.method) << ")\n";
+      std::cout << a->config << ": ok (" << plant.nzeta() << " DOFs, end effector "
+                << plant.endEffectorSpec().describe() << ", " << toString(c.sim.mode) << " mode, "
+                << toString(c.controller.method) << ")\n";
       return kExitOk;
     });
   };

@@ -21,16 +21,19 @@ CommandRunner addMergeCommand(CLI::App& app) {
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
-      "merge", "Combine the output directories of `vmsim sweep --shard I/N` runs into the results of the whole sweep "
-               "(results.csv, report.md, sweep.json byte-identical to an unsharded run; error_norm.png and path.png, each "
-               "with a PDF copy, when the shards kept their logs with --keep-logs). Exit 1 when runs are missing or cancelled.");
+      "merge",
+      "Combine the output directories of `vmsim sweep --shard I/N` runs into the results of the whole sweep "
+      "(results.csv, report.md, sweep.json byte-identical to an unsharded run; error_norm.png and path.png, each "
+      "with a PDF copy, when the shards kept their logs with --keep-logs). Exit 1 when runs are missing or cancelled.");
   cmd->add_option("dirs", a->dirs, "Shard output directories (each with sweep.json and results.csv)")
-      ->required()->check(CLI::ExistingDirectory);
+      ->required()
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", a->out, "Output directory")->capture_default_str();
   cmd->add_flag("--no-plot", a->no_plot, "Do not draw error_norm.png and path.png");
   cmd->add_flag("--log-y", a->log_y, "Logarithmic y axis for the error plot (error_norm.png)");
   cmd->add_option("--plot-max", a->plot_max, "At most this many runs in error_norm.png and path.png")
-      ->capture_default_str()->check(CLI::Range(1, 1000));
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   return [a] {
     return guarded("merge", [a] {
       const SweepMerge m = mergeSweepDirs(a->dirs);
@@ -41,9 +44,10 @@ CommandRunner addMergeCommand(CLI::App& app) {
         note = drawSweepPlots(m.table, m.info.rank_by, a->dirs, a->out, a->plot_max, a->log_y);
         if (!note.empty()) std::cerr << "vmsim merge: error_norm.png, path.png not drawn: " << note << "\n";
       }
-      std::cout << "merge " << m.info.name << ": " << m.table.rows.size() << " of " << m.info.total_runs << " runs from "
-                << a->dirs.size() << " directories; wrote " << a->out << "/results.csv, report.md, sweep.json"
-                << (note.empty() ? ", error_norm.png/.pdf, path.png/.pdf" : "") << "\n";
+      std::cout << "merge " << m.info.name << ": " << m.table.rows.size() << " of " << m.info.total_runs
+                << " runs from " << a->dirs.size() << " directories; wrote " << a->out
+                << "/results.csv, report.md, sweep.json" << (note.empty() ? ", error_norm.png/.pdf, path.png/.pdf" : "")
+                << "\n";
       int code = kExitOk;
       if (!m.missing.empty()) {
         std::cerr << "vmsim merge: incomplete: " << m.missing.size() << " runs missing:";
@@ -52,7 +56,8 @@ CommandRunner addMergeCommand(CLI::App& app) {
         code = kExitRunFailed;
       }
       if (m.cancelled > 0) {
-        std::cerr << "vmsim merge: " << m.cancelled << " runs were cancelled (status 'cancelled'); rerun their shards\n";
+        std::cerr << "vmsim merge: " << m.cancelled
+                  << " runs were cancelled (status 'cancelled'); rerun their shards\n";
         code = kExitRunFailed;
       }
       return code;

@@ -3,8 +3,8 @@
 
 #include "app/commands.h"
 #include "core/config/config.h"
-#include "core/io/atomic_file.h"
 #include "core/config/dh_table_file.h"
+#include "core/io/atomic_file.h"
 #include "sim/model/mjcf_from_dh.h"
 #include "sim/model/mujoco_model.h"
 
@@ -28,8 +28,10 @@ CommandRunner addMjcfCommand(CLI::App& app) {
       o.convention = table.convention;
       const std::string xml = mjcfFromDh(table.rows, o);
       loadMjcfString(xml, a->table);  // MuJoCo must accept what we write
-      if (a->out.empty()) std::cout << xml;
-      else writeFileAtomically(a->out, xml);
+      if (a->out.empty())
+        std::cout << xml;
+      else
+        writeFileAtomically(a->out, xml);
       return kExitOk;
     });
   };

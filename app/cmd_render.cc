@@ -125,11 +125,11 @@ int runRenderCommand(const RenderArgs& a) {
 
 CommandRunner addRenderCommand(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "render",
-      "Run an experiment and render it offscreen while it runs: OUT/video.mp4 (H.264, yuv420p) or "
-      "OUT/frames/frame_NNNNNN.png, plus the log.csv and summary.json of `vmsim run`. "
-      "Frames at t_i = i/fps for every t_i < sim.duration (ceil(duration*fps) frames)");
+  CLI::App* cmd =
+      app.add_subcommand("render",
+                         "Run an experiment and render it offscreen while it runs: OUT/video.mp4 (H.264, yuv420p) or "
+                         "OUT/frames/frame_NNNNNN.png, plus the log.csv and summary.json of `vmsim run`. "
+                         "Frames at t_i = i/fps for every t_i < sim.duration (ceil(duration*fps) frames)");
   cmd->add_option("config", a->config, "Experiment config (YAML); default: the shipped default experiment")
       ->check(CLI::ExistingFile);
   addSetOption(cmd, &a->sets, "Override a config key, e.g. --set sim.duration=2 (repeatable)");
@@ -147,9 +147,9 @@ CommandRunner addPlotCommand(CLI::App& app) {
     bool log_y = false;
   };
   auto a = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand(
-      "plot", "Plot a run from DIR/log.csv and DIR/summary.json into DIR: " + runPlotFiles() +
-                  " (PNG and a PDF copy; SVG where gnuplot has no cairo)");
+  CLI::App* cmd =
+      app.add_subcommand("plot", "Plot a run from DIR/log.csv and DIR/summary.json into DIR: " + runPlotFiles() +
+                                     " (PNG and a PDF copy; SVG where gnuplot has no cairo)");
   cmd->add_option("dir", a->dir, "Run output directory (holds log.csv)")->required();
   addPlotOptions(cmd, nullptr, &a->log_y);
   return [a] {

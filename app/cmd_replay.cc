@@ -9,6 +9,7 @@
 
 #include "app/commands.h"
 #include "app/render_args.h"
+#include "core/io/atomic_file.h"
 #include "core/io/number_format.h"
 #include "render/log_replay.h"
 #include "render/png_writer.h"
@@ -16,7 +17,6 @@
 #include "render/render_observer.h"
 #include "render/subprocess.h"
 #include "render/video_sink.h"
-#include "core/io/atomic_file.h"
 #include "sim/model/mujoco_model.h"
 
 namespace vmsim::app {
@@ -45,7 +45,8 @@ std::unique_ptr<render::FrameSink> openReplaySink(const std::string& out, const 
     return sink;
   }
   if (render::findExecutable("ffmpeg").empty()) {
-    throw std::runtime_error("cannot write " + *written + ": the 'ffmpeg' executable was not found on PATH (or use --png)");
+    throw std::runtime_error("cannot write " + *written +
+                             ": the 'ffmpeg' executable was not found on PATH (or use --png)");
   }
   render::VideoOptions vo;
   vo.fps = video.fps;
@@ -112,7 +113,8 @@ CommandRunner addExportCommand(CLI::App& app) {
       "for MuJoCo's own viewer (its key slider)");
   cmd->add_option("dir", a->dir, "Run directory (the --out of `vmsim run` or `vmsim render`)")->required();
   cmd->add_option("--keyframes", a->keyframes, "Output MJCF file")->required();
-  cmd->add_option("--every", a->every, "Seconds between keys (0: every logged tick)")->capture_default_str()
+  cmd->add_option("--every", a->every, "Seconds between keys (0: every logged tick)")
+      ->capture_default_str()
       ->check(CLI::Range(0.0, 1e6));
   return [a] {
     return guarded("export", [a] {
@@ -148,7 +150,8 @@ CommandRunner addExportCommand(CLI::App& app) {
       }
       xml << "  </keyframe>\n</mujoco>\n";
       writeFileAtomically(a->keyframes, xml.str());
-      std::cout << "export " << a->dir << ": " << keys << " keyframes (nq = " << m->nq << ") -> " << a->keyframes << "\n";
+      std::cout << "export " << a->dir << ": " << keys << " keyframes (nq = " << m->nq << ") -> " << a->keyframes
+                << "\n";
       return kExitOk;
     });
   };

@@ -23,7 +23,8 @@ CommandRunner addRunCommand(CLI::App& app) {
     bool log_y = false;
   };
   auto a = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("run", "Run an experiment: writes OUT/log.csv (one row per control tick) and OUT/summary.json");
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run an experiment: writes OUT/log.csv (one row per control tick) and OUT/summary.json");
   cmd->add_option("config", a->config, "Experiment config (YAML); default: the shipped default experiment")
       ->check(CLI::ExistingFile);
   addSetOption(cmd, &a->sets, "Override a config key, e.g. --set controller.gain=10 (repeatable)");
@@ -36,7 +37,7 @@ CommandRunner addRunCommand(CLI::App& app) {
       const std::string path = a->config.empty() ? defaultConfigPath() : a->config;
       const Config config = loadConfigFile(path, a->sets);
       preflightRun(config, a->allow_large);  // bad input writes nothing, not even --out
-      const OutputLock lock(a->out);  // a second vmsim on the same --out is refused (exit 2)
+      const OutputLock lock(a->out);         // a second vmsim on the same --out is refused (exit 2)
       RunOptions options;
       options.out_dir = a->out;
       options.allow_large = a->allow_large;

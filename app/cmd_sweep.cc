@@ -94,22 +94,31 @@ int runSweepCommand(const SweepArgs& a) {
 CommandRunner addSweepCommand(CLI::App& app) {
   auto a = std::make_shared<SweepArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "sweep", "Run a parameter sweep (a base config plus a grid or list of overrides) on worker threads: writes "
-               "OUT/results.csv, OUT/report.md (ranked), OUT/error_norm.png and path.png (all runs' error norms and "
-               "end-effector paths, each with a PDF copy), OUT/sweep.json, OUT/timing.csv. Exit 0 when every selected run was recorded (whatever its status), 130 on Ctrl-C.");
+      "sweep",
+      "Run a parameter sweep (a base config plus a grid or list of overrides) on worker threads: writes "
+      "OUT/results.csv, OUT/report.md (ranked), OUT/error_norm.png and path.png (all runs' error norms and "
+      "end-effector paths, each with a PDF copy), OUT/sweep.json, OUT/timing.csv. Exit 0 when every selected run was "
+      "recorded (whatever its status), 130 on Ctrl-C.");
   cmd->add_option("sweep", a->sweep, "Sweep file (YAML; see docs/sweep.md)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", a->out, "Output directory (default: out/sweeps/<sweep name>)");
   cmd->add_option("-j,--jobs", a->jobs, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
-  cmd->add_option("--shard", a->shard, "Run only shard I of N (runs with index mod N == I, 0 <= I < N); combine with `vmsim merge`");
-  addSetOption(cmd, &a->sets, "Override a config key for every run, e.g. --set sim.duration=2 (repeatable; not a swept key)");
-  cmd->add_flag("--keep-logs", a->keep_logs, "Keep each run's log.csv and summary.json in OUT/runs/<index>/ (needed to plot after merge)");
-  cmd->add_flag("--no-plot", a->no_plot, "Do not draw error_norm.png and path.png (and write no per-run logs unless --keep-logs)");
+  cmd->add_option("--shard", a->shard,
+                  "Run only shard I of N (runs with index mod N == I, 0 <= I < N); combine with `vmsim merge`");
+  addSetOption(cmd, &a->sets,
+               "Override a config key for every run, e.g. --set sim.duration=2 (repeatable; not a swept key)");
+  cmd->add_flag("--keep-logs", a->keep_logs,
+                "Keep each run's log.csv and summary.json in OUT/runs/<index>/ (needed to plot after merge)");
+  cmd->add_flag("--no-plot", a->no_plot,
+                "Do not draw error_norm.png and path.png (and write no per-run logs unless --keep-logs)");
   cmd->add_flag("--log-y", a->log_y, "Logarithmic y axis for the error plot (error_norm.png)");
-  cmd->add_option("--plot-max", a->plot_max, "At most this many curves in error_norm.png (the best ranked when there are more runs)")
-      ->capture_default_str()->check(CLI::Range(1, 1000));
+  cmd->add_option("--plot-max", a->plot_max,
+                  "At most this many curves in error_norm.png (the best ranked when there are more runs)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   cmd->add_flag("--strict", a->strict, "Exit 1 when any run is not ok (diverged or failed)");
-  cmd->add_flag("--resume", a->resume, "Continue a sweep that was interrupted or killed: keep the runs OUT/progress.csv "
-                                      "holds and run the others (same sweep file, --set and --shard)");
+  cmd->add_flag("--resume", a->resume,
+                "Continue a sweep that was interrupted or killed: keep the runs OUT/progress.csv "
+                "holds and run the others (same sweep file, --set and --shard)");
   addAllowLargeFlag(cmd, &a->allow_large);
   cmd->add_flag("-q,--quiet", a->quiet, "Print only problems");
   return [a] { return guarded("sweep", [a] { return runSweepCommand(*a); }); };

@@ -42,10 +42,11 @@ void setArm(Plant* plant, const std::vector<double>& q) {
 
 // The vehicle line and its pose eta.
 void printVehicle(std::ostream& out, const InspectedVehicle& v) {
-  out << "vehicle  " << v.type << " base '" << v.body << "'" << (v.locked ? " (locked: not in zeta)" : "") << ", nu = [";
+  out << "vehicle  " << v.type << " base '" << v.body << "'" << (v.locked ? " (locked: not in zeta)" : "")
+      << ", nu = [";
   for (size_t i = 0; i < v.nu.size(); ++i) out << (i ? " " : "") << v.nu[i];
-  out << "]\neta      x y z = [" << v.eta.head<3>().transpose() << "] m, roll pitch yaw = [" << v.eta.tail<3>().transpose()
-      << "] rad\n";
+  out << "]\neta      x y z = [" << v.eta.head<3>().transpose() << "] m, roll pitch yaw = ["
+      << v.eta.tail<3>().transpose() << "] rad\n";
 }
 
 // J as a table: a header of the DOF names, one line per twist row, columns at least 10 wide.
@@ -111,13 +112,17 @@ nlohmann::json inspectionJson(const Inspection& in) {
   j["dofs"] = in.dofs;
   j["arm_joints"] = in.arm_joints;
   if (const auto& v = in.vehicle) {
-    j["vehicle"] = {{"type", v->type}, {"body", v->body}, {"locked", v->locked}, {"nu", v->nu},
+    j["vehicle"] = {{"type", v->type},
+                    {"body", v->body},
+                    {"locked", v->locked},
+                    {"nu", v->nu},
                     {"eta", std::vector<double>(v->eta.data(), v->eta.data() + 6)}};
   }
   j["q"] = std::vector<double>(in.q.data(), in.q.data() + in.q.size());
   const Frame& ee = in.ee;
   j["ee_position"] = {ee.p.x(), ee.p.y(), ee.p.z()};
-  j["ee_rotation"] = {{ee.R(0, 0), ee.R(0, 1), ee.R(0, 2)}, {ee.R(1, 0), ee.R(1, 1), ee.R(1, 2)}, {ee.R(2, 0), ee.R(2, 1), ee.R(2, 2)}};
+  j["ee_rotation"] = {
+      {ee.R(0, 0), ee.R(0, 1), ee.R(0, 2)}, {ee.R(1, 0), ee.R(1, 1), ee.R(1, 2)}, {ee.R(2, 0), ee.R(2, 1), ee.R(2, 2)}};
   nlohmann::json rows = nlohmann::json::array();
   for (int r = 0; r < 6; ++r) {
     std::vector<double> row(static_cast<size_t>(in.J.cols()));
@@ -139,7 +144,8 @@ void printInspection(std::ostream& out, const Inspection& in, const std::string&
   out << "config   " << config_path << "\n";
   if (in.vehicle) printVehicle(out, *in.vehicle);
   out << "arm q    ";
-  for (size_t i = 0; i < in.arm_joints.size(); ++i) out << in.arm_joints[i] << "=" << in.q[static_cast<Eigen::Index>(i)] << " ";
+  for (size_t i = 0; i < in.arm_joints.size(); ++i)
+    out << in.arm_joints[i] << "=" << in.q[static_cast<Eigen::Index>(i)] << " ";
   out << "\nee pos   [" << in.ee.p.transpose() << "] m   (" << in.ee_description << ", world frame)\n";
   out << "ee rot   rotation vector [" << rotationVector(in.ee.R).transpose() << "] rad\n";
   printJacobian(out, in);

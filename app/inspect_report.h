@@ -27,25 +27,25 @@ struct MeasuredJacobian {
 };
 
 struct InspectedVehicle {
-  std::string type;              // toString(VehicleType)
-  std::string body;              // vehicle.body, the body with the free joint
-  bool locked = false;           // locked: its nu are not in zeta
-  std::vector<std::string> nu;   // its velocity DOFs' names
+  std::string type;                 // toString(VehicleType)
+  std::string body;                 // vehicle.body, the body with the free joint
+  bool locked = false;              // locked: its nu are not in zeta
+  std::vector<std::string> nu;      // its velocity DOFs' names
   Vector6d eta = Vector6d::Zero();  // pose: x y z [m], roll pitch yaw [rad], world frame
 };
 
 struct Inspection {
-  std::vector<std::string> dofs;        // zeta's DOFs [nu; arm joints]: the Jacobian's columns
+  std::vector<std::string> dofs;  // zeta's DOFs [nu; arm joints]: the Jacobian's columns
   std::vector<std::string> arm_joints;
-  Eigen::VectorXd q;                    // arm joint positions [rad or m], one per arm joint
+  Eigen::VectorXd q;                        // arm joint positions [rad or m], one per arm joint
   std::optional<InspectedVehicle> vehicle;  // none for a fixed base
-  Frame ee;                             // end-effector pose, world frame
-  std::string ee_description;           // "site 'ee'", "body 'tool0' + [0 0 0.1] m"
-  Matrix6Xd J;                          // 6 x n: rows vx vy vz [m/s] wx wy wz [rad/s], world frame
-  MeasuredJacobian full;                // of all 6 rows of J
+  Frame ee;                                 // end-effector pose, world frame
+  std::string ee_description;               // "site 'ee'", "body 'tool0' + [0 0 0.1] m"
+  Matrix6Xd J;                              // 6 x n: rows vx vy vz [m/s] wx wy wz [rad/s], world frame
+  MeasuredJacobian full;                    // of all 6 rows of J
   TaskSpace task = TaskSpace::Position;
   Eigen::Index task_rows = 0, task_cols = 0;  // the task Jacobian's size (task rows of J)
-  MeasuredJacobian task_measured;       // of the task rows: what the controller sees (and log.csv)
+  MeasuredJacobian task_measured;             // of the task rows: what the controller sees (and log.csv)
 };
 
 // The config's plant at arm configuration `q` (one value per arm joint; empty: model.q0).

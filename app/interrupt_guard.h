@@ -20,8 +20,8 @@
 
 namespace vmsim::app {
 
-inline std::atomic<bool> g_interrupted{false};          // a stop was asked for
-inline std::atomic<bool> g_stop_cleanly{false};         // an InterruptGuard is in place
+inline std::atomic<bool> g_interrupted{false};   // a stop was asked for
+inline std::atomic<bool> g_stop_cleanly{false};  // an InterruptGuard is in place
 inline std::atomic<const char*> g_interrupt_message{""};
 static_assert(std::atomic<bool>::is_always_lock_free, "the SIGINT flag must be lock-free");
 static_assert(std::atomic<const char*>::is_always_lock_free, "the message pointer must be lock-free");
@@ -43,7 +43,7 @@ inline void installInterruptHandler() {
   struct sigaction sa {};
   sa.sa_handler = onInterrupt;
   sigemptyset(&sa.sa_mask);
-  sigaddset(&sa.sa_mask, SIGINT);   // one handler at a time
+  sigaddset(&sa.sa_mask, SIGINT);  // one handler at a time
   sigaddset(&sa.sa_mask, SIGTERM);
   sa.sa_flags = SA_RESTART;
   sigaction(SIGINT, &sa, nullptr);

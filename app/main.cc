@@ -10,11 +10,13 @@
 int main(int argc, char** argv) {
   using namespace vmsim::app;
   installInterruptHandler();  // before anything: a signal at start-up exits 130, not by its default action
-  CLI::App app{"vmsim: resolved-rate motion control of vehicle-manipulator systems, simulated in MuJoCo.\n"
-               "Exit codes: 0 success, 1 the run failed (diverged / output not written), 2 bad input, 130 interrupted\n"
-               "(Ctrl-C or SIGTERM)."};
+  CLI::App app{
+      "vmsim: resolved-rate motion control of vehicle-manipulator systems, simulated in MuJoCo.\n"
+      "Exit codes: 0 success, 1 the run failed (diverged / output not written), 2 bad input, 130 interrupted\n"
+      "(Ctrl-C or SIGTERM)."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("vmsim ") + vmsim::buildVersion() + " (MuJoCo " + vmsim::mujocoVersion() + ")");
+  app.set_version_flag("--version",
+                       std::string("vmsim ") + vmsim::buildVersion() + " (MuJoCo " + vmsim::mujocoVersion() + ")");
   std::vector<std::pair<CLI::App*, CommandRunner>> commands;
   auto add = [&](CommandRunner (*adder)(CLI::App&)) {
     const size_t before = app.get_subcommands({}).size();

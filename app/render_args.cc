@@ -42,8 +42,7 @@ FrameSize parseFrameSize(const std::string& text) {
     throw std::invalid_argument("--size '" + text + "': expected WIDTHxHEIGHT in pixels, e.g. 640x480");
   }
   FrameSize s{std::stoi(m[1].str()), std::stoi(m[2].str())};
-  if (s.width < kMinFrameSide || s.height < kMinFrameSide || s.width > kMaxFrameWidth ||
-      s.height > kMaxFrameHeight) {
+  if (s.width < kMinFrameSide || s.height < kMinFrameSide || s.width > kMaxFrameWidth || s.height > kMaxFrameHeight) {
     throw std::invalid_argument("--size '" + text + "': width must be in " + std::to_string(kMinFrameSide) + ".." +
                                 std::to_string(kMaxFrameWidth) + " and height in " + std::to_string(kMinFrameSide) +
                                 ".." + std::to_string(kMaxFrameHeight) + " pixels");

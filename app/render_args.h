@@ -16,19 +16,19 @@ struct FrameSize {
   int height = 0;  // [px]
 };
 
-constexpr int kMinFrameSide = 16;       // [px]
-constexpr int kMaxFrameWidth = 7680;    // [px]
-constexpr int kMaxFrameHeight = 4320;   // [px]
+constexpr int kMinFrameSide = 16;      // [px]
+constexpr int kMaxFrameWidth = 7680;   // [px]
+constexpr int kMaxFrameHeight = 4320;  // [px]
 constexpr double kMaxFps = 240.0;
 constexpr long kMaxFrames = 1000000;
 
 // The video options of render and replay: the same values draw the same frames.
 struct VideoArgs {
-  double fps = 30.0;              // frames per second of the video
-  std::string size = "640x480";   // WIDTHxHEIGHT [px] (parseFrameSize)
-  std::string camera = "free";    // free, follow, follow:<body> or a camera of the model
-  bool png = false;               // PNG frames OUT/frames/frame_NNNNNN.png instead of OUT/video.mp4
-  bool no_shadows = false;        // no shadows and no reflections (faster)
+  double fps = 30.0;             // frames per second of the video
+  std::string size = "640x480";  // WIDTHxHEIGHT [px] (parseFrameSize)
+  std::string camera = "free";   // free, follow, follow:<body> or a camera of the model
+  bool png = false;              // PNG frames OUT/frames/frame_NNNNNN.png instead of OUT/video.mp4
+  bool no_shadows = false;       // no shadows and no reflections (faster)
 };
 
 // --fps, --size, --camera, --png, --no-shadows.

@@ -1,7 +1,8 @@
+#include "app/run_report.h"
+
 #include <cmath>
 #include <iomanip>
 
-#include "app/run_report.h"
 #include "core/io/number_format.h"
 
 namespace vmsim::app {
@@ -11,8 +12,12 @@ void printRunReport(std::ostream& out, const Config& c, const RunResult& r, cons
   out << std::fixed;
   out << "vmsim: " << c.source << "  [" << toString(c.sim.mode) << ", " << toString(c.task) << " task, "
       << toString(c.controller.method) << ", K=";
-  for (size_t i = 0; i < c.controller.gain.size(); ++i) out << (i ? "/" : "") << std::setprecision(3) << c.controller.gain[i];
-  out << (c.controller.open_loop ? ", open loop" : c.controller.feedforward ? ", feedforward" : ", no feedforward") << "]\n";
+  for (size_t i = 0; i < c.controller.gain.size(); ++i)
+    out << (i ? "/" : "") << std::setprecision(3) << c.controller.gain[i];
+  out << (c.controller.open_loop     ? ", open loop"
+          : c.controller.feedforward ? ", feedforward"
+                                     : ", no feedforward")
+      << "]\n";
   out << "  dofs          ";
   for (size_t i = 0; i < r.dof_names.size(); ++i) out << (i ? ", " : "") << r.dof_names[i];
   out << "  (end effector: " << r.model.end_effector << ")\n";
@@ -21,11 +26,14 @@ void printRunReport(std::ostream& out, const Config& c, const RunResult& r, cons
     for (size_t i = 0; i < r.model.uncontrolled.size(); ++i) out << (i ? ", " : " ") << r.model.uncontrolled[i];
     out << "  (off the chain to the end effector; model.joints overrides)\n";
   }
-  if (!r.model.keyframe.empty()) out << "  initial state keyframe '" << r.model.keyframe << "' (" << r.model.keyframe_source << ")\n";
+  if (!r.model.keyframe.empty())
+    out << "  initial state keyframe '" << r.model.keyframe << "' (" << r.model.keyframe_source << ")\n";
   if (r.model.dynamic) {
     out << "  drive         " << r.model.drive_used << " (low_level.drive: " << r.model.drive_requested << ")";
-    if (r.model.drive_used == "actuators") out << ", the model's own actuators";
-    else out << ", vmsim's joint torque loop";
+    if (r.model.drive_used == "actuators")
+      out << ", the model's own actuators";
+    else
+      out << ", vmsim's joint torque loop";
     out << "\n";
   }
   out << "  status        " << toString(r.status) << (r.reason.empty() ? "" : ": " + r.reason) << "\n";
@@ -33,9 +41,13 @@ void printRunReport(std::ostream& out, const Config& c, const RunResult& r, cons
   out << "  position err  rms " << m.rms_position_error << " m, max " << m.max_position_error << " m, final "
       << m.final_position_error << " m\n";
   out << "  settle time   ";
-  if (std::isnan(m.settle_time)) out << "not settled (threshold " << std::setprecision(4) << c.settle_threshold << " m)\n";
-  else if (m.settle_time == 0.0) out << "0 s: below the threshold (" << std::setprecision(4) << c.settle_threshold << " m) from the first tick on\n";
-  else out << std::setprecision(3) << m.settle_time << " s (threshold " << std::setprecision(4) << c.settle_threshold << " m)\n";
+  if (std::isnan(m.settle_time))
+    out << "not settled (threshold " << std::setprecision(4) << c.settle_threshold << " m)\n";
+  else if (m.settle_time == 0.0)
+    out << "0 s: below the threshold (" << std::setprecision(4) << c.settle_threshold << " m) from the first tick on\n";
+  else
+    out << std::setprecision(3) << m.settle_time << " s (threshold " << std::setprecision(4) << c.settle_threshold
+        << " m)\n";
   out << std::setprecision(4);
   out << "  peak speed    " << m.peak_speed << "   min sigma_min " << m.min_sigma_min << "   saturated ticks "
       << m.saturated_ticks << "   degraded ticks " << m.degraded_ticks << "\n";
@@ -44,9 +56,10 @@ void printRunReport(std::ostream& out, const Config& c, const RunResult& r, cons
   if (!out_dir.empty()) out << "  wrote " << out_dir << "/log.csv, summary.json, config.effective.yaml\n";
 }
 
-void printRenderReport(std::ostream& out, long frames, double fps, FrameSize size, const std::string& written, bool plots) {
-  out << "frames        " << frames << " at " << formatNumber(fps) << " fps, " << size.width << "x" << size.height << " -> "
-      << written << "\n";
+void printRenderReport(std::ostream& out, long frames, double fps, FrameSize size, const std::string& written,
+                       bool plots) {
+  out << "frames        " << frames << " at " << formatNumber(fps) << " fps, " << size.width << "x" << size.height
+      << " -> " << written << "\n";
   if (plots) out << "plots         " << runPlotFiles() << "\n";
 }
 

@@ -14,6 +14,7 @@ void printRunReport(std::ostream& out, const Config& config, const RunResult& r,
 
 // What `vmsim render` adds after printRunReport: the frames written (at fps, of `size`) and
 // where (`written`), and with --plots the figures.
-void printRenderReport(std::ostream& out, long frames, double fps, FrameSize size, const std::string& written, bool plots);
+void printRenderReport(std::ostream& out, long frames, double fps, FrameSize size, const std::string& written,
+                       bool plots);
 
 }  // namespace vmsim::app

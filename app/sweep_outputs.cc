@@ -1,7 +1,8 @@
+#include "app/sweep_outputs.h"
+
 #include <exception>
 #include <filesystem>
 
-#include "app/sweep_outputs.h"
 #include "render/path_plot.h"
 #include "render/run_plots.h"
 #include "sweep/sweep_runner.h"

@@ -18,9 +18,8 @@ namespace vmsim::app {
 // from the first of <roots>/runs/<index>/ that holds a log.csv; log_y: logarithmic error axis.
 // Returns "" on success, else why it was not drawn (e.g. missing logs); throws
 // std::runtime_error if gnuplot fails.
-std::string drawSweepPlots(const SweepTable& table, const std::string& rank_by,
-                           const std::vector<std::string>& roots, const std::string& out_dir,
-                           std::size_t max_curves, bool log_y = false);
+std::string drawSweepPlots(const SweepTable& table, const std::string& rank_by, const std::vector<std::string>& roots,
+                           const std::string& out_dir, std::size_t max_curves, bool log_y = false);
 
 // The figures `vmsim sweep` draws after its runs.
 struct SweepPlotsDrawn {

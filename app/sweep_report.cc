@@ -7,7 +7,8 @@ namespace vmsim::app {
 
 SweepStatusCounts sweepStatusCounts(const SweepOutcome& outcome) {
   SweepStatusCounts by_status;
-  for (std::size_t r = 0; r < outcome.table.rows.size(); ++r) by_status[outcome.table.text(r, "status")]++;  // resumed too
+  for (std::size_t r = 0; r < outcome.table.rows.size(); ++r)
+    by_status[outcome.table.text(r, "status")]++;  // resumed too
   for (const SweepRunRecord& r : outcome.records) {
     if (!r.started()) by_status["not started"]++;
   }
@@ -16,8 +17,8 @@ SweepStatusCounts sweepStatusCounts(const SweepOutcome& outcome) {
 
 void printRunProblem(std::ostream& err, const SweepRunRecord& run, const std::string& label, bool clear_line) {
   if (run.status == "ok" || run.status == "cancelled") return;
-  err << (clear_line ? "\r\x1b[K" : "") << "vmsim sweep: run " << run.index << " (" << label << "): " << run.status << ": "
-      << run.reason << "\n";
+  err << (clear_line ? "\r\x1b[K" : "") << "vmsim sweep: run " << run.index << " (" << label << "): " << run.status
+      << ": " << run.reason << "\n";
 }
 
 namespace {
@@ -54,7 +55,8 @@ void printSweepReport(std::ostream& out, const SweepSpec& spec, const Shard& sha
         << " = " << t.text(ranked[0], spec.rank_by) << "\n";
   }
   out << "  wrote " << files.out_dir << "/results.csv, report.md, sweep.json, timing.csv"
-      << (files.plots ? ", error_norm.png/.pdf, path.png/.pdf" : "") << (files.run_logs ? ", runs/<index>/" : "") << "\n";
+      << (files.plots ? ", error_norm.png/.pdf, path.png/.pdf" : "") << (files.run_logs ? ", runs/<index>/" : "")
+      << "\n";
 }
 
 void printSweepNotes(std::ostream& err, const SweepOutcome& outcome, const SweepStatusCounts& by_status,

@@ -1,5 +1,4 @@
 #include "bench/kdl_tick_comparison.h"
-#include "bench/stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -16,6 +15,7 @@
 #include <kdl/jacobian.hpp>
 #include <kdl/jntarray.hpp>
 
+#include "bench/stopwatch.h"
 #include "core/control/rate_controller.h"
 #include "sim/controller_setup.h"
 #include "sim/plant.h"
@@ -39,8 +39,13 @@ KDL::Chain kdlChain(const std::vector<DhRow>& rows) {
 // The KDL side of one tick, sized once.
 struct KdlTick {
   explicit KdlTick(const KDL::Chain& chain, double damping, double gain, double speed_limit)
-      : fk(chain), jac(chain), wdls(chain, 1e300), gain_(gain), limit_(speed_limit),
-        qdot(chain.getNrOfJoints()), sigma(6) {
+      : fk(chain),
+        jac(chain),
+        wdls(chain, 1e300),
+        gain_(gain),
+        limit_(speed_limit),
+        qdot(chain.getNrOfJoints()),
+        sigma(6) {
     // eps = 1e300: every singular value is "small", so KDL damps all of them with
     // lambda_scaled = lambda sqrt(1 - (sigma_min / eps)^2) = lambda: the same DLS as vmsim's.
     wdls.setLambda(damping);
@@ -77,10 +82,13 @@ KDL::Frame kdlFrame(const TargetState& s) {
 }  // namespace
 
 KdlTickComparison compareTickWithKdl(const Config& config, const TickStates& states, int repeats) {
-  if (config.model.dh.empty() || config.model.dh_convention != DhConvention::Standard) throw std::invalid_argument("KDL comparison: the config must give the arm as a standard-convention model.dh");
-  if (config.task != TaskSpace::Pose || config.controller.method != SolverMethod::Dls || config.controller.gain.size() != 1 ||
-      config.controller.speed_limit.size() != 1 || config.vehicle.type != VehicleType::None) {
-    throw std::invalid_argument("KDL comparison: needs a fixed-base arm, task.space pose, method dls, scalar gain and speed_limit");
+  if (config.model.dh.empty() || config.model.dh_convention != DhConvention::Standard)
+    throw std::invalid_argument("KDL comparison: the config must give the arm as a standard-convention model.dh");
+  if (config.task != TaskSpace::Pose || config.controller.method != SolverMethod::Dls ||
+      config.controller.gain.size() != 1 || config.controller.speed_limit.size() != 1 ||
+      config.vehicle.type != VehicleType::None) {
+    throw std::invalid_argument(
+        "KDL comparison: needs a fixed-base arm, task.space pose, method dls, scalar gain and speed_limit");
   }
   Plant plant(config);
   RateController controller = makeRateController(config, plant);

@@ -25,8 +25,8 @@ struct KdlTickComparison {
   double vmsim_kinematics_us = 0;  // mj_kinematics + mj_comPos (not in vmsim_us)
   double kdl_us = 0;               // the tick: FK + diff + CartToJnt + getSigma + limits
   double kdl_fk_us = 0;            // of which ChainFkSolverPos_recursive
-  double max_jacobian_diff = 0; // max |J_vmsim - J_kdl| over the states (same arm: ~1e-15)
-  double max_zeta_diff = 0;     // max |zeta_vmsim - zeta_kdl| (same DLS formula: ~1e-12)
+  double max_jacobian_diff = 0;    // max |J_vmsim - J_kdl| over the states (same arm: ~1e-15)
+  double max_zeta_diff = 0;        // max |zeta_vmsim - zeta_kdl| (same DLS formula: ~1e-12)
   double ratio() const { return vmsim_us > 0 ? kdl_us / vmsim_us : 0; }
   double loggedRatio() const { return vmsim_logged_us > 0 ? kdl_us / vmsim_logged_us : 0; }
 };

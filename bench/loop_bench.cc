@@ -1,5 +1,4 @@
 #include "bench/loop_bench.h"
-#include "bench/stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -14,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "bench/stopwatch.h"
 #include "sim/experiment.h"
 #include "sim/model/model_cache.h"
 #include "sim/plant.h"
@@ -31,7 +31,9 @@ std::filesystem::path benchDir(const std::string& what) {
 // Keeps the final state of a run (its qpos), to check that the replay reproduces the run.
 class FinalState : public RunObserver {
  public:
-  void onFinish(const Plant& p, const RunResult&) override { qpos.assign(p.data()->qpos, p.data()->qpos + p.model()->nq); }
+  void onFinish(const Plant& p, const RunResult&) override {
+    qpos.assign(p.data()->qpos, p.data()->qpos + p.model()->nq);
+  }
   std::vector<mjtNum> qpos;
 };
 
@@ -51,8 +53,8 @@ class LoopClock : public RunObserver {
 // The best (least) seconds of each measurement over the repeats.
 struct BestTimes {
   double bare = std::numeric_limits<double>::infinity();  // mj_step alone
-  double loop = bare, logged_loop = bare;  // the run's loop alone (LoopClock), without and with log.csv
-  double run = bare, logged_run = bare;    // the whole runExperiment call, without and with log.csv
+  double loop = bare, logged_loop = bare;                 // the run's loop alone (LoopClock), without and with log.csv
+  double run = bare, logged_run = bare;                   // the whole runExperiment call, without and with log.csv
 };
 
 // The physics steps of a run (dynamic mode), or its control ticks (kinematic mode).
@@ -139,8 +141,8 @@ LoopBench benchmarkLoop(const Config& config, int repeats) {
     quiet.models = &models;
     b.physics_steps = stepsOf(timeRun(config, quiet, &best.run, &best.loop), dynamic);
     if (dynamic && inputs.steps() != b.physics_steps) {
-      throw std::runtime_error("vmsim bench: the recorded run made " + std::to_string(inputs.steps()) + " steps, the timed one " +
-                               std::to_string(b.physics_steps));
+      throw std::runtime_error("vmsim bench: the recorded run made " + std::to_string(inputs.steps()) +
+                               " steps, the timed one " + std::to_string(b.physics_steps));
     }
 
     RunOptions files;

@@ -22,10 +22,10 @@
 namespace vmsim {
 
 struct LoopBench {
-  long physics_steps = 0;          // per measurement
+  long physics_steps = 0;  // per measurement
   double bare_steps_per_s = 0;
-  double loop_steps_per_s = 0;     // no log
-  double logged_steps_per_s = 0;   // log.csv every tick
+  double loop_steps_per_s = 0;    // no log
+  double logged_steps_per_s = 0;  // log.csv every tick
   // The whole runExperiment call, set-up included, and that set-up's share [ms] (best run
   // less best loop).
   double run_steps_per_s = 0, logged_run_steps_per_s = 0;

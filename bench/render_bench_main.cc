@@ -85,7 +85,7 @@ struct Quality {
 
 struct BenchArgs {
   int frames = 120;
-  int reps = 3;  // each figure is the best of `reps` interleaved repetitions
+  int reps = 3;            // each figure is the best of `reps` interleaved repetitions
   std::string model_path;  // "": the inline model
   std::string out_dir = "/tmp";
 };
@@ -93,13 +93,16 @@ struct BenchArgs {
 // The command line into *a; false (after the usage on stderr) when it is not understood.
 bool parseArgs(int argc, char** argv, BenchArgs* a) {
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) a->frames = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--reps") && i + 1 < argc) a->reps = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--model") && i + 1 < argc) a->model_path = argv[++i];
-    else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) a->out_dir = argv[++i];
+    if (!std::strcmp(argv[i], "--frames") && i + 1 < argc)
+      a->frames = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--reps") && i + 1 < argc)
+      a->reps = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--model") && i + 1 < argc)
+      a->model_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--out") && i + 1 < argc)
+      a->out_dir = argv[++i];
     else {
-      std::fprintf(stderr, "usage: %s [--frames N] [--reps R] [--model file.xml] [--out dir]\n",
-                   argv[0]);
+      std::fprintf(stderr, "usage: %s [--frames N] [--reps R] [--model file.xml] [--out dir]\n", argv[0]);
       return false;
     }
   }
@@ -150,8 +153,7 @@ double bareFps(const mjModel* m, mjData* d, int w, int h, const Quality& q, int 
 void decorate(const mjModel* m, mjData* d, int ee, SceneRenderer& r, int k) {
   pose(m, d, k);
   if (ee >= 0) {
-    r.pushTrailPoint(Eigen::Vector3d(d->site_xpos[3 * ee], d->site_xpos[3 * ee + 1],
-                                     d->site_xpos[3 * ee + 2]));
+    r.pushTrailPoint(Eigen::Vector3d(d->site_xpos[3 * ee], d->site_xpos[3 * ee + 1], d->site_xpos[3 * ee + 2]));
   }
   r.setTarget(Eigen::Vector3d(0.5, 0.2, 0.5));
   r.setOverlay(vmsim::render::runOverlay(k / 30.0, 0.01, "K=2", "dls"));
@@ -174,8 +176,8 @@ double rendererFps(const mjModel* m, mjData* d, const SceneOptions& options, int
 double videoFps(const mjModel* m, mjData* d, const SceneOptions& options, int frames, const std::string& out_dir) {
   const int ee = mj_name2id(m, mjOBJ_SITE, "ee");
   SceneRenderer r(m, options);
-  const std::string path = out_dir + "/vmsim_render_bench_" + std::to_string(options.width) + "x" +
-                           std::to_string(options.height) + ".mp4";
+  const std::string path =
+      out_dir + "/vmsim_render_bench_" + std::to_string(options.width) + "x" + std::to_string(options.height) + ".mp4";
   const auto start = std::chrono::steady_clock::now();
   VideoSink sink(path, options.width, options.height);
   for (int k = 0; k < frames; ++k) {
@@ -203,8 +205,7 @@ void benchCase(const mjModel* m, mjData* d, int w, int h, const Quality& q, cons
   }
   char size_text[32];
   std::snprintf(size_text, sizeof(size_text), "%dx%d", w, h);
-  std::printf("%-10s %-22s %12.1f %14.1f %18.1f\n", size_text, q.name, bare_best,
-              renderer_best, video_best);
+  std::printf("%-10s %-22s %12.1f %14.1f %18.1f\n", size_text, q.name, bare_best, renderer_best, video_best);
   std::fflush(stdout);
 }
 
@@ -224,8 +225,7 @@ int main(int argc, char** argv) {
   const Quality qualities[2] = {{"shadows+4xMSAA", 4, true}, {"no shadows, no MSAA", 0, false}};
   std::printf("frames per case: %d, best of %d, model: %s\n", a.frames, a.reps,
               a.model_path.empty() ? "inline 4-joint arm" : a.model_path.c_str());
-  std::printf("%-10s %-22s %12s %14s %18s\n", "size", "quality", "bare fps", "renderer fps",
-              "render+mp4 fps");
+  std::printf("%-10s %-22s %12s %14s %18s\n", "size", "quality", "bare fps", "renderer fps", "render+mp4 fps");
   int code = 0;
   try {
     for (const auto& size : sizes) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -27,7 +28,8 @@ long currentRssKib() {
 
 }  // namespace
 
-SweepBenchFigures benchmarkSweep(const SweepSpec& spec, const std::vector<int>& jobs_list, int repeat, bool share_models) {
+SweepBenchFigures benchmarkSweep(const SweepSpec& spec, const std::vector<int>& jobs_list, int repeat,
+                                 bool share_models) {
   std::vector<SweepJob> jobs;
   for (int r = 0; r < std::max(1, repeat); ++r) {
     for (const SweepRun& run : spec.runs) jobs.push_back({run.index, loadSweepRunConfig(spec, run)});
@@ -48,7 +50,8 @@ SweepBenchFigures benchmarkSweep(const SweepSpec& spec, const std::vector<int>& 
     p.runs = records.size();
     double ticks = 0;
     for (const SweepRunRecord& r : records) {
-      if (!r.metrics.empty() && r.metrics[static_cast<size_t>(ticks_metric)] == r.metrics[static_cast<size_t>(ticks_metric)]) {
+      if (!r.metrics.empty() &&
+          r.metrics[static_cast<size_t>(ticks_metric)] == r.metrics[static_cast<size_t>(ticks_metric)]) {
         ticks += r.metrics[static_cast<size_t>(ticks_metric)];
       }
       f.model_bytes_per_run = std::max(f.model_bytes_per_run, r.model_bytes);

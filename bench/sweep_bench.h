@@ -12,18 +12,18 @@ namespace vmsim {
 
 struct SweepBenchPoint {
   int jobs = 1;
-  std::size_t runs = 0;        // runs executed (the sweep's runs x repeat)
-  double wall_s = 0;           // [s]
+  std::size_t runs = 0;  // runs executed (the sweep's runs x repeat)
+  double wall_s = 0;     // [s]
   double runs_per_s = 0;
-  double ticks_per_s = 0;      // control ticks of all runs per wall second
-  double speedup = 1;          // runs_per_s / runs_per_s of the first point
-  double efficiency = 1;       // speedup / (jobs / jobs of the first point)
-  long peak_rss_kib = 0;       // process peak RSS after this point [KiB] (getrusage)
+  double ticks_per_s = 0;  // control ticks of all runs per wall second
+  double speedup = 1;      // runs_per_s / runs_per_s of the first point
+  double efficiency = 1;   // speedup / (jobs / jobs of the first point)
+  long peak_rss_kib = 0;   // process peak RSS after this point [KiB] (getrusage)
 };
 
 struct SweepBenchFigures {
   std::vector<SweepBenchPoint> points;
-  long rss_before_kib = 0;     // current RSS before the first point (configs loaded) [KiB]
+  long rss_before_kib = 0;       // current RSS before the first point (configs loaded) [KiB]
   long model_bytes_per_run = 0;  // mjModel + mjData buffers + stack of one run [bytes], the largest
   std::size_t runs_in_sweep = 0;
 };

@@ -1,5 +1,4 @@
 #include "bench/tick_bench.h"
-#include "bench/stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "bench/stopwatch.h"
 #include "core/control/rate_controller.h"
 #include "core/solvers/jacobian_measures.h"
 #include "sim/controller_setup.h"
@@ -110,7 +110,8 @@ Config dhChainConfig(int dof) {
   for (int i = 0; i < dof; ++i) q0 += std::string(i ? ", " : "") + (i % 3 == 1 ? "0.4" : "-0.2");
   q0 += "]";
   const std::string yaml =
-      "model: {dh: " + dh + ", q0: " + q0 + "}\n"
+      "model: {dh: " + dh + ", q0: " + q0 +
+      "}\n"
       "sim: {mode: kinematic, duration: 10, timestep: 0.002, control_every: 5}\n"
       "task: {space: pose}\n"
       "target: {path: circle, point: [0.40, 0.0, 0.35], radius: 0.12, period: 5, rpy: [3.141592653589793, 0, 0]}\n"
@@ -139,7 +140,10 @@ KinematicFloor benchmarkKinematicFloor(const Config& config, int ticks, int repe
     f.floor_us = std::min(f.floor_us, secondsSince(t0) / ticks * 1e6);
     // The whole loop (runExperiment, no files), less its set-up (plant + controller).
     t0 = Clock::now();
-    { Plant p(c); RateController rc = makeRateController(c, p); }
+    {
+      Plant p(c);
+      RateController rc = makeRateController(c, p);
+    }
     const double setup = secondsSince(t0);
     const RunResult r = runExperiment(c, RunOptions{});
     f.tick_us = std::min(f.tick_us, (r.wall_time - setup) / static_cast<double>(r.metrics.ticks) * 1e6);

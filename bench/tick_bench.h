@@ -26,9 +26,9 @@ TickStates recordTickStates(const Config& config, int ticks);
 
 struct TickCost {
   int dof = 0;
-  double tick_us = 0;        // plant.jacobian + RateController::tick [us]
-  double logged_tick_us = 0; // the same + RateController::measures() [us]
-  double kinematics_us = 0;  // mj_kinematics + mj_comPos at the same states [us]
+  double tick_us = 0;         // plant.jacobian + RateController::tick [us]
+  double logged_tick_us = 0;  // the same + RateController::measures() [us]
+  double kinematics_us = 0;   // mj_kinematics + mj_comPos at the same states [us]
 };
 TickCost benchmarkTick(const Config& config, const TickStates& states, int repeats);
 

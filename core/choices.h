@@ -70,8 +70,7 @@ struct ChoiceTable<VehicleType> {
 enum class SimMode { Kinematic, Dynamic };
 template <>
 struct ChoiceTable<SimMode> {
-  static constexpr ChoiceName<SimMode> names[] = {{SimMode::Kinematic, "kinematic"},
-                                                  {SimMode::Dynamic, "dynamic"}};
+  static constexpr ChoiceName<SimMode> names[] = {{SimMode::Kinematic, "kinematic"}, {SimMode::Dynamic, "dynamic"}};
 };
 
 // controller.priority: how a task stack is solved (core/control/task_priority.h).

@@ -32,8 +32,8 @@ double followDistance(const mjModel* m, int body, double whole_scene) {
     if (b != body || m->geom_type[g] == mjGEOM_PLANE) continue;
     const mjtNum* c = d->geom_xpos + 3 * g;
     const mjtNum* o = d->xpos + 3 * body;
-    const double dist = std::sqrt((c[0] - o[0]) * (c[0] - o[0]) + (c[1] - o[1]) * (c[1] - o[1]) +
-                                  (c[2] - o[2]) * (c[2] - o[2]));
+    const double dist =
+        std::sqrt((c[0] - o[0]) * (c[0] - o[0]) + (c[1] - o[1]) * (c[1] - o[1]) + (c[2] - o[2]) * (c[2] - o[2]));
     radius = std::max(radius, dist + m->geom_rbound[g]);
   }
   mj_deleteData(d);
@@ -63,8 +63,7 @@ mjvCamera makeCamera(const mjModel* m, const CameraSpec& spec) {
   mjvCamera cam;
   mjv_defaultFreeCamera(m, &cam);  // lookat = stat.center, distance = 1.5 * stat.extent
   switch (spec.mode) {
-    case CameraMode::kFree:
-      break;
+    case CameraMode::kFree: break;
     case CameraMode::kFollow: {
       const int body = mj_name2id(m, mjOBJ_BODY, spec.name.c_str());
       if (body < 0) {
@@ -82,7 +81,8 @@ mjvCamera makeCamera(const mjModel* m, const CameraSpec& spec) {
       if (id < 0) {
         throw std::runtime_error("camera '" + spec.name +
                                  "' not found; choose 'free', 'follow:<body>' or one of the "
-                                 "model's cameras: " + listNames(m, mjOBJ_CAMERA, m->ncam));
+                                 "model's cameras: " +
+                                 listNames(m, mjOBJ_CAMERA, m->ncam));
       }
       cam.type = mjCAMERA_FIXED;
       cam.fixedcamid = id;

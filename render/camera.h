@@ -15,10 +15,10 @@ enum class CameraMode {
 
 struct CameraSpec {
   CameraMode mode = CameraMode::kFree;
-  std::string name;         // body (kFollow) or camera (kNamed); unused for kFree
-  double distance = 0.0;    // [m] from lookat; <= 0: automatic (from the model extent)
-  double azimuth = 1e300;   // [deg] about world z; >= 1e299: automatic (model default)
-  double elevation = 1e300; // [deg], negative looks down; >= 1e299: automatic
+  std::string name;          // body (kFollow) or camera (kNamed); unused for kFree
+  double distance = 0.0;     // [m] from lookat; <= 0: automatic (from the model extent)
+  double azimuth = 1e300;    // [deg] about world z; >= 1e299: automatic (model default)
+  double elevation = 1e300;  // [deg], negative looks down; >= 1e299: automatic
 };
 
 // Parses "free", "follow:<body>" or "<camera name>" (any other text names a model camera).

@@ -45,7 +45,8 @@ LoggedRun::LoggedRun(const std::string& run_dir) : dir_(run_dir) {
   }
   if (const Vehicle* v = plant_->vehicle()) {
     const int a = v->freeQposAdr();
-    const char* names[7] = {"vehicle_x", "vehicle_y", "vehicle_z", "vehicle_qw", "vehicle_qx", "vehicle_qy", "vehicle_qz"};
+    const char* names[7] = {"vehicle_x",  "vehicle_y",  "vehicle_z", "vehicle_qw",
+                            "vehicle_qx", "vehicle_qy", "vehicle_qz"};
     for (int k = 0; k < 7; ++k) qpos_columns_.push_back({a + k, &col(names[k])});
     for (int j : v->ownJoints()) {
       if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) continue;

@@ -15,8 +15,8 @@
 
 #include "core/config/config.h"
 #include "sim/experiment.h"
-#include "sim/plant.h"
 #include "sim/log/run_log.h"
+#include "sim/plant.h"
 
 namespace vmsim::render {
 

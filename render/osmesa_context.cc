@@ -1,9 +1,10 @@
 #include "render/osmesa_context.h"
 
-#include <GL/osmesa.h>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
+
+#include <GL/osmesa.h>
 
 namespace vmsim::render {
 namespace {
@@ -14,22 +15,19 @@ OSMesaContext asOsmesa(void* p) { return static_cast<OSMesaContext>(p); }
 
 }  // namespace
 
-OsmesaContext::OsmesaContext(const mjModel* m, int width, int height, int msaa_samples,
-                             int fontscale)
+OsmesaContext::OsmesaContext(const mjModel* m, int width, int height, int msaa_samples, int fontscale)
     : width_(width), height_(height) {
   if (m == nullptr) throw std::runtime_error("OsmesaContext: model is null");
   if (width <= 0 || height <= 0 || msaa_samples < 0) {
     std::ostringstream msg;
-    msg << "OsmesaContext: bad offscreen size " << width << "x" << height << " or samples "
-        << msaa_samples;
+    msg << "OsmesaContext: bad offscreen size " << width << "x" << height << " or samples " << msaa_samples;
     throw std::runtime_error(msg.str());
   }
   OSMesaContext gl = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
   if (gl == nullptr) throw std::runtime_error("OSMesaCreateContextExt failed");
   gl_ = gl;
   gl_buffer_.assign(static_cast<std::size_t>(kDefaultBufferSide * kDefaultBufferSide * 4), 0);
-  if (!OSMesaMakeCurrent(gl, gl_buffer_.data(), GL_UNSIGNED_BYTE, kDefaultBufferSide,
-                         kDefaultBufferSide)) {
+  if (!OSMesaMakeCurrent(gl, gl_buffer_.data(), GL_UNSIGNED_BYTE, kDefaultBufferSide, kDefaultBufferSide)) {
     OSMesaDestroyContext(gl);
     throw std::runtime_error("OSMesaMakeCurrent failed");
   }
@@ -42,11 +40,10 @@ OsmesaContext::OsmesaContext(const mjModel* m, int width, int height, int msaa_s
   mjr_makeContext(sized, &con_, fontscale);
   mj_deleteModel(sized);
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);
-  if (con_.currentBuffer != mjFB_OFFSCREEN || con_.offWidth != width ||
-      con_.offHeight != height) {
+  if (con_.currentBuffer != mjFB_OFFSCREEN || con_.offWidth != width || con_.offHeight != height) {
     std::ostringstream msg;
-    msg << "OsmesaContext: offscreen buffer " << width << "x" << height
-        << " unavailable (got " << con_.offWidth << "x" << con_.offHeight << ")";
+    msg << "OsmesaContext: offscreen buffer " << width << "x" << height << " unavailable (got " << con_.offWidth << "x"
+        << con_.offHeight << ")";
     mjr_freeContext(&con_);
     OSMesaDestroyContext(gl);
     throw std::runtime_error(msg.str());
@@ -56,8 +53,7 @@ OsmesaContext::OsmesaContext(const mjModel* m, int width, int height, int msaa_s
 
 OsmesaContext::~OsmesaContext() {
   OSMesaContext gl = asOsmesa(gl_);
-  OSMesaMakeCurrent(gl, gl_buffer_.data(), GL_UNSIGNED_BYTE, kDefaultBufferSide,
-                    kDefaultBufferSide);
+  OSMesaMakeCurrent(gl, gl_buffer_.data(), GL_UNSIGNED_BYTE, kDefaultBufferSide, kDefaultBufferSide);
   mjr_freeContext(&con_);
   OSMesaDestroyContext(gl);
 }
@@ -65,8 +61,7 @@ OsmesaContext::~OsmesaContext() {
 void OsmesaContext::makeCurrent() {
   OSMesaContext gl = asOsmesa(gl_);
   if (OSMesaGetCurrentContext() != gl) {
-    if (!OSMesaMakeCurrent(gl, gl_buffer_.data(), GL_UNSIGNED_BYTE, kDefaultBufferSide,
-                           kDefaultBufferSide)) {
+    if (!OSMesaMakeCurrent(gl, gl_buffer_.data(), GL_UNSIGNED_BYTE, kDefaultBufferSide, kDefaultBufferSide)) {
       throw std::runtime_error("OSMesaMakeCurrent failed");
     }
   }

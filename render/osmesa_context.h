@@ -17,8 +17,7 @@ class OsmesaContext {
   // `m` is only read during construction (offwidth/offheight/offsamples are overridden on
   // a private copy). fontscale: mjFONTSCALE_50/100/150/... Throws std::runtime_error if
   // OSMesa or the offscreen framebuffer cannot be created at the requested size.
-  OsmesaContext(const mjModel* m, int width, int height, int msaa_samples = 4,
-                int fontscale = mjFONTSCALE_100);
+  OsmesaContext(const mjModel* m, int width, int height, int msaa_samples = 4, int fontscale = mjFONTSCALE_100);
   ~OsmesaContext();
   OsmesaContext(const OsmesaContext&) = delete;
   OsmesaContext& operator=(const OsmesaContext&) = delete;
@@ -40,9 +39,9 @@ class OsmesaContext {
  private:
   int width_;
   int height_;
-  void* gl_ = nullptr;                     // OSMesaContext
-  std::vector<std::uint8_t> gl_buffer_;    // small default framebuffer for OSMesaMakeCurrent
-  std::vector<std::uint8_t> bottom_up_;    // width*height*3, as read from GL
+  void* gl_ = nullptr;                   // OSMesaContext
+  std::vector<std::uint8_t> gl_buffer_;  // small default framebuffer for OSMesaMakeCurrent
+  std::vector<std::uint8_t> bottom_up_;  // width*height*3, as read from GL
   mjrContext con_;
 };
 

@@ -67,8 +67,7 @@ RunPath readRunPath(const std::string& label, const std::string& run_dir) {
   return r;
 }
 
-void addCurve(PlotPanel& panel, const PathPlane& plane, const std::vector<Eigen::Vector3d>& pts,
-              PlotSeries s) {
+void addCurve(PlotPanel& panel, const PathPlane& plane, const std::vector<Eigen::Vector3d>& pts, PlotSeries s) {
   for (const Eigen::Vector3d& p : pts) {
     const Eigen::Vector2d q = plane.project(p);
     s.x.push_back(q.x());
@@ -195,7 +194,8 @@ PathPlane choosePathPlane(const std::vector<Eigen::Vector3d>& targets, bool plan
   for (const Eigen::Vector3d& p : targets) mean += p;
   mean /= static_cast<double>(targets.size());
   Eigen::MatrixXd centred(static_cast<Eigen::Index>(targets.size()), 3);
-  for (std::size_t i = 0; i < targets.size(); ++i) centred.row(static_cast<Eigen::Index>(i)) = (targets[i] - mean).transpose();
+  for (std::size_t i = 0; i < targets.size(); ++i)
+    centred.row(static_cast<Eigen::Index>(i)) = (targets[i] - mean).transpose();
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(centred, Eigen::ComputeThinV);
   const Eigen::Vector3d s = svd.singularValues();
   // A point or a line spans no plane; a path in a horizontal plane is seen from the top.
@@ -222,8 +222,8 @@ void writePathPlot(const std::string& run_dir, const PlotOptions& o) {
   writeFigure(pathFigure({{"", run_dir}}), runFile(run_dir, "path.png"), o);
 }
 
-void writePathOverlayPlot(const std::vector<std::pair<std::string, std::string>>& runs,
-                          const std::string& out_png, const PlotOptions& o) {
+void writePathOverlayPlot(const std::vector<std::pair<std::string, std::string>>& runs, const std::string& out_png,
+                          const PlotOptions& o) {
   writeFigure(pathFigure(runs), out_png, o);
 }
 

@@ -28,9 +28,7 @@ struct PathPlane {
   Eigen::Vector3d axis_u = Eigen::Vector3d::UnitX();
   Eigen::Vector3d axis_v = Eigen::Vector3d::UnitY();
   bool top_view = true;
-  Eigen::Vector2d project(const Eigen::Vector3d& p) const {
-    return {axis_u.dot(p - origin), axis_v.dot(p - origin)};
-  }
+  Eigen::Vector2d project(const Eigen::Vector3d& p) const { return {axis_u.dot(p - origin), axis_v.dot(p - origin)}; }
 };
 
 // The plane for target positions `targets` (world, [m]) as described above.
@@ -43,7 +41,7 @@ Figure pathFigure(const std::vector<std::pair<std::string, std::string>>& runs);
 void writePathPlot(const std::string& run_dir, const PlotOptions& options = {});
 
 // One figure with the paths of several runs: runs = {(legend label, run directory), ...}.
-void writePathOverlayPlot(const std::vector<std::pair<std::string, std::string>>& runs,
-                          const std::string& out_png, const PlotOptions& options = {});
+void writePathOverlayPlot(const std::vector<std::pair<std::string, std::string>>& runs, const std::string& out_png,
+                          const PlotOptions& options = {});
 
 }  // namespace vmsim::render

@@ -4,8 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
-#include <sys/stat.h>
 #include <utility>
+
+#include <sys/stat.h>
 
 #include "core/io/atomic_file.h"
 #include "render/subprocess.h"
@@ -21,18 +22,21 @@ constexpr int kDashes[4] = {1, 2, 4, 3};  // solid, dashed, dash-dot, dotted
 
 // One output terminal and the text metrics the layout needs (as fractions of the figure).
 struct Terminal {
-  std::string setup;     // "set terminal ...; set output ..."
-  double char_w = 0.0;   // width of one legend character / figure width
-  double line_h = 0.0;   // height of one text line / figure height
+  std::string setup;    // "set terminal ...; set output ..."
+  double char_w = 0.0;  // width of one legend character / figure width
+  double line_h = 0.0;  // height of one text line / figure height
 };
 
 // gnuplot single-quoted string: a quote is written twice.
 std::string gnuplotQuoted(const std::string& s) {
   std::string out = "'";
   for (char c : s) {
-    if (c == '\'') out += "''";
-    else if (c == '\n') out += ' ';
-    else out += c;
+    if (c == '\'')
+      out += "''";
+    else if (c == '\n')
+      out += ' ';
+    else
+      out += c;
   }
   return out + "'";
 }
@@ -99,9 +103,12 @@ std::string plotCommand(const PlotPanel& panel, std::size_t p, const std::vector
     if (i > 0) s += ", \\\n     ";
     if (series.x.empty()) {  // a legend entry only
       s += "keyentry with " + std::string(series.style == SeriesStyle::kPoints ? "points" : "lines");
-      if (series.style == SeriesStyle::kPoints) s += " pt " + std::to_string(series.point_type) + " ps " + number(series.point_size);
-      else s += " lw " + number(series.line_width) + " dt " + std::to_string(std::max(series.dash, 1));
-      s += " lc rgb " + gnuplotQuoted(series.color.empty() ? "#000000" : series.color) + " title " + gnuplotQuoted(series.title);
+      if (series.style == SeriesStyle::kPoints)
+        s += " pt " + std::to_string(series.point_type) + " ps " + number(series.point_size);
+      else
+        s += " lw " + number(series.line_width) + " dt " + std::to_string(std::max(series.dash, 1));
+      s += " lc rgb " + gnuplotQuoted(series.color.empty() ? "#000000" : series.color) + " title " +
+           gnuplotQuoted(series.title);
       continue;
     }
     s += "$D" + std::to_string(p) + "_" + std::to_string(i) + " using 1:2";
@@ -196,25 +203,38 @@ CurveStyle paletteStyle(int i) {
 std::string figureScript(const Figure& f, const std::string& png_path, const std::string& pdf_path,
                          const std::string& svg_path, const PlotOptions& o) {
   // Text metrics: sans 11 pt on a 1000 px wide PNG (pngcairo draws 1 pt = 1 px): a legend
-  // character is ~8 px wide (with a margin for wide letters), a line of text ~18 px. The vector copy is laid out for a page: the
-  // PNG's proportions at 6.5 in wide (a text width) with sans 9 pt.
+  // character is ~8 px wide (with a margin for wide letters), a line of text ~18 px. The vector copy is laid out for a
+  // page: the PNG's proportions at 6.5 in wide (a text width) with sans 9 pt.
   const double w = static_cast<double>(o.width), h = static_cast<double>(o.height);
   const std::string size = std::to_string(o.width) + "," + std::to_string(o.height);
-  Terminal png{"if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
-               "  set terminal pngcairo size " + size + " noenhanced font 'sans,11' linewidth 1.2\n"
-               "} else {\n  set terminal png size " + size + " noenhanced\n}\n"
-               "set output " + gnuplotQuoted(png_path) + "\n",
-               8.0 / w, 18.0 / h};
+  Terminal png{
+      "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+      "  set terminal pngcairo size " +
+          size +
+          " noenhanced font 'sans,11' linewidth 1.2\n"
+          "} else {\n  set terminal png size " +
+          size +
+          " noenhanced\n}\n"
+          "set output " +
+          gnuplotQuoted(png_path) + "\n",
+      8.0 / w, 18.0 / h};
   const double page_w = 6.5 * 72.0, page_h = page_w * h / w;  // [pt]
   const std::string page = number(page_w / 72.0) + "in," + number(page_h / 72.0) + "in";
-  Terminal vec{"if (strstrt(GPVAL_TERMINALS, 'pdfcairo') > 0) {\n"
-               "  set terminal pdfcairo size " + page + " noenhanced font 'sans,9' linewidth 1.0\n"
-               "  set output " + gnuplotQuoted(pdf_path) + "\n"
-               "} else {\n"
-               "  set terminal svg size " + number(page_w) + "," + number(page_h) +
-                   " noenhanced font 'sans,9' dynamic\n"
-               "  set output " + gnuplotQuoted(svg_path) + "\n}\n",
-               6.0 / page_w, 12.5 / page_h};
+  Terminal vec{
+      "if (strstrt(GPVAL_TERMINALS, 'pdfcairo') > 0) {\n"
+      "  set terminal pdfcairo size " +
+          page +
+          " noenhanced font 'sans,9' linewidth 1.0\n"
+          "  set output " +
+          gnuplotQuoted(pdf_path) +
+          "\n"
+          "} else {\n"
+          "  set terminal svg size " +
+          number(page_w) + "," + number(page_h) +
+          " noenhanced font 'sans,9' dynamic\n"
+          "  set output " +
+          gnuplotQuoted(svg_path) + "\n}\n",
+      6.0 / page_w, 12.5 / page_h};
   std::string s = dataBlocks(f);
   s += png.setup + figureBody(f, png);
   if (o.vector_copy) s += "reset\n" + vec.setup + figureBody(f, vec);
@@ -239,8 +259,8 @@ FigureFiles writeFigure(const Figure& f, const std::string& out_png, const PlotO
   const bool vector_ok = !o.vector_copy || nonEmptyFile(tmp_pdf) || nonEmptyFile(tmp_svg);
   if (!sent || status != 0 || !nonEmptyFile(tmp_png) || !vector_ok) {
     remove_all();
-    throw std::runtime_error("gnuplot failed drawing '" + out_png + "' (exit status " +
-                             std::to_string(status) + "): " + gnuplot.stderrText());
+    throw std::runtime_error("gnuplot failed drawing '" + out_png + "' (exit status " + std::to_string(status) +
+                             "): " + gnuplot.stderrText());
   }
   FigureFiles files;
   publishFile(tmp_png, out_png);

@@ -12,9 +12,9 @@
 namespace vmsim::render {
 
 struct PlotOptions {
-  int width = 1000;     // [px] of the PNG; the vector copy has the same proportions
-  int height = 600;     // [px]
-  bool log_y = false;   // logarithmic y axis on the error panels (non-positive values dropped)
+  int width = 1000;         // [px] of the PNG; the vector copy has the same proportions
+  int height = 600;         // [px]
+  bool log_y = false;       // logarithmic y axis on the error panels (non-positive values dropped)
   bool vector_copy = true;  // also write the PDF / SVG copy
 };
 
@@ -25,8 +25,8 @@ enum class SeriesStyle {
 
 // One curve.
 struct PlotSeries {
-  std::string title;       // legend entry; "" = not in the legend
-  std::vector<double> x;   // same length as y
+  std::string title;      // legend entry; "" = not in the legend
+  std::vector<double> x;  // same length as y
   std::vector<double> y;
   SeriesStyle style = SeriesStyle::kLine;
   int palette_index = -1;  // colour + dash pattern: -1 = the next unused one; >= 0 reuses that entry
@@ -42,16 +42,16 @@ PlotSeries curve(std::string title, std::vector<double> x, std::vector<double> y
 
 // One panel: a y axis with one unit.
 struct PlotPanel {
-  std::string ylabel;      // with the unit, e.g. "position error [m]"
+  std::string ylabel;  // with the unit, e.g. "position error [m]"
   bool log_y = false;
   std::vector<PlotSeries> series;
 };
 
 struct Figure {
   std::string title;
-  std::string xlabel;            // with units, e.g. "time [s]"
-  std::vector<PlotPanel> panels; // stacked top to bottom, sharing the x range
-  bool equal_axes = false;       // one metre on x = one metre on y (path figures; one panel)
+  std::string xlabel;             // with units, e.g. "time [s]"
+  std::vector<PlotPanel> panels;  // stacked top to bottom, sharing the x range
+  bool equal_axes = false;        // one metre on x = one metre on y (path figures; one panel)
 };
 
 // The style of palette entry i (i >= 0): a colour "#rrggbb" and a gnuplot dash type. The
@@ -71,12 +71,10 @@ struct FigureFiles {
 // Writes `figure` to `out_png` and its vector copy beside it (same stem, .pdf or .svg);
 // temp files + rename. Throws std::runtime_error naming the path if gnuplot is missing or
 // fails, or the figure has no curve.
-FigureFiles writeFigure(const Figure& figure, const std::string& out_png,
-                        const PlotOptions& options = {});
+FigureFiles writeFigure(const Figure& figure, const std::string& out_png, const PlotOptions& options = {});
 
 // The gnuplot script writeFigure sends (for the given output paths), for tests and debugging.
-std::string figureScript(const Figure& figure, const std::string& png_path,
-                         const std::string& pdf_path, const std::string& svg_path,
-                         const PlotOptions& options);
+std::string figureScript(const Figure& figure, const std::string& png_path, const std::string& pdf_path,
+                         const std::string& svg_path, const PlotOptions& options);
 
 }  // namespace vmsim::render

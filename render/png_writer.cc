@@ -2,9 +2,10 @@
 
 #include <cstdio>
 #include <cstring>
-#include <png.h>
 #include <sstream>
 #include <stdexcept>
+
+#include <png.h>
 #include <sys/stat.h>
 
 #include "core/io/atomic_file.h"
@@ -34,8 +35,7 @@ void writePng(const std::string& path, const std::uint8_t* rgb, int width, int h
   publishFile(tmp, path);
 }
 
-PngSequenceSink::PngSequenceSink(const std::string& dir, int width, int height,
-                                 const std::string& prefix)
+PngSequenceSink::PngSequenceSink(const std::string& dir, int width, int height, const std::string& prefix)
     : dir_(dir), prefix_(prefix), width_(width), height_(height) {
   struct stat st {};
   if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {

@@ -16,8 +16,7 @@ void writePng(const std::string& path, const std::uint8_t* rgb, int width, int h
 // Each file appears complete (temp + rename). `dir` must exist.
 class PngSequenceSink : public FrameSink {
  public:
-  PngSequenceSink(const std::string& dir, int width, int height,
-                  const std::string& prefix = "frame_");
+  PngSequenceSink(const std::string& dir, int width, int height, const std::string& prefix = "frame_");
   void write(const std::uint8_t* rgb) override;
   void close() override {}
   int width() const override { return width_; }

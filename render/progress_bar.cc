@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+
 #include <unistd.h>
 
 namespace vmsim::render {
@@ -22,17 +23,19 @@ std::string formatDuration(double seconds) {
 }  // namespace
 
 ProgressBar::ProgressBar(long total, std::string label, int fd)
-    : total_(total), label_(std::move(label)), fd_(fd), enabled_(isatty(fd) == 1),
-      start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+    : total_(total),
+      label_(std::move(label)),
+      fd_(fd),
+      enabled_(isatty(fd) == 1),
+      start_(std::chrono::steady_clock::now()),
+      last_draw_(start_) {}
 
 ProgressBar::~ProgressBar() { finish(); }
 
-std::string ProgressBar::formatLine(const std::string& label, long done, long total,
-                                    double elapsed_s, int bar_width, bool finished) {
+std::string ProgressBar::formatLine(const std::string& label, long done, long total, double elapsed_s, int bar_width,
+                                    bool finished) {
   const double fraction =
-      total > 0 ? std::fmin(1.0, std::fmax(0.0, static_cast<double>(done) /
-                                                     static_cast<double>(total)))
-                : 1.0;
+      total > 0 ? std::fmin(1.0, std::fmax(0.0, static_cast<double>(done) / static_cast<double>(total))) : 1.0;
   const int filled = static_cast<int>(fraction * bar_width);
   std::string line = label.empty() ? std::string() : label + " ";
   line += '[';
@@ -40,15 +43,13 @@ std::string ProgressBar::formatLine(const std::string& label, long done, long to
   line += std::string(static_cast<std::size_t>(bar_width - filled), '-');
   line += ']';
   char numbers[96];
-  std::snprintf(numbers, sizeof(numbers), " %3d%%  %ld/%ld  ",
-                static_cast<int>(std::floor(fraction * 100.0)), done, total);
+  std::snprintf(numbers, sizeof(numbers), " %3d%%  %ld/%ld  ", static_cast<int>(std::floor(fraction * 100.0)), done,
+                total);
   line += numbers;
   if (finished) {
     line += "took " + formatDuration(elapsed_s);
   } else {
-    const double eta = done > 0 ? elapsed_s * static_cast<double>(total - done) /
-                                      static_cast<double>(done)
-                                : NAN;
+    const double eta = done > 0 ? elapsed_s * static_cast<double>(total - done) / static_cast<double>(done) : NAN;
     line += "ETA " + formatDuration(eta);
   }
   return line;
@@ -72,11 +73,9 @@ void ProgressBar::finish() {
 }
 
 void ProgressBar::draw(bool finished) {
-  const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   // '\r' returns to the line start, "\x1b[K" clears what a longer previous line left.
-  const std::string text =
-      "\r" + formatLine(label_, done_, total_, elapsed, 30, finished) + "\x1b[K";
+  const std::string text = "\r" + formatLine(label_, done_, total_, elapsed, 30, finished) + "\x1b[K";
   (void)!::write(fd_, text.data(), text.size());
 }
 

@@ -20,8 +20,8 @@ class ProgressBar {
 
   // One line of text (no '\r'/'\n'): "label [#####-----]  50%  5/10  ETA 0:03".
   // elapsed_s: seconds since start; `bar_width` characters between the brackets.
-  static std::string formatLine(const std::string& label, long done, long total,
-                                double elapsed_s, int bar_width = 30, bool finished = false);
+  static std::string formatLine(const std::string& label, long done, long total, double elapsed_s, int bar_width = 30,
+                                bool finished = false);
 
  private:
   void draw(bool finished);

@@ -11,8 +11,8 @@
 namespace vmsim::render {
 namespace {
 
-constexpr double kTimeEps = 1e-9;     // [s] tick time vs frame time comparisons
-constexpr double kFrameEps = 1e-6;    // [frames] in the frame count rule
+constexpr double kTimeEps = 1e-9;   // [s] tick time vs frame time comparisons
+constexpr double kFrameEps = 1e-6;  // [frames] in the frame count rule
 
 std::string formatNumbers(const std::vector<double>& v) {
   std::string text;
@@ -39,8 +39,7 @@ long renderFrameCount(double duration, double fps) {
     throw std::invalid_argument("fps must be > 0, got " + std::to_string(fps));
   }
   if (!(duration > 0.0) || !std::isfinite(duration)) {
-    throw std::invalid_argument("sim.duration must be > 0 to render, got " +
-                                std::to_string(duration));
+    throw std::invalid_argument("sim.duration must be > 0 to render, got " + std::to_string(duration));
   }
   // Every i >= 0 with i / fps < duration (to a millionth of a frame).
   const double n = std::ceil(duration * fps - kFrameEps);
@@ -48,7 +47,7 @@ long renderFrameCount(double duration, double fps) {
 }
 
 std::string defaultFollowBody(const mjModel* m, const Config& config, const Plant& plant) {
-  if (config.vehicle.type != VehicleType::None && plant.vehicle() != nullptr) {
+  if (plant.vehicle() != nullptr) {
     const char* n = mj_id2name(m, mjOBJ_BODY, plant.vehicle()->bodyId());
     if (n != nullptr && n[0] != '\0') return n;
     return config.vehicle.body;
@@ -77,8 +76,7 @@ CameraSpec resolveCamera(const std::string& text, const Plant& plant, const Conf
   const mjModel* m = plant.model();
   CameraSpec spec;
   try {
-    spec = parseCameraSpec(text == "follow" ? "follow:" + defaultFollowBody(m, config, plant)
-                                            : text);
+    spec = parseCameraSpec(text == "follow" ? "follow:" + defaultFollowBody(m, config, plant) : text);
     (void)makeCamera(m, spec);  // checks the body / camera name
   } catch (const std::invalid_argument&) {
     throw;
@@ -103,7 +101,7 @@ double fitDistance(const mjModel* m, double radius, double aspect) {
 // (its geoms at the initial pose around their centre), looking across the arm's initial
 // direction (azimuth = arm heading - 60 deg) from slightly above (floating base: -8 deg, the
 // arm hangs under the hull) or from above (wheeled: -22 deg).
-mjvCamera vehicleArmCamera(const Plant& plant, const Config& config, double aspect) {
+mjvCamera vehicleArmCamera(const Plant& plant, double aspect) {
   const mjModel* m = plant.model();
   const mjData* d = plant.data();
   const int j0 = mj_name2id(m, mjOBJ_JOINT, plant.armJointNames().front().c_str());
@@ -136,8 +134,8 @@ mjvCamera vehicleArmCamera(const Plant& plant, const Config& config, double aspe
   const Eigen::Vector3d dir = ee - anchor;
   const double heading = std::hypot(dir.x(), dir.y()) > 1e-6 ? std::atan2(dir.y(), dir.x()) * 180.0 / M_PI : 0.0;
   cam.azimuth = heading - 60.0;
-  const bool floating = config.vehicle.type == VehicleType::Floating;
-  cam.elevation = floating ? -8.0 : -22.0;
+  // a hull in open water seen from nearly level, a base on the ground from above
+  cam.elevation = plant.vehicle()->restsOnGround() ? -22.0 : -8.0;
   cam.distance = fitDistance(m, std::max(0.75 * reach, 0.2), aspect);
   return cam;
 }
@@ -147,11 +145,11 @@ mjvCamera vehicleArmCamera(const Plant& plant, const Config& config, double aspe
 mjvCamera runFreeCamera(const Plant& plant, const Config& config, double aspect) {
   const mjModel* m = plant.model();
   const mjData* d = plant.data();
-  if (plant.vehicle() != nullptr && !plant.armJointNames().empty()) return vehicleArmCamera(plant, config, aspect);
+  if (plant.vehicle() != nullptr && !plant.armJointNames().empty()) return vehicleArmCamera(plant, aspect);
   const int target_body =
       plant.targetMocapId() >= 0
-          ? static_cast<int>(std::find(m->body_mocapid, m->body_mocapid + m->nbody,
-                                       plant.targetMocapId()) - m->body_mocapid)
+          ? static_cast<int>(std::find(m->body_mocapid, m->body_mocapid + m->nbody, plant.targetMocapId()) -
+                             m->body_mocapid)
           : -1;
   // Points to frame, with a radius each: the moving bodies' geoms at the initial pose and
   // the target's path over the run.
@@ -159,8 +157,7 @@ mjvCamera runFreeCamera(const Plant& plant, const Config& config, double aspect)
   for (int g = 0; g < m->ngeom; ++g) {
     const int b = m->geom_bodyid[g];
     if (b == 0 || b == target_body || m->geom_type[g] == mjGEOM_PLANE) continue;
-    pts.emplace_back(Eigen::Vector3d(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1],
-                                     d->geom_xpos[3 * g + 2]),
+    pts.emplace_back(Eigen::Vector3d(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]),
                      std::min(static_cast<double>(m->geom_rbound[g]), 1.0));
   }
   const Target target(config.target);
@@ -189,8 +186,7 @@ mjvCamera runFreeCamera(const Plant& plant, const Config& config, double aspect)
   return cam;
 }
 
-std::vector<std::pair<std::string, std::string>> experimentOverlay(const Config& config,
-                                                                   double t, double pos_err,
+std::vector<std::pair<std::string, std::string>> experimentOverlay(const Config& config, double t, double pos_err,
                                                                    double ori_err) {
   const ControllerConfig& c = config.controller;
   std::string method = toString(c.method);
@@ -214,10 +210,9 @@ RenderObserver::RenderObserver(FrameSink* sink, RenderSettings settings, Progres
     : sink_(sink), settings_(std::move(settings)), progress_(progress) {
   if (sink_ == nullptr) throw std::invalid_argument("RenderObserver: no frame sink");
   if (sink_->width() != settings_.width || sink_->height() != settings_.height) {
-    throw std::invalid_argument("RenderObserver: sink is " + std::to_string(sink_->width()) +
-                                "x" + std::to_string(sink_->height()) + ", frames are " +
-                                std::to_string(settings_.width) + "x" +
-                                std::to_string(settings_.height));
+    throw std::invalid_argument("RenderObserver: sink is " + std::to_string(sink_->width()) + "x" +
+                                std::to_string(sink_->height()) + ", frames are " + std::to_string(settings_.width) +
+                                "x" + std::to_string(settings_.height));
   }
   if (!(settings_.fps > 0.0)) {
     throw std::invalid_argument("fps must be > 0, got " + std::to_string(settings_.fps));
@@ -246,11 +241,11 @@ void RenderObserver::onStart(const Plant& plant, const Config& config) {
   so.shadows = settings_.shadows;
   so.reflections = settings_.reflections;
   so.camera = resolveCamera(settings_.camera, plant, config);
-  so.trail_points =
-      std::max(2, static_cast<int>(std::lround(settings_.trail_seconds * settings_.fps)));
-  const mjvCamera camera = so.camera.mode == CameraMode::kFree
-                               ? runFreeCamera(plant, config, static_cast<double>(so.width) / static_cast<double>(so.height))
-                               : makeCamera(model_, so.camera);
+  so.trail_points = std::max(2, static_cast<int>(std::lround(settings_.trail_seconds * settings_.fps)));
+  const mjvCamera camera =
+      so.camera.mode == CameraMode::kFree
+          ? runFreeCamera(plant, config, static_cast<double>(so.width) / static_cast<double>(so.height))
+          : makeCamera(model_, so.camera);
   // Pose axes a constant share of the picture: 12% of the viewing distance (0.24 m at 2 m).
   so.axes_length = 0.12 * camera.distance;
   renderer_ = std::make_unique<SceneRenderer>(model_, so);

@@ -46,14 +46,13 @@ mjvCamera runFreeCamera(const Plant& plant, const Config& config, double aspect)
 
 // The overlay of one frame: time [s], position error [m], orientation error [rad] (pose
 // tasks), gains K [1/s], method (and damping), feedforward on/off.
-std::vector<std::pair<std::string, std::string>> experimentOverlay(const Config& config,
-                                                                   double t, double pos_err,
+std::vector<std::pair<std::string, std::string>> experimentOverlay(const Config& config, double t, double pos_err,
                                                                    double ori_err);
 
 struct RenderSettings {
-  int width = 640;            // [px]; must equal the sink's size
-  int height = 480;           // [px]
-  double fps = 30.0;          // frames per second of the output
+  int width = 640;              // [px]; must equal the sink's size
+  int height = 480;             // [px]
+  double fps = 30.0;            // frames per second of the output
   std::string camera = "free";  // see resolveCamera()
   bool shadows = true;
   bool reflections = true;

@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/log/run_log.h"
 #include "render/path_plot.h"
+#include "sim/log/run_log.h"
 
 namespace vmsim::render {
 namespace {
@@ -52,9 +52,9 @@ std::string columnUnit(const std::string& run_dir, const std::string& column) {
   }
   // Naming scheme fallback: the vehicle DOFs of zeta (floating u v w p q r, wheeled v omega).
   static const std::map<std::string, std::string> vehicle = {
-      {"zeta_u", "m/s"}, {"zeta_v", "m/s"}, {"zeta_w", "m/s"}, {"zeta_p", "rad/s"},
-      {"zeta_q", "rad/s"}, {"zeta_r", "rad/s"}, {"zeta_omega", "rad/s"},
-      {"zeta_surge", "m/s"}, {"zeta_sway", "m/s"}, {"zeta_heave", "m/s"}, {"zeta_v_forward", "m/s"}};
+      {"zeta_u", "m/s"},    {"zeta_v", "m/s"},     {"zeta_w", "m/s"},        {"zeta_p", "rad/s"},
+      {"zeta_q", "rad/s"},  {"zeta_r", "rad/s"},   {"zeta_omega", "rad/s"},  {"zeta_surge", "m/s"},
+      {"zeta_sway", "m/s"}, {"zeta_heave", "m/s"}, {"zeta_v_forward", "m/s"}};
   const auto it = vehicle.find(column);
   if (it != vehicle.end()) return it->second;
   return column.rfind("zeta_", 0) == 0 ? "rad/s" : "";
@@ -104,7 +104,9 @@ std::vector<std::pair<std::string, Figure>> runFigures(const std::string& run_di
   manip.panels.back().series.back().palette_index = 0;
   manip.panels.push_back({"sigma_min(J)", false, {curve("smallest singular value", t, log.column("sigma_min"))}});
   manip.panels.back().series.back().palette_index = 1;
-  return {{"error_norm", error}, {"velocities", velocities}, {"manipulability", manip},
+  return {{"error_norm", error},
+          {"velocities", velocities},
+          {"manipulability", manip},
           {"path", pathFigure({{"", run_dir}})}};
 }
 
@@ -112,8 +114,8 @@ void writeRunPlots(const std::string& run_dir, const PlotOptions& o) {
   for (const auto& [name, figure] : runFigures(run_dir, o)) writeFigure(figure, runFile(run_dir, name + ".png"), o);
 }
 
-void writeErrorOverlayPlot(const std::vector<std::pair<std::string, std::string>>& runs,
-                           const std::string& out_png, const PlotOptions& o) {
+void writeErrorOverlayPlot(const std::vector<std::pair<std::string, std::string>>& runs, const std::string& out_png,
+                           const PlotOptions& o) {
   if (runs.empty()) throw std::runtime_error("overlay plot '" + out_png + "': no runs given");
   Figure fig;
   fig.title = "Position error, " + std::to_string(runs.size()) + " runs";

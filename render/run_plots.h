@@ -20,8 +20,7 @@ namespace vmsim::render {
 const std::vector<std::string>& runPlotNames();
 
 // The figures of runPlotNames(), in that order, built from <run_dir>/log.csv and summary.json.
-std::vector<std::pair<std::string, Figure>> runFigures(const std::string& run_dir,
-                                                       const PlotOptions& options = {});
+std::vector<std::pair<std::string, Figure>> runFigures(const std::string& run_dir, const PlotOptions& options = {});
 
 // Reads <run_dir>/log.csv (t, pos_err, ori_err, zeta_*, manipulability, sigma_min,
 // target_*, ee_*) and writes the run figures into run_dir. Throws std::runtime_error naming
@@ -29,8 +28,8 @@ std::vector<std::pair<std::string, Figure>> runFigures(const std::string& run_di
 void writeRunPlots(const std::string& run_dir, const PlotOptions& options = {});
 
 // pos_err vs t of several runs in one figure: runs = {(legend label, path of log.csv), ...}.
-void writeErrorOverlayPlot(const std::vector<std::pair<std::string, std::string>>& runs,
-                           const std::string& out_png, const PlotOptions& options = {});
+void writeErrorOverlayPlot(const std::vector<std::pair<std::string, std::string>>& runs, const std::string& out_png,
+                           const PlotOptions& options = {});
 
 // The unit of a log column: from <run_dir>/summary.json's "columns" when it lists the name,
 // else from the naming scheme (zeta_ of a vehicle's linear DOFs: m/s; other zeta_: rad/s).

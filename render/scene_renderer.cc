@@ -28,8 +28,7 @@ bool hasSkybox(const mjModel* m) {
 
 int sceneCapacity(const mjModel* m, const SceneOptions& o) {
   // model geoms + sites/decor generously, plus one geom per trail segment and the marker.
-  return 2 * (m->ngeom + m->nsite) + 100 + (o.trail_points > 0 ? o.trail_points : 0) +
-         o.extra_geoms;
+  return 2 * (m->ngeom + m->nsite) + 100 + (o.trail_points > 0 ? o.trail_points : 0) + o.extra_geoms;
 }
 
 }  // namespace
@@ -46,8 +45,7 @@ SceneRenderer::SceneRenderer(const mjModel* m, const SceneOptions& options)
   mjv_makeScene(m, &scene_, sceneCapacity(m, options));
   scene_.flags[mjRND_SHADOW] = options.shadows ? 1 : 0;
   scene_.flags[mjRND_REFLECTION] = options.reflections ? 1 : 0;
-  trail_.assign(static_cast<std::size_t>(options.trail_points > 0 ? options.trail_points : 0),
-                Eigen::Vector3d::Zero());
+  trail_.assign(static_cast<std::size_t>(options.trail_points > 0 ? options.trail_points : 0), Eigen::Vector3d::Zero());
   overlay_labels_.reserve(256);
   overlay_values_.reserve(256);
   frame_.resize(static_cast<std::size_t>(width()) * static_cast<std::size_t>(height()) * 3);
@@ -141,8 +139,7 @@ void SceneRenderer::addTargetGeom() {
   if (!has_target_) return;
   mjvGeom* g = nextGeom();
   if (g == nullptr) return;
-  const mjtNum size[3] = {options_.target_marker_radius, options_.target_marker_radius,
-                          options_.target_marker_radius};
+  const mjtNum size[3] = {options_.target_marker_radius, options_.target_marker_radius, options_.target_marker_radius};
   const mjtNum pos[3] = {target_.x(), target_.y(), target_.z()};
   mjv_initGeom(g, mjGEOM_SPHERE, size, pos, nullptr, options_.target_rgba);
   g->category = mjCAT_DECOR;
@@ -212,15 +209,14 @@ const std::uint8_t* SceneRenderer::render(mjData* d) {
   mjr_render(viewport, &scene_, context_.mjr());
   if (fill_sky_) fillSky();
   if (!overlay_labels_.empty()) {
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay_labels_.c_str(),
-                overlay_values_.c_str(), context_.mjr());
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay_labels_.c_str(), overlay_values_.c_str(),
+                context_.mjr());
   }
   context_.readRgb(frame_.data());
   return frame_.data();
 }
 
-std::vector<std::pair<std::string, std::string>> runOverlay(double t, double pos_err,
-                                                            const std::string& gains,
+std::vector<std::pair<std::string, std::string>> runOverlay(double t, double pos_err, const std::string& gains,
                                                             const std::string& method) {
   char time_text[64];
   char err_text[64];

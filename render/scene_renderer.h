@@ -16,20 +16,20 @@
 namespace vmsim::render {
 
 struct SceneOptions {
-  int width = 640;            // [px]
-  int height = 480;           // [px]
-  int msaa_samples = 4;       // offscreen multisamples (0 = off)
+  int width = 640;       // [px]
+  int height = 480;      // [px]
+  int msaa_samples = 4;  // offscreen multisamples (0 = off)
   bool shadows = true;
   bool reflections = true;
-  CameraSpec camera;          // free / follow:<body> / model camera
-  int trail_points = 300;     // how many recent end-effector positions the trail keeps
-  double trail_width = 3.0;             // [px] line width of trail segments (lines, not capsules:
-                                        // 300 capsules in every pass halved the frame rate)
-  double target_marker_radius = 0.03;   // [m] sphere drawn at the caller's target
-  float trail_rgba[4] = {0.1f, 0.8f, 1.0f, 1.0f};    // newest segment colour
+  CameraSpec camera;                                  // free / follow:<body> / model camera
+  int trail_points = 300;                             // how many recent end-effector positions the trail keeps
+  double trail_width = 3.0;                           // [px] line width of trail segments (lines, not capsules:
+                                                      // 300 capsules in every pass halved the frame rate)
+  double target_marker_radius = 0.03;                 // [m] sphere drawn at the caller's target
+  float trail_rgba[4] = {0.1f, 0.8f, 1.0f, 1.0f};     // newest segment colour
   float target_rgba[4] = {1.0f, 0.1f, 0.05f, 0.45f};  // translucent red marker
-  int extra_geoms = 64;       // room for further decorations beyond the model + trail
-  int fontscale = 0;          // mjFONTSCALE_*; 0 = chosen from the height
+  int extra_geoms = 64;                               // room for further decorations beyond the model + trail
+  int fontscale = 0;                                  // mjFONTSCALE_*; 0 = chosen from the height
   // Background where nothing is drawn (depth = far plane), a vertical gradient from the top
   // of the frame to the bottom; used only when the model has no skybox texture.
   bool sky = true;
@@ -57,8 +57,8 @@ class SceneRenderer {
   void clearTarget();
   // Orientation axes (x red, y green, z blue lines of options.axes_length) of the target
   // (translucent, 4 px) and of the end effector (opaque, 6 px), world frame; drawn until clearFrameAxes().
-  void setFrameAxes(const Eigen::Vector3d& target_p, const Eigen::Matrix3d& target_R,
-                    const Eigen::Vector3d& ee_p, const Eigen::Matrix3d& ee_R);
+  void setFrameAxes(const Eigen::Vector3d& target_p, const Eigen::Matrix3d& target_R, const Eigen::Vector3d& ee_p,
+                    const Eigen::Matrix3d& ee_R);
   void clearFrameAxes();
   // Whether the background is filled with the sky gradient (the model has no skybox).
   bool fillsSky() const { return fill_sky_; }
@@ -116,8 +116,7 @@ class SceneRenderer {
 };
 
 // Standard overlay lines for a control run: time [s], position error [m], gains, method.
-std::vector<std::pair<std::string, std::string>> runOverlay(double t, double pos_err,
-                                                            const std::string& gains,
+std::vector<std::pair<std::string, std::string>> runOverlay(double t, double pos_err, const std::string& gains,
                                                             const std::string& method);
 
 }  // namespace vmsim::render

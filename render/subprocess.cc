@@ -1,19 +1,20 @@
 #include "render/subprocess.h"
 
-#include "core/io/abort_cleanup.h"
-
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <stdexcept>
+
 #include <fcntl.h>
 #include <spawn.h>
-#include <stdexcept>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include "core/io/abort_cleanup.h"
 
 extern char** environ;
 
@@ -34,8 +35,7 @@ std::string findExecutable(const std::string& name) {
     if (!dir.empty()) {
       std::string candidate = dir + "/" + name;
       struct stat st {};
-      if (stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
-          access(candidate.c_str(), X_OK) == 0) {
+      if (stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) && access(candidate.c_str(), X_OK) == 0) {
         return candidate;
       }
     }
@@ -48,8 +48,8 @@ Subprocess::Subprocess(const std::vector<std::string>& argv, const std::string& 
   if (argv.empty()) throw std::runtime_error("Subprocess: empty command line");
   const std::string exe = findExecutable(argv[0]);
   if (exe.empty()) {
-    throw std::runtime_error("'" + argv[0] + "' was not found on PATH; it is needed to " +
-                             purpose + " (install it, e.g. apt-get install " + argv[0] + ")");
+    throw std::runtime_error("'" + argv[0] + "' was not found on PATH; it is needed to " + purpose +
+                             " (install it, e.g. apt-get install " + argv[0] + ")");
   }
   int pipe_fds[2];
   if (pipe2(pipe_fds, O_CLOEXEC) != 0) {
@@ -91,8 +91,7 @@ Subprocess::Subprocess(const std::vector<std::string>& argv, const std::string& 
     close(stderr_fd_);
     stderr_fd_ = -1;
     pid_ = -1;
-    throw std::runtime_error("could not start '" + exe + "' to " + purpose + ": " +
-                             std::strerror(rc));
+    throw std::runtime_error("could not start '" + exe + "' to " + purpose + ": " + std::strerror(rc));
   }
   stdin_fd_ = pipe_fds[1];
   registerChildProcess(pid_);  // an abort (second Ctrl-C) kills it
@@ -171,8 +170,7 @@ int Subprocess::wait() {
     if (pread(stderr_fd_, stderr_text_.data(), stderr_text_.size(), len - keep) != keep) {
       stderr_text_.clear();
     }
-    while (!stderr_text_.empty() &&
-           (stderr_text_.back() == '\n' || stderr_text_.back() == '\r')) {
+    while (!stderr_text_.empty() && (stderr_text_.back() == '\n' || stderr_text_.back() == '\r')) {
       stderr_text_.pop_back();
     }
   }

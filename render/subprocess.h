@@ -3,8 +3,9 @@
 
 #include <cstddef>
 #include <string>
-#include <sys/types.h>
 #include <vector>
+
+#include <sys/types.h>
 
 namespace vmsim::render {
 

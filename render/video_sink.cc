@@ -48,13 +48,16 @@ std::string mp4FileProblem(const std::string& path) {
     pos += size;
   }
   if (!ftyp || !moov || !mdat) {
-    return std::string("lacks the ") + (!moov ? "moov (index)" : !mdat ? "mdat (media data)" : "ftyp (file type)") + " box";
+    return std::string("lacks the ") +
+           (!moov   ? "moov (index)"
+            : !mdat ? "mdat (media data)"
+                    : "ftyp (file type)") +
+           " box";
   }
   return "";
 }
 
-VideoSink::VideoSink(const std::string& path, int width, int height,
-                     const VideoOptions& options)
+VideoSink::VideoSink(const std::string& path, int width, int height, const VideoOptions& options)
     : path_(path), width_(width), height_(height) {
   if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0) {
     std::ostringstream msg;
@@ -63,8 +66,7 @@ VideoSink::VideoSink(const std::string& path, int width, int height,
     throw std::runtime_error(msg.str());
   }
   if (!(options.fps > 0.0)) {
-    throw std::runtime_error("video '" + path + "': fps must be > 0, got " +
-                             std::to_string(options.fps));
+    throw std::runtime_error("video '" + path + "': fps must be > 0, got " + std::to_string(options.fps));
   }
   if (findExecutable("ffmpeg").empty()) {
     throw std::runtime_error("cannot write video '" + path +
@@ -76,18 +78,39 @@ VideoSink::VideoSink(const std::string& path, int width, int height,
   size << width << "x" << height;
   fps.precision(10);
   fps << options.fps;
-  const std::vector<std::string> argv = {
-      "ffmpeg", "-y", "-loglevel", "error", "-hide_banner", "-nostats",
-      "-f", "rawvideo", "-pixel_format", "rgb24", "-video_size", size.str(),
-      "-framerate", fps.str(), "-i", "-",
-      "-c:v", "libx264", "-preset", options.preset, "-crf", std::to_string(options.crf),
-      "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", tmp_path_};
+  const std::vector<std::string> argv = {"ffmpeg",
+                                         "-y",
+                                         "-loglevel",
+                                         "error",
+                                         "-hide_banner",
+                                         "-nostats",
+                                         "-f",
+                                         "rawvideo",
+                                         "-pixel_format",
+                                         "rgb24",
+                                         "-video_size",
+                                         size.str(),
+                                         "-framerate",
+                                         fps.str(),
+                                         "-i",
+                                         "-",
+                                         "-c:v",
+                                         "libx264",
+                                         "-preset",
+                                         options.preset,
+                                         "-crf",
+                                         std::to_string(options.crf),
+                                         "-pix_fmt",
+                                         "yuv420p",
+                                         "-movflags",
+                                         "+faststart",
+                                         "-f",
+                                         "mp4",
+                                         tmp_path_};
   ffmpeg_ = std::make_unique<Subprocess>(argv, "write video '" + path + "'");
-  const std::size_t frame_bytes =
-      static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3;
-  queue_ = std::make_unique<FrameQueue>(
-      static_cast<std::size_t>(options.queue_frames < 1 ? 1 : options.queue_frames),
-      frame_bytes);
+  const std::size_t frame_bytes = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3;
+  queue_ = std::make_unique<FrameQueue>(static_cast<std::size_t>(options.queue_frames < 1 ? 1 : options.queue_frames),
+                                        frame_bytes);
   writer_ = std::thread([this] { writerLoop(); });
 }
 
@@ -125,13 +148,14 @@ void VideoSink::close() {
   // -loglevel error: whatever ffmpeg printed is an error, even when it exits 0.
   if (status != 0 || pipe_broken_.load() || !ffmpeg_->stderrText().empty()) {
     discardFile(tmp_path_);
-    throw std::runtime_error("ffmpeg failed writing video '" + path_ + "' (exit status " +
-                             std::to_string(status) + "): " + ffmpeg_->stderrText());
+    throw std::runtime_error("ffmpeg failed writing video '" + path_ + "' (exit status " + std::to_string(status) +
+                             "): " + ffmpeg_->stderrText());
   }
   const std::string problem = mp4FileProblem(tmp_path_);
   if (!problem.empty()) {
     discardFile(tmp_path_);
-    throw std::runtime_error("video '" + path_ + "' was not written whole (disk full?): the file ffmpeg wrote " + problem);
+    throw std::runtime_error("video '" + path_ + "' was not written whole (disk full?): the file ffmpeg wrote " +
+                             problem);
   }
   publishFile(tmp_path_, path_);
 }

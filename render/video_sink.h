@@ -14,10 +14,10 @@
 namespace vmsim::render {
 
 struct VideoOptions {
-  double fps = 30.0;                  // frames per second of the output video
-  int crf = 20;                       // x264 constant rate factor (lower = better, 0..51)
-  std::string preset = "veryfast";    // x264 preset: speed/size trade-off
-  int queue_frames = 2;               // frames in flight between render and encode
+  double fps = 30.0;                // frames per second of the output video
+  int crf = 20;                     // x264 constant rate factor (lower = better, 0..51)
+  std::string preset = "veryfast";  // x264 preset: speed/size trade-off
+  int queue_frames = 2;             // frames in flight between render and encode
 };
 
 // Why the MP4 file at `path` is not whole, or "" when it is: its top-level boxes (ISO BMFF:

@@ -16,6 +16,7 @@ packages=(
   parallel                       # GNU parallel: the sharded-sweep test
   slurm-wlm munge                # a real Slurm for the sharded-sweep test (tests/slurm/)
   python3                        # the input fuzzer (tests/fuzz/fuzz.py, standard library only)
+  clang-format universal-ctags   # the style tests: formatting, no function over 80 lines
   liborocos-kdl-dev              # benchmark only: vmsim bench compares the controller tick with KDL's
 )
 

@@ -48,7 +48,8 @@ Eigen::VectorXd weights(const Config& c, const Plant& plant) {
 TaskParams taskFor(const TaskConfig& t, const Plant& plant, const JointRanges& ranges) {
   TaskParams p = t.params;
   if (p.type == TaskType::JointLimits && !ranges.anyLimited()) {
-    throw ConfigError(t.where + ": a joint_limits task needs limited joints; none of the controlled joints has a range "
+    throw ConfigError(t.where +
+                      ": a joint_limits task needs limited joints; none of the controlled joints has a range "
                       "(MJCF: limited=\"true\" range=\"lo hi\", or autolimits; DH: range: [lo, hi])");
   }
   if (p.type == TaskType::Posture) {
@@ -89,7 +90,8 @@ RateControllerSettings controllerSettings(const Config& c, const Plant& plant) {
   s.method = c.controller.method;
   s.solver = c.controller.solver;
   s.solver.weights = weights(c, plant);
-  s.gain = Eigen::Map<const Eigen::VectorXd>(c.controller.gain.data(), static_cast<Eigen::Index>(c.controller.gain.size()));
+  s.gain =
+      Eigen::Map<const Eigen::VectorXd>(c.controller.gain.data(), static_cast<Eigen::Index>(c.controller.gain.size()));
   s.feedforward = c.controller.feedforward;
   s.open_loop = c.controller.open_loop;
   s.speed_limit = speedLimits(c, plant);

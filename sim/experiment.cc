@@ -1,25 +1,25 @@
 #include "sim/experiment.h"
 
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <optional>
 
-#include "core/io/atomic_file.h"
 #include "core/config/effective_config.h"
-#include "core/io/number_format.h"
-#include "core/control/rate_controller.h"
 #include "core/config/run_size.h"
+#include "core/control/rate_controller.h"
+#include "core/io/atomic_file.h"
+#include "core/io/number_format.h"
 #include "core/version.h"
 #include "sim/controller_setup.h"
-#include "sim/model/mujoco_model.h"
-#include "sim/model/model_cache.h"
 #include "sim/log/run_log.h"
 #include "sim/log/run_summary.h"
 #include "sim/model/drive_plan.h"
 #include "sim/model/kinematic_chain.h"
+#include "sim/model/model_cache.h"
+#include "sim/model/mujoco_model.h"
 
 namespace vmsim {
 
@@ -63,8 +63,8 @@ RunStatus stopCondition(const Config& config, const Plant& plant, const TickReco
     return RunStatus::Diverged;
   }
   if (rec.pos_err > config.sim.divergence_error) {
-    *reason = "position error " + std::to_string(rec.pos_err) + " m exceeded sim.divergence_error = " +
-              std::to_string(config.sim.divergence_error) + " m" + at();
+    *reason = "position error " + std::to_string(rec.pos_err) +
+              " m exceeded sim.divergence_error = " + std::to_string(config.sim.divergence_error) + " m" + at();
     return RunStatus::Diverged;
   }
   if (cancel && cancel->load()) {
@@ -104,10 +104,14 @@ ModelUse describeModelUse(const Plant& plant, const Config& config, const DriveP
 }  // namespace
 
 std::string effectiveConfigHeaderAndYaml(const Config& config) {
-  std::string header = "The effective config of a vmsim run: every key with the value the run used (defaults\n"
-                       "filled, paths absolute). `vmsim run config.effective.yaml` repeats the run (same log.csv).\n"
-                       "vmsim " + std::string(buildVersion()) + ", MuJoCo " + mujocoVersion() + "\n"
-                       "from: " + config.source + "\n";
+  std::string header =
+      "The effective config of a vmsim run: every key with the value the run used (defaults\n"
+      "filled, paths absolute). `vmsim run config.effective.yaml` repeats the run (same log.csv).\n"
+      "vmsim " +
+      std::string(buildVersion()) + ", MuJoCo " + mujocoVersion() +
+      "\n"
+      "from: " +
+      config.source + "\n";
   for (const std::string& o : config.overrides) header += "--set " + o + "\n";
   return effectiveConfigYaml(config, header);
 }
@@ -119,8 +123,10 @@ namespace {
 class StackStatistics {
  public:
   StackStatistics(const RateController& controller, RunResult* result)
-      : tasks_(controller.tasks()), sq_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(tasks_.size()))),
-        last_(sq_), result_(result) {
+      : tasks_(controller.tasks()),
+        sq_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(tasks_.size()))),
+        last_(sq_),
+        result_(result) {
     result_->ranges = controller.guaranteeOn();
     result_->min_joint_margin = std::numeric_limits<double>::infinity();
   }
@@ -245,7 +251,8 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   for (RunObserver* o : observers) o->onFinish(plant, result);
   if (!options.out_dir.empty() && options.write_summary) {
-    writeFileAtomically((std::filesystem::path(options.out_dir) / "summary.json").string(), summaryJson(config, result));
+    writeFileAtomically((std::filesystem::path(options.out_dir) / "summary.json").string(),
+                        summaryJson(config, result));
   }
   return result;
 }

@@ -14,11 +14,11 @@
 #include <Eigen/Core>
 
 #include "core/config/config.h"
-#include "core/solvers/solver.h"
 #include "core/control/target.h"
-#include "core/kinematics/task_space.h"
 #include "core/control/tracking_metrics.h"
+#include "core/kinematics/task_space.h"
 #include "core/kinematics/vehicle_pose.h"
+#include "core/solvers/solver.h"
 #include "sim/log/log_columns.h"
 #include "sim/planar_workspace.h"
 #include "sim/plant.h"
@@ -39,12 +39,12 @@ class RunObserver {
 class ModelCache;
 
 struct RunOptions {
-  std::string out_dir;                  // where log.csv and summary.json go; "" = write nothing
+  std::string out_dir;  // where log.csv and summary.json go; "" = write nothing
   bool write_log = true;
   bool write_summary = true;
   std::vector<RunObserver*> observers;
   const std::atomic<bool>* cancel = nullptr;  // set -> the run stops at the next tick
-  bool allow_large = false;             // skip the run-size limits (core/config/run_size.h, --allow-large)
+  bool allow_large = false;                   // skip the run-size limits (core/config/run_size.h, --allow-large)
   // Compiled models shared across runs (sweeps, bench): the run copies its model from here
   // instead of compiling it again (sim/model/model_cache.h). nullptr = compile.
   ModelCache* models = nullptr;
@@ -62,8 +62,8 @@ struct ModelUse {
   std::vector<std::string> uncontrolled;  // hinge/slide joints off the default chain
   std::string keyframe, keyframe_source;  // empty: no keyframe
   bool dynamic = false;
-  std::string drive_requested, drive_used;     // dynamic mode: auto|actuators|torque, actuators|torque
-  std::vector<std::string> drive_actuators;    // "joint: actuator (kind)" when the actuators drive
+  std::string drive_requested, drive_used;      // dynamic mode: auto|actuators|torque, actuators|torque
+  std::vector<std::string> drive_actuators;     // "joint: actuator (kind)" when the actuators drive
   std::vector<std::string> switched_off, held;  // actuator names
 };
 
@@ -75,19 +75,19 @@ struct TaskErrorSummary {
 
 struct RunResult {
   RunStatus status = RunStatus::Ok;
-  std::string reason;           // why it diverged / was cancelled
+  std::string reason;  // why it diverged / was cancelled
   TrackingSummary metrics;
   long physics_steps = 0;
-  double sim_time = 0;          // [s] reached
-  double wall_time = 0;         // [s]
+  double sim_time = 0;   // [s] reached
+  double wall_time = 0;  // [s]
   std::vector<std::string> dof_names;
-  int log_column_count = 0;     // columns of log.csv for this plant (written or not)
+  int log_column_count = 0;  // columns of log.csv for this plant (written or not)
   VehicleSummary vehicle;
   ModelUse model;
-  std::vector<TaskErrorSummary> tasks;  // empty for a one-task stack
-  bool ranges = false;                  // the range guarantee was on (limited controlled joints)
-  long joint_limit_ticks = 0;           // ticks where it reduced the command
-  double min_joint_margin = 0;          // closest approach to a range end [rad | m]; < 0: outside
+  std::vector<TaskErrorSummary> tasks;       // empty for a one-task stack
+  bool ranges = false;                       // the range guarantee was on (limited controlled joints)
+  long joint_limit_ticks = 0;                // ticks where it reduced the command
+  double min_joint_margin = 0;               // closest approach to a range end [rad | m]; < 0: outside
   std::optional<PlanarWorkspace> workspace;  // planar revolute arm on a fixed base (at q0)
   std::vector<LogColumnInfo> log_columns;    // of log.csv (sim/log/run_log.h), for summary.json
 };

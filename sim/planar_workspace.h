@@ -15,8 +15,8 @@ namespace vmsim {
 
 struct PlanarWorkspace {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  // world [m]: the first joint's anchor
-  double inner_radius = 0;  // [m]
-  double outer_radius = 0;  // [m]
+  double inner_radius = 0;                           // [m]
+  double outer_radius = 0;                           // [m]
 };
 
 // The annulus at the plant's current pose; none when the plant has a vehicle, a prismatic

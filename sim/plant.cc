@@ -5,13 +5,12 @@
 
 #include "core/config/config_where.h"
 #include "core/kinematics/rotation.h"
-
 #include "sim/drives/arm_drive.h"
-#include "sim/vehicles/buoyancy.h"
-#include "sim/model/model_cache.h"
 #include "sim/model/kinematic_chain.h"
+#include "sim/model/model_cache.h"
 #include "sim/model/model_file.h"
 #include "sim/model/model_joint_ranges.h"
+#include "sim/vehicles/buoyancy.h"
 
 namespace vmsim {
 
@@ -40,14 +39,18 @@ Plant::Plant(const Config& c, const LoadedModel* compiled) {
   mjModel* m = model_.get();
   m->opt.timestep = c.sim.timestep;
   if (c.sim.mode == SimMode::Dynamic && m->opt.integrator == mjINT_RK4) {
-    throw ConfigError(c.describeKey("sim.mode") + ": dynamic mode needs the MJCF integrator Euler or implicit "
-                      "(it splits mj_step into mj_step1/mj_step2); " + model_name + " uses RK4");
+    throw ConfigError(c.describeKey("sim.mode") +
+                      ": dynamic mode needs the MJCF integrator Euler or implicit "
+                      "(it splits mj_step into mj_step1/mj_step2); " +
+                      model_name + " uses RK4");
   }
   data_.reset(mj_makeData(m));
-  keyframe_ = withKeyLines(c, model_name, modelKey(c), [&] { return chooseKeyframe(m, c.model.keyframe, !c.model.q0.empty()); });
+  keyframe_ = withKeyLines(c, model_name, modelKey(c),
+                           [&] { return chooseKeyframe(m, c.model.keyframe, !c.model.q0.empty()); });
   applyKeyframe(m, data_.get(), keyframe_);  // before buoyancy: a reset clears xfrc_applied
-  applyBuoyancy(m, data_.get());  // fluid models only (sim/vehicles/buoyancy.h)
-  ee_ = withKeyLines(c, model_name, modelKey(c), [&] { return std::make_unique<EndEffector>(m, endEffectorSpec(c.model)); });
+  applyBuoyancy(m, data_.get());             // fluid models only (sim/vehicles/buoyancy.h)
+  ee_ = withKeyLines(c, model_name, modelKey(c),
+                     [&] { return std::make_unique<EndEffector>(m, endEffectorSpec(c.model)); });
   site_id_ = ee_->siteId();
   const int target_body = mj_name2id(m, mjOBJ_BODY, "target");
   if (target_body >= 0) target_mocap_ = m->body_mocapid[target_body];
@@ -66,8 +69,9 @@ Plant::Plant(const Config& c, const LoadedModel* compiled) {
   mode_ = c.sim.mode;
   if (mode_ == SimMode::Dynamic) {
     // One drive of the arm joints: the torque loop or the model's own actuators.
-    drive_ = std::make_unique<ArmDrive>(c.low_level, this,
-                                        planDrive(m, arm_joint_ids_, vehicleActuators(), c.low_level.drive, c.describeKey("low_level.drive")));
+    drive_ = std::make_unique<ArmDrive>(
+        c.low_level, this,
+        planDrive(m, arm_joint_ids_, vehicleActuators(), c.low_level.drive, c.describeKey("low_level.drive")));
   }
   arm_cmd_.setZero(armDof());
   nu_cmd_.setZero(nnu());
@@ -110,13 +114,16 @@ void Plant::chainArmJoints(const Config& c, const std::string& model_name) {
       if (!isVehicleJoint(j)) arm_joint_ids_.push_back(j);
     }
   } catch (const std::invalid_argument& e) {
-    throw ConfigError(describeKeyOr(c, c.model.body.empty() ? "model.site" : "model.body", modelKey(c)) + ": the end effector (" +
-                      ee_->describe() + ") is not carried by the vehicle body '" + c.vehicle.body + "' (" + e.what() + ")");
+    throw ConfigError(describeKeyOr(c, c.model.body.empty() ? "model.site" : "model.body", modelKey(c)) +
+                      ": the end effector (" + ee_->describe() + ") is not carried by the vehicle body '" +
+                      c.vehicle.body + "' (" + e.what() + ")");
   }
   if (arm_joint_ids_.empty()) {
-    throw ConfigError(c.describeKey(modelKey(c)) + ": " + model_name + " has no hinge or slide joints on the path from " +
-                      (vehicle_ ? "the vehicle body '" + c.vehicle.body + "'" : std::string("the world")) + " to the end effector (" +
-                      ee_->describe() + "); joints are: " + objectNames(m, mjOBJ_JOINT) + " (set model.joints, model.site or model.body)");
+    throw ConfigError(c.describeKey(modelKey(c)) + ": " + model_name +
+                      " has no hinge or slide joints on the path from " +
+                      (vehicle_ ? "the vehicle body '" + c.vehicle.body + "'" : std::string("the world")) +
+                      " to the end effector (" + ee_->describe() + "); joints are: " + objectNames(m, mjOBJ_JOINT) +
+                      " (set model.joints, model.site or model.body)");
   }
   std::vector<int> excluded = arm_joint_ids_;
   if (vehicle_) excluded.insert(excluded.end(), vehicle_->ownJoints().begin(), vehicle_->ownJoints().end());
@@ -135,7 +142,8 @@ void Plant::namedArmJoints(const Config& c, const std::string& model_name) {
       throw ConfigError(c.describeKey("model.joints") + ": joint '" + name + "' is not a hinge or slide joint");
     }
     if (isVehicleJoint(j)) {
-      throw ConfigError(c.describeKey("model.joints") + ": joint '" + name + "' belongs to the vehicle (a wheel), not the arm");
+      throw ConfigError(c.describeKey("model.joints") + ": joint '" + name +
+                        "' belongs to the vehicle (a wheel), not the arm");
     }
     arm_joint_ids_.push_back(j);
   }
@@ -164,8 +172,8 @@ void Plant::setInitialState(const Config& c) {
   }
   if (!c.model.q0.empty()) {
     if (c.model.q0.size() != arm_qposadr_.size()) {
-      throw ConfigError(c.describeKey("model.q0") + ": " + std::to_string(c.model.q0.size()) +
-                        " values given for " + std::to_string(arm_qposadr_.size()) + " controlled joints");
+      throw ConfigError(c.describeKey("model.q0") + ": " + std::to_string(c.model.q0.size()) + " values given for " +
+                        std::to_string(arm_qposadr_.size()) + " controlled joints");
     }
     setArmPositions(Eigen::Map<const Eigen::VectorXd>(c.model.q0.data(), static_cast<Eigen::Index>(c.model.q0.size())));
   }
@@ -197,7 +205,8 @@ std::vector<int> Plant::vehicleActuators() const {
   const std::vector<int>& own = vehicle_->ownJoints();
   for (int a = 0; a < m->nu; ++a) {
     const int trn = m->actuator_trntype[a], id = m->actuator_trnid[2 * a];
-    const bool joint = (trn == mjTRN_JOINT || trn == mjTRN_JOINTINPARENT) && std::find(own.begin(), own.end(), id) != own.end();
+    const bool joint =
+        (trn == mjTRN_JOINT || trn == mjTRN_JOINTINPARENT) && std::find(own.begin(), own.end(), id) != own.end();
     const bool site = trn == mjTRN_SITE && m->site_bodyid[id] == vehicle_->bodyId();
     if (joint || site) out.push_back(a);
   }
@@ -221,15 +230,21 @@ void Plant::showTarget(const TargetState& s) {
   mjtNum* p = data_->mocap_pos + 3 * target_mocap_;
   mjtNum* q = data_->mocap_quat + 4 * target_mocap_;
   const Eigen::Quaterniond quat(s.R);
-  p[0] = s.p.x(); p[1] = s.p.y(); p[2] = s.p.z();
-  q[0] = quat.w(); q[1] = quat.x(); q[2] = quat.y(); q[3] = quat.z();
+  p[0] = s.p.x();
+  p[1] = s.p.y();
+  p[2] = s.p.z();
+  q[0] = quat.w();
+  q[1] = quat.x();
+  q[2] = quat.y();
+  q[3] = quat.z();
 }
 
 void Plant::integrateKinematic(const Eigen::VectorXd& zeta, double dt) {
   const mjModel* m = model_.get();
   std::fill(qvel_tmp_.begin(), qvel_tmp_.end(), 0.0);
   const int nv_veh = nnu();
-  for (int i = 0; i < armDof(); ++i) qvel_tmp_[static_cast<size_t>(arm_dofadr_[static_cast<size_t>(i)])] = zeta[nv_veh + i];
+  for (int i = 0; i < armDof(); ++i)
+    qvel_tmp_[static_cast<size_t>(arm_dofadr_[static_cast<size_t>(i)])] = zeta[nv_veh + i];
   // Hinge and slide joints: q += q_dot dt is exact for a velocity held over dt. The vehicle's
   // joints get zero velocity here (their qpos is unchanged) ...
   mj_integratePos(m, data_->qpos, qvel_tmp_.data(), dt);
@@ -304,8 +319,10 @@ void Plant::refreshKinematics() {
 
 bool Plant::stateIsFinite() const {
   const mjModel* m = model_.get();
-  for (int i = 0; i < m->nq; ++i) if (!std::isfinite(data_->qpos[i])) return false;
-  for (int i = 0; i < m->nv; ++i) if (!std::isfinite(data_->qvel[i])) return false;
+  for (int i = 0; i < m->nq; ++i)
+    if (!std::isfinite(data_->qpos[i])) return false;
+  for (int i = 0; i < m->nv; ++i)
+    if (!std::isfinite(data_->qvel[i])) return false;
   return data_->warning[mjWARN_BADQACC].number == 0;
 }
 

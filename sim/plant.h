@@ -14,9 +14,9 @@
 #include <Eigen/Core>
 
 #include "core/config/config.h"
-#include "core/kinematics/geometric_jacobian.h"
 #include "core/control/joint_ranges.h"
 #include "core/control/target.h"
+#include "core/kinematics/geometric_jacobian.h"
 #include "core/kinematics/task_space.h"
 #include "sim/model/end_effector.h"
 #include "sim/model/keyframe.h"
@@ -32,9 +32,9 @@ struct LoadedModel;
 
 // What Plant::step did.
 struct StepReport {
-  long physics_steps = 0;   // mj_step1/mj_step2 pairs run (0 in kinematic mode)
-  bool unstable = false;    // MuJoCo reported an instability and reset the state
-  double unstable_time = 0; // [s] the time of the step that went unstable
+  long physics_steps = 0;    // mj_step1/mj_step2 pairs run (0 in kinematic mode)
+  bool unstable = false;     // MuJoCo reported an instability and reset the state
+  double unstable_time = 0;  // [s] the time of the step that went unstable
 };
 
 class Plant {
@@ -153,9 +153,9 @@ class Plant {
   std::vector<mjtNum> qvel_tmp_;
   SimMode mode_ = SimMode::Kinematic;
   StepInputRecorder* step_inputs_ = nullptr;
-  bool step1_done_ = false;  // beginTick ran the next physics step's mj_step1 on this state
-  std::unique_ptr<ArmDrive> drive_;  // dynamic mode's drive of the arm joints (sim/drives/arm_drive.h)
-  Eigen::VectorXd arm_cmd_, nu_cmd_;                    // step(): zeta split, sized once
+  bool step1_done_ = false;           // beginTick ran the next physics step's mj_step1 on this state
+  std::unique_ptr<ArmDrive> drive_;   // dynamic mode's drive of the arm joints (sim/drives/arm_drive.h)
+  Eigen::VectorXd arm_cmd_, nu_cmd_;  // step(): zeta split, sized once
 };
 
 }  // namespace vmsim

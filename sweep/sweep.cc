@@ -12,10 +12,10 @@
 #include <unistd.h>
 
 #include "core/config/config_schema.h"
-#include "core/io/number_format.h"
 #include "core/config/run_size.h"
-#include "core/io/text_file.h"
 #include "core/io/atomic_file.h"
+#include "core/io/number_format.h"
+#include "core/io/text_file.h"
 #include "sweep/sweep_metrics.h"
 
 namespace vmsim {
@@ -43,8 +43,9 @@ void claimSweepOutputDir(const std::string& dir) {
   ensureDirectory(dir);
   const fs::path marker = fs::path(dir) / kSweepDirMarker;
   if (!fs::exists(marker)) {
-    writeFileAtomically(marker.string(), "This directory was created by vmsim for sweep outputs; vmsim may remove "
-                                         "and overwrite the files it writes here (results.csv, report.md, runs/, ...).\n");
+    writeFileAtomically(marker.string(),
+                        "This directory was created by vmsim for sweep outputs; vmsim may remove "
+                        "and overwrite the files it writes here (results.csv, report.md, runs/, ...).\n");
   }
 }
 
@@ -65,8 +66,10 @@ bool isStaleTempFile(const std::string& name) {
       R"(\.vmsim-sweep|error_norm\.png|error_norm\.pdf|error_norm\.svg|path\.png|path\.pdf|path\.svg)\.tmp\.([0-9]{1,9})\.[0-9]+(\.png|\.pdf|\.svg)?$)");
   std::smatch m;
   std::string pid_text;
-  if (std::regex_match(name, m, atomic)) pid_text = m[2].str();
-  else return false;
+  if (std::regex_match(name, m, atomic))
+    pid_text = m[2].str();
+  else
+    return false;
   const pid_t pid = static_cast<pid_t>(std::stol(pid_text));
   if (pid == ::getpid()) return false;
   return ::kill(pid, 0) != 0 && errno == ESRCH;  // a live writer (another vmsim) keeps its file
@@ -92,7 +95,8 @@ void removeStaleTempFiles(const std::string& dir) {
 // The journal of finished runs (see sweep.h).
 struct Progress {
   fs::path csv, json;
-  explicit Progress(const std::string& dir) : csv(fs::path(dir) / "progress.csv"), json(fs::path(dir) / "progress.json") {}
+  explicit Progress(const std::string& dir)
+      : csv(fs::path(dir) / "progress.csv"), json(fs::path(dir) / "progress.json") {}
 };
 
 std::string progressJson(const SweepSpec& spec, const Shard& shard) {
@@ -120,7 +124,8 @@ SweepTable readProgress(const Progress& p, const SweepSpec& spec, const Shard& s
     throw ConfigError(p.json.string() + ": the progress in this directory is of another sweep or shard (fingerprint " +
                       (j.is_discarded() ? std::string("?") : j.value("fingerprint", "?")) + ", shard " +
                       (j.is_discarded() ? std::string("?") : j.value("shard", "?")) + "; this is " + spec.fingerprint +
-                      ", shard " + shard.text() + "): resume it with the same sweep file, --set and --shard, or "
+                      ", shard " + shard.text() +
+                      "): resume it with the same sweep file, --set and --shard, or "
                       "run without --resume to start over");
   }
   std::string text;
@@ -147,8 +152,8 @@ SweepTable readProgress(const Progress& p, const SweepSpec& spec, const Shard& s
 // This shard's runs: their configs, each loaded and checked before anything runs (all
 // shards see the same errors), and each one's values of the varied keys (results.csv cells).
 struct ShardJobs {
-  std::vector<SweepJob> jobs;                            // in index order
-  std::vector<std::vector<std::string>> varied_values;   // per job, in spec.varied_keys order
+  std::vector<SweepJob> jobs;                           // in index order
+  std::vector<std::vector<std::string>> varied_values;  // per job, in spec.varied_keys order
 };
 
 ShardJobs loadShardJobs(const SweepSpec& spec, const Shard& shard) {
@@ -213,7 +218,7 @@ std::ofstream startOutputDir(const SweepSpec& spec, const SweepSettings& setting
   claimSweepOutputDir(settings.out_dir);  // only a directory of ours has files removed below
   // The lock on it: a second vmsim (or shard) on the same --out is refused (exit 2).
   out->lock = std::make_shared<const OutputLock>(settings.out_dir);
-  removeStaleTempFiles(settings.out_dir);   // of a killed try (resume keeps runs/ otherwise)
+  removeStaleTempFiles(settings.out_dir);  // of a killed try (resume keeps runs/ otherwise)
   // An earlier sweep's outputs in the same directory must not pass for this one's (if this
   // sweep is killed before it writes, or writes no plot or logs).
   std::error_code ec;
@@ -259,7 +264,8 @@ void runJobs(const SweepSpec& spec, const SweepSettings& settings, const ShardJo
 }
 
 // sweep.json's description of the outcome; complete: every selected run recorded, none cancelled.
-SweepInfo sweepInfo(const SweepSpec& spec, const SweepSettings& settings, std::size_t selected, const SweepOutcome& out) {
+SweepInfo sweepInfo(const SweepSpec& spec, const SweepSettings& settings, std::size_t selected,
+                    const SweepOutcome& out) {
   SweepInfo info;
   info.name = spec.name;
   info.sweep_file = spec.path;
@@ -283,7 +289,8 @@ std::string timingCsv(const std::vector<SweepRunRecord>& records) {
   std::string timing = "index,status,wall_time_s,model_bytes\n";
   for (const SweepRunRecord& r : records) {
     if (!r.started()) continue;
-    timing += std::to_string(r.index) + "," + r.status + "," + formatNumber(r.wall_time) + "," + std::to_string(r.model_bytes) + "\n";
+    timing += std::to_string(r.index) + "," + r.status + "," + formatNumber(r.wall_time) + "," +
+              std::to_string(r.model_bytes) + "\n";
   }
   return timing;
 }
@@ -297,7 +304,8 @@ void finishOutputDir(const SweepSettings& settings, const Progress& progress, co
   writeFileAtomically((fs::path(settings.out_dir) / "timing.csv").string(), timingCsv(out.records));
   journal->close();
   bool any_failed = false;
-  for (std::size_t r = 0; r < out.table.rows.size(); ++r) any_failed = any_failed || out.table.text(r, "status") == "failed";
+  for (std::size_t r = 0; r < out.table.rows.size(); ++r)
+    any_failed = any_failed || out.table.text(r, "status") == "failed";
   if (out.info.complete && !any_failed) {
     std::error_code ec;
     fs::remove(progress.csv, ec);

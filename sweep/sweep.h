@@ -43,10 +43,10 @@ struct SweepOutcome {
   SweepInfo info;
   std::vector<SweepRunRecord> records;  // this shard's runs, in index order ("" status: never started)
   bool cancelled = false;
-  int jobs = 1;                         // worker threads used
-  double wall_time = 0;                 // [s] of the runs (without loading and writing)
-  std::string runs_dir;                 // "<out>/runs" when logs were written, else ""
-  std::size_t resumed = 0;              // runs taken from <out>/progress.csv (resume)
+  int jobs = 1;             // worker threads used
+  double wall_time = 0;     // [s] of the runs (without loading and writing)
+  std::string runs_dir;     // "<out>/runs" when logs were written, else ""
+  std::size_t resumed = 0;  // runs taken from <out>/progress.csv (resume)
   // The lock on <out> (core/io/output_lock.h), taken once every run has passed the preflight and
   // held while the outcome lives, so the caller's outputs (the plot) are written under it too.
   std::shared_ptr<const OutputLock> lock;
@@ -69,7 +69,6 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings);
 
 // Writes results.csv, report.md and sweep.json into `dir` (each atomically); claims `dir` first
 // (claimSweepOutputDir).
-void writeSweepOutputs(const std::string& dir, const SweepTable& table, const SweepInfo& info,
-                       bool link_plot = true);
+void writeSweepOutputs(const std::string& dir, const SweepTable& table, const SweepInfo& info, bool link_plot = true);
 
 }  // namespace vmsim

@@ -1,10 +1,9 @@
 #include "sweep/sweep_merge.h"
 
-#include "core/io/text_file.h"
-
 #include <filesystem>
 
 #include "core/config/config_schema.h"
+#include "core/io/text_file.h"
 
 namespace vmsim {
 namespace fs = std::filesystem;

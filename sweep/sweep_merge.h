@@ -13,9 +13,9 @@ namespace vmsim {
 
 struct SweepMerge {
   SweepTable table;
-  SweepInfo info;                     // shard "0/1": the merged result stands for the whole sweep
-  std::vector<std::size_t> missing;   // run indices no directory recorded
-  std::size_t cancelled = 0;          // rows with status "cancelled"
+  SweepInfo info;                    // shard "0/1": the merged result stands for the whole sweep
+  std::vector<std::size_t> missing;  // run indices no directory recorded
+  std::size_t cancelled = 0;         // rows with status "cancelled"
 };
 
 // Reads <dir>/sweep.json and <dir>/results.csv of each directory. Throws ConfigError when the

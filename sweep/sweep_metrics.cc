@@ -8,7 +8,10 @@ const std::vector<SweepMetric>& sweepMetrics() {
       {"max_position_error_m", "largest |p_d - p| [m]", true},
       {"final_position_error_m", "|p_d - p| at the last tick (the steady-state error) [m]", true},
       {"rms_orientation_error_rad", "RMS orientation error (pose task) [rad]", true},
-      {"settle_time_s", "first control tick from which on |p_d - p| stays below metrics.settle_threshold [s]; 0 = below it from the first tick on; empty = never settled (report.md: not settled)", true},
+      {"settle_time_s",
+       "first control tick from which on |p_d - p| stays below metrics.settle_threshold [s]; 0 = below it from the "
+       "first tick on; empty = never settled (report.md: not settled)",
+       true},
       {"peak_speed", "largest |zeta_i| over DOFs and ticks [rad/s or m/s]", true},
       {"min_sigma_min", "smallest singular value of J seen (distance to singularity)", false},
       {"saturated_ticks", "ticks where the speed limit scaled the command", true},

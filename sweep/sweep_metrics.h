@@ -10,9 +10,9 @@
 namespace vmsim {
 
 struct SweepMetric {
-  const char* name;         // column name, unit suffixed: "rms_position_error_m"
+  const char* name;  // column name, unit suffixed: "rms_position_error_m"
   const char* description;
-  bool lower_is_better;     // ranking direction
+  bool lower_is_better;  // ranking direction
 };
 
 // The metrics in results.csv column order.

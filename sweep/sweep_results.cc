@@ -1,8 +1,5 @@
 #include "sweep/sweep_results.h"
 
-#include "core/version.h"
-#include "sim/model/mujoco_model.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,8 +14,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/number_format.h"
-#include "sweep/sweep_metrics.h"
 #include "core/io/text_file.h"
+#include "core/version.h"
+#include "sim/model/mujoco_model.h"
+#include "sweep/sweep_metrics.h"
 
 namespace vmsim {
 namespace {
@@ -60,9 +59,12 @@ std::string shortNumber(const std::string& cell) {
 std::string mdCell(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n' || c == '\r') out += ' ';
-    else out += c;
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n' || c == '\r')
+      out += ' ';
+    else
+      out += c;
   }
   return out;
 }
@@ -197,7 +199,8 @@ SweepTable parseSweepCsv(const std::string& text, const std::string& path) {
   SweepTable t;
   t.columns = records[0];
   for (const std::string& c : kLeadColumns) {
-    if (t.column(c) < 0) throw std::runtime_error(path + ":1: the header has no '" + c + "' column; not a vmsim results.csv");
+    if (t.column(c) < 0)
+      throw std::runtime_error(path + ":1: the header has no '" + c + "' column; not a vmsim results.csv");
   }
   for (size_t r = 1; r < records.size(); ++r) {
     if (records[r].size() != t.columns.size()) {
@@ -224,7 +227,8 @@ SweepTable readSweepCsv(const std::string& path) {
 
 std::vector<std::size_t> rankRows(const SweepTable& table, const std::string& rank_by) {
   const int m = findSweepMetric(rank_by);
-  if (m < 0) throw std::invalid_argument("rank_by '" + rank_by + "' is not a metric; metrics are: " + sweepMetricNames());
+  if (m < 0)
+    throw std::invalid_argument("rank_by '" + rank_by + "' is not a metric; metrics are: " + sweepMetricNames());
   const bool lower = sweepMetrics()[static_cast<size_t>(m)].lower_is_better;
   std::vector<size_t> order(table.rows.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -273,7 +277,8 @@ std::string reportMarkdown(const SweepTable& table, const SweepInfo& info, bool 
   }
   s << ".";
   if (!info.complete) s << " **Incomplete:** runs are missing or were cancelled.";
-  s << "\n\nRanked by `" << info.rank_by << "` (" << (lower ? "lower" : "higher") << " is better); the best run is in bold.\n\n";
+  s << "\n\nRanked by `" << info.rank_by << "` (" << (lower ? "lower" : "higher")
+    << " is better); the best run is in bold.\n\n";
 
   std::vector<std::string> metrics;
   for (const SweepMetric& sm : sweepMetrics()) {
@@ -293,11 +298,14 @@ std::string reportMarkdown(const SweepTable& table, const SweepInfo& info, bool 
     if (ok) ++rank;
     const std::string b = best ? "**" : "";
     s << "| " << (ok ? b + std::to_string(rank) + (best ? " (best)" : "") + b : std::string("-")) << " | "
-      << table.text(r, "index") << " | " << b << mdCell(table.text(r, "label")) << b << " | " << table.text(r, "status") << " |";
+      << table.text(r, "index") << " | " << b << mdCell(table.text(r, "label")) << b << " | " << table.text(r, "status")
+      << " |";
     for (const std::string& n : metrics) {
       std::string v = shortNumber(table.text(r, n));
-      if ((v.empty() || v == "nan") && n == "settle_time_s") v = "not settled";  // as vmsim run prints it
-      else if (v.empty() || v == "nan") v = "-";
+      if ((v.empty() || v == "nan") && n == "settle_time_s")
+        v = "not settled";  // as vmsim run prints it
+      else if (v.empty() || v == "nan")
+        v = "-";
       s << " " << (best && n == info.rank_by ? "**" + v + "**" : v) << " |";
     }
     s << "\n";
@@ -307,11 +315,11 @@ std::string reportMarkdown(const SweepTable& table, const SweepInfo& info, bool 
     if (table.text(r, "status") == "ok") continue;
     if (!any_bad) s << "\n## Runs that did not finish ok\n\n";
     any_bad = true;
-    s << "- run " << table.text(r, "index") << " (" << table.text(r, "label") << "): " << table.text(r, "status") << ": "
-      << table.text(r, "reason") << "\n";
+    s << "- run " << table.text(r, "index") << " (" << table.text(r, "label") << "): " << table.text(r, "status")
+      << ": " << table.text(r, "reason") << "\n";
   }
-  s << "\nColumns: see docs/sweep.md. Every run's parameters and metrics: `results.csv`; fingerprint `" << info.fingerprint
-    << "`.\n";
+  s << "\nColumns: see docs/sweep.md. Every run's parameters and metrics: `results.csv`; fingerprint `"
+    << info.fingerprint << "`.\n";
   if (link_plot) {
     s << "\n![Position error norm of the runs against time](error_norm.png)\n";
     s << "\n![End-effector paths of the runs in the task plane](path.png)\n";

@@ -22,8 +22,8 @@ struct SweepTable {
   std::vector<std::string> columns;
   std::vector<std::vector<std::string>> rows;
 
-  int column(const std::string& name) const;         // -1 if absent
-  std::size_t rowIndex(std::size_t row) const;       // the row's run index
+  int column(const std::string& name) const;                      // -1 if absent
+  std::size_t rowIndex(std::size_t row) const;                    // the row's run index
   double number(std::size_t row, const std::string& name) const;  // NaN if not a number
   const std::string& text(std::size_t row, const std::string& name) const;
 };
@@ -31,15 +31,15 @@ struct SweepTable {
 // sweep.json: the description of a results directory.
 struct SweepInfo {
   std::string name;
-  std::string sweep_file;     // as given on the command line
-  std::string base;           // `base:` as written in the sweep file
+  std::string sweep_file;  // as given on the command line
+  std::string base;        // `base:` as written in the sweep file
   std::string fingerprint;
   std::string rank_by;
   std::size_t total_runs = 0;
-  std::string shard = "0/1";  // "I/N", or "merged"
+  std::string shard = "0/1";      // "I/N", or "merged"
   std::size_t runs_selected = 0;  // runs this directory was asked to run
   std::size_t runs_recorded = 0;  // rows in results.csv
-  bool complete = false;      // every selected run recorded and none cancelled
+  bool complete = false;          // every selected run recorded and none cancelled
   std::vector<std::string> varied_keys;
   std::vector<std::string> common;  // "key=value" applied to every run
 };

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <mutex>
 #include <limits>
+#include <mutex>
 #include <thread>
 
 #include "sim/model/model_cache.h"
@@ -41,7 +41,8 @@ std::string sweepRunDir(const std::string& runs_dir, std::size_t index) {
   return (std::filesystem::path(runs_dir) / name).string();
 }
 
-void parallelFor(std::size_t n, int threads, const std::atomic<bool>* cancel, const std::function<void(std::size_t)>& fn) {
+void parallelFor(std::size_t n, int threads, const std::atomic<bool>* cancel,
+                 const std::function<void(std::size_t)>& fn) {
   std::atomic<std::size_t> next{0};
   std::mutex error_mutex;
   std::exception_ptr error;
@@ -62,7 +63,8 @@ void parallelFor(std::size_t n, int threads, const std::atomic<bool>* cancel, co
       }
     }
   };
-  const std::size_t count = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), std::max<std::size_t>(n, 1));
+  const std::size_t count =
+      std::min<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), std::max<std::size_t>(n, 1));
   if (count <= 1) {
     worker();
   } else {

@@ -11,8 +11,8 @@
 
 #include "core/config/config.h"
 #include "core/config/config_where.h"
-#include "sweep/sweep_metrics.h"
 #include "core/io/text_file.h"
+#include "sweep/sweep_metrics.h"
 
 namespace vmsim {
 namespace fs = std::filesystem;
@@ -101,8 +101,9 @@ class Parser {
       const std::string k = kv.first.Scalar();
       if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
         const std::string near = nearestWord(k, allowed);
-        fail(kv.first, k, "unknown " + where + " key" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                              "; valid keys are: " + join(allowed, ", "));
+        fail(kv.first, k,
+             "unknown " + where + " key" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                 "; valid keys are: " + join(allowed, ", "));
       }
     }
   }
@@ -112,8 +113,9 @@ class Parser {
   void flatten(const YAML::Node& map, const std::string& prefix, bool grid,
                std::vector<std::pair<std::string, YAML::Node>>* out, std::vector<YAML::Node>* key_nodes) const {
     if (!map.IsMap()) {
-      fail(map, prefix.empty() ? (grid ? "grid" : "set") : prefix, grid ? "expected a mapping of config keys to lists of values, e.g. {controller.gain: [1, 10]}"
-                             : "expected a mapping of config keys to values, e.g. {controller.gain: 10}");
+      fail(map, prefix.empty() ? (grid ? "grid" : "set") : prefix,
+           grid ? "expected a mapping of config keys to lists of values, e.g. {controller.gain: [1, 10]}"
+                : "expected a mapping of config keys to values, e.g. {controller.gain: 10}");
     }
     for (const auto& kv : map) {
       if (!kv.first.IsScalar()) fail(kv.first, prefix, "a key must be a name, not '" + valueText(kv.first) + "'");
@@ -121,8 +123,9 @@ class Parser {
       const std::string key = prefix.empty() ? name : prefix + "." + name;
       if (findSchemaEntry(key)) {
         if (grid && (!kv.second.IsSequence() || kv.second.size() == 0)) {
-          fail(kv.second, key, "a grid value is a non-empty list of alternatives, e.g. " + key + ": [a, b]; got '" +
-                                   clipForMessage(valueText(kv.second)) + "'");
+          fail(kv.second, key,
+               "a grid value is a non-empty list of alternatives, e.g. " + key + ": [a, b]; got '" +
+                   clipForMessage(valueText(kv.second)) + "'");
         }
         for (const auto& done : *out) {
           if (done.first == key) fail(kv.first, key, "given twice");
@@ -133,8 +136,9 @@ class Parser {
         flatten(kv.second, key, grid, out, key_nodes);
       } else {
         std::string near = nearestWord(key, schemaKeys());
-        fail(kv.first, key, "unknown config key" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                                "; `vmsim schema` lists the keys");
+        fail(kv.first, key,
+             "unknown config key" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                 "; `vmsim schema` lists the keys");
       }
     }
   }
@@ -185,7 +189,8 @@ class Parser {
 
   // base: required, a readable config file, resolved against the sweep file's directory.
   void parseBase(const YAML::Node& root, SweepSpec* s) const {
-    if (!root["base"]) fail(root, "base", "missing: the base config, relative to the sweep file (base: ../config.yaml)");
+    if (!root["base"])
+      fail(root, "base", "missing: the base config, relative to the sweep file (base: ../config.yaml)");
     const YAML::Node base = root["base"];
     if (!base.IsScalar() || base.Scalar().empty()) fail(base, "base", "expected a config file path");
     s->base_written = base.Scalar();
@@ -194,8 +199,9 @@ class Parser {
     s->base_path = bp.lexically_normal().string();
     const std::string base_problem = inputFileProblem(s->base_path);
     if (!base_problem.empty()) {
-      fail(base, "base", "config file '" + s->base_path + "' " + base_problem +
-                             (base_problem == "does not exist" ? "" : std::string("; ") + kInputFileRule));
+      fail(base, "base",
+           "config file '" + s->base_path + "' " + base_problem +
+               (base_problem == "does not exist" ? "" : std::string("; ") + kInputFileRule));
     }
   }
 
@@ -223,8 +229,9 @@ class Parser {
       std::vector<std::string> names;
       for (const SweepMetric& m : sweepMetrics()) names.push_back(m.name);
       const std::string near = nearestWord(v, names);
-      fail(r, "rank_by", "'" + clipForMessage(v) + "' is not a metric" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                             "; metrics are: " + sweepMetricNames());
+      fail(r, "rank_by",
+           "'" + clipForMessage(v) + "' is not a metric" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+               "; metrics are: " + sweepMetricNames());
     }
     return v;
   }
@@ -295,14 +302,17 @@ class Parser {
   void addCommandLineOverrides(const std::vector<std::string>& extra, SweepSpec* s) const {
     for (const std::string& a : extra) {
       const size_t eq = a.find('=');
-      if (eq == std::string::npos || eq == 0) throw ConfigError("--set " + clipForMessage(a) + ": expected KEY=VALUE, e.g. --set sim.duration=2");
+      if (eq == std::string::npos || eq == 0)
+        throw ConfigError("--set " + clipForMessage(a) + ": expected KEY=VALUE, e.g. --set sim.duration=2");
       const std::string key = a.substr(0, eq);
       if (!findSchemaEntry(key)) {
         const std::string near = nearestWord(key, schemaKeys());
-        throw ConfigError("--set " + clipForMessage(a) + ": unknown config key '" + clipForMessage(key) + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+        throw ConfigError("--set " + clipForMessage(a) + ": unknown config key '" + clipForMessage(key) + "'" +
+                          (near.empty() ? "" : " (did you mean '" + near + "'?)"));
       }
       if (std::find(s->varied_keys.begin(), s->varied_keys.end(), key) != s->varied_keys.end()) {
-        throw ConfigError("--set " + clipForMessage(a) + ": key '" + clipForMessage(key) + "' is varied by the sweep " + source_ + "; it cannot be set for all runs");
+        throw ConfigError("--set " + clipForMessage(a) + ": key '" + clipForMessage(key) + "' is varied by the sweep " +
+                          source_ + "; it cannot be set for all runs");
       }
       s->common.push_back({key, a.substr(eq + 1), "--set " + a});
     }
@@ -315,8 +325,8 @@ class Parser {
     for (const auto& g : grid.keys) combos *= g.second.size();
     const size_t kMaxRuns = 1000000;
     if (combos * variants.size() > kMaxRuns) {
-      throw ConfigError(source_ + ": the sweep expands to " + std::to_string(combos * variants.size()) + " runs; the limit is " +
-                        std::to_string(kMaxRuns));
+      throw ConfigError(source_ + ": the sweep expands to " + std::to_string(combos * variants.size()) +
+                        " runs; the limit is " + std::to_string(kMaxRuns));
     }
     for (const Variant& v : variants) {
       for (size_t c = 0; c < combos; ++c) {

@@ -26,28 +26,28 @@
 namespace vmsim {
 
 struct SweepOverride {
-  std::string key;         // dotted config key, e.g. "controller.gain"
-  std::string value;       // YAML flow text, e.g. "10", "[0.4, 0, 0.4]"
-  std::string origin;      // "sweeps/a.yaml:12:20" or "--set k=v", for error messages
+  std::string key;     // dotted config key, e.g. "controller.gain"
+  std::string value;   // YAML flow text, e.g. "10", "[0.4, 0, 0.4]"
+  std::string origin;  // "sweeps/a.yaml:12:20" or "--set k=v", for error messages
   std::string assignment() const { return key + "=" + value; }
 };
 
 struct SweepRun {
-  std::size_t index = 0;               // position in the expansion, 0-based
-  std::string label;                   // legend and report label, e.g. "gain=1, feedforward=true"
+  std::size_t index = 0;                 // position in the expansion, 0-based
+  std::string label;                     // legend and report label, e.g. "gain=1, feedforward=true"
   std::vector<SweepOverride> overrides;  // common, then the run's set, then its grid values
 };
 
 struct SweepSpec {
-  std::string path;                 // the sweep file as given
-  std::string name;                 // isPlainSweepName(): names the directory out/sweeps/<name>
-  std::string base_written;         // `base:` as written in the file (reports)
-  std::string base_path;            // resolved against the sweep file's directory
-  std::vector<SweepOverride> common;  // `set:` and the command line's --set, for every run
+  std::string path;                      // the sweep file as given
+  std::string name;                      // isPlainSweepName(): names the directory out/sweeps/<name>
+  std::string base_written;              // `base:` as written in the file (reports)
+  std::string base_path;                 // resolved against the sweep file's directory
+  std::vector<SweepOverride> common;     // `set:` and the command line's --set, for every run
   std::vector<std::string> varied_keys;  // keys that differ between runs: results.csv columns
   std::vector<SweepRun> runs;
   std::string rank_by = "rms_position_error_m";
-  std::string fingerprint;          // 16 hex digits over base text, runs and rank_by
+  std::string fingerprint;  // 16 hex digits over base text, runs and rank_by
 };
 
 // A sweep's name is a directory name, never a path: 1..100 of [A-Za-z0-9_.+-], not starting
@@ -59,8 +59,8 @@ extern const char* const kSweepNameRule;
 // they may not name a varied key. Throws ConfigError naming file:line:column and the key.
 // Key names are checked against the config schema here; values when the configs are loaded.
 SweepSpec loadSweepFile(const std::string& path, const std::vector<std::string>& extra = {});
-SweepSpec parseSweepString(const std::string& text, const std::string& source_name,
-                           const std::string& base_dir, const std::vector<std::string>& extra = {});
+SweepSpec parseSweepString(const std::string& text, const std::string& source_name, const std::string& base_dir,
+                           const std::vector<std::string>& extra = {});
 
 // The run's typed config: loadConfigFile(spec.base_path, overrides). A ConfigError caused by an
 // override is re-thrown naming the sweep file's line (or the --set) and the run.

@@ -7,7 +7,7 @@
 #include "render/subprocess.h"
 
 // In a test body (or a fixture's SetUp): skips the test unless `program` is on PATH.
-#define VMSIM_SKIP_WITHOUT(program, package)                                                  \
-  if (::vmsim::render::findExecutable(program).empty())                                      \
-  GTEST_SKIP() << "'" << (program) << "' is not on PATH (Debian package " << (package)         \
+#define VMSIM_SKIP_WITHOUT(program, package)                                           \
+  if (::vmsim::render::findExecutable(program).empty())                                \
+  GTEST_SKIP() << "'" << (program) << "' is not on PATH (Debian package " << (package) \
                << "; scripts/install-deps.sh installs it)"

@@ -1,12 +1,13 @@
 #include "core/config/config.h"
-#include "core/config/config_where.h"
-#include "core/config/dh_table_file.h"
-#include "core/io/number_format.h"
-#include "core/io/text_file.h"
 
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+
+#include "core/config/config_where.h"
+#include "core/config/dh_table_file.h"
+#include "core/io/number_format.h"
+#include "core/io/text_file.h"
 
 namespace vmsim {
 namespace fs = std::filesystem;
@@ -105,44 +106,51 @@ void parseDhRange(const YAML::Node& n, const std::string& where, size_t i, DhRow
 // A vehicle task needs a vehicle that moves: attitude a floating one, heading either kind.
 void checkTasksFitVehicle(const Config& c, const std::vector<TaskConfig>& tasks) {
   for (const TaskConfig& t : tasks) {
-    const bool attitude = t.params.type == TaskType::VehicleAttitude, heading = t.params.type == TaskType::VehicleHeading;
+    const bool attitude = t.params.type == TaskType::VehicleAttitude,
+               heading = t.params.type == TaskType::VehicleHeading;
     if (!attitude && !heading) continue;
-    const std::string have = std::string("vehicle.type is '") + toString(c.vehicle.type) + "'" + (c.vehicle.lock ? " and locked" : "");
+    const std::string have =
+        std::string("vehicle.type is '") + toString(c.vehicle.type) + "'" + (c.vehicle.lock ? " and locked" : "");
     if (attitude && (c.vehicle.type != VehicleType::Floating || c.vehicle.lock)) {
-      throw ConfigError(t.where + ": a vehicle_attitude task needs a floating vehicle that moves (vehicle.type floating, vehicle.lock false); " + have);
+      throw ConfigError(t.where +
+                        ": a vehicle_attitude task needs a floating vehicle that moves (vehicle.type floating, "
+                        "vehicle.lock false); " +
+                        have);
     }
     if (heading && (c.vehicle.type == VehicleType::None || c.vehicle.lock)) {
-      throw ConfigError(t.where + ": a vehicle_heading task needs a vehicle that moves (vehicle.type floating or wheeled, vehicle.lock false); " + have);
+      throw ConfigError(t.where +
+                        ": a vehicle_heading task needs a vehicle that moves (vehicle.type floating or wheeled, "
+                        "vehicle.lock false); " +
+                        have);
     }
   }
 }
 
-Config build(YAML::Node root, const ValueOrigins& origins, const std::string& base_dir) {
-  validateConfigTree(root, origins);
-  Config c;
-  c.source = origins.file;
-  c.base_dir = base_dir;
-  c.tree = root;
-  c.origins = origins;
-
-  // model
+// model: exactly one of model.mjcf, model.urdf, model.dh (the DH table read here), the end effector, joints, q0.
+void buildModel(const YAML::Node& root, const ValueOrigins& origins, Config* out) {
+  Config& c = *out;
   const bool has_mjcf = root["model"] && root["model"]["mjcf"];
   const bool has_urdf = root["model"] && root["model"]["urdf"];
   const bool has_dh = root["model"] && root["model"]["dh"];
   const int models = int(has_mjcf) + int(has_urdf) + int(has_dh);
   if (models != 1) {
     const YAML::Node at = root["model"] ? (has_dh ? root["model"]["dh"] : root["model"]) : root;
-    throw ConfigError(markText(origins.file, at) + ": key 'model': give exactly one of 'model.mjcf' (an MJCF file), 'model.urdf' (a URDF file) or 'model.dh' (a DH table)" +
-                      (models > 1 ? std::string("; more than one is given") : root["model"] ? "; none is given" : "; the config has no 'model' section"));
+    throw ConfigError(markText(origins.file, at) +
+                      ": key 'model': give exactly one of 'model.mjcf' (an MJCF file), 'model.urdf' (a URDF file) or "
+                      "'model.dh' (a DH table)" +
+                      (models > 1      ? std::string("; more than one is given")
+                       : root["model"] ? "; none is given"
+                                       : "; the config has no 'model' section"));
   }
   if (has_mjcf || has_urdf) {
     c.model.file_key = has_mjcf ? "model.mjcf" : "model.urdf";
-    c.model.mjcf_path = resolvePath(base_dir, text(root, c.model.file_key));
-    checkModelFile(origins.describe(c.model.file_key, root["model"][has_mjcf ? "mjcf" : "urdf"]) + ": file '", c.model.mjcf_path);
+    c.model.mjcf_path = resolvePath(c.base_dir, text(root, c.model.file_key));
+    checkModelFile(origins.describe(c.model.file_key, root["model"][has_mjcf ? "mjcf" : "urdf"]) + ": file '",
+                   c.model.mjcf_path);
   } else {
     YAML::Node dh = root["model"]["dh"];
     if (dh.IsScalar()) {
-      const std::string path = resolvePath(base_dir, dh.Scalar());
+      const std::string path = resolvePath(c.base_dir, dh.Scalar());
       checkModelFile(origins.describe("model.dh", dh) + ": DH table file '", path);
       const DhTableFile table = loadDhTableFile(path, origins.describe("model.dh", dh));
       c.model.dh_convention = table.convention;
@@ -160,8 +168,11 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   c.model.keyframe = text(root, "model.keyframe");
   c.model.joints = valueOf(root, "model.joints").as<std::vector<std::string>>();
   c.model.q0 = numbers(root, "model.q0");
+}
 
-  // sim
+// sim and low_level.
+void buildSim(const YAML::Node& root, const ValueOrigins& origins, Config* out) {
+  Config& c = *out;
   parseChoice(text(root, "sim.mode"), &c.sim.mode);
   c.sim.duration = num(root, "sim.duration");
   c.sim.timestep = num(root, "sim.timestep");
@@ -172,40 +183,50 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   } catch (const ConfigError& e) {
     const YAML::Node& tree = root;  // const: looking up does not add keys
     const bool given = tree["sim"] && tree["sim"]["timestep"];
-    throw ConfigError((given ? origins.describe("sim.timestep", tree["sim"]["timestep"]) : origins.file) + ": " + e.what());
+    throw ConfigError((given ? origins.describe("sim.timestep", tree["sim"]["timestep"]) : origins.file) + ": " +
+                      e.what());
   }
   parseChoice(text(root, "low_level.drive"), &c.low_level.drive);
   c.low_level.kv = num(root, "low_level.kv");
   c.low_level.ki = num(root, "low_level.ki");
   c.low_level.gravity_compensation = flag(root, "low_level.gravity_compensation");
   c.low_level.torque_limit = num(root, "low_level.torque_limit");
+}
 
-  // vehicle
+// vehicle.
+void buildVehicle(const YAML::Node& root, const ValueOrigins& origins, Config* out) {
+  Config& c = *out;
   VehicleConfig& veh = c.vehicle;
   parseChoice(text(root, "vehicle.type"), &veh.type);
   veh.body = text(root, "vehicle.body");
   veh.lock = flag(root, "vehicle.lock");
   veh.eta0 = numbers(root, "vehicle.eta0");
   if (!veh.eta0.empty() && veh.eta0.size() != 6) {
-    throw ConfigError(origins.describe("vehicle.eta0", valueOf(root, "vehicle.eta0")) + ": expected 6 numbers [x, y, z, roll, pitch, yaw] (m, rad), got " +
+    throw ConfigError(origins.describe("vehicle.eta0", valueOf(root, "vehicle.eta0")) +
+                      ": expected 6 numbers [x, y, z, roll, pitch, yaw] (m, rad), got " +
                       std::to_string(veh.eta0.size()));
   }
   veh.wheel_joints = valueOf(root, "vehicle.wheel_joints").as<std::vector<std::string>>();
   if (veh.type == VehicleType::Wheeled && veh.wheel_joints.size() != 2) {
     throw ConfigError(origins.describe("vehicle.wheel_joints", valueOf(root, "vehicle.wheel_joints")) +
-                      ": vehicle.type 'wheeled' needs exactly 2 wheel joints [left, right], got " + std::to_string(veh.wheel_joints.size()));
+                      ": vehicle.type 'wheeled' needs exactly 2 wheel joints [left, right], got " +
+                      std::to_string(veh.wheel_joints.size()));
   }
   if (veh.type != VehicleType::Wheeled && !veh.wheel_joints.empty()) {
     throw ConfigError(origins.describe("vehicle.wheel_joints", valueOf(root, "vehicle.wheel_joints")) +
-                      ": wheel joints are only used with vehicle.type 'wheeled' (the type is '" + toString(veh.type) + "')");
+                      ": wheel joints are only used with vehicle.type 'wheeled' (the type is '" + toString(veh.type) +
+                      "')");
   }
   veh.wheel_radius = num(root, "vehicle.wheel_radius");
   veh.track_width = num(root, "vehicle.track_width");
   veh.wheel_ki = num(root, "vehicle.wheel_ki");
   veh.kv = num(root, "vehicle.kv");
   veh.ki = num(root, "vehicle.ki");
+}
 
-  // task and target
+// task.space and target (the rules Target asserts, checked here with the key's line).
+void buildTarget(const YAML::Node& root, const ValueOrigins& origins, Config* out) {
+  Config& c = *out;
   parseChoice(text(root, "task.space"), &c.task);
   TargetSpec& t = c.target;
   parseChoice(text(root, "target.path"), &t.path);
@@ -220,7 +241,8 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   t.amplitude = Eigen::Vector2d(amp[0], amp[1]);
   t.normal = vec3(root, "target.normal");
   if (t.normal.norm() < 1e-12) {
-    throw ConfigError(origins.describe("target.normal", valueOf(root, "target.normal")) + ": the normal must be non-zero");
+    throw ConfigError(origins.describe("target.normal", valueOf(root, "target.normal")) +
+                      ": the normal must be non-zero");
   }
   t.period = num(root, "target.period");
   t.phase = num(root, "target.phase");
@@ -230,16 +252,22 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
     t.waypoints.push_back({toNumber(w["t"]), Eigen::Vector3d(p[0], p[1], p[2])});
   }
   if (t.path == TargetPath::Waypoints && t.waypoints.empty()) {
-    throw ConfigError(c.describeKey("target.path") + ": path 'waypoints' needs at least one waypoint {t, p} in target.waypoints");
+    throw ConfigError(c.describeKey("target.path") +
+                      ": path 'waypoints' needs at least one waypoint {t, p} in target.waypoints");
   }
   parseChoice(text(root, "target.orientation"), &t.orientation);
   t.rpy = vec3(root, "target.rpy");
   if (t.orientation == OrientationMode::Follow && !alwaysMoves(t)) {
-    throw ConfigError(c.describeKey("target.orientation") + ": orientation 'follow' needs a path that always moves "
-                      "(line with non-zero velocity, circle or figure8); target.path is '" + toString(t.path) + "'");
+    throw ConfigError(c.describeKey("target.orientation") +
+                      ": orientation 'follow' needs a path that always moves "
+                      "(line with non-zero velocity, circle or figure8); target.path is '" +
+                      toString(t.path) + "'");
   }
+}
 
-  // controller
+// controller.
+void buildController(const YAML::Node& root, const ValueOrigins& origins, Config* out) {
+  Config& c = *out;
   ControllerConfig& k = c.controller;
   parseChoice(text(root, "controller.method"), &k.method);
   k.gain = numbers(root, "controller.gain");
@@ -260,17 +288,31 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   k.speed_limit = numbers(root, "controller.speed_limit");
   parseChoice(text(root, "controller.priority"), &k.priority);
   k.joint_limits = flag(root, "controller.joint_limits");
+}
 
-  // the task stack
+// tasks: the stack as given, checked against the vehicle and the method.
+void buildTasks(const YAML::Node& root, const ValueOrigins& origins, Config* out) {
+  Config& c = *out;
   if (root["tasks"]) {
     c.tasks = parseTaskList(root["tasks"], origins);
     checkTasksFitVehicle(c, c.tasks);
-    if (c.tasks.size() > 1 && k.method == SolverMethod::Inverse) {
+    if (c.tasks.size() > 1 && c.controller.method == SolverMethod::Inverse) {
       throw ConfigError(origins.describe("controller.method", valueOf(root, "controller.method")) +
                         ": 'inverse' solves square Jacobians only, and the levels below the first of a task stack are "
                         "projected (not square); use pinv, dls, wdls or transpose with `tasks`");
     }
   }
+}
+
+Config build(YAML::Node root, const ValueOrigins& origins, const std::string& base_dir) {
+  validateConfigTree(root, origins);
+  Config c;
+  c.source = origins.file;
+  c.base_dir = base_dir;
+  c.tree = root;
+  c.origins = origins;
+  for (auto part : {buildModel, buildSim, buildVehicle, buildTarget, buildController, buildTasks})
+    part(root, origins, &c);
   c.settle_threshold = num(root, "metrics.settle_threshold");
   c.log_every = whole(root, "output.log_every");
   return c;
@@ -305,8 +347,8 @@ std::string Config::describeKey(const std::string& key) const {
     section = dot == std::string::npos ? std::string() : section.substr(0, dot);
     const YAML::Node s = section.empty() ? tree : lookupKey(tree, section);
     if (!s || s.Mark().is_null()) continue;
-    const std::string where = origins.file + ":" + std::to_string(s.Mark().line + 1) + ":" +
-                              std::to_string(s.Mark().column + 1) + ": ";
+    const std::string where =
+        origins.file + ":" + std::to_string(s.Mark().line + 1) + ":" + std::to_string(s.Mark().column + 1) + ": ";
     const std::string in = section.empty() ? "" : "in section '" + section + "': ";
     return where + in + "key '" + key + "' (default)";
   }
@@ -333,28 +375,35 @@ DhConvention parseDhConvention(const YAML::Node& table_file, const std::string& 
   const std::string v = n.IsScalar() ? n.Scalar() : "";
   if (v == "standard") return DhConvention::Standard;
   if (v == "modified") return DhConvention::Modified;
-  throw ConfigError(markText(where, n) + ": key 'convention': '" + v +
-                    "' is not valid; choices are: standard (the seeds' DH), modified (Craig's, e.g. Franka's Panda table)");
+  throw ConfigError(
+      markText(where, n) + ": key 'convention': '" + v +
+      "' is not valid; choices are: standard (the seeds' DH), modified (Craig's, e.g. Franka's Panda table)");
 }
 
 std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where) {
   if (!rows.IsSequence() || rows.size() == 0) {
-    throw ConfigError(markText(where, rows) + ": key 'joints': a DH table must be a non-empty list of rows {type, d, a, alpha, theta, name}");
+    throw ConfigError(markText(where, rows) +
+                      ": key 'joints': a DH table must be a non-empty list of rows {type, d, a, alpha, theta, name}");
   }
   if (rows.size() > static_cast<size_t>(kMaxDhRows)) {
     throw ConfigError(markText(where, rows) + ": key 'joints': the DH table has " + std::to_string(rows.size()) +
-                      " rows; at most " + std::to_string(kMaxDhRows) + " are allowed (the MJCF nests one body per row, and "
+                      " rows; at most " + std::to_string(kMaxDhRows) +
+                      " are allowed (the MJCF nests one body per row, and "
                       "MuJoCo's XML parser refuses elements nested 100 deep)");
   }
   std::vector<DhRow> out;
   for (size_t i = 0; i < rows.size(); ++i) {
     const YAML::Node& r = rows[i];
     const std::string at = where + ":" + std::to_string(r.Mark().line + 1);
-    if (!r.IsMap()) throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": key 'joints': a row must be a mapping {type, d, a, alpha, theta}");
+    if (!r.IsMap())
+      throw ConfigError(at + ": DH row " + std::to_string(i + 1) +
+                        ": key 'joints': a row must be a mapping {type, d, a, alpha, theta}");
     for (const auto& kv : r) {
-      if (!kv.first.IsScalar()) throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": key '?': a key must be a name");
+      if (!kv.first.IsScalar())
+        throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": key '?': a key must be a name");
       const std::string key = kv.first.Scalar();
-      if (key != "type" && key != "d" && key != "a" && key != "alpha" && key != "theta" && key != "name" && key != "range") {
+      if (key != "type" && key != "d" && key != "a" && key != "alpha" && key != "theta" && key != "name" &&
+          key != "range") {
         const std::string near = nearestWord(key, {"type", "d", "a", "alpha", "theta", "name", "range"});
         throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": unknown key '" + clipForMessage(key) + "'" +
                           (near.empty() ? "" : " (did you mean '" + near + "'?)") +
@@ -362,12 +411,20 @@ std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where)
       }
     }
     DhRow row;
-    if (r["type"] && !r["type"].IsScalar()) throw ConfigError(markText(where, r["type"]) + ": DH row " + std::to_string(i + 1) + ": key 'type': expected revolute or prismatic");
-    if (r["name"] && !r["name"].IsScalar()) throw ConfigError(markText(where, r["name"]) + ": DH row " + std::to_string(i + 1) + ": key 'name': expected a joint name");
+    if (r["type"] && !r["type"].IsScalar())
+      throw ConfigError(markText(where, r["type"]) + ": DH row " + std::to_string(i + 1) +
+                        ": key 'type': expected revolute or prismatic");
+    if (r["name"] && !r["name"].IsScalar())
+      throw ConfigError(markText(where, r["name"]) + ": DH row " + std::to_string(i + 1) +
+                        ": key 'name': expected a joint name");
     const std::string type = r["type"] ? r["type"].Scalar() : "revolute";
-    if (type == "revolute") row.type = JointType::Revolute;
-    else if (type == "prismatic") row.type = JointType::Prismatic;
-    else throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": key 'type': '" + clipForMessage(type) + "' is not valid; choices are: revolute, prismatic");
+    if (type == "revolute")
+      row.type = JointType::Revolute;
+    else if (type == "prismatic")
+      row.type = JointType::Prismatic;
+    else
+      throw ConfigError(at + ": DH row " + std::to_string(i + 1) + ": key 'type': '" + clipForMessage(type) +
+                        "' is not valid; choices are: revolute, prismatic");
     row.d = dhNumber(r, "d", where, i);
     row.a = dhNumber(r, "a", where, i);
     row.alpha = dhNumber(r, "alpha", where, i);
@@ -393,27 +450,30 @@ long controlTicks(const SimConfig& sim) {
     std::ostringstream s;
     s.precision(6);
     s << "keys 'sim.duration', 'sim.timestep', 'sim.control_every': " << sim.duration << " s at a timestep of "
-      << sim.timestep << " s x " << sim.control_every << " is " << steps << " physics steps; a run counts at most 2^53 = "
-      << static_cast<long long>(kMaxPhysicsSteps) << " (raise sim.timestep or shorten sim.duration)";
+      << sim.timestep << " s x " << sim.control_every << " is " << steps
+      << " physics steps; a run counts at most 2^53 = " << static_cast<long long>(kMaxPhysicsSteps)
+      << " (raise sim.timestep or shorten sim.duration)";
     throw ConfigError(s.str());
   }
   return static_cast<long>(ticks);
 }
 
-Config loadConfigString(const std::string& text_in, const std::string& source_name,
-                        const std::string& base_dir, const std::vector<std::string>& overrides) {
+Config loadConfigString(const std::string& text_in, const std::string& source_name, const std::string& base_dir,
+                        const std::vector<std::string>& overrides) {
   ValueOrigins origins;
   origins.file = source_name;
   YAML::Node root;
   try {
     root = YAML::Load(text_in);
   } catch (const YAML::Exception& ex) {
-    throw ConfigError(source_name + ":" + std::to_string(ex.mark.line + 1) + ":" +
-                      std::to_string(ex.mark.column + 1) + ": YAML syntax error: " + ex.msg);
+    throw ConfigError(source_name + ":" + std::to_string(ex.mark.line + 1) + ":" + std::to_string(ex.mark.column + 1) +
+                      ": YAML syntax error: " + ex.msg);
   }
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) {
-    throw ConfigError(markText(source_name, root) + ": key '(top level)': the config must be a mapping of sections (model, sim, task, target, controller, ...)");
+    throw ConfigError(
+        markText(source_name, root) +
+        ": key '(top level)': the config must be a mapping of sections (model, sim, task, target, controller, ...)");
   }
   for (const std::string& o : overrides) applyOverride(root, o, &origins);
   Config c = build(root, origins, base_dir);

@@ -10,35 +10,35 @@
 
 #include "core/choices.h"
 #include "core/config/config_schema.h"
-#include "core/kinematics/dh.h"
 #include "core/config/task_config.h"
 #include "core/control/target.h"
+#include "core/kinematics/dh.h"
 #include "core/kinematics/task_space.h"
 #include "core/solvers/solver.h"
 
 namespace vmsim {
 
 struct ModelConfig {
-  std::string mjcf_path;           // MJCF or URDF file, resolved; empty when built from a DH table
-  std::string file_key = "model.mjcf";  // the key that named it: model.mjcf | model.urdf
-  std::vector<DhRow> dh;           // non-empty when the arm comes from a DH table
-  std::string dh_source;           // where the DH table came from (for messages)
+  std::string mjcf_path;                                // MJCF or URDF file, resolved; empty when built from a DH table
+  std::string file_key = "model.mjcf";                  // the key that named it: model.mjcf | model.urdf
+  std::vector<DhRow> dh;                                // non-empty when the arm comes from a DH table
+  std::string dh_source;                                // where the DH table came from (for messages)
   DhConvention dh_convention = DhConvention::Standard;  // a DH table file's `convention:`
   std::string site = "ee";
-  bool site_given = false;         // model.site set explicitly
-  std::string body;                // non-empty: the end effector is a point of this body
+  bool site_given = false;              // model.site set explicitly
+  std::string body;                     // non-empty: the end effector is a point of this body
   std::vector<double> offset{0, 0, 0};  // [m] that point in the body frame
-  std::vector<std::string> joints; // empty = the chain from the world/vehicle to the end effector
-  std::vector<double> q0;          // empty = the keyframe's, else qpos0
-  std::string keyframe;            // empty = "home" if the model has one and q0 is empty
+  std::vector<std::string> joints;      // empty = the chain from the world/vehicle to the end effector
+  std::vector<double> q0;               // empty = the keyframe's, else qpos0
+  std::string keyframe;                 // empty = "home" if the model has one and q0 is empty
 };
 
 struct SimConfig {
   SimMode mode = SimMode::Kinematic;
-  double duration = 10.0;       // [s]
-  double timestep = 0.002;      // [s]
-  int control_every = 5;        // physics steps per control tick
-  double divergence_error = 10; // [m]
+  double duration = 10.0;        // [s]
+  double timestep = 0.002;       // [s]
+  int control_every = 5;         // physics steps per control tick
+  double divergence_error = 10;  // [m]
 };
 
 // The most physics steps one run may count: beyond 2^53 a double no longer counts steps
@@ -61,26 +61,26 @@ struct LowLevelConfig {
 // The vehicle carrying the arm (docs/vehicles.md). q = [eta; q_arm], zeta = [nu; q_arm_dot].
 struct VehicleConfig {
   VehicleType type = VehicleType::None;
-  std::string body = "vehicle";          // body with the free joint
-  bool lock = false;                     // remove nu from zeta and hold the vehicle still
-  std::vector<double> eta0;              // [x y z roll pitch yaw] (m, rad); empty = MJCF
-  std::vector<std::string> wheel_joints; // wheeled: [left, right]
-  double wheel_radius = 0;               // wheeled [m]; 0 = from the model
-  double track_width = 0;                // wheeled [m]; 0 = from the model
-  double wheel_ki = 10;                  // wheeled, dynamic: wheel speed loop integral gain [1/s]
-  double kv = 10;                        // floating, dynamic: body-twist loop gain [1/s]
-  double ki = 25;                        // floating, dynamic: integral gain [1/s^2]
+  std::string body = "vehicle";           // body with the free joint
+  bool lock = false;                      // remove nu from zeta and hold the vehicle still
+  std::vector<double> eta0;               // [x y z roll pitch yaw] (m, rad); empty = MJCF
+  std::vector<std::string> wheel_joints;  // wheeled: [left, right]
+  double wheel_radius = 0;                // wheeled [m]; 0 = from the model
+  double track_width = 0;                 // wheeled [m]; 0 = from the model
+  double wheel_ki = 10;                   // wheeled, dynamic: wheel speed loop integral gain [1/s]
+  double kv = 10;                         // floating, dynamic: body-twist loop gain [1/s]
+  double ki = 25;                         // floating, dynamic: integral gain [1/s^2]
 };
 
 struct ControllerConfig {
   SolverMethod method = SolverMethod::Dls;
-  std::vector<double> gain{2.0};         // size 1 (scalar) or task dimension
+  std::vector<double> gain{2.0};  // size 1 (scalar) or task dimension
   bool feedforward = true;
   bool open_loop = false;
   SolverOptions solver;
-  std::vector<double> speed_limit{1e9};  // size 1 (scalar) or number of DOFs
+  std::vector<double> speed_limit{1e9};                 // size 1 (scalar) or number of DOFs
   PriorityScheme priority = PriorityScheme::Recursive;  // how the task stack is solved
-  bool joint_limits = true;              // the hard range guarantee (docs/task_priority.md)
+  bool joint_limits = true;                             // the hard range guarantee (docs/task_priority.md)
 };
 
 struct Config {
@@ -96,7 +96,7 @@ struct Config {
   ControllerConfig controller;
   double settle_threshold = 0.01;  // [m]
   int log_every = 1;
-  YAML::Node tree;  // the validated YAML tree, overrides applied (nodes keep their file marks)
+  YAML::Node tree;       // the validated YAML tree, overrides applied (nodes keep their file marks)
   ValueOrigins origins;  // the file and the --set overrides, for messages
 
   // Where `key` was given: "file:line:col: key 'k'", "--set k=v: key 'k'", or
@@ -112,8 +112,7 @@ struct Config {
 // Loads, applies `overrides` ("key=value"), validates, and builds the typed config.
 // Throws ConfigError with file:line, key, value and what is expected.
 Config loadConfigFile(const std::string& path, const std::vector<std::string>& overrides = {});
-Config loadConfigString(const std::string& yaml_text, const std::string& source_name,
-                        const std::string& base_dir,
+Config loadConfigString(const std::string& yaml_text, const std::string& source_name, const std::string& base_dir,
                         const std::vector<std::string>& overrides = {});
 
 // A DH table file's `convention:` (standard | modified; absent = standard).

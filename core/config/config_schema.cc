@@ -1,12 +1,12 @@
 #include "core/config/config_schema.h"
-#include "core/config/config_where.h"
-
-#include "core/choices.h"
-#include "core/config/task_config.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "core/choices.h"
+#include "core/config/config_where.h"
+#include "core/config/task_config.h"
 
 namespace vmsim {
 namespace {
@@ -164,7 +164,8 @@ class Validator {
     }
     for (const auto& kv : node) {
       if (!kv.first.IsScalar()) {
-        fail(prefix.empty() ? "(top level)" : prefix, kv.first, "a key must be a name, not '" + valueText(kv.first) + "'");
+        fail(prefix.empty() ? "(top level)" : prefix, kv.first,
+             "a key must be a name, not '" + valueText(kv.first) + "'");
       }
       const std::string name = kv.first.Scalar();
       const std::string key = prefix.empty() ? name : prefix + "." + name;
@@ -181,7 +182,8 @@ class Validator {
   void checkRequired(const YAML::Node& root) {
     for (const SchemaEntry& e : kSchema) {
       if (e.required && !lookup(root, e.key)) {
-        throw ConfigError(markText(origins_.file, root) + ": key '" + e.key + "': missing required key '" + e.key + "' (" + e.description + ")");
+        throw ConfigError(markText(origins_.file, root) + ": key '" + e.key + "': missing required key '" + e.key +
+                          "' (" + e.description + ")");
       }
     }
   }
@@ -213,8 +215,10 @@ class Validator {
       all.push_back(e.key);
       const std::string k = e.key;
       const std::string sec = k.substr(0, k.find('.'));
-      if (prefix.empty()) siblings.push_back(sec);
-      else if (k.compare(0, prefix.size() + 1, prefix + ".") == 0) siblings.push_back(k.substr(prefix.size() + 1, k.find('.', prefix.size() + 1) - prefix.size() - 1));
+      if (prefix.empty())
+        siblings.push_back(sec);
+      else if (k.compare(0, prefix.size() + 1, prefix + ".") == 0)
+        siblings.push_back(k.substr(prefix.size() + 1, k.find('.', prefix.size() + 1) - prefix.size() - 1));
     }
     std::sort(siblings.begin(), siblings.end());
     siblings.erase(std::unique(siblings.begin(), siblings.end()), siblings.end());
@@ -228,8 +232,9 @@ class Validator {
     }
     std::string valid;
     for (const std::string& s : siblings) valid += (valid.empty() ? "" : ", ") + s;
-    fail(key, node, "unknown key '" + clipForMessage(key) + "'" + hint + "; valid keys" +
-                        (prefix.empty() ? "" : " under '" + prefix + "'") + " are: " + valid);
+    fail(key, node,
+         "unknown key '" + clipForMessage(key) + "'" + hint + "; valid keys" +
+             (prefix.empty() ? "" : " under '" + prefix + "'") + " are: " + valid);
   }
 
   void checkNumber(const SchemaEntry& e, const YAML::Node& n, bool integer) const {
@@ -239,7 +244,8 @@ class Validator {
     }
     const bool low = e.min_exclusive ? v <= e.min : v < e.min;
     if (std::abs(v) > kInf) {  // beyond the sentinels of an unbounded range, which rangeText() leaves out
-      fail(e.key, n, "value " + messageText(n) + " is out of range; allowed: numbers of magnitude <= 1e300" + unitSuffix(e));
+      fail(e.key, n,
+           "value " + messageText(n) + " is out of range; allowed: numbers of magnitude <= 1e300" + unitSuffix(e));
     }
     if (low || v > e.max) fail(e.key, n, "value " + messageText(n) + " is out of range; allowed: " + rangeText(e));
   }
@@ -251,7 +257,8 @@ class Validator {
   void checkNumberList(const SchemaEntry& e, const YAML::Node& n, int size) const {
     if (!n.IsSequence()) fail(e.key, n, "'" + messageText(n) + "' is not " + typeName(e.type));
     if (size >= 0 && static_cast<int>(n.size()) != size) {
-      fail(e.key, n, "expected " + std::to_string(size) + " numbers, got " + std::to_string(n.size()) + " in " + messageText(n));
+      fail(e.key, n,
+           "expected " + std::to_string(size) + " numbers, got " + std::to_string(n.size()) + " in " + messageText(n));
     }
     for (const auto& item : n) checkNumber(e, item, false);
   }
@@ -262,7 +269,8 @@ class Validator {
       case VT::Integer: checkNumber(e, n, true); break;
       case VT::Bool: {
         bool b;
-        if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b)) fail(e.key, n, "'" + messageText(n) + "' is not true or false");
+        if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b))
+          fail(e.key, n, "'" + messageText(n) + "' is not true or false");
         break;
       }
       case VT::String:
@@ -276,28 +284,38 @@ class Validator {
           std::string list;
           for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
           const std::string near = nearestWord(v, choices);
-          fail(e.key, n, "'" + v + "' is not valid" + (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; choices are: " + list);
+          fail(e.key, n,
+               "'" + v + "' is not valid" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                   "; choices are: " + list);
         }
         break;
       }
       case VT::Vector3: checkNumberList(e, n, 3); break;
       case VT::NumberList: checkNumberList(e, n, -1); break;
       case VT::NumberOrList:
-        if (n.IsSequence()) checkNumberList(e, n, -1);
-        else checkNumber(e, n, false);
+        if (n.IsSequence())
+          checkNumberList(e, n, -1);
+        else
+          checkNumber(e, n, false);
         break;
       case VT::StringList:
         if (!n.IsSequence()) fail(e.key, n, "'" + messageText(n) + "' is not a list of strings");
-        for (const auto& item : n) if (!item.IsScalar()) fail(e.key, item, "'" + messageText(item) + "' is not a string");
+        for (const auto& item : n)
+          if (!item.IsScalar()) fail(e.key, item, "'" + messageText(item) + "' is not a string");
         break;
       case VT::Waypoints: {
         if (!n.IsSequence()) fail(e.key, n, "'" + messageText(n) + "' is not " + typeName(e.type));
         double last_t = -kInf;
         for (const auto& w : n) {
-          if (!w.IsMap() || !w["t"] || !w["p"] || w.size() != 2) fail(e.key, w, "waypoint '" + messageText(w) + "' is not {t: number, p: [x, y, z]}");
+          if (!w.IsMap() || !w["t"] || !w["p"] || w.size() != 2)
+            fail(e.key, w, "waypoint '" + messageText(w) + "' is not {t: number, p: [x, y, z]}");
           double t = 0;
-          if (!readNumber(w["t"], &t)) fail(e.key, w["t"], "waypoint time '" + messageText(w["t"]) + "' is not a number [s]");
-          if (!(t > last_t)) fail(e.key, w["t"], "waypoint times must increase strictly; " + messageText(w["t"]) + " follows " + std::to_string(last_t));
+          if (!readNumber(w["t"], &t))
+            fail(e.key, w["t"], "waypoint time '" + messageText(w["t"]) + "' is not a number [s]");
+          if (!(t > last_t))
+            fail(
+                e.key, w["t"],
+                "waypoint times must increase strictly; " + messageText(w["t"]) + " follows " + std::to_string(last_t));
           last_t = t;
           SchemaEntry p = e;
           p.min = -kInf;
@@ -308,7 +326,8 @@ class Validator {
       case VT::TaskList: break;  // parseTaskList (core/config/task_config.h) checks each task with its line
       case VT::DhTable:
         if (n.IsScalar() && !n.Scalar().empty()) break;  // a path, checked on load
-        if (!n.IsSequence() || n.size() == 0) fail(e.key, n, "expected a path to a DH table file or a non-empty list of DH rows");
+        if (!n.IsSequence() || n.size() == 0)
+          fail(e.key, n, "expected a path to a DH table file or a non-empty list of DH rows");
         break;
     }
   }
@@ -360,7 +379,9 @@ std::string ValueOrigins::describe(const std::string& key, const YAML::Node& nod
 }
 
 void validateConfigTree(const YAML::Node& root, const ValueOrigins& origins) {
-  if (!root || root.IsNull()) throw ConfigError(origins.file + ":1: the config is empty; it needs at least the key 'model' (model.mjcf or model.dh)");
+  if (!root || root.IsNull())
+    throw ConfigError(origins.file +
+                      ":1: the config is empty; it needs at least the key 'model' (model.mjcf or model.dh)");
   Validator v(origins);
   v.walk(root, "");
   v.checkRequired(root);
@@ -389,7 +410,8 @@ void applyOverride(YAML::Node root, const std::string& assignment, ValueOrigins*
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
     YAML::Node child = chain.back()[parts[i]];
     if (child && !child.IsMap()) {
-      throw ConfigError(where + ": key '" + clipForMessage(key) + "': '" + clipForMessage(parts[i]) + "' is a value, not a section");
+      throw ConfigError(where + ": key '" + clipForMessage(key) + "': '" + clipForMessage(parts[i]) +
+                        "' is a value, not a section");
     }
     if (!child) {
       chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
@@ -412,8 +434,10 @@ std::string schemaMarkdown() {
       type = "one of: " + type;
     }
     std::string def = e.default_yaml;
-    if (e.required) def = "(required)";
-    else if (def.empty()) def = "(none)";
+    if (e.required)
+      def = "(required)";
+    else if (def.empty())
+      def = "(none)";
     std::string range;
     if (e.type == VT::Number || e.type == VT::Integer || e.type == VT::NumberOrList || e.type == VT::NumberList) {
       if (e.min > -kInf || e.max < kInf) {
@@ -426,7 +450,8 @@ std::string schemaMarkdown() {
         range = r.str();
       }
     }
-    s << "| `" << e.key << "` | " << type << " | `" << def << "` | " << e.unit << " | " << e.description << range << " |\n";
+    s << "| `" << e.key << "` | " << type << " | `" << def << "` | " << e.unit << " | " << e.description << range
+      << " |\n";
   }
   return s.str();
 }

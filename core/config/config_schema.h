@@ -31,15 +31,15 @@ enum class ValueType {
 };
 
 struct SchemaEntry {
-  const char* key;          // dotted path, e.g. "controller.gain"
+  const char* key;  // dotted path, e.g. "controller.gain"
   ValueType type;
-  const char* default_yaml; // default as YAML text; "" = no default (optional, or required)
-  const char* unit;         // "" where unitless
+  const char* default_yaml;  // default as YAML text; "" = no default (optional, or required)
+  const char* unit;          // "" where unitless
   const char* description;
-  double min = -1e300;      // allowed range for numbers (each element of lists)
+  double min = -1e300;  // allowed range for numbers (each element of lists)
   double max = 1e300;
   bool min_exclusive = false;
-  std::string choices = ""; // Choice: "a|b|c", from the name table in core/choices.h
+  std::string choices = "";  // Choice: "a|b|c", from the name table in core/choices.h
   bool required = false;
 };
 
@@ -49,7 +49,7 @@ const SchemaEntry* findSchemaEntry(const std::string& key);
 
 // Where a key's value came from, for error messages: "configs/a.yaml:12" or "--set a.b=1".
 struct ValueOrigins {
-  std::string file;                           // the config file name as given
+  std::string file;                              // the config file name as given
   std::map<std::string, std::string> overrides;  // key -> the --set text that set it
   std::string describe(const std::string& key, const YAML::Node& node) const;
 };

@@ -19,7 +19,8 @@ DhTableFile loadDhTableFile(const std::string& path, const std::string& named_by
                       ": YAML syntax error: " + ex.msg + of);
   }
   if (!file.IsMap() || !file["joints"]) {
-    throw ConfigError(markText(path, file) + ": key 'joints': a DH table file is a mapping with a 'joints:' list of rows" + of);
+    throw ConfigError(markText(path, file) +
+                      ": key 'joints': a DH table file is a mapping with a 'joints:' list of rows" + of);
   }
   DhTableFile t;
   t.convention = parseDhConvention(file, path);

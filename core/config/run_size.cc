@@ -43,18 +43,19 @@ void checkRunSize(const Config& c, int log_columns, bool allow_large) {
     }
     return c.describeKey(*names.begin());
   };
-  const std::string escape = "\nlower the size (larger sim.timestep or output.log_every, shorter sim.duration) "
-                             "or pass --allow-large (docs/reliability.md, Limits)";
+  const std::string escape =
+      "\nlower the size (larger sim.timestep or output.log_every, shorter sim.duration) "
+      "or pass --allow-large (docs/reliability.md, Limits)";
   if (!(r.physics_steps <= kLargeRunPhysicsSteps)) {
-    throw ConfigError(headline({"sim.timestep", "sim.duration", "sim.control_every"}) + ": the run would take " + approx(r.physics_steps) +
-                      " physics steps (sim.duration / sim.timestep) and " + approx(r.control_ticks) +
-                      " control ticks; the limit is " + approx(kLargeRunPhysicsSteps) + " physics steps; set by:" +
-                      keys({"sim.duration", "sim.timestep", "sim.control_every"}) + escape);
+    throw ConfigError(headline({"sim.timestep", "sim.duration", "sim.control_every"}) + ": the run would take " +
+                      approx(r.physics_steps) + " physics steps (sim.duration / sim.timestep) and " +
+                      approx(r.control_ticks) + " control ticks; the limit is " + approx(kLargeRunPhysicsSteps) +
+                      " physics steps; set by:" + keys({"sim.duration", "sim.timestep", "sim.control_every"}) + escape);
   }
   if (!(r.log_bytes <= kLargeRunLogBytes)) {
-    throw ConfigError(headline({"output.log_every", "sim.timestep", "sim.duration", "sim.control_every"}) + ": log.csv would have " + approx(r.log_rows) + " rows of " +
-                      std::to_string(log_columns) + " columns, up to " + gib(r.log_bytes) + "; the limit is " +
-                      gib(kLargeRunLogBytes) + "; set by:" +
+    throw ConfigError(headline({"output.log_every", "sim.timestep", "sim.duration", "sim.control_every"}) +
+                      ": log.csv would have " + approx(r.log_rows) + " rows of " + std::to_string(log_columns) +
+                      " columns, up to " + gib(r.log_bytes) + "; the limit is " + gib(kLargeRunLogBytes) + "; set by:" +
                       keys({"sim.duration", "sim.timestep", "sim.control_every", "output.log_every"}) + escape);
   }
 }

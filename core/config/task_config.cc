@@ -17,7 +17,8 @@ const std::vector<TaskTypeInfo>& taskTypeTable() {
         {"rpy", "[0, 0, 0]", "rad", "the angles' desired values"},
         {"gain", "1", "1/s", "gain"}},
        "floating base"},
-      {TaskType::VehicleHeading, {{"yaw", "0", "rad", "desired heading"}, {"gain", "1", "1/s", "gain"}},
+      {TaskType::VehicleHeading,
+       {{"yaw", "0", "rad", "desired heading"}, {"gain", "1", "1/s", "gain"}},
        "floating or wheeled"},
       {TaskType::Posture,
        {{"q", "", "rad | m", "desired arm positions (default model.q0)"}, {"gain", "0.5", "1/s", "gain"}},
@@ -45,8 +46,9 @@ const std::string& taskListDescription() {
       s += std::string("} (") + t.meaning + ");";
     }
     s.back() = '.';
-    return s + " Gains: scalar or one per task row [1/s]. Absent = [{type: ee}], with joint_limits above it when a "
-               "controlled joint is limited and controller.joint_limits is on.";
+    return s +
+           " Gains: scalar or one per task row [1/s]. Absent = [{type: ee}], with joint_limits above it when a "
+           "controlled joint is limited and controller.joint_limits is on.";
   }();
   return text;
 }
@@ -65,7 +67,8 @@ class TaskParser {
   TaskParser(const ValueOrigins& o, size_t index) : origins_(o), key_("tasks[" + std::to_string(index) + "]") {}
 
   TaskConfig parse(const YAML::Node& n) const {
-    if (!n.IsMap()) fail("", n, "'" + valueText(n) + "' is not a task {type: ..., ...}; types are: " + choiceList<TaskType>(", "));
+    if (!n.IsMap())
+      fail("", n, "'" + valueText(n) + "' is not a task {type: ..., ...}; types are: " + choiceList<TaskType>(", "));
     if (!n["type"]) fail("", n, "a task needs a 'type'; types are: " + choiceList<TaskType>(", "));
     TaskConfig c;
     c.params.type = parseType(n["type"]);
@@ -106,23 +109,28 @@ class TaskParser {
     for (const TaskTypeInfo& i : taskTypeTable()) names.push_back(toString(i.type));
     const std::string v = type.IsScalar() ? type.Scalar() : valueText(type);
     const std::string near = nearestWord(v, names);
-    fail("type", type, "unknown task type '" + v + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                           "; types are: " + choiceList<TaskType>(", "));
+    fail("type", type,
+         "unknown task type '" + v + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+             "; types are: " + choiceList<TaskType>(", "));
   }
 
   void checkKeys(const YAML::Node& n, const TaskTypeInfo& info) const {
     for (const auto& kv : n) {
-      if (!kv.first.IsScalar()) fail("", kv.first, "a key must be a name, not '" + clipForMessage(valueText(kv.first)) + "'");
+      if (!kv.first.IsScalar())
+        fail("", kv.first, "a key must be a name, not '" + clipForMessage(valueText(kv.first)) + "'");
       const std::string k = kv.first.Scalar();
       if (k == "type") continue;
-      const auto known = std::find_if(info.keys.begin(), info.keys.end(), [&](const TaskKey& t) { return k == t.name; });
+      const auto known =
+          std::find_if(info.keys.begin(), info.keys.end(), [&](const TaskKey& t) { return k == t.name; });
       if (known != info.keys.end()) continue;
       std::vector<std::string> names;
       for (const TaskKey& t : info.keys) names.push_back(t.name);
       const std::string near = nearestWord(k, names);
-      fail(k, kv.first, "unknown key '" + k + "' for a " + toString(info.type) + " task" +
-                            (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; its keys are: " +
-                            (info.keys.empty() ? std::string("none (ee uses task.space, target and controller.gain)") : join(info.keys)));
+      fail(k, kv.first,
+           "unknown key '" + k + "' for a " + toString(info.type) + " task" +
+               (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; its keys are: " +
+               (info.keys.empty() ? std::string("none (ee uses task.space, target and controller.gain)")
+                                  : join(info.keys)));
     }
   }
 
@@ -135,12 +143,14 @@ class TaskParser {
     }
     if (n["margin"]) {
       p.margin = number(n["margin"], "margin", "rad | m");
-      if (!(p.margin > 0)) fail("margin", n["margin"], "the margin must be > 0 [rad | m], got " + valueText(n["margin"]));
+      if (!(p.margin > 0))
+        fail("margin", n["margin"], "the margin must be > 0 [rad | m], got " + valueText(n["margin"]));
     }
     if (n["axes"]) p.axes = axes(n["axes"]);
     if (n["rpy"]) {
       const std::vector<double> v = numbers(n["rpy"], "rpy", "rad", false);
-      if (v.size() != 3) fail("rpy", n["rpy"], "expected 3 numbers [roll, pitch, yaw] (rad), got " + valueText(n["rpy"]));
+      if (v.size() != 3)
+        fail("rpy", n["rpy"], "expected 3 numbers [roll, pitch, yaw] (rad), got " + valueText(n["rpy"]));
       p.rpy = Eigen::Vector3d(v[0], v[1], v[2]);
     }
     if (n["yaw"]) p.yaw = number(n["yaw"], "yaw", "rad");
@@ -163,7 +173,9 @@ class TaskParser {
   std::vector<double> numbers(const YAML::Node& n, const std::string& sub, const char* unit, bool scalar_ok) const {
     if (scalar_ok && n.IsScalar()) return {number(n, sub, unit)};
     if (!n.IsSequence() || n.size() == 0) {
-      fail(sub, n, "'" + valueText(n) + "' is not " + (scalar_ok ? "a number or " : "") + "a non-empty list of numbers [" + unit + "]");
+      fail(sub, n,
+           "'" + valueText(n) + "' is not " + (scalar_ok ? "a number or " : "") + "a non-empty list of numbers [" +
+               unit + "]");
     }
     std::vector<double> v;
     for (const auto& item : n) v.push_back(number(item, sub, unit));
@@ -172,13 +184,15 @@ class TaskParser {
 
   std::vector<int> axes(const YAML::Node& a) const {
     const std::vector<std::string> valid{"roll", "pitch", "yaw"};
-    if (!a.IsSequence() || a.size() == 0 || a.size() > 3) fail("axes", a, "'" + valueText(a) + "' is not a list of 1 to 3 of: roll, pitch, yaw");
+    if (!a.IsSequence() || a.size() == 0 || a.size() > 3)
+      fail("axes", a, "'" + valueText(a) + "' is not a list of 1 to 3 of: roll, pitch, yaw");
     std::vector<int> out;
     for (const auto& item : a) {
       const auto it = item.IsScalar() ? std::find(valid.begin(), valid.end(), item.Scalar()) : valid.end();
       if (it == valid.end()) fail("axes", item, "'" + valueText(item) + "' is not an axis; axes are: roll, pitch, yaw");
       const int idx = static_cast<int>(it - valid.begin());
-      if (std::find(out.begin(), out.end(), idx) != out.end()) fail("axes", item, "axis '" + item.Scalar() + "' is given twice");
+      if (std::find(out.begin(), out.end(), idx) != out.end())
+        fail("axes", item, "axis '" + item.Scalar() + "' is given twice");
       out.push_back(idx);
     }
     return out;
@@ -212,7 +226,8 @@ TaskParams defaultTaskParams(TaskType type) {
 
 std::vector<TaskConfig> parseTaskList(const YAML::Node& tasks, const ValueOrigins& origins) {
   if (!tasks.IsSequence() || tasks.size() == 0) {
-    throw ConfigError(origins.describe("tasks", tasks) + ": expected a non-empty list of tasks {type: ..., ...} in priority order; types are: " +
+    throw ConfigError(origins.describe("tasks", tasks) +
+                      ": expected a non-empty list of tasks {type: ..., ...} in priority order; types are: " +
                       choiceList<TaskType>(", "));
   }
   std::vector<TaskConfig> out;
@@ -220,11 +235,14 @@ std::vector<TaskConfig> parseTaskList(const YAML::Node& tasks, const ValueOrigin
   for (size_t i = 0; i < tasks.size(); ++i) {
     out.push_back(TaskParser(origins, i).parse(tasks[i]));
     if (out.back().params.type == TaskType::Ee && ++ee > 1) {
-      throw ConfigError(origins.describe("tasks[" + std::to_string(i) + "].type", tasks[i]["type"]) + ": the ee task is given twice; a stack has one ee task");
+      throw ConfigError(origins.describe("tasks[" + std::to_string(i) + "].type", tasks[i]["type"]) +
+                        ": the ee task is given twice; a stack has one ee task");
     }
   }
   if (ee == 0) {
-    throw ConfigError(origins.describe("tasks", tasks) + ": the stack has no ee task; add {type: ee} at its priority (the end effector is what a run tracks)");
+    throw ConfigError(
+        origins.describe("tasks", tasks) +
+        ": the stack has no ee task; add {type: ee} at its priority (the end effector is what a run tracks)");
   }
   return out;
 }

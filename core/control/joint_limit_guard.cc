@@ -1,8 +1,8 @@
 #include "core/control/joint_limit_guard.h"
 
-#include "core/expects.h"
-
 #include <algorithm>
+
+#include "core/expects.h"
 
 namespace vmsim {
 
@@ -12,7 +12,8 @@ JointLimitGuard::JointLimitGuard(const JointRanges& r, int nnu, double braking_t
 }
 
 bool JointLimitGuard::apply(const Eigen::VectorXd& q, double dt, Eigen::VectorXd* zeta) const {
-  VMSIM_EXPECTS(q.size() == ranges_.size() && zeta->size() == nnu_ + ranges_.size(), "joint-limit guard: sizes of the arm");
+  VMSIM_EXPECTS(q.size() == ranges_.size() && zeta->size() == nnu_ + ranges_.size(),
+                "joint-limit guard: sizes of the arm");
   const double T = dt + braking_time_;
   bool acted = false;
   for (int j = 0; j < ranges_.size(); ++j) {

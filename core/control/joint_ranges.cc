@@ -13,7 +13,8 @@ JointRanges JointRanges::unlimited(int n) {
 bool JointRanges::limited(int j) const { return std::isfinite(lo[j]) && std::isfinite(hi[j]); }
 
 bool JointRanges::anyLimited() const {
-  for (int j = 0; j < size(); ++j) if (limited(j)) return true;
+  for (int j = 0; j < size(); ++j)
+    if (limited(j)) return true;
   return false;
 }
 

@@ -12,7 +12,7 @@ struct JointRanges {
 
   static JointRanges unlimited(int n_arm);
   int size() const { return static_cast<int>(lo.size()); }
-  bool limited(int j) const;   // a finite range
+  bool limited(int j) const;  // a finite range
   bool anyLimited() const;
   // The closest approach to a range end over the limited joints: min_j min(q_j - lo_j,
   // hi_j - q_j) (negative when a joint is outside); +inf when no joint is limited.

@@ -26,7 +26,9 @@ TaskModel taskModel(const RateControllerSettings& s, int nzeta) {
 }  // namespace
 
 RateController::RateController(const RateControllerSettings& s, int nzeta)
-    : s_(s), m_(taskDimension(s.task)), n_(nzeta),
+    : s_(s),
+      m_(taskDimension(s.task)),
+      n_(nzeta),
       stack_(makeTaskStack(s.tasks, taskModel(s, nzeta), s.ranges, eeSettings(s))),
       priority_(s.priority, s.method, s.solver, nzeta, static_cast<int>(stack_.tasks.size())),
       guard_(s.ranges, s.model.nnu, s.braking_time, s.range_band) {

@@ -30,11 +30,11 @@ namespace vmsim {
 struct RateControllerSettings {
   TaskSpace task = TaskSpace::Position;  // the ee task's space
   SolverMethod method = SolverMethod::Dls;
-  SolverOptions solver;                  // weights: none, or one per DOF of zeta (wdls)
+  SolverOptions solver;                                      // weights: none, or one per DOF of zeta (wdls)
   Eigen::VectorXd gain = Eigen::VectorXd::Constant(1, 2.0);  // ee task: 1 entry or one per task row, >= 0 [1/s]
   bool feedforward = true;
   bool open_loop = false;
-  Eigen::VectorXd speed_limit;  // none, or one per DOF of zeta, > 0 [rad/s | m/s]
+  Eigen::VectorXd speed_limit;                  // none, or one per DOF of zeta, > 0 [rad/s | m/s]
   std::vector<TaskParams> tasks{TaskParams{}};  // the stack, highest first: exactly one ee task
   PriorityScheme priority = PriorityScheme::Recursive;
   TaskModel model;              // nnu, floating, q0 and joint types of the n_arm arm joints
@@ -45,12 +45,12 @@ struct RateControllerSettings {
 };
 
 struct RateCommand {
-  Eigen::VectorXd zeta;       // n, after limits
-  Eigen::VectorXd error;      // m, e = sigma_d - sigma of the ee task
-  double pos_err = 0;         // |position part of the 6-D error| [m]
-  double ori_err = 0;         // |rotation vector of R_d R^T| [rad]
-  double limit_scale = 1;     // factor applied by the velocity limits (1 = none)
-  bool range_guard_acted = false;  // the joint-range guarantee reduced the command
+  Eigen::VectorXd zeta;                  // n, after limits
+  Eigen::VectorXd error;                 // m, e = sigma_d - sigma of the ee task
+  double pos_err = 0;                    // |position part of the 6-D error| [m]
+  double ori_err = 0;                    // |rotation vector of R_d R^T| [rad]
+  double limit_scale = 1;                // factor applied by the velocity limits (1 = none)
+  bool range_guard_acted = false;        // the joint-range guarantee reduced the command
   SolveStatus status = SolveStatus::Ok;  // of the ee task's level
 };
 

@@ -9,9 +9,9 @@
 namespace vmsim {
 
 struct ResolvedRateLaw {
-  Eigen::VectorXd gain;      // K diagonal (m), [1/s]
-  bool feedforward = true;   // add sigma_d_dot
-  bool open_loop = false;    // no feedback term: the seeds' drifting open-loop scheme
+  Eigen::VectorXd gain;     // K diagonal (m), [1/s]
+  bool feedforward = true;  // add sigma_d_dot
+  bool open_loop = false;   // no feedback term: the seeds' drifting open-loop scheme
 
   // The commanded task velocity x_dot = sigma_d_dot + K e (m), per the switches above.
   void commandedTaskVelocity(const Eigen::VectorXd& sigma_d_dot, const Eigen::VectorXd& e,

@@ -1,9 +1,8 @@
 #include "core/control/target.h"
 
-#include "core/expects.h"
-
 #include <cmath>
 
+#include "core/expects.h"
 #include "core/kinematics/rotation.h"
 
 namespace vmsim {
@@ -28,7 +27,8 @@ Target::Target(const TargetSpec& spec) : spec_(spec) {
       VMSIM_EXPECTS(spec_.waypoints[i].t > spec_.waypoints[i - 1].t, "waypoint times increasing strictly");
     }
   }
-  VMSIM_EXPECTS(spec_.orientation != OrientationMode::Follow || alwaysMoves(spec_), "orientation follow on a path that always moves");
+  VMSIM_EXPECTS(spec_.orientation != OrientationMode::Follow || alwaysMoves(spec_),
+                "orientation follow on a path that always moves");
   R_offset_ = rotationFromRpy(spec_.rpy.x(), spec_.rpy.y(), spec_.rpy.z());
 }
 
@@ -36,9 +36,7 @@ void Target::position(double t, TargetState* s) const {
   const TargetSpec& k = spec_;
   const double w = 2.0 * M_PI / k.period;
   switch (k.path) {
-    case TargetPath::Static:
-      s->p = k.point;
-      break;
+    case TargetPath::Static: s->p = k.point; break;
     case TargetPath::Line:
       s->p = k.point + k.velocity * t;
       s->v = k.velocity;

@@ -37,7 +37,7 @@ struct TargetSpec {
   double phase = 0.0;                                  // [rad]
   std::vector<Waypoint> waypoints;                     // timed, piecewise linear
   OrientationMode orientation = OrientationMode::Fixed;
-  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       // fixed orientation, or offset on follow
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  // fixed orientation, or offset on follow
 };
 
 // Whether a path repeats with target.period (circle, figure8).

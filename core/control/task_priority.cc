@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 #include "core/expects.h"
 
 namespace vmsim {
@@ -102,9 +101,10 @@ void TaskPriority::subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd
   // no eigenproblem.
   bool cholesky = false;
   if (m > 0 && m <= B.cols()) {
-    l->gram.noalias() = B.lazyProduct(B.transpose());  // B B^T, for the test and the factor
+    l->gram.noalias() = B.lazyProduct(B.transpose());     // B B^T, for the test and the factor
     const double frobenius = std::sqrt(l->gram.trace());  // |B|_F
-    cholesky = l->row_space_values.certainlyAtLeastFromGram(l->gram, std::max(tolerance_, frobenius / kProjectorConditionLimit));
+    cholesky = l->row_space_values.certainlyAtLeastFromGram(l->gram,
+                                                            std::max(tolerance_, frobenius / kProjectorConditionLimit));
   }
   if (cholesky) {
     l->llt.compute(l->gram);
@@ -126,8 +126,10 @@ void TaskPriority::subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd
   for (Eigen::Index c = 0; c < sv.size(); ++c) {
     if (!(sv[c] > tolerance_)) continue;
     const auto v = l->svd.matrixV().col(c);
-    if (weighted) N_.noalias() -= w_half_inv_.cwiseProduct(v) * w_half_.cwiseProduct(v).transpose();
-    else N_.noalias() -= v * v.transpose();
+    if (weighted)
+      N_.noalias() -= w_half_inv_.cwiseProduct(v) * w_half_.cwiseProduct(v).transpose();
+    else
+      N_.noalias() -= v * v.transpose();
   }
 }
 
@@ -148,7 +150,7 @@ void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* z
     t.commandedVelocity(&l.x);
     const Eigen::MatrixXd& J = t.jacobian();
     if (!first) l.A.noalias() = J.lazyProduct(N_);  // small: coefficient-wise, no GEMM packing
-    const Eigen::MatrixXd& A = first ? J : l.A;  // J_i N_{i-1}
+    const Eigen::MatrixXd& A = first ? J : l.A;     // J_i N_{i-1}
     if (scheme_ == PriorityScheme::Recursive) {
       // zeta_i = zeta_{i-1} + (J_i N_{i-1})# (x_i - J_i zeta_{i-1})
       if (first) {
@@ -162,11 +164,15 @@ void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* z
     } else {
       // zeta_i = zeta_{i-1} + N_{i-1} J_i# x_i
       l.solver->solve(J, l.x, &l.result);
-      if (first) dzeta_ = l.result.zeta;
-      else dzeta_.noalias() = N_ * l.result.zeta;
+      if (first)
+        dzeta_ = l.result.zeta;
+      else
+        dzeta_.noalias() = N_ * l.result.zeta;
     }
-    if (first) *zeta = dzeta_;
-    else *zeta += dzeta_;
+    if (first)
+      *zeta = dzeta_;
+    else
+      *zeta += dzeta_;
     // N_i = N_{i-1} - V_r V_r^T (row space of J_i N_{i-1}); not needed after the last level
     if (below) {
       if (weighted) l.A_scaled.noalias() = A * w_half_inv_.asDiagonal();
@@ -194,13 +200,16 @@ void TaskPriority::solve(const std::vector<Task*>& tasks, Eigen::VectorXd* zeta)
   solveOnce(tasks, zeta);  // the command without set-based rows
   if (!set_based) return;
   bool changed = false;
-  for (Task* t : tasks) if (t->setBased()) changed = t->activate(*zeta) || changed;
+  for (Task* t : tasks)
+    if (t->setBased()) changed = t->activate(*zeta) || changed;
   int max_rounds = 0;
-  for (Task* t : tasks) if (t->setBased()) max_rounds += t->maxDimension();
+  for (Task* t : tasks)
+    if (t->setBased()) max_rounds += t->maxDimension();
   for (int round = 0; changed && round < max_rounds; ++round) {
     solveOnce(tasks, zeta);
     changed = false;
-    for (Task* t : tasks) if (t->setBased()) changed = t->grow(*zeta) || changed;
+    for (Task* t : tasks)
+      if (t->setBased()) changed = t->grow(*zeta) || changed;
   }
 }
 

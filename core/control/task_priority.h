@@ -10,21 +10,18 @@
 // with # the configured velocity solver (controller.method). For wdls with weights W the
 // projectors are W-orthogonal, N_i = N_{i-1} - W^-1/2 V_r V_r^T W^1/2 with V_r from the SVD of
 // J_i N_{i-1} W^-1/2: the weighted solution W^-1 (J_i N)^T y then still lies in the null space
-// of the levels above, and a compatible stack reaches the weighted minimum norm of [J_1; ...]. A one-task stack is the seeds'
-// resolved-rate law zeta = J# x, computed by the same code (level 1 has N_0 = I and is solved
-// on J_1 itself). Set-based tasks: the stack is first solved without their rows; they then
-// choose their active rows from that command, and the stack is solved again until no further
-// row is needed (at most once per set-based row).
-// The projector P_i = V_r V_r^T onto the row space of B = J_i N_{i-1} (or B W^-1/2) comes from
-// a Cholesky factor of B B^T when B has full row rank and is well conditioned: with
-// B B^T = L L^T, the rows of Y = L^-1 B are an orthonormal basis of that row space and
-// P_i = Y^T Y (Cholesky QR: B (I - P_i) = 0 to rounding, P_i orthogonal to about
-// eps cond(B)^2, at most ~2e-12 below kProjectorConditionLimit; no SVD). "Well conditioned" is
-// the sufficient sigma_min >= max(pinv_tolerance, |B|_F / kProjectorConditionLimit), decided by
-// one Cholesky test (core/solvers/singular_values.h). Otherwise (rank deficient, a singular value
-// at or below pinv_tolerance, or ill conditioned) from the rank-revealing SVD of B as written above.
-// Sized at construction and by reserve(); after reserve(), solve() does not allocate, also when
-// a set-based task's active set changes (each row count of its level has its own buffers).
+// of the levels above, and a compatible stack reaches the weighted minimum norm of [J_1; ...]. A one-task stack is the
+// seeds' resolved-rate law zeta = J# x, computed by the same code (level 1 has N_0 = I and is solved on J_1 itself).
+// Set-based tasks: the stack is first solved without their rows; they then choose their active rows from that command,
+// and the stack is solved again until no further row is needed (at most once per set-based row). The projector P_i =
+// V_r V_r^T onto the row space of B = J_i N_{i-1} (or B W^-1/2) comes from a Cholesky factor of B B^T when B has full
+// row rank and is well conditioned: with B B^T = L L^T, the rows of Y = L^-1 B are an orthonormal basis of that row
+// space and P_i = Y^T Y (Cholesky QR: B (I - P_i) = 0 to rounding, P_i orthogonal to about eps cond(B)^2, at most
+// ~2e-12 below kProjectorConditionLimit; no SVD). "Well conditioned" is the sufficient sigma_min >= max(pinv_tolerance,
+// |B|_F / kProjectorConditionLimit), decided by one Cholesky test (core/solvers/singular_values.h). Otherwise (rank
+// deficient, a singular value at or below pinv_tolerance, or ill conditioned) from the rank-revealing SVD of B as
+// written above. Sized at construction and by reserve(); after reserve(), solve() does not allocate, also when a
+// set-based task's active set changes (each row count of its level has its own buffers).
 #pragma once
 
 #include <memory>
@@ -47,8 +44,7 @@ class TaskPriority {
   // Above this condition number of B the projector comes from the SVD of B.
   static constexpr double kProjectorConditionLimit = 1e2;
 
-  TaskPriority(PriorityScheme scheme, SolverMethod method, const SolverOptions& options, int nzeta,
-               int levels);
+  TaskPriority(PriorityScheme scheme, SolverMethod method, const SolverOptions& options, int nzeta, int levels);
   // Preallocates the buffers of every row count a set-based task of `tasks` can have (a solve
   // of each size on zeros), so that solve() allocates nothing. Optional: without it the
   // buffers are sized on first use.
@@ -68,9 +64,9 @@ class TaskPriority {
   struct LevelRows {  // a level's solve at one row count
     std::unique_ptr<VelocitySolver> solver;
     SolveResult result;
-    Eigen::MatrixXd A;              // J_i N_{i-1}
-    Eigen::VectorXd x, r;           // x_i, and the residual x_i - J_i zeta_{i-1}
-    Eigen::MatrixXd A_scaled;       // A W^-1/2 (wdls with weights)
+    Eigen::MatrixXd A;         // J_i N_{i-1}
+    Eigen::VectorXd x, r;      // x_i, and the residual x_i - J_i zeta_{i-1}
+    Eigen::MatrixXd A_scaled;  // A W^-1/2 (wdls with weights)
     // The projector's inputs: the Cholesky test of B's conditioning, B B^T, its Cholesky
     // factor, Y = L^-1 B (m x n); the SVD
     // where those do not serve.
@@ -101,8 +97,8 @@ class TaskPriority {
   double tolerance_;
   int n_;
   std::vector<Level> levels_;
-  Eigen::MatrixXd N_;      // n x n
-  Eigen::MatrixXd P_;      // n x n, the weighted projector (wdls with weights)
+  Eigen::MatrixXd N_;  // n x n
+  Eigen::MatrixXd P_;  // n x n, the weighted projector (wdls with weights)
   Eigen::VectorXd w_half_, w_half_inv_;
   Eigen::VectorXd dzeta_;  // n
   int solves_ = 0;

@@ -7,16 +7,16 @@
 namespace vmsim {
 
 struct TrackingSummary {
-  double rms_position_error = 0.0;    // [m] over all ticks
-  double max_position_error = 0.0;    // [m]
-  double final_position_error = 0.0;  // [m] at the last tick
-  double rms_orientation_error = 0.0; // [rad]
-  double settle_time = 0.0;           // [s] first tick from which on the error stays < threshold
-                                      // (the first tick's time if it always was); NaN if never
-  double peak_speed = 0.0;            // max |zeta_i| over DOFs and ticks [rad/s or m/s]
+  double rms_position_error = 0.0;     // [m] over all ticks
+  double max_position_error = 0.0;     // [m]
+  double final_position_error = 0.0;   // [m] at the last tick
+  double rms_orientation_error = 0.0;  // [rad]
+  double settle_time = 0.0;            // [s] first tick from which on the error stays < threshold
+                                       // (the first tick's time if it always was); NaN if never
+  double peak_speed = 0.0;             // max |zeta_i| over DOFs and ticks [rad/s or m/s]
   double min_sigma_min = std::numeric_limits<double>::infinity();
-  long saturated_ticks = 0;           // ticks where velocity limits scaled the command
-  long degraded_ticks = 0;            // ticks where the solver reported degraded/failed
+  long saturated_ticks = 0;  // ticks where velocity limits scaled the command
+  long degraded_ticks = 0;   // ticks where the solver reported degraded/failed
   long ticks = 0;
 };
 

@@ -2,7 +2,6 @@
 
 #include "core/expects.h"
 
-
 namespace vmsim {
 
 double scaleToVelocityLimits(const Eigen::VectorXd& limits, Eigen::VectorXd* zeta) {

@@ -1,7 +1,5 @@
 #include "core/io/atomic_file.h"
 
-#include "core/io/abort_cleanup.h"
-
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
@@ -12,6 +10,8 @@
 
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include "core/io/abort_cleanup.h"
 
 namespace vmsim {
 namespace {

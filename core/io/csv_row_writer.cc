@@ -12,7 +12,11 @@ constexpr size_t kRowsPerWrite = 64;
 }  // namespace
 
 CsvRowWriter::CsvRowWriter(std::ostream* out, size_t columns, size_t payload, RowDeriver* deriver)
-    : out_(out), columns_(columns), width_(columns + payload), deriver_(deriver), ring_(kRingRows * width_),
+    : out_(out),
+      columns_(columns),
+      width_(columns + payload),
+      deriver_(deriver),
+      ring_(kRingRows * width_),
       write_(kRingRows, 0) {
   text_.reserve(kRowsPerWrite * 32 * std::max<size_t>(columns_, 1));
   writer_ = std::thread([this] { writerLoop(); });

@@ -40,7 +40,7 @@ class CsvRowWriter {
   CsvRowWriter& operator=(const CsvRowWriter&) = delete;
 
   void push(const double* values, bool write = true);  // `columns` values, then `payload` more
-  void finish();                    // every pushed row written; idempotent
+  void finish();                                       // every pushed row written; idempotent
   size_t columns() const { return columns_; }
 
   static constexpr size_t kRingRows = 4096;
@@ -57,7 +57,7 @@ class CsvRowWriter {
   std::atomic<size_t> produced_{0};  // rows pushed
   std::atomic<size_t> consumed_{0};  // rows written by the writer
   std::atomic<bool> stop_{false};
-  std::string text_;                 // the writer's buffer
+  std::string text_;  // the writer's buffer
   std::thread writer_;
 };
 

@@ -40,7 +40,8 @@ bool isStaleTempName(const std::string& name) {
   const std::string rest = name.substr(at + 5);
   const size_t dot = rest.find('.');
   if (dot == 0 || dot == std::string::npos || dot > 9 || dot + 1 == rest.size()) return false;
-  if (rest.find_first_not_of("0123456789.") != std::string::npos || rest.find('.', dot + 1) != std::string::npos) return false;
+  if (rest.find_first_not_of("0123456789.") != std::string::npos || rest.find('.', dot + 1) != std::string::npos)
+    return false;
   const pid_t pid = static_cast<pid_t>(std::stol(rest.substr(0, dot)));
   return pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH;  // its writer is gone
 }
@@ -48,7 +49,8 @@ bool isStaleTempName(const std::string& name) {
 OutputLock::OutputLock(const std::string& dir) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
-    throw ConfigError("--out " + dir + ": exists and is not a directory; give a directory (it is created when missing)");
+    throw ConfigError("--out " + dir +
+                      ": exists and is not a directory; give a directory (it is created when missing)");
   }
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {

@@ -10,7 +10,7 @@ namespace vmsim {
 
 // The most bytes vmsim reads from one input file (config, sweep file, DH table, MJCF model).
 constexpr std::uintmax_t kMaxInputFileBytes = 64ull << 20;  // 64 MiB
-extern const char* const kInputFileRule;  // "vmsim reads only regular files of at most 64 MiB"
+extern const char* const kInputFileRule;                    // "vmsim reads only regular files of at most 64 MiB"
 
 // Why `path` is not a readable input file, or "" when it is a regular file (after symlinks)
 // of at most max_bytes: "does not exist", "is a directory", "is not a regular file (a

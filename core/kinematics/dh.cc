@@ -1,8 +1,8 @@
 #include "core/kinematics/dh.h"
 
-#include "core/expects.h"
-
 #include <cctype>
+
+#include "core/expects.h"
 
 namespace vmsim {
 
@@ -31,17 +31,14 @@ Eigen::Isometry3d dhTransform(double d, double theta, double a, double alpha) {
   const double ct = std::cos(theta), st = std::sin(theta);
   const double ca = std::cos(alpha), sa = std::sin(alpha);
   Eigen::Matrix4d A;
-  A << ct, -st * ca, st * sa, a * ct,
-       st, ct * ca, -ct * sa, a * st,
-       0.0, sa, ca, d,
-       0.0, 0.0, 0.0, 1.0;
+  A << ct, -st * ca, st * sa, a * ct, st, ct * ca, -ct * sa, a * st, 0.0, sa, ca, d, 0.0, 0.0, 0.0, 1.0;
   Eigen::Isometry3d T;
   T.matrix() = A;
   return T;
 }
 
-DhChain::DhChain(std::vector<DhRow> rows, const Eigen::Isometry3d& base,
-                 const Eigen::Isometry3d& tool, DhConvention convention)
+DhChain::DhChain(std::vector<DhRow> rows, const Eigen::Isometry3d& base, const Eigen::Isometry3d& tool,
+                 DhConvention convention)
     : rows_(std::move(rows)), base_(base), tool_(tool), convention_(convention) {
   VMSIM_EXPECTS(!rows_.empty(), "a DH chain of at least one joint");
 }

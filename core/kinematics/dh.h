@@ -57,8 +57,7 @@ Eigen::Isometry3d modifiedDhTransform(double a, double alpha, double d, double t
 //   0T_E = base * A_1(q_1) ... A_n(q_n) * tool.
 class DhChain {
  public:
-  explicit DhChain(std::vector<DhRow> rows,
-                   const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity(),
+  explicit DhChain(std::vector<DhRow> rows, const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity(),
                    const Eigen::Isometry3d& tool = Eigen::Isometry3d::Identity(),
                    DhConvention convention = DhConvention::Standard);
 

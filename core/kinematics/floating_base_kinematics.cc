@@ -8,14 +8,11 @@ namespace vmsim {
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
   Eigen::Matrix3d S;
-  S << 0, -a.z(), a.y(),
-       a.z(), 0, -a.x(),
-      -a.y(), a.x(), 0;
+  S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
   return S;
 }
 
-Matrix6d floatingBaseColumns(const Eigen::Matrix3d& R, const Eigen::Vector3d& p_b,
-                             const Eigen::Vector3d& p_ee) {
+Matrix6d floatingBaseColumns(const Eigen::Matrix3d& R, const Eigen::Vector3d& p_b, const Eigen::Vector3d& p_ee) {
   Matrix6d J;
   J.topLeftCorner<3, 3>() = R;
   J.topRightCorner<3, 3>() = -skew(p_ee - p_b) * R;
@@ -24,8 +21,8 @@ Matrix6d floatingBaseColumns(const Eigen::Matrix3d& R, const Eigen::Vector3d& p_
   return J;
 }
 
-void integrateBodyTwist(const Eigen::Vector3d& v_b, const Eigen::Vector3d& w_b, double dt,
-                        Eigen::Matrix3d* R, Eigen::Vector3d* p) {
+void integrateBodyTwist(const Eigen::Vector3d& v_b, const Eigen::Vector3d& w_b, double dt, Eigen::Matrix3d* R,
+                        Eigen::Vector3d* p) {
   const Eigen::Vector3d phi = w_b * dt;
   const double theta = phi.norm();
   const Eigen::Matrix3d S = skew(phi);
@@ -39,8 +36,8 @@ void integrateBodyTwist(const Eigen::Vector3d& v_b, const Eigen::Vector3d& w_b, 
     b = (theta - std::sin(theta)) / (theta * theta * theta);
   }
   const Eigen::Matrix3d V = Eigen::Matrix3d::Identity() + a * S + b * S * S;
-  const Eigen::Matrix3d dR = theta > 0 ? Eigen::AngleAxisd(theta, phi / theta).toRotationMatrix()
-                                       : Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d dR =
+      theta > 0 ? Eigen::AngleAxisd(theta, phi / theta).toRotationMatrix() : Eigen::Matrix3d::Identity();
   *p += (*R) * (V * (v_b * dt));
   *R = (*R) * dR;
 }

@@ -14,16 +14,15 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 // first) for a point p_ee rigidly carried along (the arm held still):
 //   v_ee = R v_b + (R w_b) x (p_ee - p_b)  ->  [ R   -[p_ee - p_b]x R ]
 //   w_ee = R w_b                           ->  [ 0    R               ]
-Matrix6d floatingBaseColumns(const Eigen::Matrix3d& R, const Eigen::Vector3d& p_b,
-                             const Eigen::Vector3d& p_ee);
+Matrix6d floatingBaseColumns(const Eigen::Matrix3d& R, const Eigen::Vector3d& p_b, const Eigen::Vector3d& p_ee);
 
 // Exact integration of a body twist held constant over dt [s] (the exponential map of SE(3)):
 //   T(t + dt) = T(t) exp(dt [v_b; w_b]^),  phi = w_b dt, theta = |phi|:
 //   R' = R exp([phi]x),  p' = p + R V(phi) v_b dt,
 //   V = I + (1 - cos theta)/theta^2 [phi]x + (theta - sin theta)/theta^3 [phi]x^2.
 // Series are used for small theta, so the map is smooth through w_b = 0.
-void integrateBodyTwist(const Eigen::Vector3d& v_b, const Eigen::Vector3d& w_b, double dt,
-                        Eigen::Matrix3d* R, Eigen::Vector3d* p);
+void integrateBodyTwist(const Eigen::Vector3d& v_b, const Eigen::Vector3d& w_b, double dt, Eigen::Matrix3d* R,
+                        Eigen::Vector3d* p);
 
 // [a]x: the cross-product matrix, [a]x b = a x b.
 Eigen::Matrix3d skew(const Eigen::Vector3d& a);

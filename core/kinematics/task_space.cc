@@ -28,8 +28,7 @@ void taskError(TaskSpace s, const Frame& d, const Frame& a, Eigen::VectorXd* e) 
   }
 }
 
-void taskVelocity(TaskSpace s, const Eigen::Vector3d& v_d, const Eigen::Vector3d& w_d,
-                  Eigen::VectorXd* sd) {
+void taskVelocity(TaskSpace s, const Eigen::Vector3d& v_d, const Eigen::Vector3d& w_d, Eigen::VectorXd* sd) {
   sd->resize(taskDimension(s));
   switch (s) {
     case TaskSpace::Position: *sd = v_d; break;

@@ -28,7 +28,6 @@ void taskJacobian(TaskSpace s, const Matrix6Xd& J, Eigen::MatrixXd* J_task);
 void taskError(TaskSpace s, const Frame& desired, const Frame& actual, Eigen::VectorXd* e);
 
 // The task feedforward sigma_d_dot (m) from the desired twist [v_d; w_d] (world frame).
-void taskVelocity(TaskSpace s, const Eigen::Vector3d& v_d, const Eigen::Vector3d& w_d,
-                  Eigen::VectorXd* sigma_dot);
+void taskVelocity(TaskSpace s, const Eigen::Vector3d& v_d, const Eigen::Vector3d& w_d, Eigen::VectorXd* sigma_dot);
 
 }  // namespace vmsim

@@ -28,8 +28,7 @@ UnicyclePose integrateUnicycle(const UnicyclePose& s, double v, double omega, do
   return out;
 }
 
-Eigen::Matrix<double, 6, 2> unicycleColumns(double psi, const Eigen::Vector3d& p_axle,
-                                            const Eigen::Vector3d& p_ee) {
+Eigen::Matrix<double, 6, 2> unicycleColumns(double psi, const Eigen::Vector3d& p_axle, const Eigen::Vector3d& p_ee) {
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
   Eigen::Matrix<double, 6, 2> J;
   J.col(0) << std::cos(psi), std::sin(psi), 0, 0, 0, 0;

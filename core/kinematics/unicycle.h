@@ -23,8 +23,7 @@ UnicyclePose integrateUnicycle(const UnicyclePose& pose, double v, double omega,
 // first) for a point p_ee carried along (the arm held still), A = axle midpoint (world):
 //   v:     [h; 0],                   h = [cos psi, sin psi, 0]
 //   omega: [z x (p_ee - p_A); z],    z = [0, 0, 1]
-Eigen::Matrix<double, 6, 2> unicycleColumns(double psi, const Eigen::Vector3d& p_axle,
-                                            const Eigen::Vector3d& p_ee);
+Eigen::Matrix<double, 6, 2> unicycleColumns(double psi, const Eigen::Vector3d& p_axle, const Eigen::Vector3d& p_ee);
 
 // Wheel speeds [rad/s] for (v, omega) with wheel radius r [m] and track width b [m]
 // (distance between the wheel contact points):  omega_L,R = (v -/+ omega b / 2) / r.

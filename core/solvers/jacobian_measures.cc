@@ -9,8 +9,7 @@ JacobianMeasures measureJacobian(const Eigen::VectorXd& s) {
   if (s.size() == 0) return m;
   m.manipulability = s.prod();
   m.sigma_min = s.minCoeff();
-  m.condition = m.sigma_min > 0 ? s.maxCoeff() / m.sigma_min
-                                : std::numeric_limits<double>::infinity();
+  m.condition = m.sigma_min > 0 ? s.maxCoeff() / m.sigma_min : std::numeric_limits<double>::infinity();
   return m;
 }
 

@@ -8,8 +8,10 @@ namespace {
 // G = J J^T (m <= n) or J^T J (m > n), k x k.
 template <typename Gram>
 void formGram(const Eigen::MatrixXd& J, Gram* G) {
-  if (J.rows() <= J.cols()) G->noalias() = J * J.transpose();
-  else G->noalias() = J.transpose() * J;
+  if (J.rows() <= J.cols())
+    G->noalias() = J * J.transpose();
+  else
+    G->noalias() = J.transpose() * J;
 }
 
 }  // namespace
@@ -73,9 +75,21 @@ bool SingularValues::certainlyAtLeastFromGram(const Eigen::MatrixXd& G, double s
 bool SingularValues::certainlyAtLeast(const Eigen::MatrixXd& J, double s) {
   if (s <= 0) return true;
   switch (std::min(J.rows(), J.cols())) {
-    case 6: { Eigen::Matrix<double, 6, 6> G; formGram(J, &G); return certainlyAtLeast<6>(G, s); }
-    case 3: { Eigen::Matrix<double, 3, 3> G; formGram(J, &G); return certainlyAtLeast<3>(G, s); }
-    case 2: { Eigen::Matrix<double, 2, 2> G; formGram(J, &G); return certainlyAtLeast<2>(G, s); }
+    case 6: {
+      Eigen::Matrix<double, 6, 6> G;
+      formGram(J, &G);
+      return certainlyAtLeast<6>(G, s);
+    }
+    case 3: {
+      Eigen::Matrix<double, 3, 3> G;
+      formGram(J, &G);
+      return certainlyAtLeast<3>(G, s);
+    }
+    case 2: {
+      Eigen::Matrix<double, 2, 2> G;
+      formGram(J, &G);
+      return certainlyAtLeast<2>(G, s);
+    }
     default: break;
   }
   formGram(J, &gram_);
@@ -88,9 +102,24 @@ void SingularValues::compute(const Eigen::MatrixXd& J, Eigen::VectorXd* out) {
   exact_ = false;
   if (k == 0) return;
   switch (k) {
-    case 6: { Eigen::Matrix<double, 6, 6> G; formGram(J, &G); computeFromGram<6>(J, G, out); return; }
-    case 3: { Eigen::Matrix<double, 3, 3> G; formGram(J, &G); computeFromGram<3>(J, G, out); return; }
-    case 2: { Eigen::Matrix<double, 2, 2> G; formGram(J, &G); computeFromGram<2>(J, G, out); return; }
+    case 6: {
+      Eigen::Matrix<double, 6, 6> G;
+      formGram(J, &G);
+      computeFromGram<6>(J, G, out);
+      return;
+    }
+    case 3: {
+      Eigen::Matrix<double, 3, 3> G;
+      formGram(J, &G);
+      computeFromGram<3>(J, G, out);
+      return;
+    }
+    case 2: {
+      Eigen::Matrix<double, 2, 2> G;
+      formGram(J, &G);
+      computeFromGram<2>(J, G, out);
+      return;
+    }
     default: break;
   }
   formGram(J, &gram_);

@@ -49,7 +49,7 @@ class SingularValues {
   bool lastWasExact() const { return exact_; }
 
  private:
-  Eigen::MatrixXd gram_;  // k x k (k other than 6, 3, 2: those are fixed-size on the stack)
+  Eigen::MatrixXd gram_;                         // k x k (k other than 6, 3, 2: those are fixed-size on the stack)
   Eigen::MatrixXd certificate_shifted_;          // G - shift I, for the dynamic-size certificate
   Eigen::LLT<Eigen::MatrixXd> certificate_llt_;  // its factor
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_;

@@ -1,8 +1,6 @@
 #include "core/solvers/solver.h"
 
 #include "core/expects.h"
-
-
 #include "core/solvers/solver_dls.h"
 #include "core/solvers/solver_inverse.h"
 #include "core/solvers/solver_pinv.h"

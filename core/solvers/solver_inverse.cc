@@ -4,8 +4,7 @@
 
 namespace vmsim {
 
-void InverseSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot,
-                          SolveResult* out) {
+void InverseSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) {
   singular_values_.compute(J, &values_);
   const double sigma_min = values_.size() ? values_.minCoeff() : 0.0;
   if (J.rows() != J.cols() || sigma_min < options_.singular_threshold) {

@@ -2,8 +2,7 @@
 
 namespace vmsim {
 
-void TransposeSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot,
-                            SolveResult* out) {
+void TransposeSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) {
   singular_values_.compute(J, &values_);
   // zeta = alpha J^T x_dot
   out->zeta.noalias() = options_.transpose_gain * (J.transpose() * x_dot);

@@ -32,8 +32,10 @@ void JointLimitsTask::update(const TaskInputs& in) {
     if (ranges_.limited(j)) {
       const double lower = ranges_.lo[j] + margin_[j], upper = ranges_.hi[j] - margin_[j];
       // lower <= upper (margin capped at half the range), so the zones do not overlap
-      if (q_[j] < lower) s = +1, reference_[j] = lower;
-      else if (q_[j] > upper) s = -1, reference_[j] = upper;
+      if (q_[j] < lower)
+        s = +1, reference_[j] = lower;
+      else if (q_[j] > upper)
+        s = -1, reference_[j] = upper;
     }
     side_[static_cast<size_t>(j)] = s;
     if (s != 0) depth2 += (reference_[j] - q_[j]) * (reference_[j] - q_[j]);

@@ -39,7 +39,7 @@ class JointLimitsTask final : public Task {
   void fillRows();
 
   JointRanges ranges_;
-  Eigen::VectorXd margin_;   // n_arm, capped at half of each range
+  Eigen::VectorXd margin_;  // n_arm, capped at half of each range
   int nnu_;
   Eigen::VectorXd q_, reference_;  // n_arm: positions and the zone boundary each aims at
   std::vector<int> side_;

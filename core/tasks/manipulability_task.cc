@@ -1,10 +1,10 @@
 #include "core/tasks/manipulability_task.h"
 
-#include "core/expects.h"
-
 #include <cmath>
 
 #include <Eigen/Geometry>
+
+#include "core/expects.h"
 
 namespace vmsim {
 
@@ -40,7 +40,9 @@ double manipulabilityGradient(TaskSpace space, const Eigen::Ref<const Matrix6Xd>
 
 ManipulabilityTask::ManipulabilityTask(const TaskModel& model, TaskSpace space, const Eigen::VectorXd& gain)
     : Task("manipulability", model.narm(), model.nzeta, gain),
-      space_(space), revolute_(model.revolute), nnu_(model.nnu) {
+      space_(space),
+      revolute_(model.revolute),
+      nnu_(model.nnu) {
   VMSIM_EXPECTS(static_cast<int>(revolute_.size()) == model.narm(), "manipulability: one joint type per arm joint");
   jacobian_.rightCols(model.narm()).setIdentity();
 }

@@ -15,29 +15,29 @@
 
 #include <Eigen/Core>
 
-#include "core/kinematics/geometric_jacobian.h"
 #include "core/control/resolved_rate.h"
 #include "core/control/target.h"
+#include "core/kinematics/geometric_jacobian.h"
 #include "core/kinematics/task_space.h"
 
 namespace vmsim {
 
 // What a task reads at one control tick (all owned by the caller, valid during update()).
 struct TaskInputs {
-  const Matrix6Xd* ee_jacobian = nullptr;  // 6 x n twist Jacobian at the ee (world, linear first)
-  Frame ee;                                // measured end-effector frame (world)
-  TargetState target;                      // desired end-effector state
-  const Eigen::VectorXd* q_arm = nullptr;  // n_arm arm joint positions [rad | m]
+  const Matrix6Xd* ee_jacobian = nullptr;                   // 6 x n twist Jacobian at the ee (world, linear first)
+  Frame ee;                                                 // measured end-effector frame (world)
+  TargetState target;                                       // desired end-effector state
+  const Eigen::VectorXd* q_arm = nullptr;                   // n_arm arm joint positions [rad | m]
   Eigen::Matrix3d vehicle_R = Eigen::Matrix3d::Identity();  // vehicle frame (when nnu > 0)
 };
 
 // The model facts a task is built against (fixed for a run).
 struct TaskModel {
-  int nzeta = 0;              // n
-  int nnu = 0;                // vehicle DOFs first in zeta (0: fixed base or locked vehicle)
-  bool floating = false;      // the vehicle is a floating base (all 6 rotations and translations)
-  Eigen::VectorXd q0;         // n_arm initial arm positions
-  std::vector<bool> revolute; // n_arm: hinge (true) or slide (false)
+  int nzeta = 0;               // n
+  int nnu = 0;                 // vehicle DOFs first in zeta (0: fixed base or locked vehicle)
+  bool floating = false;       // the vehicle is a floating base (all 6 rotations and translations)
+  Eigen::VectorXd q0;          // n_arm initial arm positions
+  std::vector<bool> revolute;  // n_arm: hinge (true) or slide (false)
   int narm() const { return nzeta - nnu; }
 };
 
@@ -79,8 +79,8 @@ class Task {
   void reserveRows(int max_rows);
 
   std::string name_;
-  ResolvedRateLaw law_;  // gain (m), feedforward on, open loop off by default
-  Eigen::VectorXd gain_full_;   // the gain over all rows (maxDimension)
+  ResolvedRateLaw law_;        // gain (m), feedforward on, open loop off by default
+  Eigen::VectorXd gain_full_;  // the gain over all rows (maxDimension)
   Eigen::VectorXd error_, feedforward_;
   Eigen::MatrixXd jacobian_;
   int nzeta_;

@@ -16,11 +16,11 @@ struct TaskParams {
   // Gain K [1/s]: 1 entry (scalar) or one per task row, each > 0. Unused by the ee task, whose
   // gain is the controller's (RateControllerSettings::gain).
   Eigen::VectorXd gain;
-  double margin = 0;                                // joint_limits: zone width [rad | m], > 0
-  std::vector<int> axes;                            // vehicle_attitude: distinct indices into (roll, pitch, yaw)
-  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();    // vehicle_attitude: desired angles [rad]
-  double yaw = 0;                                   // vehicle_heading: desired heading [rad]
-  Eigen::VectorXd q;                                // posture: desired arm positions, n_arm [rad | m]
+  double margin = 0;                              // joint_limits: zone width [rad | m], > 0
+  std::vector<int> axes;                          // vehicle_attitude: distinct indices into (roll, pitch, yaw)
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  // vehicle_attitude: desired angles [rad]
+  double yaw = 0;                                 // vehicle_heading: desired heading [rad]
+  Eigen::VectorXd q;                              // posture: desired arm positions, n_arm [rad | m]
 };
 
 }  // namespace vmsim

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "core/expects.h"
-
 #include "core/kinematics/vehicle_pose.h"
 
 namespace vmsim {
@@ -26,7 +25,9 @@ Eigen::Matrix3d rpyRatesFromAngularVelocity(const Eigen::Vector3d& rpy) {
 VehicleAttitudeTask::VehicleAttitudeTask(const TaskModel& model, const std::vector<int>& axes,
                                          const Eigen::Vector3d& rpy_d, const Eigen::VectorXd& gain)
     : Task("vehicle_attitude", static_cast<int>(axes.size()), model.nzeta, gain),
-      axes_(axes), rpy_d_(rpy_d), nnu_(model.nnu) {
+      axes_(axes),
+      rpy_d_(rpy_d),
+      nnu_(model.nnu) {
   VMSIM_EXPECTS(model.floating && model.nnu == 6, "vehicle_attitude: a floating vehicle that moves");
   VMSIM_EXPECTS(!axes.empty() && axes.size() <= 3, "vehicle_attitude: 1 to 3 axes");
 }

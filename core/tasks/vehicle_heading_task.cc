@@ -1,9 +1,8 @@
 #include "core/tasks/vehicle_heading_task.h"
 
 #include "core/expects.h"
-
-#include "core/tasks/vehicle_attitude_task.h"
 #include "core/kinematics/vehicle_pose.h"
+#include "core/tasks/vehicle_attitude_task.h"
 
 namespace vmsim {
 

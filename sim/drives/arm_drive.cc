@@ -5,10 +5,13 @@
 namespace vmsim {
 
 ArmDrive::ArmDrive(const LowLevelConfig& config, Plant* plant, DrivePlan plan)
-    : plan_(std::move(plan)), torque_loop_(config, *plant), q_ref_(plant->armPositions()), tau_(Eigen::VectorXd::Zero(plant->armDof())) {
+    : plan_(std::move(plan)),
+      torque_loop_(config, *plant),
+      q_ref_(plant->armPositions()),
+      tau_(Eigen::VectorXd::Zero(plant->armDof())) {
   disableActuators(plant->mutableModel(), plan_.disabled);
-  needs_torque_ = !plan_.use_actuators ||
-                  std::find(plan_.joint_kind.begin(), plan_.joint_kind.end(), ActuatorKind::Motor) != plan_.joint_kind.end();
+  needs_torque_ = !plan_.use_actuators || std::find(plan_.joint_kind.begin(), plan_.joint_kind.end(),
+                                                    ActuatorKind::Motor) != plan_.joint_kind.end();
 }
 
 void ArmDrive::apply(Plant* plant, const Eigen::VectorXd& qdot_cmd, double dt) {
@@ -42,7 +45,8 @@ void ArmDrive::apply(Plant* plant, const Eigen::VectorXd& qdot_cmd, double dt) {
       case ActuatorKind::Motor: ctrl = motorCtrl(m, a, tau_[k]); break;
       case ActuatorKind::Other: break;  // not in a plan that uses the actuators
     }
-    if (m->actuator_ctrllimited[a]) ctrl = std::clamp(ctrl, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
+    if (m->actuator_ctrllimited[a])
+      ctrl = std::clamp(ctrl, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
     d->ctrl[a] = ctrl;
   }
 }

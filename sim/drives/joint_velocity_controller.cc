@@ -17,7 +17,8 @@ void JointVelocityController::reset() { integral_.setZero(); }
 void JointVelocityController::apply(Plant* plant, const Eigen::VectorXd& qdot_cmd, double dt) {
   torques(plant, qdot_cmd, dt, &applied_);
   const std::vector<int>& dofs = plant->armDofAddresses();
-  for (size_t i = 0; i < dofs.size(); ++i) plant->data()->qfrc_applied[dofs[i]] = applied_[static_cast<Eigen::Index>(i)];
+  for (size_t i = 0; i < dofs.size(); ++i)
+    plant->data()->qfrc_applied[dofs[i]] = applied_[static_cast<Eigen::Index>(i)];
 }
 
 void JointVelocityController::torques(Plant* plant, const Eigen::VectorXd& qdot_cmd, double dt, Eigen::VectorXd* out) {

@@ -27,11 +27,11 @@ class JointVelocityController {
 
  private:
   LowLevelConfig config_;
-  Eigen::VectorXd integral_;        // armDof
-  Eigen::VectorXd applied_;         // armDof: the torques apply() writes
-  MassMatrixRows inertia_;          // M's arm rows
-  std::vector<mjtNum> acc_;         // nv: the arm's entries set, the others 0
-  std::vector<mjtNum> tau_;         // armDof: M acc, the arm's rows
+  Eigen::VectorXd integral_;  // armDof
+  Eigen::VectorXd applied_;   // armDof: the torques apply() writes
+  MassMatrixRows inertia_;    // M's arm rows
+  std::vector<mjtNum> acc_;   // nv: the arm's entries set, the others 0
+  std::vector<mjtNum> tau_;   // armDof: M acc, the arm's rows
 };
 
 }  // namespace vmsim

@@ -7,7 +7,8 @@ namespace vmsim {
 
 MassMatrixRows::MassMatrixRows(const mjModel* m, const std::vector<int>& dofs) {
   for (int i : dofs) {
-    if (i < 0 || i >= m->nv) throw std::invalid_argument("MassMatrixRows: DOF " + std::to_string(i) + " of " + std::to_string(m->nv));
+    if (i < 0 || i >= m->nv)
+      throw std::invalid_argument("MassMatrixRows: DOF " + std::to_string(i) + " of " + std::to_string(m->nv));
     row_start_.push_back(static_cast<int>(terms_.size()));
     terms_.push_back({m->dof_Madr[i], i});  // M_ii
     // the ancestors j of i: M_ij at dof_Madr[i] + 1, + 2, ... (parent first)

@@ -11,11 +11,11 @@
 
 #include <Eigen/Geometry>
 
-#include "core/io/number_format.h"
-#include "core/io/text_file.h"
+#include "core/control/rate_controller.h"
 #include "core/io/atomic_file.h"
 #include "core/io/csv_row_writer.h"
-#include "core/control/rate_controller.h"
+#include "core/io/number_format.h"
+#include "core/io/text_file.h"
 #include "core/solvers/jacobian_measures.h"
 #include "sim/model/kinematic_chain.h"
 #include "sim/plant.h"
@@ -65,9 +65,10 @@ void addMeasuresOnTheWriterThread(LogColumns* block, int m, int n) {
 
 }  // namespace
 
-std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* controller) {
-  const mjModel* m = plant.model();
-  std::vector<LogColumns> blocks;
+namespace {
+
+// t, the target and the end effector (position, orientation), the ee errors.
+LogColumns taskBlock() {
   LogColumns task;
   task.add(log_column::kTime, "s", "time of the control tick");
   for (const char* a : {"x", "y", "z"}) task.add(std::string("target_") + a, "m", "target position, world frame");
@@ -85,12 +86,19 @@ std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* 
     *out++ = k.pos_err;
     *out = k.ori_err;
   };
-  blocks.push_back(std::move(task));
-  if (const Vehicle* vehicle = plant.vehicle()) blocks.push_back(vehicle->logColumns());
+  return task;
+}
 
-  // Arm joints: positions, measured velocities, dynamic mode: the generalized force applied.
+// Whether each arm joint is a slide (else a hinge), for the units.
+std::vector<bool> armSlides(const Plant& plant) {
   std::vector<bool> slide;
-  for (int j : plant.armJointIds()) slide.push_back(m->jnt_type[j] == mjJNT_SLIDE);
+  for (int j : plant.armJointIds()) slide.push_back(plant.model()->jnt_type[j] == mjJNT_SLIDE);
+  return slide;
+}
+
+// Arm joints: positions, measured velocities, dynamic mode: the generalized force applied.
+LogColumns armBlock(const Plant& plant) {
+  const std::vector<bool> slide = armSlides(plant);
   const auto unit = [&](size_t j, const char* linear, const char* angular) { return slide[j] ? linear : angular; };
   const std::vector<std::string>& joints = plant.armJointNames();
   const bool dynamic = plant.mode() == SimMode::Dynamic;
@@ -107,46 +115,54 @@ std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* 
     }
   }
   arm.fill = [qadr = plant.armQposAddresses(), vadr = plant.armDofAddresses(), dynamic](const TickRecord& k,
-                                                                                     double* out) {
+                                                                                        double* out) {
     for (int a : qadr) *out++ = k.data->qpos[a];
     for (int a : vadr) *out++ = k.data->qvel[a];
     if (dynamic) {
       for (int a : vadr) *out++ = k.data->qfrc_applied[a] + k.data->qfrc_actuator[a];
     }
   };
-  blocks.push_back(std::move(arm));
+  return arm;
+}
 
-  // Joints off the controlled chain (fingers, a second arm): their positions, so that the log
-  // holds the whole configuration (vmsim replay, export). Absent when the model has none.
-  if (!plant.uncontrolledJoints().empty()) {
-    LogColumns other;
-    std::vector<int> adr;
-    for (int j : plant.uncontrolledJoints()) {
-      other.add(log_column::kUncontrolledPrefix + jointName(m, j), m->jnt_type[j] == mjJNT_SLIDE ? "m" : "rad",
-                "position of a joint the controller does not command (off the chain to the end effector)");
-      adr.push_back(m->jnt_qposadr[j]);
-    }
-    other.fill = [adr](const TickRecord& k, double* out) {
-      for (int a : adr) *out++ = k.data->qpos[a];
-    };
-    blocks.push_back(std::move(other));
+// Joints off the controlled chain (fingers, a second arm): their positions, so that the log
+// holds the whole configuration (vmsim replay, export).
+LogColumns uncontrolledBlock(const Plant& plant) {
+  const mjModel* m = plant.model();
+  LogColumns other;
+  std::vector<int> adr;
+  for (int j : plant.uncontrolledJoints()) {
+    other.add(log_column::kUncontrolledPrefix + jointName(m, j), m->jnt_type[j] == mjJNT_SLIDE ? "m" : "rad",
+              "position of a joint the controller does not command (off the chain to the end effector)");
+    adr.push_back(m->jnt_qposadr[j]);
   }
+  other.fill = [adr](const TickRecord& k, double* out) {
+    for (int a : adr) *out++ = k.data->qpos[a];
+  };
+  return other;
+}
 
-  // zeta: the vehicle's DOFs (by their log names) first, then the arm joints.
+// zeta: the vehicle's DOFs (by their log names) first, then the arm joints.
+LogColumns zetaBlock(const Plant& plant) {
+  const std::vector<bool> slide = armSlides(plant);
   LogColumns zeta;
   const size_t nnu = static_cast<size_t>(plant.nnu());
   for (size_t k = 0; k < nnu; ++k) {
     zeta.add(log_column::kZetaPrefix + plant.vehicle()->nuLogNames()[k], plant.vehicle()->nuUnits()[k],
              "commanded vehicle quasi-velocity (after limits)");
   }
+  const std::vector<std::string>& joints = plant.armJointNames();
   for (size_t j = 0; j < joints.size(); ++j) {
-    zeta.add(log_column::kZetaPrefix + joints[j], unit(j, "m/s", "rad/s"), "commanded joint velocity (after limits)");
+    zeta.add(log_column::kZetaPrefix + joints[j], slide[j] ? "m/s" : "rad/s",
+             "commanded joint velocity (after limits)");
   }
   zeta.fill = [](const TickRecord& k, double* out) {
     for (Eigen::Index a = 0; a < k.zeta->size(); ++a) out[a] = (*k.zeta)[a];
   };
-  blocks.push_back(std::move(zeta));
+  return zeta;
+}
 
+LogColumns measuresBlock(const Plant& plant, const RateController* controller) {
   LogColumns measures;
   measures.add(log_column::kSigmaMin, "", "smallest singular value of the task Jacobian (m, or m and rad rows)");
   measures.add(log_column::kManipulability, "", "sqrt(det(J J^T)) of the task Jacobian");
@@ -162,37 +178,52 @@ std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* 
       out[3] = k.limit_scale;
     };
   }
-  blocks.push_back(std::move(measures));
-  if (!controller) return blocks;
+  return measures;
+}
 
-  // The task stack: read from the tasks after the tick (they hold its errors and active sets).
-  if (controller->tasks().size() > 1) {
-    LogColumns tasks;
-    std::vector<const Task*> set_based;
-    for (const Task* t : controller->tasks()) {
-      tasks.add("err_" + t->name(), "", "error norm of the task (its own units: m, rad or mixed)");
-    }
-    for (const Task* t : controller->tasks()) {
-      if (!t->setBased()) continue;
-      tasks.add("active_" + t->name(), "", "active rows of the set-based task");
-      set_based.push_back(t);
-    }
-    tasks.fill = [all = controller->tasks(), set_based](const TickRecord&, double* out) {
-      for (const Task* t : all) *out++ = t->errorNorm();
-      for (const Task* t : set_based) *out++ = t->activeCount();
-    };
-    blocks.push_back(std::move(tasks));
+// The task stack: read from the tasks after the tick (they hold its errors and active sets).
+LogColumns stackBlock(const RateController& controller) {
+  LogColumns tasks;
+  std::vector<const Task*> set_based;
+  for (const Task* t : controller.tasks()) {
+    tasks.add("err_" + t->name(), "", "error norm of the task (its own units: m, rad or mixed)");
   }
-  if (controller->guaranteeOn()) {
-    LogColumns guard;
-    guard.add("joint_margin", "rad | m", "closest approach of a controlled joint to a range end (< 0: outside)");
-    guard.add("range_guard", "", "1: the joint-range guarantee reduced the command at this tick");
-    guard.fill = [](const TickRecord& k, double* out) {
-      out[0] = k.joint_margin;
-      out[1] = k.range_guard_acted ? 1 : 0;
-    };
-    blocks.push_back(std::move(guard));
+  for (const Task* t : controller.tasks()) {
+    if (!t->setBased()) continue;
+    tasks.add("active_" + t->name(), "", "active rows of the set-based task");
+    set_based.push_back(t);
   }
+  tasks.fill = [all = controller.tasks(), set_based](const TickRecord&, double* out) {
+    for (const Task* t : all) *out++ = t->errorNorm();
+    for (const Task* t : set_based) *out++ = t->activeCount();
+  };
+  return tasks;
+}
+
+LogColumns rangeGuardBlock() {
+  LogColumns guard;
+  guard.add("joint_margin", "rad | m", "closest approach of a controlled joint to a range end (< 0: outside)");
+  guard.add("range_guard", "", "1: the joint-range guarantee reduced the command at this tick");
+  guard.fill = [](const TickRecord& k, double* out) {
+    out[0] = k.joint_margin;
+    out[1] = k.range_guard_acted ? 1 : 0;
+  };
+  return guard;
+}
+
+}  // namespace
+
+std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* controller) {
+  std::vector<LogColumns> blocks;
+  blocks.push_back(taskBlock());
+  if (const Vehicle* vehicle = plant.vehicle()) blocks.push_back(vehicle->logColumns());
+  blocks.push_back(armBlock(plant));
+  if (!plant.uncontrolledJoints().empty()) blocks.push_back(uncontrolledBlock(plant));
+  blocks.push_back(zetaBlock(plant));
+  blocks.push_back(measuresBlock(plant, controller));
+  if (!controller) return blocks;
+  if (controller->tasks().size() > 1) blocks.push_back(stackBlock(*controller));
+  if (controller->guaranteeOn()) blocks.push_back(rangeGuardBlock());
   return blocks;
 }
 
@@ -236,7 +267,8 @@ void RunLogWriter::onStart(const Plant& plant, const Config&) {
   columns_ = columns;
   row_.assign(columns + payload, 0.0);
   RowDeriver* deriver = payload ? this : nullptr;  // a private base: converted here
-  if (file_ || deriver) rows_ = std::make_unique<CsvRowWriter>(file_ ? &file_->stream() : nullptr, columns, payload, deriver);
+  if (file_ || deriver)
+    rows_ = std::make_unique<CsvRowWriter>(file_ ? &file_->stream() : nullptr, columns, payload, deriver);
 }
 
 void RunLogWriter::onTick(const Plant&, const TickRecord& tick) {
@@ -336,7 +368,8 @@ std::string runFile(const std::string& run_dir, const std::string& name) {
 CsvLog readCsvLog(const std::string& path) {
   // A log of a run an hour long at every tick is well under 4 GiB; a device or FIFO would hang.
   const std::string problem = inputFileProblem(path, 4ull << 30);
-  if (!problem.empty() && problem != "does not exist") throw std::runtime_error("cannot read log '" + path + "': it " + problem);
+  if (!problem.empty() && problem != "does not exist")
+    throw std::runtime_error("cannot read log '" + path + "': it " + problem);
   std::ifstream in(path);
   if (!in) {
     throw std::runtime_error("cannot open log '" + path + "': " + std::strerror(errno));
@@ -363,9 +396,8 @@ CsvLog readCsvLog(const std::string& path) {
       char* end = nullptr;
       const double value = std::strtod(fields[i].c_str(), &end);
       if (fields[i].empty() || end == nullptr || *end != '\0') {
-        throw std::runtime_error("log '" + path + "' line " + std::to_string(line_no) +
-                                 ", column '" + log.names[i] + "': not a number: '" +
-                                 fields[i] + "'");
+        throw std::runtime_error("log '" + path + "' line " + std::to_string(line_no) + ", column '" + log.names[i] +
+                                 "': not a number: '" + fields[i] + "'");
       }
       log.columns[i].push_back(value);
     }

@@ -103,7 +103,8 @@ void putVehicle(const Config& c, const VehicleSummary& v, json* j) {
 
 void putColumnsAndWorkspace(const RunResult& r, json* j) {
   json cols = json::array();
-  for (const LogColumnInfo& col : r.log_columns) cols.push_back({{"name", col.name}, {"unit", col.unit}, {"meaning", col.meaning}});
+  for (const LogColumnInfo& col : r.log_columns)
+    cols.push_back({{"name", col.name}, {"unit", col.unit}, {"meaning", col.meaning}});
   (*j)["columns"] = cols;  // of log.csv, in file order
   if (!r.workspace) return;
   const PlanarWorkspace& w = *r.workspace;

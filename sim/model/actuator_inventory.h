@@ -19,11 +19,11 @@ const char* toString(ActuatorKind k);
 
 struct ActuatorInfo {
   int id = -1;
-  std::string name;        // "actuator<id>" when unnamed
+  std::string name;  // "actuator<id>" when unnamed
   ActuatorKind kind = ActuatorKind::Other;
-  int joint = -1;          // the joint it drives (joint transmission), else -1
-  std::string target;      // "joint 'j1'", "site 'thrust'", "tendon 'split'", ...
-  double gear = 1;         // gear[0]
+  int joint = -1;      // the joint it drives (joint transmission), else -1
+  std::string target;  // "joint 'j1'", "site 'thrust'", "tendon 'split'", ...
+  double gear = 1;     // gear[0]
 };
 
 std::vector<ActuatorInfo> actuatorInventory(const mjModel* m);

@@ -34,8 +34,11 @@ DrivePlan planDrive(const mjModel* m, const std::vector<int>& joints, const std:
     }
     on_joints.insert(on_joints.end(), mine.begin(), mine.end());
     std::string problem;
-    if (mine.empty()) problem = "joint '" + jointName(m, joints[i]) + "' has no actuator";
-    else if (mine.size() > 1) problem = "joint '" + jointName(m, joints[i]) + "' has " + std::to_string(mine.size()) + " actuators (" + names(inv, mine) + ")";
+    if (mine.empty())
+      problem = "joint '" + jointName(m, joints[i]) + "' has no actuator";
+    else if (mine.size() > 1)
+      problem = "joint '" + jointName(m, joints[i]) + "' has " + std::to_string(mine.size()) + " actuators (" +
+                names(inv, mine) + ")";
     else if (inv[static_cast<size_t>(mine[0])].kind == ActuatorKind::Other) {
       problem = "joint '" + jointName(m, joints[i]) + "' is driven by '" + inv[static_cast<size_t>(mine[0])].name +
                 "', which is neither position-like, velocity nor motor";
@@ -49,8 +52,10 @@ DrivePlan planDrive(const mjModel* m, const std::vector<int>& joints, const std:
     p.joint_kind[i] = inv[static_cast<size_t>(mine[0])].kind;
   }
   if (requested == LowLevelDrive::Actuators && !all_ok) {
-    throw ConfigError(where + ": 'actuators' needs exactly one position, velocity or motor actuator on every "
-                      "controlled joint, but " + p.why_torque + "; use 'torque' (vmsim's joint torque loop) or 'auto'");
+    throw ConfigError(where +
+                      ": 'actuators' needs exactly one position, velocity or motor actuator on every "
+                      "controlled joint, but " +
+                      p.why_torque + "; use 'torque' (vmsim's joint torque loop) or 'auto'");
   }
   p.use_actuators = requested != LowLevelDrive::Torque && all_ok;
   if (!p.use_actuators) {
@@ -64,11 +69,13 @@ DrivePlan planDrive(const mjModel* m, const std::vector<int>& joints, const std:
   }
   if (!p.disabled.empty()) {
     p.warnings.push_back("low_level.drive '" + std::string(toString(requested)) + "' runs the torque loop" +
-                         (p.why_torque.empty() ? "" : " (" + p.why_torque + ")") + "; the model's actuators on the controlled joints (" +
-                         names(inv, p.disabled) + ") are switched off so that they do not fight it");
+                         (p.why_torque.empty() ? "" : " (" + p.why_torque + ")") +
+                         "; the model's actuators on the controlled joints (" + names(inv, p.disabled) +
+                         ") are switched off so that they do not fight it");
   }
   if (!p.held.empty()) {
-    p.warnings.push_back("actuators not on the controlled joints (" + names(inv, p.held) + ") are held at their initial ctrl (the keyframe's, else 0)");
+    p.warnings.push_back("actuators not on the controlled joints (" + names(inv, p.held) +
+                         ") are held at their initial ctrl (the keyframe's, else 0)");
   }
   return p;
 }

@@ -24,12 +24,12 @@ namespace vmsim {
 
 struct DrivePlan {
   LowLevelDrive requested = LowLevelDrive::Auto;
-  bool use_actuators = false;          // false: the torque loop
-  std::vector<int> joint_actuator;     // per controlled joint: the actuator (use_actuators), else -1
+  bool use_actuators = false;            // false: the torque loop
+  std::vector<int> joint_actuator;       // per controlled joint: the actuator (use_actuators), else -1
   std::vector<ActuatorKind> joint_kind;  // per controlled joint (use_actuators)
-  std::vector<int> disabled;           // actuators on controlled joints switched off (torque loop)
-  std::vector<int> held;               // other non-vehicle actuators held at their initial ctrl
-  std::string why_torque;              // auto -> torque: the first joint that prevented the actuators
+  std::vector<int> disabled;             // actuators on controlled joints switched off (torque loop)
+  std::vector<int> held;                 // other non-vehicle actuators held at their initial ctrl
+  std::string why_torque;                // auto -> torque: the first joint that prevented the actuators
   std::vector<std::string> warnings;
   const char* used() const { return use_actuators ? "actuators" : "torque"; }
 };

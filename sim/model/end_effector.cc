@@ -8,26 +8,33 @@ namespace vmsim {
 
 EndEffector::EndEffector(const mjModel* m, const EndEffectorSpec& s) {
   if (!s.body.empty()) {
-    if (s.site_given) throw KeyError("model.body", "give either model.site (a site) or model.body (a body, with model.offset), not both");
+    if (s.site_given)
+      throw KeyError("model.body",
+                     "give either model.site (a site) or model.body (a body, with model.offset), not both");
     body_ = mj_name2id(m, mjOBJ_BODY, s.body.c_str());
     if (body_ <= 0) {
-      throw KeyError("model.body", "body '" + s.body + "' not found" + (body_ == 0 ? " (the world cannot be the end effector)" : "") +
-                                  "; bodies are: " + objectNames(m, mjOBJ_BODY));
+      throw KeyError("model.body", "body '" + s.body + "' not found" +
+                                       (body_ == 0 ? " (the world cannot be the end effector)" : "") +
+                                       "; bodies are: " + objectNames(m, mjOBJ_BODY));
     }
     offset_ = s.offset;
     description_ = "body '" + s.body + "'";
     if (offset_.squaredNorm() > 0) {
-      description_ += " + [" + formatNumber(offset_.x()) + " " + formatNumber(offset_.y()) + " " + formatNumber(offset_.z()) + "] m";
+      description_ += " + [" + formatNumber(offset_.x()) + " " + formatNumber(offset_.y()) + " " +
+                      formatNumber(offset_.z()) + "] m";
     }
     return;
   }
-  if (s.offset.squaredNorm() > 0) throw KeyError("model.offset", "an offset needs model.body (a site has its own position)");
+  if (s.offset.squaredNorm() > 0)
+    throw KeyError("model.offset", "an offset needs model.body (a site has its own position)");
   site_ = mj_name2id(m, mjOBJ_SITE, s.site.c_str());
   if (site_ < 0) {
     std::string what = "site '" + s.site + "' not found; sites are: " + objectNames(m, mjOBJ_SITE);
-    what += m->nsite == 0 ? ". The model has no sites (a URDF has none): set model.body to the end-effector body (a link), "
-                            "optionally with model.offset [x, y, z] m in its frame; bodies are: " + objectNames(m, mjOBJ_BODY)
-                          : "; or set model.body (with model.offset) for a point of a body";
+    what += m->nsite == 0
+                ? ". The model has no sites (a URDF has none): set model.body to the end-effector body (a link), "
+                  "optionally with model.offset [x, y, z] m in its frame; bodies are: " +
+                      objectNames(m, mjOBJ_BODY)
+                : "; or set model.body (with model.offset) for a point of a body";
     throw KeyError("model.site", what);
   }
   body_ = m->site_bodyid[site_];

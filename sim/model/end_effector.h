@@ -15,8 +15,8 @@ namespace vmsim {
 
 struct EndEffectorSpec {
   std::string site = "ee";
-  bool site_given = false;          // the config names a site explicitly
-  std::string body;                 // non-empty: a body end effector
+  bool site_given = false;                           // the config names a site explicitly
+  std::string body;                                  // non-empty: a body end effector
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // [m] in the body frame
 };
 
@@ -27,7 +27,7 @@ class EndEffector {
   EndEffector(const mjModel* m, const EndEffectorSpec& spec);
 
   int bodyId() const { return body_; }
-  int siteId() const { return site_; }  // -1 for a body end effector
+  int siteId() const { return site_; }                   // -1 for a body end effector
   std::string describe() const { return description_; }  // "site 'ee'" / "body 'tool0' + [0 0 0.1] m"
 
   Frame frame(const mjData* d) const;

@@ -10,7 +10,8 @@ InitialKeyframe chooseKeyframe(const mjModel* m, const std::string& requested, b
   if (!requested.empty()) {
     k.id = mj_name2id(m, mjOBJ_KEY, requested.c_str());
     if (k.id < 0) {
-      throw KeyError("model.keyframe", "keyframe '" + requested + "' not found; keyframes are: " + objectNames(m, mjOBJ_KEY));
+      throw KeyError("model.keyframe",
+                     "keyframe '" + requested + "' not found; keyframes are: " + objectNames(m, mjOBJ_KEY));
     }
     k.name = requested;
     k.source = "model.keyframe";

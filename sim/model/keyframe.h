@@ -10,9 +10,9 @@
 namespace vmsim {
 
 struct InitialKeyframe {
-  int id = -1;          // -1: none, the model's qpos0
+  int id = -1;  // -1: none, the model's qpos0
   std::string name;
-  std::string source;   // "model.keyframe" | "default: the model has a 'home' keyframe ..."
+  std::string source;  // "model.keyframe" | "default: the model has a 'home' keyframe ..."
 };
 
 // Which keyframe starts the run. `requested` empty: "home" if the model has one and

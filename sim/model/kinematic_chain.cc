@@ -10,7 +10,8 @@ std::vector<int> chainJoints(const mjModel* m, int root_body, int tip_body) {
   int b = tip_body;
   while (b != root_body) {
     if (b <= 0) {
-      throw std::invalid_argument("body '" + bodyName(m, tip_body) + "' is not carried by body '" + bodyName(m, root_body) + "'");
+      throw std::invalid_argument("body '" + bodyName(m, tip_body) + "' is not carried by body '" +
+                                  bodyName(m, root_body) + "'");
     }
     bodies.push_back(b);
     b = m->body_parentid[b];

@@ -33,8 +33,10 @@ const std::vector<CompatRule> kRules = {
 // clang-format on
 
 [[noreturn]] void refuse(const XmlFile& f, const XMLElement& e, const std::string& what, const std::string& todo) {
-  throw ConfigError(describeElement(f.path, e) + ": " + what + " is newer than MuJoCo 2.2.2 (the engine vmsim uses) and has no "
-                    "equivalent in it: " + todo + " (docs/models.md lists what vmsim rewrites and what it refuses)");
+  throw ConfigError(describeElement(f.path, e) + ": " + what +
+                    " is newer than MuJoCo 2.2.2 (the engine vmsim uses) and has no "
+                    "equivalent in it: " +
+                    todo + " (docs/models.md lists what vmsim rewrites and what it refuses)");
 }
 
 // Every element of the file, depth first, with the function applied; the function may rename
@@ -78,7 +80,9 @@ std::string inheritedPositionAttr(const DefaultMap& defaults, const std::string&
       if (const char* v = p->Attribute(attr)) return v;
     }
     const tinyxml2::XMLNode* up = d->Parent();
-    d = up && up->ToElement() && std::string(up->ToElement()->Name()) == "default" ? const_cast<XMLElement*>(up->ToElement()) : nullptr;
+    d = up && up->ToElement() && std::string(up->ToElement()->Name()) == "default"
+            ? const_cast<XMLElement*>(up->ToElement())
+            : nullptr;
   }
   return "";
 }
@@ -105,7 +109,8 @@ double numberOr(const std::string& s, double fallback) {
 
 class Rewriter {
  public:
-  Rewriter(const std::vector<XmlFile*>& files, std::vector<std::string>* warnings) : files_(files), warnings_(warnings) {
+  Rewriter(const std::vector<XmlFile*>& files, std::vector<std::string>* warnings)
+      : files_(files), warnings_(warnings) {
     // Resolve the class defaults of <position> before any of them is rewritten.
     const DefaultMap defaults = collectDefaults(files);
     for (const auto& entry : defaults) {
@@ -137,22 +142,35 @@ class Rewriter {
   void warn(const XMLElement& e, const std::string& rule, const std::string& msg) {
     file_->changed = true;
     if (!warned_.insert(file_->path + "|" + rule).second) return;
-    warnings_->push_back(describeElement(file_->path, e) + ": " + msg + " (MuJoCo 2.2.2 lacks it; vmsim rewrote it in memory, the file is unchanged)");
+    warnings_->push_back(describeElement(file_->path, e) + ": " + msg +
+                         " (MuJoCo 2.2.2 lacks it; vmsim rewrote it in memory, the file is unchanged)");
   }
 
   void visit(XMLElement& e) {
     const std::string name = e.Name();
-    if (name == "option") option(e);
-    else if (name == "position") position(e);
-    else if (name == "camera") camera(e);
-    else if (name == "compiler") compiler(e);
-    else if (name == "freejoint") freejoint(e);
-    else if (name == "body" && e.Attribute("gravcomp")) refuse(*file_, e, "<body gravcomp>", "remove gravcomp (vmsim's torque drive compensates gravity: low_level.gravity_compensation)");
-    else if (name == "joint") joint(e);
-    else if (name == "frame") refuse(*file_, e, "<frame>", "move its children into the parent body and compose their pos/quat with the frame's");
-    else if (name == "plugin" || name == "extension" || name == "instance") refuse(*file_, e, "<" + name + ">", "remove it; MuJoCo 2.2.2 has no engine plugins");
+    if (name == "option")
+      option(e);
+    else if (name == "position")
+      position(e);
+    else if (name == "camera")
+      camera(e);
+    else if (name == "compiler")
+      compiler(e);
+    else if (name == "freejoint")
+      freejoint(e);
+    else if (name == "body" && e.Attribute("gravcomp"))
+      refuse(*file_, e, "<body gravcomp>",
+             "remove gravcomp (vmsim's torque drive compensates gravity: low_level.gravity_compensation)");
+    else if (name == "joint")
+      joint(e);
+    else if (name == "frame")
+      refuse(*file_, e, "<frame>",
+             "move its children into the parent body and compose their pos/quat with the frame's");
+    else if (name == "plugin" || name == "extension" || name == "instance")
+      refuse(*file_, e, "<" + name + ">", "remove it; MuJoCo 2.2.2 has no engine plugins");
     else if ((name == "weld" || name == "connect") && (e.Attribute("site1") || e.Attribute("site2"))) {
-      refuse(*file_, e, "<" + name + " site1/site2>", std::string("use body1/body2 with ") + (name == "weld" ? "relpose" : "anchor"));
+      refuse(*file_, e, "<" + name + " site1/site2>",
+             std::string("use body1/body2 with ") + (name == "weld" ? "relpose" : "anchor"));
     }
     noteRanges(e);
   }
@@ -166,8 +184,12 @@ class Rewriter {
   }
 
   void position(XMLElement& e) {
-    if (e.Attribute("dampratio")) refuse(*file_, e, "<position dampratio>", "give kv instead (kv = dampratio * 2 sqrt(kp * I), I the joint's inertia)");
-    if (e.Attribute("inheritrange")) refuse(*file_, e, "<position inheritrange>", "give ctrlrange (and ctrllimited=\"true\") explicitly, e.g. the joint's range");
+    if (e.Attribute("dampratio"))
+      refuse(*file_, e, "<position dampratio>",
+             "give kv instead (kv = dampratio * 2 sqrt(kp * I), I the joint's inertia)");
+    if (e.Attribute("inheritrange"))
+      refuse(*file_, e, "<position inheritrange>",
+             "give ctrlrange (and ctrllimited=\"true\") explicitly, e.g. the joint's range");
     const std::string cls = classOf(e);
     const char* own_kv = e.Attribute("kv");
     const std::string kv_text = own_kv ? own_kv : position_kv_[cls];
@@ -182,8 +204,10 @@ class Rewriter {
     e.SetAttribute("biastype", "affine");
     e.SetAttribute("gainprm", formatNumber(kp).c_str());
     e.SetAttribute("biasprm", ("0 " + formatNumber(-kp) + " " + formatNumber(-kv)).c_str());
-    warn(e, "position kv", "<position kv> (MuJoCo >= 2.3.3) rewritten to <general gainprm=\"kp\" biastype=\"affine\" biasprm=\"0 -kp -kv\"> (kp = " +
-                               formatNumber(kp) + ", kv = " + formatNumber(kv) + ", the same force)");
+    warn(e, "position kv",
+         "<position kv> (MuJoCo >= 2.3.3) rewritten to <general gainprm=\"kp\" biastype=\"affine\" biasprm=\"0 -kp "
+         "-kv\"> (kp = " +
+             formatNumber(kp) + ", kv = " + formatNumber(kv) + ", the same force)");
   }
 
   void camera(XMLElement& e) {
@@ -211,21 +235,29 @@ class Rewriter {
   void freejoint(XMLElement& e) {
     const char* align = e.Attribute("align");
     if (!align) return;
-    if (std::string(align) == "true") refuse(*file_, e, "<freejoint align=\"true\">", "remove align and place the body frame at its inertia frame yourself");
+    if (std::string(align) == "true")
+      refuse(*file_, e, "<freejoint align=\"true\">",
+             "remove align and place the body frame at its inertia frame yourself");
     e.DeleteAttribute("align");
     warn(e, "align", "<freejoint align=\"false\"> (MuJoCo >= 3.1) dropped; it is 2.2.2's behaviour");
   }
 
   void joint(XMLElement& e) {
-    if (e.Attribute("actuatorfrcrange")) refuse(*file_, e, "<joint actuatorfrcrange>", "put the limit on the joint's actuator: forcerange with forcelimited=\"true\"");
-    if (e.Attribute("actuatorgravcomp")) refuse(*file_, e, "<joint actuatorgravcomp>", "remove it (vmsim's torque drive compensates gravity: low_level.gravity_compensation)");
+    if (e.Attribute("actuatorfrcrange"))
+      refuse(*file_, e, "<joint actuatorfrcrange>",
+             "put the limit on the joint's actuator: forcerange with forcelimited=\"true\"");
+    if (e.Attribute("actuatorgravcomp"))
+      refuse(*file_, e, "<joint actuatorgravcomp>",
+             "remove it (vmsim's torque drive compensates gravity: low_level.gravity_compensation)");
   }
 
   // A range given where neither the element nor (for simplicity) any default sets limited.
   void noteRanges(const XMLElement& e) {
     const std::string name = e.Name();
     const bool actuator = e.Attribute("ctrlrange") || e.Attribute("forcerange");
-    auto unlimited = [&](const char* range, const char* limited) { return e.Attribute(range) && !e.Attribute(limited); };
+    auto unlimited = [&](const char* range, const char* limited) {
+      return e.Attribute(range) && !e.Attribute(limited);
+    };
     const bool joint_like = name == "joint" || name == "fixed" || name == "spatial";
     if ((joint_like && unlimited("range", "limited")) ||
         (actuator && (unlimited("ctrlrange", "ctrllimited") || unlimited("forcerange", "forcelimited")))) {
@@ -248,9 +280,11 @@ class Rewriter {
     }
     c->SetAttribute("autolimits", "true");
     main->changed = true;
-    warnings_->push_back(describeElement(first_unlimited_file_->path, *first_unlimited_) +
-                         ": ranges without limited=\"true\" (newer MuJoCo's autolimits default): vmsim set <compiler autolimits=\"true\"/> so "
-                         "they apply (MuJoCo 2.2.2 defaults it to false and refuses such ranges; the file is unchanged)");
+    warnings_->push_back(
+        describeElement(first_unlimited_file_->path, *first_unlimited_) +
+        ": ranges without limited=\"true\" (newer MuJoCo's autolimits default): vmsim set <compiler "
+        "autolimits=\"true\"/> so "
+        "they apply (MuJoCo 2.2.2 defaults it to false and refuses such ranges; the file is unchanged)");
   }
 };
 

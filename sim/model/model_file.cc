@@ -20,10 +20,12 @@ namespace {
 using tinyxml2::XMLElement;
 
 std::string oneLine(std::string s) {
-  for (char& c : s) if (c == '\n' || c == '\r') c = ' ';
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
   while (!s.empty() && s.back() == ' ') s.pop_back();
   std::string out;
-  for (char c : s) if (!(c == ' ' && !out.empty() && out.back() == ' ')) out += c;
+  for (char c : s)
+    if (!(c == ' ' && !out.empty() && out.back() == ' ')) out += c;
   return out;
 }
 
@@ -51,8 +53,10 @@ class IncludeTree {
   void walk(XmlFile& f, std::vector<std::string>& stack) {
     std::function<void(XMLElement*)> visit = [&](XMLElement* e) {
       for (XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-        if (std::string(c->Name()) == "include") include(f, *c, stack);
-        else visit(c);
+        if (std::string(c->Name()) == "include")
+          include(f, *c, stack);
+        else
+          visit(c);
       }
     };
     visit(f.doc->RootElement());
@@ -60,19 +64,23 @@ class IncludeTree {
 
   void include(XmlFile& from, const XMLElement& e, std::vector<std::string>& stack) {
     const char* file = e.Attribute("file");
-    if (!file || !*file) throw ConfigError(describeElement(from.path, e) + ": <include> needs a file=\"...\" attribute");
+    if (!file || !*file)
+      throw ConfigError(describeElement(from.path, e) + ": <include> needs a file=\"...\" attribute");
     const fs::path p = fs::path(file).is_absolute() ? fs::path(file) : dir_ / file;
     const std::string path = p.lexically_normal().string();
     const std::string why = inputFileProblem(path);
     if (!why.empty()) throw ConfigError(describeElement(from.path, e) + ": included file '" + path + "' " + why);
     const std::string key = canonical(path);
     for (const std::string& s : stack) {
-      if (s == key) throw ConfigError(describeElement(from.path, e) + ": '" + file + "' includes itself (directly or through other includes); remove the <include>");
+      if (s == key)
+        throw ConfigError(describeElement(from.path, e) + ": '" + file +
+                          "' includes itself (directly or through other includes); remove the <include>");
     }
     files.push_back(std::make_unique<XmlFile>(readXmlFile(path)));
     XmlFile& inc = *files.back();
     if (std::string(inc.doc->RootElement()->Name()) != "mujoco") {
-      throw ConfigError(describeElement(inc.path, *inc.doc->RootElement()) + ": an included MJCF file needs the root element <mujoco>");
+      throw ConfigError(describeElement(inc.path, *inc.doc->RootElement()) +
+                        ": an included MJCF file needs the root element <mujoco>");
     }
     stack.push_back(key);
     walk(inc, stack);
@@ -106,7 +114,9 @@ std::string keyframeLocation(const std::string& error, const std::vector<std::un
     const XMLElement* found = nullptr;
     std::function<void(const XMLElement*)> visit = [&](const XMLElement* e) {
       for (const XMLElement* c = e->FirstChildElement(); c && !found; c = c->NextSiblingElement()) {
-        if (std::string(c->Name()) == "key" && c->Parent() && std::string(c->Parent()->Value()) == "keyframe" && k++ == n) found = c;
+        if (std::string(c->Name()) == "key" && c->Parent() && std::string(c->Parent()->Value()) == "keyframe" &&
+            k++ == n)
+          found = c;
         visit(c);
       }
     };
@@ -125,7 +135,8 @@ struct Vfs {
   Vfs& operator=(const Vfs&) = delete;
   void add(const std::string& name, const std::string& text) {
     if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(text.size())) != 0) {
-      throw ConfigError(name + ": cannot hold the rewritten model in memory (MuJoCo's VFS is full or the name is used twice)");
+      throw ConfigError(name +
+                        ": cannot hold the rewritten model in memory (MuJoCo's VFS is full or the name is used twice)");
     }
     std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name.c_str())], text.data(), text.size());
   }
@@ -148,8 +159,8 @@ LoadedModel loadModelFile(const std::string& path) {
     for (auto& f : tree.files) all.push_back(f.get());
     rewriteForMujoco222(all, &out.warnings);
   } else {
-    throw ConfigError(describeElement(path, *main.doc->RootElement()) + ": not a robot model: the root element is <" + root +
-                      ">; vmsim reads MJCF (<mujoco>) and URDF (<robot>)");
+    throw ConfigError(describeElement(path, *main.doc->RootElement()) + ": not a robot model: the root element is <" +
+                      root + ">; vmsim reads MJCF (<mujoco>) and URDF (<robot>)");
   }
   for (const std::string& w : out.warnings) std::fprintf(stderr, "vmsim: warning: %s\n", w.c_str());
 
@@ -167,7 +178,8 @@ LoadedModel loadModelFile(const std::string& path) {
     for (const auto& f : tree.files) {
       const std::string base = fs::path(f->path).filename().string();
       if (!names.insert(base).second) {
-        throw ConfigError(path + ": two included files are named '" + base + "'; vmsim's rewrite needs distinct file names");
+        throw ConfigError(path + ": two included files are named '" + base +
+                          "'; vmsim's rewrite needs distinct file names");
       }
       vfs.add(f.get() == &main ? path : base, f->changed ? writeXml(*f->doc) : f->text);
     }

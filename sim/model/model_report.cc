@@ -57,7 +57,8 @@ json defaultChain(const mjModel* m) {
     joints = chainJoints(m, 0, m->site_bodyid[best_site]);
   } else if (best_body > 0) {
     c["end_effector"] = "body '" + bodyName(m, best_body) + "'";
-    c["config"] = "model.body: " + bodyName(m, best_body) + "   (no sites: optionally model.offset: [x, y, z] m in its frame)";
+    c["config"] =
+        "model.body: " + bodyName(m, best_body) + "   (no sites: optionally model.offset: [x, y, z] m in its frame)";
     joints = chainJoints(m, 0, best_body);
   }
   json names = json::array();
@@ -82,26 +83,31 @@ json modelReport(const LoadedModel& lm, const std::string& path) {
   r["rewrites"] = lm.warnings;
   json bodies = json::array();
   for (int b = 1; b < m->nbody; ++b) {
-    bodies.push_back({{"name", bodyName(m, b)}, {"parent", bodyName(m, m->body_parentid[b])}, {"mass_kg", m->body_mass[b]}});
+    bodies.push_back(
+        {{"name", bodyName(m, b)}, {"parent", bodyName(m, m->body_parentid[b])}, {"mass_kg", m->body_mass[b]}});
   }
   r["bodies"] = bodies;
   json joints = json::array();
   for (int j = 0; j < m->njnt; ++j) {
     json jj = {{"name", jointName(m, j)}, {"type", jointType(m->jnt_type[j])}, {"body", bodyName(m, m->jnt_bodyid[j])}};
-    if (m->jnt_limited[j]) jj["range"] = {m->jnt_range[2 * j], m->jnt_range[2 * j + 1]};
-    else jj["range"] = nullptr;
+    if (m->jnt_limited[j])
+      jj["range"] = {m->jnt_range[2 * j], m->jnt_range[2 * j + 1]};
+    else
+      jj["range"] = nullptr;
     joints.push_back(jj);
   }
   r["joints"] = joints;
   json acts = json::array();
   for (const ActuatorInfo& a : actuatorInventory(m)) {
     json aj = {{"name", a.name}, {"kind", toString(a.kind)}, {"drives", a.target}, {"gear", a.gear}};
-    if (m->actuator_ctrllimited[a.id]) aj["ctrlrange"] = {m->actuator_ctrlrange[2 * a.id], m->actuator_ctrlrange[2 * a.id + 1]};
+    if (m->actuator_ctrllimited[a.id])
+      aj["ctrlrange"] = {m->actuator_ctrlrange[2 * a.id], m->actuator_ctrlrange[2 * a.id + 1]};
     acts.push_back(aj);
   }
   r["actuators"] = acts;
   json sites = json::array();
-  for (int s = 0; s < m->nsite; ++s) sites.push_back({{"name", siteName(m, s)}, {"body", bodyName(m, m->site_bodyid[s])}});
+  for (int s = 0; s < m->nsite; ++s)
+    sites.push_back({{"name", siteName(m, s)}, {"body", bodyName(m, m->site_bodyid[s])}});
   r["sites"] = sites;
   json keys = json::array();
   for (int k = 0; k < m->nkey; ++k) {
@@ -117,33 +123,40 @@ json modelReport(const LoadedModel& lm, const std::string& path) {
 std::string modelReportText(const json& r) {
   std::ostringstream s;
   auto num = [](const json& v) { return formatNumber(v.get<double>()); };
-  s << "model    " << r["model"].get<std::string>() << " (" << r["format"].get<std::string>() << ")   nq = " << r["nq"] << "  nv = " << r["nv"]
-    << "  nu = " << r["nu"] << "\n";
+  s << "model    " << r["model"].get<std::string>() << " (" << r["format"].get<std::string>() << ")   nq = " << r["nq"]
+    << "  nv = " << r["nv"] << "  nu = " << r["nu"] << "\n";
   for (const auto& w : r["rewrites"]) s << "rewrite  " << w.get<std::string>() << "\n";
   s << "bodies   ";
   for (size_t i = 0; i < r["bodies"].size(); ++i) {
     const json& b = r["bodies"][i];
     char mass[32];
     std::snprintf(mass, sizeof(mass), "%.4g", b["mass_kg"].get<double>());
-    s << (i ? ", " : "") << b["name"].get<std::string>() << " (" << mass << " kg, in " << b["parent"].get<std::string>() << ")";
+    s << (i ? ", " : "") << b["name"].get<std::string>() << " (" << mass << " kg, in " << b["parent"].get<std::string>()
+      << ")";
   }
   s << "\njoints\n";
   for (const auto& j : r["joints"]) {
-    s << "  " << j["name"].get<std::string>() << "  " << j["type"].get<std::string>() << " in " << j["body"].get<std::string>();
-    if (j["range"].is_null()) s << ", unlimited";
-    else s << ", range [" << num(j["range"][0]) << ", " << num(j["range"][1]) << "]";
+    s << "  " << j["name"].get<std::string>() << "  " << j["type"].get<std::string>() << " in "
+      << j["body"].get<std::string>();
+    if (j["range"].is_null())
+      s << ", unlimited";
+    else
+      s << ", range [" << num(j["range"][0]) << ", " << num(j["range"][1]) << "]";
     s << "\n";
   }
   s << "actuators" << (r["actuators"].empty() ? "  (none)" : "") << "\n";
   for (const auto& a : r["actuators"]) {
-    s << "  " << a["name"].get<std::string>() << "  " << a["kind"].get<std::string>() << " on " << a["drives"].get<std::string>()
-      << ", gear " << num(a["gear"]);
-    if (a.contains("ctrlrange")) s << ", ctrlrange [" << num(a["ctrlrange"][0]) << ", " << num(a["ctrlrange"][1]) << "]";
+    s << "  " << a["name"].get<std::string>() << "  " << a["kind"].get<std::string>() << " on "
+      << a["drives"].get<std::string>() << ", gear " << num(a["gear"]);
+    if (a.contains("ctrlrange"))
+      s << ", ctrlrange [" << num(a["ctrlrange"][0]) << ", " << num(a["ctrlrange"][1]) << "]";
     s << "\n";
   }
   s << "sites    ";
   if (r["sites"].empty()) s << "(none: use model.body, with model.offset, as the end effector)";
-  for (size_t i = 0; i < r["sites"].size(); ++i) s << (i ? ", " : "") << r["sites"][i]["name"].get<std::string>() << " (on " << r["sites"][i]["body"].get<std::string>() << ")";
+  for (size_t i = 0; i < r["sites"].size(); ++i)
+    s << (i ? ", " : "") << r["sites"][i]["name"].get<std::string>() << " (on "
+      << r["sites"][i]["body"].get<std::string>() << ")";
   s << "\nkeyframes";
   if (r["keyframes"].empty()) s << " (none)";
   for (const auto& k : r["keyframes"]) {
@@ -163,7 +176,8 @@ std::string modelReportText(const json& r) {
   s << "\n";
   if (!c["not_controlled"].empty()) {
     s << "         not controlled (off the chain): ";
-    for (size_t i = 0; i < c["not_controlled"].size(); ++i) s << (i ? ", " : "") << c["not_controlled"][i].get<std::string>();
+    for (size_t i = 0; i < c["not_controlled"].size(); ++i)
+      s << (i ? ", " : "") << c["not_controlled"][i].get<std::string>();
     s << "\n";
   }
   return s.str();

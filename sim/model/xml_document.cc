@@ -12,7 +12,12 @@ void escape(const char* s, bool attribute, std::string* out) {
       case '&': *out += "&amp;"; break;
       case '<': *out += "&lt;"; break;
       case '>': *out += "&gt;"; break;
-      case '"': if (attribute) { *out += "&quot;"; break; } [[fallthrough]];
+      case '"':
+        if (attribute) {
+          *out += "&quot;";
+          break;
+        }
+        [[fallthrough]];
       default: *out += *s;
     }
   }
@@ -80,14 +85,13 @@ XmlFile parseXmlText(const std::string& text, const std::string& path) {
                       f.doc->ErrorName() + "); an MJCF model has a <mujoco> root element, a URDF one <robot>");
   }
   if (!f.doc->RootElement()) {
-    throw ConfigError(path + ": no XML element in the file; an MJCF model has a <mujoco> root element, a URDF one <robot>");
+    throw ConfigError(path +
+                      ": no XML element in the file; an MJCF model has a <mujoco> root element, a URDF one <robot>");
   }
   return f;
 }
 
-XmlFile readXmlFile(const std::string& path) {
-  return parseXmlText(readInputFile(path, "model file"), path);
-}
+XmlFile readXmlFile(const std::string& path) { return parseXmlText(readInputFile(path, "model file"), path); }
 
 std::string writeXml(const tinyxml2::XMLDocument& doc) {
   LineKeepingWriter w;

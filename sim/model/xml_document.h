@@ -11,10 +11,10 @@
 namespace vmsim {
 
 struct XmlFile {
-  std::string path;                          // as given (for messages)
-  std::string text;                          // the file's bytes
+  std::string path;  // as given (for messages)
+  std::string text;  // the file's bytes
   std::unique_ptr<tinyxml2::XMLDocument> doc;
-  bool changed = false;                      // set by a rewrite: write it back with writeXml()
+  bool changed = false;  // set by a rewrite: write it back with writeXml()
 };
 
 // Reads and parses `path`. Throws ConfigError "<path>:<line>: not well-formed XML: ..." (also

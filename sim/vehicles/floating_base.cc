@@ -7,15 +7,19 @@
 namespace vmsim {
 namespace {
 
-const char* const kAxisNames[6] = {"surge (gear 1 0 0 0 0 0)", "sway (gear 0 1 0 0 0 0)", "heave (gear 0 0 1 0 0 0)",
-                                   "roll (gear 0 0 0 1 0 0)", "pitch (gear 0 0 0 0 1 0)", "yaw (gear 0 0 0 0 0 1)"};
+const char* const kAxisNames[6] = {"surge (gear 1 0 0 0 0 0)", "sway (gear 0 1 0 0 0 0)",  "heave (gear 0 0 1 0 0 0)",
+                                   "roll (gear 0 0 0 1 0 0)",  "pitch (gear 0 0 0 0 1 0)", "yaw (gear 0 0 0 0 0 1)"};
 
 }  // namespace
 
 FloatingBase::FloatingBase(const mjModel* m, const VehicleConfig& v, SimMode mode)
     : Vehicle(m, v, mode, VehicleType::Floating,
-              {{"u", "surge", "m/s"}, {"v", "sway", "m/s"}, {"w", "heave", "m/s"},
-               {"p", "roll_rate", "rad/s"}, {"q", "pitch_rate", "rad/s"}, {"r", "yaw_rate", "rad/s"}},
+              {{"u", "surge", "m/s"},
+               {"v", "sway", "m/s"},
+               {"w", "heave", "m/s"},
+               {"p", "roll_rate", "rad/s"},
+               {"q", "pitch_rate", "rad/s"},
+               {"r", "yaw_rate", "rad/s"}},
               "measured body twist of the vehicle (body frame)") {
   // Thrusters: site actuators on a site of the vehicle body at its origin, one unit axis each.
   for (int a = 0; a < m->nu; ++a) {
@@ -36,9 +40,10 @@ FloatingBase::FloatingBase(const mjModel* m, const VehicleConfig& v, SimMode mod
                            std::abs(sq[0] - 1.0) + std::abs(sq[1]) + std::abs(sq[2]) + std::abs(sq[3]) < 1e-9;
     const char* name = mj_id2name(m, mjOBJ_ACTUATOR, a);
     if (nonzero != 1 || !at_origin || m->actuator_trnid[2 * a + 1] >= 0) {
-      throw KeyError("vehicle.body", std::string("actuator '") + (name ? name : "?") +
-                        "' drives a site of the vehicle but is not a thruster: it needs a site at the body origin "
-                        "(pos 0 0 0, no rotation), no refsite, and a gear with exactly one non-zero entry");
+      throw KeyError("vehicle.body",
+                     std::string("actuator '") + (name ? name : "?") +
+                         "' drives a site of the vehicle but is not a thruster: it needs a site at the body origin "
+                         "(pos 0 0 0, no rotation), no refsite, and a gear with exactly one non-zero entry");
     }
     Thruster& t = thrusters_[static_cast<size_t>(axis)];
     if (t.actuator >= 0) {
@@ -53,9 +58,8 @@ FloatingBase::FloatingBase(const mjModel* m, const VehicleConfig& v, SimMode mod
   }
   for (int k = 0; k < 6; ++k) {
     if (thrusters_[static_cast<size_t>(k)].actuator < 0 && mode == SimMode::Dynamic) {
-      throw KeyError("vehicle.type", "floating base '" + v.body +
-                        "' has no thruster for " + kAxisNames[k] +
-                        "; add <motor site=\"S\" gear=\"...\"/> with S a site at the vehicle origin");
+      throw KeyError("vehicle.type", "floating base '" + v.body + "' has no thruster for " + kAxisNames[k] +
+                                         "; add <motor site=\"S\" gear=\"...\"/> with S a site at the vehicle origin");
     }
   }
   controller_ = std::make_unique<VehicleVelocityController>(m, dofadr_, thrusters_, v.kv, v.ki);
@@ -70,7 +74,7 @@ void FloatingBase::measuredNu(const mjData* d, Eigen::Ref<Eigen::VectorXd> nu) c
 void FloatingBase::bodyTwist(const mjData* d, const Eigen::Matrix3d& R, Eigen::Ref<Eigen::VectorXd> nu) const {
   const mjtNum* v = d->qvel + dofadr_;
   nu.head<3>() = R.transpose() * Eigen::Vector3d(v[0], v[1], v[2]);  // world -> body
-  nu.tail<3>() = Eigen::Vector3d(v[3], v[4], v[5]);                           // already body frame
+  nu.tail<3>() = Eigen::Vector3d(v[3], v[4], v[5]);                  // already body frame
 }
 
 void FloatingBase::integrateKinematic(const mjModel*, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu,

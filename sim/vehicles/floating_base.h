@@ -20,10 +20,8 @@ class FloatingBase final : public Vehicle {
 
   void columns(const mjData* d, const Eigen::Vector3d& p_ee, Eigen::Ref<Matrix6Xd> J) const override;
   void measuredNu(const mjData* d, Eigen::Ref<Eigen::VectorXd> nu) const override;
-  void integrateKinematic(const mjModel* m, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu,
-                          double dt) override;
-  void applyDynamic(const mjModel* m, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu_cmd,
-                    double dt) override;
+  void integrateKinematic(const mjModel* m, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu, double dt) override;
+  void applyDynamic(const mjModel* m, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu_cmd, double dt) override;
   void reset() override { controller_->reset(); }
   bool turnsFreely() const override { return true; }
   bool restsOnGround() const override { return false; }

@@ -7,14 +7,14 @@
 #include <Eigen/Geometry>
 
 #include "core/config/config_error.h"
-#include "sim/vehicles/floating_base.h"
 #include "sim/model/mujoco_model.h"
+#include "sim/vehicles/floating_base.h"
 #include "sim/vehicles/wheeled_base.h"
 
 namespace vmsim {
 
-Vehicle::Vehicle(const mjModel* m, const VehicleConfig& v, SimMode mode, VehicleType type, const std::vector<NuDof>& dofs,
-                 std::string nu_meaning)
+Vehicle::Vehicle(const mjModel* m, const VehicleConfig& v, SimMode mode, VehicleType type,
+                 const std::vector<NuDof>& dofs, std::string nu_meaning)
     : type_(type), dynamic_(mode == SimMode::Dynamic), nu_meaning_(std::move(nu_meaning)) {
   for (const NuDof& n : dofs) {
     nu_names_.push_back(n.name);
@@ -23,13 +23,15 @@ Vehicle::Vehicle(const mjModel* m, const VehicleConfig& v, SimMode mode, Vehicle
   }
   const std::string& name = v.body;
   body_id_ = mj_name2id(m, mjOBJ_BODY, name.c_str());
-  if (body_id_ < 0) throw KeyError("vehicle.body", "body '" + name + "' not found; bodies are: " + objectNames(m, mjOBJ_BODY));
+  if (body_id_ < 0)
+    throw KeyError("vehicle.body", "body '" + name + "' not found; bodies are: " + objectNames(m, mjOBJ_BODY));
   for (int k = 0; k < m->body_jntnum[body_id_]; ++k) {
     const int j = m->body_jntadr[body_id_] + k;
     if (m->jnt_type[j] == mjJNT_FREE) joint_id_ = j;
   }
   if (joint_id_ < 0 || m->body_parentid[body_id_] != 0) {
-    throw KeyError("vehicle.body", "body '" + name + "' needs a free joint (<freejoint/>) and must be a child of the world body");
+    throw KeyError("vehicle.body",
+                   "body '" + name + "' needs a free joint (<freejoint/>) and must be a child of the world body");
   }
   qposadr_ = m->jnt_qposadr[joint_id_];
   dofadr_ = m->jnt_dofadr[joint_id_];
@@ -51,8 +53,13 @@ Vector6d Vehicle::pose(const mjData* d) const { return vehiclePose(position(d), 
 void Vehicle::setPose(mjData* d, const Eigen::Vector3d& p, const Eigen::Matrix3d& R) const {
   mjtNum* q = d->qpos + qposadr_;
   const Eigen::Quaterniond quat = Eigen::Quaterniond(R).normalized();
-  q[0] = p.x(); q[1] = p.y(); q[2] = p.z();
-  q[3] = quat.w(); q[4] = quat.x(); q[5] = quat.y(); q[6] = quat.z();
+  q[0] = p.x();
+  q[1] = p.y();
+  q[2] = p.z();
+  q[3] = quat.w();
+  q[4] = quat.x();
+  q[5] = quat.y();
+  q[6] = quat.z();
 }
 
 double VehicleSummary::field(const std::string& name) const {
@@ -64,9 +71,11 @@ double VehicleSummary::field(const std::string& name) const {
 
 LogColumns Vehicle::logColumns() const {
   LogColumns c;
-  for (const char* a : {"x", "y", "z"}) c.add(std::string("vehicle_") + a, "m", "vehicle body origin, world frame (eta)");
+  for (const char* a : {"x", "y", "z"})
+    c.add(std::string("vehicle_") + a, "m", "vehicle body origin, world frame (eta)");
   for (const char* a : {"qw", "qx", "qy", "qz"}) {
-    c.add(std::string("vehicle_") + a, "", "vehicle body orientation, unit quaternion (w, x, y, z) of its free joint, world frame");
+    c.add(std::string("vehicle_") + a, "",
+          "vehicle body orientation, unit quaternion (w, x, y, z) of its free joint, world frame");
   }
   for (const char* a : {"roll", "pitch", "yaw"}) {
     c.add(std::string("vehicle_") + a, "rad", "vehicle orientation, R = Rz(yaw) Ry(pitch) Rx(roll) (eta)");

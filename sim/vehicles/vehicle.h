@@ -27,7 +27,7 @@ struct VehicleSummary {
   VehicleType type = VehicleType::None;
   bool locked = false;
   Vector6d final_pose = Vector6d::Zero();  // eta = [x y z roll pitch yaw] (m, rad) at the end
-  double distance = 0;  // [m] path length of the reference point, summed over control ticks
+  double distance = 0;                     // [m] path length of the reference point, summed over control ticks
   // The vehicle kind's own fields, in summary.json order: (name with its unit, value).
   std::vector<std::pair<std::string, double>> fields;
   // The value of a field of `fields`, NaN when absent.
@@ -115,7 +115,7 @@ class Vehicle {
   int body_id_ = -1, joint_id_ = -1, qposadr_ = -1, dofadr_ = -1;
   std::vector<int> own_joints_;
   Eigen::Vector3d last_ref_ = Eigen::Vector3d::Zero();  // reference point at the last sample
-  double distance_ = 0, peak_slip_ = 0;                  // [m], [m/s]
+  double distance_ = 0, peak_slip_ = 0;                 // [m], [m/s]
 };
 
 // The vehicle of the config, or nullptr for vehicle.type none. Throws KeyError naming the

@@ -19,8 +19,8 @@ void VehicleVelocityController::reset() {
   wrench_.setZero();
 }
 
-void VehicleVelocityController::apply(mjData* d, const Vector6d& nu, const Vector6d& nu_cmd,
-                                      const Eigen::Matrix3d& R, double dt) {
+void VehicleVelocityController::apply(mjData* d, const Vector6d& nu, const Vector6d& nu_cmd, const Eigen::Matrix3d& R,
+                                      double dt) {
   const Vector6d e = nu_cmd - nu;
   for (int k = 0; k < 6; ++k) {
     if (!saturated_[static_cast<size_t>(k)]) integral_[k] += e[k] * dt;

@@ -24,20 +24,19 @@
 namespace vmsim {
 
 struct Thruster {
-  int actuator = -1;   // MuJoCo actuator id
-  double gear = 1.0;   // wrench component per unit ctrl
+  int actuator = -1;               // MuJoCo actuator id
+  double gear = 1.0;               // wrench component per unit ctrl
   double lo = -1e300, hi = 1e300;  // ctrl range
 };
 
 class VehicleVelocityController {
  public:
   // thrusters[k]: the actuator producing body wrench component k (0..2 force, 3..5 torque).
-  VehicleVelocityController(const mjModel* m, int dofadr, const std::array<Thruster, 6>& thrusters,
-                            double kv, double ki);
+  VehicleVelocityController(const mjModel* m, int dofadr, const std::array<Thruster, 6>& thrusters, double kv,
+                            double ki);
   void reset();
   // nu (measured) and nu_cmd: body twists (6); R: vehicle orientation. Writes d->ctrl.
-  void apply(mjData* d, const Vector6d& nu, const Vector6d& nu_cmd,
-             const Eigen::Matrix3d& R, double dt);
+  void apply(mjData* d, const Vector6d& nu, const Vector6d& nu_cmd, const Eigen::Matrix3d& R, double dt);
   const Vector6d& lastWrench() const { return wrench_; }  // body frame [N; N m], after clipping
 
  private:
@@ -47,8 +46,8 @@ class VehicleVelocityController {
   Vector6d integral_ = Vector6d::Zero();
   std::array<bool, 6> saturated_{};
   Vector6d wrench_ = Vector6d::Zero();
-  MassMatrixRows inertia_;     // M's free-joint rows
-  std::vector<mjtNum> acc_;    // nv: the free joint's entries set, the others 0
+  MassMatrixRows inertia_;   // M's free-joint rows
+  std::vector<mjtNum> acc_;  // nv: the free joint's entries set, the others 0
 };
 
 }  // namespace vmsim

@@ -39,14 +39,17 @@ WheeledBase::WheeledBase(const mjModel* m, const VehicleConfig& v, SimMode mode)
     w.dofadr = m->jnt_dofadr[w.joint];
     // Axis and anchor in the chassis frame.
     const Eigen::Matrix3d R_cw = quatToMatrix(m->body_quat + 4 * body);
-    const Eigen::Vector3d axis = R_cw * Eigen::Vector3d(m->jnt_axis[3 * w.joint], m->jnt_axis[3 * w.joint + 1], m->jnt_axis[3 * w.joint + 2]);
+    const Eigen::Vector3d axis =
+        R_cw * Eigen::Vector3d(m->jnt_axis[3 * w.joint], m->jnt_axis[3 * w.joint + 1], m->jnt_axis[3 * w.joint + 2]);
     if (std::abs(std::abs(axis.y()) - 1.0) > 1e-6) {
       throw KeyError(key, "wheel joint '" + name + "' must turn about the chassis y axis (its axis is [" +
-                        std::to_string(axis.x()) + ", " + std::to_string(axis.y()) + ", " + std::to_string(axis.z()) + "])");
+                              std::to_string(axis.x()) + ", " + std::to_string(axis.y()) + ", " +
+                              std::to_string(axis.z()) + "])");
     }
     w.sign = axis.y() > 0 ? 1.0 : -1.0;  // rotation about +y rolls the wheel towards +x
-    anchor[i] = Eigen::Vector3d(m->body_pos[3 * body], m->body_pos[3 * body + 1], m->body_pos[3 * body + 2]) +
-                R_cw * Eigen::Vector3d(m->jnt_pos[3 * w.joint], m->jnt_pos[3 * w.joint + 1], m->jnt_pos[3 * w.joint + 2]);
+    anchor[i] =
+        Eigen::Vector3d(m->body_pos[3 * body], m->body_pos[3 * body + 1], m->body_pos[3 * body + 2]) +
+        R_cw * Eigen::Vector3d(m->jnt_pos[3 * w.joint], m->jnt_pos[3 * w.joint + 1], m->jnt_pos[3 * w.joint + 2]);
     for (int a = 0; a < m->nu; ++a) {
       if (m->actuator_trntype[a] == mjTRN_JOINT && m->actuator_trnid[2 * a] == w.joint) w.actuator = a;
     }
@@ -56,7 +59,7 @@ WheeledBase::WheeledBase(const mjModel* m, const VehicleConfig& v, SimMode mode)
                              m->actuator_biasprm[mjNBIAS * w.actuator + 2] < 0;
     if (!is_velocity) {
       throw KeyError(key, "wheel joint '" + name + "' needs a <velocity joint=\"" + name +
-                        "\" kv=\"...\"/> actuator (ctrl = wheel speed in rad/s)");
+                              "\" kv=\"...\"/> actuator (ctrl = wheel speed in rad/s)");
     }
     w.gear = m->actuator_gear[6 * w.actuator];
     for (int k = 0; k < m->body_geomnum[body]; ++k) {
@@ -78,8 +81,9 @@ WheeledBase::WheeledBase(const mjModel* m, const VehicleConfig& v, SimMode mode)
   } else if (geom_radius[0] > 0) {
     radius_ = geom_radius[0];
   } else {
-    throw KeyError("vehicle.wheel_radius", "the wheel '" + v.wheel_joints[0] +
-                      "' has no colliding cylinder/sphere geom to take the radius from; set vehicle.wheel_radius");
+    throw KeyError("vehicle.wheel_radius",
+                   "the wheel '" + v.wheel_joints[0] +
+                       "' has no colliding cylinder/sphere geom to take the radius from; set vehicle.wheel_radius");
   }
   if (anchor[0].y() < anchor[1].y()) {
     throw KeyError(key, "the first wheel must be the left one (larger chassis y); swap them");
@@ -113,7 +117,8 @@ LogColumns WheeledBase::logColumns() const {
   c.add("vehicle_slip", "m/s", "signed lateral speed of the axle midpoint (the nonholonomic constraint's violation)");
   for (const Wheel& w : wheels_) c.add("wheel_angle_" + w.name, "rad", "wheel joint angle");
   if (dynamic_) {
-    for (const Wheel& w : wheels_) c.add("wheel_cmd_" + w.name, "rad/s", "wheel speed command (the wheel servo's ctrl)");
+    for (const Wheel& w : wheels_)
+      c.add("wheel_cmd_" + w.name, "rad/s", "wheel speed command (the wheel servo's ctrl)");
   }
   c.fill = [this, base = std::move(c.fill), slip](const TickRecord& k, double* out) {
     base(k, out);
@@ -178,9 +183,9 @@ void WheeledBase::applyDynamic(const mjModel* m, mjData* d, const Eigen::Ref<con
     const double measured = w.sign * d->qvel[w.dofadr];
     const int a = w.actuator;
     // actuator_force is from the previous step (mj_step2 computes it): freeze at the limit.
-    const bool at_limit = m->actuator_forcelimited[a] &&
-                          (d->actuator_force[a] >= m->actuator_forcerange[2 * a + 1] - 1e-9 ||
-                           d->actuator_force[a] <= m->actuator_forcerange[2 * a] + 1e-9);
+    const bool at_limit =
+        m->actuator_forcelimited[a] && (d->actuator_force[a] >= m->actuator_forcerange[2 * a + 1] - 1e-9 ||
+                                        d->actuator_force[a] <= m->actuator_forcerange[2 * a] + 1e-9);
     // ... and while the command would leave the actuator's ctrlrange (MuJoCo clips it there):
     // no integrator wind-up in either case.
     const double lo = m->actuator_ctrlrange[2 * a], hi = m->actuator_ctrlrange[2 * a + 1];

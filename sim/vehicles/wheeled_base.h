@@ -28,10 +28,8 @@ class WheeledBase final : public Vehicle {
   Eigen::Vector3d referencePoint(const mjData* d) const override;  // axle midpoint A
   void columns(const mjData* d, const Eigen::Vector3d& p_ee, Eigen::Ref<Matrix6Xd> J) const override;
   void measuredNu(const mjData* d, Eigen::Ref<Eigen::VectorXd> nu) const override;
-  void integrateKinematic(const mjModel* m, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu,
-                          double dt) override;
-  void applyDynamic(const mjModel* m, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu_cmd,
-                    double dt) override;
+  void integrateKinematic(const mjModel* m, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu, double dt) override;
+  void applyDynamic(const mjModel* m, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu_cmd, double dt) override;
   void reset() override { integral_ = {0, 0}; }
   double lateralSlip(const mjData* d) const override;
   // + vehicle_slip [m/s], wheel_angle_<joint> [rad], dynamic mode: wheel_cmd_<joint> [rad/s]
@@ -49,14 +47,14 @@ class WheeledBase final : public Vehicle {
   struct Wheel {
     std::string name;  // the hinge joint's
     int joint = -1, qposadr = -1, dofadr = -1, actuator = -1;
-    double sign = 1;   // +1 if the hinge axis is +y of the chassis (forward = positive qvel)
-    double gear = 1;   // actuator gear: ctrl = gear * qdot_desired
+    double sign = 1;  // +1 if the hinge axis is +y of the chassis (forward = positive qvel)
+    double gear = 1;  // actuator gear: ctrl = gear * qdot_desired
   };
-  std::array<Wheel, 2> wheels_;  // left, right
+  std::array<Wheel, 2> wheels_;                       // left, right
   Eigen::Vector3d axle_c_ = Eigen::Vector3d::Zero();  // A in the chassis frame [m]
   double radius_ = 0, track_ = 0;
-  double wheel_ki_ = 0;                    // [1/s]
-  std::array<double, 2> integral_{0, 0};   // [rad], per wheel
+  double wheel_ki_ = 0;                   // [1/s]
+  std::array<double, 2> integral_{0, 0};  // [rad], per wheel
 };
 
 }  // namespace vmsim

@@ -11,14 +11,14 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <signal.h>
 #include <unistd.h>
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
-#include "tests/app/cli_test_support.h"
 #include "core/config/config.h"
 #include "core/kinematics/geometric_jacobian.h"
+#include "tests/app/cli_test_support.h"
 
 namespace vmsim {
 namespace {
@@ -49,7 +49,8 @@ TEST(Cli, EveryShippedConfigRunsAndWritesItsOutputs) {
     // Its config.effective.yaml repeats the run: the same log.csv, byte for byte.
     const auto again = runVmsim("run " + out + "/config.effective.yaml --out " + out + "/again -q");
     EXPECT_EQ(again.exit_code, 0) << c << "\n" << again.output;
-    EXPECT_EQ(testing::readFileText(out + "/log.csv"), testing::readFileText(out + "/again/log.csv")) << c << ": config.effective.yaml gives another log";
+    EXPECT_EQ(testing::readFileText(out + "/log.csv"), testing::readFileText(out + "/again/log.csv"))
+        << c << ": config.effective.yaml gives another log";
   }
 }
 
@@ -65,9 +66,11 @@ TEST(Cli, BadConfigsExitWithCodeTwoAndNameTheKey) {
   const std::string dir = cliDir("bad");
   const std::string mjcf = repoPath("mjcf/planar2.xml");
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"model:\n  mjcf: " + mjcf + "\ncontroller:\n  gian: 3\n", "bad.yaml:4:3: key 'controller.gian': unknown key 'controller.gian' (did you mean 'controller.gain'?)"},
+      {"model:\n  mjcf: " + mjcf + "\ncontroller:\n  gian: 3\n",
+       "bad.yaml:4:3: key 'controller.gian': unknown key 'controller.gian' (did you mean 'controller.gain'?)"},
       {"model:\n  mjcf: " + mjcf + "\nsim:\n  mode: fast\n", "'fast' is not valid; choices are: kinematic, dynamic"},
-      {"model:\n  mjcf: " + mjcf + "\nsim:\n  duration: -1\n", "key 'sim.duration': value -1 is out of range; allowed: > 0 and <= 3600 [s]"},
+      {"model:\n  mjcf: " + mjcf + "\nsim:\n  duration: -1\n",
+       "key 'sim.duration': value -1 is out of range; allowed: > 0 and <= 3600 [s]"},
       {"model:\n  mjcf: " + mjcf + "\n  site: hand\n", "site 'hand' not found"},
       {"model:\n  mjcf: missing.xml\n", "missing.xml' does not exist"},
       {"model: [unclosed\n", "YAML syntax error"},
@@ -91,7 +94,8 @@ TEST(Cli, BadConfigsExitWithCodeTwoAndNameTheKey) {
 }
 
 TEST(Cli, DivergedRunExitsWithCodeOne) {
-  const auto r = runVmsim("run " + repoPath("configs/planar_dls_outside.yaml") + " --set sim.divergence_error=0.3 --out " + cliDir("div"));
+  const auto r = runVmsim("run " + repoPath("configs/planar_dls_outside.yaml") +
+                          " --set sim.divergence_error=0.3 --out " + cliDir("div"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("diverged"), std::string::npos) << r.output;
 }
@@ -108,7 +112,8 @@ TEST(Cli, CtrlCStopsARunAndWritesWholeOutputs) {
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(out)) files.push_back(e.path().filename().string());
   std::sort(files.begin(), files.end());
-  EXPECT_EQ(files, (std::vector<std::string>{".vmsim.lock", "config.effective.yaml", "log.csv", "summary.json"}));  // the --out lock stays
+  EXPECT_EQ(files, (std::vector<std::string>{".vmsim.lock", "config.effective.yaml", "log.csv",
+                                             "summary.json"}));  // the --out lock stays
   std::ifstream in(out + "/summary.json");
   const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
   ASSERT_FALSE(s.is_discarded());
@@ -164,11 +169,12 @@ TEST(Cli, ASecondCtrlCAbortsAndLeavesNoTemporaryFile) {
     std::string started;  // the prefix of the temporary file that shows the run is under way
   };
   const std::string out = cliDir("second_sigint");
-  std::vector<Case> cases = {{{"run", repoPath("configs/planar2_tracking.yaml"), "--set", "sim.duration=3000", "--out", out + "/run"},
-                              "log.csv.tmp"}};
+  std::vector<Case> cases = {
+      {{"run", repoPath("configs/planar2_tracking.yaml"), "--set", "sim.duration=3000", "--out", out + "/run"},
+       "log.csv.tmp"}};
   if (std::system("command -v ffmpeg > /dev/null") == 0) {
-    cases.push_back({{"render", repoPath("configs/planar2_tracking.yaml"), "--set", "sim.duration=600", "--size", "640x480",
-                      "-q", "--out", out + "/render"},
+    cases.push_back({{"render", repoPath("configs/planar2_tracking.yaml"), "--set", "sim.duration=600", "--size",
+                      "640x480", "-q", "--out", out + "/render"},
                      "video.mp4.tmp."});
   }
   for (const Case& c : cases) {
@@ -197,7 +203,8 @@ TEST(Cli, ASecondCtrlCAbortsAndLeavesNoTemporaryFile) {
     std::this_thread::sleep_for(std::chrono::milliseconds(200));  // a surviving ffmpeg would write on
     for (const auto& f : fs::directory_iterator(dir)) {
       const std::string name = f.path().filename().string();
-      EXPECT_TRUE(name.find(".tmp.") == std::string::npos && name.find(".part") == std::string::npos) << "left: " << name;
+      EXPECT_TRUE(name.find(".tmp.") == std::string::npos && name.find(".part") == std::string::npos)
+          << "left: " << name;
     }
   }
 }
@@ -226,8 +233,8 @@ TEST(Cli, EveryCommandHasHelp) {
 TEST(Cli, BenchmarkCommandsRunAndPrintTheirFigures) {
   const auto b = runVmsim("bench " + repoPath("configs/wheeled_dynamic.yaml") + " --seconds 0.05 --repeat 1 --tick");
   ASSERT_EQ(b.exit_code, 0) << b.output;
-  for (const char* s : {"bare mj_step", "closed loop, no log", "log.csv every tick", "x bare", "per tick: controller",
-                        "logged"}) {
+  for (const char* s :
+       {"bare mj_step", "closed loop, no log", "log.csv every tick", "x bare", "per tick: controller", "logged"}) {
     EXPECT_NE(b.output.find(s), std::string::npos) << s << "\n" << b.output;
   }
   std::smatch replay;
@@ -241,7 +248,8 @@ TEST(Cli, BenchmarkCommandsRunAndPrintTheirFigures) {
   EXPECT_EQ(ratios, 4) << b.output;  // no log, log every tick: the loop, and the whole run with its set-up
   EXPECT_NE(b.output.find("whole run, set-up included"), std::string::npos) << b.output;
   std::smatch kdl;
-  if (std::regex_search(b.output, kdl, std::regex(R"(same Jacobian to ([0-9.e+-]+), same command to ([0-9.e+-]+)\))"))) {
+  if (std::regex_search(b.output, kdl,
+                        std::regex(R"(same Jacobian to ([0-9.e+-]+), same command to ([0-9.e+-]+)\))"))) {
     EXPECT_LT(std::stod(kdl[1]), 1e-12) << b.output;
     EXPECT_LT(std::stod(kdl[2]), 1e-9) << b.output;
   } else {
@@ -289,7 +297,8 @@ TEST(Cli, MjcfCommandWritesAModelMujocoLoads) {
   const auto r = runVmsim("mjcf " + repoPath("mjcf/arm6_dh.yaml") + " --name arm6 -o " + dir + "/arm6.xml");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream a(dir + "/arm6.xml"), b(repoPath("mjcf/arm6.xml"));
-  const std::string generated((std::istreambuf_iterator<char>(a)), {}), shipped((std::istreambuf_iterator<char>(b)), {});
+  const std::string generated((std::istreambuf_iterator<char>(a)), {}),
+      shipped((std::istreambuf_iterator<char>(b)), {});
   EXPECT_EQ(generated, shipped) << "mjcf/arm6.xml is out of date: regenerate it with vmsim mjcf";
 }
 
@@ -301,13 +310,16 @@ TEST(Cli, MjcfRefusesNamesThatAreNotMjcfNames) {
   std::ofstream(table) << "joints:\n  - {a: 0.5, name: 'j1\" range=\"0 0.001\" limited=\"true'}\n";
   const auto r = runVmsim("mjcf " + table + " -o " + dir + "/evil.xml");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("evil.yaml:2:20: DH row 1: key 'name': joint name 'j1\" range=\"0 0.001\" limited=\"true' is not valid; a name is"),
-            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("evil.yaml:2:20: DH row 1: key 'name': joint name 'j1\" range=\"0 0.001\" limited=\"true' is "
+                          "not valid; a name is"),
+            std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(dir + "/evil.xml"));
   const auto n = runVmsim("mjcf " + repoPath("mjcf/planar2_dh.yaml") + " --name 'arm\" x=\"1' -o " + dir + "/n.xml");
   EXPECT_EQ(n.exit_code, 2) << n.output;
   EXPECT_NE(n.output.find("--name 'arm\" x=\"1': not a valid model name; a name is 1 to 100 letters, digits"),
-            std::string::npos) << n.output;
+            std::string::npos)
+      << n.output;
   EXPECT_FALSE(fs::exists(dir + "/n.xml"));
 }
 
@@ -324,15 +336,19 @@ TEST(Cli, DevicesAndDirectoriesAreRefusedAsInputFiles) {
     EXPECT_EQ(c.exit_code, 2) << c.output;
     EXPECT_NE(c.output.find("/dev/zero: cannot read the config file: it is not a regular file (a character device); "
                             "vmsim reads only regular files of at most 64 MiB"),
-              std::string::npos) << c.output;
+              std::string::npos)
+        << c.output;
   }
   const auto s = testing::runShell(t + VMSIM_BINARY + " sweep /dev/zero --out " + dir + "/s");
   EXPECT_EQ(s.exit_code, 2) << s.output;
-  EXPECT_NE(s.output.find("/dev/zero: cannot read the sweep file: it is not a regular file"), std::string::npos) << s.output;
+  EXPECT_NE(s.output.find("/dev/zero: cannot read the sweep file: it is not a regular file"), std::string::npos)
+      << s.output;
   const auto m = testing::runShell(t + VMSIM_BINARY + " mjcf /dev/zero");
   EXPECT_EQ(m.exit_code, 2) << m.output;
-  EXPECT_NE(m.output.find("/dev/zero: cannot read the DH table: it is not a regular file"), std::string::npos) << m.output;
-  for (const std::string& model : {std::string("dh: /dev/zero"), "dh: " + dir, std::string("mjcf: /dev/zero"), "mjcf: " + dir}) {
+  EXPECT_NE(m.output.find("/dev/zero: cannot read the DH table: it is not a regular file"), std::string::npos)
+      << m.output;
+  for (const std::string& model :
+       {std::string("dh: /dev/zero"), "dh: " + dir, std::string("mjcf: /dev/zero"), "mjcf: " + dir}) {
     SCOPED_TRACE(model);
     std::ofstream(dir + "/c.yaml") << "model:\n  " << model << "\n";
     const auto r = testing::runShell(t + VMSIM_BINARY + " check " + dir + "/c.yaml");
@@ -340,7 +356,8 @@ TEST(Cli, DevicesAndDirectoriesAreRefusedAsInputFiles) {
     EXPECT_NE(r.output.find("c.yaml:2:"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(model.find("/dev/zero") != std::string::npos ? "is not a regular file (a character device)"
                                                                          : "is a directory"),
-              std::string::npos) << r.output;
+              std::string::npos)
+        << r.output;
     EXPECT_EQ(r.output.find("underflow"), std::string::npos) << r.output;
   }
 }
@@ -349,11 +366,14 @@ TEST(Cli, DevicesAndDirectoriesAreRefusedAsInputFiles) {
 // said ok with exit 0. Now it is bad input, and nothing is written.
 TEST(Cli, ATimestepWhoseTickCountOverflowsIsBadInput) {
   const std::string out = cliDir("tiny_timestep");
-  const auto r = runVmsim("run " + repoPath("configs/planar2_tracking.yaml") + " --set sim.timestep=1e-300 --out " + out + "/o");
+  const auto r =
+      runVmsim("run " + repoPath("configs/planar2_tracking.yaml") + " --set sim.timestep=1e-300 --out " + out + "/o");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   // The schema's lower bound on sim.timestep (1e-6 s, docs/reliability.md) refuses it first.
-  EXPECT_NE(r.output.find("--set sim.timestep=1e-300: key 'sim.timestep': value 1e-300 is out of range; allowed: >= 1e-06"),
-            std::string::npos) << r.output;
+  EXPECT_NE(
+      r.output.find("--set sim.timestep=1e-300: key 'sim.timestep': value 1e-300 is out of range; allowed: >= 1e-06"),
+      std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(out + "/o/log.csv"));
 }
 
@@ -361,19 +381,23 @@ TEST(Cli, ATimestepWhoseTickCountOverflowsIsBadInput) {
 // 97-row DH table failed inside MuJoCo's XML parser.
 TEST(Cli, MessagesNameTheDhModelAndTheRowLimit) {
   const std::string dir = cliDir("dh_messages");
-  std::ofstream(dir + "/veh.yaml") << "model:\n  dh: " << repoPath("mjcf/planar2_dh.yaml") << "\nvehicle:\n  type: floating\n";
+  std::ofstream(dir + "/veh.yaml") << "model:\n  dh: " << repoPath("mjcf/planar2_dh.yaml")
+                                   << "\nvehicle:\n  type: floating\n";
   const auto r = runVmsim("check " + dir + "/veh.yaml");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("body 'vehicle' not found; bodies are:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("(in the MJCF generated from the DH table " + repoPath("mjcf/planar2_dh.yaml") + ")"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
   std::ofstream table(dir + "/long.yaml");
   table << "joints:\n";
   for (int i = 0; i < 97; ++i) table << "  - {a: 0.01}\n";
   table.close();
   const auto m = runVmsim("mjcf " + dir + "/long.yaml");
   EXPECT_EQ(m.exit_code, 2) << m.output;
-  EXPECT_NE(m.output.find("long.yaml:2:3: key 'joints': the DH table has 97 rows; at most 96 are allowed"), std::string::npos) << m.output;
+  EXPECT_NE(m.output.find("long.yaml:2:3: key 'joints': the DH table has 97 rows; at most 96 are allowed"),
+            std::string::npos)
+      << m.output;
 }
 
 TEST(Cli, SchemaPrintsTheConfigReference) {
@@ -382,24 +406,28 @@ TEST(Cli, SchemaPrintsTheConfigReference) {
   EXPECT_NE(r.output.find("| `controller.gain` |"), std::string::npos);
 }
 
-
 // Bad model files are bad input (exit 2) with the model file and its line, for run and check.
 TEST(Cli, BadModelFilesExitWithCodeTwoAndNameFileAndLine) {
   const std::string dir = cliDir("badmodel");
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"<mujoco>\n<worldbody>\n<body>\n</worldbody>\n</mujoco>\n", "model.xml:3: not well-formed XML (XML_ERROR_MISMATCHED_ELEMENT)"},
+      {"<mujoco>\n<worldbody>\n<body>\n</worldbody>\n</mujoco>\n",
+       "model.xml:3: not well-formed XML (XML_ERROR_MISMATCHED_ELEMENT)"},
       {"<mujoco>\n<include file=\"nowhere.xml\"/>\n</mujoco>\n", "model.xml:2: <include>: included file"},
       {"<mujoco>\n<worldbody>\n<body>\n<joint/>\n<geom size=\".1\" mass=\"0\"/>\n</body>\n</worldbody>\n</mujoco>\n",
-       "model.xml: MuJoCo 2.2.2 cannot load the MJCF model: Error: mass and inertia of moving bodies must be larger than mjMINVAL"},
-      {"<mujoco>\n<worldbody>\n<body>\n<joint/>\n<geom size=\".1\"/>\n</body>\n</worldbody>\n<keyframe>\n<key qpos=\"1 2\"/>\n</keyframe>\n</mujoco>\n",
+       "model.xml: MuJoCo 2.2.2 cannot load the MJCF model: Error: mass and inertia of moving bodies must be larger "
+       "than mjMINVAL"},
+      {"<mujoco>\n<worldbody>\n<body>\n<joint/>\n<geom size=\".1\"/>\n</body>\n</worldbody>\n<keyframe>\n<key qpos=\"1 "
+       "2\"/>\n</keyframe>\n</mujoco>\n",
        "model.xml:9: <key>"},
-      {"<mujoco>\n<worldbody>\n<body gravcomp=\"1\">\n<joint/>\n<geom size=\".1\"/>\n</body>\n</worldbody>\n</mujoco>\n",
+      {"<mujoco>\n<worldbody>\n<body gravcomp=\"1\">\n<joint/>\n<geom "
+       "size=\".1\"/>\n</body>\n</worldbody>\n</mujoco>\n",
        "model.xml:3: <body>: <body gravcomp> is newer than MuJoCo 2.2.2"},
   };
   for (const auto& [xml, expected] : cases) {
     std::ofstream(dir + "/model.xml") << xml;
     std::ofstream(dir + "/run.yaml") << "model:\n  mjcf: model.xml\n";
-    for (const std::string& cmd : {"run " + dir + "/run.yaml --out " + dir + "/out", "check " + dir + "/run.yaml", "inspect " + dir + "/model.xml"}) {
+    for (const std::string& cmd : {"run " + dir + "/run.yaml --out " + dir + "/out", "check " + dir + "/run.yaml",
+                                   "inspect " + dir + "/model.xml"}) {
       const auto r = runVmsim(cmd);
       EXPECT_EQ(r.exit_code, 2) << cmd << "\n" << r.output;
       EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
@@ -411,9 +439,11 @@ TEST(Cli, BadModelFilesExitWithCodeTwoAndNameFileAndLine) {
 TEST(Cli, InspectModelShowsJointsActuatorsKeyframesAndTheChain) {
   const auto r = runVmsim("inspect " + repoPath("mjcf/panda.xml"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* s : {"nq = 9  nv = 9  nu = 8", "joint4  hinge in link4, range [-3.0718, -0.0698]", "actuator1  position on joint 'joint1'",
-                        "gripper  other on tendon 'split'", "home  qpos [0 0 0 -1.5708 0 1.5708 0.7854 0.04 0.04]",
-                        "joint1, joint2, joint3, joint4, joint5, joint6, joint7", "not controlled (off the chain): finger_joint1, finger_joint2"}) {
+  for (const char* s : {"nq = 9  nv = 9  nu = 8", "joint4  hinge in link4, range [-3.0718, -0.0698]",
+                        "actuator1  position on joint 'joint1'", "gripper  other on tendon 'split'",
+                        "home  qpos [0 0 0 -1.5708 0 1.5708 0.7854 0.04 0.04]",
+                        "joint1, joint2, joint3, joint4, joint5, joint6, joint7",
+                        "not controlled (off the chain): finger_joint1, finger_joint2"}) {
     EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
   }
   const auto urdf = runVmsim("inspect " + repoPath("mjcf/arm3.urdf") + " --json");
@@ -426,9 +456,11 @@ TEST(Cli, RunPrintsTheControlledJointsKeyframeAndDrive) {
   const std::string dir = cliDir("panda");
   const auto r = runVmsim("run " + repoPath("configs/panda_dynamic.yaml") + " --set sim.duration=0.2 --out " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* s : {"dofs          joint1, joint2, joint3, joint4, joint5, joint6, joint7  (end effector: site 'tcp')",
-                        "not controlled finger_joint1, finger_joint2", "initial state keyframe 'home' (model.keyframe)",
-                        "drive         actuators (low_level.drive: auto)", "warning: actuators not on the controlled joints (gripper)"}) {
+  for (const char* s :
+       {"dofs          joint1, joint2, joint3, joint4, joint5, joint6, joint7  (end effector: site 'tcp')",
+        "not controlled finger_joint1, finger_joint2", "initial state keyframe 'home' (model.keyframe)",
+        "drive         actuators (low_level.drive: auto)",
+        "warning: actuators not on the controlled joints (gripper)"}) {
     EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
   }
 }
@@ -439,16 +471,25 @@ TEST(Cli, ErrorsFoundInTheModelNameTheLineOfTheKey) {
   const std::string dir = cliDir("model_lines");
   const std::string planar = repoPath("mjcf/planar2.xml"), uvms = repoPath("mjcf/uvms.xml");
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"model:\n  mjcf: " + planar + "\n  site: hand\n", "lines.yaml:3:9: key 'model.site': site 'hand' not found; sites are: "},
-      {"model:\n  mjcf: " + planar + "\n  q0: [0.1, 0.2, 0.3]\n", "lines.yaml:3:7: key 'model.q0': 3 values given for 2 controlled joints"},
-      {"model:\n  mjcf: " + planar + "\n  joints: [theta1, elbow]\n", "lines.yaml:3:11: key 'model.joints': joint 'elbow' not found"},
+      {"model:\n  mjcf: " + planar + "\n  site: hand\n",
+       "lines.yaml:3:9: key 'model.site': site 'hand' not found; sites are: "},
+      {"model:\n  mjcf: " + planar + "\n  q0: [0.1, 0.2, 0.3]\n",
+       "lines.yaml:3:7: key 'model.q0': 3 values given for 2 controlled joints"},
+      {"model:\n  mjcf: " + planar + "\n  joints: [theta1, elbow]\n",
+       "lines.yaml:3:11: key 'model.joints': joint 'elbow' not found"},
       {"model:\n  mjcf: " + planar + "\nvehicle:\n  type: floating\n",
        "lines.yaml:4:9: key 'vehicle.type' (with the default vehicle.body: vehicle): body 'vehicle' not found"},
-      {"model:\n  mjcf: " + uvms + "\n  site: ee\nvehicle:\n  type: floating\n  body: vehicle\n  lock: false\ncontroller:\n  method: wdls\n  weights: [1, 2]\n",
+      {"model:\n  mjcf: " + uvms +
+           "\n  site: ee\nvehicle:\n  type: floating\n  body: vehicle\n  lock: false\ncontroller:\n  method: wdls\n  "
+           "weights: [1, 2]\n",
        "lines.yaml:10:12: key 'controller.weights': "},
       {"- a list\n- not a mapping\n", "lines.yaml:1:1: key '(top level)': the config must be a mapping of sections"},
-      {"sim:\n  duration: 1\n", "lines.yaml:1:1: key 'model': give exactly one of 'model.mjcf' (an MJCF file), 'model.urdf' (a URDF file) or 'model.dh' (a DH table); the config has no 'model' section"},
-      {"model:\n  mjcf: " + planar + "\n  dh: [{a: 1}]\n", "lines.yaml:3:7: key 'model': give exactly one of 'model.mjcf' (an MJCF file), 'model.urdf' (a URDF file) or 'model.dh' (a DH table); more than one is given"},
+      {"sim:\n  duration: 1\n",
+       "lines.yaml:1:1: key 'model': give exactly one of 'model.mjcf' (an MJCF file), 'model.urdf' (a URDF file) or "
+       "'model.dh' (a DH table); the config has no 'model' section"},
+      {"model:\n  mjcf: " + planar + "\n  dh: [{a: 1}]\n",
+       "lines.yaml:3:7: key 'model': give exactly one of 'model.mjcf' (an MJCF file), 'model.urdf' (a URDF file) or "
+       "'model.dh' (a DH table); more than one is given"},
   };
   for (const auto& [yaml, expected] : cases) {
     std::ofstream(dir + "/lines.yaml") << yaml;
@@ -464,7 +505,9 @@ TEST(Cli, DhTableFileErrorsNameTheTableLine) {
   const std::string cfg = dir + "/arm.yaml";
   std::ofstream(cfg) << "model:\n  dh: table.yaml\n";
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"rows:\n  - {a: 1}\n", "table.yaml:1:1: key 'joints': a DH table file is a mapping with a 'joints:' list of rows (the DH table of " + cfg + ":2:7: key 'model.dh')"},
+      {"rows:\n  - {a: 1}\n",
+       "table.yaml:1:1: key 'joints': a DH table file is a mapping with a 'joints:' list of rows (the DH table of " +
+           cfg + ":2:7: key 'model.dh')"},
       {"joints:\n  - {a: 1, d: 0x2}\n", "table.yaml:2:15: DH row 1: key 'd': '0x2' is not a finite number (m or rad)"},
       {"joints:\n  - {a: 1, type: [x]}\n", "table.yaml:2:18: DH row 1: key 'type': expected revolute or prismatic"},
       {"joints: {a: 1\n", "YAML syntax error"},

@@ -1,12 +1,6 @@
 // Runs the vmsim binary as a user would and captures what it prints and its exit code.
 #pragma once
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -16,7 +10,12 @@
 #include <thread>
 #include <vector>
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "tests/repo_path.h"
 
@@ -56,8 +55,10 @@ inline pid_t spawnVmsim(const std::vector<std::string>& args, const std::string&
   argv.push_back(nullptr);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
-  if (stdout_fd >= 0) posix_spawn_file_actions_adddup2(&fa, stdout_fd, 1);
-  else posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  if (stdout_fd >= 0)
+    posix_spawn_file_actions_adddup2(&fa, stdout_fd, 1);
+  else
+    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&fa, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
@@ -125,7 +126,8 @@ inline int interruptVmsim(const std::vector<std::string>& args, const std::strin
   const pid_t pid = spawnVmsim(args, stderr_path);
   if (pid < 0) return -1;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!ready() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  while (!ready() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   const bool was_ready = ready();
   std::this_thread::sleep_for(std::chrono::milliseconds(100));  // well into the work
   kill(pid, SIGINT);
@@ -161,6 +163,5 @@ inline std::string readFileText(const std::string& path) {
   }
   return text;
 }
-
 
 }  // namespace vmsim::testing

@@ -38,9 +38,9 @@ namespace fs = std::filesystem;
 
 struct DocBlock {
   std::string file;
-  int line = 0;                        // first line of the block (1-based)
-  std::vector<std::string> commands;   // continuation lines joined
-  std::vector<std::string> directives; // the docs-test comments before it
+  int line = 0;                         // first line of the block (1-based)
+  std::vector<std::string> commands;    // continuation lines joined
+  std::vector<std::string> directives;  // the docs-test comments before it
 };
 
 std::string readAll(const std::string& path) {
@@ -74,8 +74,10 @@ std::vector<DocBlock> shellBlocks(const std::string& path, const std::string& na
     b.line = static_cast<int>(i + 1);
     for (std::size_t k = i; k-- > 0;) {  // the comments (and blank lines) right before it
       const std::string t = trimLeft(lines[k]);
-      if (t.rfind("<!-- docs-test:", 0) == 0) b.directives.insert(b.directives.begin(), t);
-      else if (!t.empty()) break;
+      if (t.rfind("<!-- docs-test:", 0) == 0)
+        b.directives.insert(b.directives.begin(), t);
+      else if (!t.empty())
+        break;
     }
     std::vector<std::string> body;
     if (fence) {
@@ -137,7 +139,8 @@ std::string withSets(const std::string& cmd, const std::vector<std::string>& set
 // The quick form of a benchmark command: vmsim bench / bench-sweep with --seconds 0.05 (bench)
 // and --repeat 1; any other command as it is.
 std::string quickBench(const std::string& cmd) {
-  static const std::regex bench(R"(^\./build/vmsim (bench|bench-sweep) )"), seconds(R"(--seconds \S+)"), repeat(R"(--repeat \S+)");
+  static const std::regex bench(R"(^\./build/vmsim (bench|bench-sweep) )"), seconds(R"(--seconds \S+)"),
+      repeat(R"(--repeat \S+)");
   std::smatch m;
   if (!std::regex_search(cmd, m, bench)) return cmd;
   std::string q = std::regex_replace(std::regex_replace(cmd, seconds, "--seconds 0.05"), repeat, "--repeat 1");
@@ -174,12 +177,14 @@ void runFile(const std::string& rel, bool quick = false) {
     const testing::CommandResult r = testing::runShell("bash '" + (scratch / "block.sh").string() + "'");
     const std::string where = b.file + ":" + std::to_string(b.line);
     EXPECT_EQ(r.exit_code, exit_code) << where << "\n" << script << "\n" << r.output;
-    for (const std::string& e : expects) EXPECT_NE(r.output.find(e), std::string::npos) << where << ": expected '" << e << "' in\n" << r.output;
+    for (const std::string& e : expects)
+      EXPECT_NE(r.output.find(e), std::string::npos) << where << ": expected '" << e << "' in\n" << r.output;
     for (const std::string& e : expects_in) {
       const std::size_t space = e.find(' ');
       const std::string file = e.substr(0, space), text = e.substr(space + 1);
       const std::string content = readAll((scratch / file).string());
-      EXPECT_NE(content.find(text), std::string::npos) << where << ": expected '" << text << "' in " << file << "\n" << content;
+      EXPECT_NE(content.find(text), std::string::npos) << where << ": expected '" << text << "' in " << file << "\n"
+                                                       << content;
     }
   }
   ::testing::Test::RecordProperty("blocks_run", run);
@@ -189,18 +194,22 @@ void runFile(const std::string& rel, bool quick = false) {
 
 TEST(Docs, ShellBlocksAreFoundWithTheirDirectives) {
   const std::string path = ::testing::TempDir() + "/vmsim_docs_parse.md";
-  std::ofstream(path) << "text\n\n<!-- docs-test: set sim.duration=1 -->\n\n    ./build/vmsim run a.yaml \\\n"
-                         "      --out x   # note\n    # a comment\n    ./build/vmsim plot x\n\nmore\n\n    vmsim run CONFIG\n\n"
-                         "```bash\n./build/vmsim check a.yaml\n```\n";
+  std::ofstream(path)
+      << "text\n\n<!-- docs-test: set sim.duration=1 -->\n\n    ./build/vmsim run a.yaml \\\n"
+         "      --out x   # note\n    # a comment\n    ./build/vmsim plot x\n\nmore\n\n    vmsim run CONFIG\n\n"
+         "```bash\n./build/vmsim check a.yaml\n```\n";
   const std::vector<DocBlock> b = shellBlocks(path, "t.md");
   ASSERT_EQ(b.size(), 2u);
   ASSERT_EQ(b[0].commands.size(), 2u);
   EXPECT_EQ(b[0].commands[0], "./build/vmsim run a.yaml --out x   # note");
-  EXPECT_EQ(withSets(b[0].commands[0], {"sim.duration=1"}), "./build/vmsim run a.yaml --out x --set sim.duration=1   # note");
+  EXPECT_EQ(withSets(b[0].commands[0], {"sim.duration=1"}),
+            "./build/vmsim run a.yaml --out x --set sim.duration=1   # note");
   EXPECT_EQ(withSets(b[0].commands[1], {"sim.duration=1"}), "./build/vmsim plot x");
-  EXPECT_EQ(quickBench("./build/vmsim bench --seconds 20 --repeat 30 configs/a.yaml"), "./build/vmsim bench --seconds 0.05 --repeat 1 configs/a.yaml");
+  EXPECT_EQ(quickBench("./build/vmsim bench --seconds 20 --repeat 30 configs/a.yaml"),
+            "./build/vmsim bench --seconds 0.05 --repeat 1 configs/a.yaml");
   EXPECT_EQ(quickBench("./build/vmsim bench --tick"), "./build/vmsim bench --tick --repeat 1 --seconds 0.05");
-  EXPECT_EQ(quickBench("./build/vmsim bench-sweep s.yaml --repeat 250 --jobs 2"), "./build/vmsim bench-sweep s.yaml --repeat 1 --jobs 2");
+  EXPECT_EQ(quickBench("./build/vmsim bench-sweep s.yaml --repeat 250 --jobs 2"),
+            "./build/vmsim bench-sweep s.yaml --repeat 1 --jobs 2");
   EXPECT_EQ(quickBench("./build/vmsim run a.yaml --seconds 20"), "./build/vmsim run a.yaml --seconds 20");
   ASSERT_EQ(b[0].directives.size(), 1u);
   EXPECT_EQ(directiveArg(b[0].directives[0], "set"), "sim.duration=1");
@@ -224,7 +233,8 @@ TEST(Docs, EveryDocWithCommandBlocksIsRun) {
     ++files;
     const std::string rel = "docs/" + e.path().filename().string();
     const bool run = std::find(std::begin(kRunFiles), std::end(kRunFiles), rel) != std::end(kRunFiles);
-    const bool bench = std::find(std::begin(kBenchmarkFiles), std::end(kBenchmarkFiles), rel) != std::end(kBenchmarkFiles);
+    const bool bench =
+        std::find(std::begin(kBenchmarkFiles), std::end(kBenchmarkFiles), rel) != std::end(kBenchmarkFiles);
     if (bench) {
       for (const auto& block : shellBlocks(e.path().string(), rel)) {
         for (const std::string& command : block.commands) {
@@ -237,7 +247,8 @@ TEST(Docs, EveryDocWithCommandBlocksIsRun) {
         }
       }
     } else if (!run) {
-      EXPECT_TRUE(shellBlocks(e.path().string(), rel).empty()) << rel << " has ./build/ command blocks: add it to kRunFiles";
+      EXPECT_TRUE(shellBlocks(e.path().string(), rel).empty())
+          << rel << " has ./build/ command blocks: add it to kRunFiles";
     }
   }
   EXPECT_GE(files, 5);
@@ -251,7 +262,8 @@ std::vector<std::string> expandBraces(const std::string& p) {
   const std::string alternatives = p.substr(open + 1, close - open - 1);
   for (std::size_t start = 0;;) {
     const std::size_t comma = alternatives.find(',', start);
-    for (const std::string& q : expandBraces(p.substr(0, open) + alternatives.substr(start, comma - start) + p.substr(close + 1))) {
+    for (const std::string& q :
+         expandBraces(p.substr(0, open) + alternatives.substr(start, comma - start) + p.substr(close + 1))) {
       out.push_back(q);
     }
     if (comma == std::string::npos) return out;
@@ -272,9 +284,12 @@ bool repositoryHas(const fs::path& root, const std::string& rel) {
   if (!fs::is_directory(root / dir)) return false;
   std::string pattern;
   for (const char c : rel.substr(slash + 1)) {
-    if (c == '*') pattern += "[^/]*";
-    else if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/' || c == '-') pattern += c;
-    else pattern += std::string("\\") + c;
+    if (c == '*')
+      pattern += "[^/]*";
+    else if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/' || c == '-')
+      pattern += c;
+    else
+      pattern += std::string("\\") + c;
   }
   const std::regex glob(pattern);
   for (const auto& e : fs::recursive_directory_iterator(root / dir)) {
@@ -288,7 +303,8 @@ bool repositoryHas(const fs::path& root, const std::string& rel) {
 // pointing at nothing. Placeholders are left out: <name>, and all-capital components (NAME.yaml).
 TEST(Docs, EveryRepositoryPathTheDocsNameExists) {
   const fs::path root = testing::repoPath("");
-  static const std::regex path(R"((core|sim|render|sweep|app|bench|tests|scripts|configs|mjcf)/[A-Za-z0-9_./*{},<>-]*)");
+  static const std::regex path(
+      R"((core|sim|render|sweep|app|bench|tests|scripts|configs|mjcf)/[A-Za-z0-9_./*{},<>-]*)");
   static const std::regex placeholder(R"((^|/)[A-Z][A-Z0-9_]*(\.[a-z]+)?(/|$))");
   std::vector<std::string> files = {"README.md"};
   for (const auto& e : fs::directory_iterator(root / "docs")) {
@@ -303,7 +319,8 @@ TEST(Docs, EveryRepositoryPathTheDocsNameExists) {
       for (auto it = std::sregex_iterator(line.begin(), line.end(), path); it != std::sregex_iterator(); ++it) {
         const std::size_t at = static_cast<std::size_t>(it->position(0));
         const char before = at > 0 ? line[at - 1] : ' ';
-        if (std::isalnum(static_cast<unsigned char>(before)) || std::strchr("_./-", before) != nullptr) continue;  // build/tests/..., vmsim/...
+        if (std::isalnum(static_cast<unsigned char>(before)) || std::strchr("_./-", before) != nullptr)
+          continue;  // build/tests/..., vmsim/...
         std::string p = it->str(0);
         while (!p.empty() && (p.back() == '.' || p.back() == ',')) p.pop_back();
         if (p.find_first_of("<>") != std::string::npos) continue;
@@ -311,7 +328,8 @@ TEST(Docs, EveryRepositoryPathTheDocsNameExists) {
           while (!q.empty() && (q.back() == '.' || q.back() == ',')) q.pop_back();
           if (std::regex_search(q, placeholder)) continue;
           ++checked;
-          EXPECT_TRUE(repositoryHas(root, q)) << rel << ":" << n << ": " << q << " is not in the repository\n    " << line;
+          EXPECT_TRUE(repositoryHas(root, q))
+              << rel << ":" << n << ": " << q << " is not in the repository\n    " << line;
         }
       }
     }

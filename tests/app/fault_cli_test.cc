@@ -3,25 +3,24 @@
 // non-directory --out, a SIGKILL mid-write, and two processes on the same --out. Each checks
 // the documented exit code and message, that no temporary file is left, and that what was
 // already finished is neither lost nor corrupt.
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/mount.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <chrono>
 #include <cstring>
-#include <functional>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/mount.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "tests/app/cli_test_support.h"
 
@@ -113,7 +112,8 @@ TEST(FaultCli, FullTmpfsSweepKeepsTheFinishedRunsAndLeavesNoTemp) {
   const auto r = runVmsim("sweep " + repoPath("configs/sweeps/solvers.yaml") + " --out " + out +
                           " -q --no-plot --keep-logs --jobs 1");
   // The per-run logs (~100 KiB each) fill the disk: those runs fail, the sweep says so.
-  const std::string progress = testing::readFileText(out + "/progress.csv") + testing::readFileText(out + "/results.csv");
+  const std::string progress =
+      testing::readFileText(out + "/progress.csv") + testing::readFileText(out + "/results.csv");
   const std::vector<std::string> temps = tempFilesUnder(out);
   umount2(mnt.c_str(), MNT_DETACH);
   EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.output;
@@ -130,7 +130,8 @@ TEST(FaultCli, OutThatIsAFileIsBadInputAndTheFileIsUntouched) {
   std::ofstream(file) << "keep me\n";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"run " + kPlanar, "--out " + file + ": exists and is not a directory"},
-      {"sweep " + repoPath("configs/sweeps/tracking_gain.yaml") + " --no-plot", file + ": the sweep output directory is a file"}};
+      {"sweep " + repoPath("configs/sweeps/tracking_gain.yaml") + " --no-plot",
+       file + ": the sweep output directory is a file"}};
   for (const auto& [cmd, expected] : cases) {
     const auto r = runVmsim(cmd + " --out " + file + " -q");
     EXPECT_EQ(r.exit_code, 2) << cmd << "\n" << r.output;
@@ -159,8 +160,10 @@ TEST(FaultCli, UnwritableOutExitsOneNamingTheDirectory) {
     fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
   }
   const auto r = runVmsim("run " + kPlanar + " --out " + ro + "/run -q");
-  if (mounted) umount2(ro.c_str(), MNT_DETACH);
-  else fs::permissions(ro, fs::perms::owner_all);
+  if (mounted)
+    umount2(ro.c_str(), MNT_DETACH);
+  else
+    fs::permissions(ro, fs::perms::owner_all);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find(ro + "/run: cannot create the output directory"), std::string::npos) << r.output;
 }
@@ -170,7 +173,8 @@ TEST(FaultCli, KilledMidWriteLeavesTheEarlierLogAndTheNextRunCleansUp) {
   ASSERT_EQ(runVmsim("run " + kPlanar + " --out " + out + " -q").exit_code, 0);
   const std::string clean_log = testing::readFileText(out + "/log.csv");
   // A long run into the same directory, killed while log.csv.tmp.<pid> grows.
-  const pid_t pid = spawnVmsim({"run", kPlanar, "--out", out, "-q", "--set", "sim.duration=3000"}, out + "/../sigkill.log");
+  const pid_t pid =
+      spawnVmsim({"run", kPlanar, "--out", out, "-q", "--set", "sim.duration=3000"}, out + "/../sigkill.log");
   ASSERT_TRUE(waitFor([&] { return hasFileStartingWith(out, "log.csv.tmp."); }));
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   kill(pid, SIGKILL);
@@ -186,15 +190,22 @@ TEST(FaultCli, KilledMidWriteLeavesTheEarlierLogAndTheNextRunCleansUp) {
 
 TEST(FaultCli, ASecondProcessOnTheSameOutIsRefusedAndTheFirstFinishesWhole) {
   const std::string ref = faultDir("lock_ref");
-  ASSERT_EQ(runVmsim("run " + kPlanar + " --out " + ref + " -q --set sim.duration=3600 --set output.log_every=20").exit_code, 0);
+  ASSERT_EQ(
+      runVmsim("run " + kPlanar + " --out " + ref + " -q --set sim.duration=3600 --set output.log_every=20").exit_code,
+      0);
   const std::string out = faultDir("lock");
-  const pid_t first = spawnVmsim({"run", kPlanar, "--out", out, "-q", "--set", "sim.duration=3600", "--set", "output.log_every=20"}, out + "/../lock_first.log");
+  const pid_t first =
+      spawnVmsim({"run", kPlanar, "--out", out, "-q", "--set", "sim.duration=3600", "--set", "output.log_every=20"},
+                 out + "/../lock_first.log");
   ASSERT_TRUE(waitFor([&] { return hasFileStartingWith(out, "log.csv.tmp."); }));
-  const std::string locked = "--out " + out + ": another vmsim process (pid " + std::to_string(first) + ") is writing this directory";
+  const std::string locked =
+      "--out " + out + ": another vmsim process (pid " + std::to_string(first) + ") is writing this directory";
   // A sweep refuses a directory it did not mark before it would lock it (docs/sweep.md, "Whose directory").
   const std::vector<std::pair<std::string, std::string>> seconds = {
-      {"run " + kPlanar, locked}, {"render --png " + kPlanar, locked},
-      {"sweep " + repoPath("configs/sweeps/tracking_gain.yaml"), "this directory holds files that vmsim did not write"}};
+      {"run " + kPlanar, locked},
+      {"render --png " + kPlanar, locked},
+      {"sweep " + repoPath("configs/sweeps/tracking_gain.yaml"),
+       "this directory holds files that vmsim did not write"}};
   for (const auto& [cmd, expected] : seconds) {
     const auto second = runVmsim(cmd + " --out " + out + " -q");
     EXPECT_EQ(second.exit_code, 2) << cmd << "\n" << second.output;

@@ -10,16 +10,15 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
-
-#include "tests/required_tools.h"
 #include <nlohmann/json.hpp>
 
-#include "tests/render/render_test_support.h"
-#include "tests/app/cli_test_support.h"
 #include "core/config/config.h"
 #include "core/control/target.h"
 #include "render/render_observer.h"
 #include "sim/plant.h"
+#include "tests/app/cli_test_support.h"
+#include "tests/render/render_test_support.h"
+#include "tests/required_tools.h"
 
 namespace vmsim {
 namespace {
@@ -110,8 +109,7 @@ TEST(RenderCli, Mp4IsH264Yuv420pWithTheFrameCountAndTheRunLogOfVmsimRun) {
 
   // Decoded frames: not blank, and the picture changes over the second.
   const std::size_t frame_bytes = 160 * 120 * 3;
-  const std::string raw =
-      capture("ffmpeg -v error -i '" + d + "/video.mp4' -f rawvideo -pix_fmt rgb24 - 2>/dev/null");
+  const std::string raw = capture("ffmpeg -v error -i '" + d + "/video.mp4' -f rawvideo -pix_fmt rgb24 - 2>/dev/null");
   ASSERT_EQ(raw.size(), 10 * frame_bytes);
   const auto* px = reinterpret_cast<const std::uint8_t*>(raw.data());
   for (int i = 0; i < 10; ++i) {
@@ -128,13 +126,16 @@ TEST(RenderCli, CtrlCFinishesAPlayableVideoOfTheFramesSoFar) {
   VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
   VMSIM_SKIP_WITHOUT("ffprobe", "ffmpeg");
   const std::string d = renderCliDir("sigint");
-  const int code = testing::interruptVmsim({"render", repoPath("configs/default.yaml"), "--set", "sim.duration=600",
-                                            "--size", "160x120", "--no-shadows", "--out", d},
-                                           d + ".stderr", [&] { return testing::hasFileStartingWith(d, "log.csv.tmp"); });
+  const int code =
+      testing::interruptVmsim({"render", repoPath("configs/default.yaml"), "--set", "sim.duration=600", "--size",
+                               "160x120", "--no-shadows", "--out", d},
+                              d + ".stderr", [&] { return testing::hasFileStartingWith(d, "log.csv.tmp"); });
   EXPECT_EQ(code, 130);
   for (const auto& e : fs::directory_iterator(d)) {
     const std::string name = e.path().filename().string();
-    EXPECT_TRUE(name == "video.mp4" || name == "log.csv" || name == "summary.json" || name == "config.effective.yaml" || name == ".vmsim.lock") << name;
+    EXPECT_TRUE(name == "video.mp4" || name == "log.csv" || name == "summary.json" || name == "config.effective.yaml" ||
+                name == ".vmsim.lock")
+        << name;
   }
   std::ifstream in(d + "/summary.json");
   const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
@@ -176,9 +177,8 @@ TEST(RenderCli, PngFramesHaveTheCountAndSizeAndTheTargetIsRedAtItsProjection) {
   const rt::RgbImage img = rt::readPngRgb(d + "/frames/frame_000000.png");
   const int x = static_cast<int>(std::lround(uv.x())), y = static_cast<int>(std::lround(uv.y()));
   ASSERT_TRUE(x >= 0 && x < 320 && y >= 0 && y < 240) << x << "," << y;
-  EXPECT_TRUE(rt::redDominant(img.at(x, y)))
-      << "(" << x << "," << y << ") = " << int(img.at(x, y)[0]) << " " << int(img.at(x, y)[1]) << " "
-      << int(img.at(x, y)[2]);
+  EXPECT_TRUE(rt::redDominant(img.at(x, y))) << "(" << x << "," << y << ") = " << int(img.at(x, y)[0]) << " "
+                                             << int(img.at(x, y)[1]) << " " << int(img.at(x, y)[2]);
 
   // A shorter render into the same directory leaves no stale frames.
   const auto r2 = runVmsim("render " + cfg + " --set sim.duration=0.2 --fps 10 --size 320x240 --png -q --out " + d);
@@ -205,16 +205,17 @@ TEST(RenderCli, PlotAndRunPlotsWriteEveryFigureAsPngAndPdf) {
     EXPECT_EQ(readFile(d + "/" + name + ".pdf").rfind("%PDF-", 0), 0u) << name;
   }
   const std::string d2 = renderCliDir("run_plots");
-  const auto r2 = runVmsim("run " + repoPath("configs/planar_dls_inside.yaml") +
-                           " --set sim.duration=1 --plots --out " + d2);
+  const auto r2 =
+      runVmsim("run " + repoPath("configs/planar_dls_inside.yaml") + " --set sim.duration=1 --plots --out " + d2);
   ASSERT_EQ(r2.exit_code, 0) << r2.output;
   for (const char* name : {"error_norm.png", "velocities.png", "manipulability.png", "path.png"}) {
     EXPECT_EQ(rt::readPngRgb(d2 + "/" + name).width, 1000) << name;
   }
   EXPECT_NE(r2.output.find("path.png/.pdf"), std::string::npos) << r2.output;  // --plots lists what it wrote
   // --log-y everywhere (run --plots, plot; --log-scale is its old name on plot).
-  for (const std::string& cmd : {"plot " + d2 + " --log-scale", "plot " + d2 + " --log-y",
-                                 "run " + repoPath("configs/planar_dls_inside.yaml") + " --set sim.duration=1 --plots --log-y -q --out " + d2}) {
+  for (const std::string& cmd :
+       {"plot " + d2 + " --log-scale", "plot " + d2 + " --log-y",
+        "run " + repoPath("configs/planar_dls_inside.yaml") + " --set sim.duration=1 --plots --log-y -q --out " + d2}) {
     const auto lg = runVmsim(cmd);
     EXPECT_EQ(lg.exit_code, 0) << cmd << "\n" << lg.output;
   }

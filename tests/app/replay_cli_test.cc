@@ -24,7 +24,8 @@ std::string replayCliDir(const std::string& name) { return testing::freshTempDir
 
 TEST(ReplayCli, FramesEqualThoseOfRenderForTheSameRun) {
   for (const char* config : {"default.yaml", "wheeled_dynamic.yaml"}) {
-    const std::string d = replayCliDir(std::string("render_") + config), d2 = replayCliDir(std::string("replay_") + config);
+    const std::string d = replayCliDir(std::string("render_") + config),
+                      d2 = replayCliDir(std::string("replay_") + config);
     const std::string args = " --set sim.duration=0.4 --fps 10 --size 96x64 --png --no-shadows -q";
     const auto r = runVmsim("render " + repoPath(std::string("configs/") + config) + args + " --out " + d);
     ASSERT_EQ(r.exit_code, 0) << r.output;

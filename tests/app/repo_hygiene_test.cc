@@ -14,7 +14,9 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/app/cli_test_support.h"
 #include "tests/repo_path.h"
+#include "tests/required_tools.h"
 
 namespace vmsim::hygiene_test {
 namespace {
@@ -32,8 +34,8 @@ const std::vector<Rule>& rules() {
   static const std::vector<Rule> r = {
       {"development-round word", std::regex(R"(\b(stops?|rounds?|issues?)\s+#?[0-9]+\b)", std::regex::icase), false},
       {"development-round word", std::regex(R"(\bthis\s+session\b)", std::regex::icase), false},
-      {"development-round word", std::regex(R"(\b(before|after)\s+this\s+(change|commit|stop|round|session)\b)", std::regex::icase),
-       false},
+      {"development-round word",
+       std::regex(R"(\b(before|after)\s+this\s+(change|commit|stop|round|session)\b)", std::regex::icase), false},
       {"machine path", std::regex(R"((^|[^A-Za-z0-9_.~-])/(work|root|home)/)"), false},
       // A hexadecimal word of 7-40 characters with a digit and a letter: a commit hash.
       {"commit hash", std::regex(R"(\b(?=[0-9a-f]*[0-9])(?=[0-9a-f]*[a-f])[0-9a-f]{7,40}\b)", std::regex::icase), true},
@@ -68,7 +70,8 @@ std::vector<std::string> checkedFiles(const fs::path& root) {
   for (const auto& e : fs::directory_iterator(root / "docs")) {
     if (e.path().extension() == ".md") files.push_back("docs/" + e.path().filename().string());
   }
-  for (const char* dir : {"app", "core", "sim", "sweep", "render", "bench", "tests", "scripts", "cmake", "configs", "mjcf", ".ci"}) {
+  for (const char* dir :
+       {"app", "core", "sim", "sweep", "render", "bench", "tests", "scripts", "cmake", "configs", "mjcf", ".ci"}) {
     if (!fs::is_directory(root / dir)) continue;
     for (const auto& e : fs::recursive_directory_iterator(root / dir)) {
       if (e.is_regular_file()) files.push_back(fs::relative(e.path(), root).generic_string());
@@ -87,27 +90,31 @@ std::vector<std::string> hitsIn(const fs::path& root, const std::string& rel) {
   int n = 0;
   for (std::string line; std::getline(in, line);) {
     ++n;
-    for (const std::string& h : lineHits(line, is_doc)) hits.push_back(rel + ":" + std::to_string(n) + ": " + h + "\n    " + line);
+    for (const std::string& h : lineHits(line, is_doc))
+      hits.push_back(rel + ":" + std::to_string(n) + ": " + h + "\n    " + line);
   }
   return hits;
 }
 
 TEST(Hygiene, TheRulesFindRoundWordsPathsAndHashesAndLeaveProductTextAlone) {
   // Assembled from pieces so that this file holds none of them whole.
-  const std::string work = std::string("/wo") + "rk/", root = std::string("/ro") + "ot/", home = std::string("/ho") + "me/";
-  for (const std::string& bad : {std::string("as measured at st") + "op 12", std::string("Ro") + "und 3 of the figures",
-                                 std::string("fixed by is") + "sue 13", std::string("(is") + "sues #8)",
-                                 std::string("measured this ses") + "sion", std::string("the log bef") + "ore this change",
-                                 "scripts/x.sh " + work + "ref/vmsim", "cd " + root + "src", "`" + home + "me/vmsim`"}) {
+  const std::string work = std::string("/wo") + "rk/", root = std::string("/ro") + "ot/",
+                    home = std::string("/ho") + "me/";
+  for (const std::string& bad :
+       {std::string("as measured at st") + "op 12", std::string("Ro") + "und 3 of the figures",
+        std::string("fixed by is") + "sue 13", std::string("(is") + "sues #8)",
+        std::string("measured this ses") + "sion", std::string("the log bef") + "ore this change",
+        "scripts/x.sh " + work + "ref/vmsim", "cd " + root + "src", "`" + home + "me/vmsim`"}) {
     EXPECT_FALSE(lineHits(bad, false).empty()) << bad;
   }
   EXPECT_FALSE(lineHits(std::string("main before (01063") + "b6)", true).empty());
-  EXPECT_TRUE(lineHits(std::string("main before (01063") + "b6)", false).empty()) << "hashes are checked in the docs only";
-  EXPECT_TRUE(lineHits("const char* digits = \"0123456789abcdef\";", false).empty()) << "a hexadecimal constant in a source";
+  EXPECT_TRUE(lineHits(std::string("main before (01063") + "b6)", false).empty())
+      << "hashes are checked in the docs only";
+  EXPECT_TRUE(lineHits("const char* digits = \"0123456789abcdef\";", false).empty())
+      << "a hexadecimal constant in a source";
   for (const char* good : {"std::round(2.5) stops at the next control tick", "cp ../work/shards.sh .",
-                                  "the issue is the step size", "1000000 steps", "FNV-1a, 64 bit",
-                                  "`0.1.0-g1ef6844-dirty`", "seeds/001_27076bae9ab2a688.txt", "--out /tmp/x",
-                                  "a round trip, 2 decimals", "deadbeef"}) {
+                           "the issue is the step size", "1000000 steps", "FNV-1a, 64 bit", "`0.1.0-g1ef6844-dirty`",
+                           "seeds/001_27076bae9ab2a688.txt", "--out /tmp/x", "a round trip, 2 decimals", "deadbeef"}) {
     EXPECT_TRUE(lineHits(good, true).empty()) << good;
   }
 }
@@ -125,6 +132,25 @@ TEST(Hygiene, DocsSourcesTestsAndScriptsHaveNoRoundWordsMachinePathsOrHashes) {
     }
   }
   EXPECT_EQ(hits, 0) << "the product speaks of the product only (history lives in git):\n" << report;
+}
+
+// No function (lambdas included) over 80 lines in app/ core/ sim/ sweep/ render/ bench/, as
+// scripts/long-functions.sh counts them (Universal Ctags).
+TEST(Hygiene, NoFunctionIsLongerThan80Lines) {
+  const testing::CommandResult r = testing::runShell(testing::repoPath("scripts/long-functions.sh") + " 2>&1");
+  if (r.exit_code == 77) GTEST_SKIP() << r.output;
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+// Every C++ source is as clang-format (.clang-format: Google style, 120 columns) writes it.
+TEST(Hygiene, SourcesAreClangFormatted) {
+  VMSIM_SKIP_WITHOUT("clang-format", "clang-format");
+  const std::string root = testing::repoPath("");
+  const testing::CommandResult r = testing::runShell(
+      "cd " + root +
+      " && find app core sim sweep render bench tests python -name '*.cc' -o -name '*.h' 2>/dev/null | "
+      "xargs clang-format --dry-run --Werror 2>&1 | grep -m 20 'error:'");
+  EXPECT_TRUE(r.output.empty()) << "not clang-formatted (clang-format -i FILE):\n" << r.output;
 }
 
 }  // namespace

@@ -11,11 +11,10 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/required_tools.h"
-
-#include "tests/app/cli_test_support.h"
 #include "render/subprocess.h"
 #include "sweep/sweep_results.h"
+#include "tests/app/cli_test_support.h"
+#include "tests/required_tools.h"
 #include "tests/sweep/sweep_test_support.h"
 
 namespace vmsim {
@@ -46,7 +45,8 @@ TEST(SweepCli, WritesResultsReportAndOverlayPlot) {
   EXPECT_NE(r.output.find("best: run 2 (feedforward=true, gain=10)"), std::string::npos) << r.output;
   const SweepTable t = readSweepCsv(dir / "out/results.csv");
   EXPECT_EQ(t.rows.size(), 6u);
-  EXPECT_NE(readText(dir / "out/report.md").find("| **1 (best)** | 2 | **feedforward=true, gain=10** |"), std::string::npos);
+  EXPECT_NE(readText(dir / "out/report.md").find("| **1 (best)** | 2 | **feedforward=true, gain=10** |"),
+            std::string::npos);
   const std::string png = readText(dir / "out/error_norm.png");
   ASSERT_GT(png.size(), 1000u);
   EXPECT_EQ(png.substr(1, 3), "PNG");
@@ -78,26 +78,30 @@ TEST(SweepCli, ABadSweepIsExit2BeforeAnythingRuns) {
 }
 
 TEST(SweepCli, GnuParallelShardsMergeIntoTheFullSweep) {
-  if (render::findExecutable("parallel").empty()) GTEST_SKIP() << "GNU parallel is not installed (Debian package 'parallel')";
+  if (render::findExecutable("parallel").empty())
+    GTEST_SKIP() << "GNU parallel is not installed (Debian package 'parallel')";
   TempDir dir;
   const std::string sweep = writeSweep(dir, "grid.yaml", kGrid);
   const Ran full = vmsim("sweep " + sweep + " -q --jobs 2 --out " + (dir / "full"));
   ASSERT_EQ(full.exit_code, 0) << full.output;
   // One process per shard, as on several hosts (--sshlogin) or a cluster; here 3 local jobs.
-  const Ran shards = shell("cd " + dir.path() + " && HOME=" + dir.path() + " parallel --will-cite --halt now,fail=1 -j 3 " +
-                           VMSIM_BINARY + " sweep " + sweep + " -q --jobs 1 --keep-logs --shard {}/3 --out shard{} ::: 0 1 2");
+  const Ran shards =
+      shell("cd " + dir.path() + " && HOME=" + dir.path() + " parallel --will-cite --halt now,fail=1 -j 3 " +
+            VMSIM_BINARY + " sweep " + sweep + " -q --jobs 1 --keep-logs --shard {}/3 --out shard{} ::: 0 1 2");
   ASSERT_EQ(shards.exit_code, 0) << shards.output;
-  const Ran merged = vmsim("merge " + (dir / "shard0") + " " + (dir / "shard1") + " " + (dir / "shard2") + " --out " + (dir / "merged"));
+  const Ran merged = vmsim("merge " + (dir / "shard0") + " " + (dir / "shard1") + " " + (dir / "shard2") + " --out " +
+                           (dir / "merged"));
   ASSERT_EQ(merged.exit_code, 0) << merged.output;
   EXPECT_NE(merged.output.find("6 of 6 runs from 3 directories"), std::string::npos) << merged.output;
   for (const char* f : {"results.csv", "report.md", "sweep.json"}) {
     EXPECT_EQ(readText(dir / (std::string("merged/") + f)), readText(dir / (std::string("full/") + f))) << f;
   }
-  EXPECT_GT(readText(dir / "merged/error_norm.png").size(), 1000u);  // from the shards' kept logs
+  EXPECT_GT(readText(dir / "merged/error_norm.png").size(), 1000u);     // from the shards' kept logs
   EXPECT_EQ(readSweepCsv(dir / "shard1/results.csv").rows.size(), 2u);  // runs 1 and 4
 
   // A missing shard: merged what there is, exit 1, the missing runs named.
-  const Ran partial = vmsim("merge " + (dir / "shard0") + " " + (dir / "shard2") + " --no-plot --out " + (dir / "partial"));
+  const Ran partial =
+      vmsim("merge " + (dir / "shard0") + " " + (dir / "shard2") + " --no-plot --out " + (dir / "partial"));
   EXPECT_EQ(partial.exit_code, 1) << partial.output;
   EXPECT_NE(partial.output.find("2 runs missing: 1 4"), std::string::npos) << partial.output;
 }
@@ -115,8 +119,8 @@ TEST(SweepCli, SigintStopsCleanlyAndKeepsFinishedRuns) {
   const std::string log = dir / "stderr.txt";
   // Ctrl-C once run 0 has finished (its summary.json appears) and run 1 is under way.
   const std::string done0 = out + "/runs/0000/summary.json";
-  const int code = testing::interruptVmsim({"sweep", sweep, "--jobs", "1", "--keep-logs", "--no-plot", "--out", out}, log,
-                                           [&] { return fs::exists(done0); });
+  const int code = testing::interruptVmsim({"sweep", sweep, "--jobs", "1", "--keep-logs", "--no-plot", "--out", out},
+                                           log, [&] { return fs::exists(done0); });
   ASSERT_NE(code, -1) << "vmsim sweep did not finish run 0 or did not stop after SIGINT\n" << readText(log);
   EXPECT_EQ(code, 130) << readText(log);
   EXPECT_NE(readText(log).find("cancelled: 2 of 3 runs recorded"), std::string::npos) << readText(log);
@@ -165,7 +169,8 @@ TEST(SweepCli, ShippedGainSweepMatchesTheFirstOrderLag) {
 // DLS bound |x_dot| / (2 lambda) = K e0 / (2 lambda) (e0 = 1.119 m, K = 2 1/s).
 TEST(SweepCli, ShippedSolverSweepShowsTheSingularityBehaviour) {
   TempDir dir;
-  const Ran r = vmsim("sweep " + testing::repoPath("configs/sweeps/solvers.yaml") + " -q --no-plot --out " + (dir / "out"));
+  const Ran r =
+      vmsim("sweep " + testing::repoPath("configs/sweeps/solvers.yaml") + " -q --no-plot --out " + (dir / "out"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const SweepTable t = readSweepCsv(dir / "out/results.csv");
   ASSERT_EQ(t.rows.size(), 12u);
@@ -196,7 +201,6 @@ TEST(SweepCli, ShippedSolverSweepShowsTheSingularityBehaviour) {
   EXPECT_EQ(outside, 6);
 }
 
-
 // Every sweep in configs/sweeps/ runs to the end with every run ok (the two seeds' sweeps are
 // checked against theory above).
 TEST(SweepCli, EveryShippedSweepRunsWithEveryRunOk) {
@@ -217,7 +221,6 @@ TEST(SweepCli, EveryShippedSweepRunsWithEveryRunOk) {
   }
 }
 
-
 // The audit's reproduction: a sweep whose name climbs out of out/sweeps/ used to remove
 // victim/runs. Now the name is refused at its line (exit 2) and nothing is touched; and a
 // --out of someone else's files is refused too.
@@ -231,14 +234,16 @@ TEST(SweepCli, ASweepNameOrOutDirectoryNeverDeletesFilesVmsimDidNotWrite) {
     const std::string sweep = writeSweep(dir, "evil.yaml", "name: " + name + "\nset: {sim.duration: 0.2}\n");
     const Ran r = shell("cd " + (dir / "a/b") + " && " + VMSIM_BINARY + " sweep " + sweep + " -q --no-plot");
     EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find("evil.yaml:2:7: key 'name': '" + name + "' is not a plain name"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("evil.yaml:2:7: key 'name': '" + name + "' is not a plain name"), std::string::npos)
+        << r.output;
     EXPECT_EQ(readText(dir / "victim/runs/keep/data.txt"), "precious");
     EXPECT_FALSE(fs::exists(dir / "a/b/out"));
   }
   const std::string sweep = writeSweep(dir, "ok.yaml", "set: {sim.duration: 0.2}\n");
   const Ran r = vmsim("sweep " + sweep + " -q --no-plot --out " + (dir / "victim"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("victim: this directory holds files that vmsim did not write"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("victim: this directory holds files that vmsim did not write"), std::string::npos)
+      << r.output;
   EXPECT_EQ(readText(dir / "victim/runs/keep/data.txt"), "precious");
   EXPECT_FALSE(fs::exists(dir / "victim/results.csv"));
 }

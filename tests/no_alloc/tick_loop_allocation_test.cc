@@ -12,9 +12,9 @@
 #include <atomic>
 #include <cerrno>
 #include <cmath>
-#include <functional>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <new>
 #include <string>
 
@@ -91,7 +91,11 @@ TEST(AllocationCounter, CountsNewAndEigen) {
     delete v;
   });
   EXPECT_EQ(n, 2);  // the string object and its buffer
-  EXPECT_EQ(allocationsOf([] { Eigen::VectorXd v = Eigen::VectorXd::Ones(6); EXPECT_EQ(v.sum(), 6.0); }), 1);
+  EXPECT_EQ(allocationsOf([] {
+              Eigen::VectorXd v = Eigen::VectorXd::Ones(6);
+              EXPECT_EQ(v.sum(), 6.0);
+            }),
+            1);
 }
 
 // Each solver and task space: 1000 ticks after the first allocate nothing.
@@ -188,9 +192,9 @@ TEST(TaskStackLoop, ThreeLevelStackAllocatesNothing) {
 // tick, in both modes, for a fixed base, a floating and a wheeled vehicle.
 TEST(ExperimentLoop, NoAllocationPerTick) {
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "vmsim_no_alloc_test";
-  for (const char* name : {"default", "arm6_dynamic", "uvms_dynamic", "uvms_kinematic", "wheeled_dynamic",
-                           "wheeled_kinematic", "tracking_k10", "arm7_joint_limits",
-                           "uvms_task_priority", "wheeled_task_priority"}) {
+  for (const char* name :
+       {"default", "arm6_dynamic", "uvms_dynamic", "uvms_kinematic", "wheeled_dynamic", "wheeled_kinematic",
+        "tracking_k10", "arm7_joint_limits", "uvms_task_priority", "wheeled_task_priority"}) {
     auto allocationsOfRun = [&](double duration) {
       const Config c = loadConfigFile(repoPath(std::string("configs/") + name + ".yaml"),
                                       {"sim.duration=" + std::to_string(duration), "output.log_every=1"});

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "tests/render/render_test_support.h"
@@ -43,7 +44,7 @@ TEST(ChoosePathPlane, TiltedCircleIsDrawnInItsPlaneWithItsTrueRadius) {
   ASSERT_FALSE(plane.top_view);
   EXPECT_NEAR(plane.axis_u.dot(n), 0.0, 1e-9);
   EXPECT_NEAR(plane.axis_v.dot(n), 0.0, 1e-9);
-  EXPECT_NEAR((plane.axis_u - u).norm(), 0.0, 1e-9);  // world x lies in this plane
+  EXPECT_NEAR((plane.axis_u - u).norm(), 0.0, 1e-9);     // world x lies in this plane
   EXPECT_GT(plane.axis_u.cross(plane.axis_v).z(), 0.0);  // normal up
   for (const Eigen::Vector3d& p : circle(c, u, v, 0.3)) EXPECT_NEAR(plane.project(p).norm(), 0.3, 1e-9);
 }

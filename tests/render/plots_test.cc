@@ -5,11 +5,11 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+
 #include <gtest/gtest.h>
 
-#include "tests/required_tools.h"
-
 #include "tests/render/render_test_support.h"
+#include "tests/required_tools.h"
 
 namespace vmsim::render {
 namespace {

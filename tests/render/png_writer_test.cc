@@ -34,8 +34,7 @@ TEST(WritePng, MissingDirectoryThrowsNamingThePath) {
     writePng("/nonexistent_dir_vmsim/x.png", rgb.data(), 4, 4);
     FAIL() << "expected an exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent_dir_vmsim/x.png"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent_dir_vmsim/x.png"), std::string::npos) << e.what();
   }
 }
 

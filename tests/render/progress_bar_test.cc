@@ -26,11 +26,9 @@ std::string drain(int fd) {
 }
 
 TEST(ProgressBar, FormatsBarPercentCountAndEta) {
-  EXPECT_EQ(ProgressBar::formatLine("render", 5, 10, 10.0, 10),
-            "render [#####-----]  50%  5/10  ETA 0:10");
+  EXPECT_EQ(ProgressBar::formatLine("render", 5, 10, 10.0, 10), "render [#####-----]  50%  5/10  ETA 0:10");
   EXPECT_EQ(ProgressBar::formatLine("", 0, 4, 1.0, 4), "[----]   0%  0/4  ETA --:--");
-  EXPECT_EQ(ProgressBar::formatLine("sweep", 3, 3, 3725.0, 3, true),
-            "sweep [###] 100%  3/3  took 1:02:05");
+  EXPECT_EQ(ProgressBar::formatLine("sweep", 3, 3, 3725.0, 3, true), "sweep [###] 100%  3/3  took 1:02:05");
 }
 
 TEST(ProgressBar, SilentWhenOutputIsNotATerminal) {
@@ -56,8 +54,8 @@ TEST(ProgressBar, DrawsOnATerminalAndEndsTheLine) {
   if (slave < 0) {
     const std::string why = std::strerror(errno);
     close(master);
-    GTEST_SKIP() << "no pseudo-terminal: cannot open the pty slave (" << (name ? name : "no /dev/pts name") << ": " << why
-                 << ")";
+    GTEST_SKIP() << "no pseudo-terminal: cannot open the pty slave (" << (name ? name : "no /dev/pts name") << ": "
+                 << why << ")";
   }
   {
     ProgressBar bar(4, "frames", slave);

@@ -10,9 +10,9 @@
 
 #include "core/config/config.h"
 #include "core/control/target.h"
-#include "tests/render/render_test_support.h"
 #include "sim/experiment.h"
 #include "sim/plant.h"
+#include "tests/render/render_test_support.h"
 #include "tests/repo_path.h"
 
 namespace vmsim::render {
@@ -46,10 +46,10 @@ class FovyProbe : public RunObserver {
 TEST(RenderFrameCount, IsEveryFrameTimeBeforeTheDuration) {
   EXPECT_EQ(renderFrameCount(1.0, 10.0), 10);
   EXPECT_EQ(renderFrameCount(10.0, 30.0), 300);
-  EXPECT_EQ(renderFrameCount(0.1, 30.0), 3);    // 3 * (1/30) = 0.1 is not < 0.1
-  EXPECT_EQ(renderFrameCount(1.05, 10.0), 11);  // t = 1.0 < 1.05 is a frame
-  EXPECT_EQ(renderFrameCount(0.01, 10.0), 1);   // frame 0 always
-  EXPECT_EQ(renderFrameCount(6.0, 29.97), 180); // ceil(179.82)
+  EXPECT_EQ(renderFrameCount(0.1, 30.0), 3);     // 3 * (1/30) = 0.1 is not < 0.1
+  EXPECT_EQ(renderFrameCount(1.05, 10.0), 11);   // t = 1.0 < 1.05 is a frame
+  EXPECT_EQ(renderFrameCount(0.01, 10.0), 1);    // frame 0 always
+  EXPECT_EQ(renderFrameCount(6.0, 29.97), 180);  // ceil(179.82)
   EXPECT_DOUBLE_EQ(frameTime(3, 30.0), 0.1);
   EXPECT_THROW(renderFrameCount(1.0, 0.0), std::invalid_argument);
   EXPECT_THROW(renderFrameCount(0.0, 10.0), std::invalid_argument);
@@ -62,8 +62,7 @@ struct RenderedRun {
   double fovy = 0;
 };
 
-RenderedRun renderRun(const std::string& config_rel, const std::vector<std::string>& sets,
-                      RenderSettings rs) {
+RenderedRun renderRun(const std::string& config_rel, const std::vector<std::string>& sets, RenderSettings rs) {
   const Config config = loadConfigFile(repoPath(config_rel), sets);
   RenderedRun r;
   r.sink = std::make_unique<CaptureSink>(rs.width, rs.height);
@@ -102,9 +101,8 @@ TEST(RenderObserver, WritesTheRuleFrameCountAndDrawsTheTargetAtItsProjection) {
   testing::RgbImage img{rs.width, rs.height, r.sink->frames[0]};
   const int cx = static_cast<int>(std::lround(px.x()));
   const int cy = static_cast<int>(std::lround(px.y()));
-  EXPECT_TRUE(testing::redDominant(img.at(cx, cy)))
-      << "pixel (" << cx << ", " << cy << ") = " << int(img.at(cx, cy)[0]) << " "
-      << int(img.at(cx, cy)[1]) << " " << int(img.at(cx, cy)[2]);
+  EXPECT_TRUE(testing::redDominant(img.at(cx, cy))) << "pixel (" << cx << ", " << cy << ") = " << int(img.at(cx, cy)[0])
+                                                    << " " << int(img.at(cx, cy)[1]) << " " << int(img.at(cx, cy)[2]);
   // The red blob around it is centred on the projection.
   double sx = 0, sy = 0, n = 0;
   for (int y = cy - 15; y <= cy + 15; ++y) {

@@ -9,13 +9,13 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <mujoco/mujoco.h>
 #include <png.h>
+#include <unistd.h>
 
 namespace vmsim::render::testing {
 
@@ -108,8 +108,8 @@ struct RgbImage {
   int height = 0;
   std::vector<std::uint8_t> rgb;  // top-down rows
   const std::uint8_t* at(int x, int y) const {
-    return rgb.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                         static_cast<std::size_t>(x)) * 3;
+    return rgb.data() +
+           (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3;
   }
 };
 
@@ -132,15 +132,13 @@ inline RgbImage readPngRgb(const std::string& path) {
   return out;
 }
 
-inline bool redDominant(const std::uint8_t* p) {
-  return p[0] > 100 && p[0] > 2 * p[1] && p[0] > 2 * p[2];
-}
+inline bool redDominant(const std::uint8_t* p) { return p[0] > 100 && p[0] > 2 * p[1] && p[0] > 2 * p[2]; }
 
 // Pixel (column, row from the top) of world point p for a pinhole camera at `pos` with unit
 // `forward`, `up` (right = forward x up) and vertical field of view fovy_deg.
 inline Eigen::Vector2d projectPinhole(const Eigen::Vector3d& p, const Eigen::Vector3d& pos,
-                                      const Eigen::Vector3d& forward, const Eigen::Vector3d& up,
-                                      double fovy_deg, int width, int height) {
+                                      const Eigen::Vector3d& forward, const Eigen::Vector3d& up, double fovy_deg,
+                                      int width, int height) {
   const Eigen::Vector3d right = forward.cross(up);
   const Eigen::Vector3d v = p - pos;
   const double depth = v.dot(forward);
@@ -150,17 +148,14 @@ inline Eigen::Vector2d projectPinhole(const Eigen::Vector3d& p, const Eigen::Vec
 
 // Same for MuJoCo's free-camera parameters (lookat [m], distance [m], azimuth/elevation [deg]),
 // derived here from the spherical parametrisation, not from MuJoCo's GL camera.
-inline Eigen::Vector2d projectFreeCamera(const Eigen::Vector3d& p, const mjvCamera& cam,
-                                         double fovy_deg, int width, int height) {
+inline Eigen::Vector2d projectFreeCamera(const Eigen::Vector3d& p, const mjvCamera& cam, double fovy_deg, int width,
+                                         int height) {
   const double az = cam.azimuth * M_PI / 180.0;
   const double el = cam.elevation * M_PI / 180.0;
-  const Eigen::Vector3d forward(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
-                                std::sin(el));
-  const Eigen::Vector3d up(-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az),
-                           std::cos(el));
+  const Eigen::Vector3d forward(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  const Eigen::Vector3d up(-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az), std::cos(el));
   const Eigen::Vector3d lookat(cam.lookat[0], cam.lookat[1], cam.lookat[2]);
-  return projectPinhole(p, lookat - cam.distance * forward, forward, up, fovy_deg, width,
-                        height);
+  return projectPinhole(p, lookat - cam.distance * forward, forward, up, fovy_deg, width, height);
 }
 
 }  // namespace vmsim::render::testing

@@ -4,11 +4,11 @@
 
 #include <cmath>
 #include <fstream>
+
 #include <gtest/gtest.h>
 
-#include "tests/required_tools.h"
-
 #include "tests/render/render_test_support.h"
+#include "tests/required_tools.h"
 
 namespace vmsim::render {
 namespace {
@@ -29,9 +29,9 @@ void writeFakeLog(const std::string& path, bool with_sigma = true, double decay 
   for (int k = 0; k <= 200; ++k) {
     const double t = 0.01 * k;
     const double e = 0.5 * std::exp(-decay * t);
-    out << t << ",7," << 0.5 + 0.1 * std::cos(t) << "," << 0.2 + 0.1 * std::sin(t) << "," << 0.4 << ","
-        << 0.5 - e << ",0.2,0.4," << e << "," << 0.3 * e << "," << std::sin(t) << "," << e << ","
-        << std::cos(3 * t) << "," << 0.05 + 0.01 * std::sin(t);
+    out << t << ",7," << 0.5 + 0.1 * std::cos(t) << "," << 0.2 + 0.1 * std::sin(t) << "," << 0.4 << "," << 0.5 - e
+        << ",0.2,0.4," << e << "," << 0.3 * e << "," << std::sin(t) << "," << e << "," << std::cos(3 * t) << ","
+        << 0.05 + 0.01 * std::sin(t);
     if (with_sigma) out << "," << 0.02 + 0.005 * std::cos(t);
     out << "\n";
   }
@@ -46,8 +46,8 @@ TEST(RunFigures, OnePanelPerUnitWithTheUnitsOfTheColumns) {
   const std::string dir = makeTempDir();
   writeFakeLog(dir + "/log.csv");
   writeSummary(dir);
-  EXPECT_EQ(columnUnit(dir, "zeta_slide"), "m/s");   // from summary.json
-  EXPECT_EQ(columnUnit(dir, "zeta_u"), "m/s");       // naming scheme: hull surge
+  EXPECT_EQ(columnUnit(dir, "zeta_slide"), "m/s");  // from summary.json
+  EXPECT_EQ(columnUnit(dir, "zeta_u"), "m/s");      // naming scheme: hull surge
   EXPECT_EQ(columnUnit(dir, "zeta_joint1"), "rad/s");
   PlotOptions o;
   o.log_y = true;

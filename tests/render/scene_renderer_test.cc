@@ -84,8 +84,7 @@ TEST_F(SceneRendererTest, FixedModelCameraDrawsTargetWhereItsPoseProjectsIt) {
   const double fovy = m_->cam_fovy[mj_name2id(m_, mjOBJ_CAMERA, "side")];
   const Eigen::Vector3d target(0.45, 0.0, 0.75);  // right of and above the image centre
   moveTarget(target);
-  const Eigen::Vector2d px = testing::projectPinhole(
-      target, {0, -2, 0.5}, {0, 1, 0}, {0, 0, 1}, fovy, kW, kH);
+  const Eigen::Vector2d px = testing::projectPinhole(target, {0, -2, 0.5}, {0, 1, 0}, {0, 0, 1}, fovy, kW, kH);
   ASSERT_TRUE(inside(px));
   EXPECT_GT(px.x(), kW / 2.0);
   EXPECT_LT(px.y(), kH / 2.0);
@@ -101,8 +100,7 @@ TEST_F(SceneRendererTest, CallerTargetMarkerIsDrawnWhenModelHasNoTarget) {
   o.target_marker_radius = 0.08;
   SceneRenderer r(m_, o);
   const Eigen::Vector3d target(0.2, -0.4, 0.4);
-  const Eigen::Vector2d px =
-      testing::projectFreeCamera(target, r.camera(), m_->vis.global.fovy, kW, kH);
+  const Eigen::Vector2d px = testing::projectFreeCamera(target, r.camera(), m_->vis.global.fovy, kW, kH);
   ASSERT_TRUE(inside(px));
   EXPECT_FALSE(redDominant(pixel(r.render(d_), px)));
   r.setTarget(target);
@@ -123,8 +121,8 @@ TEST_F(SceneRendererTest, FollowCameraKeepsMovingVehicleInTheCentre) {
     mj_forward(m_, d_);
     follow.snapCamera(d_);  // a 5 m jump: no gliding
     const std::uint8_t* centre = follow.render(d_) + (kH / 2 * kW + kW / 2) * 3;
-    EXPECT_TRUE(is_yellow(centre)) << "x=" << x << ": " << int(centre[0]) << ","
-                                   << int(centre[1]) << "," << int(centre[2]);
+    EXPECT_TRUE(is_yellow(centre)) << "x=" << x << ": " << int(centre[0]) << "," << int(centre[1]) << ","
+                                   << int(centre[2]);
   }
   // Driving smoothly (2 cm per frame), the tracking camera follows without snapping.
   for (int k = 0; k <= 100; ++k) {
@@ -145,8 +143,7 @@ TEST_F(SceneRendererTest, TrailIsDrawnAlongPushedEndEffectorPositions) {
   o.trail_points = 50;
   SceneRenderer r(m_, o);
   const Eigen::Vector3d a(0.3, -0.7, 0.35), b(0.9, -0.7, 0.35);
-  const Eigen::Vector2d mid =
-      testing::projectFreeCamera(0.5 * (a + b), r.camera(), m_->vis.global.fovy, kW, kH);
+  const Eigen::Vector2d mid = testing::projectFreeCamera(0.5 * (a + b), r.camera(), m_->vis.global.fovy, kW, kH);
   ASSERT_TRUE(inside(mid));
   auto is_cyan = [](const std::uint8_t* p) { return p[1] > p[0] + 60 && p[2] > p[0] + 60; };
   EXPECT_FALSE(is_cyan(pixel(r.render(d_), mid)));
@@ -166,10 +163,8 @@ TEST_F(SceneRendererTest, TrailKeepsOnlyTheLastNPoints) {
   const Eigen::Vector3d a(0.3, -0.7, 0.35), b(0.9, -0.7, 0.35);
   for (int i = 0; i < 30; ++i) r.pushTrailPoint(a + (b - a) * (i / 29.0));
   const mjvCamera cam = r.camera();
-  const Eigen::Vector2d old_px =
-      testing::projectFreeCamera(a + (b - a) * 0.2, cam, m_->vis.global.fovy, kW, kH);
-  const Eigen::Vector2d new_px =
-      testing::projectFreeCamera(a + (b - a) * 0.85, cam, m_->vis.global.fovy, kW, kH);
+  const Eigen::Vector2d old_px = testing::projectFreeCamera(a + (b - a) * 0.2, cam, m_->vis.global.fovy, kW, kH);
+  const Eigen::Vector2d new_px = testing::projectFreeCamera(a + (b - a) * 0.85, cam, m_->vis.global.fovy, kW, kH);
   const std::uint8_t* rgb = r.render(d_);
   auto is_cyan = [](const std::uint8_t* p) { return p[1] > p[0] + 60 && p[2] > p[0] + 60; };
   EXPECT_TRUE(is_cyan(pixel(rgb, new_px)));

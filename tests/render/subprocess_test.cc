@@ -1,8 +1,9 @@
 #include "render/subprocess.h"
 
-#include <gtest/gtest.h>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 namespace vmsim::render {
 namespace {

@@ -1,13 +1,13 @@
 #include "render/video_sink.h"
 
-#include <dirent.h>
 #include <fstream>
-#include <gtest/gtest.h>
 
-#include "tests/required_tools.h"
+#include <dirent.h>
+#include <gtest/gtest.h>
 
 #include "render/scene_renderer.h"
 #include "tests/render/render_test_support.h"
+#include "tests/required_tools.h"
 
 namespace vmsim::render {
 namespace {
@@ -33,9 +33,8 @@ std::vector<std::string> listDir(const std::string& dir) {
 
 // Decodes frame `index` of `video` to raw RGB (width*height*3 bytes) with the ffmpeg CLI.
 std::vector<std::uint8_t> decodeFrame(const std::string& video, int index, const std::string& raw) {
-  const std::string cmd = "ffmpeg -y -loglevel error -i '" + video + "' -vf 'select=eq(n\\," +
-                          std::to_string(index) + ")' -frames:v 1 -f rawvideo -pix_fmt rgb24 '" +
-                          raw + "'";
+  const std::string cmd = "ffmpeg -y -loglevel error -i '" + video + "' -vf 'select=eq(n\\," + std::to_string(index) +
+                          ")' -frames:v 1 -f rawvideo -pix_fmt rgb24 '" + raw + "'";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::ifstream in(raw, std::ios::binary);
   return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), {});
@@ -90,7 +89,8 @@ TEST_F(VideoSinkTest, RendersMovingArmToBrowserPlayableH264WithExactFrameCount) 
   EXPECT_EQ(listDir(dir_).size(), 1u) << "temporary files left behind";
   const std::string probe = runCommand(
       "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=width,height,nb_read_frames,pix_fmt,codec_name -of csv=p=0 '" + path + "'");
+      "stream=width,height,nb_read_frames,pix_fmt,codec_name -of csv=p=0 '" +
+      path + "'");
   EXPECT_EQ(probe, "h264,160,120,yuv420p," + std::to_string(kFrames));
 
   // Decoded frames match what was rendered (same orientation and colours, up to H.264

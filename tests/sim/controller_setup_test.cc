@@ -20,7 +20,7 @@ TEST(ControllerSetup, PerDofListsAreOverZeta) {
   EXPECT_EQ(s.solver.weights[3], 50.0);  // p
   EXPECT_EQ(s.solver.weights[6], 1.0);   // arm_yaw
   ASSERT_EQ(s.speed_limit.size(), 11);
-  EXPECT_EQ(s.speed_limit[0], 0.6);      // u [m/s]
+  EXPECT_EQ(s.speed_limit[0], 0.6);  // u [m/s]
 }
 
 // Locked, zeta is the arm only: a list written for the free vehicle loses its first nnu
@@ -32,7 +32,8 @@ TEST(ControllerSetup, LockingDropsTheVehicleEntriesOfAFullLengthList) {
   const RateControllerSettings s = controllerSettings(c, plant);
   EXPECT_EQ(s.solver.weights, Eigen::VectorXd::Ones(5));
   EXPECT_EQ(s.speed_limit, Eigen::VectorXd::Constant(5, 1.5));
-  const Config arm_only = shippedConfig("uvms_kinematic.yaml", {"vehicle.lock=true", "controller.weights=[1, 2, 3, 4, 5]"});
+  const Config arm_only =
+      shippedConfig("uvms_kinematic.yaml", {"vehicle.lock=true", "controller.weights=[1, 2, 3, 4, 5]"});
   const Plant plant2(arm_only);
   EXPECT_EQ(controllerSettings(arm_only, plant2).solver.weights, (Eigen::VectorXd(5) << 1, 2, 3, 4, 5).finished());
   EXPECT_NO_THROW(makeRateController(c, plant));
@@ -47,7 +48,8 @@ TEST(ControllerSetup, AWrongLengthNamesWhereItWasGivenTheKeyAndZeta) {
     FAIL() << "no error";
   } catch (const ConfigError& e) {
     const std::string m = e.what();
-    EXPECT_EQ(m.rfind("--set controller.speed_limit=[1, 2, 3]: key 'controller.speed_limit': 3 values given", 0), 0u) << m;
+    EXPECT_EQ(m.rfind("--set controller.speed_limit=[1, 2, 3]: key 'controller.speed_limit': 3 values given", 0), 0u)
+        << m;
     EXPECT_NE(m.find("zeta = [v, omega, arm_yaw, arm_shoulder, arm_elbow, arm_wrist]"), std::string::npos) << m;
   }
 }

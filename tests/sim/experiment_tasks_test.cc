@@ -34,8 +34,10 @@ struct HullRecorder : RunObserver {
 TEST(ExperimentTasks, UvmsHullLevelsAsOneMinusKdtToTheKWhileTheArmTracks) {
   for (double dt : {0.01, 0.005}) {
     // control period dt = 5 physics steps; no speed limit, so no tick is scaled
-    const Config c = shippedConfig("uvms_task_priority.yaml", {"sim.duration=4", "sim.control_every=5",
-                                   std::string("sim.timestep=") + (dt == 0.01 ? "0.002" : "0.001"), "controller.speed_limit=1e9"});
+    const Config c =
+        shippedConfig("uvms_task_priority.yaml",
+                      {"sim.duration=4", "sim.control_every=5",
+                       std::string("sim.timestep=") + (dt == 0.01 ? "0.002" : "0.001"), "controller.speed_limit=1e9"});
     HullRecorder rec;
     RunOptions o;
     o.observers = {&rec};
@@ -47,8 +49,9 @@ TEST(ExperimentTasks, UvmsHullLevelsAsOneMinusKdtToTheKWhileTheArmTracks) {
       const double predicted = 0.2 * std::pow(1.0 - K * dt, static_cast<double>(k));
       worst = std::max({worst, std::abs(rec.roll[k] - predicted), std::abs(rec.pitch[k] - predicted)});
     }
-    std::printf("[ figures ] dt = %g s: max |attitude - 0.2 (1 - K dt)^k| = %.3g rad over %zu ticks; final ee error %.3g m\n", dt,
-                worst, rec.roll.size(), rec.err.back());
+    std::printf(
+        "[ figures ] dt = %g s: max |attitude - 0.2 (1 - K dt)^k| = %.3g rad over %zu ticks; final ee error %.3g m\n",
+        dt, worst, rec.roll.size(), rec.err.back());
     EXPECT_LT(worst, 0.02 * 0.2) << "dt = " << dt;
     EXPECT_LT(rec.err.back(), 0.01);  // the arm tracks the circle meanwhile
   }
@@ -90,8 +93,8 @@ TEST(ExperimentTasks, DynamicModeKeepsTheSevenDofArmInsideItsRangesOnTargetsThat
       {"[-1.6130, 0.6856, 0.8459, 0.1498, -1.3264, 1.5937, 1.4554]", "[-0.740, 0.007, 0.841]"},
       {"[-1.7997, -0.5606, 1.0515, 0.7077, 2.0719, -0.2610, 1.6129]", "[-0.158, -0.656, 0.314]"},
       {"[-2.1856, -1.6403, 2.2910, -0.6851, 0.4584, -0.1681, -0.9125]", "[-0.422, 0.041, -0.038]"},
-      {"[-1.6130, 0.6856, 0.8459, 0.1498, -1.3264, 1.5937, 1.4554]", "[-1.5, 0.0, 0.9]"},   // out of reach
-      {"[2.6, 0.7, 0, -1.4, 0, 0.7, 0]", "[-0.9, -0.5, 0.3]"},                               // behind, out of reach
+      {"[-1.6130, 0.6856, 0.8459, 0.1498, -1.3264, 1.5937, 1.4554]", "[-1.5, 0.0, 0.9]"},  // out of reach
+      {"[2.6, 0.7, 0, -1.4, 0, 0.7, 0]", "[-0.9, -0.5, 0.3]"},                             // behind, out of reach
   };
   double worst_logged = -1, worst_reference = -1;
   int constraint_ticks = 0, guard_ticks = 0;
@@ -100,7 +103,8 @@ TEST(ExperimentTasks, DynamicModeKeepsTheSevenDofArmInsideItsRangesOnTargetsThat
       std::ostringstream yaml;
       yaml << "model:\n  mjcf: ../mjcf/arm7.xml\n  q0: " << c[0] << "\n"
            << "sim:\n  mode: dynamic\n  duration: 5\n"
-           << "target:\n  path: static\n  point: " << c[1] << "\n" << stack;
+           << "target:\n  path: static\n  point: " << c[1] << "\n"
+           << stack;
       RangeRecorder rec;
       RunOptions o;
       o.observers = {&rec};
@@ -112,10 +116,11 @@ TEST(ExperimentTasks, DynamicModeKeepsTheSevenDofArmInsideItsRangesOnTargetsThat
       guard_ticks += rec.guard_ticks;
     }
   }
-  std::printf("[ figures ] dynamic arm7, %zu cases x 2 stacks: worst logged excursion %.3g rad, reference %.3g rad, "
-              "limit-constraint ticks %d, guarantee acted on %d ticks\n", std::size(cases), worst_logged, worst_reference,
-              constraint_ticks, guard_ticks);
-  EXPECT_GT(worst_logged, -2e-3);  // the joints do reach their range ends ...
+  std::printf(
+      "[ figures ] dynamic arm7, %zu cases x 2 stacks: worst logged excursion %.3g rad, reference %.3g rad, "
+      "limit-constraint ticks %d, guarantee acted on %d ticks\n",
+      std::size(cases), worst_logged, worst_reference, constraint_ticks, guard_ticks);
+  EXPECT_GT(worst_logged, -2e-3);    // the joints do reach their range ends ...
   EXPECT_LE(worst_reference, 1e-9);  // ... the reference never leaves them ...
   EXPECT_LE(worst_logged, 1e-3);     // ... nor do the joints, beyond 1e-3 rad
   EXPECT_EQ(constraint_ticks, 0);
@@ -148,15 +153,16 @@ TEST(ExperimentTasks, JointLimitsActiveSetDoesNotChatterAndTheLogHasTheTaskColum
   }
   std::printf("[ figures ] arm7_joint_limits: the joint_limits active set changes %d times in %zu ticks\n", switches,
               log.rows());
-  EXPECT_GT(switches, 0);       // the task does act in this run ...
-  EXPECT_LE(switches, 2 * 7);   // ... each of the 7 rows at most on once and off once, never per tick
+  EXPECT_GT(switches, 0);      // the task does act in this run ...
+  EXPECT_LE(switches, 2 * 7);  // ... each of the 7 rows at most on once and off once, never per tick
   EXPECT_EQ(static_cast<long>(guard_ticks), r.joint_limit_ticks);
   EXPECT_DOUBLE_EQ(min_margin, r.min_joint_margin);
-  EXPECT_GT(min_margin, 0.0);   // inside every range all the run
+  EXPECT_GT(min_margin, 0.0);  // inside every range all the run
 }
 
 TEST(ExperimentTasks, APostureOfTheWrongLengthNamesTheFileLineAndKey) {
-  const Config c = inlineConfig("model:\n  mjcf: ../mjcf/arm7.xml\ntasks:\n  - {type: ee}\n  - {type: posture, q: [0, 0, 0]}\n");
+  const Config c =
+      inlineConfig("model:\n  mjcf: ../mjcf/arm7.xml\ntasks:\n  - {type: ee}\n  - {type: posture, q: [0, 0, 0]}\n");
   const Plant plant(c);
   try {
     makeRateController(c, plant);

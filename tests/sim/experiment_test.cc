@@ -9,10 +9,9 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
-
-#include "core/solvers/jacobian_measures.h"
 #include <nlohmann/json.hpp>
 
+#include "core/solvers/jacobian_measures.h"
 #include "tests/sim/sim_test_support.h"
 
 namespace vmsim {
@@ -53,10 +52,10 @@ const char* kPlanar =
 // integration gives e_{k+1} = (1 - K dt) e_k + O(dt^2) for a moving target.
 TEST(Experiment, KinematicErrorDecaysAsOneMinusKdtPerTick) {
   const double K = 5.0, dt = 0.01;
-  const Recorder rec = runRecorded(inlineConfig(std::string(kPlanar) +
-                                                "  gain: 5\n  feedforward: true\n"
-                                                "target:\n  path: circle\n  point: [0.9, 0.6, 0]\n  radius: 0.3\n  period: 6\n",
-                                                {"sim.duration=1.0"}));
+  const Recorder rec = runRecorded(inlineConfig(
+      std::string(kPlanar) + "  gain: 5\n  feedforward: true\n"
+                             "target:\n  path: circle\n  point: [0.9, 0.6, 0]\n  radius: 0.3\n  period: 6\n",
+      {"sim.duration=1.0"}));
   ASSERT_GT(rec.err[0], 0.2);
   // The O(dt^2) remainder per tick (curvature of the kinematics and of the path) is
   // ~1e-4 m here, so |e_k| - (1 - K dt)^k |e_0| stays within a few mm while the error
@@ -77,19 +76,19 @@ TEST(Experiment, WithoutFeedforwardSteadyStateErrorIsSpeedOverGain) {
   for (double K : {2.0, 5.0}) {
     const double speed = 0.05;
     RunResult r;
-    const Recorder rec = runRecorded(
-        inlineConfig(std::string(kPlanar) + "  gain: " + std::to_string(K) + "\n  feedforward: false\n" +
-                     "target:\n  path: line\n  point: [1.2, -0.2, 0]\n  velocity: [0, 0.05, 0]\n",
-                     {"sim.duration=6", "model.q0=[-0.2, 0.9]"}),
-        &r);
+    const Recorder rec =
+        runRecorded(inlineConfig(std::string(kPlanar) + "  gain: " + std::to_string(K) + "\n  feedforward: false\n" +
+                                     "target:\n  path: line\n  point: [1.2, -0.2, 0]\n  velocity: [0, 0.05, 0]\n",
+                                 {"sim.duration=6", "model.q0=[-0.2, 0.9]"}),
+                    &r);
     // After 6 s the transient exp(-K t) is below 1e-5 of the initial offset; the remaining
     // deviation from v / K comes from the arm's changing Jacobian (< 1%).
     EXPECT_NEAR(rec.err.back(), speed / K, 0.01 * speed / K) << "K = " << K;
     // With feedforward on the lag vanishes.
-    const Recorder ff = runRecorded(inlineConfig(std::string(kPlanar) + "  gain: " + std::to_string(K) +
-                                                     "\n  feedforward: true\n" +
-                                                     "target:\n  path: line\n  point: [1.2, -0.2, 0]\n  velocity: [0, 0.05, 0]\n",
-                                                 {"sim.duration=6", "model.q0=[-0.2, 0.9]"}));
+    const Recorder ff =
+        runRecorded(inlineConfig(std::string(kPlanar) + "  gain: " + std::to_string(K) + "\n  feedforward: true\n" +
+                                     "target:\n  path: line\n  point: [1.2, -0.2, 0]\n  velocity: [0, 0.05, 0]\n",
+                                 {"sim.duration=6", "model.q0=[-0.2, 0.9]"}));
     EXPECT_LT(ff.err.back(), 1e-4);
   }
 }
@@ -97,7 +96,8 @@ TEST(Experiment, WithoutFeedforwardSteadyStateErrorIsSpeedOverGain) {
 // Seeds 2.2: open-loop integration q(k+1) = q(k) + J^-1 x_dot dt drifts; closed loop does not.
 TEST(Experiment, OpenLoopDriftsAwayAndClosedLoopDoesNot) {
   const Recorder open = runRecorded(shippedConfig("open_loop_drift.yaml"));
-  const Recorder closed = runRecorded(shippedConfig("open_loop_drift.yaml", {"controller.open_loop=false", "controller.gain=2"}));
+  const Recorder closed =
+      runRecorded(shippedConfig("open_loop_drift.yaml", {"controller.open_loop=false", "controller.gain=2"}));
   ASSERT_LT(open.err.front(), 1e-12);  // starts on the target
   const size_t n = open.err.size();
   EXPECT_GT(open.err[n / 2], 0.005);
@@ -128,7 +128,8 @@ TEST(Experiment, DlsStaysBoundedAtSingularityAndStopsAtTheNearestReachablePoint)
 TEST(Experiment, InverseAndPinvReportTheSingularityInsteadOfNaN) {
   for (const char* method : {"inverse", "pinv"}) {
     RunResult r;
-    const Recorder rec = runRecorded(shippedConfig("planar_inverse_outside.yaml", {std::string("controller.method=") + method}), &r);
+    const Recorder rec =
+        runRecorded(shippedConfig("planar_inverse_outside.yaml", {std::string("controller.method=") + method}), &r);
     EXPECT_EQ(r.status, RunStatus::Ok) << method;
     EXPECT_GT(r.metrics.degraded_ticks, 0) << method;
     EXPECT_LT(r.metrics.min_sigma_min, 1e-3) << method;
@@ -153,12 +154,11 @@ TEST(Experiment, SmallestSigmaMinIsTheMinimumOverEveryTick) {
       ++ticks;
     }
   };
-  const std::vector<Config> configs = {
-      shippedConfig("default.yaml", {"sim.duration=3"}),
-      shippedConfig("planar_dls_outside.yaml"),
-      shippedConfig("uvms_task_priority.yaml", {"sim.duration=2"}),
-      shippedConfig("planar_inverse_outside.yaml", {"controller.method=pinv"}),
-      shippedConfig("default.yaml", {"sim.duration=3", "output.log_every=7"})};
+  const std::vector<Config> configs = {shippedConfig("default.yaml", {"sim.duration=3"}),
+                                       shippedConfig("planar_dls_outside.yaml"),
+                                       shippedConfig("uvms_task_priority.yaml", {"sim.duration=2"}),
+                                       shippedConfig("planar_inverse_outside.yaml", {"controller.method=pinv"}),
+                                       shippedConfig("default.yaml", {"sim.duration=3", "output.log_every=7"})};
   const std::string dir = ::testing::TempDir() + "/vmsim_sigma_min";
   for (const Config& c : configs) {
     for (bool logged : {false, true}) {
@@ -175,8 +175,10 @@ TEST(Experiment, SmallestSigmaMinIsTheMinimumOverEveryTick) {
         const CsvLog log = readCsvLog(dir + "/log.csv");
         const std::vector<double>& col = log.column("sigma_min");
         const double logged_min = *std::min_element(col.begin(), col.end());
-        if (c.log_every == 1) EXPECT_EQ(logged_min, every.min) << what;
-        else EXPECT_GE(logged_min, every.min) << what;
+        if (c.log_every == 1)
+          EXPECT_EQ(logged_min, every.min) << what;
+        else
+          EXPECT_GE(logged_min, every.min) << what;
       }
     }
   }
@@ -236,13 +238,14 @@ TEST(Experiment, LogIsDeterministicAndHasOneRowPerTick) {
   const std::string a = readFile(dir + "/a/log.csv");
   EXPECT_EQ(a, readFile(dir + "/b/log.csv"));
   EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 1 + 201);  // header + ticks 0..200
-  EXPECT_EQ(a.substr(0, a.find('\n')),
-            "t,target_x,target_y,target_z,target_qw,target_qx,target_qy,target_qz,ee_x,ee_y,ee_z,ee_qw,ee_qx,ee_qy,ee_qz,"
-            "pos_err,ori_err,q_shoulder_pan,q_shoulder_lift,q_elbow,q_wrist_roll,q_wrist_pitch,q_wrist_yaw,"
-            "qdot_shoulder_pan,qdot_shoulder_lift,qdot_elbow,qdot_wrist_roll,qdot_wrist_pitch,qdot_wrist_yaw,"
-            "tau_shoulder_pan,tau_shoulder_lift,tau_elbow,tau_wrist_roll,tau_wrist_pitch,tau_wrist_yaw,"
-            "zeta_shoulder_pan,zeta_shoulder_lift,zeta_elbow,zeta_wrist_roll,"
-            "zeta_wrist_pitch,zeta_wrist_yaw,sigma_min,manipulability,condition,limit_scale");
+  EXPECT_EQ(
+      a.substr(0, a.find('\n')),
+      "t,target_x,target_y,target_z,target_qw,target_qx,target_qy,target_qz,ee_x,ee_y,ee_z,ee_qw,ee_qx,ee_qy,ee_qz,"
+      "pos_err,ori_err,q_shoulder_pan,q_shoulder_lift,q_elbow,q_wrist_roll,q_wrist_pitch,q_wrist_yaw,"
+      "qdot_shoulder_pan,qdot_shoulder_lift,qdot_elbow,qdot_wrist_roll,qdot_wrist_pitch,qdot_wrist_yaw,"
+      "tau_shoulder_pan,tau_shoulder_lift,tau_elbow,tau_wrist_roll,tau_wrist_pitch,tau_wrist_yaw,"
+      "zeta_shoulder_pan,zeta_shoulder_lift,zeta_elbow,zeta_wrist_roll,"
+      "zeta_wrist_pitch,zeta_wrist_yaw,sigma_min,manipulability,condition,limit_scale");
   // summary.json lists the same columns, with units.
   const nlohmann::json sj = nlohmann::json::parse(readFile(dir + "/a/summary.json"));
   std::string names;
@@ -255,7 +258,8 @@ TEST(Experiment, LogIsDeterministicAndHasOneRowPerTick) {
   EXPECT_NE(summary.find("\"status\": \"ok\""), std::string::npos);
   EXPECT_NE(summary.find("\"rms_position_error_m\""), std::string::npos);
   // No temporary files are left behind.
-  for (const auto& f : std::filesystem::directory_iterator(dir + "/a")) EXPECT_EQ(f.path().string().find(".tmp"), std::string::npos);
+  for (const auto& f : std::filesystem::directory_iterator(dir + "/a"))
+    EXPECT_EQ(f.path().string().find(".tmp"), std::string::npos);
 }
 
 TEST(Experiment, DivergenceIsAResultNotACrash) {
@@ -304,7 +308,9 @@ TEST(Experiment, EffectiveConfigReproducesTheLogByteForByte) {
     EXPECT_GT(a.size(), 100u);
     EXPECT_EQ(a, readFile(dir + "/b/log.csv")) << name;
     const std::string summary = readFile(dir + "/a/summary.json");
-    EXPECT_NE(summary.find("\"overrides\": [\n    \"sim.duration=0.6\",\n    \"controller.gain=3.5\"\n  ]"), std::string::npos) << summary;
+    EXPECT_NE(summary.find("\"overrides\": [\n    \"sim.duration=0.6\",\n    \"controller.gain=3.5\"\n  ]"),
+              std::string::npos)
+        << summary;
     EXPECT_NE(summary.find("\"mujoco_version\": \"2.2.2\""), std::string::npos) << summary;  // mj_version() 222
     EXPECT_NE(summary.find("\"vmsim_version\": \"0.1.0"), std::string::npos) << summary;
     EXPECT_NE(summary.find("\"effective_config\": \"config.effective.yaml\""), std::string::npos) << summary;

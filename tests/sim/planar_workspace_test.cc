@@ -14,7 +14,8 @@ using testing::shippedConfig;
 TEST(PlanarWorkspace, TwoLinkArmReachesTheAnnulusA1MinusA2ToA1PlusA2) {
   // mjcf/planar2_dh.yaml: a1 = 1.0 m, a2 = 0.75 m; any pose gives the same link lengths.
   for (const char* q0 : {"[0.2, 1.4]", "[0, 0]", "[-2, 3]"}) {
-    Plant plant(inlineConfig(std::string("model:\n  mjcf: ../mjcf/planar2.xml\n  q0: ") + q0 + "\ntask:\n  space: planar\n"));
+    Plant plant(
+        inlineConfig(std::string("model:\n  mjcf: ../mjcf/planar2.xml\n  q0: ") + q0 + "\ntask:\n  space: planar\n"));
     plant.refreshKinematics();
     const auto ws = planarWorkspace(plant);
     ASSERT_TRUE(ws.has_value()) << q0;
@@ -26,11 +27,11 @@ TEST(PlanarWorkspace, TwoLinkArmReachesTheAnnulusA1MinusA2ToA1PlusA2) {
 
 TEST(PlanarWorkspace, ThreeLinksWithOneLongLinkLeaveAHoleOf2MaxMinusSum) {
   // Links 1.0, 0.3, 0.2 about z: r_out = 1.5, r_in = 2 * 1.0 - 1.5 = 0.5.
-  Plant plant(inlineConfig(
-      "model:\n  dh:\n"
-      "    - {type: revolute, d: 0, a: 1.0, alpha: 0, theta: 0}\n"
-      "    - {type: revolute, d: 0, a: 0.3, alpha: 0, theta: 0.4}\n"
-      "    - {type: revolute, d: 0, a: 0.2, alpha: 0, theta: -0.7}\n"));
+  Plant plant(
+      inlineConfig("model:\n  dh:\n"
+                   "    - {type: revolute, d: 0, a: 1.0, alpha: 0, theta: 0}\n"
+                   "    - {type: revolute, d: 0, a: 0.3, alpha: 0, theta: 0.4}\n"
+                   "    - {type: revolute, d: 0, a: 0.2, alpha: 0, theta: -0.7}\n"));
   plant.refreshKinematics();
   const auto ws = planarWorkspace(plant);
   ASSERT_TRUE(ws.has_value());

@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/kinematics/geometric_jacobian.h"
 #include "core/control/target.h"
+#include "core/kinematics/geometric_jacobian.h"
 #include "tests/sim/model/model_test_support.h"
 #include "tests/sim/sim_test_support.h"
 
@@ -31,12 +31,15 @@ void expectPlantMatchesDh(Plant* plant, const DhChain& chain, int trials, unsign
   ASSERT_EQ(plant->nzeta(), chain.dof());
   for (int t = 0; t < trials; ++t) {
     Eigen::VectorXd q(chain.dof());
-    for (int i = 0; i < chain.dof(); ++i) q[i] = chain.rows()[static_cast<size_t>(i)].type == JointType::Prismatic ? 0.2 * qd(rng) : qd(rng);
+    for (int i = 0; i < chain.dof(); ++i)
+      q[i] = chain.rows()[static_cast<size_t>(i)].type == JointType::Prismatic ? 0.2 * qd(rng) : qd(rng);
     plant->setArmPositions(q);
     Matrix6Xd J_mj;
     plant->jacobian(&J_mj);
     const Matrix6Xd J_dh = geometricJacobian(chain, q);
-    EXPECT_LT((J_mj - J_dh).cwiseAbs().maxCoeff(), 1e-9) << "q = " << q.transpose() << "\nMuJoCo\n" << J_mj << "\nDH\n" << J_dh;
+    EXPECT_LT((J_mj - J_dh).cwiseAbs().maxCoeff(), 1e-9) << "q = " << q.transpose() << "\nMuJoCo\n"
+                                                         << J_mj << "\nDH\n"
+                                                         << J_dh;
     const Eigen::Isometry3d T = chain.forward(q);
     const Frame ee = plant->endEffector();
     EXPECT_LT((ee.p - T.translation()).norm(), 1e-9);
@@ -128,9 +131,10 @@ TEST(Plant, StepInKinematicModeIsTheExactIntegration) {
 // and the joint velocity loop drives the arm towards the commanded velocity: from rest, the
 // first-order loop of bandwidth kv reaches about 1 - exp(-kv t) of it.
 TEST(Plant, StepInDynamicModeRunsThePhysicsStepsOfOnePeriod) {
-  Plant plant(inlineConfig("model:\n  mjcf: ../mjcf/planar2.xml\n  q0: [0.3, 0.6]\n"
-                           "sim:\n  mode: dynamic\n  timestep: 0.001\n"
-                           "low_level:\n  kv: 80\n  ki: 0\n"));
+  Plant plant(
+      inlineConfig("model:\n  mjcf: ../mjcf/planar2.xml\n  q0: [0.3, 0.6]\n"
+                   "sim:\n  mode: dynamic\n  timestep: 0.001\n"
+                   "low_level:\n  kv: 80\n  ki: 0\n"));
   const Eigen::Vector2d qdot_cmd(0.2, -0.1);
   long steps = 0;
   for (int k = 0; k < 20; ++k) {
@@ -169,18 +173,23 @@ void expectSameStepsAsRefreshingPlant(const std::string& config, double qpos_tol
     b.showTarget(ts);
     b.refreshKinematics();
     for (int i = 0; i < 3 * m->nsite; ++i) {
-      if (qpos_tolerance == 0) ASSERT_EQ(a.data()->site_xpos[i], b.data()->site_xpos[i]) << config << " tick " << k;
-      else ASSERT_NEAR(a.data()->site_xpos[i], b.data()->site_xpos[i], qpos_tolerance) << config << " tick " << k;
+      if (qpos_tolerance == 0)
+        ASSERT_EQ(a.data()->site_xpos[i], b.data()->site_xpos[i]) << config << " tick " << k;
+      else
+        ASSERT_NEAR(a.data()->site_xpos[i], b.data()->site_xpos[i], qpos_tolerance) << config << " tick " << k;
     }
     mj_copyData(scratch, m, a.data());
     mj_forward(m, scratch);
-    for (int i = 0; i < 6 * m->nbody; ++i) ASSERT_NEAR(a.data()->cvel[i], scratch->cvel[i], 1e-12) << config << " tick " << k;
+    for (int i = 0; i < 6 * m->nbody; ++i)
+      ASSERT_NEAR(a.data()->cvel[i], scratch->cvel[i], 1e-12) << config << " tick " << k;
     for (Eigen::Index i = 0; i < zeta.size(); ++i) zeta[i] = 0.05 * std::sin(0.3 * k + static_cast<double>(i));
     ASSERT_EQ(a.step(zeta, dt).physics_steps, c.sim.control_every);
     ASSERT_EQ(b.step(zeta, dt).physics_steps, c.sim.control_every);
     for (int i = 0; i < m->nq; ++i) {
-      if (qpos_tolerance == 0) ASSERT_EQ(a.data()->qpos[i], b.data()->qpos[i]) << config << " tick " << k;
-      else ASSERT_NEAR(a.data()->qpos[i], b.data()->qpos[i], qpos_tolerance) << config << " tick " << k;
+      if (qpos_tolerance == 0)
+        ASSERT_EQ(a.data()->qpos[i], b.data()->qpos[i]) << config << " tick " << k;
+      else
+        ASSERT_NEAR(a.data()->qpos[i], b.data()->qpos[i], qpos_tolerance) << config << " tick " << k;
     }
   }
   mj_deleteData(scratch);
@@ -212,14 +221,14 @@ TEST(Plant, BadMjcfIsAClearError) {
     }
     return "(loaded)";
   };
-  const std::string e1 = message("<mujoco><worldbody><body><joint type='hinge' range='0 1'/></body></worldbody></mujoco>", "x.xml");
+  const std::string e1 =
+      message("<mujoco><worldbody><body><joint type='hinge' range='0 1'/></body></worldbody></mujoco>", "x.xml");
   EXPECT_NE(e1.find("x.xml: cannot load MJCF"), std::string::npos) << e1;
   EXPECT_NE(e1.find("limited"), std::string::npos) << e1;
   const std::string e2 = message("<mujoco><bogus/></mujoco>", "bogus.xml");
   EXPECT_NE(e2.find("bogus.xml: cannot load MJCF"), std::string::npos) << e2;
   EXPECT_THROW(loadMjcfFile("/nonexistent/model.xml"), std::runtime_error);
 }
-
 
 // Models users bring: the Menagerie-style inline arm (tests/sim/model/model_test_support.h).
 std::string menagerieArm() { return testing::writeModelFile("arm.xml", testing::kMenagerieStyleArm); }
@@ -252,13 +261,15 @@ TEST(Plant, KeyframeSetsTheInitialState) {
     Plant bad(inlineConfig(model + "  keyframe: rest\n"));
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("keyframe 'rest' not found; keyframes are: home, reach"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("keyframe 'rest' not found; keyframes are: home, reach"), std::string::npos)
+        << e.what();
   }
 }
 
 // URDF: no sites; the tool link is the end effector, its Jacobian that of the body point.
 TEST(Plant, UrdfArmWithABodyEndEffector) {
-  Plant plant(inlineConfig("model:\n  urdf: ../mjcf/arm3.urdf\n  body: tool0\n  offset: [0, 0, 0.05]\n  q0: [0.2, 0.5, -1.0]\n"));
+  Plant plant(inlineConfig(
+      "model:\n  urdf: ../mjcf/arm3.urdf\n  body: tool0\n  offset: [0, 0, 0.05]\n  q0: [0.2, 0.5, -1.0]\n"));
   EXPECT_EQ(plant.armJointNames(), (std::vector<std::string>{"yaw", "shoulder", "elbow"}));
   EXPECT_EQ(plant.siteId(), -1);
   const int tool = mj_name2id(plant.model(), mjOBJ_BODY, "tool0");

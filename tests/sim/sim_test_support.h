@@ -11,7 +11,6 @@
 
 namespace vmsim::testing {
 
-
 // A config from YAML text; relative paths resolve against configs/ (so "../mjcf/x.xml" works).
 inline Config inlineConfig(const std::string& yaml, const std::vector<std::string>& sets = {}) {
   return loadConfigString(yaml, "inline.yaml", repoPath("configs"), sets);

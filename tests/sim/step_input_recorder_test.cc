@@ -15,7 +15,9 @@ using testing::shippedConfig;
 
 class FinalQpos : public RunObserver {
  public:
-  void onFinish(const Plant& p, const RunResult&) override { qpos.assign(p.data()->qpos, p.data()->qpos + p.model()->nq); }
+  void onFinish(const Plant& p, const RunResult&) override {
+    qpos.assign(p.data()->qpos, p.data()->qpos + p.model()->nq);
+  }
   std::vector<mjtNum> qpos;
 };
 

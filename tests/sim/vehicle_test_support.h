@@ -12,8 +12,8 @@
 #include "core/kinematics/rotation.h"
 #include "sim/experiment.h"
 #include "sim/plant.h"
-#include "tests/sim/sim_test_support.h"
 #include "tests/repo_path.h"
+#include "tests/sim/sim_test_support.h"
 
 namespace vmsim::testing {
 
@@ -21,7 +21,7 @@ struct TickSample {
   double t = 0, pos_err = 0, slip = 0;
   Vector6d eta = Vector6d::Zero();
   Eigen::Vector3d ref = Eigen::Vector3d::Zero();  // vehicle reference point (world)
-  Eigen::VectorXd q_arm, zeta, nu;                 // arm positions, command, measured nu
+  Eigen::VectorXd q_arm, zeta, nu;                // arm positions, command, measured nu
 };
 
 class Recorder : public RunObserver {

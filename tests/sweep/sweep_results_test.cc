@@ -15,7 +15,8 @@ SweepTable table(const std::vector<std::tuple<int, std::string, std::string, dou
   t.columns = sweepColumns({"controller.gain"});
   for (const auto& [index, label, status, rms] : rows) {
     std::vector<std::string> r = {std::to_string(index), label, status, "1"};
-    for (const SweepMetric& m : sweepMetrics()) r.push_back(std::string(m.name) == "rms_position_error_m" ? std::to_string(rms) : "0.5");
+    for (const SweepMetric& m : sweepMetrics())
+      r.push_back(std::string(m.name) == "rms_position_error_m" ? std::to_string(rms) : "0.5");
     r.push_back(status == "ok" ? "" : "why, \"quoted\"\nsecond line");
     t.rows.push_back(r);
   }
@@ -60,7 +61,8 @@ TEST(SweepResults, MalformedCsvNamesFileAndLine) {
 }
 
 TEST(SweepResults, RankingPutsOkRunsFirstByTheMetricThenTheRest) {
-  SweepTable t = table({{0, "a", "ok", 0.3}, {1, "b", "diverged", 0.0}, {2, "c", "ok", 0.1}, {3, "d", "ok", NAN}, {4, "e", "ok", 0.1}});
+  SweepTable t = table(
+      {{0, "a", "ok", 0.3}, {1, "b", "diverged", 0.0}, {2, "c", "ok", 0.1}, {3, "d", "ok", NAN}, {4, "e", "ok", 0.1}});
   t.rows[3][static_cast<size_t>(t.column("rms_position_error_m"))] = "nan";
   EXPECT_EQ(rankRows(t, "rms_position_error_m"), (std::vector<size_t>{2, 4, 0, 3, 1}));
   // Higher is better for min_sigma_min.

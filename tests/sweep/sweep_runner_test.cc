@@ -165,7 +165,8 @@ TEST(SweepRunner, ResumeRunsOnlyTheUnfinishedRunsAndEqualsTheFullSweep) {
   csv += row1.substr(row1.find('\n') + 1, 25);  // the kill cut this row short
   testing::writeText(dir / "killed/progress.csv", csv);
   testing::writeText(dir / "killed/progress.json", "{\"format\": \"vmsim-sweep-progress-1\", \"fingerprint\": \"" +
-                                                      spec.fingerprint + "\", \"shard\": \"0/1\", \"total_runs\": 8}\n");
+                                                       spec.fingerprint +
+                                                       "\", \"shard\": \"0/1\", \"total_runs\": 8}\n");
   SweepSettings resume;
   resume.out_dir = dir / "killed";
   resume.jobs = 2;
@@ -188,7 +189,8 @@ TEST(SweepRunner, ResumeRunsOnlyTheUnfinishedRunsAndEqualsTheFullSweep) {
     FAIL() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("progress.json: the progress in this directory is of another sweep"),
-              std::string::npos) << e.what();
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -204,12 +206,13 @@ TEST(SweepRunner, ResumeRerunsTheRunsThatFailed) {
   SweepTable journal;
   journal.columns = t.columns;
   journal.rows = {t.rows[0], t.rows[3]};
-  const std::size_t status = static_cast<std::size_t>(
-      std::find(t.columns.begin(), t.columns.end(), "status") - t.columns.begin());
+  const std::size_t status =
+      static_cast<std::size_t>(std::find(t.columns.begin(), t.columns.end(), "status") - t.columns.begin());
   journal.rows[1][status] = "failed";  // run 3 could not write its log
   testing::writeText(dir / "full_disk/progress.csv", sweepCsv(journal));
   testing::writeText(dir / "full_disk/progress.json", "{\"format\": \"vmsim-sweep-progress-1\", \"fingerprint\": \"" +
-                                                         spec.fingerprint + "\", \"shard\": \"0/1\", \"total_runs\": 8}\n");
+                                                          spec.fingerprint +
+                                                          "\", \"shard\": \"0/1\", \"total_runs\": 8}\n");
   SweepSettings resume;
   resume.out_dir = dir / "full_disk";
   resume.jobs = 2;
@@ -236,7 +239,8 @@ TEST(SweepRunner, ResumeRemovesTheTemporaryFilesOfAKilledSweep) {
   for (const char* d : {"/runs/0000", "/runs/0001", "/runs/0002"}) std::filesystem::create_directories(out + d);
   testing::writeText(out + "/" + kSweepDirMarker, "");
   // core/io/atomic_file.h names temporaries "<output>.tmp.<pid>.<n>[.ext]".
-  const std::vector<std::string> stale = {"/runs/0001/log.csv.tmp." + dead + ".0", "/runs/0000/summary.json.tmp." + dead + ".1",
+  const std::vector<std::string> stale = {"/runs/0001/log.csv.tmp." + dead + ".0",
+                                          "/runs/0000/summary.json.tmp." + dead + ".1",
                                           "/progress.csv.tmp." + dead + ".2", "/error_norm.png.tmp." + dead + ".3.png"};
   const std::vector<std::string> kept = {"/runs/0002/log.csv.tmp.1.0",  // pid 1 is alive: not ours to remove
                                          "/runs/0002/notes.tmp." + dead + ".0", "/runs/0002/log.csv.tmp.x.0"};
@@ -268,7 +272,8 @@ TEST(SweepRunner, ADirectoryVmsimDidNotMakeIsNeverWrittenInto) {
     runSweep(spec, s);
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("theirs: this directory holds files that vmsim did not write"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("theirs: this directory holds files that vmsim did not write"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_EQ(readText(dir / "theirs/runs/keep/data.txt"), "precious");
@@ -285,13 +290,14 @@ TEST(SweepRunner, ADirectoryVmsimDidNotMakeIsNeverWrittenInto) {
 
 TEST(SweepRunner, ADivergingRunIsRecordedAndTheOthersComplete) {
   TempDir dir;
-  const SweepSpec spec = loadSweepFile(writeSweep(dir, "div.yaml",
-                                                  "set: {sim.duration: 2}\n"
-                                                  "runs:\n"
-                                                  "  - {label: fine}\n"
-                                                  "  - {label: tiny divergence bound, set: {sim.divergence_error: 1.0e-4}}\n"
-                                                  "  - {label: unstable gain, set: {controller.gain: 1000, sim.divergence_error: 1.0}}\n"
-                                                  "  - {label: also fine, set: {controller.gain: 5}}\n"));
+  const SweepSpec spec =
+      loadSweepFile(writeSweep(dir, "div.yaml",
+                               "set: {sim.duration: 2}\n"
+                               "runs:\n"
+                               "  - {label: fine}\n"
+                               "  - {label: tiny divergence bound, set: {sim.divergence_error: 1.0e-4}}\n"
+                               "  - {label: unstable gain, set: {controller.gain: 1000, sim.divergence_error: 1.0}}\n"
+                               "  - {label: also fine, set: {controller.gain: 5}}\n"));
   SweepSettings s;
   s.out_dir = dir / "out";
   s.jobs = 2;
@@ -355,7 +361,8 @@ TEST(SweepRunner, CancelKeepsFinishedRunsAndStopsTheRunningOne) {
 
 TEST(SweepRunner, LogsGoToOneDirectoryPerRun) {
   TempDir dir;
-  const SweepSpec spec = loadSweepFile(writeSweep(dir, "g.yaml", "set: {sim.duration: 0.2}\ngrid: {controller.gain: [1, 2, 3]}\n"));
+  const SweepSpec spec =
+      loadSweepFile(writeSweep(dir, "g.yaml", "set: {sim.duration: 0.2}\ngrid: {controller.gain: [1, 2, 3]}\n"));
   SweepSettings s;
   s.out_dir = dir / "out";
   s.write_logs = true;
@@ -372,7 +379,8 @@ TEST(SweepRunner, LogsGoToOneDirectoryPerRun) {
 
 TEST(SweepRunner, PreflightRejectsABadRunBeforeAnyRuns) {
   TempDir dir;
-  const SweepSpec spec = loadSweepFile(writeSweep(dir, "p.yaml", "runs:\n  - {label: ok}\n  - {label: bad site, set: {model.site: nosuch}}\n"));
+  const SweepSpec spec = loadSweepFile(
+      writeSweep(dir, "p.yaml", "runs:\n  - {label: ok}\n  - {label: bad site, set: {model.site: nosuch}}\n"));
   SweepSettings s;
   s.out_dir = dir / "out";
   try {

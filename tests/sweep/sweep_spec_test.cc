@@ -12,8 +12,8 @@ namespace {
 using testing::readText;
 using testing::repoPath;
 using testing::TempDir;
-using testing::writeText;
 using testing::writeSweep;
+using testing::writeText;
 
 std::string errorOf(const std::function<void()>& f) {
   try {
@@ -34,7 +34,7 @@ TEST(SweepSpec, GridIsACartesianProductWithTheLastKeyFastest) {
   EXPECT_EQ(s.name, "g");
   EXPECT_EQ(s.rank_by, "rms_position_error_m");
   EXPECT_EQ(s.varied_keys, (std::vector<std::string>{"controller.gain", "controller.method"}));
-  const std::vector<std::string> labels = {"gain=1, method=inverse", "gain=1, method=pinv", "gain=1, method=dls",
+  const std::vector<std::string> labels = {"gain=1, method=inverse",  "gain=1, method=pinv",  "gain=1, method=dls",
                                            "gain=10, method=inverse", "gain=10, method=pinv", "gain=10, method=dls"};
   for (size_t i = 0; i < 6; ++i) {
     EXPECT_EQ(s.runs[i].index, i);
@@ -80,19 +80,19 @@ TEST(SweepSpec, ANameThatIsAPathIsRefusedAtItsLine) {
   TempDir dir;
   for (const char* bad : {"../../../../victim", "/tmp/victim", "a/b", "..", ".", ".hidden", "-x", "tab\tname"}) {
     SCOPED_TRACE(bad);
-    const std::string e = errorOf([&] {
-      loadSweepFile(writeSweep(dir, "n.yaml", "name: \"" + std::string(bad) + "\"\n"));
-    });
+    const std::string e =
+        errorOf([&] { loadSweepFile(writeSweep(dir, "n.yaml", "name: \"" + std::string(bad) + "\"\n")); });
     EXPECT_NE(e.find("n.yaml:2:7: key 'name': '"), std::string::npos) << e;
     EXPECT_NE(e.find("is not a plain name; a name is 1 to 100 letters, digits and _ - . +"), std::string::npos) << e;
   }
-  EXPECT_NE(errorOf([&] { loadSweepFile(writeSweep(dir, "n.yaml", "name: " + std::string(101, 'a') + "\n")); })
-                .find("is not a plain name"),
+  EXPECT_NE(errorOf([&] {
+              loadSweepFile(writeSweep(dir, "n.yaml", "name: " + std::string(101, 'a') + "\n"));
+            }).find("is not a plain name"),
             std::string::npos);
   // The default name (the file's stem) is checked too: "...yaml" has the stem "..".
   EXPECT_NE(errorOf([&] { loadSweepFile(writeSweep(dir, "...yaml", "")); }).find("give a 'name:'"), std::string::npos);
-  for (const std::string& good : {std::string("gain_sweep"), std::string("uvms-weights.v2"), std::string("k+ff"),
-                                  std::string(100, 'a')}) {
+  for (const std::string& good :
+       {std::string("gain_sweep"), std::string("uvms-weights.v2"), std::string("k+ff"), std::string(100, 'a')}) {
     EXPECT_EQ(loadSweepFile(writeSweep(dir, "n.yaml", "name: " + good + "\n")).name, good);
   }
   EXPECT_TRUE(isPlainSweepName("Tracking2"));
@@ -101,13 +101,14 @@ TEST(SweepSpec, ANameThatIsAPathIsRefusedAtItsLine) {
 
 TEST(SweepSpec, ListValuesAreEmittedAsFlowYaml) {
   TempDir dir;
-  const SweepSpec s = loadSweepFile(writeSweep(dir, "p.yaml", "grid:\n  target.point: [[0.8, 0.9, 0], [2.2, 0.7, 0]]\n"));
+  const SweepSpec s =
+      loadSweepFile(writeSweep(dir, "p.yaml", "grid:\n  target.point: [[0.8, 0.9, 0], [2.2, 0.7, 0]]\n"));
   ASSERT_EQ(s.runs.size(), 2u);
   EXPECT_EQ(s.runs[1].overrides[0].value, "[2.2, 0.7, 0]");
   const Config c = loadSweepRunConfig(s, s.runs[1]);
   EXPECT_DOUBLE_EQ(c.target.point.x(), 2.2);
   EXPECT_EQ(configValueText(c, "target.point"), "[2.2, 0.7, 0]");
-  EXPECT_EQ(configValueText(c, "controller.damping"), "0.05");  // schema default, not in the base
+  EXPECT_EQ(configValueText(c, "controller.damping"), "0.05");    // schema default, not in the base
   EXPECT_EQ(configValueText(c, "controller.method"), "inverse");  // from the base file
 }
 
@@ -149,9 +150,13 @@ TEST(SweepSpec, RankByMustBeAMetric) {
 
 TEST(SweepSpec, GridValuesMustBeNonEmptyLists) {
   TempDir dir;
-  EXPECT_NE(errorOf([&] { loadSweepFile(writeSweep(dir, "a.yaml", "grid: {controller.gain: 10}\n")); }).find("list of alternatives"),
+  EXPECT_NE(errorOf([&] {
+              loadSweepFile(writeSweep(dir, "a.yaml", "grid: {controller.gain: 10}\n"));
+            }).find("list of alternatives"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { loadSweepFile(writeSweep(dir, "b.yaml", "grid: {controller.gain: []}\n")); }).find("list of alternatives"),
+  EXPECT_NE(errorOf([&] {
+              loadSweepFile(writeSweep(dir, "b.yaml", "grid: {controller.gain: []}\n"));
+            }).find("list of alternatives"),
             std::string::npos);
 }
 
@@ -168,14 +173,17 @@ TEST(SweepSpec, CommandLineSetAppliesToAllRunsButNotToVariedKeys) {
   const std::string path = writeSweep(dir, "s.yaml", "grid: {controller.gain: [1, 10]}\n");
   const SweepSpec s = loadSweepFile(path, {"sim.duration=0.5"});
   EXPECT_DOUBLE_EQ(loadSweepRunConfig(s, s.runs[1]).sim.duration, 0.5);
-  EXPECT_NE(errorOf([&] { loadSweepFile(path, {"controller.gain=3"}); }).find("varied by the sweep"), std::string::npos);
-  EXPECT_NE(errorOf([&] { loadSweepFile(path, {"sim.durration=3"}); }).find("did you mean 'sim.duration'"), std::string::npos);
+  EXPECT_NE(errorOf([&] { loadSweepFile(path, {"controller.gain=3"}); }).find("varied by the sweep"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { loadSweepFile(path, {"sim.durration=3"}); }).find("did you mean 'sim.duration'"),
+            std::string::npos);
 }
 
 TEST(SweepSpec, MissingBaseIsAnError) {
   TempDir dir;
   testing::writeText(dir / "m.yaml", "grid: {controller.gain: [1]}\n");
-  EXPECT_NE(errorOf([&] { loadSweepFile(dir / "m.yaml"); }).find("m.yaml:1:1: key 'base': missing: the base config"), std::string::npos);
+  EXPECT_NE(errorOf([&] { loadSweepFile(dir / "m.yaml"); }).find("m.yaml:1:1: key 'base': missing: the base config"),
+            std::string::npos);
   testing::writeText(dir / "n.yaml", "base: nosuch.yaml\n");
   EXPECT_NE(errorOf([&] { loadSweepFile(dir / "n.yaml"); }).find("n.yaml:1:7: key 'base'"), std::string::npos);
 }

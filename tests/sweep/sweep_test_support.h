@@ -36,7 +36,6 @@ class TempDir {
   std::string path_;
 };
 
-
 inline void writeText(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;

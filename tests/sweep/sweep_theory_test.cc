@@ -48,13 +48,14 @@ TEST(SweepTheory, WithoutFeedforwardTheSteadyStateErrorIsSpeedOverGain) {
   // Planar arm at q0 = (0, pi/2): end-effector at (1.0, 0.75) m. The target starts there and
   // moves at v = (-0.04, 0.03) m/s, |v| = 0.05 m/s, staying well inside the workspace.
   const double v = 0.05, dt = 0.01, duration = 8.0;
-  const SweepSpec spec = loadSweepFile(writeSweep(dir, "line.yaml",
-                                                  "set:\n"
-                                                  "  model.q0: [0, 1.5707963267948966]\n"
-                                                  "  target: {path: line, point: [1.0, 0.75, 0], velocity: [-0.04, 0.03, 0]}\n"
-                                                  "  controller: {method: inverse, feedforward: false}\n"
-                                                  "  sim: {mode: kinematic, duration: 8, timestep: 0.002, control_every: 5}\n"
-                                                  "grid: {controller.gain: [1, 2, 5, 10]}\n"));
+  const SweepSpec spec =
+      loadSweepFile(writeSweep(dir, "line.yaml",
+                               "set:\n"
+                               "  model.q0: [0, 1.5707963267948966]\n"
+                               "  target: {path: line, point: [1.0, 0.75, 0], velocity: [-0.04, 0.03, 0]}\n"
+                               "  controller: {method: inverse, feedforward: false}\n"
+                               "  sim: {mode: kinematic, duration: 8, timestep: 0.002, control_every: 5}\n"
+                               "grid: {controller.gain: [1, 2, 5, 10]}\n"));
   SweepSettings s;
   s.jobs = 2;
   const SweepOutcome out = runSweep(spec, s);
@@ -65,20 +66,21 @@ TEST(SweepTheory, WithoutFeedforwardTheSteadyStateErrorIsSpeedOverGain) {
     const long k = std::lround(duration / dt);
     const double predicted = v / K * (1.0 - std::pow(1.0 - K * dt, static_cast<double>(k)));
     const double final_error = out.table.number(r, "final_position_error_m");
-    EXPECT_NEAR(final_error, v / K, 0.005 * v / K) << "K = " << K;        // |v| / K within 0.5 %
+    EXPECT_NEAR(final_error, v / K, 0.005 * v / K) << "K = " << K;          // |v| / K within 0.5 %
     EXPECT_NEAR(final_error, predicted, 0.005 * predicted) << "K = " << K;  // and the discrete transient
   }
 }
 
 TEST(SweepTheory, WithFeedforwardALineIsTrackedWithoutSteadyStateError) {
   TempDir dir;
-  const SweepSpec spec = loadSweepFile(writeSweep(dir, "line_ff.yaml",
-                                                  "set:\n"
-                                                  "  model.q0: [0, 1.5707963267948966]\n"
-                                                  "  target: {path: line, point: [1.0, 0.75, 0], velocity: [-0.04, 0.03, 0]}\n"
-                                                  "  controller: {method: inverse, feedforward: true}\n"
-                                                  "  sim.duration: 4\n"
-                                                  "grid: {controller.gain: [2, 10]}\n"));
+  const SweepSpec spec =
+      loadSweepFile(writeSweep(dir, "line_ff.yaml",
+                               "set:\n"
+                               "  model.q0: [0, 1.5707963267948966]\n"
+                               "  target: {path: line, point: [1.0, 0.75, 0], velocity: [-0.04, 0.03, 0]}\n"
+                               "  controller: {method: inverse, feedforward: true}\n"
+                               "  sim.duration: 4\n"
+                               "grid: {controller.gain: [2, 10]}\n"));
   SweepSettings s;
   const SweepOutcome out = runSweep(spec, s);
   for (size_t r = 0; r < out.table.rows.size(); ++r) {

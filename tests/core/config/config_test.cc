@@ -42,7 +42,8 @@ TEST(Config, DefaultsComeFromTheSchema) {
 // A key the file does not give is named at the line of the section that would hold it (or
 // the document's start where the whole section is absent), so every message has file:line.
 TEST(Config, ADefaultKeyIsNamedAtItsSectionsLine) {
-  const Config c = loadConfigString("model:\n  dh:\n    - {type: revolute, a: 1}\nsim:\n  duration: 1\n", "t.yaml", "/tmp");
+  const Config c =
+      loadConfigString("model:\n  dh:\n    - {type: revolute, a: 1}\nsim:\n  duration: 1\n", "t.yaml", "/tmp");
   EXPECT_EQ(c.describeKey("sim.duration"), "t.yaml:5:13: key 'sim.duration'");
   EXPECT_EQ(c.describeKey("sim.timestep"), "t.yaml:5:3: in section 'sim': key 'sim.timestep' (default)");
   EXPECT_EQ(c.describeKey("model.site"), "t.yaml:2:3: in section 'model': key 'model.site' (default)");
@@ -153,8 +154,12 @@ TEST(Config, OverridesUseTheSameValidation) {
   EXPECT_NE(e.find("did you mean 'controller.gain'"), std::string::npos) << e;
   EXPECT_NE(errorOf("", {"controller.gain"}).find("expected KEY=VALUE"), std::string::npos);
   // A value that is not YAML still names the key (the fuzzer asserts a key in every exit-2 message).
-  EXPECT_EQ(errorOf("", {"target.phase=*nowhere"}).rfind("--set target.phase=*nowhere: key 'target.phase': the value is not valid YAML", 0), 0u);
-  EXPECT_EQ(errorOf("sim:\n  mode: kinematic\n", {"sim.mode.x=1"}).rfind("--set sim.mode.x=1: key 'sim.mode.x': 'mode' is a value, not a section", 0), 0u);
+  EXPECT_EQ(errorOf("", {"target.phase=*nowhere"})
+                .rfind("--set target.phase=*nowhere: key 'target.phase': the value is not valid YAML", 0),
+            0u);
+  EXPECT_EQ(errorOf("sim:\n  mode: kinematic\n", {"sim.mode.x=1"})
+                .rfind("--set sim.mode.x=1: key 'sim.mode.x': 'mode' is a value, not a section", 0),
+            0u);
 }
 
 TEST(Config, UnknownKeyNamesLineAndNearestKey) {
@@ -195,7 +200,8 @@ TEST(Config, ModelNeedsExactlyOneSourceAndAnExistingFile) {
 }
 
 TEST(Config, InlineDhTableIsParsedWithErrorsPerRow) {
-  const Config c = loadConfigString("model:\n  dh:\n    - {type: revolute, a: 1}\n    - {type: prismatic, d: 0.2}\n", "t.yaml", "/tmp");
+  const Config c = loadConfigString("model:\n  dh:\n    - {type: revolute, a: 1}\n    - {type: prismatic, d: 0.2}\n",
+                                    "t.yaml", "/tmp");
   ASSERT_EQ(c.model.dh.size(), 2u);
   EXPECT_EQ(c.model.dh[1].type, JointType::Prismatic);
   EXPECT_DOUBLE_EQ(c.model.dh[1].d, 0.2);
@@ -211,16 +217,22 @@ TEST(Config, InlineDhTableIsParsedWithErrorsPerRow) {
 // at its line, saying what a name may hold.
 TEST(Config, DhJointNameMustBeAnMjcfName) {
   try {
-    loadConfigString("model:\n  dh:\n    - {a: 1}\n    - {a: 1, name: 'j1\" range=\"0 0.001\" limited=\"true'}\n", "t.yaml", "/tmp");
+    loadConfigString("model:\n  dh:\n    - {a: 1}\n    - {a: 1, name: 'j1\" range=\"0 0.001\" limited=\"true'}\n",
+                     "t.yaml", "/tmp");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("t.yaml:4:20: DH row 2: key 'name': joint name 'j1\" range="), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("is not valid; a name is 1 to 100 letters, digits and _ - . : [ ]"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("t.yaml:4:20: DH row 2: key 'name': joint name 'j1\" range="),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("is not valid; a name is 1 to 100 letters, digits and _ - . : [ ]"),
+              std::string::npos)
         << e.what();
   }
   for (const char* bad : {"a b", "x<y", "a&b", "[]{}", "''"}) {
-    EXPECT_THROW(loadConfigString("model:\n  dh:\n    - {a: 1, name: \"" + std::string(bad) + "\"}\n", "t.yaml", "/tmp"),
-                 ConfigError) << bad;
+    EXPECT_THROW(
+        loadConfigString("model:\n  dh:\n    - {a: 1, name: \"" + std::string(bad) + "\"}\n", "t.yaml", "/tmp"),
+        ConfigError)
+        << bad;
   }
   EXPECT_EQ(loadConfigString("model:\n  dh:\n    - {a: 1, name: shoulder_pan.1}\n", "t.yaml", "/tmp").model.dh[0].name,
             "shoulder_pan.1");
@@ -234,8 +246,10 @@ TEST(Config, DhJointNameMustBeAnMjcfName) {
 TEST(Config, ATickCountThatOverflowsIsRefusedNamingTheKeys) {
   // The schema's lower bound on sim.timestep (1e-6 s) now refuses it first, with its line.
   const std::string e = errorOf("sim:\n  timestep: 1.0e-300\n");
-  EXPECT_NE(e.find("test.yaml:4:13: key 'sim.timestep': value 1.0e-300 is out of range; allowed: >= 1e-06 and <= 0.1 [s]"),
-            std::string::npos) << e;
+  EXPECT_NE(
+      e.find("test.yaml:4:13: key 'sim.timestep': value 1.0e-300 is out of range; allowed: >= 1e-06 and <= 0.1 [s]"),
+      std::string::npos)
+      << e;
   EXPECT_NE(errorOf("", {"sim.timestep=1e-300"}).find("--set sim.timestep=1e-300"), std::string::npos);
   // At the limit and below it counts exactly: duration / (timestep x control_every), rounded.
   SimConfig sim;
@@ -257,7 +271,8 @@ TEST(Config, ATickCountThatOverflowsIsRefusedNamingTheKeys) {
 TEST(Config, MessagesSayWhatIsAllowedAndCutHugeValues) {
   std::string e = errorOf("target:\n  point: [1.0e301, 0, 0]\n");
   EXPECT_NE(e.find("key 'target.point': value 1.0e301 is out of range; allowed: numbers of magnitude <= 1e300 [m]"),
-            std::string::npos) << e;
+            std::string::npos)
+      << e;
   e = errorOf("target:\n  radius: 2.0e300\n");
   EXPECT_NE(e.find("allowed: numbers of magnitude <= 1e300 [m]"), std::string::npos) << e;
   const std::string huge(2000000, 'x');
@@ -270,7 +285,8 @@ TEST(Config, MessagesSayWhatIsAllowedAndCutHugeValues) {
   EXPECT_LT(e.size(), 900u) << e.substr(0, 900);
   EXPECT_NE(e.find("unknown key 'controller." + std::string(49, 'x') + "... (2000011 characters)'"), std::string::npos)
       << e.substr(0, 900);
-  EXPECT_NE(errorOf("", {"sim.duration=" + huge}).find("--set sim.duration=" + std::string(47, 'x') + "... (2000013 characters)"),
+  EXPECT_NE(errorOf("", {"sim.duration=" + huge})
+                .find("--set sim.duration=" + std::string(47, 'x') + "... (2000013 characters)"),
             std::string::npos);
   EXPECT_EQ(clipForMessage(std::string(80, 'y')), std::string(80, 'y'));
   EXPECT_EQ(clipForMessage(std::string(81, 'y')), std::string(60, 'y') + "... (81 characters)");
@@ -286,7 +302,8 @@ TEST(Config, ADhTableLongerThanTheMjcfNestingLimitIsRefused) {
     loadConfigString("model:\n  dh:\n" + rows, "t.yaml", "/tmp");
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("t.yaml:3:5: key 'joints': the DH table has 97 rows; at most 96 are allowed"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("t.yaml:3:5: key 'joints': the DH table has 97 rows; at most 96 are allowed"),
+              std::string::npos)
         << e.what();
   }
   rows.resize(rows.size() - std::string("    - {a: 0.01}\n").size());
@@ -301,7 +318,8 @@ TEST(Config, DhRowRangeMakesTheJointLimitedAndBadRangesNameTheLine) {
   EXPECT_FALSE(c.model.dh[1].limited());
   for (const char* bad : {"[1, -1]", "[1]", "[a, 2]", "3"}) {
     try {
-      loadConfigString(std::string("model:\n  dh:\n    - {a: 1}\n    - {a: 1, range: ") + bad + "}\n", "t.yaml", "/tmp");
+      loadConfigString(std::string("model:\n  dh:\n    - {a: 1}\n    - {a: 1, range: ") + bad + "}\n", "t.yaml",
+                       "/tmp");
       FAIL() << bad;
     } catch (const ConfigError& e) {
       const std::string m = e.what();
@@ -313,8 +331,9 @@ TEST(Config, DhRowRangeMakesTheJointLimitedAndBadRangesNameTheLine) {
 }
 
 TEST(Config, TasksListIsParsedInPriorityOrderWithErrorsNamingLineAndKey) {
-  const Config c = load("tasks:\n  - {type: posture, q: [0.1, 0.2], gain: 0.5}\n  - {type: ee}\n  - {type: manipulability}\n"
-                        "controller:\n  priority: singularity_robust\n  joint_limits: false\n");
+  const Config c = load(
+      "tasks:\n  - {type: posture, q: [0.1, 0.2], gain: 0.5}\n  - {type: ee}\n  - {type: manipulability}\n"
+      "controller:\n  priority: singularity_robust\n  joint_limits: false\n");
   ASSERT_EQ(c.tasks.size(), 3u);
   EXPECT_EQ(c.tasks[0].params.type, TaskType::Posture);
   EXPECT_EQ(c.tasks[0].params.q, Eigen::Vector2d(0.1, 0.2));
@@ -337,7 +356,9 @@ TEST(Config, TasksListIsParsedInPriorityOrderWithErrorsNamingLineAndKey) {
   EXPECT_NE(vehicle.find("vehicle"), std::string::npos) << vehicle;
   EXPECT_NE(errorOf("tasks:\n  - {type: posture}\n").find("no ee task"), std::string::npos);
   EXPECT_NE(errorOf("tasks:\n  - {type: ee}\n  - {type: posture, gain: 0}\n").find("> 0"), std::string::npos);
-  EXPECT_NE(errorOf("tasks:\n  - {type: ee}\n  - {type: vehicle_attitude, axes: [roll, tilt]}\n").find("roll, pitch, yaw"), std::string::npos);
+  EXPECT_NE(
+      errorOf("tasks:\n  - {type: ee}\n  - {type: vehicle_attitude, axes: [roll, tilt]}\n").find("roll, pitch, yaw"),
+      std::string::npos);
   EXPECT_NE(errorOf("tasks: {type: ee}\n").find("list of tasks"), std::string::npos);
   const std::string list_key = errorOf("tasks:\n  - {type: ee}\n  - {type: posture, [q]: 1}\n");
   EXPECT_NE(list_key.find("test.yaml:5:"), std::string::npos) << list_key;
@@ -357,7 +378,8 @@ TEST(Config, YamlSyntaxErrorNamesLine) {
 
 TEST(Config, SchemaMarkdownListsEveryKey) {
   const std::string md = schemaMarkdown();
-  for (const SchemaEntry& e : configSchema()) EXPECT_NE(md.find(std::string("`") + e.key + "`"), std::string::npos) << e.key;
+  for (const SchemaEntry& e : configSchema())
+    EXPECT_NE(md.find(std::string("`") + e.key + "`"), std::string::npos) << e.key;
 }
 
 // Values yaml-cpp would not convert (its raw "bad conversion" used to leak with exit 1): the
@@ -369,7 +391,8 @@ TEST(Config, NumbersAreReadAsTheSchemaValidatesThem) {
   std::string e = errorOf("sim:\n  duration: 0x1\n");
   EXPECT_NE(e.find("test.yaml:4:13: key 'sim.duration': '0x1' is not a number [s]"), std::string::npos) << e;
   e = errorOf("output:\n  log_every: 2.5\n");
-  EXPECT_NE(e.find("test.yaml:4:14: key 'output.log_every': '2.5' is not a whole number [ticks]"), std::string::npos) << e;
+  EXPECT_NE(e.find("test.yaml:4:14: key 'output.log_every': '2.5' is not a whole number [ticks]"), std::string::npos)
+      << e;
   e = errorOf("target:\n  path: waypoints\n  waypoints: [{t: 0x10, p: [0, 0, 0]}]\n");
   EXPECT_NE(e.find("key 'target.waypoints': waypoint time '0x10' is not a number [s]"), std::string::npos) << e;
   e = errorOf("sim:\n  timestep: .inf\n");
@@ -379,8 +402,10 @@ TEST(Config, NumbersAreReadAsTheSchemaValidatesThem) {
 TEST(Config, TheTimestepHasALowerBoundMujocoCanUse) {
   EXPECT_DOUBLE_EQ(load("sim:\n  timestep: 1.0e-6\n").sim.timestep, 1e-6);
   const std::string e = errorOf("sim:\n  timestep: 1.0e-7\n");
-  EXPECT_NE(e.find("test.yaml:4:13: key 'sim.timestep': value 1.0e-7 is out of range; allowed: >= 1e-06 and <= 0.1 [s]"),
-            std::string::npos) << e;
+  EXPECT_NE(
+      e.find("test.yaml:4:13: key 'sim.timestep': value 1.0e-7 is out of range; allowed: >= 1e-06 and <= 0.1 [s]"),
+      std::string::npos)
+      << e;
 }
 
 TEST(Config, AKeyThatIsNotANameIsAnErrorWithItsLine) {

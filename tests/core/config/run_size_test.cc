@@ -54,7 +54,8 @@ TEST(RunSize, TooManyPhysicsStepsNameTheKeysWithTheirLines) {
   const Config c = load("  duration: 3600\n  timestep: 1.0e-5\n");
   const std::string e = refusal(c, 20);
   // 3600 s / 1e-5 s = 3.6e8 physics steps > 1e8.
-  EXPECT_NE(e.find("size.yaml:5:13: key 'sim.timestep': the run would take 3.6e+08 physics steps"), std::string::npos) << e;
+  EXPECT_NE(e.find("size.yaml:5:13: key 'sim.timestep': the run would take 3.6e+08 physics steps"), std::string::npos)
+      << e;
   EXPECT_NE(e.find("size.yaml:4:13: key 'sim.duration' = 3600"), std::string::npos) << e;
   EXPECT_NE(e.find("key 'sim.control_every' (default) = 5"), std::string::npos) << e;
   EXPECT_NE(e.find("--allow-large"), std::string::npos) << e;
@@ -66,7 +67,9 @@ TEST(RunSize, ALogOverFourGibIsRefusedNamingLogEvery) {
   // 200 columns a log of 3.6e7 * 200 * 25 bytes = 167 GiB; every 50th tick is 3.4 GiB.
   const Config c = load("  duration: 3600\n  timestep: 1.0e-4\n  control_every: 1\n");
   const std::string e = refusal(c, 200);
-  EXPECT_NE(e.find("log.csv would have 3.6e+07 rows of 200 columns, up to 168 GiB; the limit is 4 GiB"), std::string::npos) << e;
+  EXPECT_NE(e.find("log.csv would have 3.6e+07 rows of 200 columns, up to 168 GiB; the limit is 4 GiB"),
+            std::string::npos)
+      << e;
   EXPECT_NE(e.find("size.yaml:5:13: key 'sim.timestep'"), std::string::npos) << e;
   EXPECT_NE(e.find("key 'output.log_every' (default) = 1"), std::string::npos) << e;
   const Config every50 = load("  duration: 3600\n  timestep: 1.0e-4\n  control_every: 1\n", {"output.log_every=50"});

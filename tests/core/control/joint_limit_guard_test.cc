@@ -21,7 +21,8 @@ TEST(JointLimitGuard, NoJointCanLeaveItsRangeDuringTheControlPeriod) {
   int acted = 0;
   for (int trial = 0; trial < 2000; ++trial) {
     Eigen::VectorXd q(4), zeta(6);
-    for (int j = 0; j < 4; ++j) q[j] = r.limited(j) ? r.lo[j] + (r.hi[j] - r.lo[j]) * (0.5 + 0.5 * u(rng)) : 10 * u(rng);
+    for (int j = 0; j < 4; ++j)
+      q[j] = r.limited(j) ? r.lo[j] + (r.hi[j] - r.lo[j]) * (0.5 + 0.5 * u(rng)) : 10 * u(rng);
     for (int i = 0; i < 6; ++i) zeta[i] = 300 * u(rng);
     const Eigen::VectorXd before = zeta;
     const bool changed = guard.apply(q, dt, &zeta);

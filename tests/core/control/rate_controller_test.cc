@@ -5,13 +5,13 @@
 // where the target is reachable inside the ranges, avoidance settles it where the guarantee
 // alone loses it.
 #include "core/control/rate_controller.h"
-#include "core/solvers/jacobian_measures.h"
 
 #include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
 
+#include "core/solvers/jacobian_measures.h"
 #include "tests/core/tasks/task_test_support.h"
 
 namespace vmsim {
@@ -95,8 +95,8 @@ struct Outcome {
   int guard_ticks = 0;
 };
 
-Outcome runToTarget(const DhChain& chain, const JointRanges& ranges, TaskSpace space, bool avoidance,
-                    Eigen::VectorXd q, const Eigen::Isometry3d& goal, double duration) {
+Outcome runToTarget(const DhChain& chain, const JointRanges& ranges, TaskSpace space, bool avoidance, Eigen::VectorXd q,
+                    const Eigen::Isometry3d& goal, double duration) {
   RateControllerSettings s = arm7Settings(space, q, ranges);
   if (avoidance) {  // [joint_limits, ee]; without: [ee] with the guarantee alone
     TaskParams limits;
@@ -120,7 +120,8 @@ Outcome runToTarget(const DhChain& chain, const JointRanges& ranges, TaskSpace s
     if (cmd.range_guard_acted) ++o.guard_ticks;
     if (k == ticks) break;
     q += cmd.zeta * dt;
-    for (int j = 0; j < 7; ++j) o.worst_excursion = std::max(o.worst_excursion, std::max(ranges.lo[j] - q[j], q[j] - ranges.hi[j]));
+    for (int j = 0; j < 7; ++j)
+      o.worst_excursion = std::max(o.worst_excursion, std::max(ranges.lo[j] - q[j], q[j] - ranges.hi[j]));
   }
   return o;
 }
@@ -153,8 +154,10 @@ TEST(RateControllerClosedLoop, NoJointEverLeavesItsRangeAndAvoidanceSettlesWhere
       saved += a && !g;
     }
   }
-  std::printf("[ figures ] %d reachable targets: settled <= 1 mm with avoidance %d, guarantee alone %d; "
-              "saved by avoidance %d; worst excursion %.3g rad\n", reachable, settled_avoid, settled_guard_only, saved, worst);
+  std::printf(
+      "[ figures ] %d reachable targets: settled <= 1 mm with avoidance %d, guarantee alone %d; "
+      "saved by avoidance %d; worst excursion %.3g rad\n",
+      reachable, settled_avoid, settled_guard_only, saved, worst);
   EXPECT_GT(saved, 0);
   EXPECT_GT(settled_avoid, settled_guard_only);
 }

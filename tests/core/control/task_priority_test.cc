@@ -138,10 +138,12 @@ TEST(TaskPriority, ALevelIsDegradedExactlyWhereItsProjectedSigmaMinIsBelowTheThr
 TEST(TaskPriority, WithDlsTheCertifiedLevelsProjectorKeepsTheLevelBelowInItsNullSpace) {
   const Eigen::MatrixXd base = gaussianMatrix(3, 7, 21);
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(base, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const Eigen::MatrixXd cond60 = svd.matrixU() * Eigen::Vector3d(3.0, 2.9, 0.05).asDiagonal() * svd.matrixV().transpose();
+  const Eigen::MatrixXd cond60 =
+      svd.matrixU() * Eigen::Vector3d(3.0, 2.9, 0.05).asDiagonal() * svd.matrixV().transpose();
   // sigma_min 3e-3 > singular_threshold (certified Ok, no values) at condition 1e4: the
   // projector must not take Cholesky QR (orthogonal only to ~eps 1e8) here
-  const Eigen::MatrixXd certified_ill = svd.matrixU() * Eigen::Vector3d(30.0, 29.0, 0.003).asDiagonal() * svd.matrixV().transpose();
+  const Eigen::MatrixXd certified_ill =
+      svd.matrixU() * Eigen::Vector3d(30.0, 29.0, 0.003).asDiagonal() * svd.matrixV().transpose();
   Eigen::MatrixXd ill = base;
   ill.row(2) = base.row(1) + 1e-5 * base.row(2);
   Eigen::MatrixXd deficient = base;
@@ -179,12 +181,13 @@ TEST(TaskPriority, ConflictingLevelReachesTheLeastSquaresOptimumOfItsProjectedPr
 
   const Eigen::VectorXd z1 = J1.completeOrthogonalDecomposition().solve(x1);
   const Eigen::MatrixXd K = Eigen::FullPivLU<Eigen::MatrixXd>(J1).kernel();
-  const Eigen::MatrixXd Z = Eigen::HouseholderQR<Eigen::MatrixXd>(K).householderQ() * Eigen::MatrixXd::Identity(7, K.cols());
+  const Eigen::MatrixXd Z =
+      Eigen::HouseholderQR<Eigen::MatrixXd>(K).householderQ() * Eigen::MatrixXd::Identity(7, K.cols());
   const Eigen::VectorXd y = (J2 * Z).completeOrthogonalDecomposition().solve(x2 - J2 * z1);
   const Eigen::VectorXd optimum = z1 + Z * y;
   EXPECT_LT((zeta - optimum).norm(), 1e-10);
-  EXPECT_LT((J1 * zeta - x1).norm(), 1e-12);          // the primary is kept
-  EXPECT_GT((J2 * zeta - x2).norm(), 0.1);            // the secondary cannot be met ...
+  EXPECT_LT((J1 * zeta - x1).norm(), 1e-12);  // the primary is kept
+  EXPECT_GT((J2 * zeta - x2).norm(), 0.1);    // the secondary cannot be met ...
   // ... and no motion in the null space of J1 does better on it
   std::mt19937 rng(1);
   for (int trial = 0; trial < 20; ++trial) {
@@ -226,7 +229,9 @@ TEST(TaskPriority, SingularityRobustEqualsRecursiveWhenTheLevelsAreOrthogonal) {
   J2.rightCols(4) = gaussianMatrix(3, 4, 2);  // J2 J1^T = 0
   LinearTask t1(J1, gaussianMatrix(2, 1, 3)), t2(J2, gaussianMatrix(3, 1, 4));
   EXPECT_LT((solveStack(PriorityScheme::Recursive, SolverMethod::Pinv, {&t1, &t2}, 6) -
-             solveStack(PriorityScheme::SingularityRobust, SolverMethod::Pinv, {&t1, &t2}, 6)).norm(), 1e-12);
+             solveStack(PriorityScheme::SingularityRobust, SolverMethod::Pinv, {&t1, &t2}, 6))
+                .norm(),
+            1e-12);
 }
 
 // An algorithmic singularity: J2 = [1, delta, 0] becomes dependent on J1 = [1, 0, 0] as
@@ -240,13 +245,15 @@ TEST(TaskPriority, SingularityRobustStaysBoundedThroughAnAlgorithmicSingularityW
     const double delta = 0.01 * k + 0.0005;  // passes zero between two samples
     J2 << 1, delta, 0;
     LinearTask t1(J1, Eigen::VectorXd::Constant(1, 0.5)), t2(J2, Eigen::VectorXd::Constant(1, -0.5));
-    peak_recursive = std::max(peak_recursive, solveStack(PriorityScheme::Recursive, SolverMethod::Pinv, {&t1, &t2}, 3).norm());
-    peak_robust = std::max(peak_robust, solveStack(PriorityScheme::SingularityRobust, SolverMethod::Pinv, {&t1, &t2}, 3).norm());
+    peak_recursive =
+        std::max(peak_recursive, solveStack(PriorityScheme::Recursive, SolverMethod::Pinv, {&t1, &t2}, 3).norm());
+    peak_robust =
+        std::max(peak_robust, solveStack(PriorityScheme::SingularityRobust, SolverMethod::Pinv, {&t1, &t2}, 3).norm());
   }
-  std::printf("[ figures ] algorithmic singularity: peak |zeta| recursive pinv %.4g, singularity_robust %.4g\n", peak_recursive,
-              peak_robust);
+  std::printf("[ figures ] algorithmic singularity: peak |zeta| recursive pinv %.4g, singularity_robust %.4g\n",
+              peak_recursive, peak_robust);
   EXPECT_GT(peak_recursive, 1000.0);  // ~ |x2 - J2 zeta1| / delta_min = 1 / 0.0005
-  EXPECT_LT(peak_robust, 1.0);         // <= |x1| + |x2|
+  EXPECT_LT(peak_robust, 1.0);        // <= |x1| + |x2|
 }
 
 // ---- closed loop on the 7-DOF DH arm ----------------------------------------------------
@@ -328,15 +335,18 @@ TEST(TaskPriorityClosedLoop, LowerLevelsNeverMoveTheEeAndChangeItsErrorOnlyAtSec
     s.posture = true;
     const LoopResult stacked = runArm7(arm, q0, s);
     EXPECT_LE(stacked.max_null_residual, 1e-10);
-    if (i == 0) std::printf("[ figures ] max |J_ee dzeta| of the posture level over the run: %.3g\n", stacked.max_null_residual);
+    if (i == 0)
+      std::printf("[ figures ] max |J_ee dzeta| of the posture level over the run: %.3g\n", stacked.max_null_residual);
     ASSERT_EQ(single.pos_err.size(), stacked.pos_err.size());
     deviation[i] = 0;
-    for (size_t k = 0; k < single.pos_err.size(); ++k) deviation[i] = std::max(deviation[i], std::abs(single.pos_err[k] - stacked.pos_err[k]));
+    for (size_t k = 0; k < single.pos_err.size(); ++k)
+      deviation[i] = std::max(deviation[i], std::abs(single.pos_err[k] - stacked.pos_err[k]));
   }
   EXPECT_GT(deviation[0], 1e-6);  // the posture level does act
   const double ratio = deviation[1] / deviation[0];
-  std::printf("[ figures ] ee error change by the posture level: %.3g m at dt = 0.01 s, %.3g m at 0.005 s (ratio %.3f)\n",
-              deviation[0], deviation[1], ratio);
+  std::printf(
+      "[ figures ] ee error change by the posture level: %.3g m at dt = 0.01 s, %.3g m at 0.005 s (ratio %.3f)\n",
+      deviation[0], deviation[1], ratio);
   EXPECT_NEAR(ratio, 0.5, 0.1) << "deviation " << deviation[0] << " at dt = 0.01, " << deviation[1] << " at 0.005";
 }
 

@@ -7,9 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <unistd.h>
-
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 namespace vmsim {
 namespace {
@@ -53,7 +52,10 @@ TEST(AtomicFile, AppearsOnlyOnCommitUnderTheFinalName) {
 
 TEST(AtomicFile, AbandonedWriteLeavesNothing) {
   const fs::path d = freshDir("abandon");
-  { AtomicFile f((d / "summary.json").string()); f.stream() << "{"; }
+  {
+    AtomicFile f((d / "summary.json").string());
+    f.stream() << "{";
+  }
   EXPECT_EQ(entries(d), 0u);
   fs::remove_all(d);
 }

@@ -50,8 +50,9 @@ TEST(TextFile, OnlyRegularFilesOfBoundedSizeAreRead) {
     readInputFile("/dev/zero", "config file");
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "/dev/zero: cannot read the config file: it is not a regular file (a character device); "
-                           "vmsim reads only regular files of at most 64 MiB");
+    EXPECT_STREQ(e.what(),
+                 "/dev/zero: cannot read the config file: it is not a regular file (a character device); "
+                 "vmsim reads only regular files of at most 64 MiB");
   }
   EXPECT_THROW(checkInputFile(d, "MJCF model"), ConfigError);
   EXPECT_EQ(readInputFile(d + "/ok.yaml", "config file"), "sim: {duration: 1}\n");

@@ -15,7 +15,8 @@ namespace {
 // The seeds' DH matrix is the product Trans_z(d) Rot_z(theta) Trans_x(a) Rot_x(alpha).
 TEST(DhTransform, EqualsProductOfElementaryTransforms) {
   const double d = 0.3, theta = 0.7, a = -0.25, alpha = 1.1;
-  const Eigen::Isometry3d expected = Eigen::Translation3d(0, 0, d) * Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) *
+  const Eigen::Isometry3d expected = Eigen::Translation3d(0, 0, d) *
+                                     Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) *
                                      Eigen::Translation3d(a, 0, 0) * Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX());
   EXPECT_TRUE(dhTransform(d, theta, a, alpha).matrix().isApprox(expected.matrix(), 1e-14));
 }
@@ -53,11 +54,11 @@ TEST(DhChain, WrongSizeOfQIsAnError) {
   EXPECT_THROW(DhChain({}), std::logic_error);
 }
 
-
 // Craig's modified DH: A = Rot_x(alpha) Trans_x(a) Rot_z(theta) Trans_z(d).
 TEST(DhTransform, ModifiedEqualsProductOfElementaryTransforms) {
   const double d = 0.3, theta = 0.7, a = -0.25, alpha = 1.1;
-  const Eigen::Isometry3d expected = Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX()) * Eigen::Translation3d(a, 0, 0) *
+  const Eigen::Isometry3d expected = Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX()) *
+                                     Eigen::Translation3d(a, 0, 0) *
                                      Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) * Eigen::Translation3d(0, 0, d);
   EXPECT_TRUE(modifiedDhTransform(a, alpha, d, theta).matrix().isApprox(expected.matrix(), 1e-14));
 }
@@ -67,10 +68,11 @@ TEST(DhTransform, ModifiedEqualsProductOfElementaryTransforms) {
 // = 0.333 + 0.316 + 0.384 - 0.107 (frame 7 points down at q = 0).
 TEST(DhChain, ModifiedPandaFlangeAtZeroIsFrankasValue) {
   const double h = M_PI / 2;
-  std::vector<DhRow> rows = {{JointType::Revolute, 0.333, 0, 0, 0, ""},     {JointType::Revolute, 0, 0, -h, 0, ""},
-                             {JointType::Revolute, 0.316, 0, h, 0, ""},     {JointType::Revolute, 0, 0.0825, h, 0, ""},
-                             {JointType::Revolute, 0.384, -0.0825, -h, 0, ""}, {JointType::Revolute, 0, 0, h, 0, ""},
-                             {JointType::Revolute, 0, 0.088, h, 0, ""}};
+  std::vector<DhRow> rows = {
+      {JointType::Revolute, 0.333, 0, 0, 0, ""},        {JointType::Revolute, 0, 0, -h, 0, ""},
+      {JointType::Revolute, 0.316, 0, h, 0, ""},        {JointType::Revolute, 0, 0.0825, h, 0, ""},
+      {JointType::Revolute, 0.384, -0.0825, -h, 0, ""}, {JointType::Revolute, 0, 0, h, 0, ""},
+      {JointType::Revolute, 0, 0.088, h, 0, ""}};
   const DhChain panda(rows, Eigen::Isometry3d::Identity(), Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.107)),
                       DhConvention::Modified);
   const Eigen::Vector3d p = panda.forward(Eigen::VectorXd::Zero(7)).translation();
@@ -83,7 +85,8 @@ TEST(DhChain, ModifiedPandaFlangeAtZeroIsFrankasValue) {
 TEST(DhChain, ModifiedAndStandardDescribeTheSamePlanarArm) {
   const DhChain standard({{JointType::Revolute, 0, 1.0, 0, 0, ""}, {JointType::Revolute, 0, 0.75, 0, 0, ""}});
   const DhChain modified({{JointType::Revolute, 0, 0, 0, 0, ""}, {JointType::Revolute, 0, 1.0, 0, 0, ""}},
-                         Eigen::Isometry3d::Identity(), Eigen::Isometry3d(Eigen::Translation3d(0.75, 0, 0)), DhConvention::Modified);
+                         Eigen::Isometry3d::Identity(), Eigen::Isometry3d(Eigen::Translation3d(0.75, 0, 0)),
+                         DhConvention::Modified);
   const Eigen::Vector2d q(0.4, -1.3);
   EXPECT_TRUE(standard.forward(q).matrix().isApprox(modified.forward(q).matrix(), 1e-14));
 }
@@ -97,7 +100,7 @@ TEST(DhChain, Arm7TableEqualsTheProductOfExponentialsOfTheSrsArm) {
   const std::vector<DhRow> rows = parseDhRows(YAML::LoadFile(path)["joints"], path);
   ASSERT_EQ(rows.size(), 7u);
   const DhChain chain(rows);
-  const Eigen::Vector3d w[7] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),
+  const Eigen::Vector3d w[7] = {Eigen::Vector3d::UnitZ(),  Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),
                                 -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(),
                                 Eigen::Vector3d::UnitZ()};
   const double h[7] = {0, 0.34, 0.34, 0.74, 0.74, 1.14, 1.14};

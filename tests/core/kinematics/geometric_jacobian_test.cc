@@ -35,7 +35,8 @@ Matrix6Xd finiteDifferenceJacobian(const DhChain& chain, const Eigen::VectorXd& 
     qp[i] += h;
     qm[i] -= h;
     const Eigen::Isometry3d Tp = chain.forward(qp), Tm = chain.forward(qm);
-    J.col(i) << (Tp.translation() - Tm.translation()) / (2 * h), rotationVector(Tp.linear() * Tm.linear().transpose()) / (2 * h);
+    J.col(i) << (Tp.translation() - Tm.translation()) / (2 * h),
+        rotationVector(Tp.linear() * Tm.linear().transpose()) / (2 * h);
   }
   return J;
 }
@@ -71,14 +72,13 @@ TEST(GeometricJacobian, PlanarTwoLinkMatchesClosedFormAndDeterminant) {
       const Matrix6Xd J = geometricJacobian(chain, Eigen::Vector2d(t1, t2));
       Eigen::Matrix2d expected;
       expected << -a1 * std::sin(t1) - a2 * std::sin(t1 + t2), -a2 * std::sin(t1 + t2),
-                  a1 * std::cos(t1) + a2 * std::cos(t1 + t2), a2 * std::cos(t1 + t2);
+          a1 * std::cos(t1) + a2 * std::cos(t1 + t2), a2 * std::cos(t1 + t2);
       const Eigen::Matrix2d Jxy = J.topRows<2>();
       EXPECT_TRUE(Jxy.isApprox(expected, 1e-12) || (Jxy - expected).norm() < 1e-12);
       EXPECT_NEAR(Jxy.determinant(), a1 * a2 * std::sin(t2), 1e-12);
     }
   }
 }
-
 
 TEST(GeometricJacobian, ModifiedDhEqualsFiniteDifferences) {
   std::mt19937 rng(11);

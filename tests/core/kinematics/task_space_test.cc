@@ -37,8 +37,8 @@ TEST(TaskSpace, PoseErrorDecreasesByTheTwistApplied) {
   const double th = eo.norm();
   Eigen::Matrix3d E;
   E << 0, -eo.z(), eo.y(), eo.z(), 0, -eo.x(), -eo.y(), eo.x(), 0;
-  const Eigen::Matrix3d Jr_inv = Eigen::Matrix3d::Identity() + 0.5 * E +
-                                 (1 / (th * th) - (1 + std::cos(th)) / (2 * th * std::sin(th))) * E * E;
+  const Eigen::Matrix3d Jr_inv =
+      Eigen::Matrix3d::Identity() + 0.5 * E + (1 / (th * th) - (1 + std::cos(th)) / (2 * th * std::sin(th))) * E * E;
   Eigen::Matrix<double, 6, 1> predicted;
   predicted << -v, -Jr_inv * w;
   // Forward difference with dt = 1e-6: truncation ~ dt |w|^2 ~ 1e-7, rounding ~ 1e-10 / dt.

@@ -158,7 +158,7 @@ TEST(SingularValues, CertificateIsNeverWrongAndDecidesJustBelowSigmaMin) {
 TEST(SingularValues, CertificateEdgeCases) {
   SingularValues sv;
   const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(6, 7);
-  EXPECT_TRUE(sv.certainlyAtLeast(zero, 0.0));   // sigma >= 0 always
+  EXPECT_TRUE(sv.certainlyAtLeast(zero, 0.0));  // sigma >= 0 always
   EXPECT_TRUE(sv.certainlyAtLeast(zero, -1.0));
   EXPECT_FALSE(sv.certainlyAtLeast(zero, 1e-300));
   Eigen::MatrixXd J = Eigen::MatrixXd::Identity(6, 7);

@@ -114,9 +114,11 @@ TEST(DlsSolver, EqualsSeedsFormulaAndTikhonovForm) {
   s->solve(J, x, &r);
   const double l2 = o.damping * o.damping;
   // Seeds 4.2: zeta = J^T (J J^T + lambda^2 I)^-1 x
-  const Eigen::VectorXd seeds = J.transpose() * (J * J.transpose() + l2 * Eigen::MatrixXd::Identity(3, 3)).inverse() * x;
+  const Eigen::VectorXd seeds =
+      J.transpose() * (J * J.transpose() + l2 * Eigen::MatrixXd::Identity(3, 3)).inverse() * x;
   // The same as the minimiser of |J z - x|^2 + lambda^2 |z|^2: (J^T J + lambda^2 I)^-1 J^T x
-  const Eigen::VectorXd tikhonov = (J.transpose() * J + l2 * Eigen::MatrixXd::Identity(6, 6)).ldlt().solve(J.transpose() * x);
+  const Eigen::VectorXd tikhonov =
+      (J.transpose() * J + l2 * Eigen::MatrixXd::Identity(6, 6)).ldlt().solve(J.transpose() * x);
   EXPECT_LT((r.zeta - seeds).norm(), 1e-12);
   EXPECT_LT((r.zeta - tikhonov).norm(), 1e-12);
 }
@@ -143,7 +145,10 @@ TEST(DlsSolver, StatusMatchesTheExactSigmaMinAtTheThresholdOnEveryPath) {
   SolverOptions o;
   o.singular_threshold = 0.02;
   o.weights = Eigen::VectorXd::LinSpaced(6, 0.5, 3.0);
-  struct Case { SolverMethod method; int m, n; };
+  struct Case {
+    SolverMethod method;
+    int m, n;
+  };
   for (const Case c : {Case{SolverMethod::Dls, 6, 8}, Case{SolverMethod::Dls, 3, 5}, Case{SolverMethod::Dls, 2, 4},
                        Case{SolverMethod::Dls, 4, 6}, Case{SolverMethod::Dls, 7, 5}, Case{SolverMethod::Wdls, 6, 6},
                        Case{SolverMethod::Wdls, 3, 6}}) {

@@ -34,7 +34,9 @@ void expectGradientMatchesFiniteDifferences(const DhChain& chain, TaskSpace s, u
       qm[k] -= h;
       fd[k] = (manipulabilityAt(chain, qp, s) - manipulabilityAt(chain, qm, s)) / (2 * h);
     }
-    EXPECT_LT((g - fd).norm(), 1e-7 * std::max(1.0, fd.norm())) << toString(s) << "\n" << g.transpose() << "\n" << fd.transpose();
+    EXPECT_LT((g - fd).norm(), 1e-7 * std::max(1.0, fd.norm())) << toString(s) << "\n"
+                                                                << g.transpose() << "\n"
+                                                                << fd.transpose();
   }
 }
 

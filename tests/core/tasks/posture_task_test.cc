@@ -32,7 +32,8 @@ TEST(PostureTask, RejectsAPostureOfTheWrongLengthAndBadGains) {
   m.nzeta = 3;
   EXPECT_THROW(PostureTask(m, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(1)), std::logic_error);
   EXPECT_THROW(PostureTask(m, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(2)), std::logic_error);
-  EXPECT_THROW(PostureTask(m, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Constant(1, -1.0)), std::logic_error);  // 0 is allowed (feedforward only)
+  EXPECT_THROW(PostureTask(m, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Constant(1, -1.0)),
+               std::logic_error);  // 0 is allowed (feedforward only)
 }
 
 }  // namespace

@@ -9,9 +9,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/config/config.h"
+#include "core/control/joint_ranges.h"
 #include "core/kinematics/dh.h"
 #include "core/kinematics/geometric_jacobian.h"
-#include "core/control/joint_ranges.h"
 #include "core/tasks/task.h"
 
 namespace vmsim::test {
@@ -39,8 +39,8 @@ inline TaskModel armModel(const DhChain& chain, const Eigen::VectorXd& q0) {
 }
 
 // Task inputs of a fixed-base DH arm at q; J and q are stored in the caller's buffers.
-inline TaskInputs armInputs(const DhChain& chain, const Eigen::VectorXd& q, const TargetState& target,
-                            Matrix6Xd* J, Eigen::VectorXd* q_store) {
+inline TaskInputs armInputs(const DhChain& chain, const Eigen::VectorXd& q, const TargetState& target, Matrix6Xd* J,
+                            Eigen::VectorXd* q_store) {
   *q_store = q;
   *J = geometricJacobian(chain, q);
   TaskInputs in;

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/sim/model/model_test_support.h"
 #include "sim/experiment.h"
+#include "tests/sim/model/model_test_support.h"
 #include "tests/sim/sim_test_support.h"
 
 namespace vmsim {
@@ -22,7 +22,8 @@ std::vector<std::string> circleNear(const Config& c) {
   const Eigen::Vector3d p = plant.endEffector().p;
   char point[160];
   std::snprintf(point, sizeof(point), "target.point=[%.6f, %.6f, %.6f]", p.x() - 0.05 + 0.02, p.y(), p.z());
-  return {point, "target.radius=0.05", "target.period=2", "target.path=circle", "task.space=position", "sim.duration=3"};
+  return {point,           "target.radius=0.05", "target.period=2", "target.path=circle", "task.space=position",
+          "sim.duration=3"};
 }
 
 RunResult runIn(const std::string& yaml, const std::string& mode, const std::vector<std::string>& extra = {}) {
@@ -39,10 +40,11 @@ void expectServosTrackAsWellAsKinematic(const std::string& yaml, const std::stri
   ASSERT_EQ(dyn.status, RunStatus::Ok) << name << ": " << dyn.reason;
   EXPECT_EQ(dyn.model.drive_used, "actuators") << name;
   EXPECT_LE(dyn.metrics.rms_position_error, 2.0 * kin.metrics.rms_position_error)
-      << name << ": dynamic " << dyn.metrics.rms_position_error << " m vs kinematic " << kin.metrics.rms_position_error << " m";
-  std::printf("%s: rms position error kinematic %.3f mm, dynamic with its servos %.3f mm (final %.3f / %.3f mm)\n", name.c_str(),
-              1e3 * kin.metrics.rms_position_error, 1e3 * dyn.metrics.rms_position_error, 1e3 * kin.metrics.final_position_error,
-              1e3 * dyn.metrics.final_position_error);
+      << name << ": dynamic " << dyn.metrics.rms_position_error << " m vs kinematic " << kin.metrics.rms_position_error
+      << " m";
+  std::printf("%s: rms position error kinematic %.3f mm, dynamic with its servos %.3f mm (final %.3f / %.3f mm)\n",
+              name.c_str(), 1e3 * kin.metrics.rms_position_error, 1e3 * dyn.metrics.rms_position_error,
+              1e3 * kin.metrics.final_position_error, 1e3 * dyn.metrics.final_position_error);
   // The 2 cm start offset is gone: what remains is the servos' tracking of the moving circle.
   EXPECT_LT(dyn.metrics.final_position_error, 5e-3) << name;
 }

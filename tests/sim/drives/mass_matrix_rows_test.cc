@@ -100,7 +100,8 @@ void expectRowsAsMulM(const mjModel* m, unsigned seed) {
 }
 
 TEST(MassMatrixRows, EqualsMjMulMOnTheShippedModels) {
-  for (const char* file : {"mjcf/uvms.xml", "mjcf/uvms_panda.xml", "mjcf/arm7.xml", "mjcf/wheeled_arm.xml", "mjcf/panda.xml"}) {
+  for (const char* file :
+       {"mjcf/uvms.xml", "mjcf/uvms_panda.xml", "mjcf/arm7.xml", "mjcf/wheeled_arm.xml", "mjcf/panda.xml"}) {
     SCOPED_TRACE(file);
     const ModelPtr m = loadMjcfFile(testing::repoPath(file));
     expectRowsAsMulM(m.get(), 7);

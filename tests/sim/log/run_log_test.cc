@@ -7,20 +7,17 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
-#include <limits>
-
 #include <gtest/gtest.h>
 
-#include "core/solvers/jacobian_measures.h"
-
 #include "core/kinematics/rotation.h"
-
-#include "sim/vehicles/floating_base.h"
+#include "core/solvers/jacobian_measures.h"
 #include "sim/plant.h"
+#include "sim/vehicles/floating_base.h"
 #include "tests/sim/sim_test_support.h"
 
 namespace vmsim {
@@ -40,8 +37,7 @@ std::string writeFile(const std::string& dir, const std::string& text) {
 
 TEST(CsvLog, SelectsColumnsByNameAndPrefix) {
   const std::string dir = runLogTempDir();
-  const CsvLog log =
-      readCsvLog(writeFile(dir, "t,zeta_a,pos_err,zeta_b\n0,1,2,3\n0.5,-1e-3,2.5,nan\n"));
+  const CsvLog log = readCsvLog(writeFile(dir, "t,zeta_a,pos_err,zeta_b\n0,1,2,3\n0.5,-1e-3,2.5,nan\n"));
   EXPECT_EQ(log.rows(), 2u);
   EXPECT_EQ(log.column("pos_err"), (std::vector<double>{2, 2.5}));
   EXPECT_DOUBLE_EQ(log.column("zeta_a")[1], -1e-3);
@@ -76,8 +72,7 @@ TEST(CsvLog, MissingColumnListsAvailableColumns) {
     log.column("sigma_min");
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("columns are: t, pos_err"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("columns are: t, pos_err"), std::string::npos) << e.what();
   }
   std::system(("rm -rf '" + dir + "'").c_str());
 }
@@ -253,7 +248,9 @@ TEST(RunLogWriter, MeasureColumnsFromTheWriterThreadAreThoseOfEveryTicksEeJacobi
   struct Measures : RunObserver {
     JacobianMeasurer measurer;
     std::vector<JacobianMeasures> ticks;
-    void onTick(const Plant&, const TickRecord& r) override { ticks.push_back(measurer.of(r.controller->eeJacobian())); }
+    void onTick(const Plant&, const TickRecord& r) override {
+      ticks.push_back(measurer.of(r.controller->eeJacobian()));
+    }
   };
   const std::vector<Config> configs = {
       testing::shippedConfig("default.yaml", {"sim.duration=1"}),

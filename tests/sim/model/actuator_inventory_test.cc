@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/sim/model/model_test_support.h"
 #include "sim/model/model_file.h"
+#include "tests/sim/model/model_test_support.h"
 
 namespace vmsim {
 namespace {

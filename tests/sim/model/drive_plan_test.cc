@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "core/config/config_schema.h"
-#include "tests/sim/model/model_test_support.h"
 #include "sim/model/kinematic_chain.h"
 #include "sim/model/model_file.h"
+#include "tests/sim/model/model_test_support.h"
 
 namespace vmsim {
 namespace {

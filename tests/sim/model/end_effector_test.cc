@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/sim/model/model_test_support.h"
 #include "sim/model/model_file.h"
+#include "tests/sim/model/model_test_support.h"
 
 namespace vmsim {
 namespace {
@@ -52,8 +52,10 @@ TEST(EndEffector, BodyWithOffsetHasTheJacobianOfASiteAtThatPoint) {
 }
 
 TEST(EndEffector, ModelWithoutSitesSaysToUseABody) {
-  const LoadedModel lm = loadModelFile(testing::writeModelFile(
-      "nosite.xml", "<mujoco><worldbody><body name=\"link\"><joint/><geom size=\".1\"/><body name=\"tool0\"/></body></worldbody></mujoco>"));
+  const LoadedModel lm =
+      loadModelFile(testing::writeModelFile("nosite.xml",
+                                            "<mujoco><worldbody><body name=\"link\"><joint/><geom size=\".1\"/><body "
+                                            "name=\"tool0\"/></body></worldbody></mujoco>"));
   try {
     EndEffector(lm.model.get(), EndEffectorSpec{});
     FAIL();

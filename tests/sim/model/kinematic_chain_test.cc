@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/sim/model/model_test_support.h"
 #include "sim/model/model_file.h"
+#include "tests/sim/model/model_test_support.h"
 
 namespace vmsim {
 namespace {
@@ -37,10 +37,13 @@ TEST(KinematicChain, ChainFromAnIntermediateBodyAndATipOutsideIt) {
 // Chain order follows the tree, not the order joints are declared across branches: a
 // second arm declared first does not enter the chain of the first.
 TEST(KinematicChain, ASecondBranchIsNotPartOfTheChain) {
-  const std::string xml = "<mujoco><worldbody>"
-                          "<body name=\"left\"><joint name=\"l1\"/><geom size=\".1\"/><body><joint name=\"l2\"/><geom size=\".1\"/></body></body>"
-                          "<body name=\"right\"><joint name=\"r1\"/><geom size=\".1\"/><body name=\"rtip\"><joint name=\"r2\" type=\"slide\"/>"
-                          "<geom size=\".1\"/></body></body></worldbody></mujoco>";
+  const std::string xml =
+      "<mujoco><worldbody>"
+      "<body name=\"left\"><joint name=\"l1\"/><geom size=\".1\"/><body><joint name=\"l2\"/><geom "
+      "size=\".1\"/></body></body>"
+      "<body name=\"right\"><joint name=\"r1\"/><geom size=\".1\"/><body name=\"rtip\"><joint name=\"r2\" "
+      "type=\"slide\"/>"
+      "<geom size=\".1\"/></body></body></worldbody></mujoco>";
   const LoadedModel lm = loadModelFile(testing::writeModelFile("two.xml", xml));
   const mjModel* m = lm.model.get();
   EXPECT_EQ(names(m, chainJoints(m, 0, mj_name2id(m, mjOBJ_BODY, "rtip"))), (std::vector<std::string>{"r1", "r2"}));

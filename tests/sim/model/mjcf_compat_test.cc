@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "core/config/config_schema.h"
-#include "tests/sim/model/model_test_support.h"
 #include "sim/model/model_file.h"
+#include "tests/sim/model/model_test_support.h"
 
 namespace vmsim {
 namespace {
@@ -15,9 +15,10 @@ namespace {
 using testing::writeModelFile;
 
 // One hinge joint "j" in a body, with `extra` inside <mujoco> and `joint_attrs` on the joint.
-std::string oneJointModel(const std::string& extra, const std::string& joint_attrs = "", const std::string& body_attrs = "") {
-  return "<mujoco>\n" + extra + "\n<worldbody>\n<body name=\"b\" " + body_attrs + ">\n<joint name=\"j\" " + joint_attrs +
-         "/>\n<geom size=\".1\"/>\n</body>\n</worldbody>\n</mujoco>\n";
+std::string oneJointModel(const std::string& extra, const std::string& joint_attrs = "",
+                          const std::string& body_attrs = "") {
+  return "<mujoco>\n" + extra + "\n<worldbody>\n<body name=\"b\" " + body_attrs + ">\n<joint name=\"j\" " +
+         joint_attrs + "/>\n<geom size=\".1\"/>\n</body>\n</worldbody>\n</mujoco>\n";
 }
 
 std::string refusal(const std::string& text) {
@@ -37,15 +38,17 @@ void expectRefused(const std::string& text, const std::string& where, const std:
 }
 
 TEST(MjcfCompat, ImplicitfastBecomesImplicit) {
-  const LoadedModel lm = loadModelFile(writeModelFile("model.xml", oneJointModel("<option integrator=\"implicitfast\"/>")));
+  const LoadedModel lm =
+      loadModelFile(writeModelFile("model.xml", oneJointModel("<option integrator=\"implicitfast\"/>")));
   EXPECT_EQ(lm.model->opt.integrator, mjINT_IMPLICIT);
   EXPECT_EQ(lm.warnings.size(), 1u);
 }
 
 // force = kp (ctrl - q) - kv qdot: gain kp, bias [0, -kp, -kv].
 TEST(MjcfCompat, PositionKvBecomesGeneralWithTheSameForce) {
-  const LoadedModel lm = loadModelFile(writeModelFile(
-      "model.xml", oneJointModel("<actuator><position name=\"p\" joint=\"j\" kp=\"50\" kv=\"5\" ctrllimited=\"true\" ctrlrange=\"-1 1\"/></actuator>")));
+  const LoadedModel lm = loadModelFile(
+      writeModelFile("model.xml", oneJointModel("<actuator><position name=\"p\" joint=\"j\" kp=\"50\" kv=\"5\" "
+                                                "ctrllimited=\"true\" ctrlrange=\"-1 1\"/></actuator>")));
   const mjModel* m = lm.model.get();
   ASSERT_EQ(m->nu, 1);
   EXPECT_EQ(m->actuator_gainprm[0], 50);
@@ -66,8 +69,10 @@ TEST(MjcfCompat, PositionKvBecomesGeneralWithTheSameForce) {
 
 TEST(MjcfCompat, PositionKvInADefaultClassReachesTheActuatorsOfThatClass) {
   const LoadedModel lm = loadModelFile(writeModelFile(
-      "model.xml", oneJointModel("<default><default class=\"servo\"><position kp=\"30\" kv=\"3\"/></default></default>\n"
-                                 "<actuator><position class=\"servo\" joint=\"j\"/><position class=\"servo\" joint=\"j\" kp=\"60\"/></actuator>")));
+      "model.xml",
+      oneJointModel("<default><default class=\"servo\"><position kp=\"30\" kv=\"3\"/></default></default>\n"
+                    "<actuator><position class=\"servo\" joint=\"j\"/><position class=\"servo\" joint=\"j\" "
+                    "kp=\"60\"/></actuator>")));
   const mjModel* m = lm.model.get();
   ASSERT_EQ(m->nu, 2);
   EXPECT_EQ(m->actuator_gainprm[0], 30);
@@ -80,7 +85,9 @@ TEST(MjcfCompat, PositionKvInADefaultClassReachesTheActuatorsOfThatClass) {
 
 TEST(MjcfCompat, RangesWithoutLimitedGetAutolimits) {
   const LoadedModel lm = loadModelFile(writeModelFile(
-      "model.xml", oneJointModel("<compiler angle=\"radian\"/><actuator><motor joint=\"j\" ctrlrange=\"-2 2\"/></actuator>", "range=\"-1 1.5\"")));
+      "model.xml",
+      oneJointModel("<compiler angle=\"radian\"/><actuator><motor joint=\"j\" ctrlrange=\"-2 2\"/></actuator>",
+                    "range=\"-1 1.5\"")));
   const mjModel* m = lm.model.get();
   EXPECT_EQ(m->jnt_limited[0], 1);
   EXPECT_EQ(m->jnt_range[1], 1.5);
@@ -93,13 +100,17 @@ TEST(MjcfCompat, RangesWithoutLimitedGetAutolimits) {
 // without limited, and the error is MuJoCo's own with the file and line.
 TEST(MjcfCompat, ExplicitAutolimitsFalseIsLeftToMujoco) {
   const std::string e = refusal(oneJointModel("<compiler autolimits=\"false\"/>", "range=\"-1 1\""));
-  EXPECT_NE(e.find("model.xml: MuJoCo 2.2.2 cannot load the MJCF model: Error: joint has `range` but not `limited`"), std::string::npos) << e;
+  EXPECT_NE(e.find("model.xml: MuJoCo 2.2.2 cannot load the MJCF model: Error: joint has `range` but not `limited`"),
+            std::string::npos)
+      << e;
   EXPECT_NE(e.find("line = 5"), std::string::npos) << e;
 }
 
 TEST(MjcfCompat, CameraResolutionAndIntrinsicsAreDropped) {
-  const LoadedModel lm = loadModelFile(writeModelFile(
-      "model.xml", "<mujoco>\n<worldbody>\n<camera name=\"c\" fovy=\"50\" resolution=\"640 480\" sensorsize=\"1 1\"/>\n</worldbody>\n</mujoco>\n"));
+  const LoadedModel lm =
+      loadModelFile(writeModelFile("model.xml",
+                                   "<mujoco>\n<worldbody>\n<camera name=\"c\" fovy=\"50\" resolution=\"640 480\" "
+                                   "sensorsize=\"1 1\"/>\n</worldbody>\n</mujoco>\n"));
   EXPECT_EQ(lm.model->ncam, 1);
   EXPECT_NEAR(lm.model->cam_fovy[0], 50, 1e-12);
   EXPECT_EQ(lm.warnings.size(), 1u);
@@ -118,7 +129,9 @@ TEST(MjcfCompat, AssetdirBecomesMeshdirAndTexturedir) {
 }
 
 TEST(MjcfCompat, FreejointAlignFalseIsDroppedAndTrueRefused) {
-  const std::string model = "<mujoco>\n<worldbody>\n<body>\n<freejoint align=\"ALIGN\"/>\n<geom size=\".1\"/>\n</body>\n</worldbody>\n</mujoco>\n";
+  const std::string model =
+      "<mujoco>\n<worldbody>\n<body>\n<freejoint align=\"ALIGN\"/>\n<geom "
+      "size=\".1\"/>\n</body>\n</worldbody>\n</mujoco>\n";
   std::string off = model, on = model;
   off.replace(off.find("ALIGN"), 5, "false");
   on.replace(on.find("ALIGN"), 5, "true");
@@ -127,11 +140,13 @@ TEST(MjcfCompat, FreejointAlignFalseIsDroppedAndTrueRefused) {
 }
 
 TEST(MjcfCompat, PositionDampratioIsRefused) {
-  expectRefused(oneJointModel("<actuator>\n<position joint=\"j\" kp=\"10\" dampratio=\"1\"/></actuator>"), "3: <position>", "kv");
+  expectRefused(oneJointModel("<actuator>\n<position joint=\"j\" kp=\"10\" dampratio=\"1\"/></actuator>"),
+                "3: <position>", "kv");
 }
 
 TEST(MjcfCompat, PositionInheritrangeIsRefused) {
-  expectRefused(oneJointModel("<actuator>\n<position joint=\"j\" inheritrange=\"1\"/></actuator>"), "3: <position>", "ctrlrange");
+  expectRefused(oneJointModel("<actuator>\n<position joint=\"j\" inheritrange=\"1\"/></actuator>"), "3: <position>",
+                "ctrlrange");
 }
 
 TEST(MjcfCompat, BodyGravcompIsRefused) {
@@ -147,12 +162,14 @@ TEST(MjcfCompat, JointActuatorgravcompIsRefused) {
 }
 
 TEST(MjcfCompat, FrameElementIsRefused) {
-  expectRefused("<mujoco>\n<worldbody>\n<frame pos=\"1 0 0\">\n<geom size=\".1\"/>\n</frame>\n</worldbody>\n</mujoco>\n", "3: <frame>",
-                "children into the parent");
+  expectRefused(
+      "<mujoco>\n<worldbody>\n<frame pos=\"1 0 0\">\n<geom size=\".1\"/>\n</frame>\n</worldbody>\n</mujoco>\n",
+      "3: <frame>", "children into the parent");
 }
 
 TEST(MjcfCompat, PluginsAreRefused) {
-  expectRefused("<mujoco>\n<extension>\n<plugin plugin=\"mujoco.elasticity.cable\"/>\n</extension>\n</mujoco>\n", "2: <extension>", "plugins");
+  expectRefused("<mujoco>\n<extension>\n<plugin plugin=\"mujoco.elasticity.cable\"/>\n</extension>\n</mujoco>\n",
+                "2: <extension>", "plugins");
 }
 
 TEST(MjcfCompat, WeldBetweenSitesIsRefused) {

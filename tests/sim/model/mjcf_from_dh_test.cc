@@ -22,7 +22,7 @@ TEST(MjcfFromDh, NamesAreEscapedSoTheyCannotAddAttributes) {
   ASSERT_EQ(m->njnt, 2);
   EXPECT_EQ(std::string(mj_id2name(m.get(), mjOBJ_JOINT, 0)), joint);
   EXPECT_EQ(m->jnt_limited[0], 0);
-  EXPECT_EQ(m->jnt_range[1], 0.0);  // no range attribute reached the joint
+  EXPECT_EQ(m->jnt_range[1], 0.0);          // no range attribute reached the joint
   EXPECT_EQ(std::string(m->names), model);  // the model's name is the first of names
   EXPECT_EQ(std::string(mj_id2name(m.get(), mjOBJ_JOINT, 1)), "joint2");
 }

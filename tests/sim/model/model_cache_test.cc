@@ -2,8 +2,8 @@
 #include "sim/model/model_cache.h"
 
 #include <cstring>
-#include <utility>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>

@@ -69,7 +69,9 @@ TEST(ModelFile, IncludeOfItselfIsRefused) {
 }
 
 TEST(ModelFile, ZeroMassBodyGivesMujocosLine) {
-  const std::string path = writeModelFile("massless.xml", "<mujoco>\n<worldbody>\n<body name=\"b\">\n<joint/>\n<geom size=\".1\" mass=\"0\"/>\n</body>\n</worldbody>\n</mujoco>\n");
+  const std::string path = writeModelFile("massless.xml",
+                                          "<mujoco>\n<worldbody>\n<body name=\"b\">\n<joint/>\n<geom size=\".1\" "
+                                          "mass=\"0\"/>\n</body>\n</worldbody>\n</mujoco>\n");
   const std::string e = loadError(path);
   EXPECT_EQ(e.rfind(path + ": MuJoCo 2.2.2 cannot load the MJCF model: ", 0), 0u) << e;
   EXPECT_NE(e.find("mass and inertia of moving bodies"), std::string::npos) << e;
@@ -78,8 +80,9 @@ TEST(ModelFile, ZeroMassBodyGivesMujocosLine) {
 }
 
 TEST(ModelFile, MissingMeshGivesMujocosLine) {
-  const std::string path = writeModelFile("mesh.xml", "<mujoco>\n<asset>\n<mesh name=\"m\" file=\"hand.stl\"/>\n</asset>\n"
-                                                      "<worldbody><geom type=\"mesh\" mesh=\"m\"/></worldbody>\n</mujoco>\n");
+  const std::string path = writeModelFile("mesh.xml",
+                                          "<mujoco>\n<asset>\n<mesh name=\"m\" file=\"hand.stl\"/>\n</asset>\n"
+                                          "<worldbody><geom type=\"mesh\" mesh=\"m\"/></worldbody>\n</mujoco>\n");
   const std::string e = loadError(path);
   EXPECT_NE(e.find(path + ": MuJoCo 2.2.2 cannot load"), std::string::npos) << e;
   EXPECT_NE(e.find("hand.stl"), std::string::npos) << e;
@@ -87,8 +90,10 @@ TEST(ModelFile, MissingMeshGivesMujocosLine) {
 }
 
 TEST(ModelFile, WrongKeyframeSizeNamesTheKeyLine) {
-  const std::string path = writeModelFile("key.xml", "<mujoco>\n<worldbody>\n<body>\n<joint/>\n<geom size=\".1\"/>\n</body>\n</worldbody>\n"
-                                                     "<keyframe>\n<key name=\"a\" qpos=\"0\"/>\n<key name=\"b\" qpos=\"1 2\"/>\n</keyframe>\n</mujoco>\n");
+  const std::string path = writeModelFile(
+      "key.xml",
+      "<mujoco>\n<worldbody>\n<body>\n<joint/>\n<geom size=\".1\"/>\n</body>\n</worldbody>\n"
+      "<keyframe>\n<key name=\"a\" qpos=\"0\"/>\n<key name=\"b\" qpos=\"1 2\"/>\n</keyframe>\n</mujoco>\n");
   const std::string e = loadError(path);
   EXPECT_NE(e.find("invalid qpos size"), std::string::npos) << e;
   EXPECT_NE(e.find(path + ":10: <key>"), std::string::npos) << e;
@@ -97,16 +102,20 @@ TEST(ModelFile, WrongKeyframeSizeNamesTheKeyLine) {
 // A rewrite keeps every element on its line, so MuJoCo's line numbers still point into the
 // user's file: the zero-mass body is on line 5 of the original, after an <option> rewritten.
 TEST(ModelFile, RewrittenModelKeepsMujocosLineNumbers) {
-  const std::string path = writeModelFile("lines.xml", "<mujoco>\n<option integrator=\"implicitfast\"/>\n<!-- a comment\n over lines -->\n"
-                                                       "<worldbody><body name=\"b\">\n<joint/>\n<geom size=\".1\" mass=\"0\"/>\n</body>\n</worldbody>\n</mujoco>\n");
+  const std::string path = writeModelFile(
+      "lines.xml",
+      "<mujoco>\n<option integrator=\"implicitfast\"/>\n<!-- a comment\n over lines -->\n"
+      "<worldbody><body name=\"b\">\n<joint/>\n<geom size=\".1\" mass=\"0\"/>\n</body>\n</worldbody>\n</mujoco>\n");
   const std::string e = loadError(path);
   EXPECT_NE(e.find("line = 5"), std::string::npos) << e;
 }
 
 TEST(ModelFile, IncludedFilesAreCheckedAndRewrittenToo) {
   writeModelFile("options.xml", "<mujoco>\n\n<option integrator=\"implicitfast\"/>\n</mujoco>\n");
-  const std::string path = writeModelFile("main.xml", "<mujoco>\n<include file=\"options.xml\"/>\n"
-                                                      "<worldbody><body><joint/><geom size=\".1\"/></body></worldbody>\n</mujoco>\n");
+  const std::string path =
+      writeModelFile("main.xml",
+                     "<mujoco>\n<include file=\"options.xml\"/>\n"
+                     "<worldbody><body><joint/><geom size=\".1\"/></body></worldbody>\n</mujoco>\n");
   const LoadedModel lm = loadModelFile(path);
   EXPECT_EQ(lm.model->opt.integrator, mjINT_IMPLICIT);
   ASSERT_EQ(lm.warnings.size(), 1u);

@@ -34,14 +34,16 @@ TEST(ModelJointRanges, DefaultClassesAutolimitsAndExplicitLimitsAreHonoured) {
   EXPECT_DOUBLE_EQ(r.hi[0], 2.0);
   EXPECT_DOUBLE_EQ(r.lo[1], -1.0);  // autolimits: a range makes it limited
   EXPECT_DOUBLE_EQ(r.hi[1], 0.5);
-  EXPECT_DOUBLE_EQ(r.hi[2], 0.3);   // slide, metres
-  EXPECT_FALSE(r.limited(3));       // no range
+  EXPECT_DOUBLE_EQ(r.hi[2], 0.3);  // slide, metres
+  EXPECT_FALSE(r.limited(3));      // no range
   EXPECT_EQ(modelJointIsHinge(m.get(), ids), (std::vector<bool>{true, true, false, true}));
 }
 
 TEST(ModelJointRanges, WithoutAutolimitsOnlyLimitedJointsHaveRanges) {
-  ModelPtr m = loadMjcfString(R"(<mujoco><compiler angle="radian"/><worldbody><body><joint type="hinge" limited="false" range="-1 1"/><geom size=".1"/>
-    <body><joint type="hinge" limited="true" range="-1 1"/><geom size=".1"/></body></body></worldbody></mujoco>)", "x.xml");
+  ModelPtr m = loadMjcfString(
+      R"(<mujoco><compiler angle="radian"/><worldbody><body><joint type="hinge" limited="false" range="-1 1"/><geom size=".1"/>
+    <body><joint type="hinge" limited="true" range="-1 1"/><geom size=".1"/></body></body></worldbody></mujoco>)",
+      "x.xml");
   const JointRanges r = modelJointRanges(m.get(), {0, 1});
   EXPECT_FALSE(r.limited(0));
   EXPECT_TRUE(r.limited(1));

@@ -20,8 +20,8 @@ const std::vector<std::string> kGenericState = {"vehicle.eta0=[0.4, -0.3, 0.2, 0
 
 TEST(FloatingBase, ZetaIsBodyTwistFirstThenTheArm) {
   Plant plant(shippedConfig("uvms_kinematic.yaml"));
-  const std::vector<std::string> expected = {"u", "v", "w", "p", "q", "r", "arm_yaw", "arm_shoulder",
-                                             "arm_elbow", "arm_wrist_pitch", "arm_wrist_roll"};
+  const std::vector<std::string> expected = {
+      "u", "v", "w", "p", "q", "r", "arm_yaw", "arm_shoulder", "arm_elbow", "arm_wrist_pitch", "arm_wrist_roll"};
   EXPECT_EQ(plant.dofNames(), expected);
   EXPECT_EQ(plant.nnu(), 6);
   EXPECT_EQ(plant.armDof(), 5);

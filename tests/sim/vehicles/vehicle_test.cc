@@ -28,8 +28,8 @@ using testing::shippedConfig;
 // between the distance to the reach sphere and that plus 5 cm, while DLS keeps every speed
 // below its bound |zeta| <= |x_dot| / (2 lambda) (here K e0 / (2 lambda)). (The speeds do not
 // die out: at the stretched-arm singularity the sampled DLS loop chatters within that bound.)
-const std::vector<std::string> kFarTarget = {"target.path=static", "target.point=[3.239, 0, -0.308]",
-                                             "controller.method=dls", "controller.damping=0.05",
+const std::vector<std::string> kFarTarget = {"target.path=static",         "target.point=[3.239, 0, -0.308]",
+                                             "controller.method=dls",      "controller.damping=0.05",
                                              "controller.speed_limit=1e9", "sim.duration=10"};
 
 TEST(Vehicle, FloatingBaseReachesAFarTargetOnlyWhenFree) {
@@ -65,8 +65,8 @@ TEST(Vehicle, FloatingBaseReachesAFarTargetOnlyWhenFree) {
 
 // The same for the wheeled base: a target 2.5 m ahead and 1 m to the left.
 TEST(Vehicle, WheeledBaseReachesAFarTargetOnlyWhenFree) {
-  const std::vector<std::string> far = {"target.path=static", "target.point=[3.1, 1.0, 0.4786]", "controller.method=dls",
-                                        "controller.damping=0.05", "sim.duration=15"};
+  const std::vector<std::string> far = {"target.path=static", "target.point=[3.1, 1.0, 0.4786]",
+                                        "controller.method=dls", "controller.damping=0.05", "sim.duration=15"};
   for (const char* mode : {"kinematic", "dynamic"}) {
     SCOPED_TRACE(mode);
     std::vector<std::string> o = far;
@@ -97,17 +97,18 @@ void expectGeometricDecay(const char* config, const Eigen::Vector3d& offset) {
   const std::string point = "target.point=[" + std::to_string(goal.x()) + ", " + std::to_string(goal.y()) + ", " +
                             std::to_string(goal.z()) + "]";
   Recorder rec;
-  const RunResult r = runRecorded(shippedConfig(config, {"target.path=static", point, "controller.method=pinv",
-                                                         "controller.gain=2", "controller.speed_limit=1e9",
-                                                         "sim.duration=2"}),
-                                  &rec);
+  const RunResult r =
+      runRecorded(shippedConfig(config, {"target.path=static", point, "controller.method=pinv", "controller.gain=2",
+                                         "controller.speed_limit=1e9", "sim.duration=2"}),
+                  &rec);
   ASSERT_EQ(r.status, RunStatus::Ok);
   const double expected = 1.0 - 2.0 * 0.01;
   for (size_t k = 1; k < rec.ticks.size(); ++k) {
     if (rec.ticks[k - 1].pos_err < 1e-9) break;
     EXPECT_NEAR(rec.ticks[k].pos_err / rec.ticks[k - 1].pos_err, expected, 1e-3) << "tick " << k;
   }
-  EXPECT_NEAR(rec.ticks[200].pos_err, std::pow(expected, 200) * offset.norm(), 0.02 * std::pow(expected, 200) * offset.norm());
+  EXPECT_NEAR(rec.ticks[200].pos_err, std::pow(expected, 200) * offset.norm(),
+              0.02 * std::pow(expected, 200) * offset.norm());
   // pinv spreads the motion over every DOF of zeta: the vehicle (whose columns are non-zero)
   // carried part of the offset, so its reference point moved.
   EXPECT_GT((rec.ticks.back().ref - rec.ticks.front().ref).norm(), 0.01 * offset.norm());
@@ -192,7 +193,8 @@ TEST(Vehicle, ShippedConfigsTrackWithinTheStatedBounds) {
     EXPECT_LT(r.metrics.rms_position_error, c.rms);
     EXPECT_LT(r.metrics.max_position_error, c.max);
     double late = 0;
-    for (const auto& s : rec.ticks) if (s.t >= 3.0) late = std::max(late, s.pos_err);
+    for (const auto& s : rec.ticks)
+      if (s.t >= 3.0) late = std::max(late, s.pos_err);
     EXPECT_LT(late, c.after3);
     EXPECT_GT(r.vehicle.distance, 3.0);  // the target is out of the arm's reach: the base moved
   }
@@ -205,8 +207,12 @@ TEST(Vehicle, ShippedConfigsTrackWithinTheStatedBounds) {
 // ~2e-5 m of path), less than 5% of the dynamic-mode motion (~1.6e-3 m).
 TEST(Vehicle, ArmMotionDisturbsTheFloatingVehicleInDynamicMode) {
   const std::vector<std::string> o = {"controller.weights=[1e6, 1e6, 1e6, 1e6, 1e6, 1e6, 1, 1, 1, 1, 1]",
-                                      "target.path=circle", "target.radius=0.15", "target.period=4",
-                                      "target.point=[1.089, 0, -0.308]", "target.phase=0", "sim.duration=8"};
+                                      "target.path=circle",
+                                      "target.radius=0.15",
+                                      "target.period=4",
+                                      "target.point=[1.089, 0, -0.308]",
+                                      "target.phase=0",
+                                      "sim.duration=8"};
   std::vector<std::string> od = o;
   od.push_back("sim.mode=dynamic");
   const RunResult dyn = runExperiment(shippedConfig("uvms_dynamic.yaml", od), RunOptions{});

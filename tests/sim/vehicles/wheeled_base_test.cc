@@ -23,7 +23,7 @@ TEST(WheeledBase, ZetaIsVOmegaThenTheArmWithoutTheWheels) {
   const std::vector<std::string> expected = {"v", "omega", "arm_yaw", "arm_shoulder", "arm_elbow", "arm_wrist"};
   EXPECT_EQ(plant.dofNames(), expected);
   const auto* wb = static_cast<const WheeledBase*>(plant.vehicle());
-  EXPECT_DOUBLE_EQ(wb->wheelRadius(), 0.1);   // from the wheel cylinder
+  EXPECT_DOUBLE_EQ(wb->wheelRadius(), 0.1);    // from the wheel cylinder
   EXPECT_NEAR(wb->trackWidth(), 0.48, 1e-12);  // wheel anchors at y = +-0.24
 }
 
@@ -126,9 +126,9 @@ TEST(WheeledBase, DrivesThroughTheWheels) {
     }
     double worst = 0, min_speed = 1e9;
   } obs;
-  Config c = shippedConfig("wheeled_dynamic.yaml", {"sim.duration=3", "target.path=line", "target.velocity=[0.4, 0, 0]",
-                                                     "target.point=[0.6548, 0, 0.4786]",
-                                                     "controller.weights=[1, 1, 1e4, 1e4, 1e4, 1e4]"});
+  Config c = shippedConfig("wheeled_dynamic.yaml",
+                           {"sim.duration=3", "target.path=line", "target.velocity=[0.4, 0, 0]",
+                            "target.point=[0.6548, 0, 0.4786]", "controller.weights=[1, 1, 1e4, 1e4, 1e4, 1e4]"});
   RunOptions o;
   o.observers.push_back(&obs);
   const RunResult r = runExperiment(c, o);
