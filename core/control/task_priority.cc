@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/expects.h"
+#include "core/solvers/small_products.h"
 
 namespace vmsim {
 
@@ -101,7 +102,7 @@ void TaskPriority::subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd
   // no eigenproblem.
   bool cholesky = false;
   if (m > 0 && m <= B.cols()) {
-    l->gram.noalias() = B.lazyProduct(B.transpose());     // B B^T, for the test and the factor
+    gramOfRows(B, &l->gram);                              // B B^T, for the test and the factor
     const double frobenius = std::sqrt(l->gram.trace());  // |B|_F
     cholesky = l->row_space_values.certainlyAtLeastFromGram(l->gram,
                                                             std::max(tolerance_, frobenius / kProjectorConditionLimit));
@@ -110,12 +111,12 @@ void TaskPriority::subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd
     l->llt.compute(l->gram);
     if (l->llt.info() == Eigen::Success) {
       l->Y = B;
-      l->llt.matrixL().solveInPlace(l->Y);
+      forwardSubstitute(l->llt.matrixLLT(), &l->Y);  // its lower triangle is L
       if (weighted) {
         P_.noalias() = l->Y.transpose().lazyProduct(l->Y);
         N_.noalias() -= w_half_inv_.asDiagonal() * P_ * w_half_.asDiagonal();
       } else {
-        N_.noalias() -= l->Y.transpose().lazyProduct(l->Y);
+        subtractGramOfColumns(l->Y, &N_);  // N stays symmetric (unweighted)
       }
       return;
     }
@@ -149,8 +150,8 @@ void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* z
     const bool weighted = w_half_.size() != 0;
     t.commandedVelocity(&l.x);
     const Eigen::MatrixXd& J = t.jacobian();
-    if (!first) l.A.noalias() = J.lazyProduct(N_);  // small: coefficient-wise, no GEMM packing
-    const Eigen::MatrixXd& A = first ? J : l.A;     // J_i N_{i-1}
+    if (!first) multiplyRowsBy(J, N_, &l.A);
+    const Eigen::MatrixXd& A = first ? J : l.A;  // J_i N_{i-1}
     if (scheme_ == PriorityScheme::Recursive) {
       // zeta_i = zeta_{i-1} + (J_i N_{i-1})# (x_i - J_i zeta_{i-1})
       if (first) {

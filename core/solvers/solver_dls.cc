@@ -1,6 +1,7 @@
 #include "core/solvers/solver_dls.h"
 
 #include "core/expects.h"
+#include "core/solvers/small_products.h"
 
 namespace vmsim {
 
@@ -9,7 +10,7 @@ namespace vmsim {
 template <int M>
 void DlsSolver::solveFixed(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, SolveResult* out) {
   Eigen::Matrix<double, M, M> G;
-  G.noalias() = J.lazyProduct(J.transpose());  // coefficient-wise: no GEMM set-up for M x M
+  gramOfRows(J, &G);  // J J^T
   const bool certainly_ok = SingularValues::certainlyAtLeast<M>(G, options_.singular_threshold);
   const double lambda = options_.damping;
   G.diagonal().array() += lambda * lambda;  // a = J J^T + lambda^2 I
@@ -46,7 +47,10 @@ void DlsSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, So
   }
   const Eigen::MatrixXd& j_w_inv = weighted_ ? j_w_inv_ : J;  // J W^-1 (W = I: J itself)
   // J W^-1 J^T; unweighted: J J^T, the Gram matrix for m <= n
-  a_.noalias() = j_w_inv * J.transpose();
+  if (weighted_)
+    a_.noalias() = j_w_inv * J.transpose();
+  else
+    gramOfRows(J, &a_);
   // the status is about J itself: its Gram matrix is a_ where unweighted with m <= n
   const bool certainly_ok = !weighted_ && J.rows() <= n
                                 ? singular_values_.certainlyAtLeastFromGram(a_, options_.singular_threshold)
