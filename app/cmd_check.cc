@@ -6,6 +6,7 @@
 #include "core/config/run_size.h"
 #include "sim/controller_setup.h"
 #include "sim/log/run_log.h"
+#include "sim/model/drive_plan.h"
 #include "sim/plant.h"
 
 namespace vmsim::app {
@@ -36,6 +37,10 @@ CommandRunner addCheckCommand(CLI::App& app) {
       std::cout << a->config << ": ok (" << plant.nzeta() << " DOFs, end effector "
                 << plant.endEffectorSpec().describe() << ", " << toString(c.sim.mode) << " mode, "
                 << toString(c.controller.method) << ")\n";
+      for (const std::string& w : plant.modelWarnings()) std::cout << "  warning: model_rewrite: " << w << "\n";
+      if (const DrivePlan* plan = plant.drivePlan()) {
+        for (const std::string& w : plan->warnings) std::cout << "  warning: drive: " << w << "\n";
+      }
       return kExitOk;
     });
   };

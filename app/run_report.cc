@@ -7,6 +7,12 @@
 
 namespace vmsim::app {
 
+void printWarnings(std::ostream& out, const std::vector<RunWarning>& warnings) {
+  if (warnings.empty()) return;
+  out << "  warnings      " << warnings.size() << " (also in summary.json \"warnings\"; docs/reliability.md)\n";
+  for (const RunWarning& w : warnings) out << "    " << w.kind << ": " << w.message << "\n";
+}
+
 void printRunReport(std::ostream& out, const Config& c, const RunResult& r, const std::string& out_dir) {
   const TrackingSummary& m = r.metrics;
   out << std::fixed;
@@ -51,6 +57,7 @@ void printRunReport(std::ostream& out, const Config& c, const RunResult& r, cons
   out << std::setprecision(4);
   out << "  peak speed    " << m.peak_speed << "   min sigma_min " << m.min_sigma_min << "   saturated ticks "
       << m.saturated_ticks << "   degraded ticks " << m.degraded_ticks << "\n";
+  printWarnings(out, r.warnings);
   out << "  " << m.ticks << " control ticks, " << r.physics_steps << " physics steps, " << std::setprecision(2)
       << r.sim_time << " s simulated in " << std::setprecision(3) << r.wall_time << " s\n";
   if (!out_dir.empty()) out << "  wrote " << out_dir << "/log.csv, summary.json, config.effective.yaml\n";

@@ -12,6 +12,9 @@ namespace vmsim::app {
 
 void printRunReport(std::ostream& out, const Config& config, const RunResult& r, const std::string& out_dir);
 
+// The run's warnings, one per line, each once (nothing when there are none).
+void printWarnings(std::ostream& out, const std::vector<RunWarning>& warnings);
+
 // What `vmsim render` adds after printRunReport: the frames written (at fps, of `size`) and
 // where (`written`), and with --plots the figures.
 void printRenderReport(std::ostream& out, long frames, double fps, FrameSize size, const std::string& written,

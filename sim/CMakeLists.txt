@@ -26,6 +26,7 @@ add_library(vmsim_sim STATIC
   model/xml_document.cc
   planar_workspace.cc
   plant.cc
+  run_health.cc
   step_input_recorder.cc
   vehicles/buoyancy.cc
   vehicles/floating_base.cc

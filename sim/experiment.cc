@@ -74,11 +74,6 @@ RunStatus stopCondition(const Config& config, const Plant& plant, const TickReco
   return RunStatus::Ok;
 }
 
-std::string actuatorName(const mjModel* m, int a) {
-  const char* n = mj_id2name(m, mjOBJ_ACTUATOR, a);
-  return n && *n ? n : "actuator" + std::to_string(a);
-}
-
 // The model facts of the run, for the report and summary.json.
 ModelUse describeModelUse(const Plant& plant, const Config& config, const DrivePlan* plan) {
   const mjModel* m = plant.model();
@@ -154,6 +149,16 @@ class StackStatistics {
   RunResult* result_;
 };
 
+// What the model reading and the drive plan noted (rewrites of newer MJCF, actuators held).
+std::vector<RunWarning> modelWarnings(const Plant& plant) {
+  std::vector<RunWarning> out;
+  for (const std::string& w : plant.modelWarnings()) out.push_back({"model_rewrite", w});
+  if (const DrivePlan* plan = plant.drivePlan()) {
+    for (const std::string& w : plan->warnings) out.push_back({"drive", w});
+  }
+  return out;
+}
+
 // The run's outputs directory and its observers: log.csv's writer first (always there: it
 // also computes every tick's singular-value measures; without a log it writes no file), then
 // the caller's (renderer, progress, recorders).
@@ -176,7 +181,8 @@ std::vector<RunObserver*> attachObservers(const Config& config, const RunOptions
 // The loop over control ticks k = 0..ticks: target -> plant state -> controller -> observers
 // -> stop conditions -> plant.step. Fills the result's status, reason, time and step counts.
 void runTicks(const Config& config, const RunOptions& options, Plant* plant, RateController* controller,
-              const std::vector<RunObserver*>& observers, TrackingMetrics* metrics, RunResult* result) {
+              const std::vector<RunObserver*>& observers, TrackingMetrics* metrics, RunHealth* health,
+              RunResult* result) {
   const Target target(config.target);
   const double dt_control = config.sim.timestep * config.sim.control_every;
   const long ticks = controlTicks(config.sim);
@@ -190,6 +196,7 @@ void runTicks(const Config& config, const RunOptions& options, Plant* plant, Rat
     const double t = static_cast<double>(k) * dt_control;
     const TargetState ts = target.at(t);
     plant->beginTick(ts);
+    health->sampleTick(*plant, t, k > 0 ? &zeta : nullptr);  // zeta: the command held over the last period
     plant->jacobian(&J);
     const TaskInputs in = controllerInputs(*plant, J, ts, &q_arm);
     const RateCommand& cmd = controller->tick(in, dt_control);
@@ -224,9 +231,6 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   Plant plant(config, compiled.get());
   plant.recordStepInputs(options.step_inputs);
   RateController controller = makeRateController(config, plant);
-  if (const DrivePlan* plan = plant.drivePlan()) {
-    for (const std::string& w : plan->warnings) std::fprintf(stderr, "vmsim: warning: %s\n", w.c_str());
-  }
   const int log_columns = logColumnCount(plant, &controller);
   const bool writes_log = !options.out_dir.empty() && options.write_log;
   checkRunSize(config, writes_log ? log_columns : 0, options.allow_large);  // before any work
@@ -244,9 +248,14 @@ RunResult runExperiment(const Config& config, const RunOptions& options) {
   for (RunObserver* o : observers) o->onStart(plant, config);
 
   TrackingMetrics metrics(config.settle_threshold);
-  runTicks(config, options, &plant, &controller, observers, &metrics, &result);
+  RunHealth health(plant, config);
+  runTicks(config, options, &plant, &controller, observers, &metrics, &health, &result);
   metrics.lowerSigmaMin(log->drainMinSigmaMin());
   result.metrics = metrics.summary();
+  result.warnings = modelWarnings(plant);
+  if (result.status == RunStatus::Ok) {
+    for (RunWarning& w : health.warnings(plant, result.metrics)) result.warnings.push_back(std::move(w));
+  }
   if (const Vehicle* vehicle = plant.vehicle()) result.vehicle = vehicle->summary(plant.data(), plant.vehicleLocked());
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   for (RunObserver* o : observers) o->onFinish(plant, result);

@@ -22,6 +22,7 @@
 #include "sim/log/log_columns.h"
 #include "sim/planar_workspace.h"
 #include "sim/plant.h"
+#include "sim/run_health.h"
 #include "sim/tick_record.h"
 
 namespace vmsim {
@@ -90,6 +91,9 @@ struct RunResult {
   double min_joint_margin = 0;               // closest approach to a range end [rad | m]; < 0: outside
   std::optional<PlanarWorkspace> workspace;  // planar revolute arm on a fixed base (at q0)
   std::vector<LogColumnInfo> log_columns;    // of log.csv (sim/log/run_log.h), for summary.json
+  // What a user must know although the status is ok: the model's rewrites, the drive's notes,
+  // the measured conditions of sim/run_health.h. Printed once by the CLI (not with -q).
+  std::vector<RunWarning> warnings;
 };
 
 // Runs the experiment. Throws ConfigError / std::runtime_error for bad input (a run over the

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/config/config_where.h"
+#include "core/io/number_format.h"
 #include "core/kinematics/rotation.h"
 #include "sim/drives/arm_drive.h"
 #include "sim/model/kinematic_chain.h"
@@ -105,9 +106,33 @@ bool Plant::isVehicleJoint(int j) const {
   return std::find(own.begin(), own.end(), j) != own.end();
 }
 
+namespace {
+
+// Without a vehicle: the body on a free joint that carries the end effector, or -1. The run
+// would treat it as a fixed base, silently: the user must say what it is.
+int freeBaseCarrying(const mjModel* m, int body) {
+  for (int b = body; b > 0; b = m->body_parentid[b]) {
+    for (int k = 0; k < m->body_jntnum[b]; ++k) {
+      if (m->jnt_type[m->body_jntadr[b] + k] == mjJNT_FREE) return b;
+    }
+  }
+  return -1;
+}
+
+}  // namespace
+
 // The chain from the world (or the vehicle body) to the end effector's body.
 void Plant::chainArmJoints(const Config& c, const std::string& model_name) {
   const mjModel* m = model_.get();
+  const int free_base = vehicle_ ? -1 : freeBaseCarrying(m, ee_->bodyId());
+  if (free_base > 0 && !c.gives("vehicle.type")) {
+    const std::string body = bodyName(m, free_base);
+    throw ConfigError(
+        c.describeKey("vehicle.type") + ": the end effector is carried by body '" + body + "' of " + model_name +
+        ", which has a free joint (a vehicle); set vehicle.type: floating (a hull or a "
+        "free-flyer) or wheeled (a ground base) with vehicle.body: " +
+        body + ", or vehicle.type: none to treat it as a fixed base (its free joint is then not controlled)");
+  }
   const int root = vehicle_ ? vehicle_->bodyId() : 0;
   try {
     for (int j : chainJoints(m, root, ee_->bodyId())) {
@@ -176,6 +201,49 @@ void Plant::setInitialState(const Config& c) {
                         std::to_string(arm_qposadr_.size()) + " controlled joints");
     }
     setArmPositions(Eigen::Map<const Eigen::VectorXd>(c.model.q0.data(), static_cast<Eigen::Index>(c.model.q0.size())));
+  }
+  checkInitialState(c);
+}
+
+// Where the initial positions came from, for messages: model.q0, the keyframe, or qpos0.
+std::string Plant::initialStateSource(const Config& c) const {
+  if (!c.model.q0.empty()) return c.describeKey("model.q0");
+  const std::string model =
+      c.model.mjcf_path.empty() ? "the MJCF generated from " + c.model.dh_source : c.model.mjcf_path;
+  if (keyframe_.id >= 0) {
+    return (c.gives("model.keyframe") ? c.describeKey("model.keyframe") : c.describeKey(c.model.file_key)) +
+           ": keyframe '" + keyframe_.name + "' of " + model;
+  }
+  return c.describeKey(c.model.file_key) + ": the initial state (qpos0) of " + model;
+}
+
+// Every position finite, and every controlled joint inside its range: a start outside it (a
+// q0 in degrees, a keyframe of another model) would run with the range guarantee undone.
+void Plant::checkInitialState(const Config& c) const {
+  const mjModel* m = model_.get();
+  for (int j = 0; j < m->njnt; ++j) {
+    const int n = m->jnt_type[j] == mjJNT_FREE ? 7 : m->jnt_type[j] == mjJNT_BALL ? 4 : 1;
+    for (int i = 0; i < n; ++i) {
+      const double q = data_->qpos[m->jnt_qposadr[j] + i];
+      if (!std::isfinite(q)) {
+        throw ConfigError(initialStateSource(c) + ": joint '" + jointName(m, j) + "' starts at " + formatNumber(q) +
+                          "; positions must be finite numbers");
+      }
+    }
+  }
+  const JointRanges ranges = armRanges();
+  for (int i = 0; i < armDof(); ++i) {
+    const double q = data_->qpos[arm_qposadr_[static_cast<size_t>(i)]], lo = ranges.lo[i], hi = ranges.hi[i];
+    if (!ranges.limited(i) || (q >= lo - 1e-9 * (hi - lo) && q <= hi + 1e-9 * (hi - lo))) continue;
+    const bool hinge = m->jnt_type[arm_joint_ids_[static_cast<size_t>(i)]] == mjJNT_HINGE;
+    const double as_radians = q * M_PI / 180.0;
+    const bool degrees = hinge && std::abs(q) > M_PI && as_radians >= lo && as_radians <= hi;
+    throw ConfigError(initialStateSource(c) + ": joint '" + arm_names_[static_cast<size_t>(i)] + "' starts at " +
+                      formatNumber(q) + (hinge ? " rad" : " m") + ", outside its range [" + formatNumber(lo) + ", " +
+                      formatNumber(hi) + "]" +
+                      (degrees ? " (degrees? " + formatNumber(q) + " deg is " + formatNumber(as_radians) +
+                                     " rad, inside the range; vmsim takes radians)"
+                               : ""));
   }
 }
 

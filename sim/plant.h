@@ -133,6 +133,8 @@ class Plant {
   void namedArmJoints(const Config& c, const std::string& model_name);  // model.joints given
   void indexArmJoints();  // addresses and names of the arm joints, dof_names_
   void setInitialState(const Config& c);
+  void checkInitialState(const Config& c) const;  // throws ConfigError naming the joint, value, range
+  std::string initialStateSource(const Config& c) const;
   bool isVehicleJoint(int j) const;
 
   ModelPtr model_;

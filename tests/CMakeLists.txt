@@ -79,6 +79,7 @@ vmsim_add_test_binary(sim
   sim/model/model_cache_test.cc
   sim/model/model_joint_ranges_test.cc
   sim/plant_test.cc
+  sim/run_health_test.cc
   sim/planar_workspace_test.cc
   sim/log/run_log_test.cc
   sim/step_input_recorder_test.cc

@@ -101,6 +101,13 @@ void putVehicle(const Config& c, const VehicleSummary& v, json* j) {
   (*j)["vehicle"] = veh;
 }
 
+// Measured conditions a user must know (sim/run_health.h), always present (empty: none).
+void putWarnings(const RunResult& r, json* j) {
+  json w = json::array();
+  for (const RunWarning& x : r.warnings) w.push_back({{"kind", x.kind}, {"message", x.message}});
+  (*j)["warnings"] = w;
+}
+
 void putColumnsAndWorkspace(const RunResult& r, json* j) {
   json cols = json::array();
   for (const LogColumnInfo& col : r.log_columns)
@@ -122,6 +129,7 @@ std::string summaryJson(const Config& c, const RunResult& r) {
   putModelUse(r.model, &j);
   putTasks(c, r, &j);
   putVehicle(c, r.vehicle, &j);
+  putWarnings(r, &j);
   putColumnsAndWorkspace(r, &j);
   return j.dump(2) + "\n";
 }

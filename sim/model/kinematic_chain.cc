@@ -48,6 +48,11 @@ std::string bodyName(const mjModel* m, int b) {
   return n && *n ? n : "body" + std::to_string(b);
 }
 
+std::string actuatorName(const mjModel* m, int a) {
+  const char* n = mj_id2name(m, mjOBJ_ACTUATOR, a);
+  return n && *n ? n : "actuator" + std::to_string(a);
+}
+
 std::string jointList(const mjModel* m, const std::vector<int>& joints) {
   std::string s;
   for (int j : joints) s += (s.empty() ? "" : ", ") + jointName(m, j);

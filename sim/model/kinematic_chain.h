@@ -19,9 +19,10 @@ std::vector<int> chainJoints(const mjModel* m, int root_body, int tip_body);
 // Hinge and slide joints of the model not in `chain` and not in `excluded` (for messages).
 std::vector<int> jointsOffChain(const mjModel* m, const std::vector<int>& chain, const std::vector<int>& excluded);
 
-// "name" of a joint / body, or "joint<id>" / "body<id>" when it has none.
+// "name" of a joint / body / actuator, or "joint<id>" / "body<id>" / "actuator<id>" when it has none.
 std::string jointName(const mjModel* m, int j);
 std::string bodyName(const mjModel* m, int b);
+std::string actuatorName(const mjModel* m, int a);
 
 // Comma-separated names of the joints.
 std::string jointList(const mjModel* m, const std::vector<int>& joints);

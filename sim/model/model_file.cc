@@ -162,7 +162,6 @@ LoadedModel loadModelFile(const std::string& path) {
     throw ConfigError(describeElement(path, *main.doc->RootElement()) + ": not a robot model: the root element is <" +
                       root + ">; vmsim reads MJCF (<mujoco>) and URDF (<robot>)");
   }
-  for (const std::string& w : out.warnings) std::fprintf(stderr, "vmsim: warning: %s\n", w.c_str());
 
   bool changed = false;
   for (const auto& f : tree.files) changed = changed || f->changed;

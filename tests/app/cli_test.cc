@@ -459,8 +459,7 @@ TEST(Cli, RunPrintsTheControlledJointsKeyframeAndDrive) {
   for (const char* s :
        {"dofs          joint1, joint2, joint3, joint4, joint5, joint6, joint7  (end effector: site 'tcp')",
         "not controlled finger_joint1, finger_joint2", "initial state keyframe 'home' (model.keyframe)",
-        "drive         actuators (low_level.drive: auto)",
-        "warning: actuators not on the controlled joints (gripper)"}) {
+        "drive         actuators (low_level.drive: auto)", "drive: actuators not on the controlled joints (gripper)"}) {
     EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
   }
 }

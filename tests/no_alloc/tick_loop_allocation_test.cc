@@ -197,7 +197,8 @@ TEST(ExperimentLoop, NoAllocationPerTick) {
         "tracking_k10", "arm7_joint_limits", "uvms_task_priority", "wheeled_task_priority"}) {
     auto allocationsOfRun = [&](double duration) {
       const Config c = loadConfigFile(repoPath(std::string("configs/") + name + ".yaml"),
-                                      {"sim.duration=" + std::to_string(duration), "output.log_every=1"});
+                                      {"sim.duration=" + std::to_string(duration), "output.log_every=1",
+                                       "metrics.settle_threshold=100"});  // no run-end warning in either run
       RunOptions o;
       o.out_dir = out.string();
       o.write_summary = false;  // its length (wall time) varies, and it is written once

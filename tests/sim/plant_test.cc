@@ -299,5 +299,70 @@ TEST(Plant, UrdfArmWithABodyEndEffector) {
   }
 }
 
+// A start outside a controlled joint's range is refused at check, naming the joint, the value,
+// the range and where the value came from: model.q0 written in degrees (with the hint), a
+// keyframe of the user's model in degrees, and a keyframe holding NaN.
+TEST(Plant, AnInitialPositionOutsideItsRangeOrNotFiniteIsRefused) {
+  const std::string arm = testing::writeModelFile("arm.xml", testing::kMenagerieStyleArm);
+  const std::string base = "model:\n  mjcf: " + arm + "\n  site: grasp\n";
+  const auto errorOf = [&](const std::string& extra, const std::vector<std::string>& sets = {}) -> std::string {
+    try {
+      Plant plant(inlineConfig(base + extra, sets));
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  EXPECT_EQ(errorOf(""), "(no error)");  // the home keyframe, inside every range
+  const std::string degrees = errorOf("  q0: [17, 52, -69, 0]\n");
+  EXPECT_NE(degrees.find("key 'model.q0': joint 'j1' starts at 17 rad, outside its range [-2.9, 2.9]"),
+            std::string::npos)
+      << degrees;
+  EXPECT_NE(degrees.find("degrees? 17 deg is 0.29670597283903605 rad"), std::string::npos) << degrees;
+  const std::string far = errorOf("  q0: [0.1, 3, 0, 0]\n");  // j2's range is [0.2, 2.5]
+  EXPECT_NE(far.find("joint 'j2' starts at 3 rad, outside its range [0.2, 2.5]"), std::string::npos) << far;
+  EXPECT_EQ(far.find("degrees?"), std::string::npos) << far;
+  std::string model = testing::kMenagerieStyleArm;
+  const std::string reach = "qpos=\"-0.5 0.5 -0.4 0.2 0.04 0.04\"";
+  model.replace(model.find(reach), reach.size(), "qpos=\"-30 30 -25 10 0.04 0.04\"");
+  const std::string keyed = testing::writeModelFile("keyed.xml", model);
+  const std::string key = errorOf("", {"model.mjcf=" + keyed, "model.keyframe=reach"});
+  EXPECT_NE(key.find("key 'model.keyframe': keyframe 'reach' of " + keyed + ": joint 'j1' starts at -30 rad"),
+            std::string::npos)
+      << key;
+  model = testing::kMenagerieStyleArm;
+  model.replace(model.find("qpos=\"0.3 0.9"), 13, "qpos=\"nan 0.9");
+  const std::string nan_key = testing::writeModelFile("nan.xml", model);
+  const std::string nan = errorOf("", {"model.mjcf=" + nan_key});
+  EXPECT_NE(nan.find("keyframe 'home' of " + nan_key + ": joint 'j1' starts at nan; positions must be finite"),
+            std::string::npos)
+      << nan;
+}
+
+// An arm on a body with a free joint (a hull the user forgot to declare) is not run as a fixed
+// base in silence: check names the body and what to set; vehicle.type none, given, accepts it.
+TEST(Plant, AnArmOnAFreeBodyWithoutAVehicleTypeIsRefused) {
+  std::string model = testing::kMenagerieStyleArm;
+  model.replace(model.find("<body name=\"base\" childclass=\"arm\">"), 35,
+                "<body name=\"hull\" pos=\"0 0 1\"><freejoint/><geom type=\"box\" size=\".3 .2 .1\"/>"
+                "<body name=\"base\" childclass=\"arm\">");
+  model.replace(model.find("    </body>\n  </worldbody>"), 12, "    </body></body>\n");
+  model.replace(model.find("<keyframe>"), model.find("</keyframe>") + 11 - model.find("<keyframe>"), "");
+  const std::string path = testing::writeModelFile("hull_arm.xml", model);
+  const std::string yaml = "model:\n  mjcf: " + path + "\n  site: grasp\n  q0: [0, 1, -1, 0]\n";
+  try {
+    Plant plant(inlineConfig(yaml));
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("key 'vehicle.type' (default)"), std::string::npos) << m;
+    EXPECT_NE(m.find("carried by body 'hull'"), std::string::npos) << m;
+    EXPECT_NE(m.find("vehicle.body: hull"), std::string::npos) << m;
+  }
+  EXPECT_NO_THROW(Plant(inlineConfig(yaml + "vehicle:\n  type: none\n")));
+  const Plant floating(inlineConfig(yaml + "vehicle:\n  type: floating\n  body: hull\n"));
+  EXPECT_EQ(floating.nnu(), 6);
+}
+
 }  // namespace
 }  // namespace vmsim
