@@ -71,6 +71,7 @@ add_library(vmsim_config STATIC
   config/effective_config.cc
   config/run_size.cc
   config/task_config.cc
+  config/yaml_text.cc
 )
 target_include_directories(vmsim_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vmsim_config PUBLIC vmsim_control vmsim_io yaml-cpp PRIVATE vmsim_warnings)

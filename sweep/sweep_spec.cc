@@ -11,6 +11,7 @@
 
 #include "core/config/config.h"
 #include "core/config/config_where.h"
+#include "core/config/yaml_text.h"
 #include "core/io/text_file.h"
 #include "sweep/sweep_metrics.h"
 
@@ -175,13 +176,7 @@ class Parser {
 
   // The file as YAML: a mapping with only the top-level keys kTopKeys.
   YAML::Node loadTopLevel(const std::string& text) const {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& ex) {
-      throw ConfigError(source_ + ":" + std::to_string(ex.mark.line + 1) + ":" + std::to_string(ex.mark.column + 1) +
-                        ": YAML syntax error: " + ex.msg);
-    }
+    const YAML::Node root = parseYamlText(text, source_);  // syntax errors, keys given twice
     if (!root.IsMap()) fail(root, "(top level)", "a sweep file is a mapping with keys: " + join(kTopKeys, ", "));
     checkKeys(root, kTopKeys, "sweep");
     return root;

@@ -57,6 +57,7 @@ vmsim_add_test_binary(core
   core/kinematics/unicycle_test.cc
   core/kinematics/vehicle_pose_test.cc
   core/control/velocity_limits_test.cc
+  core/config/yaml_text_test.cc
 )
 
 vmsim_add_test_binary(sim

@@ -6,6 +6,7 @@
 
 #include "core/config/config_where.h"
 #include "core/config/dh_table_file.h"
+#include "core/config/yaml_text.h"
 #include "core/io/number_format.h"
 #include "core/io/text_file.h"
 
@@ -14,20 +15,24 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Value at a dotted key, or the schema default.
-YAML::Node valueOf(const YAML::Node& root, const std::string& key) {
-  YAML::Node n = YAML::Clone(root);
+// The node at a dotted key of the tree (with its mark); a null node when absent.
+YAML::Node lookupKey(const YAML::Node& root, const std::string& key) {
+  YAML::Node n = root;
   std::stringstream ss(key);
   std::string part;
-  bool found = true;
   while (std::getline(ss, part, '.')) {
-    if (!n.IsMap() || !n[part]) {
-      found = false;
-      break;
-    }
-    n = n[part];
+    if (!n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node& cn = n;  // const: a missing key is not inserted
+    const YAML::Node child = cn[part];
+    if (!child) return YAML::Node(YAML::NodeType::Undefined);
+    n.reset(child);
   }
-  if (found) return n;
+  return n;
+}
+
+// Value at a dotted key (the tree's node, with its mark), or the schema default.
+YAML::Node valueOf(const YAML::Node& root, const std::string& key) {
+  if (const YAML::Node n = lookupKey(root, key)) return n;
   const SchemaEntry* e = findSchemaEntry(key);
   if (!e) throw std::logic_error("config key not in schema: " + key);
   return std::string(e->default_yaml).empty() ? YAML::Node() : YAML::Load(e->default_yaml);
@@ -194,7 +199,7 @@ void buildSim(const YAML::Node& root, const ValueOrigins& origins, Config* out) 
 }
 
 // vehicle.
-void buildVehicle(const YAML::Node& root, const ValueOrigins& origins, Config* out) {
+void buildVehicle(const YAML::Node& root, const ValueOrigins&, Config* out) {
   Config& c = *out;
   VehicleConfig& veh = c.vehicle;
   parseChoice(text(root, "vehicle.type"), &veh.type);
@@ -202,18 +207,18 @@ void buildVehicle(const YAML::Node& root, const ValueOrigins& origins, Config* o
   veh.lock = flag(root, "vehicle.lock");
   veh.eta0 = numbers(root, "vehicle.eta0");
   if (!veh.eta0.empty() && veh.eta0.size() != 6) {
-    throw ConfigError(origins.describe("vehicle.eta0", valueOf(root, "vehicle.eta0")) +
+    throw ConfigError(c.describeKey("vehicle.eta0") +
                       ": expected 6 numbers [x, y, z, roll, pitch, yaw] (m, rad), got " +
                       std::to_string(veh.eta0.size()));
   }
   veh.wheel_joints = valueOf(root, "vehicle.wheel_joints").as<std::vector<std::string>>();
   if (veh.type == VehicleType::Wheeled && veh.wheel_joints.size() != 2) {
-    throw ConfigError(origins.describe("vehicle.wheel_joints", valueOf(root, "vehicle.wheel_joints")) +
+    throw ConfigError(describeKeyOr(c, "vehicle.wheel_joints", "vehicle.type") +
                       ": vehicle.type 'wheeled' needs exactly 2 wheel joints [left, right], got " +
                       std::to_string(veh.wheel_joints.size()));
   }
   if (veh.type != VehicleType::Wheeled && !veh.wheel_joints.empty()) {
-    throw ConfigError(origins.describe("vehicle.wheel_joints", valueOf(root, "vehicle.wheel_joints")) +
+    throw ConfigError(c.describeKey("vehicle.wheel_joints") +
                       ": wheel joints are only used with vehicle.type 'wheeled' (the type is '" + toString(veh.type) +
                       "')");
   }
@@ -225,7 +230,7 @@ void buildVehicle(const YAML::Node& root, const ValueOrigins& origins, Config* o
 }
 
 // task.space and target (the rules Target asserts, checked here with the key's line).
-void buildTarget(const YAML::Node& root, const ValueOrigins& origins, Config* out) {
+void buildTarget(const YAML::Node& root, const ValueOrigins&, Config* out) {
   Config& c = *out;
   parseChoice(text(root, "task.space"), &c.task);
   TargetSpec& t = c.target;
@@ -235,14 +240,13 @@ void buildTarget(const YAML::Node& root, const ValueOrigins& origins, Config* ou
   t.radius = num(root, "target.radius");
   const std::vector<double> amp = numbers(root, "target.amplitude");
   if (amp.size() != 2) {
-    throw ConfigError(origins.describe("target.amplitude", valueOf(root, "target.amplitude")) +
-                      ": expected 2 numbers [along u, along v] in m, got " + std::to_string(amp.size()));
+    throw ConfigError(c.describeKey("target.amplitude") + ": expected 2 numbers [along u, along v] in m, got " +
+                      std::to_string(amp.size()));
   }
   t.amplitude = Eigen::Vector2d(amp[0], amp[1]);
   t.normal = vec3(root, "target.normal");
   if (t.normal.norm() < 1e-12) {
-    throw ConfigError(origins.describe("target.normal", valueOf(root, "target.normal")) +
-                      ": the normal must be non-zero");
+    throw ConfigError(c.describeKey("target.normal") + ": the normal must be non-zero");
   }
   t.period = num(root, "target.period");
   t.phase = num(root, "target.phase");
@@ -266,16 +270,15 @@ void buildTarget(const YAML::Node& root, const ValueOrigins& origins, Config* ou
 }
 
 // controller.
-void buildController(const YAML::Node& root, const ValueOrigins& origins, Config* out) {
+void buildController(const YAML::Node& root, const ValueOrigins&, Config* out) {
   Config& c = *out;
   ControllerConfig& k = c.controller;
   parseChoice(text(root, "controller.method"), &k.method);
   k.gain = numbers(root, "controller.gain");
   const int m = taskDimension(c.task);
   if (k.gain.size() != 1 && static_cast<int>(k.gain.size()) != m) {
-    throw ConfigError(origins.describe("controller.gain", valueOf(root, "controller.gain")) + ": " +
-                      std::to_string(k.gain.size()) + " gains given; task '" + toString(c.task) +
-                      "' needs a scalar or " + std::to_string(m));
+    throw ConfigError(c.describeKey("controller.gain") + ": " + std::to_string(k.gain.size()) + " gains given; task '" +
+                      toString(c.task) + "' needs a scalar or " + std::to_string(m));
   }
   k.feedforward = flag(root, "controller.feedforward");
   k.open_loop = flag(root, "controller.open_loop");
@@ -297,7 +300,7 @@ void buildTasks(const YAML::Node& root, const ValueOrigins& origins, Config* out
     c.tasks = parseTaskList(root["tasks"], origins);
     checkTasksFitVehicle(c, c.tasks);
     if (c.tasks.size() > 1 && c.controller.method == SolverMethod::Inverse) {
-      throw ConfigError(origins.describe("controller.method", valueOf(root, "controller.method")) +
+      throw ConfigError(c.describeKey("controller.method") +
                         ": 'inverse' solves square Jacobians only, and the levels below the first of a task stack are "
                         "projected (not square); use pinv, dls, wdls or transpose with `tasks`");
     }
@@ -316,21 +319,6 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   c.settle_threshold = num(root, "metrics.settle_threshold");
   c.log_every = whole(root, "output.log_every");
   return c;
-}
-
-// The node at a dotted key of the tree; a null node when absent.
-YAML::Node lookupKey(const YAML::Node& root, const std::string& key) {
-  YAML::Node n = root;
-  std::stringstream ss(key);
-  std::string part;
-  while (std::getline(ss, part, '.')) {
-    if (!n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    const YAML::Node& cn = n;  // const: a missing key is not inserted
-    const YAML::Node child = cn[part];
-    if (!child) return YAML::Node(YAML::NodeType::Undefined);
-    n.reset(child);
-  }
-  return n;
 }
 
 }  // namespace
@@ -462,13 +450,7 @@ Config loadConfigString(const std::string& text_in, const std::string& source_na
                         const std::vector<std::string>& overrides) {
   ValueOrigins origins;
   origins.file = source_name;
-  YAML::Node root;
-  try {
-    root = YAML::Load(text_in);
-  } catch (const YAML::Exception& ex) {
-    throw ConfigError(source_name + ":" + std::to_string(ex.mark.line + 1) + ":" + std::to_string(ex.mark.column + 1) +
-                      ": YAML syntax error: " + ex.msg);
-  }
+  YAML::Node root = parseYamlText(text_in, source_name);  // a key given twice is an error here
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) {
     throw ConfigError(

@@ -7,6 +7,7 @@
 #include "core/choices.h"
 #include "core/config/config_where.h"
 #include "core/config/task_config.h"
+#include "core/config/yaml_text.h"
 
 namespace vmsim {
 namespace {
@@ -399,6 +400,10 @@ void applyOverride(YAML::Node root, const std::string& assignment, ValueOrigins*
     value = YAML::Load(assignment.substr(eq + 1));
   } catch (const YAML::Exception& ex) {
     throw ConfigError(where + ": key '" + clipForMessage(key) + "': the value is not valid YAML: " + ex.msg);
+  }
+  if (std::optional<DuplicateKey> d = findDuplicateKey(value, key)) {
+    d->first = d->second = YAML::Mark::null_mark();  // lines of the value text, not of a file
+    throw ConfigError(where + ": " + duplicateKeyText(*d));
   }
   std::vector<std::string> parts = split(key, '.');
   for (const auto& p : parts) {

@@ -4,6 +4,7 @@
 
 #include "core/config/config.h"
 #include "core/config/config_where.h"
+#include "core/config/yaml_text.h"
 #include "core/io/text_file.h"
 
 namespace vmsim {
@@ -11,13 +12,7 @@ namespace vmsim {
 DhTableFile loadDhTableFile(const std::string& path, const std::string& named_by) {
   const std::string of = named_by.empty() ? "" : " (the DH table of " + named_by + ")";
   const std::string text = readInputFile(path, "DH table");  // regular files of at most 64 MiB
-  YAML::Node file;
-  try {
-    file = YAML::Load(text);
-  } catch (const YAML::Exception& ex) {
-    throw ConfigError(path + ":" + std::to_string(ex.mark.line + 1) + ":" + std::to_string(ex.mark.column + 1) +
-                      ": YAML syntax error: " + ex.msg + of);
-  }
+  const YAML::Node file = parseYamlText(text, path, of);     // syntax errors, keys given twice
   if (!file.IsMap() || !file["joints"]) {
     throw ConfigError(markText(path, file) +
                       ": key 'joints': a DH table file is a mapping with a 'joints:' list of rows" + of);

@@ -521,5 +521,80 @@ TEST(Cli, DhTableFileErrorsNameTheTableLine) {
   }
 }
 
+// A key given twice (a section, a key of a section, a key of a task) is validated in every copy
+// by yaml-cpp's tree but looked up as the first: the run silently used the first copy. Every
+// YAML input (config, --set value, sweep file, DH table file) refuses it naming both lines.
+TEST(Cli, AKeyGivenTwiceIsBadInputNamingBothLines) {
+  const std::string dir = cliDir("twice");
+  const std::string model = "model:\n  mjcf: " + repoPath("mjcf/planar2.xml") + "\n";
+  const std::vector<std::pair<std::string, std::string>> configs = {
+      {model + "controller:\n  gain: 2\ncontroller:\n  gain: 5\n",
+       "twice.yaml:5:1: key 'controller': given twice, at lines 3 and 5; a key may appear once in a mapping"},
+      {model + "controller:\n  gain: 2\n  method: pinv\n  gain: 5\n",
+       "twice.yaml:6:3: key 'controller.gain': given twice, at lines 4 and 6"},
+      {model + "tasks:\n  - type: posture\n    gain: 1\n    gain: 3\n  - type: ee\n",
+       "twice.yaml:6:5: key 'tasks[0].gain': given twice, at lines 5 and 6"},
+  };
+  for (const auto& [yaml, expected] : configs) {
+    std::ofstream(dir + "/twice.yaml") << yaml;
+    const auto r = runVmsim("check " + dir + "/twice.yaml");
+    EXPECT_EQ(r.exit_code, 2) << yaml << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
+  }
+  std::ofstream(dir + "/once.yaml") << model;
+  const auto set = runVmsim("check " + dir + "/once.yaml --set 'controller={gain: 1, gain: 5}'");
+  EXPECT_EQ(set.exit_code, 2) << set.output;
+  EXPECT_NE(set.output.find("--set controller={gain: 1, gain: 5}: key 'controller.gain': given twice"),
+            std::string::npos)
+      << set.output;
+  std::ofstream(dir + "/sweep.yaml") << "base: " << repoPath("configs/planar2_tracking.yaml")
+                                     << "\nset:\n  sim.duration: 0.1\ngrid:\n  controller.gain: [1, 2]\n"
+                                        "set:\n  sim.duration: 0.2\n";
+  const auto sweep = runVmsim("sweep " + dir + "/sweep.yaml --no-plot -q --out " + dir + "/sweep_out");
+  EXPECT_EQ(sweep.exit_code, 2) << sweep.output;
+  EXPECT_NE(sweep.output.find("sweep.yaml:6:1: key 'set': given twice, at lines 2 and 6"), std::string::npos)
+      << sweep.output;
+  std::ofstream(dir + "/arm.yaml") << "model:\n  dh: table.yaml\n";
+  std::ofstream(dir + "/table.yaml") << "joints:\n  - {type: revolute, d: 0.1, a: 0.5, d: 0.2}\n";
+  const auto dh = runVmsim("check " + dir + "/arm.yaml");
+  EXPECT_EQ(dh.exit_code, 2) << dh.output;
+  EXPECT_NE(dh.output.find("table.yaml:2:38: key 'joints[0].d': given twice, at columns 22 and 38 of line 2"),
+            std::string::npos)
+      << dh.output;
+}
+
+// yaml-cpp's message for a tab in the indentation ("illegal map value") does not say "tab".
+TEST(Cli, ATabInTheIndentationIsNamed) {
+  const std::string dir = cliDir("tab");
+  std::ofstream(dir + "/tab.yaml") << "model:\n  mjcf: " << repoPath("mjcf/planar2.xml") << "\nsim:\n\tduration: 1\n";
+  const auto r = runVmsim("check " + dir + "/tab.yaml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(dir + "/tab.yaml:4:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("line 4 indents with a tab; YAML indents with spaces only"), std::string::npos) << r.output;
+}
+
+// A rule about a key the file leaves out (or gives) names the line of the key that asks for it,
+// not the document's first line.
+TEST(Cli, ARuleAboutAKeyNamesTheLineOfTheKeyThatAsks) {
+  const std::string dir = cliDir("asking_key");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"model:\n  mjcf: " + repoPath("mjcf/wheeled_arm.xml") +
+           "\n  site: ee\nvehicle:\n  type: wheeled\n"
+           "  body: chassis\n",
+       "ask.yaml:5:9: key 'vehicle.type' (with the default vehicle.wheel_joints: []): vehicle.type 'wheeled' needs "
+       "exactly 2 wheel joints"},
+      {"model:\n  mjcf: " + repoPath("mjcf/planar2.xml") +
+           "\ntask:\n  space: planar\ncontroller:\n"
+           "  method: inverse\ntasks:\n  - type: ee\n  - type: posture\n",
+       "ask.yaml:6:11: key 'controller.method': 'inverse' solves square Jacobians only"},
+  };
+  for (const auto& [yaml, expected] : cases) {
+    std::ofstream(dir + "/ask.yaml") << yaml;
+    const auto r = runVmsim("check " + dir + "/ask.yaml");
+    EXPECT_EQ(r.exit_code, 2) << yaml << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
+  }
+}
+
 }  // namespace
 }  // namespace vmsim
