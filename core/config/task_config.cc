@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/io/number_format.h"
+
 namespace vmsim {
 
 const std::vector<TaskTypeInfo>& taskTypeTable() {
@@ -55,6 +57,10 @@ const std::string& taskListDescription() {
 
 namespace {
 
+constexpr double kMaxTaskGain = 1e6;    // [1/s]
+constexpr double kMaxTaskMargin = 1e6;  // [rad | m]
+constexpr double kMaxTaskValue = 1e6;   // [rad | m] a posture q, an attitude or heading angle
+
 std::string join(const std::vector<TaskKey>& keys) {
   std::string s;
   for (const TaskKey& k : keys) s += (s.empty() ? "" : ", ") + std::string(k.name);
@@ -68,7 +74,7 @@ class TaskParser {
 
   TaskConfig parse(const YAML::Node& n) const {
     if (!n.IsMap())
-      fail("", n, "'" + valueText(n) + "' is not a task {type: ..., ...}; types are: " + choiceList<TaskType>(", "));
+      fail("", n, quoted(n) + " is not a task {type: ..., ...}; types are: " + choiceList<TaskType>(", "));
     if (!n["type"]) fail("", n, "a task needs a 'type'; types are: " + choiceList<TaskType>(", "));
     TaskConfig c;
     c.params.type = parseType(n["type"]);
@@ -107,7 +113,7 @@ class TaskParser {
     if (type.IsScalar() && parseChoice(type.Scalar(), &t)) return t;
     std::vector<std::string> names;
     for (const TaskTypeInfo& i : taskTypeTable()) names.push_back(toString(i.type));
-    const std::string v = type.IsScalar() ? type.Scalar() : valueText(type);
+    const std::string v = clipForMessage(type.IsScalar() ? type.Scalar() : valueText(type));
     const std::string near = nearestWord(v, names);
     fail("type", type,
          "unknown task type '" + v + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
@@ -127,7 +133,7 @@ class TaskParser {
       for (const TaskKey& t : info.keys) names.push_back(t.name);
       const std::string near = nearestWord(k, names);
       fail(k, kv.first,
-           "unknown key '" + k + "' for a " + toString(info.type) + " task" +
+           "unknown key '" + clipForMessage(k) + "' for a " + toString(info.type) + " task" +
                (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; its keys are: " +
                (info.keys.empty() ? std::string("none (ee uses task.space, target and controller.gain)")
                                   : join(info.keys)));
@@ -137,28 +143,46 @@ class TaskParser {
   void readKeys(const YAML::Node& n, TaskConfig* c) const {
     TaskParams& p = c->params;
     if (n["gain"]) {
-      p.gain = vector(numbers(n["gain"], "gain", "1/s", true));
-      if (!(p.gain.array() > 0).all()) fail("gain", n["gain"], "gains must be > 0 [1/s], got " + valueText(n["gain"]));
+      p.gain = vector(bounded(n["gain"], "gain", "1/s", true, {0, true, kMaxTaskGain}));
       c->gain_where = where("gain", n["gain"]);
     }
-    if (n["margin"]) {
-      p.margin = number(n["margin"], "margin", "rad | m");
-      if (!(p.margin > 0))
-        fail("margin", n["margin"], "the margin must be > 0 [rad | m], got " + valueText(n["margin"]));
-    }
+    if (n["margin"]) p.margin = bounded(n["margin"], "margin", "rad | m", true, {0, true, kMaxTaskMargin})[0];
     if (n["axes"]) p.axes = axes(n["axes"]);
     if (n["rpy"]) {
-      const std::vector<double> v = numbers(n["rpy"], "rpy", "rad", false);
-      if (v.size() != 3)
-        fail("rpy", n["rpy"], "expected 3 numbers [roll, pitch, yaw] (rad), got " + valueText(n["rpy"]));
+      const std::vector<double> v = bounded(n["rpy"], "rpy", "rad", false, {-kMaxTaskValue, false, kMaxTaskValue});
+      if (v.size() != 3) fail("rpy", n["rpy"], "expected 3 numbers [roll, pitch, yaw] (rad), got " + quoted(n["rpy"]));
       p.rpy = Eigen::Vector3d(v[0], v[1], v[2]);
     }
-    if (n["yaw"]) p.yaw = number(n["yaw"], "yaw", "rad");
+    if (n["yaw"]) p.yaw = bounded(n["yaw"], "yaw", "rad", true, {-kMaxTaskValue, false, kMaxTaskValue})[0];
     if (n["q"]) {
-      p.q = vector(numbers(n["q"], "q", "rad | m", false));
+      p.q = vector(bounded(n["q"], "q", "rad | m", false, {-kMaxTaskValue, false, kMaxTaskValue}));
       c->q_where = where("q", n["q"]);
     }
   }
+
+  // The allowed range of a task number.
+  struct Bounds {
+    double lo;
+    bool lo_open;  // lo itself not allowed
+    double hi;
+  };
+
+  // numbers(), each within `b`: "'1e308' is out of range; allowed: >= -1e+06 and <= 1e+06 [rad | m]".
+  std::vector<double> bounded(const YAML::Node& n, const std::string& sub, const char* unit, bool scalar_ok,
+                              const Bounds& b) const {
+    const std::vector<double> v = numbers(n, sub, unit, scalar_ok);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if ((b.lo_open ? v[i] > b.lo : v[i] >= b.lo) && v[i] <= b.hi) continue;
+      const YAML::Node& at = n.IsSequence() ? n[i] : n;
+      fail(sub, at,
+           quoted(at) + " is out of range; allowed: " + (b.lo_open ? "> " : ">= ") + formatNumber(b.lo) +
+               " and <= " + formatNumber(b.hi) + " [" + unit + "]");
+    }
+    return v;
+  }
+
+  // A value as a message quotes it: '...', cut when huge.
+  static std::string quoted(const YAML::Node& n) { return "'" + clipForMessage(valueText(n)) + "'"; }
 
   static Eigen::VectorXd vector(const std::vector<double>& v) {
     return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
@@ -166,7 +190,7 @@ class TaskParser {
 
   double number(const YAML::Node& n, const std::string& sub, const char* unit) const {
     double v = 0;
-    if (!readTaskNumber(n, &v)) fail(sub, n, "'" + valueText(n) + "' is not a number [" + unit + "]");
+    if (!readTaskNumber(n, &v)) fail(sub, n, quoted(n) + " is not a number [" + unit + "]");
     return v;
   }
 
@@ -174,8 +198,7 @@ class TaskParser {
     if (scalar_ok && n.IsScalar()) return {number(n, sub, unit)};
     if (!n.IsSequence() || n.size() == 0) {
       fail(sub, n,
-           "'" + valueText(n) + "' is not " + (scalar_ok ? "a number or " : "") + "a non-empty list of numbers [" +
-               unit + "]");
+           quoted(n) + " is not " + (scalar_ok ? "a number or " : "") + "a non-empty list of numbers [" + unit + "]");
     }
     std::vector<double> v;
     for (const auto& item : n) v.push_back(number(item, sub, unit));
@@ -185,14 +208,14 @@ class TaskParser {
   std::vector<int> axes(const YAML::Node& a) const {
     const std::vector<std::string> valid{"roll", "pitch", "yaw"};
     if (!a.IsSequence() || a.size() == 0 || a.size() > 3)
-      fail("axes", a, "'" + valueText(a) + "' is not a list of 1 to 3 of: roll, pitch, yaw");
+      fail("axes", a, quoted(a) + " is not a list of 1 to 3 of: roll, pitch, yaw");
     std::vector<int> out;
     for (const auto& item : a) {
       const auto it = item.IsScalar() ? std::find(valid.begin(), valid.end(), item.Scalar()) : valid.end();
-      if (it == valid.end()) fail("axes", item, "'" + valueText(item) + "' is not an axis; axes are: roll, pitch, yaw");
+      if (it == valid.end()) fail("axes", item, quoted(item) + " is not an axis; axes are: roll, pitch, yaw");
       const int idx = static_cast<int>(it - valid.begin());
       if (std::find(out.begin(), out.end(), idx) != out.end())
-        fail("axes", item, "axis '" + item.Scalar() + "' is given twice");
+        fail("axes", item, "axis " + quoted(item) + " is given twice");
       out.push_back(idx);
     }
     return out;

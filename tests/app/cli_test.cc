@@ -596,5 +596,37 @@ TEST(Cli, ARuleAboutAKeyNamesTheLineOfTheKeyThatAsks) {
   }
 }
 
+// A task's numbers are bounded: a posture q of 1e308 wrote inf into the log and exited 0.
+TEST(Cli, TaskNumbersOutsideTheirBoundsAreBadInput) {
+  const std::string dir = cliDir("task_bounds");
+  const std::string head = "model:\n  mjcf: " + repoPath("mjcf/planar2.xml") + "\nsim:\n  duration: 0.1\ntasks:\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"  - type: ee\n  - type: posture\n    q: [0, 1e308]\n",
+       "bounds.yaml:8:12: key 'tasks[1].q': '1e308' is out of range; allowed: >= -1e+06 and <= 1e+06 [rad | m]"},
+      {"  - type: ee\n  - type: posture\n    gain: 1e300\n",
+       "bounds.yaml:8:11: key 'tasks[1].gain': '1e300' is out of range; allowed: > 0 and <= 1e+06 [1/s]"},
+      {"  - {type: joint_limits, margin: 1e9}\n  - type: ee\n",
+       "bounds.yaml:6:34: key 'tasks[0].margin': '1e9' is out of range; allowed: > 0 and <= 1e+06 [rad | m]"},
+  };
+  for (const auto& [tasks, expected] : cases) {
+    std::ofstream(dir + "/bounds.yaml") << head + tasks;
+    const auto r = runVmsim("run " + dir + "/bounds.yaml -q --out " + dir + "/out");
+    EXPECT_EQ(r.exit_code, 2) << tasks << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
+  }
+}
+
+// A huge value (a 1 MB keyframe name) is cut in the error line, not echoed whole.
+TEST(Cli, AHugeValueIsCutInTheErrorLine) {
+  const std::string dir = cliDir("huge_value");
+  std::ofstream(dir + "/huge.yaml") << "model:\n  mjcf: " << repoPath("mjcf/panda.xml") << "\n  site: tcp\n"
+                                    << "  keyframe: " << std::string(1 << 20, 'k') << "\n";
+  const auto r = runVmsim("check " + dir + "/huge.yaml");
+  EXPECT_EQ(r.exit_code, 2) << r.output.substr(0, 300);
+  EXPECT_NE(r.output.find("key 'model.keyframe'"), std::string::npos) << r.output.substr(0, 300);
+  EXPECT_NE(r.output.find("(1048576 characters)"), std::string::npos) << r.output.substr(0, 300);
+  EXPECT_LT(r.output.size(), 2000u) << r.output.substr(0, 300);
+}
+
 }  // namespace
 }  // namespace vmsim
