@@ -118,6 +118,10 @@ int runRenderCommand(const RenderArgs& a) {
     printRenderReport(std::cout, observer.framesWritten(), a.video.fps, size, output.written, a.plots);
   }
   if (r.status == RunStatus::Cancelled) return static_cast<int>(kExitInterrupted);
+  if (interrupt.interrupted()) {  // after the last tick: the outputs are whole, the signal is not dropped
+    std::cerr << "vmsim render: interrupted after the run had finished; the outputs are whole\n";
+    return static_cast<int>(kExitInterrupted);
+  }
   return static_cast<int>(r.status == RunStatus::Ok ? kExitOk : kExitRunFailed);
 }
 

@@ -50,6 +50,10 @@ CommandRunner addRunCommand(CLI::App& app) {
         if (a->plots) std::cout << "  plots: " << runPlotFiles() << "\n";
       }
       if (r.status == RunStatus::Cancelled) return static_cast<int>(kExitInterrupted);
+      if (interrupt.interrupted()) {  // after the last tick: the outputs are whole, the signal is not dropped
+        std::cerr << "vmsim run: interrupted after the run had finished; the outputs are whole\n";
+        return static_cast<int>(kExitInterrupted);
+      }
       return static_cast<int>(r.status == RunStatus::Ok ? kExitOk : kExitRunFailed);
     });
   };

@@ -63,6 +63,8 @@ class InterruptGuard {
   InterruptGuard& operator=(const InterruptGuard&) = delete;
 
   const std::atomic<bool>* flag() const { return &g_interrupted; }
+  // A signal arrived (the work may have finished before it saw the flag).
+  bool interrupted() const { return g_interrupted.load(); }
 };
 
 }  // namespace vmsim::app

@@ -7,9 +7,21 @@
 #include "core/version.h"
 #include "sim/model/mujoco_model.h"
 
+namespace {
+
+// The handler is installed before the shared libraries' constructors run: the executable's
+// .preinit_array runs first (after the dynamic loader maps and relocates the libraries), and
+// those constructors (LLVM's, under OSMesa) take tens of milliseconds before main, in which a
+// Ctrl-C would otherwise kill vmsim by the default action.
+void installInterruptHandlerBeforeTheLibraries(int, char**, char**) { vmsim::app::installInterruptHandler(); }
+__attribute__((section(".preinit_array"),
+               used)) void (*const kInstallFirst)(int, char**, char**) = installInterruptHandlerBeforeTheLibraries;
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace vmsim::app;
-  installInterruptHandler();  // before anything: a signal at start-up exits 130, not by its default action
+  installInterruptHandler();  // again (idempotent): a signal at start-up exits 130, not by its default action
   CLI::App app{
       "vmsim: resolved-rate motion control of vehicle-manipulator systems, simulated in MuJoCo.\n"
       "Exit codes: 0 success, 1 the run failed (diverged / output not written), 2 bad input, 130 interrupted\n"

@@ -118,6 +118,12 @@ vmsim_add_test_binary(app
   app/repo_hygiene_test.cc
   app/sweep_cli_test.cc
 )
+# Preloaded into vmsim by Cli.ASignalWhileTheLibrariesStartExits130: SIGINT from a library constructor.
+add_library(vmsim_startup_signal_probe MODULE app/startup_signal_probe.cc)
+target_link_libraries(vmsim_startup_signal_probe PRIVATE vmsim_warnings)
+add_dependencies(app_tests vmsim_startup_signal_probe)
+target_compile_definitions(app_tests PRIVATE
+  VMSIM_STARTUP_SIGNAL_PROBE="$<TARGET_FILE:vmsim_startup_signal_probe>")
 
 # The input fuzzer (tests/fuzz/fuzz.py, Python 3 standard library): a small fixed-seed batch
 # with every suite run; .ci/run runs a larger batch on the sanitizer build.

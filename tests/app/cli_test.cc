@@ -628,5 +628,26 @@ TEST(Cli, AHugeValueIsCutInTheErrorLine) {
   EXPECT_LT(r.output.size(), 2000u) << r.output.substr(0, 300);
 }
 
+// A Ctrl-C in the first milliseconds, while the shared libraries run their constructors (before
+// main; tens of milliseconds with LLVM under OSMesa), killed vmsim by the default action. The
+// probe library, preloaded, raises SIGINT from its constructor, as such a Ctrl-C would.
+TEST(Cli, ASignalWhileTheLibrariesStartExits130) {
+  const std::string dir = cliDir("library_signal");
+  ASSERT_EQ(setenv("LD_PRELOAD", VMSIM_STARTUP_SIGNAL_PROBE, 1), 0);
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string asan_before = asan ? asan : "";
+  setenv("ASAN_OPTIONS", (asan_before + (asan_before.empty() ? "" : ":") + "verify_asan_link_order=0").c_str(), 1);
+  const pid_t pid = testing::spawnVmsim({"check", repoPath("configs/default.yaml")}, dir + "/stderr.txt");
+  unsetenv("LD_PRELOAD");
+  if (asan)
+    setenv("ASAN_OPTIONS", asan_before.c_str(), 1);
+  else
+    unsetenv("ASAN_OPTIONS");
+  ASSERT_GT(pid, 0);
+  const testing::Ending e = testing::waitVmsim(pid, 30);
+  EXPECT_EQ(e.signal, 0) << "killed by signal " << e.signal;
+  EXPECT_EQ(e.exit_code, 130) << testing::readFileText(dir + "/stderr.txt");
+}
+
 }  // namespace
 }  // namespace vmsim
