@@ -13,7 +13,9 @@ add_library(vmsim_app STATIC
   cmd_sweep.cc
   guarded_command.cc
   inspect_report.cc
+  keyframes_export.cc
   render_args.cc
+  replay_paths.cc
   run_report.cc
   sweep_outputs.cc
   sweep_report.cc

@@ -38,26 +38,6 @@ struct RenderArgs {
   bool allow_large = false;
 };
 
-// The frames of the run, ceil(sim.duration * fps); throws std::invalid_argument over kMaxFrames.
-long checkedFrameCount(const Config& config, double fps) {
-  const long frames = render::renderFrameCount(config.sim.duration, fps);
-  if (frames > kMaxFrames) {
-    throw std::invalid_argument("sim.duration " + std::to_string(config.sim.duration) + " s at " + std::to_string(fps) +
-                                " fps is " + std::to_string(frames) + " frames; at most " + std::to_string(kMaxFrames) +
-                                " are rendered");
-  }
-  return frames;
-}
-
-// video.mp4 needs ffmpeg: throws std::runtime_error when it is not on PATH.
-void requireFfmpeg(const std::string& out) {
-  if (render::findExecutable("ffmpeg").empty()) {
-    throw std::runtime_error("cannot write " + (fs::path(out) / "video.mp4").string() +
-                             ": the 'ffmpeg' executable was not found on PATH (install the Debian "
-                             "package ffmpeg, or use --png for PNG frames)");
-  }
-}
-
 // Where the frames go, and the path that names them in messages.
 struct FrameOutput {
   std::unique_ptr<render::FrameSink> sink;

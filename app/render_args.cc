@@ -6,7 +6,11 @@
 #include <regex>
 #include <stdexcept>
 
+#include "core/config/config_schema.h"
+#include "core/io/number_format.h"
+#include "render/render_observer.h"
 #include "render/run_plots.h"
+#include "render/subprocess.h"
 #include "sim/log/run_log.h"
 
 namespace vmsim::app {
@@ -39,7 +43,7 @@ FrameSize parseFrameSize(const std::string& text) {
   static const std::regex re("^([0-9]{1,5})x([0-9]{1,5})$");
   std::smatch m;
   if (!std::regex_match(text, m, re)) {
-    throw std::invalid_argument("--size '" + text + "': expected WIDTHxHEIGHT in pixels, e.g. 640x480");
+    throw std::invalid_argument("--size '" + clipForMessage(text) + "': expected WIDTHxHEIGHT in pixels, e.g. 640x480");
   }
   FrameSize s{std::stoi(m[1].str()), std::stoi(m[2].str())};
   if (s.width < kMinFrameSide || s.height < kMinFrameSide || s.width > kMaxFrameWidth || s.height > kMaxFrameHeight) {
@@ -59,6 +63,24 @@ void checkFps(double fps) {
     std::snprintf(buf, sizeof(buf), "%g", fps);
     throw std::invalid_argument(std::string("--fps ") + buf + ": must be > 0 and <= " +
                                 std::to_string(static_cast<int>(kMaxFps)) + " frames per second");
+  }
+}
+
+long checkedFrameCount(const Config& config, double fps) {
+  const long frames = render::renderFrameCount(config.sim.duration, fps);
+  if (frames > kMaxFrames) {
+    throw std::invalid_argument(config.describeKey("sim.duration") + ": " + formatNumber(config.sim.duration) +
+                                " s at " + formatNumber(fps) + " fps is " + std::to_string(frames) +
+                                " frames; at most " + std::to_string(kMaxFrames) + " are rendered");
+  }
+  return frames;
+}
+
+void requireFfmpeg(const std::string& out) {
+  if (render::findExecutable("ffmpeg").empty()) {
+    throw std::runtime_error("cannot write " + (fs::path(out) / "video.mp4").string() +
+                             ": the 'ffmpeg' executable was not found on PATH (install the Debian "
+                             "package ffmpeg, or use --png for PNG frames)");
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/config/config.h"
 #include "render/render_observer.h"
 
 namespace vmsim::app {
@@ -43,6 +44,14 @@ FrameSize parseFrameSize(const std::string& text);
 
 // fps > 0 and <= kMaxFps; throws std::invalid_argument.
 void checkFps(double fps);
+
+// The frames of a render or replay of `config`, ceil(sim.duration * fps); throws
+// std::invalid_argument (exit 2) naming sim.duration's line over kMaxFrames.
+long checkedFrameCount(const Config& config, double fps);
+
+// video.mp4 needs ffmpeg: throws std::runtime_error (exit 1) naming OUT/video.mp4 when it is
+// not on PATH.
+void requireFfmpeg(const std::string& out);
 
 // The run figures (render/run_plots.h) in <run_dir> from <run_dir>/log.csv; log_y: logarithmic
 // error axis. Throws std::invalid_argument for a malformed log, std::runtime_error if gnuplot fails.

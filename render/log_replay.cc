@@ -1,18 +1,18 @@
 #include "render/log_replay.h"
 
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
-#include <nlohmann/json.hpp>
 
+#include "core/config/run_size.h"
+#include "core/control/rate_controller.h"
+#include "core/io/text_file.h"
+#include "sim/controller_setup.h"
+#include "sim/log/log_matches_config.h"
 #include "sim/model/kinematic_chain.h"
 
 namespace vmsim::render {
 namespace {
-
-namespace fs = std::filesystem;
 
 Eigen::Matrix3d rotationOf(double w, double x, double y, double z) {
   return Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
@@ -20,21 +20,32 @@ Eigen::Matrix3d rotationOf(double w, double x, double y, double z) {
 
 }  // namespace
 
-LoggedRun::LoggedRun(const std::string& run_dir) : dir_(run_dir) {
-  const std::string cfg = (fs::path(run_dir) / "config.effective.yaml").string();
-  const std::string log = (fs::path(run_dir) / "log.csv").string();
-  if (!fs::is_regular_file(cfg)) {
-    throw std::invalid_argument("'" + cfg + "' not found: DIR must be the --out of `vmsim run` or `vmsim render`");
+LoggedRun::LoggedRun(const std::string& run_dir, bool allow_large) : dir_(run_dir) {
+  const std::string cfg = runFile(run_dir, "config.effective.yaml");
+  const std::string log = runFile(run_dir, "log.csv");
+  const std::string summary = runFile(run_dir, "summary.json");
+  if (inputFileProblem(cfg) == "does not exist") {
+    throw ConfigError(cfg + ": does not exist: DIR must be the --out of `vmsim run` or `vmsim render`");
   }
-  if (!fs::is_regular_file(log)) throw std::invalid_argument("'" + log + "' not found");
-  config_ = loadConfigFile(cfg);
+  config_ = loadConfigFile(cfg);  // a regular file of at most 64 MiB, validated as any config
   plant_ = std::make_unique<Plant>(config_);
+  const RateController controller = makeRateController(config_, *plant_);
+  std::vector<std::string> columns;
+  for (const LogColumnInfo& c : logColumnTable(runLogColumns(*plant_, &controller))) columns.push_back(c.name);
+  checkRunSize(config_, static_cast<int>(columns.size()), allow_large);  // as `vmsim run` would refuse it
+  summary_ = readSummaryFile(summary);
+  const std::string problem = inputFileProblem(log, 4ull << 30);
+  if (!problem.empty()) {
+    throw ConfigError(log + ": cannot read the run's log: it " + problem +
+                      (problem == "does not exist" ? "" : std::string("; vmsim reads only regular files")));
+  }
+  checkLogFileSize(log, config_, columns);  // before reading it
   try {
     log_ = readCsvLog(log);
   } catch (const std::runtime_error& e) {
-    throw std::invalid_argument(e.what());
+    throw ConfigError(e.what());
   }
-  if (log_.rows() == 0) throw std::invalid_argument("'" + log + "': no rows to replay");
+  checkLogMatchesConfig(log_, columns, config_, summary_, summary);
   const mjModel* m = plant_->model();
   const std::vector<std::string>& arm = plant_->armJointNames();
   for (std::size_t j = 0; j < arm.size(); ++j) {
@@ -90,12 +101,8 @@ TickRecord LoggedRun::tick(std::size_t r) const {
 
 RunResult LoggedRun::result() const {
   RunResult r;
-  std::ifstream in(fs::path(dir_) / "summary.json");
-  if (!in) return r;
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  const std::string status = j.is_object() ? j.value("status", "ok") : "ok";
-  r.status = status == "ok" ? RunStatus::Ok : status == "cancelled" ? RunStatus::Cancelled : RunStatus::Diverged;
-  r.reason = j.is_object() ? j.value("reason", "") : "";
+  r.status = summary_.status;
+  r.reason = summary_.reason;
   return r;
 }
 

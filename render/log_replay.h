@@ -16,15 +16,19 @@
 #include "core/config/config.h"
 #include "sim/experiment.h"
 #include "sim/log/run_log.h"
+#include "sim/log/summary_file.h"
 #include "sim/plant.h"
 
 namespace vmsim::render {
 
 class LoggedRun {
  public:
-  // Reads DIR/config.effective.yaml and DIR/log.csv and builds the plant. Throws
-  // std::invalid_argument naming the missing file or log column.
-  explicit LoggedRun(const std::string& run_dir);
+  // Reads DIR/config.effective.yaml, DIR/summary.json (when there is one) and DIR/log.csv and
+  // builds the plant. Every input must be a regular file (of at most 64 MiB, the log 4 GiB),
+  // the run within the run-size limits unless allow_large (core/config/run_size.h), and the
+  // log the one a run of the config writes (sim/log/log_matches_config.h). Throws ConfigError
+  // naming the file (and line) and what is expected.
+  explicit LoggedRun(const std::string& run_dir, bool allow_large = false);
 
   const Config& config() const { return config_; }
   Plant& plant() { return *plant_; }
@@ -42,6 +46,7 @@ class LoggedRun {
   const std::vector<double>& col(const std::string& name) const;
   std::string dir_;
   Config config_;
+  SummaryFile summary_;
   std::unique_ptr<Plant> plant_;
   CsvLog log_;
   struct Target {

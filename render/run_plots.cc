@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/text_file.h"
 #include "render/path_plot.h"
 #include "sim/log/run_log.h"
 
@@ -41,12 +42,13 @@ const std::vector<std::string>& runPlotNames() {
 }
 
 std::string columnUnit(const std::string& run_dir, const std::string& column) {
-  std::ifstream in(runFile(run_dir, "summary.json"));
-  if (in) {
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  std::string text;  // a regular file of at most 64 MiB, else no units from it (a FIFO would hang)
+  if (readTextFile(runFile(run_dir, "summary.json"), &text)) {
+    const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
     if (j.is_object() && j.contains("columns") && j["columns"].is_array()) {
       for (const auto& c : j["columns"]) {
-        if (c.is_object() && c.value("name", "") == column) return c.value("unit", "");
+        if (!c.is_object() || !c.contains("name") || c["name"] != column) continue;
+        if (c.contains("unit") && c["unit"].is_string()) return c["unit"].get<std::string>();
       }
     }
   }

@@ -9,8 +9,10 @@ add_library(vmsim_sim STATIC
   drives/joint_velocity_controller.cc
   drives/mass_matrix_rows.cc
   experiment.cc
+  log/log_matches_config.cc
   log/run_log.cc
   log/run_summary.cc
+  log/summary_file.cc
   model/actuator_inventory.cc
   model/drive_plan.cc
   model/end_effector.cc

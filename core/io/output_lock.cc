@@ -46,10 +46,10 @@ bool isStaleTempName(const std::string& name) {
   return pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH;  // its writer is gone
 }
 
-OutputLock::OutputLock(const std::string& dir) {
+OutputLock::OutputLock(const std::string& dir, const std::string& named_as) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
-    throw ConfigError("--out " + dir +
+    throw ConfigError(named_as + " " + dir +
                       ": exists and is not a directory; give a directory (it is created when missing)");
   }
   fs::create_directories(dir, ec);
@@ -65,9 +65,9 @@ OutputLock::OutputLock(const std::string& dir) {
     ::close(fd_);
     fd_ = -1;
     if (err == EWOULDBLOCK) {
-      throw ConfigError("--out " + dir + ": another vmsim process" + (pid.empty() ? "" : " (pid " + pid + ")") +
-                        " is writing this directory (it holds " + path +
-                        "); wait for it to finish or give another --out");
+      throw ConfigError(named_as + " " + dir + ": another vmsim process" + (pid.empty() ? "" : " (pid " + pid + ")") +
+                        " is writing this directory (it holds " + path + "); wait for it to finish" +
+                        (named_as == "--out" ? " or give another --out" : ""));
     }
     throw std::runtime_error(path + ": cannot lock: " + std::strerror(err));
   }

@@ -15,8 +15,9 @@ class OutputLock {
   // (exit 2) when DIR exists and is not a directory, or another process holds the lock (its
   // pid named); std::runtime_error (exit 1) when DIR or the lock file cannot be created.
   // Holding the lock, it removes DIR's stale temporary files (isStaleTempName) that a killed
-  // vmsim left: their process is gone and no other vmsim can be writing DIR.
-  explicit OutputLock(const std::string& dir);
+  // vmsim left: their process is gone and no other vmsim can be writing DIR. `named_as`: what
+  // the messages call DIR ("--out", or "run directory" for the directory a replay reads).
+  explicit OutputLock(const std::string& dir, const std::string& named_as = "--out");
   ~OutputLock();
   OutputLock(const OutputLock&) = delete;
   OutputLock& operator=(const OutputLock&) = delete;

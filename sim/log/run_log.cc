@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/config/config_schema.h"
 #include "core/control/rate_controller.h"
 #include "core/io/atomic_file.h"
 #include "core/io/csv_row_writer.h"
@@ -349,8 +350,9 @@ const std::vector<double>& CsvLog::column(const std::string& name) const {
     if (names[i] == name) return columns[i];
   }
   std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  throw std::runtime_error("'" + path + "': no column '" + name + "'; columns are: " + list);
+  for (std::size_t i = 0; i < names.size() && i < 40; ++i) list += (i ? ", " : "") + clipForMessage(names[i]);
+  if (names.size() > 40) list += ", ... (" + std::to_string(names.size()) + " columns)";
+  throw std::runtime_error(path + ":1: no column '" + clipForMessage(name) + "'; columns are: " + list);
 }
 
 std::vector<std::string> CsvLog::namesWithPrefix(const std::string& prefix) const {
@@ -369,16 +371,16 @@ CsvLog readCsvLog(const std::string& path) {
   // A log of a run an hour long at every tick is well under 4 GiB; a device or FIFO would hang.
   const std::string problem = inputFileProblem(path, 4ull << 30);
   if (!problem.empty() && problem != "does not exist")
-    throw std::runtime_error("cannot read log '" + path + "': it " + problem);
+    throw std::runtime_error(path + ": cannot read the log: it " + problem);
   std::ifstream in(path);
   if (!in) {
-    throw std::runtime_error("cannot open log '" + path + "': " + std::strerror(errno));
+    throw std::runtime_error(path + ": cannot open the log: " + std::strerror(errno));
   }
   CsvLog log;
   log.path = path;
   std::string line;
   if (!std::getline(in, line) || trim(line).empty()) {
-    throw std::runtime_error("log '" + path + "' is empty (expected a header line)");
+    throw std::runtime_error(path + ":1: the log is empty (expected a header line of column names)");
   }
   log.names = splitCommas(trim(line));
   log.columns.assign(log.names.size(), {});
@@ -387,20 +389,21 @@ CsvLog readCsvLog(const std::string& path) {
     ++line_no;
     if (trim(line).empty()) continue;
     const std::vector<std::string> fields = splitCommas(trim(line));
+    const std::string at = path + ":" + std::to_string(line_no) + ": ";
     if (fields.size() != log.names.size()) {
-      throw std::runtime_error("log '" + path + "' line " + std::to_string(line_no) + ": " +
-                               std::to_string(fields.size()) + " fields, header has " +
-                               std::to_string(log.names.size()));
+      throw std::runtime_error(at + std::to_string(fields.size()) + " fields, the header has " +
+                               std::to_string(log.names.size()) + " (a row cut short, or a log of another run)");
     }
     for (std::size_t i = 0; i < fields.size(); ++i) {
       char* end = nullptr;
       const double value = std::strtod(fields[i].c_str(), &end);
       if (fields[i].empty() || end == nullptr || *end != '\0') {
-        throw std::runtime_error("log '" + path + "' line " + std::to_string(line_no) + ", column '" + log.names[i] +
-                                 "': not a number: '" + fields[i] + "'");
+        throw std::runtime_error(at + "column '" + clipForMessage(log.names[i]) + "': '" + clipForMessage(fields[i]) +
+                                 "' is not a number");
       }
       log.columns[i].push_back(value);
     }
+    log.row_lines.push_back(line_no);
   }
   return log;
 }

@@ -93,6 +93,7 @@ struct CsvLog {
   std::string path;
   std::vector<std::string> names;            // header, in file order
   std::vector<std::vector<double>> columns;  // columns[i] holds every row of names[i]
+  std::vector<long> row_lines;               // the file line of each row (the header is line 1)
 
   std::size_t rows() const { return columns.empty() ? 0 : columns.front().size(); }
   bool has(const std::string& name) const;
@@ -102,7 +103,8 @@ struct CsvLog {
   std::vector<std::string> namesWithPrefix(const std::string& prefix) const;
 };
 
-// Throws std::runtime_error naming `path` (and line) if missing, empty or malformed.
+// Throws std::runtime_error "PATH[:LINE]: ..." if missing, not a regular file of at most 4 GiB,
+// empty or malformed.
 CsvLog readCsvLog(const std::string& path);
 
 // The path of the file `name` (log.csv, summary.json, ...) in the run directory `run_dir`;

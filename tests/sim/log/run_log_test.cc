@@ -57,7 +57,7 @@ TEST(CsvLog, MalformedRowNamesFileAndLine) {
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find(path), std::string::npos) << what;
-    EXPECT_NE(what.find("line 3"), std::string::npos) << what;
+    EXPECT_NE(what.find(path + ":3: column 'x'"), std::string::npos) << what;
     EXPECT_NE(what.find("'x'"), std::string::npos) << what;
   }
   EXPECT_THROW(readCsvLog(writeFile(dir, "t,x\n0,1,2\n")), std::runtime_error);
