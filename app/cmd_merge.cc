@@ -24,7 +24,8 @@ CommandRunner addMergeCommand(CLI::App& app) {
       "merge",
       "Combine the output directories of `vmsim sweep --shard I/N` runs into the results of the whole sweep "
       "(results.csv, report.md, sweep.json byte-identical to an unsharded run; error_norm.png and path.png, each "
-      "with a PDF copy, when the shards kept their logs with --keep-logs). Exit 1 when runs are missing or cancelled.");
+      "with a PDF copy, when the shards kept their logs with --keep-logs). Exit 1 when runs are missing, failed or "
+      "cancelled.");
   cmd->add_option("dirs", a->dirs, "Shard output directories (each with sweep.json and results.csv)")
       ->required()
       ->check(CLI::ExistingDirectory);
@@ -53,6 +54,12 @@ CommandRunner addMergeCommand(CLI::App& app) {
         std::cerr << "vmsim merge: incomplete: " << m.missing.size() << " runs missing:";
         for (std::size_t i = 0; i < m.missing.size() && i < 20; ++i) std::cerr << " " << m.missing[i];
         std::cerr << (m.missing.size() > 20 ? " ..." : "") << " (rerun their shards)\n";
+        code = kExitRunFailed;
+      }
+      if (m.failed > 0) {
+        std::cerr
+            << "vmsim merge: " << m.failed
+            << " runs failed (status 'failed': their outputs were not written); rerun their shards with --resume\n";
         code = kExitRunFailed;
       }
       if (m.cancelled > 0) {

@@ -52,13 +52,13 @@ std::size_t selectedRunCount(const SweepSpec& spec, const Shard& shard) {
   return selected;
 }
 
-// 130 when cancelled; 1 with --strict when a run is not ok, or when the figures failed; else 0.
-int sweepExitCode(const SweepOutcome& out, bool strict, const SweepPlotsDrawn& plots) {
-  if (out.cancelled) return kExitInterrupted;
-  if (strict) {
-    for (const SweepRunRecord& r : out.records) {
-      if (r.status != "ok") return kExitRunFailed;
-    }
+// 130 when interrupted (even after the last run: the signal is never dropped); 1 when a run
+// failed (its outputs could not be written), with --strict when a run is not ok, or when the
+// figures failed; else 0 (diverged runs are results).
+int sweepExitCode(const SweepOutcome& out, bool strict, const SweepPlotsDrawn& plots, bool interrupted) {
+  if (out.cancelled || interrupted) return kExitInterrupted;
+  for (const SweepRunRecord& r : out.records) {
+    if (r.status == "failed" || (strict && r.status != "ok")) return kExitRunFailed;
   }
   return plots.failed ? kExitRunFailed : kExitOk;
 }
@@ -86,7 +86,9 @@ int runSweepCommand(const SweepArgs& a) {
     printSweepReport(std::cout, spec, s.shard, out, by_status, {s.out_dir, !a.no_plot && plots.listed(), a.keep_logs});
   }
   printSweepNotes(std::cerr, out, by_status, s.out_dir);
-  return sweepExitCode(out, a.strict, plots);
+  const bool late_signal = !out.cancelled && interrupt.interrupted();
+  if (late_signal) std::cerr << "vmsim sweep: interrupted after its runs had finished; the outputs are whole\n";
+  return sweepExitCode(out, a.strict, plots, late_signal);
 }
 
 }  // namespace
@@ -98,7 +100,7 @@ CommandRunner addSweepCommand(CLI::App& app) {
       "Run a parameter sweep (a base config plus a grid or list of overrides) on worker threads: writes "
       "OUT/results.csv, OUT/report.md (ranked), OUT/error_norm.png and path.png (all runs' error norms and "
       "end-effector paths, each with a PDF copy), OUT/sweep.json, OUT/timing.csv. Exit 0 when every selected run was "
-      "recorded (whatever its status), 130 on Ctrl-C.");
+      "recorded ok or diverged, 1 when a run failed (its outputs could not be written), 130 on Ctrl-C.");
   cmd->add_option("sweep", a->sweep, "Sweep file (YAML; see docs/sweep.md)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", a->out, "Output directory (default: out/sweeps/<sweep name>)");
   cmd->add_option("-j,--jobs", a->jobs, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
@@ -115,7 +117,7 @@ CommandRunner addSweepCommand(CLI::App& app) {
                   "At most this many curves in error_norm.png (the best ranked when there are more runs)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
-  cmd->add_flag("--strict", a->strict, "Exit 1 when any run is not ok (diverged or failed)");
+  cmd->add_flag("--strict", a->strict, "Exit 1 when any run is not ok (diverged too; a failed run is exit 1 anyway)");
   cmd->add_flag("--resume", a->resume,
                 "Continue a sweep that was interrupted or killed: keep the runs OUT/progress.csv "
                 "holds and run the others (same sweep file, --set and --shard)");

@@ -263,7 +263,7 @@ void runJobs(const SweepSpec& spec, const SweepSettings& settings, const ShardJo
   out->cancelled = settings.cancel && settings.cancel->load();
 }
 
-// sweep.json's description of the outcome; complete: every selected run recorded, none cancelled.
+// sweep.json's description of the outcome; complete: every selected run recorded ok or diverged.
 SweepInfo sweepInfo(const SweepSpec& spec, const SweepSettings& settings, std::size_t selected,
                     const SweepOutcome& out) {
   SweepInfo info;
@@ -278,9 +278,12 @@ SweepInfo sweepInfo(const SweepSpec& spec, const SweepSettings& settings, std::s
   info.runs_recorded = out.table.rows.size();
   info.varied_keys = spec.varied_keys;
   for (const SweepOverride& o : spec.common) info.common.push_back(o.assignment());
-  bool any_cancelled = false;
-  for (const SweepRunRecord& r : out.records) any_cancelled = any_cancelled || r.status == "cancelled";
-  info.complete = info.runs_recorded == info.runs_selected && !any_cancelled;
+  std::vector<std::size_t> shard_runs;
+  for (const SweepRun& r : spec.runs) {
+    if (settings.shard.contains(r.index)) shard_runs.push_back(r.index);
+  }
+  info.incomplete_runs = incompleteRuns(out.table, shard_runs);
+  info.complete = info.incomplete_runs.empty();
   return info;
 }
 
@@ -303,10 +306,7 @@ void finishOutputDir(const SweepSettings& settings, const Progress& progress, co
   writeSweepOutputs(settings.out_dir, out.table, out.info, settings.link_plot);
   writeFileAtomically((fs::path(settings.out_dir) / "timing.csv").string(), timingCsv(out.records));
   journal->close();
-  bool any_failed = false;
-  for (std::size_t r = 0; r < out.table.rows.size(); ++r)
-    any_failed = any_failed || out.table.text(r, "status") == "failed";
-  if (out.info.complete && !any_failed) {
+  if (out.info.complete) {  // no failed, cancelled or missing run: nothing to resume
     std::error_code ec;
     fs::remove(progress.csv, ec);
     fs::remove(progress.json, ec);

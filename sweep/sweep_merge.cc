@@ -48,9 +48,13 @@ SweepMerge mergeSweepDirs(const std::vector<std::string>& dirs) {
     for (; next < index; ++next) m.missing.push_back(next);
     next = index + 1;
     if (m.table.text(r, "status") == "cancelled") ++m.cancelled;
+    if (m.table.text(r, "status") == "failed") ++m.failed;
   }
   for (; next < m.info.total_runs; ++next) m.missing.push_back(next);
-  m.info.complete = m.missing.empty() && m.cancelled == 0;
+  std::vector<std::size_t> all(m.info.total_runs);
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  m.info.incomplete_runs = incompleteRuns(m.table, all);
+  m.info.complete = m.info.incomplete_runs.empty();
   return m;
 }
 

@@ -16,6 +16,7 @@ struct SweepMerge {
   SweepInfo info;                    // shard "0/1": the merged result stands for the whole sweep
   std::vector<std::size_t> missing;  // run indices no directory recorded
   std::size_t cancelled = 0;         // rows with status "cancelled"
+  std::size_t failed = 0;            // rows with status "failed" (their outputs were not written)
 };
 
 // Reads <dir>/sweep.json and <dir>/results.csv of each directory. Throws ConfigError when the

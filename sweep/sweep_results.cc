@@ -276,7 +276,7 @@ std::string reportMarkdown(const SweepTable& table, const SweepInfo& info, bool 
     first = false;
   }
   s << ".";
-  if (!info.complete) s << " **Incomplete:** runs are missing or were cancelled.";
+  if (!info.complete) s << " **Incomplete:** runs are missing, failed or were cancelled.";
   s << "\n\nRanked by `" << info.rank_by << "` (" << (lower ? "lower" : "higher")
     << " is better); the best run is in bold.\n\n";
 
@@ -342,6 +342,7 @@ std::string sweepInfoJson(const SweepInfo& i) {
   j["runs_selected"] = i.runs_selected;
   j["runs_recorded"] = i.runs_recorded;
   j["complete"] = i.complete;
+  j["incomplete_runs"] = i.incomplete_runs;
   j["varied_keys"] = i.varied_keys;
   j["common"] = i.common;
   return j.dump(2) + "\n";
@@ -368,12 +369,27 @@ SweepInfo readSweepInfo(const std::string& path) {
     i.runs_selected = j.at("runs_selected").get<std::size_t>();
     i.runs_recorded = j.at("runs_recorded").get<std::size_t>();
     i.complete = j.at("complete").get<bool>();
+    if (j.contains("incomplete_runs")) i.incomplete_runs = j.at("incomplete_runs").get<std::vector<std::size_t>>();
     i.varied_keys = j.at("varied_keys").get<std::vector<std::string>>();
     i.common = j.at("common").get<std::vector<std::string>>();
     return i;
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
+}
+
+std::vector<std::size_t> incompleteRuns(const SweepTable& table, const std::vector<std::size_t>& selected) {
+  std::map<std::size_t, bool> whole;  // run index -> recorded ok or diverged
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const std::string& status = table.text(r, "status");
+    whole[table.rowIndex(r)] = status == "ok" || status == "diverged";
+  }
+  std::vector<std::size_t> out;
+  for (const std::size_t i : selected) {
+    const auto it = whole.find(i);
+    if (it == whole.end() || !it->second) out.push_back(i);
+  }
+  return out;
 }
 
 SweepTable mergeSweepTables(const std::vector<SweepTable>& tables, const std::vector<std::string>& sources) {

@@ -39,7 +39,10 @@ struct SweepInfo {
   std::string shard = "0/1";      // "I/N", or "merged"
   std::size_t runs_selected = 0;  // runs this directory was asked to run
   std::size_t runs_recorded = 0;  // rows in results.csv
-  bool complete = false;          // every selected run recorded and none cancelled
+  bool complete = false;          // every selected run recorded ok or diverged (incomplete_runs empty)
+  // The selected runs without a whole result, in index order: failed (an output could not be
+  // written, or the run threw), cancelled, or never recorded (not started, or a shard not merged).
+  std::vector<std::size_t> incomplete_runs;
   std::vector<std::string> varied_keys;
   std::vector<std::string> common;  // "key=value" applied to every run
 };
@@ -69,6 +72,9 @@ std::vector<std::size_t> plotRows(const SweepTable& table, const std::string& ra
 std::string reportMarkdown(const SweepTable& table, const SweepInfo& info, bool link_plot = true);
 
 std::string sweepInfoJson(const SweepInfo& info);
+// The runs of `selected` (run indices, ascending) that `table` does not record as ok or
+// diverged: SweepInfo::incomplete_runs.
+std::vector<std::size_t> incompleteRuns(const SweepTable& table, const std::vector<std::size_t>& selected);
 // The most bytes read back from a results.csv or progress.csv (about 2 million runs).
 constexpr std::uintmax_t kMaxSweepTableBytes = 1ull << 30;
 

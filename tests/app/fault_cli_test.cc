@@ -116,12 +116,32 @@ TEST(FaultCli, FullTmpfsSweepKeepsTheFinishedRunsAndLeavesNoTemp) {
       testing::readFileText(out + "/progress.csv") + testing::readFileText(out + "/results.csv");
   const std::vector<std::string> temps = tempFilesUnder(out);
   umount2(mnt.c_str(), MNT_DETACH);
-  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.output;
+  EXPECT_EQ(r.exit_code, 1) << r.output;  // runs whose logs could not be written are an I/O failure
   EXPECT_NE(r.output.find("write failed"), std::string::npos) << r.output;
   EXPECT_EQ(temps, std::vector<std::string>{});
   // Every row the sweep recorded is whole: the header's field count, a final newline.
   ASSERT_FALSE(progress.empty()) << r.output;
   EXPECT_EQ(progress.back(), '\n');
+}
+
+// A sweep whose runs cannot write their logs (a full disk, as RLIMIT_FSIZE: the small tables fit,
+// the logs do not) exited 0 with "complete": true. Those runs failed: exit 1, and sweep.json
+// says which runs have no whole result; report.md marks the sweep incomplete.
+TEST(FaultCli, ASweepWhoseRunsCannotWriteTheirLogsExitsOneAndSaysWhichRuns) {
+  const std::string dir = faultDir("sweep_fsize");
+  std::ofstream(dir + "/sweep.yaml") << "base: " << kPlanar
+                                     << "\nset: {sim.duration: 2}\ngrid:\n  controller.gain: [1, 2, 3]\n";
+  const std::string out = dir + "/out", log = dir + "/sweep.log";
+  const int code = waitExit(spawnVmsim(
+      {"sweep", dir + "/sweep.yaml", "--out", out, "-q", "--keep-logs", "--no-plot", "--jobs", "1"}, log, 32 * 1024));
+  const std::string msg = testing::readFileText(log);
+  EXPECT_EQ(code, 1) << msg;
+  EXPECT_NE(msg.find("3 runs failed"), std::string::npos) << msg;
+  const std::string json = testing::readFileText(out + "/sweep.json");
+  EXPECT_NE(json.find("\"complete\": false"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"incomplete_runs\": [\n    0,\n    1,\n    2\n  ]"), std::string::npos) << json;
+  EXPECT_NE(testing::readFileText(out + "/report.md").find("**Incomplete:**"), std::string::npos);
+  EXPECT_EQ(tempFilesUnder(out), std::vector<std::string>{});
 }
 
 TEST(FaultCli, OutThatIsAFileIsBadInputAndTheFileIsUntouched) {

@@ -10,6 +10,8 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 
 #include "render/subprocess.h"
 #include "sweep/sweep_results.h"
@@ -132,6 +134,41 @@ TEST(SweepCli, SigintStopsCleanlyAndKeepsFinishedRuns) {
   EXPECT_LT(t.number(1, "sim_time_s"), 3000.0);
   EXPECT_FALSE(readSweepInfo(out + "/sweep.json").complete);
   EXPECT_FALSE(fs::exists(out + "/runs/0002"));
+}
+
+// A signal after the last run finished (while the sweep draws its figures) printed
+// "interrupted" and exited 0: it is exit 130, with outputs that are whole and complete.
+TEST(SweepCli, ASignalAfterTheRunsFinishedExits130WithWholeOutputs) {
+  VMSIM_SKIP_WITHOUT("gnuplot", "gnuplot-nox");
+  TempDir dir;
+  const std::string sweep =
+      writeSweep(dir, "grid.yaml", "set: {sim.duration: 0.5}\ngrid:\n  controller.gain: [1, 2, 3, 4]\n");
+  const std::string log = dir / "stderr.txt";
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    const std::string out = dir / ("out" + std::to_string(attempt));
+    const pid_t pid = testing::spawnVmsim({"sweep", sweep, "--jobs", "1", "--out", out, "-q"}, log);
+    ASSERT_GT(pid, 0);
+    // results.csv appears once every run has finished, just before the figures are drawn.
+    siginfo_t info{};
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!fs::exists(out + "/results.csv") && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    info.si_pid = 0;
+    waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT);
+    if (info.si_pid == pid) {  // it ended before the signal: again
+      testing::waitVmsim(pid, 10);
+      continue;
+    }
+    kill(pid, SIGINT);
+    const testing::Ending e = testing::waitVmsim(pid, 120);
+    EXPECT_EQ(e.exit_code, 130) << readText(log);
+    EXPECT_NE(readText(log).find("interrupted after its runs had finished; the outputs are whole"), std::string::npos)
+        << readText(log);
+    EXPECT_TRUE(readSweepInfo(out + "/sweep.json").complete);
+    EXPECT_EQ(readSweepCsv(out + "/results.csv").rows.size(), 4u);
+    return;
+  }
+  FAIL() << "the sweep ended before every signal";
 }
 
 // The shipped seeds' comparison (configs/sweeps/tracking_gain.yaml): a circle of radius
@@ -263,6 +300,7 @@ TEST(SweepCli, RunsThatFailedOnAFullDiskRerunOnResume) {
   const std::string out = dir / "out";
   const std::string args = " sweep " + sweep + " -q --jobs 1 --keep-logs --no-plot --out " + out;
   const Ran full = shell("sh -c 'trap \"\" XFSZ; exec prlimit --fsize=16000 " + std::string(VMSIM_BINARY) + args + "'");
+  EXPECT_EQ(full.exit_code, 1) << full.output;  // runs whose outputs could not be written
   EXPECT_NE(full.output.find("2 runs failed"), std::string::npos) << full.output;
   SweepTable t = readSweepCsv(out + "/results.csv");
   ASSERT_EQ(t.rows.size(), 3u);
