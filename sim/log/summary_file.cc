@@ -29,18 +29,17 @@ std::string keyPlace(const std::string& path, const std::string& text, const std
   return path + ":" + (at == std::string::npos ? std::string("1:1") : lineColumnAt(text, at)) + ": key '" + key + "'";
 }
 
-// The parser's message without its "[json.exception.parse_error.101] parse error at ...: " prefix,
-// the text it quotes ("last read: '...'") cut when huge.
+// The parser's message without its "[json.exception.parse_error.101] parse error at ...: " prefix;
+// the file's text it quotes ("last read: '...'") is cut when huge, the parser's own words kept.
 std::string parseMessage(const nlohmann::json::parse_error& e) {
   std::string what = e.what();
   const std::size_t colon = what.find(": ", what.find("parse error"));
   if (colon != std::string::npos) what = what.substr(colon + 2);
   const std::string quote = "; last read: '";
   const std::size_t from = what.find(quote), to = what.rfind('\'');
-  if (from == std::string::npos || to < from + quote.size()) return clipForMessage(what);
+  if (from == std::string::npos || to < from + quote.size()) return what;
   const std::size_t start = from + quote.size();
-  return what.substr(0, start) + clipForMessage(what.substr(start, to - start)) + "'" +
-         clipForMessage(what.substr(to + 1));
+  return what.substr(0, start) + clipForMessage(what.substr(start, to - start)) + what.substr(to);
 }
 
 RunStatus statusOf(const nlohmann::json& j, const std::string& where) {

@@ -31,9 +31,12 @@ const std::string kPlanarRun = repoPath("configs/planar2_tracking.yaml");
 const std::string kQuick = " --fps 1 --size 16x16 --png --no-shadows -q";  // a replay of few, tiny frames
 
 // A finished 1 s run of the planar arm (101 rows, 0.01 s apart), copied into a fresh directory.
+// The original is made once per test process, in a directory of the first test's own (CTest runs
+// the tests of this file in parallel processes).
 std::string finishedRun(const std::string& name) {
   static const std::string original = [] {
-    const std::string d = replayCliDir("original_run");
+    const std::string d =
+        replayCliDir(std::string("original_of_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     const auto r = runVmsim("run " + kPlanarRun + " --set sim.duration=1 -q --out " + d);
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return d;
