@@ -4,8 +4,9 @@
 Mutates the shipped configs (configs/*.yaml), sweep files (configs/sweeps/*.yaml) and DH
 tables (mjcf/*_dh.yaml) with a seeded RNG -- value types, ranges, keys, structure, YAML
 anchors and aliases, garbage bytes, special files, huge values -- runs vmsim on each case
-(mostly `vmsim check`, some `run` / `sweep` / `mjcf` with tiny durations) and asserts for every
-case:
+(mostly `vmsim check`, some `run` / `sweep` / `mjcf` with tiny durations), and the directories
+of finished runs that `vmsim replay` and `vmsim export` read (the families registered in
+FAMILIES), and asserts for every case:
   - no signal, no sanitizer report (AddressSanitizer, LeakSanitizer, UBSan "runtime error:"),
   - finished within --timeout seconds (a hang detector, not a speed test),
   - exit code in {0, 1, 2, 130},
@@ -18,6 +19,8 @@ Python 3 standard library only (Debian 12's /usr/bin/python3).
 
 import argparse
 import concurrent.futures
+import hashlib
+import math
 import os
 import random
 import re
@@ -26,7 +29,9 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
+import xml.etree.ElementTree
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
@@ -36,10 +41,14 @@ SANITIZER_MARKS = ("ERROR: AddressSanitizer", "ERROR: LeakSanitizer", "runtime e
 ALLOWED_EXITS = {0, 1, 2, 130}
 # Errors about a file as a whole: they name the file but have no line to name.
 FILE_LEVEL = re.compile(r"cannot open|cannot read|not a regular file|is a directory|too large|larger than|"
-                        r"does not exist|empty file|is empty", re.I)
+                        r"bytes, more than|does not exist|empty file|is empty", re.I)
 # path:line (with an optional :column) followed by ':' -- e.g. "configs/a.yaml:12:3: key ..."
 FILE_LINE = re.compile(r"(^|\s|')[^\s:']+:\d+(:\d+)?:")
 KEY = re.compile(r"key '[^']+'|'[A-Za-z_][A-Za-z0-9_.]*'")
+# Messages with a line but no key to name: a row of a log (columns, not keys), a JSON document.
+NO_KEY = re.compile(r"log\.csv:\d+: |summary\.json:\d+:\d+: (not valid JSON|expected a JSON object)")
+OPTION_ERROR = re.compile(r"(^|\n)--[a-z][a-z-]*: ")  # CLI11's message about an option
+OPTION_VALUE = re.compile(r": error: --(?!set )[a-z][a-z-]* ")  # vmsim's, naming the option and its value
 
 # Replacement values: wrong types, boundary and absurd numbers, YAML oddities.
 VALUES = [
@@ -284,6 +293,13 @@ def setup_workdir(work):
 
 SHORT = ["--set", "sim.duration=0.05"]
 
+# Case families besides the built-in ones below: (share of all cases, generator). A generator
+# gen(rng, i, work, vmsim) returns (kind, argv, path) like make_case; a family registers itself
+# with one line at the end of its section (FAMILIES.append(...)), and CHECKS[kind] may add a
+# check of its own: check(kind, code, output, case_dir) -> '' or why the case failed.
+FAMILIES = []
+CHECKS = {}
+
 
 def make_case(corpus, seed, i, work, vmsim):
     """Case i: (kind, argv, files written). Deterministic in (seed, i)."""
@@ -291,6 +307,11 @@ def make_case(corpus, seed, i, work, vmsim):
     cdir = os.path.join(work, "configs")
     out = os.path.join(work, "out", "case%d" % i)
     r = rng.random()
+    for share, generate in FAMILIES:
+        if r < share:
+            return generate(rng, i, work, vmsim)
+        r -= share
+    r /= 1.0 - sum(share for share, _ in FAMILIES)  # the built-in cases keep their proportions
     if r < 0.02:
         target = rng.choice(["/dev/null", os.path.join(work, "special", "a_directory.yaml"),
                              os.path.join(work, "special", "empty.yaml"), "/etc/passwd",
@@ -349,16 +370,20 @@ def check_message(kind, code, output):
         errors = [l for l in output.splitlines() if ": error: " in l]
         if not errors and kind == "special":
             return ""  # the command line's own check of the file (CLI11: "File is actually a directory: PATH")
+        if not errors and OPTION_ERROR.search(output):
+            return ""  # the command line's own check of an option's value (CLI11: "--every: Value x could not ...")
         if not errors:
             return "exit 2 without an 'error:' line"
         msg = errors[0]
         if FILE_LEVEL.search(msg) or kind == "special":
             return ""
+        if OPTION_VALUE.search(msg):  # a command-line option's value has no line: the option is named
+            return ""
         if "--set " in msg and KEY.search(msg):  # a value from the command line has no line
             return ""
         if not FILE_LINE.search(msg):
             return "exit-2 message names no file:line"
-        if "syntax error" not in msg and not KEY.search(msg):
+        if "syntax error" not in msg and not NO_KEY.search(msg) and not KEY.search(msg):
             return "exit-2 message names no key"
     return ""
 
@@ -371,6 +396,8 @@ def run_case(corpus, seed, i, work, vmsim, timeout, keep):
                            start_new_session=True, cwd=work, stdin=subprocess.DEVNULL)
         code, output = p.returncode, p.stdout.decode("utf-8", "replace")
         why = check_message(kind, code, output)
+        if not why and kind in CHECKS:
+            why = CHECKS[kind](kind, code, output, os.path.join(work, "out", "case%d" % i))
     except subprocess.TimeoutExpired as e:
         code, output = -999, (e.stdout or b"").decode("utf-8", "replace")
         why = "did not finish within %g s" % timeout
@@ -391,6 +418,188 @@ def run_case(corpus, seed, i, work, vmsim, timeout, keep):
                 os.remove(cfg)
     first_error = next((l for l in output.splitlines() if "error" in l), output.strip()[:200])
     return i, kind, code, why, elapsed, argv, first_error[:300]
+
+
+# --- replay and export: a finished run's directory, mutated -----------------------------------
+# A few runs are made once per work directory (replay_runs/); each case copies one, mutates its
+# config.effective.yaml, log.csv or summary.json (truncated, mismatched, swapped with another
+# run's, duplicated keys, a FIFO, a directory, a /dev/zero link, a huge sparse file), and runs
+# `vmsim replay` (tiny PNG frames) or `vmsim export` (good and bad --every, --keyframes onto the
+# run's own files). Besides the common checks: the run's files are never written over, and a
+# keyframes file that export wrote has unique key names and finite numbers only.
+
+REPLAY_RUNS = [  # name, config, --set
+    ("planar", "configs/planar2_tracking.yaml", ["sim.duration=0.2"]),
+    ("wheeled", "configs/wheeled_kinematic.yaml", ["sim.duration=0.1"]),
+    ("thinned", "configs/default.yaml", ["sim.duration=0.2", "output.log_every=3"]),
+    ("diverged", "configs/planar_dls_outside.yaml", ["sim.divergence_error=0.3"]),
+]
+REPLAY_FILES = ["config.effective.yaml", "log.csv", "summary.json"]
+_replay_lock = threading.Lock()
+
+
+def replay_runs(work, vmsim):
+    """The finished runs the cases copy, made once (under a lock: cases run on worker threads)."""
+    base = os.path.join(work, "replay_runs")
+    with _replay_lock:
+        if not os.path.isdir(base):
+            tmp = base + ".tmp"
+            shutil.rmtree(tmp, ignore_errors=True)
+            for name, config, sets in REPLAY_RUNS:
+                argv = [vmsim, "run", os.path.join(REPO, config), "-q", "--out", os.path.join(tmp, name)]
+                for s_ in sets:
+                    argv += ["--set", s_]
+                subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=work)
+            os.rename(tmp, base)
+    return base
+
+
+def m_log(rng, text, other_log):
+    """Truncate, drop, duplicate or edit rows and columns of a log.csv."""
+    lines = text.split("\n")
+    kind = rng.randrange(8)
+    if kind == 0:
+        return text[: rng.randrange(len(text) + 1)]
+    if kind == 1 and len(lines) > 2:
+        del lines[rng.randrange(1, len(lines))]
+    elif kind == 2 and len(lines) > 2:
+        j = rng.randrange(1, len(lines))
+        lines.insert(j, lines[j])
+    elif kind == 3:  # a value of one row
+        j = rng.randrange(len(lines))
+        fields = lines[j].split(",")
+        fields[rng.randrange(len(fields))] = rng.choice(["nan", "inf", "-inf", "1e308", "", "abc", "0x1", "1e999",
+                                                         "-0", "1,2", "\x00", "9" * 400])
+        lines[j] = ",".join(fields)
+    elif kind == 4:  # a column left out
+        c = rng.randrange(len(lines[0].split(",")))
+        lines = [",".join(f for k, f in enumerate(l.split(",")) if k != c) if l else l for l in lines]
+    elif kind == 5:  # a header name changed or doubled
+        names = lines[0].split(",")
+        names[rng.randrange(len(names))] = rng.choice(["t", "q_x", "", "t t", names[0] * 3])
+        lines[0] = ",".join(names)
+    elif kind == 6:
+        return other_log
+    else:  # rows past the end
+        lines = lines[:-1] + lines[-3:]
+    return "\n".join(lines)
+
+
+def m_summary(rng, text):
+    """Break summary.json: its JSON, or the type or value of status, control_ticks, reason."""
+    kind = rng.randrange(4)
+    if kind == 0:
+        return text[: rng.randrange(len(text) + 1)]
+    if kind == 1:
+        return m_garbage(rng, text)
+    key = rng.choice(["status", "control_ticks", "reason", "sim_time_s"])
+    value = rng.choice(["5", "-1", "1e30", "null", "[]", "{}", "\"ok\"", "\"diverged\"", "\"cancelled\"", "\"x\"",
+                        "true", "18446744073709551615", "0", "2"])
+    if kind == 2:
+        return re.sub(r'"%s": [^,\n]*' % key, '"%s": %s' % (key, value), text, count=1)
+    return text.replace("{", '{"%s": %s, ' % (key, value), 1)  # the key twice
+
+
+def m_special(rng, path):
+    """Replace an input by something that is not a regular file, or by a huge sparse file."""
+    os.remove(path)
+    kind = rng.randrange(5)
+    if kind == 0:
+        os.mkfifo(path)
+    elif kind == 1:
+        os.mkdir(path)
+    elif kind == 2:
+        os.symlink(rng.choice(["/dev/zero", "/dev/null", "/", "/nonexistent"]), path)
+    else:
+        with open(path, "wb") as f:
+            f.truncate(rng.choice([65 << 20, 5 << 30]))  # sparse: no disk used
+
+
+def mutate_run_dir(rng, run, other):
+    """One to three mutations of the run directory `run`; `other`: another run's directory."""
+    for _ in range(rng.choice([1, 1, 2, 3])):
+        name = rng.choice(REPLAY_FILES)
+        path = os.path.join(run, name)
+        if not os.path.isfile(path) or os.path.islink(path):
+            continue
+        r = rng.random()
+        if r < 0.12:
+            m_special(rng, path)
+            continue
+        if r < 0.2:
+            shutil.copy(os.path.join(other, name), path)  # another run's file
+            continue
+        with open(path, encoding="utf-8", errors="surrogateescape") as f:
+            text = f.read()
+        if name == "log.csv":
+            with open(os.path.join(other, name), encoding="utf-8") as f:
+                text = m_log(rng, text, f.read())
+        elif name == "summary.json":
+            text = m_summary(rng, text)
+        else:
+            text = mutate_text(rng, text)
+        with open(path, "w", encoding="utf-8", errors="surrogateescape") as f:
+            f.write(text)
+
+
+def replay_case(rng, i, work, vmsim):
+    base = replay_runs(work, vmsim)
+    names = [n for n, _, _ in REPLAY_RUNS]
+    name = rng.choice(names)
+    case = os.path.join(work, "out", "case%d" % i)
+    run = os.path.join(case, "run")
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(os.path.join(base, name), run, symlinks=True)
+    if rng.random() < 0.75:
+        mutate_run_dir(rng, run, os.path.join(base, rng.choice([n for n in names if n != name])))
+    with open(os.path.join(case, "inputs.txt"), "w") as f:  # what the command must leave alone
+        f.write("\n".join("%s %s" % (n, file_digest(os.path.join(run, n))) for n in REPLAY_FILES))
+    if rng.random() < 0.4:
+        return "replay", [vmsim, "replay", run, "--png", "--size", "16x16", "--no-shadows", "-q",
+                          "--fps", rng.choice(["1", "5", "10"])], None
+    keys = os.path.join(case, "keys.xml")
+    if rng.random() < 0.15:
+        keys = os.path.join(run, rng.choice(REPLAY_FILES + [".vmsim.lock", "video.mp4", ""]))
+    every = rng.choice(["0", "0.1", "0.05", "1", "1e6", "1e-9", "-0"] if rng.random() < 0.75 else
+                       ["nan", "inf", "-1", "1e7", "abc", "", "0x10"])
+    return "export", [vmsim, "export", run, "--keyframes", keys, "--every", every], None
+
+
+def file_digest(path):
+    """A regular file's content digest, or '-' for anything else (it is not compared)."""
+    if os.path.islink(path) or not os.path.isfile(path) or os.path.getsize(path) > (64 << 20):
+        return "-"
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def check_replay_case(kind, code, output, case):
+    """The run's files are unchanged; an exported keyframes file loads: unique names, finite numbers."""
+    run = os.path.join(case, "run")
+    with open(os.path.join(case, "inputs.txt")) as f:
+        for line in f.read().splitlines():
+            name, digest = line.split(" ", 1)
+            if digest != "-" and file_digest(os.path.join(run, name)) != digest:
+                return "%s wrote over the run's %s" % (kind, name)
+    keys = os.path.join(case, "keys.xml")
+    if kind != "export" or code != 0 or not os.path.isfile(keys):
+        return ""
+    try:
+        root = xml.etree.ElementTree.parse(keys).getroot()
+    except xml.etree.ElementTree.ParseError as e:
+        return "keys.xml is not XML: %s" % e
+    names = [k.get("name") for k in root.iter("key")]
+    if len(names) != len(set(names)):
+        return "keys.xml has key names given twice"
+    for k in root.iter("key"):
+        for attr in ("time", "qpos", "mpos", "mquat"):
+            if k.get(attr) is not None and not all(math.isfinite(float(v)) for v in k.get(attr).split()):
+                return "keys.xml key %s: %s is not finite" % (k.get("name"), attr)
+    return ""
+
+
+FAMILIES.append((0.12, replay_case))
+CHECKS.update({"replay": check_replay_case, "export": check_replay_case})
 
 
 def main():
