@@ -1,5 +1,5 @@
 # render: OSMesa offscreen rendering, scene decoration, video/PNG sinks, plots.
-# Depends on MuJoCo, OSMesa, libpng, Eigen and threads; render_observer.{h,cc} (the run ->
+# Depends on MuJoCo, OSMesa (loaded at run time), libpng, Eigen and threads; render_observer.{h,cc} (the run ->
 # frames bridge) also on vmsim_sim (layering app -> render -> sim -> core).
 find_package(Threads REQUIRED)
 find_package(PkgConfig QUIET)
@@ -17,6 +17,7 @@ add_library(vmsim_render STATIC
   frame_queue.cc
   log_replay.cc
   osmesa_context.cc
+  osmesa_library.cc
   path_plot.cc
   plots.cc
   png_writer.cc
@@ -29,7 +30,9 @@ add_library(vmsim_render STATIC
 )
 target_include_directories(vmsim_render PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${VMSIM_OSMESA_INCLUDE_DIR})
+# OSMesa is not linked: render/osmesa_library.cc loads it on first use (start-up stays fast).
 target_link_libraries(vmsim_render
-  PUBLIC vmsim_sim mujoco::mujoco Eigen3::Eigen ${VMSIM_OSMESA_LIBRARY} PNG::PNG Threads::Threads
+  PUBLIC vmsim_sim mujoco::mujoco Eigen3::Eigen PNG::PNG Threads::Threads ${CMAKE_DL_LIBS}
   PRIVATE vmsim_warnings)
+target_compile_definitions(vmsim_render PRIVATE VMSIM_OSMESA_LIBRARY_PATH="${VMSIM_OSMESA_LIBRARY}")
 

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <GL/osmesa.h>
+#include "render/osmesa_library.h"
 
 namespace vmsim::render {
 namespace {
@@ -23,12 +23,12 @@ OsmesaContext::OsmesaContext(const mjModel* m, int width, int height, int msaa_s
     msg << "OsmesaContext: bad offscreen size " << width << "x" << height << " or samples " << msaa_samples;
     throw std::runtime_error(msg.str());
   }
-  OSMesaContext gl = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
+  OSMesaContext gl = osmesa().createContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
   if (gl == nullptr) throw std::runtime_error("OSMesaCreateContextExt failed");
   gl_ = gl;
   gl_buffer_.assign(static_cast<std::size_t>(kDefaultBufferSide * kDefaultBufferSide * 4), 0);
-  if (!OSMesaMakeCurrent(gl, gl_buffer_.data(), GL_UNSIGNED_BYTE, kDefaultBufferSide, kDefaultBufferSide)) {
-    OSMesaDestroyContext(gl);
+  if (!osmesa().makeCurrent(gl, gl_buffer_.data(), GL_UNSIGNED_BYTE, kDefaultBufferSide, kDefaultBufferSide)) {
+    osmesa().destroyContext(gl);
     throw std::runtime_error("OSMesaMakeCurrent failed");
   }
   // The offscreen size is read from the model at mjr_makeContext: use a private copy.
@@ -45,7 +45,7 @@ OsmesaContext::OsmesaContext(const mjModel* m, int width, int height, int msaa_s
     msg << "OsmesaContext: offscreen buffer " << width << "x" << height << " unavailable (got " << con_.offWidth << "x"
         << con_.offHeight << ")";
     mjr_freeContext(&con_);
-    OSMesaDestroyContext(gl);
+    osmesa().destroyContext(gl);
     throw std::runtime_error(msg.str());
   }
   bottom_up_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3);
@@ -53,15 +53,15 @@ OsmesaContext::OsmesaContext(const mjModel* m, int width, int height, int msaa_s
 
 OsmesaContext::~OsmesaContext() {
   OSMesaContext gl = asOsmesa(gl_);
-  OSMesaMakeCurrent(gl, gl_buffer_.data(), GL_UNSIGNED_BYTE, kDefaultBufferSide, kDefaultBufferSide);
+  osmesa().makeCurrent(gl, gl_buffer_.data(), GL_UNSIGNED_BYTE, kDefaultBufferSide, kDefaultBufferSide);
   mjr_freeContext(&con_);
-  OSMesaDestroyContext(gl);
+  osmesa().destroyContext(gl);
 }
 
 void OsmesaContext::makeCurrent() {
   OSMesaContext gl = asOsmesa(gl_);
-  if (OSMesaGetCurrentContext() != gl) {
-    if (!OSMesaMakeCurrent(gl, gl_buffer_.data(), GL_UNSIGNED_BYTE, kDefaultBufferSide, kDefaultBufferSide)) {
+  if (osmesa().getCurrentContext() != gl) {
+    if (!osmesa().makeCurrent(gl, gl_buffer_.data(), GL_UNSIGNED_BYTE, kDefaultBufferSide, kDefaultBufferSide)) {
       throw std::runtime_error("OSMesaMakeCurrent failed");
     }
   }

@@ -649,5 +649,37 @@ TEST(Cli, ASignalWhileTheLibrariesStartExits130) {
   EXPECT_EQ(e.exit_code, 130) << testing::readFileText(dir + "/stderr.txt");
 }
 
+// The libraries loaded before main are what vmsim needs for every command: OSMesa (and with it
+// LLVM, Z3, ICU) is loaded only by a command that renders. Linked, it took the dynamic loader
+// tens of milliseconds before any handler could be installed, and every command that much
+// longer to start. `check` is held at its first output line (a full pipe) while its mappings
+// are read.
+TEST(Cli, ACommandThatDoesNotRenderDoesNotLoadOsmesa) {
+  const std::string dir = cliDir("no_osmesa");
+  int fds[2];
+  ASSERT_EQ(pipe2(fds, O_NONBLOCK | O_CLOEXEC), 0);
+  const std::string fill(4096, 'x');
+  while (::write(fds[1], fill.data(), fill.size()) > 0) {
+  }
+  ASSERT_EQ(fcntl(fds[1], F_SETFL, 0), 0);  // blocking again: vmsim's first write blocks
+  const pid_t pid = testing::spawnVmsim({"check", repoPath("configs/default.yaml")}, dir + "/stderr.txt", fds[1]);
+  ASSERT_GT(pid, 0);
+  std::string maps;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (maps.find("libmujoco") == std::string::npos && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    maps = testing::readFileText("/proc/" + std::to_string(pid) + "/maps");
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // well into the command
+  maps = testing::readFileText("/proc/" + std::to_string(pid) + "/maps");
+  kill(pid, SIGKILL);
+  testing::waitVmsim(pid, 30);
+  close(fds[0]);
+  close(fds[1]);
+  EXPECT_NE(maps.find("libmujoco"), std::string::npos) << maps;
+  EXPECT_EQ(maps.find("libOSMesa"), std::string::npos) << "OSMesa is loaded by `vmsim check`";
+  EXPECT_EQ(maps.find("libLLVM"), std::string::npos) << "LLVM is loaded by `vmsim check`";
+}
+
 }  // namespace
 }  // namespace vmsim
