@@ -520,5 +520,165 @@ TEST(Cli, DhTableFileErrorsNameTheTableLine) {
   }
 }
 
+// A key given twice (a section, a key of a section, a key of a task) is validated in every copy
+// by yaml-cpp's tree but looked up as the first: the run silently used the first copy. Every
+// YAML input (config, --set value, sweep file, DH table file) refuses it naming both lines.
+TEST(Cli, AKeyGivenTwiceIsBadInputNamingBothLines) {
+  const std::string dir = cliDir("twice");
+  const std::string model = "model:\n  mjcf: " + repoPath("mjcf/planar2.xml") + "\n";
+  const std::vector<std::pair<std::string, std::string>> configs = {
+      {model + "controller:\n  gain: 2\ncontroller:\n  gain: 5\n",
+       "twice.yaml:5:1: key 'controller': given twice, at lines 3 and 5; a key may appear once in a mapping"},
+      {model + "controller:\n  gain: 2\n  method: pinv\n  gain: 5\n",
+       "twice.yaml:6:3: key 'controller.gain': given twice, at lines 4 and 6"},
+      {model + "tasks:\n  - type: posture\n    gain: 1\n    gain: 3\n  - type: ee\n",
+       "twice.yaml:6:5: key 'tasks[0].gain': given twice, at lines 5 and 6"},
+  };
+  for (const auto& [yaml, expected] : configs) {
+    std::ofstream(dir + "/twice.yaml") << yaml;
+    const auto r = runVmsim("check " + dir + "/twice.yaml");
+    EXPECT_EQ(r.exit_code, 2) << yaml << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
+  }
+  std::ofstream(dir + "/once.yaml") << model;
+  const auto set = runVmsim("check " + dir + "/once.yaml --set 'controller={gain: 1, gain: 5}'");
+  EXPECT_EQ(set.exit_code, 2) << set.output;
+  EXPECT_NE(set.output.find("--set controller={gain: 1, gain: 5}: key 'controller.gain': given twice"),
+            std::string::npos)
+      << set.output;
+  std::ofstream(dir + "/sweep.yaml") << "base: " << repoPath("configs/planar2_tracking.yaml")
+                                     << "\nset:\n  sim.duration: 0.1\ngrid:\n  controller.gain: [1, 2]\n"
+                                        "set:\n  sim.duration: 0.2\n";
+  const auto sweep = runVmsim("sweep " + dir + "/sweep.yaml --no-plot -q --out " + dir + "/sweep_out");
+  EXPECT_EQ(sweep.exit_code, 2) << sweep.output;
+  EXPECT_NE(sweep.output.find("sweep.yaml:6:1: key 'set': given twice, at lines 2 and 6"), std::string::npos)
+      << sweep.output;
+  std::ofstream(dir + "/arm.yaml") << "model:\n  dh: table.yaml\n";
+  std::ofstream(dir + "/table.yaml") << "joints:\n  - {type: revolute, d: 0.1, a: 0.5, d: 0.2}\n";
+  const auto dh = runVmsim("check " + dir + "/arm.yaml");
+  EXPECT_EQ(dh.exit_code, 2) << dh.output;
+  EXPECT_NE(dh.output.find("table.yaml:2:38: key 'joints[0].d': given twice, at columns 22 and 38 of line 2"),
+            std::string::npos)
+      << dh.output;
+}
+
+// yaml-cpp's message for a tab in the indentation ("illegal map value") does not say "tab".
+TEST(Cli, ATabInTheIndentationIsNamed) {
+  const std::string dir = cliDir("tab");
+  std::ofstream(dir + "/tab.yaml") << "model:\n  mjcf: " << repoPath("mjcf/planar2.xml") << "\nsim:\n\tduration: 1\n";
+  const auto r = runVmsim("check " + dir + "/tab.yaml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(dir + "/tab.yaml:4:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("line 4 indents with a tab; YAML indents with spaces only"), std::string::npos) << r.output;
+}
+
+// A rule about a key the file leaves out (or gives) names the line of the key that asks for it,
+// not the document's first line.
+TEST(Cli, ARuleAboutAKeyNamesTheLineOfTheKeyThatAsks) {
+  const std::string dir = cliDir("asking_key");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"model:\n  mjcf: " + repoPath("mjcf/wheeled_arm.xml") +
+           "\n  site: ee\nvehicle:\n  type: wheeled\n"
+           "  body: chassis\n",
+       "ask.yaml:5:9: key 'vehicle.type' (with the default vehicle.wheel_joints: []): vehicle.type 'wheeled' needs "
+       "exactly 2 wheel joints"},
+      {"model:\n  mjcf: " + repoPath("mjcf/planar2.xml") +
+           "\ntask:\n  space: planar\ncontroller:\n"
+           "  method: inverse\ntasks:\n  - type: ee\n  - type: posture\n",
+       "ask.yaml:6:11: key 'controller.method': 'inverse' solves square Jacobians only"},
+  };
+  for (const auto& [yaml, expected] : cases) {
+    std::ofstream(dir + "/ask.yaml") << yaml;
+    const auto r = runVmsim("check " + dir + "/ask.yaml");
+    EXPECT_EQ(r.exit_code, 2) << yaml << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
+  }
+}
+
+// A task's numbers are bounded: a posture q of 1e308 wrote inf into the log and exited 0.
+TEST(Cli, TaskNumbersOutsideTheirBoundsAreBadInput) {
+  const std::string dir = cliDir("task_bounds");
+  const std::string head = "model:\n  mjcf: " + repoPath("mjcf/planar2.xml") + "\nsim:\n  duration: 0.1\ntasks:\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"  - type: ee\n  - type: posture\n    q: [0, 1e308]\n",
+       "bounds.yaml:8:12: key 'tasks[1].q': '1e308' is out of range; allowed: >= -1e+06 and <= 1e+06 [rad | m]"},
+      {"  - type: ee\n  - type: posture\n    gain: 1e300\n",
+       "bounds.yaml:8:11: key 'tasks[1].gain': '1e300' is out of range; allowed: > 0 and <= 1e+06 [1/s]"},
+      {"  - {type: joint_limits, margin: 1e9}\n  - type: ee\n",
+       "bounds.yaml:6:34: key 'tasks[0].margin': '1e9' is out of range; allowed: > 0 and <= 1e+06 [rad | m]"},
+  };
+  for (const auto& [tasks, expected] : cases) {
+    std::ofstream(dir + "/bounds.yaml") << head + tasks;
+    const auto r = runVmsim("run " + dir + "/bounds.yaml -q --out " + dir + "/out");
+    EXPECT_EQ(r.exit_code, 2) << tasks << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
+  }
+}
+
+// A huge value (a 1 MB keyframe name) is cut in the error line, not echoed whole.
+TEST(Cli, AHugeValueIsCutInTheErrorLine) {
+  const std::string dir = cliDir("huge_value");
+  std::ofstream(dir + "/huge.yaml") << "model:\n  mjcf: " << repoPath("mjcf/panda.xml") << "\n  site: tcp\n"
+                                    << "  keyframe: " << std::string(1 << 20, 'k') << "\n";
+  const auto r = runVmsim("check " + dir + "/huge.yaml");
+  EXPECT_EQ(r.exit_code, 2) << r.output.substr(0, 300);
+  EXPECT_NE(r.output.find("key 'model.keyframe'"), std::string::npos) << r.output.substr(0, 300);
+  EXPECT_NE(r.output.find("(1048576 characters)"), std::string::npos) << r.output.substr(0, 300);
+  EXPECT_LT(r.output.size(), 2000u) << r.output.substr(0, 300);
+}
+
+// A Ctrl-C in the first milliseconds, while the shared libraries run their constructors (before
+// main; tens of milliseconds with LLVM under OSMesa), killed vmsim by the default action. The
+// probe library, preloaded, raises SIGINT from its constructor, as such a Ctrl-C would.
+TEST(Cli, ASignalWhileTheLibrariesStartExits130) {
+  const std::string dir = cliDir("library_signal");
+  ASSERT_EQ(setenv("LD_PRELOAD", VMSIM_STARTUP_SIGNAL_PROBE, 1), 0);
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string asan_before = asan ? asan : "";
+  setenv("ASAN_OPTIONS", (asan_before + (asan_before.empty() ? "" : ":") + "verify_asan_link_order=0").c_str(), 1);
+  const pid_t pid = testing::spawnVmsim({"check", repoPath("configs/default.yaml")}, dir + "/stderr.txt");
+  unsetenv("LD_PRELOAD");
+  if (asan)
+    setenv("ASAN_OPTIONS", asan_before.c_str(), 1);
+  else
+    unsetenv("ASAN_OPTIONS");
+  ASSERT_GT(pid, 0);
+  const testing::Ending e = testing::waitVmsim(pid, 30);
+  EXPECT_EQ(e.signal, 0) << "killed by signal " << e.signal;
+  EXPECT_EQ(e.exit_code, 130) << testing::readFileText(dir + "/stderr.txt");
+}
+
+// The libraries loaded before main are what vmsim needs for every command: OSMesa (and with it
+// LLVM, Z3, ICU) is loaded only by a command that renders. Linked, it took the dynamic loader
+// tens of milliseconds before any handler could be installed, and every command that much
+// longer to start. `check` is held at its first output line (a full pipe) while its mappings
+// are read.
+TEST(Cli, ACommandThatDoesNotRenderDoesNotLoadOsmesa) {
+  const std::string dir = cliDir("no_osmesa");
+  int fds[2];
+  ASSERT_EQ(pipe2(fds, O_NONBLOCK | O_CLOEXEC), 0);
+  const std::string fill(4096, 'x');
+  while (::write(fds[1], fill.data(), fill.size()) > 0) {
+  }
+  ASSERT_EQ(fcntl(fds[1], F_SETFL, 0), 0);  // blocking again: vmsim's first write blocks
+  const pid_t pid = testing::spawnVmsim({"check", repoPath("configs/default.yaml")}, dir + "/stderr.txt", fds[1]);
+  ASSERT_GT(pid, 0);
+  std::string maps;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (maps.find("libmujoco") == std::string::npos && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    maps = testing::readFileText("/proc/" + std::to_string(pid) + "/maps");
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // well into the command
+  maps = testing::readFileText("/proc/" + std::to_string(pid) + "/maps");
+  kill(pid, SIGKILL);
+  testing::waitVmsim(pid, 30);
+  close(fds[0]);
+  close(fds[1]);
+  EXPECT_NE(maps.find("libmujoco"), std::string::npos) << maps;
+  EXPECT_EQ(maps.find("libOSMesa"), std::string::npos) << "OSMesa is loaded by `vmsim check`";
+  EXPECT_EQ(maps.find("libLLVM"), std::string::npos) << "LLVM is loaded by `vmsim check`";
+}
+
 }  // namespace
 }  // namespace vmsim
