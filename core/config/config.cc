@@ -1,7 +1,9 @@
 #include "core/config/config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "core/config/config_where.h"
@@ -68,10 +70,12 @@ std::string resolvePath(const std::string& base_dir, const std::string& p) {
 double dhNumber(const YAML::Node& row, const char* key, const std::string& where, size_t i) {
   if (!row[key]) return 0.0;
   double v = 0;
-  if (!readNumber(row[key], &v)) {
+  const bool number = readNumber(row[key], &v);
+  if (!number || std::abs(v) > kMaxDhMagnitude) {
     throw ConfigError(markText(where, row[key]) + ": DH row " + std::to_string(i + 1) + ": key '" + key + "': '" +
                       (row[key].IsScalar() ? clipForMessage(row[key].Scalar()) : std::string("(a list or mapping)")) +
-                      "' is not a finite number (m or rad)");
+                      (number ? "' is out of range; allowed: a number of magnitude <= 1e6 (m or rad)"
+                              : "' is not a finite number (m or rad)"));
   }
   return v;
 }
@@ -95,12 +99,30 @@ void parseDhRange(const YAML::Node& n, const std::string& where, size_t i, DhRow
       v.push_back(x);
     }
   }
-  if (!n.IsSequence() || v.size() != n.size() || v.size() != 2 || !(v[0] < v[1])) {
+  if (!n.IsSequence() || v.size() != n.size() || v.size() != 2 || !(v[0] < v[1]) || std::abs(v[0]) > kMaxDhMagnitude ||
+      std::abs(v[1]) > kMaxDhMagnitude) {
     throw ConfigError(at + ": '" + clipForMessage(valueText(n)) +
-                      "' is not 2 finite numbers [lo, hi] with lo < hi (rad, or m for a prismatic joint)");
+                      "' is not 2 finite numbers [lo, hi] with lo < hi, of magnitude <= 1e6 (rad, or m for a "
+                      "prismatic joint)");
   }
   row->lo = v[0];
   row->hi = v[1];
+}
+
+// The generated MJCF names row i's joint `name` or "joint<i>": two rows must not share one.
+void checkDhNamesUnique(const std::vector<DhRow>& rows, const std::vector<int>& lines, const std::string& where) {
+  std::map<std::string, size_t> seen;  // joint name -> row index
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const std::string name = rows[i].name.empty() ? "joint" + std::to_string(i + 1) : rows[i].name;
+    const auto [it, fresh] = seen.emplace(name, i);
+    if (fresh) continue;
+    throw ConfigError(
+        where + ":" + std::to_string(lines[i]) + ": DH row " + std::to_string(i + 1) + ": key 'name': joint name '" +
+        clipForMessage(name) + "' is also the name of DH row " + std::to_string(it->second + 1) + " (line " +
+        std::to_string(lines[it->second]) + ")" +
+        (rows[i].name.empty() || rows[it->second].name.empty() ? " (a row without a name is joint<row>)" : "") +
+        "; joint names must be unique");
+  }
 }
 
 // A vehicle task needs a vehicle that moves: attitude a floating one, heading either kind.
@@ -168,6 +190,17 @@ void buildModel(const YAML::Node& root, const ValueOrigins& origins, Config* out
   c.model.keyframe = text(root, "model.keyframe");
   c.model.joints = valueOf(root, "model.joints").as<std::vector<std::string>>();
   c.model.q0 = numbers(root, "model.q0");
+  const YAML::Node given = root["model"]["package_path"];
+  for (const YAML::Node& d : given ? given : YAML::Node(YAML::NodeType::Sequence)) {
+    std::string dir = resolvePath(c.base_dir, d.Scalar());
+    if (dir.size() > 1 && dir.back() == '/') dir.pop_back();  // "configs/." is "configs/"
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+      throw ConfigError(origins.describe("model.package_path", d) + ": '" + clipForMessage(d.Scalar()) +
+                        "' is not a directory (" + dir + "); allowed: directories that hold ROS packages");
+    }
+    c.model.package_path.push_back(dir);
+  }
 }
 
 // sim and low_level.
@@ -318,6 +351,24 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   return c;
 }
 
+// A robot model given where a config belongs (`vmsim run robot.xml`): an XML document whose
+// root is <mujoco> or <robot> reads as one YAML string, and the message said only that the
+// config must be a mapping.
+void refuseModelFile(const std::string& text, const std::string& source_name) {
+  size_t at = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // a UTF-8 byte order mark
+  at = text.find_first_not_of(" \t\r\n", at);
+  if (at == std::string::npos || text[at] != '<') return;
+  const size_t head = std::min(text.size(), at + 4096);  // the root comes after a declaration or a comment
+  const bool mjcf = text.find("<mujoco", at) < head, urdf = text.find("<robot", at) < head;
+  if (!mjcf && !urdf) return;
+  throw ConfigError(source_name + ":1: key '(top level)': this is a robot model file (" +
+                    (mjcf ? "MJCF, <mujoco>" : "URDF, <robot>") +
+                    "), not an experiment config; a config is YAML that names the model, e.g. 'model: {" +
+                    (mjcf ? "mjcf" : "urdf") + ": " + clipForMessage(fs::path(source_name).filename().string()) +
+                    "}' (configs/ has examples); 'vmsim inspect " + clipForMessage(source_name) +
+                    "' shows what vmsim reads from the model alone");
+}
+
 // The node at a dotted key of the tree; a null node when absent.
 YAML::Node lookupKey(const YAML::Node& root, const std::string& key) {
   YAML::Node n = root;
@@ -392,6 +443,7 @@ std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where)
                       "MuJoCo's XML parser refuses elements nested 100 deep)");
   }
   std::vector<DhRow> out;
+  std::vector<int> lines;  // each row's line
   for (size_t i = 0; i < rows.size(); ++i) {
     const YAML::Node& r = rows[i];
     const std::string at = where + ":" + std::to_string(r.Mark().line + 1);
@@ -438,7 +490,9 @@ std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where)
     }
     if (r["range"]) parseDhRange(r["range"], where, i, &row);
     out.push_back(row);
+    lines.push_back(r.Mark().line + 1);
   }
+  checkDhNamesUnique(out, lines, where);
   return out;
 }
 
@@ -462,6 +516,7 @@ Config loadConfigString(const std::string& text_in, const std::string& source_na
                         const std::vector<std::string>& overrides) {
   ValueOrigins origins;
   origins.file = source_name;
+  refuseModelFile(text_in, source_name);
   YAML::Node root;
   try {
     root = YAML::Load(text_in);

@@ -25,12 +25,13 @@ struct ModelConfig {
   std::string dh_source;                                // where the DH table came from (for messages)
   DhConvention dh_convention = DhConvention::Standard;  // a DH table file's `convention:`
   std::string site = "ee";
-  bool site_given = false;              // model.site set explicitly
-  std::string body;                     // non-empty: the end effector is a point of this body
-  std::vector<double> offset{0, 0, 0};  // [m] that point in the body frame
-  std::vector<std::string> joints;      // empty = the chain from the world/vehicle to the end effector
-  std::vector<double> q0;               // empty = the keyframe's, else qpos0
-  std::string keyframe;                 // empty = "home" if the model has one and q0 is empty
+  bool site_given = false;                // model.site set explicitly
+  std::string body;                       // non-empty: the end effector is a point of this body
+  std::vector<double> offset{0, 0, 0};    // [m] that point in the body frame
+  std::vector<std::string> joints;        // empty = the chain from the world/vehicle to the end effector
+  std::vector<double> q0;                 // empty = the keyframe's, else qpos0
+  std::string keyframe;                   // empty = "home" if the model has one and q0 is empty
+  std::vector<std::string> package_path;  // model.package_path, resolved: where package:// meshes are
 };
 
 struct SimConfig {
@@ -118,7 +119,12 @@ Config loadConfigString(const std::string& yaml_text, const std::string& source_
 // A DH table file's `convention:` (standard | modified; absent = standard).
 DhConvention parseDhConvention(const YAML::Node& table_file, const std::string& where);
 
-// Reads a DH table file ({joints: [...]}) or an inline list of rows.
+// The largest magnitude of a DH parameter (d, a, alpha, theta) or range bound [m | rad]: a
+// length of 1e308 passed validation and the run's first step was not finite.
+constexpr double kMaxDhMagnitude = 1e6;
+
+// Reads a DH table file ({joints: [...]}) or an inline list of rows. Each row's error names
+// its file:line; joint names (given, or "joint<i>" for a row without one) must be unique.
 std::vector<DhRow> parseDhRows(const YAML::Node& rows, const std::string& where);
 
 // The path of the config shipped as the default experiment (configs/default.yaml).

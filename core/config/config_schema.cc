@@ -22,9 +22,10 @@ const std::vector<SchemaEntry> kSchema = {
   {"model.dh", VT::DhTable, "", "", "DH table: a path to a YAML file with a `joints:` list, or an inline list of {type: revolute|prismatic, d, a, alpha, theta[, name][, range: [lo, hi]]} (m, rad). vmsim builds the MJCF from it; a row's range makes its joint limited."},
   {"model.site", VT::String, "ee", "", "End-effector site name in the MJCF."},
   {"model.body", VT::String, "", "", "Instead of a site: the end-effector body (e.g. a URDF tool link); the end effector is its frame at model.offset."},
-  {"model.offset", VT::Vector3, "[0, 0, 0]", "m", "With model.body: the end-effector point in the body frame."},
+  {"model.offset", VT::Vector3, "[0, 0, 0]", "m", "With model.body: the end-effector point in the body frame.", -1e6, 1e6},
   {"model.joints", VT::StringList, "[]", "", "Controlled arm joints, in order; empty = the hinge and slide joints on the path from the world (or vehicle.body) to the end effector's body, in chain order (never a gripper's fingers)."},
   {"model.q0", VT::NumberList, "[]", "rad | m", "Initial arm joint positions (one per controlled joint), applied after the keyframe; empty = the keyframe's, else the MJCF's qpos0."},
+  {"model.package_path", VT::PathList, "[]", "", "URDF meshes given as package://PKG/PATH: directories searched, in order, for PKG/PATH (or PATH in a directory itself named PKG), before the URDF's own ancestor directories named PKG; relative to the config file (docs/models.md, section 4)."},
   {"model.keyframe", VT::String, "", "", "Initial state (qpos, qvel, ctrl, the vehicle pose) from this MJCF keyframe; empty = the keyframe named home if the model has one and model.q0 is empty."},
   // sim
   {"sim.mode", VT::Choice, "kinematic", "", "kinematic: commanded velocities integrated exactly (ideal velocity-controlled robot); dynamic: full mj_step physics with a low-level velocity controller.", -kInf, kInf, false, choiceList<SimMode>("|")},
@@ -97,6 +98,7 @@ std::string typeName(VT t) {
     case VT::NumberOrList: return "a number or a list of numbers";
     case VT::NumberList: return "a list of numbers";
     case VT::StringList: return "a list of strings";
+    case VT::PathList: return "a list of directory paths";
     case VT::Waypoints: return "a list of {t: number, p: [x, y, z]}";
     case VT::DhTable: return "a path or a list of DH rows";
     case VT::TaskList: return "a list of tasks {type: ..., ...}";
@@ -302,6 +304,12 @@ class Validator {
         if (!n.IsSequence()) fail(e.key, n, "'" + messageText(n) + "' is not a list of strings");
         for (const auto& item : n)
           if (!item.IsScalar()) fail(e.key, item, "'" + messageText(item) + "' is not a string");
+        break;
+      case VT::PathList:
+        if (!n.IsSequence()) fail(e.key, n, "'" + messageText(n) + "' is not " + typeName(e.type));
+        for (const auto& item : n)
+          if (!item.IsScalar() || item.Scalar().empty())
+            fail(e.key, item, "'" + messageText(item) + "' is not a directory path");
         break;
       case VT::Waypoints: {
         if (!n.IsSequence()) fail(e.key, n, "'" + messageText(n) + "' is not " + typeName(e.type));

@@ -25,6 +25,7 @@ enum class ValueType {
   NumberOrList,  // a number, or a list of numbers (one per DOF / task row)
   NumberList,    // a list of numbers
   StringList,    // a list of strings
+  PathList,      // a list of directory paths, each relative to the config file
   Waypoints,     // a list of {t: s, p: [x, y, z]}
   DhTable,       // a path to a DH table YAML file, or an inline list of DH rows
   TaskList,      // a list of {type: <task type>, ...} (core/config/task_config.h checks the elements)

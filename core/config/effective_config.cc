@@ -49,6 +49,11 @@ std::string effectiveConfigYaml(const Config& c, const std::string& header) {
     if ((e.type == ValueType::Path || e.type == ValueType::DhTable) && value.IsScalar()) {
       value = YAML::Node(absolutePath(c.base_dir, value.as<std::string>()));
     }
+    if (e.type == ValueType::PathList && value.IsSequence()) {
+      YAML::Node paths(YAML::NodeType::Sequence);
+      for (const auto& p : value) paths.push_back(absolutePath(c.base_dir, p.as<std::string>()));
+      value = paths;
+    }
     const std::size_t dot = key.find('.');
     if (dot == std::string::npos) {
       out[key] = value;  // a top-level key (tasks)

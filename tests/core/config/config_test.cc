@@ -408,6 +408,79 @@ TEST(Config, TheTimestepHasALowerBoundMujocoCanUse) {
       << e;
 }
 
+// A DH d of 1e308 passed `vmsim check` and the run failed (exit 1, MuJoCo's text about the
+// generated MJCF); two rows with the same joint name were MuJoCo's "repeated name" at a line
+// of the generated MJCF. Now both are the DH row's line.
+TEST(Config, DhLengthsBeyond1e6AndRepeatedJointNamesAreRefusedAtTheRow) {
+  const std::string big = "model:\n  dh:\n    - {a: 1}\n    - {a: 0.75, d: 1e308}\n";
+  try {
+    loadConfigString(big, "t.yaml", "/tmp");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(
+        std::string(e.what()),
+        "t.yaml:4:20: DH row 2: key 'd': '1e308' is out of range; allowed: a number of magnitude <= 1e6 (m or rad)");
+  }
+  EXPECT_EQ(loadConfigString("model:\n  dh:\n    - {a: 1, d: -1e6}\n", "t.yaml", "/tmp").model.dh[0].d, -1e6);
+  EXPECT_THROW(loadConfigString("model:\n  dh:\n    - {a: 1, range: [-1e7, 1]}\n", "t.yaml", "/tmp"), ConfigError);
+  const std::string same = "model:\n  dh:\n    - {a: 1, name: shoulder}\n    - {a: 1, name: shoulder}\n";
+  try {
+    loadConfigString(same, "t.yaml", "/tmp");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "t.yaml:4: DH row 2: key 'name': joint name 'shoulder' is also the name of DH row 1 (line 3); joint "
+              "names must be unique");
+  }
+  // A row without a name is joint<row>.
+  try {
+    loadConfigString("model:\n  dh:\n    - {a: 1}\n    - {a: 1, name: joint1}\n", "t.yaml", "/tmp");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("(a row without a name is joint<row>)"), std::string::npos) << e.what();
+  }
+}
+
+// model.offset of 1e200 passed `vmsim check`; the run's first tick was not finite (exit 1).
+TEST(Config, ModelOffsetBeyond1e6IsRefused) {
+  const std::string e = errorOf("  body: link2\n  offset: [1e200, 0, 0]\n");
+  EXPECT_EQ(e,
+            "test.yaml:4:12: key 'model.offset': value 1e200 is out of range; allowed: >= -1000000 and <= 1000000 [m]");
+  EXPECT_EQ(load("  body: link2\n  offset: [0, 0, 0.1]\n").model.offset[2], 0.1);
+}
+
+// model.package_path: directories, relative to the config file; one that does not exist is
+// named at its line.
+TEST(Config, PackagePathIsResolvedAgainstTheConfigDirectory) {
+  const Config c = loadConfigString("model:\n  mjcf: " + kMjcf + "\n  package_path: [., /tmp]\n", "t.yaml",
+                                    testing::repoPath("configs"));
+  EXPECT_EQ(c.model.package_path, (std::vector<std::string>{testing::repoPath("configs"), "/tmp"}));
+  const std::string e = errorOf("  package_path: [nowhere_at_all]\n");
+  EXPECT_EQ(e.rfind("test.yaml:3:18: key 'model.package_path': 'nowhere_at_all' is not a directory (", 0), 0u) << e;
+  EXPECT_NE(errorOf("  package_path: nowhere\n").find("is not a list of directory paths"), std::string::npos);
+}
+
+// `vmsim run robot.xml`: a model where a config belongs said only that a config must be a mapping.
+TEST(Config, AModelFileGivenAsAConfigSaysSo) {
+  for (const char* text : {"<mujoco model=\"arm\">\n  <worldbody/>\n</mujoco>\n",
+                           "<?xml version=\"1.0\"?>\n<!-- an arm -->\n<robot name=\"arm\">\n</robot>\n"}) {
+    try {
+      loadConfigString(text, "robots/arm.xml", "/tmp");
+      FAIL();
+    } catch (const ConfigError& e) {
+      const std::string w = e.what();
+      const bool mjcf = std::string(text).find("<mujoco") != std::string::npos;
+      EXPECT_EQ(w,
+                std::string("robots/arm.xml:1: key '(top level)': this is a robot model file (") +
+                    (mjcf ? "MJCF, <mujoco>" : "URDF, <robot>") +
+                    "), not an experiment config; a config is YAML that names the model, e.g. 'model: {" +
+                    (mjcf ? "mjcf" : "urdf") +
+                    ": arm.xml}' (configs/ has examples); 'vmsim inspect robots/arm.xml' shows what vmsim reads from "
+                    "the model alone");
+    }
+  }
+}
+
 TEST(Config, AKeyThatIsNotANameIsAnErrorWithItsLine) {
   const std::string e = errorOf("sim:\n  [a, b]: 1\n");
   EXPECT_NE(e.find("test.yaml:4:3: key 'sim': a key must be a name, not '[a, b]'"), std::string::npos) << e;
