@@ -14,15 +14,20 @@ add_library(vmsim_sim STATIC
   model/actuator_inventory.cc
   model/drive_plan.cc
   model/end_effector.cc
+  model/include_tree.cc
   model/keyframe.cc
   model/kinematic_chain.cc
+  model/load_error.cc
   model/mjcf_compat.cc
   model/mjcf_from_dh.cc
   model/model_cache.cc
   model/model_file.cc
   model/model_joint_ranges.cc
+  model/model_numbers.cc
   model/model_report.cc
   model/mujoco_model.cc
+  model/urdf_check.cc
+  model/urdf_meshes.cc
   model/xml_document.cc
   planar_workspace.cc
   plant.cc

@@ -71,13 +71,18 @@ vmsim_add_test_binary(sim
   sim/model/actuator_inventory_test.cc
   sim/model/drive_plan_test.cc
   sim/model/end_effector_test.cc
+  sim/model/include_tree_test.cc
   sim/model/keyframe_test.cc
   sim/model/kinematic_chain_test.cc
   sim/model/library_arms_test.cc
+  sim/model/load_error_test.cc
   sim/model/mjcf_compat_test.cc
   sim/model/model_file_test.cc
   sim/model/model_cache_test.cc
   sim/model/model_joint_ranges_test.cc
+  sim/model/model_numbers_test.cc
+  sim/model/urdf_check_test.cc
+  sim/model/urdf_meshes_test.cc
   sim/plant_test.cc
   sim/planar_workspace_test.cc
   sim/log/run_log_test.cc

@@ -16,7 +16,11 @@ std::string dhMjcf(const Config& c) {
 }  // namespace
 
 LoadedModel loadConfigModel(const Config& c) {
-  if (!c.model.mjcf_path.empty()) return loadModelFile(c.model.mjcf_path);
+  if (!c.model.mjcf_path.empty()) {
+    ModelFileOptions o;
+    o.package_path = c.model.package_path;
+    return loadModelFile(c.model.mjcf_path, o);
+  }
   LoadedModel lm;
   lm.model = loadMjcfString(dhMjcf(c), c.model.dh_source);
   return lm;
@@ -29,7 +33,8 @@ ModelPtr copyModel(const mjModel* m) {
 }
 
 std::shared_ptr<const LoadedModel> ModelCache::get(const Config& c) {
-  const std::string key = c.model.mjcf_path.empty() ? "dh:" + dhMjcf(c) : "file:" + c.model.mjcf_path;
+  std::string key = c.model.mjcf_path.empty() ? "dh:" + dhMjcf(c) : "file:" + c.model.mjcf_path;
+  for (const std::string& d : c.model.package_path) key += "\npackage_path:" + d;  // meshes resolve against it
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = models_.find(key);
   if (it == models_.end()) {

@@ -2,8 +2,9 @@
 // compiles each distinct model once (reading the file or generating the MJCF from the DH
 // table, parsing and compiling: milliseconds) and each run starts from a private copy
 // (mj_copyModel: a memcpy of the model's buffer), so the runs are exactly the runs of freshly
-// compiled models. The key is the model file's path, or the MJCF text generated from the DH
-// table. The file's rewrite warnings are printed once, when it is compiled.
+// compiled models. The key is the model file's path (with model.package_path), or the MJCF
+// text generated from the DH table. The file's rewrite warnings are kept with the model (the
+// command reports them; nothing here prints).
 #pragma once
 
 #include <cstddef>

@@ -1,92 +1,24 @@
 #include "sim/model/model_file.h"
 
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <functional>
-#include <map>
 #include <memory>
 #include <set>
 
 #include "core/config/config_schema.h"
-#include "core/io/text_file.h"
+#include "sim/model/include_tree.h"
+#include "sim/model/load_error.h"
 #include "sim/model/mjcf_compat.h"
-#include "sim/model/xml_document.h"
+#include "sim/model/model_numbers.h"
+#include "sim/model/urdf_check.h"
+#include "sim/model/urdf_meshes.h"
 
 namespace vmsim {
 namespace fs = std::filesystem;
 namespace {
 
 using tinyxml2::XMLElement;
-
-std::string oneLine(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  std::string out;
-  for (char c : s)
-    if (!(c == ' ' && !out.empty() && out.back() == ' ')) out += c;
-  return out;
-}
-
-// The main file and every file it includes (recursively), parsed; includes resolve against
-// the main file's directory, as MuJoCo resolves them.
-class IncludeTree {
- public:
-  std::vector<std::unique_ptr<XmlFile>> files;  // [0] = main
-
-  explicit IncludeTree(const std::string& path) : dir_(fs::path(path).parent_path()) {
-    files.push_back(std::make_unique<XmlFile>(readXmlFile(path)));
-    std::vector<std::string> stack{canonical(path)};
-    walk(*files.front(), stack);
-  }
-
- private:
-  fs::path dir_;
-
-  static std::string canonical(const std::string& p) {
-    std::error_code ec;
-    const fs::path c = fs::weakly_canonical(fs::path(p), ec);
-    return ec ? p : c.string();
-  }
-
-  void walk(XmlFile& f, std::vector<std::string>& stack) {
-    std::function<void(XMLElement*)> visit = [&](XMLElement* e) {
-      for (XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-        if (std::string(c->Name()) == "include")
-          include(f, *c, stack);
-        else
-          visit(c);
-      }
-    };
-    visit(f.doc->RootElement());
-  }
-
-  void include(XmlFile& from, const XMLElement& e, std::vector<std::string>& stack) {
-    const char* file = e.Attribute("file");
-    if (!file || !*file)
-      throw ConfigError(describeElement(from.path, e) + ": <include> needs a file=\"...\" attribute");
-    const fs::path p = fs::path(file).is_absolute() ? fs::path(file) : dir_ / file;
-    const std::string path = p.lexically_normal().string();
-    const std::string why = inputFileProblem(path);
-    if (!why.empty()) throw ConfigError(describeElement(from.path, e) + ": included file '" + path + "' " + why);
-    const std::string key = canonical(path);
-    for (const std::string& s : stack) {
-      if (s == key)
-        throw ConfigError(describeElement(from.path, e) + ": '" + file +
-                          "' includes itself (directly or through other includes); remove the <include>");
-    }
-    files.push_back(std::make_unique<XmlFile>(readXmlFile(path)));
-    XmlFile& inc = *files.back();
-    if (std::string(inc.doc->RootElement()->Name()) != "mujoco") {
-      throw ConfigError(describeElement(inc.path, *inc.doc->RootElement()) +
-                        ": an included MJCF file needs the root element <mujoco>");
-    }
-    stack.push_back(key);
-    walk(inc, stack);
-    stack.pop_back();
-  }
-};
+using Files = std::vector<std::unique_ptr<XmlFile>>;
 
 // URDF: keep fixed links as bodies (a tool link can be the end effector).
 void keepFixedLinks(XmlFile* f) {
@@ -105,27 +37,6 @@ void keepFixedLinks(XmlFile* f) {
   f->changed = true;
 }
 
-// MuJoCo's "key N: ..." names no line: add the line of the N-th <key> over the files.
-std::string keyframeLocation(const std::string& error, const std::vector<std::unique_ptr<XmlFile>>& files) {
-  int n = -1;
-  if (std::sscanf(error.c_str(), "Error: key %d:", &n) != 1 || n < 0) return "";
-  int k = 0;
-  for (const auto& f : files) {
-    const XMLElement* found = nullptr;
-    std::function<void(const XMLElement*)> visit = [&](const XMLElement* e) {
-      for (const XMLElement* c = e->FirstChildElement(); c && !found; c = c->NextSiblingElement()) {
-        if (std::string(c->Name()) == "key" && c->Parent() && std::string(c->Parent()->Value()) == "keyframe" &&
-            k++ == n)
-          found = c;
-        visit(c);
-      }
-    };
-    visit(f->doc->RootElement());
-    if (found) return " (" + describeElement(f->path, *found) + ")";
-  }
-  return "";
-}
-
 // MuJoCo's virtual file system (2 MB of names: on the heap, not a worker thread's stack).
 struct Vfs {
   std::unique_ptr<mjVFS> vfs = std::make_unique<mjVFS>();
@@ -142,54 +53,90 @@ struct Vfs {
   }
 };
 
+// Compiles the files as they are now (rewritten ones from memory); nullptr and *error on failure.
+mjModel* compile(const std::string& path, const Files& files, const std::vector<MeshFile>& meshes, std::string* error) {
+  bool changed = !meshes.empty();
+  for (const auto& f : files) changed = changed || f->changed;
+  if (!changed) return loadXmlLocked(path, nullptr, error);  // the file exactly as written
+  // MuJoCo finds VFS files by their base name, the main file first; other assets (MJCF
+  // meshes, textures) still resolve against the main file's directory on disk.
+  Vfs vfs;
+  std::set<std::string> names;
+  for (const auto& f : files) {
+    const std::string base = fs::path(f->path).filename().string();
+    if (!names.insert(base).second) {
+      throw ConfigError(path + ": two included files are named '" + base +
+                        "'; vmsim's rewrite needs distinct file names");
+    }
+    vfs.add(f.get() == files.front().get() ? path : base, f->changed ? writeXml(*f->doc) : f->text);
+  }
+  for (const MeshFile& m : meshes) vfs.add(m.vfs_name, m.bytes);
+  return loadXmlLocked(path, vfs.vfs.get(), error);
+}
+
+// Removes every <keyframe> (to compile the model once more and say what a keyframe lacks).
+void dropKeyframes(Files* files) {
+  for (auto& f : *files) {
+    XMLElement* root = f->doc->RootElement();
+    for (XMLElement* k = root->FirstChildElement("keyframe"); k; k = root->FirstChildElement("keyframe")) {
+      root->DeleteChild(k);
+      f->changed = true;
+    }
+  }
+}
+
+// The ConfigError for MuJoCo's `error`: its message with the user's file and line.
+[[noreturn]] void refuse(const std::string& path, ModelFormat format, const std::string& error, Files* files,
+                         const std::vector<MeshFile>& meshes) {
+  const ExplainedLoadError explained = explainLoadError(error, *files, meshes);
+  const std::string& msg = explained.text;
+  const std::string head = (explained.where.empty() ? path : explained.where) + ": MuJoCo 2.2.2 cannot load the " +
+                           (format == ModelFormat::Urdf ? "URDF" : "MJCF") + " model: ";
+  const KeyframeSizeError k = parseKeyframeSizeError(msg);
+  const XmlFile* file = nullptr;
+  const XMLElement* key = k.key >= 0 ? findKeyElement(*files, k.key, &file) : nullptr;
+  if (key) {
+    const std::string where = describeAttribute(file->path, *key, k.field.c_str());  // before the keyframes go
+    std::vector<double> given;
+    readNumbers(key->Attribute(k.field.c_str()), &given);
+    dropKeyframes(files);
+    std::string again;
+    const ModelPtr without(compile(path, *files, meshes, &again));
+    if (without) throw ConfigError(describeKeyframeSize(without.get(), where, given.size(), k.field));
+  }
+  throw ConfigError(head + msg);
+}
+
 }  // namespace
 
 const char* toString(ModelFormat f) { return f == ModelFormat::Mjcf ? "mjcf" : "urdf"; }
 
-LoadedModel loadModelFile(const std::string& path) {
+LoadedModel loadModelFile(const std::string& path, const ModelFileOptions& options) {
   LoadedModel out;
   IncludeTree tree(path);
   XmlFile& main = *tree.files.front();
   const std::string root = main.doc->RootElement()->Name();
+  std::vector<MeshFile> meshes;
   if (root == "robot") {
     out.format = ModelFormat::Urdf;
+    checkUrdf(main);
+    checkFiniteNumbers(main);
+    meshes = resolveUrdfMeshes(&main, options.package_path);
     keepFixedLinks(&main);
   } else if (root == "mujoco") {
     std::vector<XmlFile*> all;
-    for (auto& f : tree.files) all.push_back(f.get());
+    for (auto& f : tree.files) {
+      checkFiniteNumbers(*f);
+      all.push_back(f.get());
+    }
     rewriteForMujoco222(all, &out.warnings);
   } else {
     throw ConfigError(describeElement(path, *main.doc->RootElement()) + ": not a robot model: the root element is <" +
                       root + ">; vmsim reads MJCF (<mujoco>) and URDF (<robot>)");
   }
-  for (const std::string& w : out.warnings) std::fprintf(stderr, "vmsim: warning: %s\n", w.c_str());
-
-  bool changed = false;
-  for (const auto& f : tree.files) changed = changed || f->changed;
   std::string error;
-  mjModel* m = nullptr;
-  if (!changed) {
-    m = loadXmlLocked(path, nullptr, &error);  // the file exactly as written
-  } else {
-    // MuJoCo finds VFS files by their base name, the main file first; assets (meshes,
-    // textures) still resolve against the main file's directory on disk.
-    Vfs vfs;
-    std::set<std::string> names;
-    for (const auto& f : tree.files) {
-      const std::string base = fs::path(f->path).filename().string();
-      if (!names.insert(base).second) {
-        throw ConfigError(path + ": two included files are named '" + base +
-                          "'; vmsim's rewrite needs distinct file names");
-      }
-      vfs.add(f.get() == &main ? path : base, f->changed ? writeXml(*f->doc) : f->text);
-    }
-    m = loadXmlLocked(path, vfs.vfs.get(), &error);
-  }
-  if (!m) {
-    const std::string msg = oneLine(error);
-    throw ConfigError(path + ": MuJoCo 2.2.2 cannot load the " + (out.format == ModelFormat::Urdf ? "URDF" : "MJCF") +
-                      " model: " + msg + keyframeLocation(msg, tree.files));
-  }
+  mjModel* m = compile(path, tree.files, meshes, &error);
+  if (!m) refuse(path, out.format, error, &tree.files, meshes);
   out.model.reset(m);
   return out;
 }

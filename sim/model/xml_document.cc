@@ -1,5 +1,7 @@
 #include "sim/model/xml_document.h"
 
+#include <cstdlib>
+
 #include "core/config/config_schema.h"
 #include "core/io/text_file.h"
 
@@ -102,6 +104,35 @@ std::string writeXml(const tinyxml2::XMLDocument& doc) {
 
 std::string describeElement(const std::string& path, const tinyxml2::XMLElement& e) {
   return path + ":" + std::to_string(e.GetLineNum()) + ": <" + e.Name() + ">";
+}
+
+std::string describeNamedElement(const std::string& path, const tinyxml2::XMLElement& e) {
+  const char* name = e.Attribute("name");
+  return path + ":" + std::to_string(e.GetLineNum()) + ": <" + e.Name() +
+         (name ? " name='" + clipForMessage(name) + "'" : std::string()) + ">";
+}
+
+std::string describeAttribute(const std::string& path, const tinyxml2::XMLElement& e, const char* attribute) {
+  const char* value = e.Attribute(attribute);
+  return describeNamedElement(path, e) + ": attribute '" + attribute + "'" +
+         (value ? " = '" + clipForMessage(value) + "'" : std::string(" (not given)"));
+}
+
+bool readNumbers(const char* text, std::vector<double>* out) {
+  out->clear();
+  if (!text) return false;
+  const char* p = text;
+  for (;;) {
+    while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') ++p;
+    if (!*p) break;
+    char* end = nullptr;
+    const double v = std::strtod(p, &end);
+    const bool separated = *end == '\0' || *end == ' ' || *end == '\t' || *end == '\n' || *end == '\r';
+    if (end == p || !separated) return false;
+    out->push_back(v);
+    p = end;
+  }
+  return !out->empty();
 }
 
 }  // namespace vmsim

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <tinyxml2.h>
 
@@ -30,5 +31,17 @@ std::string writeXml(const tinyxml2::XMLDocument& doc);
 
 // "<path>:<line>: <element>" for messages about one element.
 std::string describeElement(const std::string& path, const tinyxml2::XMLElement& e);
+
+// "<path>:<line>: <element name='NAME'>" (the name clipped; "<element>" when it has none).
+std::string describeNamedElement(const std::string& path, const tinyxml2::XMLElement& e);
+
+// "<path>:<line>: <element name='NAME'>: attribute 'ATTR' = 'VALUE'" (the name when the
+// element has one, the value clipped), for messages about one attribute.
+std::string describeAttribute(const std::string& path, const tinyxml2::XMLElement& e, const char* attribute);
+
+// The numbers of an attribute's text: every whitespace-separated token a whole decimal
+// number as strtod reads it (nan and inf included: the caller decides). False when a token
+// is not a number or there is none.
+bool readNumbers(const char* text, std::vector<double>* out);
 
 }  // namespace vmsim

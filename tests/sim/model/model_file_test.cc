@@ -73,7 +73,7 @@ TEST(ModelFile, ZeroMassBodyGivesMujocosLine) {
                                           "<mujoco>\n<worldbody>\n<body name=\"b\">\n<joint/>\n<geom size=\".1\" "
                                           "mass=\"0\"/>\n</body>\n</worldbody>\n</mujoco>\n");
   const std::string e = loadError(path);
-  EXPECT_EQ(e.rfind(path + ": MuJoCo 2.2.2 cannot load the MJCF model: ", 0), 0u) << e;
+  EXPECT_EQ(e.rfind(path + ":3: <body name='b'>: MuJoCo 2.2.2 cannot load the MJCF model: ", 0), 0u) << e;
   EXPECT_NE(e.find("mass and inertia of moving bodies"), std::string::npos) << e;
   EXPECT_NE(e.find("line = 3"), std::string::npos) << e;
   EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
@@ -84,7 +84,7 @@ TEST(ModelFile, MissingMeshGivesMujocosLine) {
                                           "<mujoco>\n<asset>\n<mesh name=\"m\" file=\"hand.stl\"/>\n</asset>\n"
                                           "<worldbody><geom type=\"mesh\" mesh=\"m\"/></worldbody>\n</mujoco>\n");
   const std::string e = loadError(path);
-  EXPECT_NE(e.find(path + ": MuJoCo 2.2.2 cannot load"), std::string::npos) << e;
+  EXPECT_NE(e.find(path + ":3: <mesh name='m'>: MuJoCo 2.2.2 cannot load"), std::string::npos) << e;
   EXPECT_NE(e.find("hand.stl"), std::string::npos) << e;
   EXPECT_NE(e.find("line = 3"), std::string::npos) << e;
 }
@@ -95,8 +95,66 @@ TEST(ModelFile, WrongKeyframeSizeNamesTheKeyLine) {
       "<mujoco>\n<worldbody>\n<body>\n<joint/>\n<geom size=\".1\"/>\n</body>\n</worldbody>\n"
       "<keyframe>\n<key name=\"a\" qpos=\"0\"/>\n<key name=\"b\" qpos=\"1 2\"/>\n</keyframe>\n</mujoco>\n");
   const std::string e = loadError(path);
-  EXPECT_NE(e.find("invalid qpos size"), std::string::npos) << e;
-  EXPECT_NE(e.find(path + ":10: <key>"), std::string::npos) << e;
+  EXPECT_EQ(e, path +
+                   ":10: <key name='b'>: attribute 'qpos' = '1 2': 2 values; allowed: 1 (one per joint coordinate, "
+                   "in model order: joint0); 1 too many");
+}
+
+// MuJoCo said "key 0: invalid qpos size, expected length 6": not how many were given, nor
+// which joints the keyframe lacks.
+TEST(ModelFile, ShortKeyframeSaysHowManyValuesItGivesAndWhichJointsLackOne) {
+  std::string arm = testing::kMenagerieStyleArm;
+  arm.replace(arm.find("qpos=\"0.3 0.9 -1.2 0 0.02 0.02\""), 31, "qpos=\"0.3 0.9 -1.2 0\"");
+  const std::string path = writeModelFile("arm.xml", arm);
+  const std::string e = loadError(path);
+  EXPECT_NE(e.find(path + ":58: <key name='home'>: attribute 'qpos' = '0.3 0.9 -1.2 0': 4 values; allowed: 6 (one per "
+                          "joint coordinate, in model order: j1, j2, j3, j4, finger_left, finger_right); missing: "
+                          "finger_left, finger_right"),
+            std::string::npos)
+      << e;
+  std::string ctrl = testing::kMenagerieStyleArm;
+  ctrl.replace(ctrl.find("ctrl=\"-0.5 0.5 -0.4 0.2 255\""), 28, "ctrl=\"-0.5 0.5 -0.4 0.2 255 1 2\"");
+  const std::string e2 = loadError(writeModelFile("ctrl.xml", ctrl));
+  EXPECT_NE(e2.find(":59: <key name='reach'>: attribute 'ctrl' = '-0.5 0.5 -0.4 0.2 255 1 2': 7 values; allowed: 5 "
+                    "(one per actuator, in model order: a1, a2, a3, a4, gripper); 2 too many"),
+            std::string::npos)
+      << e2;
+}
+
+// "repeated name in key array ... Object name = home" named no line.
+TEST(ModelFile, DuplicateKeyframeNameNamesBothKeys) {
+  std::string arm = testing::kMenagerieStyleArm;
+  arm.replace(arm.find("<key name=\"reach\""), 17, "<key name=\"home\"");
+  const std::string path = writeModelFile("arm.xml", arm);
+  const std::string e = loadError(path);
+  EXPECT_NE(e.find("repeated name in key array"), std::string::npos) << e;
+  EXPECT_NE(e.find(path + ":58: <key name='home'>, " + path + ":59: <key name='home'>; names must be unique"),
+            std::string::npos)
+      << e;
+}
+
+// MuJoCo 2.2.2 reads nan (a warning) and inf (nothing) and compiles a model whose first step
+// is not finite: a NaN mass, an inf position.
+TEST(ModelFile, NanOrInfNumberIsRefusedAtItsAttribute) {
+  for (const char* bad : {"mass=\"nan\"", "pos=\"0 0 inf\"", "mass=\"-nan\""}) {
+    std::string arm = testing::kMenagerieStyleArm;
+    arm.replace(arm.find("<geom fromto=\"0 0 0 0 0 0.2\"/>"), 30,
+                std::string("<geom fromto=\"0 0 0 0 0 0.2\" ") + bad + "/>");
+    const std::string path = writeModelFile("arm.xml", arm);
+    const std::string e = loadError(path);
+    EXPECT_EQ(e.rfind(path + ":21: <geom>: attribute '", 0), 0u) << e;
+    EXPECT_NE(e.find("not finite; allowed: finite numbers"), std::string::npos) << e;
+  }
+}
+
+// The readers print nothing: their warnings are returned, for the command to report once.
+TEST(ModelFile, RewriteWarningsAreReturnedNotPrinted) {
+  const std::string path = writeModelFile("arm.xml", kMenagerieStyleArm);
+  ::testing::internal::CaptureStderr();
+  const LoadedModel lm = loadModelFile(path);
+  const std::string printed = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(printed, "");
+  EXPECT_EQ(lm.warnings.size(), 1u);
 }
 
 // A rewrite keeps every element on its line, so MuJoCo's line numbers still point into the

@@ -1,7 +1,9 @@
 // Inline models for the model-reading tests, written the way users write theirs (MuJoCo
 // Menagerie's style: default classes, autolimits, <general> position actuators with affine
-// bias, a gripper on slide joints with a tendon actuator, a "home" keyframe, no meshes),
-// and a helper that writes a model to a file (the loader reads files, as vmsim does).
+// bias, a gripper on slide joints with a tendon actuator, a "home" keyframe, no meshes; and
+// a ROS-style URDF: links with <inertial>, <visual> and <collision>, joints with <origin>,
+// <axis> and <limit>, a fixed tool link), and a helper that writes a model to a file (the
+// loader reads files, as vmsim does).
 #pragma once
 
 #include <filesystem>
@@ -86,6 +88,64 @@ inline const char* kMenagerieStyleArm = R"(<mujoco model="menagerie_style_arm">
     <key name="reach" qpos="-0.5 0.5 -0.4 0.2 0.04 0.04" ctrl="-0.5 0.5 -0.4 0.2 255"/>
   </keyframe>
 </mujoco>
+)";
+
+// A 3-DOF arm as ROS describes one (robot_description style): base_link, shoulder_link,
+// upper_arm_link, forearm_link, a fixed tool0 (no inertial, as in ROS-Industrial), boxes and
+// cylinders for geometry. Lines: shoulder_pan_joint's <joint> is on line 26, its <limit> on 31.
+inline const char* kRosStyleUrdf = R"(<?xml version="1.0"?>
+<robot name="ros_style_arm">
+  <link name="base_link">
+    <inertial><origin xyz="0 0 0.05" rpy="0 0 0"/><mass value="4.0"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+    <visual><origin xyz="0 0 0.05"/><geometry><cylinder radius="0.08" length="0.1"/></geometry></visual>
+    <collision><origin xyz="0 0 0.05"/><geometry><cylinder radius="0.08" length="0.1"/></geometry></collision>
+  </link>
+  <link name="shoulder_link">
+    <inertial><origin xyz="0 0 0.1"/><mass value="2.0"/>
+      <inertia ixx="0.008" ixy="0" ixz="0" iyy="0.008" iyz="0" izz="0.004"/></inertial>
+    <collision><geometry><box size="0.1 0.1 0.2"/></geometry></collision>
+  </link>
+  <link name="upper_arm_link">
+    <inertial><origin xyz="0.2 0 0"/><mass value="3.0"/>
+      <inertia ixx="0.004" ixy="0" ixz="0" iyy="0.04" iyz="0" izz="0.04"/></inertial>
+    <collision><origin xyz="0.2 0 0" rpy="0 1.5708 0"/><geometry><cylinder radius="0.05" length="0.4"/></geometry></collision>
+  </link>
+  <link name="forearm_link">
+    <inertial><origin xyz="0.15 0 0"/><mass value="1.5"/>
+      <inertia ixx="0.002" ixy="0" ixz="0" iyy="0.012" iyz="0" izz="0.012"/></inertial>
+    <collision><origin xyz="0.15 0 0" rpy="0 1.5708 0"/><geometry><cylinder radius="0.04" length="0.3"/></geometry></collision>
+  </link>
+  <link name="tool0"/>
+
+  <joint name="shoulder_pan_joint" type="revolute">
+    <parent link="base_link"/>
+    <child link="shoulder_link"/>
+    <origin xyz="0 0 0.1" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.14" upper="3.14" effort="150" velocity="3.15"/>
+    <dynamics damping="0.5" friction="0"/>
+  </joint>
+  <joint name="shoulder_lift_joint" type="revolute">
+    <parent link="shoulder_link"/>
+    <child link="upper_arm_link"/>
+    <origin xyz="0 0 0.2" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-3.14" upper="3.14" effort="150" velocity="3.15"/>
+  </joint>
+  <joint name="elbow_joint" type="revolute">
+    <parent link="upper_arm_link"/>
+    <child link="forearm_link"/>
+    <origin xyz="0.4 0 0" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-3.14" upper="3.14" effort="100" velocity="3.15"/>
+  </joint>
+  <joint name="tool0_fixed_joint" type="fixed">
+    <parent link="forearm_link"/>
+    <child link="tool0"/>
+    <origin xyz="0.3 0 0" rpy="0 0 0"/>
+  </joint>
+</robot>
 )";
 
 }  // namespace vmsim::testing
