@@ -1,5 +1,7 @@
 #include "sim/model/mjcf_compat.h"
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <set>
@@ -56,8 +58,8 @@ bool insideDefault(const XMLElement& e) {
   return false;
 }
 
-// The <default> elements by class name ("main" for the top one) over all files.
-using DefaultMap = std::map<std::string, XMLElement*>;
+// The <default> elements by class name ("main" for the top one) over all files, with their file.
+using DefaultMap = std::map<std::string, std::pair<XMLElement*, const XmlFile*>>;
 DefaultMap collectDefaults(const std::vector<XmlFile*>& files) {
   DefaultMap out;
   for (XmlFile* f : files) {
@@ -66,25 +68,32 @@ DefaultMap collectDefaults(const std::vector<XmlFile*>& files) {
       const char* cls = e.Attribute("class");
       const XMLElement* parent = e.Parent() ? e.Parent()->ToElement() : nullptr;
       const bool top = !parent || std::string(parent->Name()) != "default";
-      out[cls ? cls : (top ? "main" : "")] = &e;
+      out[cls ? cls : (top ? "main" : "")] = {&e, f};
     });
   }
   return out;
 }
 
-// An attribute of <position> as inherited through the class chain of `cls` ("" if none).
-std::string inheritedPositionAttr(const DefaultMap& defaults, const std::string& cls, const char* attr) {
+// An attribute's text and where it is given: the element itself or a class default.
+struct GivenAttr {
+  std::string text;  // "" if nowhere
+  const XMLElement* at = nullptr;
+  const XmlFile* file = nullptr;
+};
+
+// An attribute of <position> as inherited through the class chain of `cls`.
+GivenAttr inheritedPositionAttr(const DefaultMap& defaults, const std::string& cls, const char* attr) {
   auto it = defaults.find(cls.empty() ? "main" : cls);
-  for (XMLElement* d = it == defaults.end() ? nullptr : it->second; d;) {
+  if (it == defaults.end()) return {};
+  const XmlFile* file = it->second.second;
+  for (const XMLElement* d = it->second.first; d;) {
     if (const XMLElement* p = d->FirstChildElement("position")) {
-      if (const char* v = p->Attribute(attr)) return v;
+      if (const char* v = p->Attribute(attr)) return {v, p, file};
     }
     const tinyxml2::XMLNode* up = d->Parent();
-    d = up && up->ToElement() && std::string(up->ToElement()->Name()) == "default"
-            ? const_cast<XMLElement*>(up->ToElement())
-            : nullptr;
+    d = up && up->ToElement() && std::string(up->ToElement()->Name()) == "default" ? up->ToElement() : nullptr;
   }
-  return "";
+  return {};
 }
 
 // The class an element of <default class=...> or an actuator uses.
@@ -98,13 +107,49 @@ std::string classOf(const XMLElement& e) {
   return c ? c : "main";
 }
 
-double numberOr(const std::string& s, double fallback) {
-  if (s.empty()) return fallback;
-  try {
-    return std::stod(s);
-  } catch (const std::exception&) {
-    return fallback;
+// A <position> gain vmsim rewrites: one finite number >= 0, else a ConfigError at its line.
+double gain(const GivenAttr& a, const char* attr, double fallback, const XmlFile& user_file, const XMLElement& user) {
+  if (!a.at) return fallback;
+  std::vector<double> v;
+  if (readNumbers(a.text.c_str(), &v) && v.size() == 1 && std::isfinite(v[0]) && v[0] >= 0) return v[0];
+  const bool kp = std::string(attr) == "kp";
+  throw ConfigError(describeAttribute(a.file->path, *a.at, attr) + ": not a gain vmsim can rewrite; allowed: one " +
+                    "finite number >= 0 (" + (kp ? "N/m or N m/rad" : "N s/m or N m s/rad") +
+                    "; vmsim rewrites <position kv> for MuJoCo 2.2.2 with it)" +
+                    (a.at != &user ? "; used by " + describeElement(user_file.path, user) : std::string()));
+}
+
+// Where one rewrite applied, for its warning.
+struct Occurrence {
+  std::string file;
+  int line = 0;
+  std::string detail;  // e.g. "kp = 50, kv = 5" ("" when the rule has none)
+};
+
+// "a.xml:3, 7; b.xml:4" (files in order of appearance).
+std::string lineList(const std::vector<Occurrence>& occ) {
+  std::vector<std::pair<std::string, std::string>> files;  // file -> "3, 7"
+  for (const Occurrence& o : occ) {
+    auto it = std::find_if(files.begin(), files.end(), [&](const auto& f) { return f.first == o.file; });
+    if (it == files.end())
+      files.emplace_back(o.file, std::to_string(o.line));
+    else
+      it->second += ", " + std::to_string(o.line);
   }
+  std::string s;
+  for (const auto& f : files) s += (s.empty() ? "" : "; ") + f.first + ":" + f.second;
+  return s;
+}
+
+// " (line 12: kp = 50, kv = 5; ...)" for the occurrences with a detail.
+std::string detailList(const std::vector<Occurrence>& occ) {
+  std::string s;
+  const bool one_file = std::all_of(occ.begin(), occ.end(), [&](const Occurrence& o) { return o.file == occ[0].file; });
+  for (const Occurrence& o : occ) {
+    if (o.detail.empty()) continue;
+    s += (s.empty() ? " (" : "; ") + (one_file ? "line " : o.file + ":") + std::to_string(o.line) + ": " + o.detail;
+  }
+  return s.empty() ? s : s + ")";
 }
 
 class Rewriter {
@@ -126,24 +171,36 @@ class Rewriter {
       forEachElement(f->doc->RootElement(), [this](XMLElement& e) { visit(e); });
     }
     autolimits();
+    for (const Rule& r : rules_) {
+      warnings_->push_back(
+          lineList(r.where) + ": " + r.what + detailList(r.where) +
+          (r.autolimits ? "" : " (MuJoCo 2.2.2 lacks it; vmsim rewrote it in memory, the file is unchanged)"));
+    }
   }
 
  private:
+  // One kind of rewrite and every place it applied: one warning.
+  struct Rule {
+    std::string key;
+    std::string what;
+    std::vector<Occurrence> where;
+    bool autolimits = false;
+  };
   const std::vector<XmlFile*>& files_;
   std::vector<std::string>* warnings_;
-  std::map<std::string, std::string> position_kp_, position_kv_;  // class -> inherited text
+  std::map<std::string, GivenAttr> position_kp_, position_kv_;  // class -> inherited attribute
   XmlFile* file_ = nullptr;
-  std::set<std::string> warned_;  // one warning per rule and file
-  bool range_without_limited_ = false;
-  const XMLElement* first_unlimited_ = nullptr;
-  const XmlFile* first_unlimited_file_ = nullptr;
+  std::vector<Rule> rules_;  // in order of first appearance
+  std::vector<Occurrence> ranges_without_limited_;
   bool autolimits_given_ = false;
 
-  void warn(const XMLElement& e, const std::string& rule, const std::string& msg) {
+  // Records a rewrite of `rule` at line `line` of the current file; `what` (the same for every
+  // occurrence) starts with the element, e.g. "<option>: integrator=...".
+  void warn(int line, const std::string& rule, const std::string& what, const std::string& detail = "") {
     file_->changed = true;
-    if (!warned_.insert(file_->path + "|" + rule).second) return;
-    warnings_->push_back(describeElement(file_->path, e) + ": " + msg +
-                         " (MuJoCo 2.2.2 lacks it; vmsim rewrote it in memory, the file is unchanged)");
+    auto it = std::find_if(rules_.begin(), rules_.end(), [&](const Rule& r) { return r.key == rule; });
+    if (it == rules_.end()) it = rules_.insert(rules_.end(), Rule{rule, what, {}, false});
+    it->where.push_back({file_->path, line, detail});
   }
 
   void visit(XMLElement& e) {
@@ -179,7 +236,8 @@ class Rewriter {
     const char* integ = e.Attribute("integrator");
     if (integ && std::string(integ) == "implicitfast") {
       e.SetAttribute("integrator", "implicit");
-      warn(e, "implicitfast", "integrator=\"implicitfast\" (MuJoCo >= 3.0) rewritten to \"implicit\"");
+      warn(e.GetLineNum(), "implicitfast",
+           "<option>: integrator=\"implicitfast\" (MuJoCo >= 3.0) rewritten to \"implicit\"");
     }
   }
 
@@ -191,23 +249,21 @@ class Rewriter {
       refuse(*file_, e, "<position inheritrange>",
              "give ctrlrange (and ctrllimited=\"true\") explicitly, e.g. the joint's range");
     const std::string cls = classOf(e);
-    const char* own_kv = e.Attribute("kv");
-    const std::string kv_text = own_kv ? own_kv : position_kv_[cls];
-    const double kv = numberOr(kv_text, 0.0);
-    if (kv == 0.0 && !own_kv) return;  // a plain 2.2.2 position actuator
-    const char* own_kp = e.Attribute("kp");
-    const std::string kp_text = own_kp ? own_kp : position_kp_[cls];
-    const double kp = numberOr(kp_text, 1.0);  // MuJoCo's default kp
+    const GivenAttr kv_given = own(e, "kv", position_kv_[cls]);
+    if (!kv_given.at) return;  // a plain 2.2.2 position actuator
+    const double kv = gain(kv_given, "kv", 0.0, *file_, e);
+    const double kp = gain(own(e, "kp", position_kp_[cls]), "kp", 1.0, *file_, e);  // 1: MuJoCo's default kp
+    if (kv == 0.0 && kv_given.at != &e) return;  // a class's kv of 0: nothing to rewrite
     e.SetName("general");
     e.DeleteAttribute("kp");
     e.DeleteAttribute("kv");
     e.SetAttribute("biastype", "affine");
     e.SetAttribute("gainprm", formatNumber(kp).c_str());
     e.SetAttribute("biasprm", ("0 " + formatNumber(-kp) + " " + formatNumber(-kv)).c_str());
-    warn(e, "position kv",
+    warn(e.GetLineNum(), "position kv",
          "<position kv> (MuJoCo >= 2.3.3) rewritten to <general gainprm=\"kp\" biastype=\"affine\" biasprm=\"0 -kp "
-         "-kv\"> (kp = " +
-             formatNumber(kp) + ", kv = " + formatNumber(kv) + ", the same force)");
+         "-kv\">, the same force kp (ctrl - q) - kv q_dot",
+         "kp = " + formatNumber(kp) + ", kv = " + formatNumber(kv));
   }
 
   void camera(XMLElement& e) {
@@ -218,7 +274,9 @@ class Rewriter {
         dropped = true;
       }
     }
-    if (dropped) warn(e, "camera", "camera resolution/intrinsics (MuJoCo >= 2.3.7) dropped; the camera keeps its fovy");
+    if (dropped)
+      warn(e.GetLineNum(), "camera",
+           "<camera>: resolution/intrinsics (MuJoCo >= 2.3.7) dropped; the camera keeps its fovy");
   }
 
   void compiler(XMLElement& e) {
@@ -228,7 +286,7 @@ class Rewriter {
       if (!e.Attribute("meshdir")) e.SetAttribute("meshdir", d.c_str());
       if (!e.Attribute("texturedir")) e.SetAttribute("texturedir", d.c_str());
       e.DeleteAttribute("assetdir");
-      warn(e, "assetdir", "<compiler assetdir> (MuJoCo >= 2.3.0) rewritten to meshdir and texturedir");
+      warn(e.GetLineNum(), "assetdir", "<compiler assetdir> (MuJoCo >= 2.3.0) rewritten to meshdir and texturedir");
     }
   }
 
@@ -239,7 +297,7 @@ class Rewriter {
       refuse(*file_, e, "<freejoint align=\"true\">",
              "remove align and place the body frame at its inertia frame yourself");
     e.DeleteAttribute("align");
-    warn(e, "align", "<freejoint align=\"false\"> (MuJoCo >= 3.1) dropped; it is 2.2.2's behaviour");
+    warn(e.GetLineNum(), "align", "<freejoint align=\"false\"> (MuJoCo >= 3.1) dropped; it is 2.2.2's behaviour");
   }
 
   void joint(XMLElement& e) {
@@ -261,16 +319,12 @@ class Rewriter {
     const bool joint_like = name == "joint" || name == "fixed" || name == "spatial";
     if ((joint_like && unlimited("range", "limited")) ||
         (actuator && (unlimited("ctrlrange", "ctrllimited") || unlimited("forcerange", "forcelimited")))) {
-      if (!range_without_limited_) {
-        first_unlimited_ = &e;
-        first_unlimited_file_ = file_;
-      }
-      range_without_limited_ = true;
+      ranges_without_limited_.push_back({file_->path, e.GetLineNum(), ""});
     }
   }
 
   void autolimits() {
-    if (!range_without_limited_ || autolimits_given_) return;
+    if (ranges_without_limited_.empty() || autolimits_given_) return;
     XmlFile* main = files_.front();
     XMLElement* root = main->doc->RootElement();
     XMLElement* c = root->FirstChildElement("compiler");
@@ -280,11 +334,17 @@ class Rewriter {
     }
     c->SetAttribute("autolimits", "true");
     main->changed = true;
-    warnings_->push_back(
-        describeElement(first_unlimited_file_->path, *first_unlimited_) +
-        ": ranges without limited=\"true\" (newer MuJoCo's autolimits default): vmsim set <compiler "
-        "autolimits=\"true\"/> so "
-        "they apply (MuJoCo 2.2.2 defaults it to false and refuses such ranges; the file is unchanged)");
+    rules_.push_back({"autolimits",
+                      "ranges without limited=\"true\" (newer MuJoCo's autolimits default): vmsim set <compiler "
+                      "autolimits=\"true\"/> so they apply (MuJoCo 2.2.2 defaults it to false and refuses such ranges; "
+                      "the file is unchanged)",
+                      ranges_without_limited_, true});
+  }
+
+  // The element's own attribute, else the class's.
+  GivenAttr own(const XMLElement& e, const char* attr, const GivenAttr& inherited) const {
+    if (const char* v = e.Attribute(attr)) return {v, &e, file_};
+    return inherited;
   }
 };
 

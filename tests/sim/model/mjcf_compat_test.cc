@@ -80,7 +80,7 @@ TEST(MjcfCompat, PositionKvInADefaultClassReachesTheActuatorsOfThatClass) {
   EXPECT_EQ(m->actuator_gainprm[mjNGAIN], 60);
   EXPECT_EQ(m->actuator_biasprm[mjNBIAS + 1], -60);
   EXPECT_EQ(m->actuator_biasprm[mjNBIAS + 2], -3);
-  EXPECT_EQ(lm.warnings.size(), 1u) << "one warning per rule and file";
+  EXPECT_EQ(lm.warnings.size(), 1u) << "one warning per rule";
 }
 
 TEST(MjcfCompat, RangesWithoutLimitedGetAutolimits) {
@@ -100,7 +100,8 @@ TEST(MjcfCompat, RangesWithoutLimitedGetAutolimits) {
 // without limited, and the error is MuJoCo's own with the file and line.
 TEST(MjcfCompat, ExplicitAutolimitsFalseIsLeftToMujoco) {
   const std::string e = refusal(oneJointModel("<compiler autolimits=\"false\"/>", "range=\"-1 1\""));
-  EXPECT_NE(e.find("model.xml: MuJoCo 2.2.2 cannot load the MJCF model: Error: joint has `range` but not `limited`"),
+  EXPECT_NE(e.find("model.xml:5: <joint name='j'>: MuJoCo 2.2.2 cannot load the MJCF model: Error: joint has `range` "
+                   "but not `limited`"),
             std::string::npos)
       << e;
   EXPECT_NE(e.find("line = 5"), std::string::npos) << e;
@@ -174,6 +175,63 @@ TEST(MjcfCompat, PluginsAreRefused) {
 
 TEST(MjcfCompat, WeldBetweenSitesIsRefused) {
   expectRefused(oneJointModel("<equality>\n<weld site1=\"a\" site2=\"b\"/></equality>"), "3: <weld>", "relpose");
+}
+
+// A Menagerie-style model whose six servo classes set kv: one warning for the rewrite, naming
+// every line it rewrote with its kp and kv (it named the first line only), and one for the
+// ranges without limited, naming all of them.
+TEST(MjcfCompat, OneWarningPerRewriteKindNamesEveryLine) {
+  std::string text = "<mujoco model=\"six_servos\">\n  <default>\n";  // lines 1-2
+  for (int i = 1; i <= 6; ++i) {                                      // lines 3-8
+    text += "    <default class=\"servo" + std::to_string(i) + "\"><position kp=\"" + std::to_string(100 * i) +
+            "\" kv=\"" + std::to_string(10 * i) + "\" ctrlrange=\"-1 1\"/></default>\n";
+  }
+  text +=
+      "  </default>\n  <worldbody>\n    <body name=\"b\">\n      <joint name=\"j\" range=\"-2 2\"/>\n"
+      "      <geom size=\".1\"/>\n    </body>\n  </worldbody>\n  <actuator>\n";  // lines 9-16
+  for (int i = 1; i <= 6; ++i)                                                   // lines 17-22
+    text += "    <position class=\"servo" + std::to_string(i) + "\" joint=\"j\"/>\n";
+  text += "  </actuator>\n</mujoco>\n";
+  const std::string path = writeModelFile("model.xml", text);
+  const LoadedModel lm = loadModelFile(path);
+  ASSERT_EQ(lm.warnings.size(), 2u);
+  EXPECT_EQ(lm.warnings[0].rfind(path + ":3, 4, 5, 6, 7, 8, 17, 18, 19, 20, 21, 22: <position kv> (MuJoCo >= 2.3.3) "
+                                        "rewritten to <general",
+                                 0),
+            0u)
+      << lm.warnings[0];
+  EXPECT_NE(lm.warnings[0].find("(line 3: kp = 100, kv = 10; line 4: kp = 200, kv = 20;"), std::string::npos)
+      << lm.warnings[0];
+  EXPECT_NE(lm.warnings[0].find("line 22: kp = 600, kv = 60)"), std::string::npos) << lm.warnings[0];
+  EXPECT_EQ(lm.warnings[1].rfind(path + ":3, 4, 5, 6, 7, 8, 12: ranges without limited=\"true\"", 0), 0u)
+      << lm.warnings[1];
+  EXPECT_EQ(lm.model->actuator_biasprm[5 * mjNBIAS + 2], -60);
+}
+
+// kv="abc" became kv = 0 and kp="x y" kp = 1, with a warning claiming the same force.
+TEST(MjcfCompat, AGainThatIsNotOneNumberIsRefusedAtItsLine) {
+  const std::string own = refusal(oneJointModel("<actuator><position joint=\"j\" kp=\"50\" kv=\"abc\"/></actuator>"));
+  EXPECT_NE(own.find("model.xml:2: <position>: attribute 'kv' = 'abc': not a gain vmsim can rewrite; allowed: one "
+                     "finite number >= 0 (N s/m or N m s/rad;"),
+            std::string::npos)
+      << own;
+  const std::string two = refusal(oneJointModel("<actuator><position joint=\"j\" kp=\"x y\" kv=\"5\"/></actuator>"));
+  EXPECT_NE(two.find("model.xml:2: <position>: attribute 'kp' = 'x y': not a gain vmsim can rewrite; allowed: one "
+                     "finite number >= 0 (N/m or N m/rad;"),
+            std::string::npos)
+      << two;
+  EXPECT_NE(
+      refusal(oneJointModel("<actuator><position joint=\"j\" kv=\"-5\"/></actuator>")).find("attribute 'kv' = '-5'"),
+      std::string::npos);
+  // In a class: the class's line, and the actuator that uses it.
+  const std::string cls = refusal(oneJointModel(
+      "<default>\n<default class=\"servo\"><position kp=\"1 2\"/></default>\n<default class=\"damped\"><position "
+      "kv=\"3\"/></default>\n</default>\n<actuator>\n<position class=\"servo\" joint=\"j\" kv=\"4\"/></actuator>"));
+  EXPECT_NE(cls.find("model.xml:3: <position>: attribute 'kp' = '1 2': not a gain vmsim can rewrite"),
+            std::string::npos)
+      << cls;
+  EXPECT_NE(cls.find("; used by "), std::string::npos) << cls;
+  EXPECT_NE(cls.find("model.xml:7: <position>"), std::string::npos) << cls;
 }
 
 TEST(MjcfCompat, TheTableListsRewritesAndRefusals) {
