@@ -136,7 +136,7 @@ void Plant::namedArmJoints(const Config& c, const std::string& model_name) {
     const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
     if (j < 0) {
       throw ConfigError(c.describeKey("model.joints") + ": joint '" + name + "' not found in " + model_name +
-                        "; joints are: " + objectNames(m, mjOBJ_JOINT));
+                        "; joints are: " + objectNamesNear(m, mjOBJ_JOINT, name));
     }
     if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) {
       throw ConfigError(c.describeKey("model.joints") + ": joint '" + name + "' is not a hinge or slide joint");

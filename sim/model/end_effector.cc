@@ -1,21 +1,78 @@
 #include "sim/model/end_effector.h"
 
 #include "core/config/config_error.h"
+#include "core/config/config_schema.h"
 #include "core/io/number_format.h"
+#include "sim/model/kinematic_chain.h"
 #include "sim/model/mujoco_model.h"
 
 namespace vmsim {
 
+namespace {
+
+// Hinge and slide joints on the path from the world to body b.
+size_t chainLength(const mjModel* m, int b) { return chainJoints(m, 0, b).size(); }
+
+std::string joints(size_t n) { return std::to_string(n) + (n == 1 ? " joint" : " joints"); }
+
+std::string siteName(const mjModel* m, int s) {
+  const char* n = mj_id2name(m, mjOBJ_SITE, s);
+  return n && *n ? n : "site" + std::to_string(s);
+}
+
+}  // namespace
+
+DefaultEndEffector defaultEndEffector(const mjModel* m) {
+  DefaultEndEffector d;
+  d.site = mj_name2id(m, mjOBJ_SITE, "ee");
+  if (d.site >= 0) {
+    d.body = m->site_bodyid[d.site];
+    return d;
+  }
+  size_t best = 0;
+  for (int s = 0; s < m->nsite; ++s) {
+    const size_t n = chainLength(m, m->site_bodyid[s]);
+    if (d.site < 0 || n > best) {
+      d.site = s;
+      best = n;
+    }
+  }
+  if (d.site >= 0) {
+    d.body = m->site_bodyid[d.site];
+    d.rule = "no site 'ee'; the site at the end of the longest chain (" + joints(best) + ")";
+    return d;
+  }
+  for (int b = 1; b < m->nbody; ++b) {
+    const size_t n = chainLength(m, b);
+    if (d.body < 0 || n >= best) {
+      d.body = b;
+      best = n;
+    }
+  }
+  if (d.body > 0) d.rule = "no sites; the body at the end of the longest chain (" + joints(best) + ")";
+  return d;
+}
+
 EndEffector::EndEffector(const mjModel* m, const EndEffectorSpec& s) {
+  if (s.body.empty() && !s.site_given && s.offset.squaredNorm() == 0 && mj_name2id(m, mjOBJ_SITE, "ee") < 0) {
+    const DefaultEndEffector d = defaultEndEffector(m);
+    if (d.site >= 0 || d.body > 0) {
+      site_ = d.site;
+      body_ = d.body;
+      description_ = (d.site >= 0 ? "site '" + siteName(m, d.site) + "'" : "body '" + bodyName(m, d.body) + "'") +
+                     " (default: " + d.rule + ")";
+      return;
+    }
+  }
   if (!s.body.empty()) {
     if (s.site_given)
       throw KeyError("model.body",
                      "give either model.site (a site) or model.body (a body, with model.offset), not both");
     body_ = mj_name2id(m, mjOBJ_BODY, s.body.c_str());
     if (body_ <= 0) {
-      throw KeyError("model.body", "body '" + s.body + "' not found" +
+      throw KeyError("model.body", "body '" + clipForMessage(s.body) + "' not found" +
                                        (body_ == 0 ? " (the world cannot be the end effector)" : "") +
-                                       "; bodies are: " + objectNames(m, mjOBJ_BODY));
+                                       "; bodies are: " + objectNamesNear(m, mjOBJ_BODY, s.body));
     }
     offset_ = s.offset;
     description_ = "body '" + s.body + "'";
@@ -29,7 +86,8 @@ EndEffector::EndEffector(const mjModel* m, const EndEffectorSpec& s) {
     throw KeyError("model.offset", "an offset needs model.body (a site has its own position)");
   site_ = mj_name2id(m, mjOBJ_SITE, s.site.c_str());
   if (site_ < 0) {
-    std::string what = "site '" + s.site + "' not found; sites are: " + objectNames(m, mjOBJ_SITE);
+    std::string what =
+        "site '" + clipForMessage(s.site) + "' not found; sites are: " + objectNamesNear(m, mjOBJ_SITE, s.site);
     what += m->nsite == 0
                 ? ". The model has no sites (a URDF has none): set model.body to the end-effector body (a link), "
                   "optionally with model.offset [x, y, z] m in its frame; bodies are: " +

@@ -1,6 +1,7 @@
 #include "sim/model/keyframe.h"
 
 #include "core/config/config_error.h"
+#include "core/config/config_schema.h"
 #include "sim/model/mujoco_model.h"
 
 namespace vmsim {
@@ -10,8 +11,8 @@ InitialKeyframe chooseKeyframe(const mjModel* m, const std::string& requested, b
   if (!requested.empty()) {
     k.id = mj_name2id(m, mjOBJ_KEY, requested.c_str());
     if (k.id < 0) {
-      throw KeyError("model.keyframe",
-                     "keyframe '" + requested + "' not found; keyframes are: " + objectNames(m, mjOBJ_KEY));
+      throw KeyError("model.keyframe", "keyframe '" + clipForMessage(requested) +
+                                           "' not found; keyframes are: " + objectNamesNear(m, mjOBJ_KEY, requested));
     }
     k.name = requested;
     k.source = "model.keyframe";

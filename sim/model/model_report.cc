@@ -5,6 +5,7 @@
 
 #include "core/io/number_format.h"
 #include "sim/model/actuator_inventory.h"
+#include "sim/model/end_effector.h"
 #include "sim/model/kinematic_chain.h"
 
 namespace vmsim {
@@ -26,41 +27,22 @@ std::string siteName(const mjModel* m, int s) {
   return n && *n ? n : "site" + std::to_string(s);
 }
 
-// The default end effector vmsim's chain detection would use without model.site/body.
+// The default end effector (defaultEndEffector: the one a run without model.site and
+// model.body uses) and its chain from the world.
 json defaultChain(const mjModel* m) {
   json c;
-  int best_site = mj_name2id(m, mjOBJ_SITE, "ee");
-  int best_body = -1;
-  size_t best = 0;
-  if (best_site < 0) {
-    for (int s = 0; s < m->nsite; ++s) {
-      const size_t n = chainJoints(m, 0, m->site_bodyid[s]).size();
-      if (best_site < 0 || n > best) {
-        best_site = s;
-        best = n;
-      }
-    }
-  }
-  if (best_site < 0) {
-    for (int b = 1; b < m->nbody; ++b) {
-      const size_t n = chainJoints(m, 0, b).size();
-      if (best_body < 0 || n >= best) {  // ties: the later, deeper body (a tool link)
-        best_body = b;
-        best = n;
-      }
-    }
-  }
+  const DefaultEndEffector d = defaultEndEffector(m);
   std::vector<int> joints;
-  if (best_site >= 0) {
-    c["end_effector"] = "site '" + siteName(m, best_site) + "'";
-    c["config"] = "model.site: " + siteName(m, best_site);
-    joints = chainJoints(m, 0, m->site_bodyid[best_site]);
-  } else if (best_body > 0) {
-    c["end_effector"] = "body '" + bodyName(m, best_body) + "'";
-    c["config"] =
-        "model.body: " + bodyName(m, best_body) + "   (no sites: optionally model.offset: [x, y, z] m in its frame)";
-    joints = chainJoints(m, 0, best_body);
+  if (d.site >= 0) {
+    c["end_effector"] = "site '" + siteName(m, d.site) + "'";
+    c["config"] = "model.site: " + siteName(m, d.site);
+  } else if (d.body > 0) {
+    c["end_effector"] = "body '" + bodyName(m, d.body) + "'";
+    c["config"] = "model.body: " + bodyName(m, d.body) + " (with model.offset: [x, y, z] m in its frame)";
   }
+  if (d.body > 0) joints = chainJoints(m, 0, d.body);
+  if (c.contains("end_effector"))
+    c["default"] = d.rule.empty() ? "the site 'ee'" : d.rule;  // why a run without model.site/body uses it
   json names = json::array();
   for (int j : joints) names.push_back(jointName(m, j));
   c["joints"] = names;
@@ -170,7 +152,8 @@ std::string modelReportText(const json& r) {
     s << "(no body to control)\n";
     return s.str();
   }
-  s << "to " << c["end_effector"].get<std::string>() << " (" << c["config"].get<std::string>() << "): ";
+  s << "to " << c["end_effector"].get<std::string>() << " (the default: " << c["default"].get<std::string>() << "; "
+    << c["config"].get<std::string>() << " names it): ";
   for (size_t i = 0; i < c["joints"].size(); ++i) s << (i ? ", " : "") << c["joints"][i].get<std::string>();
   if (c["joints"].empty()) s << "(no hinge or slide joints)";
   s << "\n";

@@ -1,7 +1,7 @@
 // What vmsim reads from a model file, for `vmsim inspect MODEL.xml|MODEL.urdf`: bodies,
 // hinge/slide joints with their ranges, actuators with their kind and what they drive,
-// sites, keyframes, nq/nv, and the chain vmsim would control by default (to site "ee" if the
-// model has one, else to the site, else the body, with the longest chain from the world).
+// sites, keyframes, nq/nv, and the chain a run controls when the config gives neither
+// model.site nor model.body (defaultEndEffector, sim/model/end_effector.h: the same rule).
 #pragma once
 
 #include <string>

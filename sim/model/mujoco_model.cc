@@ -4,6 +4,9 @@
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
+#include <vector>
+
+#include "core/config/config_schema.h"
 
 namespace vmsim {
 namespace {
@@ -90,6 +93,26 @@ std::string objectNames(const mjModel* m, mjtObj type) {
     if (s && *s) out += (out.empty() ? "" : ", ") + std::string(s);
   }
   return out.empty() ? "(none)" : out;
+}
+
+std::string objectNamesNear(const mjModel* m, mjtObj type, const std::string& wanted) {
+  std::vector<std::string> names;
+  int n = 0;
+  switch (type) {
+    case mjOBJ_SITE: n = m->nsite; break;
+    case mjOBJ_JOINT: n = m->njnt; break;
+    case mjOBJ_BODY: n = m->nbody; break;
+    case mjOBJ_CAMERA: n = m->ncam; break;
+    case mjOBJ_ACTUATOR: n = m->nu; break;
+    case mjOBJ_KEY: n = m->nkey; break;
+    default: break;
+  }
+  for (int i = 0; i < n; ++i) {
+    const char* s = mj_id2name(m, type, i);
+    if (s && *s) names.emplace_back(s);
+  }
+  const std::string near = nearestWord(wanted, names);
+  return objectNames(m, type) + (near.empty() ? "" : " (did you mean '" + clipForMessage(near) + "'?)");
 }
 
 std::string mujocoVersion() {

@@ -36,4 +36,8 @@ mjModel* loadXmlLocked(const std::string& filename, const mjVFS* vfs, std::strin
 // The names of all objects of a type (mjOBJ_SITE, ...), comma-separated, for error messages.
 std::string objectNames(const mjModel* m, mjtObj type);
 
+// objectNames, then " (did you mean 'NAME'?)" with the name nearest to `wanted` when one is
+// near (nearestWord, core/config/config_schema.h), for "'x' not found" messages.
+std::string objectNamesNear(const mjModel* m, mjtObj type, const std::string& wanted);
+
 }  // namespace vmsim

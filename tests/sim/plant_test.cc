@@ -10,6 +10,7 @@
 
 #include "core/control/target.h"
 #include "core/kinematics/geometric_jacobian.h"
+#include "sim/model/model_report.h"
 #include "tests/sim/model/model_test_support.h"
 #include "tests/sim/sim_test_support.h"
 
@@ -291,12 +292,29 @@ TEST(Plant, UrdfArmWithABodyEndEffector) {
     EXPECT_LT(((pp - pm) / 2e-6 - J.col(i).head<3>()).norm(), 1e-7) << i;
   }
   try {
-    Plant nosite(inlineConfig("model:\n  urdf: ../mjcf/arm3.urdf\n"));
+    Plant nosite(inlineConfig("model:\n  urdf: ../mjcf/arm3.urdf\n  site: ee\n"));
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("set model.body"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("tool0"), std::string::npos) << e.what();
   }
+}
+
+// Without model.site and model.body a run uses the end effector `vmsim inspect MODEL` names
+// (defaultEndEffector): the URDF's tool link, the Panda's flange. Both used to fail, looking
+// for a site 'ee' the models do not have, while inspect named tool0 and flange.
+TEST(Plant, DefaultEndEffectorIsTheOneInspectNames) {
+  const Plant urdf(inlineConfig("model:\n  urdf: ../mjcf/arm3.urdf\n"));
+  EXPECT_EQ(urdf.endEffectorSpec().describe(),
+            "body 'tool0' (default: no sites; the body at the end of the longest chain (3 joints))");
+  EXPECT_EQ(urdf.armJointNames(), (std::vector<std::string>{"yaw", "shoulder", "elbow"}));
+  const Plant panda(inlineConfig("model:\n  mjcf: ../mjcf/panda.xml\n"));
+  EXPECT_EQ(panda.siteId(), mj_name2id(panda.model(), mjOBJ_SITE, "flange"));
+  EXPECT_EQ(panda.armDof(), 7) << "the fingers carry no site: not the chain";
+  const LoadedModel lm = loadModelFile(testing::repoPath("mjcf/panda.xml"));
+  const nlohmann::ordered_json report = modelReport(lm, "panda.xml");
+  EXPECT_EQ(report["chain"]["end_effector"], "site 'flange'");
+  EXPECT_EQ(report["chain"]["joints"].size(), 7u);
 }
 
 }  // namespace

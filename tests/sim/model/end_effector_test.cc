@@ -56,8 +56,10 @@ TEST(EndEffector, ModelWithoutSitesSaysToUseABody) {
       loadModelFile(testing::writeModelFile("nosite.xml",
                                             "<mujoco><worldbody><body name=\"link\"><joint/><geom size=\".1\"/><body "
                                             "name=\"tool0\"/></body></worldbody></mujoco>"));
+  EndEffectorSpec ee;
+  ee.site_given = true;  // model.site: ee, given explicitly
   try {
-    EndEffector(lm.model.get(), EndEffectorSpec{});
+    EndEffector(lm.model.get(), ee);
     FAIL();
   } catch (const KeyError& e) {
     EXPECT_EQ(e.key(), "model.site");
@@ -69,6 +71,55 @@ TEST(EndEffector, ModelWithoutSitesSaysToUseABody) {
   EndEffectorSpec spec;
   spec.body = "nope";
   EXPECT_THROW(EndEffector(lm.model.get(), spec), KeyError);
+}
+
+// The default end effector (no model.site, no model.body): "ee", else the site at the end of
+// the longest chain (not a finger: the fingers' joints lead to no site), else the deepest body.
+TEST(EndEffector, DefaultIsEeElseTheSiteElseTheBodyAtTheEndOfTheLongestChain) {
+  const std::string arm = testing::kMenagerieStyleArm;  // site "grasp" on the hand; fingers without sites
+  const LoadedModel with_site = loadModelFile(testing::writeModelFile("arm.xml", arm));
+  const mjModel* m = with_site.model.get();
+  const DefaultEndEffector d = defaultEndEffector(m);
+  EXPECT_EQ(d.site, mj_name2id(m, mjOBJ_SITE, "grasp"));
+  const EndEffector ee(m, EndEffectorSpec{});
+  EXPECT_EQ(ee.siteId(), d.site);
+  EXPECT_EQ(ee.describe(), "site 'grasp' (default: no site 'ee'; the site at the end of the longest chain (4 joints))");
+
+  std::string named_ee = arm;
+  named_ee.replace(named_ee.find("name=\"grasp\""), 12, "name=\"ee\"");
+  const LoadedModel with_ee = loadModelFile(testing::writeModelFile("ee.xml", named_ee));
+  EXPECT_EQ(EndEffector(with_ee.model.get(), EndEffectorSpec{}).describe(), "site 'ee'");
+  EXPECT_TRUE(defaultEndEffector(with_ee.model.get()).rule.empty());
+
+  const LoadedModel nosite =
+      loadModelFile(testing::writeModelFile("nosite.xml",
+                                            "<mujoco><worldbody><body name=\"link\"><joint/><geom size=\".1\"/><body "
+                                            "name=\"tool0\"/></body></worldbody></mujoco>"));
+  const EndEffector body(nosite.model.get(), EndEffectorSpec{});
+  EXPECT_EQ(body.siteId(), -1);
+  EXPECT_EQ(body.bodyId(), mj_name2id(nosite.model.get(), mjOBJ_BODY, "tool0")) << "ties: the later, deeper body";
+}
+
+// A misspelt site or body is answered with the nearest name.
+TEST(EndEffector, MisspeltNamesSuggestTheNearest) {
+  const LoadedModel lm = loadModelFile(testing::writeModelFile("arm.xml", testing::kMenagerieStyleArm));
+  EndEffectorSpec site;
+  site.site = "grsap";
+  site.site_given = true;
+  try {
+    EndEffector(lm.model.get(), site);
+    FAIL();
+  } catch (const KeyError& e) {
+    EXPECT_NE(std::string(e.what()).find("(did you mean 'grasp'?)"), std::string::npos) << e.what();
+  }
+  EndEffectorSpec body;
+  body.body = "hadn";
+  try {
+    EndEffector(lm.model.get(), body);
+    FAIL();
+  } catch (const KeyError& e) {
+    EXPECT_NE(std::string(e.what()).find("(did you mean 'hand'?)"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
