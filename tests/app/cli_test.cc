@@ -414,8 +414,8 @@ TEST(Cli, BadModelFilesExitWithCodeTwoAndNameFileAndLine) {
        "model.xml:3: not well-formed XML (XML_ERROR_MISMATCHED_ELEMENT)"},
       {"<mujoco>\n<include file=\"nowhere.xml\"/>\n</mujoco>\n", "model.xml:2: <include>: included file"},
       {"<mujoco>\n<worldbody>\n<body>\n<joint/>\n<geom size=\".1\" mass=\"0\"/>\n</body>\n</worldbody>\n</mujoco>\n",
-       "model.xml: MuJoCo 2.2.2 cannot load the MJCF model: Error: mass and inertia of moving bodies must be larger "
-       "than mjMINVAL"},
+       "model.xml:3: <body>: MuJoCo 2.2.2 cannot load the MJCF model: Error: mass and inertia of moving bodies must "
+       "be larger than mjMINVAL"},
       {"<mujoco>\n<worldbody>\n<body>\n<joint/>\n<geom size=\".1\"/>\n</body>\n</worldbody>\n<keyframe>\n<key qpos=\"1 "
        "2\"/>\n</keyframe>\n</mujoco>\n",
        "model.xml:9: <key>"},
@@ -434,6 +434,134 @@ TEST(Cli, BadModelFilesExitWithCodeTwoAndNameFileAndLine) {
       EXPECT_NE(r.output.find("vmsim_cli_badmodel/model.xml"), std::string::npos) << r.output;
     }
   }
+}
+
+// Hostile URDFs written as ROS writes them: an unknown joint type crashed inspect, check and
+// run inside MuJoCo's reader (SIGSEGV); an origin of inf or 1e308 passed check and failed
+// the run (exit 1); an inverted limit silently left the joint unlimited (exit 0).
+TEST(Cli, HostileUrdfsExitTwoAtTheirLineForInspectCheckAndRun) {
+  const std::string dir = cliDir("hostile_urdf");
+  const std::string arm = testing::readFileText(repoPath("mjcf/arm3.urdf"));
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = arm;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  const std::string shoulder = "<joint name=\"shoulder\" type=\"revolute\">";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {with(shoulder, "<joint name=\"shoulder\" type=\"Revolute\">"),
+       "arm.urdf:24: <joint name='shoulder'>: attribute 'type' = 'Revolute': not a URDF joint type; allowed: "},
+      {with(shoulder, "<joint name=\"shoulder\" type=\"\">"),
+       "arm.urdf:24: <joint name='shoulder'>: attribute 'type' = ''"},
+      {with(shoulder, "<joint name=\"shoulder\" type=\"fixed \">"),
+       "arm.urdf:24: <joint name='shoulder'>: attribute 'type' = 'fixed '"},
+      {with("<origin xyz=\"0.3 0 0\"/>", "<origin xyz=\"inf 0 0\"/>"),
+       "arm.urdf:33: <origin>: attribute 'xyz' = 'inf 0 0': out of range; allowed: 3 finite numbers, |x| <= 1e6 m"},
+      {with("<origin xyz=\"0.3 0 0\"/>", "<origin xyz=\"1e308 0 0\"/>"),
+       "arm.urdf:33: <origin>: attribute 'xyz' = '1e308 0 0'"},
+      {with("lower=\"-1.5\" upper=\"2.0\"", "lower=\"2.0\" upper=\"-1.5\""),
+       "arm.urdf:26: <limit>: attribute 'lower' = '2.0': above upper = '-1.5'"},
+      {with("<parent link=\"turret\"/>", "<parent link=\"turet\"/>"),
+       "arm.urdf:25: <parent>: attribute 'link' = 'turet': no such link (did you mean 'turret'?)"},
+  };
+  for (const auto& [urdf, expected] : cases) {
+    std::ofstream(dir + "/arm.urdf") << urdf;
+    std::ofstream(dir + "/run.yaml") << "model:\n  urdf: arm.urdf\n  body: tool0\nsim:\n  duration: 0.1\n";
+    for (const std::string& cmd : {"inspect " + dir + "/arm.urdf", "check " + dir + "/run.yaml",
+                                   "run " + dir + "/run.yaml -q --out " + dir + "/out"}) {
+      const auto r = runVmsim(cmd);
+      EXPECT_EQ(r.exit_code, 2) << cmd << "\n" << r.output;
+      EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
+    }
+  }
+}
+
+// A DH d of 1e308, two DH rows with one joint name and model.offset 1e200 passed check and
+// failed the run (exit 1, or MuJoCo's text about the generated MJCF); now check refuses them
+// at the user's line (the DH row, not the generated MJCF).
+TEST(Cli, BadNumbersAreRefusedByCheckAtTheUsersLine) {
+  const std::string dir = cliDir("bad_numbers");
+  std::ofstream(dir + "/big_dh.yaml") << "joints:\n  - {name: theta1, a: 1.0}\n  - {name: theta2, a: 0.75, d: 1e308}\n";
+  std::ofstream(dir + "/same_dh.yaml") << "joints:\n  - {name: theta1, a: 1.0}\n  - {name: theta1, a: 0.75}\n";
+  std::ofstream(dir + "/arm3.urdf") << testing::readFileText(repoPath("mjcf/arm3.urdf"));
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"model:\n  dh: big_dh.yaml\n",
+       "big_dh.yaml:3:32: DH row 2: key 'd': '1e308' is out of range; allowed: a number of magnitude <= 1e6"},
+      {"model:\n  dh: same_dh.yaml\n",
+       "same_dh.yaml:3: DH row 2: key 'name': joint name 'theta1' is also the name of DH row 1 (line 2)"},
+      {"model:\n  urdf: arm3.urdf\n  body: tool0\n  offset: [1e200, 0, 0]\n",
+       "c.yaml:4:12: key 'model.offset': value 1e200 is out of range; allowed: >= -1000000 and <= 1000000 [m]"},
+  };
+  for (const auto& [yaml, expected] : cases) {
+    std::ofstream(dir + "/c.yaml") << yaml << "target:\n  path: static\n  point: [0.5, 0.2, 0.1]\n";
+    const auto r = runVmsim("check " + dir + "/c.yaml");
+    EXPECT_EQ(r.exit_code, 2) << yaml << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
+  }
+}
+
+// The model readers print nothing themselves: a rewrite warning printed 2-3 times per command
+// and also with -q. (The command reports a run's warnings: at most once, never with -q.)
+TEST(Cli, ModelRewriteWarningsArePrintedAtMostOncePerCommand) {
+  const std::string dir = cliDir("rewrite_warnings");
+  std::ofstream(dir + "/arm.xml")
+      << "<mujoco>\n  <option integrator=\"implicitfast\"/>\n  <worldbody>\n"
+         "    <body name=\"b\">\n      <joint name=\"j\"/>\n      <geom size=\".1\"/>\n"
+         "      <site name=\"ee\" pos=\"0.2 0 0\"/>\n    </body>\n  </worldbody>\n</mujoco>\n";
+  std::ofstream(dir + "/run.yaml") << "model:\n  mjcf: arm.xml\nsim:\n  duration: 0.1\ntask:\n  space: position\n"
+                                      "target:\n  path: static\n  point: [0.2, 0, 0]\n";
+  const std::string warning = "integrator=\"implicitfast\" (MuJoCo >= 3.0) rewritten";
+  auto count = [&](const std::string& text) {
+    size_t n = 0;
+    for (size_t at = text.find(warning); at != std::string::npos; at = text.find(warning, at + 1)) ++n;
+    return n;
+  };
+  const auto check = runVmsim("check " + dir + "/run.yaml");
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_LE(count(check.output), 1u) << check.output;
+  const auto quiet = runVmsim("run " + dir + "/run.yaml -q --out " + dir + "/out");
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.output;
+  EXPECT_EQ(count(quiet.output), 0u) << quiet.output;
+  const auto inspect = runVmsim("inspect " + dir + "/arm.xml");
+  EXPECT_EQ(count(inspect.output), 1u) << "the report lists it once\n" << inspect.output;
+}
+
+// `vmsim run robot.xml`: the config is a model file; the message says so.
+TEST(Cli, AModelFileGivenAsTheConfigIsNamedAsOne) {
+  const auto r = runVmsim("run " + repoPath("mjcf/panda.xml") + " --out " + cliDir("model_as_config"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("panda.xml:1: key '(top level)': this is a robot model file (MJCF, <mujoco>), not an "
+                          "experiment config"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("'vmsim inspect "), std::string::npos) << r.output;
+}
+
+// inspect MODEL said "chain to site 'flange' (model.site: flange)" while a config without
+// model.site failed looking for 'ee': both now name the same default end effector.
+TEST(Cli, InspectAndCheckNameTheSameDefaultEndEffector) {
+  const std::string dir = cliDir("default_ee");
+  for (const auto& [model, ee] :
+       std::vector<std::pair<std::string, std::string>>{{"mjcf: " + repoPath("mjcf/panda.xml"), "site 'flange'"},
+                                                        {"urdf: " + repoPath("mjcf/arm3.urdf"), "body 'tool0'"}}) {
+    std::ofstream(dir + "/c.yaml") << "model:\n  " << model << "\n";
+    const auto check = runVmsim("check " + dir + "/c.yaml");
+    EXPECT_EQ(check.exit_code, 0) << check.output;
+    EXPECT_NE(check.output.find("end effector " + ee + " (default: "), std::string::npos) << check.output;
+    const auto inspect = runVmsim("inspect " + model.substr(model.find(' ') + 1));
+    EXPECT_NE(inspect.output.find("chain    to " + ee + " (the default: "), std::string::npos) << inspect.output;
+  }
+}
+
+// model.joints with a typo: the nearest joint is suggested, as for config keys.
+TEST(Cli, AMisspeltJointSuggestsTheNearest) {
+  const std::string dir = cliDir("joint_typo");
+  std::ofstream(dir + "/c.yaml") << "model:\n  mjcf: " << repoPath("mjcf/panda.xml")
+                                 << "\n  site: flange\n  joints: [joint1, joint2, jiont3]\n";
+  const auto r = runVmsim("check " + dir + "/c.yaml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("c.yaml:4:11: key 'model.joints': joint 'jiont3' not found"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(did you mean 'joint3'?)"), std::string::npos) << r.output;
 }
 
 TEST(Cli, InspectModelShowsJointsActuatorsKeyframesAndTheChain) {
