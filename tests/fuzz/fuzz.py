@@ -39,7 +39,7 @@ FILE_LEVEL = re.compile(r"cannot open|cannot read|not a regular file|is a direct
                         r"does not exist|empty file|is empty", re.I)
 # path:line (with an optional :column) followed by ':' -- e.g. "configs/a.yaml:12:3: key ..."
 FILE_LINE = re.compile(r"(^|\s|')[^\s:']+:\d+(:\d+)?:")
-KEY = re.compile(r"key '[^']+'|'[A-Za-z_][A-Za-z0-9_.]*'")
+KEY = re.compile(r"key '[^']+'|'[A-Za-z_][A-Za-z0-9_.]*'|: <[A-Za-z_][A-Za-z0-9_]*[ >]")  # model files: the element
 
 # Replacement values: wrong types, boundary and absurd numbers, YAML oddities.
 VALUES = [
@@ -282,12 +282,253 @@ def setup_workdir(work):
     os.chmod(os.path.join(special, "empty.yaml"), 0o644)
 
 
+# --- hostile model files: URDF and MJCF (inspect / check / run) ------------------------------
+# A valid ROS-style URDF (links with <inertial>, <visual>, <collision>, meshes on disk as
+# relative paths and package:// URLs) or a Menagerie-style MJCF (default classes, <position kv>,
+# keyframes, includes), then one to three hostile edits: joint types, limits, inertials,
+# origins, axes, names, parent/child links, meshes, includes and include fan-out, long chains,
+# garbage. The case is `vmsim inspect MODEL`, or `vmsim check` / a short `vmsim run` of a
+# config that names it. VMSIM_FUZZ_MODELS sets the share of such cases (default 0.25; 1: only
+# model cases).
+
+MODEL_SHARE = float(os.environ.get("VMSIM_FUZZ_MODELS", "0.25"))
+URDF_JOINT_TYPES = ["revolute", "continuous", "prismatic", "fixed", "planar", "floating", "Revolute", "", "fixed ",
+                    "REVOLUTE", "ball", "spherical", "revolute\t", "💥", "revolute revolute"]
+MODEL_NUMBERS = ["0", "-0", "1", "-1", "0.5", "1e-300", "1e308", "-1e308", "1e309", "inf", "-inf", "nan", "NaN", "1e6",
+                 "1e7", "abc", "", " ", "1 2", "0x10", "1e", ".", "--1", "1,2", "1 2 3", "0 0 0", "1e-12 0 0",
+                 "3 2 1 0", "+.5", "9" * 400]
+
+
+def stl_box(path, h):
+    """A binary STL box of half-size h (m)."""
+    import struct
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    v = [(x, y, z) for x in (-h, h) for y in (-h, h) for z in (-h, h)]
+    faces = [(0, 1, 3), (0, 3, 2), (4, 6, 7), (4, 7, 5), (0, 4, 5), (0, 5, 1), (2, 3, 7), (2, 7, 6), (0, 2, 6),
+             (0, 6, 4), (1, 5, 7), (1, 7, 3)]
+    with open(path, "wb") as f:
+        f.write(b"\0" * 80 + struct.pack("<I", len(faces)))
+        for a, b, c in faces:
+            f.write(struct.pack("<3f", 0, 0, 0) + b"".join(struct.pack("<3f", *v[k]) for k in (a, b, c)) + b"\0\0")
+
+
+def urdf_text(rng, n, mesh_names):
+    """A ROS-style chain of n moving links (plus a tool link); mesh_names[k] is link k's collision mesh or None."""
+    out = ['<?xml version="1.0"?>', '<robot name="fuzz_arm">']
+    for k in range(n + 1):
+        geom = ('<mesh filename="%s"/>' % mesh_names[k]) if mesh_names[k] else \
+            rng.choice(['<box size="0.1 0.1 0.2"/>', '<cylinder radius="0.05" length="0.3"/>', '<sphere radius="0.06"/>'])
+        out += ['  <link name="link%d">' % k,
+                '    <inertial><origin xyz="0 0 0.05" rpy="0 0 0"/><mass value="%.3g"/>' % (1 + rng.random()),
+                '      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>',
+                '    <visual><origin xyz="0 0 0.05"/><geometry>%s</geometry></visual>' % geom,
+                '    <collision><origin xyz="0 0 0.05"/><geometry>%s</geometry></collision>' % geom,
+                '  </link>']
+    out.append('  <link name="tool0"/>')
+    for k in range(1, n + 1):
+        t = rng.choice(["revolute", "revolute", "prismatic", "continuous"])
+        out += ['  <joint name="joint%d" type="%s">' % (k, t),
+                '    <parent link="link%d"/>' % (k - 1), '    <child link="link%d"/>' % k,
+                '    <origin xyz="0 0 0.2" rpy="0 0 0"/>', '    <axis xyz="%s"/>' % rng.choice(["0 0 1", "0 1 0", "1 0 0"]),
+                '    <limit lower="-1.5" upper="1.5" effort="50" velocity="2"/>',
+                '    <dynamics damping="0.1" friction="0"/>', '  </joint>']
+    out += ['  <joint name="tool0_joint" type="fixed">', '    <parent link="link%d"/>' % n, '    <child link="tool0"/>',
+            '    <origin xyz="0.1 0 0"/>', '  </joint>', '</robot>', '']
+    return out
+
+
+ATTR = re.compile(r'(\b[a-z_]+)="([^"]*)"')
+
+
+def m_urdf_attribute(rng, lines):
+    """A hostile value for one attribute the URDF reader reads."""
+    targets = {"type": URDF_JOINT_TYPES, "lower": MODEL_NUMBERS, "upper": MODEL_NUMBERS, "value": MODEL_NUMBERS,
+               "xyz": MODEL_NUMBERS, "rpy": MODEL_NUMBERS, "ixx": MODEL_NUMBERS, "iyy": MODEL_NUMBERS,
+               "ixy": MODEL_NUMBERS, "size": MODEL_NUMBERS, "radius": MODEL_NUMBERS, "length": MODEL_NUMBERS,
+               "effort": MODEL_NUMBERS, "velocity": MODEL_NUMBERS, "damping": MODEL_NUMBERS, "scale": MODEL_NUMBERS,
+               "name": ["", "link1", "joint1", "tool0", "world", "a b", "💥", "x" * 300],
+               "link": ["", "link0", "link1", "tool0", "world", "nowhere", "Link1"]}
+    cand = [(i, m) for i, l in enumerate(lines) for m in ATTR.finditer(l) if m.group(1) in targets]
+    if not cand:
+        return lines
+    i, m = rng.choice(cand)
+    lines[i] = lines[i][:m.start(2)] + rng.choice(targets[m.group(1)]) + lines[i][m.end(2):]
+    return lines
+
+
+def m_urdf_structure(rng, lines, n):
+    """Remove, duplicate or swap elements; a second root; a loop; a long chain or a wide tree."""
+    kind = rng.randrange(8)
+    if kind == 0:
+        del lines[rng.randrange(2, len(lines) - 2)]
+    elif kind == 1:
+        i = rng.randrange(2, len(lines) - 2)
+        lines.insert(i, lines[i])
+    elif kind == 2:
+        lines.insert(2, '  <link name="stray"/>')
+    elif kind == 3:
+        lines.insert(-2, '  <joint name="loop" type="fixed"><parent link="link%d"/><child link="link0"/></joint>' % n)
+    elif kind == 4:
+        lines.insert(2, '  <link name="world"/>')
+        lines.insert(3, '  <joint name="float" type="floating"><parent link="world"/><child link="link0"/></joint>')
+    elif kind == 5 or kind == 6:
+        # A long chain (deep) or many branches from link0 (wide): 250 .. 12000 links.
+        count = rng.choice([250, 1200, 12000])
+        extra = []
+        for k in range(count):
+            parent = ("long%d" % (k - 1) if k else "link0") if kind == 5 else "link0"
+            extra += ['  <link name="long%d"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" '
+                      'iyz="0" izz="0.01"/></inertial></link>' % k,
+                      '  <joint name="long_joint%d" type="continuous"><parent link="%s"/><child link="long%d"/>'
+                      '<axis xyz="0 0 1"/></joint>' % (k, parent, k)]
+        lines[-2:-2] = extra
+    else:
+        lines.insert(2, '  <mujoco><compiler discardvisual="%s" meshdir="%s"/></mujoco>'
+                     % (rng.choice(["false", "true"]), rng.choice(["", "meshes", "/nowhere", "../.."])))
+    return lines
+
+
+def m_urdf_mesh(rng, lines):
+    """A mesh reference that is missing, a URL, another type, a directory, or outside the URDF's package."""
+    cand = [i for i, l in enumerate(lines) if "<geometry>" in l]
+    if not cand:
+        return lines
+    i = rng.choice(cand)
+    name = rng.choice(["meshes/missing.stl", "package://fuzz_pkg/meshes/missing.stl", "package://other_pkg/meshes/a.stl",
+                       "package://", "package:///a.stl", "package://fuzz_pkg", "http://example.org/a.stl",
+                       "file:///dev/null", "/dev/zero", "meshes", "meshes/visual/link0.dae", "", "../" * 30 + "a.stl",
+                       "meshes/collision/link0.stl", "package://fuzz_pkg/meshes/collision/link0.stl", "MESHES/A.STL"])
+    lines[i] = re.sub(r"<geometry>.*</geometry>", '<geometry><mesh filename="%s" scale="%s"/></geometry>'
+                      % (name, rng.choice(["1 1 1"] * 6 + ["0.001 0.001 0.001", "0 0 0", "1 1", "nan 1 1"])), lines[i])
+    return lines
+
+
+def make_urdf_case(rng, cdir):
+    """The URDF of a case under cdir/fuzz_pkg/urdf (its package directory is fuzz_pkg, meshes on disk)."""
+    pkg = os.path.join(cdir, "fuzz_pkg")
+    n = rng.randint(1, 6)
+    names = []
+    for k in range(n + 1):
+        stl_box(os.path.join(pkg, "meshes", "collision", "link%d.stl" % k), 0.03 + 0.01 * k)
+        names.append(rng.choice([None, "../meshes/collision/link%d.stl" % k,
+                                 "package://fuzz_pkg/meshes/collision/link%d.stl" % k]))
+    os.makedirs(os.path.join(pkg, "meshes", "visual"), exist_ok=True)
+    with open(os.path.join(pkg, "meshes", "visual", "link0.dae"), "w") as f:
+        f.write("<COLLADA/>\n")
+    lines = urdf_text(rng, n, names)
+    for _ in range(rng.choice([1, 1, 2, 3])):
+        r = rng.random()
+        if r < 0.45:
+            lines = m_urdf_attribute(rng, lines)
+        elif r < 0.70:
+            lines = m_urdf_structure(rng, lines, n)
+        elif r < 0.92:
+            lines = m_urdf_mesh(rng, lines)
+        else:
+            lines = m_garbage(rng, "\n".join(lines)).split("\n")
+    path = os.path.join(pkg, "urdf", "arm.urdf")
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    write(path, "\n".join(lines))
+    return path
+
+
+def mjcf_text(rng, includes):
+    """A Menagerie-style arm: default classes with <position kp kv>, a site, keyframes; `includes` inside <mujoco>."""
+    n = rng.randint(1, 5)
+    out = ['<mujoco model="fuzz_arm">', '  <compiler angle="radian"/>'] + includes + \
+          ['  <option integrator="implicitfast"/>', '  <default>', '    <default class="arm">',
+           '      <joint axis="0 0 1" range="-2 2" damping="1"/>', '      <geom type="capsule" size="0.03" density="1000"/>',
+           '      <position kp="100" kv="10" ctrlrange="-2 2"/>', '    </default>', '  </default>', '  <worldbody>']
+    for k in range(n):
+        out += ['  ' * (k + 2) + '<body name="link%d" pos="0 0 0.2" childclass="arm">' % k,
+                '  ' * (k + 3) + '<joint name="joint%d"/>' % k, '  ' * (k + 3) + '<geom fromto="0 0 0 0 0 0.2"/>']
+    out += ['  ' * (n + 2) + '<site name="ee" pos="0 0 0.2"/>'] + ['  ' * (k + 2) + '</body>' for k in reversed(range(n))]
+    out += ['  </worldbody>', '  <actuator>'] + ['    <position class="arm" joint="joint%d"/>' % k for k in range(n)]
+    q = " ".join(["0.1"] * n)
+    out += ['  </actuator>', '  <keyframe>', '    <key name="home" qpos="%s" ctrl="%s"/>' % (q, q), '  </keyframe>',
+            '</mujoco>', '']
+    return out
+
+
+def line_with(lines, text):
+    """The index of the first line holding text (None when none does)."""
+    return next((i for i, l in enumerate(lines) if text in l), None)
+
+
+def m_mjcf(rng, lines):
+    """A hostile gain, keyframe, number, name or include."""
+    kind = rng.randrange(6)
+    if kind == 0:
+        cand = [(i, m) for i, l in enumerate(lines) for m in ATTR.finditer(l)
+                if m.group(1) in ("kp", "kv", "qpos", "ctrl", "pos", "range", "size", "density", "ctrlrange")]
+        if cand:
+            i, m = rng.choice(cand)
+            lines[i] = lines[i][:m.start(2)] + rng.choice(MODEL_NUMBERS) + lines[i][m.end(2):]
+    elif kind == 1 and line_with(lines, "<key "):
+        i = line_with(lines, "<key ")
+        lines.insert(i, lines[i].replace('qpos="', 'qpos="1 ' if rng.random() < 0.5 else 'qpos="'))
+    elif kind == 2 and line_with(lines, "<joint name="):
+        i = line_with(lines, "<joint name=")
+        lines.insert(i, lines[i])
+    elif kind == 3 and line_with(lines, "<position class"):
+        i = line_with(lines, "<position class")
+        lines[i] = lines[i].replace("/>", ' kv="%s" kp="%s"/>' % (rng.choice(MODEL_NUMBERS), rng.choice(MODEL_NUMBERS)))
+    elif kind == 4:
+        lines.insert(2, '  <include file="%s"/>' % rng.choice(["arm.xml", "missing.xml", "", "/dev/zero", "parts",
+                                                               "part1.xml", "../arm.xml"]))
+    else:
+        lines = m_garbage(rng, "\n".join(lines)).split("\n")
+    return lines
+
+
+def make_mjcf_case(rng, cdir):
+    """The MJCF of a case in cdir, with its include files (a chain, twice-included files, a fan-out)."""
+    os.makedirs(cdir, exist_ok=True)
+    includes = []
+    kind = rng.choice([0, 0, 0, 1, 2, 3])  # no includes, a chain, a fan-out, a file included twice
+    if kind >= 1:
+        depth, fan = rng.randint(1, 9), (1 if kind == 1 else rng.randint(2, 10))
+        for k in range(1, depth + 1):
+            inner = ['  <include file="part%d.xml"/>' % (k + 1)] * (fan if k < depth else 0)
+            body = inner or ['  <option timestep="0.002"/>']
+            write(os.path.join(cdir, "part%d.xml" % k), "\n".join(["<mujoco>"] + body + ["</mujoco>", ""]))
+        includes = ['  <include file="part1.xml"/>'] * (2 if kind == 3 else 1)
+    lines = mjcf_text(rng, includes)
+    for _ in range(rng.choice([0, 1, 1, 2])):
+        lines = m_mjcf(rng, lines)
+    path = os.path.join(cdir, "arm.xml")
+    write(path, "\n".join(lines))
+    return path
+
+
+def make_model_case(rng, i, work, vmsim):
+    """Case i as a hostile model file: (kind, argv, the model file)."""
+    cdir = os.path.join(work, "models", "case%d" % i)
+    urdf = rng.random() < 0.6
+    path = make_urdf_case(rng, cdir) if urdf else make_mjcf_case(rng, cdir)
+    r = rng.random()
+    if r < 0.5:
+        return "model-inspect", [vmsim, "inspect", path] + (["--json"] if rng.random() < 0.2 else []), path
+    cfg = os.path.join(cdir, "config.yaml")
+    lines = ["model:", "  %s: %s" % ("urdf" if urdf else "mjcf", os.path.relpath(path, cdir))]
+    if urdf and rng.random() < 0.5:
+        lines.append("  body: tool0")
+    if rng.random() < 0.3:
+        lines.append("  package_path: [%s]" % rng.choice([".", "fuzz_pkg", "nowhere", "'/'", "config.yaml"]))
+    lines += ["sim:", "  duration: 0.05", "target:", "  path: static", "  point: [0.3, 0.1, 0.4]"]
+    write(cfg, "\n".join(lines) + "\n")
+    if r < 0.9:
+        return "model-check", [vmsim, "check", cfg], path
+    return "model-run", [vmsim, "run", cfg, "--out", os.path.join(work, "out", "case%d" % i), "-q"], path
+
+
 SHORT = ["--set", "sim.duration=0.05"]
 
 
 def make_case(corpus, seed, i, work, vmsim):
     """Case i: (kind, argv, files written). Deterministic in (seed, i)."""
     rng = random.Random(seed * 1000003 + i)
+    if random.Random(seed * 7919 + i).random() < MODEL_SHARE: return make_model_case(rng, i, work, vmsim)
     cdir = os.path.join(work, "configs")
     out = os.path.join(work, "out", "case%d" % i)
     r = rng.random()
@@ -358,7 +599,7 @@ def check_message(kind, code, output):
             return ""
         if not FILE_LINE.search(msg):
             return "exit-2 message names no file:line"
-        if "syntax error" not in msg and not KEY.search(msg):
+        if "syntax error" not in msg and "not well-formed XML" not in msg and not KEY.search(msg):
             return "exit-2 message names no key"
     return ""
 
