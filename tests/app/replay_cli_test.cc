@@ -186,7 +186,7 @@ TEST(ReplayCli, ALogThatIsNotOfItsConfigIsBadInputForReplayAndExport) {
   const std::vector<Case> cases = {
       {"config.effective.yaml", std::regex("  duration: 1\n"), "  duration: 60\n",
        "log.csv:102: the log ends at t = 1 s, but the run ended ok (DIR/summary.json: key 'status': 'ok') and a run "
-       "of DIR/config.effective.yaml ends at sim.duration = 60 s (DIR/config.effective.yaml:14:13: key "
+       "of DIR/config.effective.yaml ends at sim.duration = 60 s (DIR/config.effective.yaml:LINE:13: key "
        "'sim.duration')"},
       {"config.effective.yaml", std::regex("  timestep: 0.002\n"), "  timestep: 0.001\n",
        "log.csv:3: column 't': 0.01 s, but a run of DIR/config.effective.yaml logs its row 2 at t = 0.005 s"},
@@ -203,7 +203,14 @@ TEST(ReplayCli, ALogThatIsNotOfItsConfigIsBadInputForReplayAndExport) {
     const std::string after = std::regex_replace(before, c.from, c.to);
     ASSERT_NE(before, after) << "the edit did not apply";
     writeText(path, after);
-    expectBothRefuse(d, std::regex_replace(c.expected, std::regex("DIR"), d));
+    // LINE: the edited line's number in the file (the effective config's layout is not the test's concern)
+    std::string expected = c.expected;
+    if (expected.find("LINE") != std::string::npos) {
+      const auto edited = after.begin() + static_cast<long>(after.find(c.to));
+      expected =
+          std::regex_replace(expected, std::regex("LINE"), std::to_string(std::count(after.begin(), edited, '\n') + 1));
+    }
+    expectBothRefuse(d, std::regex_replace(expected, std::regex("DIR"), d));
   }
 }
 

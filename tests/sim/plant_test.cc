@@ -3,6 +3,7 @@
 // DH forward kinematics, at random configurations.
 #include "sim/plant.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -10,6 +11,7 @@
 
 #include "core/control/target.h"
 #include "core/kinematics/geometric_jacobian.h"
+#include "sim/model/model_report.h"
 #include "tests/sim/model/model_test_support.h"
 #include "tests/sim/sim_test_support.h"
 
@@ -291,7 +293,7 @@ TEST(Plant, UrdfArmWithABodyEndEffector) {
     EXPECT_LT(((pp - pm) / 2e-6 - J.col(i).head<3>()).norm(), 1e-7) << i;
   }
   try {
-    Plant nosite(inlineConfig("model:\n  urdf: ../mjcf/arm3.urdf\n"));
+    Plant nosite(inlineConfig("model:\n  urdf: ../mjcf/arm3.urdf\n  site: ee\n"));
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("set model.body"), std::string::npos) << e.what();
@@ -334,7 +336,11 @@ TEST(Plant, AnInitialPositionOutsideItsRangeOrNotFiniteIsRefused) {
   model.replace(model.find("qpos=\"0.3 0.9"), 13, "qpos=\"nan 0.9");
   const std::string nan_key = testing::writeModelFile("nan.xml", model);
   const std::string nan = errorOf("", {"model.mjcf=" + nan_key});
-  EXPECT_NE(nan.find("keyframe 'home' of " + nan_key + ": joint 'j1' starts at nan; positions must be finite"),
+  // The model reader refuses it first, at the keyframe's line (MuJoCo would compile it).
+  const std::string nan_line =
+      std::to_string(std::count(model.begin(), model.begin() + static_cast<long>(model.find("nan 0.9")), '\n') + 1);
+  EXPECT_NE(nan.find(nan_key + ":" + nan_line +
+                     ": <key name='home'>: attribute 'qpos' = 'nan 0.9 -1.2 0 0.02 0.02': not finite"),
             std::string::npos)
       << nan;
 }
@@ -362,6 +368,23 @@ TEST(Plant, AnArmOnAFreeBodyWithoutAVehicleTypeIsRefused) {
   EXPECT_NO_THROW(Plant(inlineConfig(yaml + "vehicle:\n  type: none\n")));
   const Plant floating(inlineConfig(yaml + "vehicle:\n  type: floating\n  body: hull\n"));
   EXPECT_EQ(floating.nnu(), 6);
+}
+
+// Without model.site and model.body a run uses the end effector `vmsim inspect MODEL` names
+// (defaultEndEffector): the URDF's tool link, the Panda's flange. Both used to fail, looking
+// for a site 'ee' the models do not have, while inspect named tool0 and flange.
+TEST(Plant, DefaultEndEffectorIsTheOneInspectNames) {
+  const Plant urdf(inlineConfig("model:\n  urdf: ../mjcf/arm3.urdf\n"));
+  EXPECT_EQ(urdf.endEffectorSpec().describe(),
+            "body 'tool0' (default: no sites; the body at the end of the longest chain (3 joints))");
+  EXPECT_EQ(urdf.armJointNames(), (std::vector<std::string>{"yaw", "shoulder", "elbow"}));
+  const Plant panda(inlineConfig("model:\n  mjcf: ../mjcf/panda.xml\n"));
+  EXPECT_EQ(panda.siteId(), mj_name2id(panda.model(), mjOBJ_SITE, "flange"));
+  EXPECT_EQ(panda.armDof(), 7) << "the fingers carry no site: not the chain";
+  const LoadedModel lm = loadModelFile(testing::repoPath("mjcf/panda.xml"));
+  const nlohmann::ordered_json report = modelReport(lm, "panda.xml");
+  EXPECT_EQ(report["chain"]["end_effector"], "site 'flange'");
+  EXPECT_EQ(report["chain"]["joints"].size(), 7u);
 }
 
 }  // namespace
