@@ -37,11 +37,14 @@ add_library(vmsim_control STATIC
   solvers/solver_dls.cc
   solvers/solver_inverse.cc
   solvers/solver_pinv.cc
+  solvers/solver_sdls.cc
   solvers/solver_transpose.cc
   tasks/ee_task.cc
+  tasks/inequality_task.cc
   tasks/joint_limits_task.cc
   tasks/manipulability_task.cc
   tasks/posture_task.cc
+  tasks/sensed_distance_task.cc
   tasks/task.cc
   tasks/task_stack.cc
   tasks/vehicle_attitude_task.cc

@@ -21,14 +21,12 @@ template <class E>
 struct ChoiceTable;
 
 // controller.method: the velocity solver J# (core/solver_*.h).
-enum class SolverMethod { Inverse, Pinv, Transpose, Dls, Wdls };
+enum class SolverMethod { Inverse, Pinv, Transpose, Dls, Wdls, Sdls };
 template <>
 struct ChoiceTable<SolverMethod> {
-  static constexpr ChoiceName<SolverMethod> names[] = {{SolverMethod::Inverse, "inverse"},
-                                                       {SolverMethod::Pinv, "pinv"},
-                                                       {SolverMethod::Transpose, "transpose"},
-                                                       {SolverMethod::Dls, "dls"},
-                                                       {SolverMethod::Wdls, "wdls"}};
+  static constexpr ChoiceName<SolverMethod> names[] = {
+      {SolverMethod::Inverse, "inverse"}, {SolverMethod::Pinv, "pinv"}, {SolverMethod::Transpose, "transpose"},
+      {SolverMethod::Dls, "dls"},         {SolverMethod::Wdls, "wdls"}, {SolverMethod::Sdls, "sdls"}};
 };
 
 // task.space: what the resolved-rate controller controls (core/kinematics/task_space.h).
@@ -82,7 +80,16 @@ struct ChoiceTable<PriorityScheme> {
 };
 
 // tasks[].type: one task of the stack (core/tasks/, core/config/task_config.h).
-enum class TaskType { JointLimits, Ee, VehicleAttitude, VehicleHeading, Posture, Manipulability };
+enum class TaskType {
+  JointLimits,
+  Ee,
+  VehicleAttitude,
+  VehicleHeading,
+  Posture,
+  Manipulability,
+  VehicleAltitude,
+  Obstacle
+};
 template <>
 struct ChoiceTable<TaskType> {
   static constexpr ChoiceName<TaskType> names[] = {{TaskType::JointLimits, "joint_limits"},
@@ -90,7 +97,17 @@ struct ChoiceTable<TaskType> {
                                                    {TaskType::VehicleAttitude, "vehicle_attitude"},
                                                    {TaskType::VehicleHeading, "vehicle_heading"},
                                                    {TaskType::Posture, "posture"},
-                                                   {TaskType::Manipulability, "manipulability"}};
+                                                   {TaskType::Manipulability, "manipulability"},
+                                                   {TaskType::VehicleAltitude, "vehicle_altitude"},
+                                                   {TaskType::Obstacle, "obstacle"}};
+};
+
+// tasks[].activation: how a set-based task's rows enter the stack (core/tasks/inequality_task.h).
+enum class ActivationMode { Smooth, Switch };
+template <>
+struct ChoiceTable<ActivationMode> {
+  static constexpr ChoiceName<ActivationMode> names[] = {{ActivationMode::Smooth, "smooth"},
+                                                         {ActivationMode::Switch, "switch"}};
 };
 
 // low_level.drive: what drives the controlled joints in dynamic mode (sim/model/drive_plan.h).
@@ -142,5 +159,6 @@ inline const char* toString(SimMode v) { return choiceName(v); }
 inline const char* toString(PriorityScheme v) { return choiceName(v); }
 inline const char* toString(TaskType v) { return choiceName(v); }
 inline const char* toString(LowLevelDrive v) { return choiceName(v); }
+inline const char* toString(ActivationMode v) { return choiceName(v); }
 
 }  // namespace vmsim

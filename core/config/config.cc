@@ -133,15 +133,14 @@ void checkDhNamesUnique(const std::vector<DhRow>& rows, const std::vector<int>& 
 // A vehicle task needs a vehicle that moves: attitude a floating one, heading either kind.
 void checkTasksFitVehicle(const Config& c, const std::vector<TaskConfig>& tasks) {
   for (const TaskConfig& t : tasks) {
-    const bool attitude = t.params.type == TaskType::VehicleAttitude,
+    const bool attitude = t.params.type == TaskType::VehicleAttitude || t.params.type == TaskType::VehicleAltitude,
                heading = t.params.type == TaskType::VehicleHeading;
     if (!attitude && !heading) continue;
     const std::string have =
         std::string("vehicle.type is '") + toString(c.vehicle.type) + "'" + (c.vehicle.lock ? " and locked" : "");
     if (attitude && (c.vehicle.type != VehicleType::Floating || c.vehicle.lock)) {
-      throw ConfigError(t.where +
-                        ": a vehicle_attitude task needs a floating vehicle that moves (vehicle.type floating, "
-                        "vehicle.lock false); " +
+      throw ConfigError(t.where + ": a " + toString(t.params.type) +
+                        " task needs a floating vehicle that moves (vehicle.type floating, vehicle.lock false); " +
                         have);
     }
     if (heading && (c.vehicle.type == VehicleType::None || c.vehicle.lock)) {
@@ -316,6 +315,8 @@ void buildController(const YAML::Node& root, const ValueOrigins&, Config* out) {
   k.feedforward = flag(root, "controller.feedforward");
   k.open_loop = flag(root, "controller.open_loop");
   k.solver.damping = num(root, "controller.damping");
+  k.solver.damping_region = num(root, "controller.damping_region");
+  k.solver.sdls_gamma_max = num(root, "controller.sdls_gamma_max");
   k.solver.pinv_tolerance = num(root, "controller.pinv_tolerance");
   k.solver.singular_threshold = num(root, "controller.singular_threshold");
   k.solver.transpose_gain = num(root, "controller.transpose_gain");

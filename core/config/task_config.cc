@@ -11,7 +11,8 @@ const std::vector<TaskTypeInfo>& taskTypeTable() {
   static const std::vector<TaskTypeInfo> table = {
       {TaskType::JointLimits,
        {{"margin", "0.1", "rad | m", "zone width at each range end (capped at half the range)"},
-        {"gain", "2", "1/s", "gain out of the zone"}},
+        {"gain", "2", "1/s", "gain out of the zone"},
+        {"activation", "smooth", "", "smooth | switch: how rows enter the stack"}},
        "set-based: acts within margin of a range end"},
       {TaskType::Ee, {}, "task.space, target, controller.gain"},
       {TaskType::VehicleAttitude,
@@ -26,6 +27,21 @@ const std::vector<TaskTypeInfo>& taskTypeTable() {
        {{"q", "", "rad | m", "desired arm positions (default model.q0)"}, {"gain", "0.5", "1/s", "gain"}},
        "arm joints toward q"},
       {TaskType::Manipulability, {{"gain", "0.2", "1/s", "gain"}}, "ascend sqrt(det J J^T) of the ee task"},
+      {TaskType::VehicleAltitude,
+       {{"min", "", "m", "the lowest height allowed over the nearest geom below the vehicle (required)", true},
+        {"margin", "0.2", "m", "the task acts within margin above min"},
+        {"gain", "1", "1/s", "gain"},
+        {"activation", "smooth", "", "smooth | switch"}},
+       "set-based, floating base: keeps the vehicle's height over what is below it >= min"},
+      {TaskType::Obstacle,
+       {{"geoms", "", "", "the obstacle geoms (required)", true},
+        {"min_distance", "", "m", "the smallest distance allowed between a robot geom and an obstacle (required)",
+         true},
+        {"margin", "0.1", "m", "the task acts within margin above min_distance"},
+        {"gain", "2", "1/s", "gain"},
+        {"bodies", "", "", "the robot bodies kept clear (default: every body of the arm and the vehicle)"},
+        {"activation", "smooth", "", "smooth | switch"}},
+       "set-based: keeps the robot's bodies >= min_distance from the obstacle geoms"},
   };
   return table;
 }
@@ -80,6 +96,11 @@ class TaskParser {
     c.params.type = parseType(n["type"]);
     c.where = where("", n);
     checkKeys(n, taskTypeInfo(c.params.type));
+    for (const TaskKey& k : taskTypeInfo(c.params.type).keys) {
+      if (k.required && !n[k.name]) {
+        fail("", n, std::string("a ") + toString(c.params.type) + " task needs '" + k.name + "' (" + k.meaning + ")");
+      }
+    }
     readKeys(defaultsOf(c.params.type), &c);  // the table's defaults, read as a user's values would be
     c.gain_where.clear();
     c.q_where.clear();
@@ -148,6 +169,16 @@ class TaskParser {
     }
     if (n["margin"]) p.margin = bounded(n["margin"], "margin", "rad | m", true, {0, true, kMaxTaskMargin})[0];
     if (n["axes"]) p.axes = axes(n["axes"]);
+    if (n["min"]) p.bound = nonNegative(n["min"], "min", "m");
+    if (n["min_distance"]) p.bound = nonNegative(n["min_distance"], "min_distance", "m");
+    if (n["activation"]) {
+      const YAML::Node a = n["activation"];
+      if (!a.IsScalar() || !parseChoice(a.Scalar(), &p.activation)) {
+        fail("activation", a, quoted(a) + " is not valid; choices are: " + choiceList<ActivationMode>(", "));
+      }
+    }
+    if (n["geoms"]) c->geoms = names(n["geoms"], "geoms");
+    if (n["bodies"]) c->bodies = names(n["bodies"], "bodies");
     if (n["rpy"]) {
       const std::vector<double> v = bounded(n["rpy"], "rpy", "rad", false, {-kMaxTaskValue, false, kMaxTaskValue});
       if (v.size() != 3) fail("rpy", n["rpy"], "expected 3 numbers [roll, pitch, yaw] (rad), got " + quoted(n["rpy"]));
@@ -183,6 +214,22 @@ class TaskParser {
 
   // A value as a message quotes it: '...', cut when huge.
   static std::string quoted(const YAML::Node& n) { return "'" + clipForMessage(valueText(n)) + "'"; }
+
+  // A distance bound (min, min_distance): >= 0 and bounded like the other task numbers.
+  double nonNegative(const YAML::Node& n, const std::string& sub, const char* unit) const {
+    return bounded(n, sub, unit, true, {0, false, kMaxTaskValue})[0];
+  }
+
+  // A non-empty list of names (geoms, bodies of the model).
+  std::vector<std::string> names(const YAML::Node& n, const std::string& sub) const {
+    if (!n.IsSequence() || n.size() == 0) fail(sub, n, quoted(n) + " is not a non-empty list of names");
+    std::vector<std::string> out;
+    for (const auto& item : n) {
+      if (!item.IsScalar() || item.Scalar().empty()) fail(sub, item, quoted(item) + " is not a name");
+      out.push_back(item.Scalar());
+    }
+    return out;
+  }
 
   static Eigen::VectorXd vector(const std::vector<double>& v) {
     return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));

@@ -18,9 +18,10 @@ namespace vmsim {
 
 // A task of the config: its parameters (defaults filled) and where the user gave them.
 struct TaskConfig {
-  TaskParams params;                // posture's q empty: the model's q0 (filled with the model)
-  std::string where;                // "file:line:col: key 'tasks[i]'" (or the default stack's name)
-  std::string gain_where, q_where;  // where its gain / q was given ("" = the default)
+  TaskParams params;                       // posture's q empty: the model's q0 (filled with the model)
+  std::vector<std::string> geoms, bodies;  // obstacle: its geoms, the robot bodies kept clear (empty: all)
+  std::string where;                       // "file:line:col: key 'tasks[i]'" (or the default stack's name)
+  std::string gain_where, q_where;         // where its gain / q was given ("" = the default)
 };
 
 // A key of a task type: name, default (YAML text; "" = none), unit, meaning.
@@ -29,6 +30,7 @@ struct TaskKey {
   const char* default_yaml;
   const char* unit;
   const char* meaning;
+  bool required = false;  // the task needs it (no default)
 };
 struct TaskTypeInfo {
   TaskType type;

@@ -19,12 +19,15 @@ TaskPriority::TaskPriority(PriorityScheme scheme, SolverMethod method, const Sol
   }
   N_.setIdentity(n_, n_);
   dzeta_.setZero(n_);
+  tmp_n_.setZero(n_);
+  tmp2_n_.setZero(n_);
+  Z_.setZero(n_, n_);
   if (method == SolverMethod::Wdls && options.weights.size() != 0) {
     VMSIM_EXPECTS(options.weights.size() == n_, "wdls: one weight per DOF of zeta");
     w_half_ = options.weights.cwiseSqrt();
     w_half_inv_ = w_half_.cwiseInverse();
-    P_.setZero(n_, n_);
   }
+  P_.setZero(n_, n_);
 }
 
 TaskPriority::LevelRows& TaskPriority::rowsFor(Level* l, const Task& t) {
@@ -69,6 +72,10 @@ void TaskPriority::reserve(const std::vector<Task*>& tasks) {
       b.A.setZero();
       if (w_half_.size() != 0) b.A_scaled.setZero(m, n_);
       sizeProjector(&b, m);
+      b.C.setZero(m, n_);  // the smooth inversion's buffers
+      b.F.setZero(m, n_);
+      b.u.setZero(m);
+      b.y.setZero(n_);
     }
   }
 }
@@ -94,6 +101,20 @@ void TaskPriority::sizeProjector(LevelRows* l, int rows) {
   l->svd.compute(zero, Eigen::ComputeThinV);
 }
 
+template <typename V>
+void TaskPriority::subtractProductRankOne(const V& v, bool weighted) {
+  // N -= (N W^-1/2 v)(W^1/2 v)^T
+  if (weighted) {
+    tmp_n_ = w_half_inv_.cwiseProduct(v);
+    tmp2_n_.noalias() = N_ * tmp_n_;
+    tmp_n_ = w_half_.cwiseProduct(v);
+  } else {
+    tmp_n_ = v;
+    tmp2_n_.noalias() = N_ * tmp_n_;
+  }
+  N_.noalias() -= tmp2_n_ * tmp_n_.transpose();
+}
+
 void TaskPriority::subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd& B, bool weighted) {
   const Eigen::Index m = B.rows();
   // Full row rank (every singular value above pinv_tolerance, as the SVD path would keep them
@@ -112,7 +133,9 @@ void TaskPriority::subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd
     if (l->llt.info() == Eigen::Success) {
       l->Y = B;
       forwardSubstitute(l->llt.matrixLLT(), &l->Y);  // its lower triangle is L
-      if (weighted) {
+      if (!n_projector_) {                           // N (I - P), P = sum_r W^-1/2 y_r y_r^T W^1/2 over Y's rows y_r^T
+        for (Eigen::Index r = 0; r < m; ++r) subtractProductRankOne(l->Y.row(r).transpose(), weighted);
+      } else if (weighted) {
         P_.noalias() = l->Y.transpose().lazyProduct(l->Y);
         N_.noalias() -= w_half_inv_.asDiagonal() * P_ * w_half_.asDiagonal();
       } else {
@@ -127,15 +150,64 @@ void TaskPriority::subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd
   for (Eigen::Index c = 0; c < sv.size(); ++c) {
     if (!(sv[c] > tolerance_)) continue;
     const auto v = l->svd.matrixV().col(c);
-    if (weighted)
+    if (!n_projector_) {  // N (I - W^-1/2 v v^T W^1/2)
+      subtractProductRankOne(v, weighted);
+    } else if (weighted) {
       N_.noalias() -= w_half_inv_.cwiseProduct(v) * w_half_.cwiseProduct(v).transpose();
-    else
+    } else {
       N_.noalias() -= v * v.transpose();
+    }
+  }
+}
+
+void TaskPriority::solveSmoothFactor(LevelRows* l, const Eigen::MatrixXd& X, const Eigen::VectorXd& a) {
+  // C = A^1/2 X and the Cholesky factor of G = C C^T + lambda^2 I (lambda: controller.damping)
+  l->C = a.cwiseSqrt().asDiagonal() * X;
+  gramOfRows(l->C, &l->gram);
+  l->gram.diagonal().array() += options_.damping * options_.damping;
+  l->llt.compute(l->gram);
+}
+
+void TaskPriority::solveSmooth(LevelRows* l, const Eigen::MatrixXd& X, const Eigen::VectorXd& r,
+                               const Eigen::VectorXd& a) {
+  // X^{#a} = (X^T A X + lambda^2 I)^-1 X^T A^2 = C^T (C C^T + lambda^2 I)^-1 A^3/2, C = A^1/2 X
+  solveSmoothFactor(l, X, a);
+  l->u = a.array().pow(1.5).matrix().cwiseProduct(r);
+  l->llt.solveInPlace(l->u);
+  l->y.noalias() = l->C.transpose() * l->u;
+  const bool ok = l->llt.info() == Eigen::Success && l->y.allFinite();
+  if (!ok) l->y.setZero(X.cols());
+  l->result.zeta = l->y;
+  l->result.status = ok ? SolveStatus::Ok : SolveStatus::Failed;
+}
+
+void TaskPriority::subtractSmoothProjector(LevelRows* l, const Eigen::VectorXd& a) {
+  // Z = X^{#a} X = C^T G^-1 A C (the factor of G from solveSmooth); N <- N (I - Z)
+  l->F = a.asDiagonal() * l->C;
+  l->llt.solveInPlace(l->F);
+  Z_.noalias() = l->C.transpose() * l->F;
+  const bool weighted = w_half_.size() != 0;
+  if (weighted) Z_ = w_half_inv_.asDiagonal() * Z_ * w_half_.asDiagonal();  // back from W^1/2 coordinates
+  if (n_projector_) {
+    N_ -= Z_;  // Z's columns lie in N's range: N Z = Z
+  } else {
+    P_.noalias() = N_ * Z_;
+    N_ -= P_;
+  }
+  n_projector_ = false;
+}
+
+void TaskPriority::projectStep(const Eigen::VectorXd& v, bool always) {
+  if (always || !n_projector_) {
+    dzeta_.noalias() = N_ * v;
+  } else {
+    dzeta_ = v;
   }
 }
 
 void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* zeta) {
   ++solves_;
+  n_projector_ = true;
   bool first = true;  // no level solved yet: zeta = 0, N = I
   for (size_t i = 0; i < levels_.size(); ++i) {
     Level& lv = levels_[i];
@@ -144,48 +216,63 @@ void TaskPriority::solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* z
     lv.solved = t.dimension() > 0;
     lv.projected = !first;
     if (!lv.solved) continue;
-    LevelRows& l = rowsFor(&lv, t);
     bool below = false;  // a level below: this one's projector is needed
     for (size_t k = i + 1; k < levels_.size(); ++k) below = below || tasks[k]->maxDimension() > 0;
-    const bool weighted = w_half_.size() != 0;
-    t.commandedVelocity(&l.x);
-    const Eigen::MatrixXd& J = t.jacobian();
-    if (!first) multiplyRowsBy(J, N_, &l.A);
-    const Eigen::MatrixXd& A = first ? J : l.A;  // J_i N_{i-1}
-    if (scheme_ == PriorityScheme::Recursive) {
-      // zeta_i = zeta_{i-1} + (J_i N_{i-1})# (x_i - J_i zeta_{i-1})
-      if (first) {
-        l.solver->solve(J, l.x, &l.result);
-      } else {
-        l.r = l.x;
-        l.r.noalias() -= J * *zeta;
-        l.solver->solve(A, l.r, &l.result);
-      }
-      dzeta_ = l.result.zeta;
-    } else {
-      // zeta_i = zeta_{i-1} + N_{i-1} J_i# x_i
-      l.solver->solve(J, l.x, &l.result);
-      if (first)
-        dzeta_ = l.result.zeta;
-      else
-        dzeta_.noalias() = N_ * l.result.zeta;
-    }
-    if (first)
-      *zeta = dzeta_;
-    else
-      *zeta += dzeta_;
-    // N_i = N_{i-1} - V_r V_r^T (row space of J_i N_{i-1}); not needed after the last level
-    if (below) {
-      if (weighted) l.A_scaled.noalias() = A * w_half_inv_.asDiagonal();
-      if (first) {  // N_0 = I (n x n, sized at construction)
-        N_.setZero();
-        N_.diagonal().setOnes();
-      }
-      subtractRowSpaceProjector(&l, weighted ? l.A_scaled : A, weighted);
-    }
+    solveLevel(&lv, t, first, below, zeta);
     first = false;
   }
   if (first) zeta->setZero(n_);
+}
+
+void TaskPriority::solveLevel(Level* lv, const Task& t, bool first, bool below, Eigen::VectorXd* zeta) {
+  LevelRows& l = rowsFor(lv, t);
+  const bool weighted = w_half_.size() != 0;
+  const Eigen::VectorXd* activation = t.activation();  // a smooth set-based level
+  t.commandedVelocity(&l.x);
+  const Eigen::MatrixXd& J = t.jacobian();
+  if (!first) multiplyRowsBy(J, N_, &l.A);
+  const Eigen::MatrixXd& A = first ? J : l.A;  // J_i N_{i-1}
+  const bool recursive = scheme_ == PriorityScheme::Recursive;
+  // recursive: zeta_i = zeta_{i-1} + N_{i-1} (J_i N_{i-1})# (x_i - J_i zeta_{i-1});
+  // singularity_robust: zeta_i = zeta_{i-1} + N_{i-1} J_i# x_i. N_{i-1} times a vector of its
+  // range is the vector itself while N is a symmetric projector.
+  if (recursive && !first) {
+    l.r = l.x;
+    l.r.noalias() -= J * *zeta;
+  }
+  const Eigen::MatrixXd& X = recursive ? A : J;
+  const Eigen::VectorXd& r = recursive && !first ? l.r : l.x;
+  if (activation) {
+    if (weighted) l.A_scaled.noalias() = X * w_half_inv_.asDiagonal();
+    solveSmooth(&l, weighted ? l.A_scaled : X, r, *activation);
+    if (weighted) l.y = w_half_inv_.cwiseProduct(l.y);
+    projectStep(l.y, !recursive && !first);
+  } else {
+    l.solver->solve(X, r, &l.result);
+    if (first)
+      dzeta_ = l.result.zeta;
+    else
+      projectStep(l.result.zeta, !recursive);
+  }
+  if (first)
+    *zeta = dzeta_;
+  else
+    *zeta += dzeta_;
+  if (!below) return;  // N_i is not needed after the last level
+  if (first) {         // N_0 = I (n x n, sized at construction)
+    N_.setZero();
+    N_.diagonal().setOnes();
+  }
+  if (activation) {
+    if (!recursive && !first) {  // singularity_robust solved J_i: the projector is of J_i N_{i-1}
+      if (weighted) l.A_scaled.noalias() = A * w_half_inv_.asDiagonal();
+      solveSmoothFactor(&l, weighted ? l.A_scaled : A, *activation);
+    }
+    subtractSmoothProjector(&l, *activation);
+    return;
+  }
+  if (weighted) l.A_scaled.noalias() = A * w_half_inv_.asDiagonal();
+  subtractRowSpaceProjector(&l, weighted ? l.A_scaled : A, weighted);
 }
 
 void TaskPriority::solve(const std::vector<Task*>& tasks, Eigen::VectorXd* zeta) {

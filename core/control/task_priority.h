@@ -74,6 +74,10 @@ class TaskPriority {
     Eigen::MatrixXd gram, Y;
     Eigen::LLT<Eigen::MatrixXd> llt;
     Eigen::JacobiSVD<Eigen::MatrixXd> svd;  // of B, rank-revealing fallback
+    // A smooth set-based level's regularised inversion: C = A^1/2 B, F = G^-1 A C (m x n),
+    // u (m), y (n).
+    Eigen::MatrixXd C, F;
+    Eigen::VectorXd u, y;
   };
   struct Level {
     // One entry for a task of fixed size; for a set-based task one per row count (index m).
@@ -86,8 +90,19 @@ class TaskPriority {
   LevelRows& rowsFor(Level* l, const Task& t);
   const Level& level(int i) const { return levels_.at(static_cast<size_t>(i)); }
   void solveOnce(const std::vector<Task*>& tasks, Eigen::VectorXd* zeta);
-  // N_ -= P(B) (weighted: W^-1/2 P W^1/2).
+  // N_ -= P(B) (weighted: W^-1/2 P W^1/2); N_ (I - P) where N_ is no symmetric projector.
   void subtractRowSpaceProjector(LevelRows* l, const Eigen::MatrixXd& B, bool weighted);
+  // A smooth set-based level (activations a, m): y = X^{#a} r (n) into l->y, the regularised
+  // inverse of docs/task_priority.md; and the null-space update N_ (I - X^{#a} X).
+  void solveSmooth(LevelRows* l, const Eigen::MatrixXd& X, const Eigen::VectorXd& r, const Eigen::VectorXd& a);
+  void solveSmoothFactor(LevelRows* l, const Eigen::MatrixXd& X, const Eigen::VectorXd& a);  // C, its G's factor
+  void solveLevel(Level* lv, const Task& t, bool first, bool below, Eigen::VectorXd* zeta);
+  void subtractSmoothProjector(LevelRows* l, const Eigen::VectorXd& a);
+  // N_ times v (n), into dzeta_; v itself where N_ is a symmetric projector and v in its range.
+  void projectStep(const Eigen::VectorXd& v, bool always);
+  // N_ -= (N_ W^-1/2 v)(W^1/2 v)^T (W = I unweighted): N_ (I - P) one rank at a time.
+  template <typename V>
+  void subtractProductRankOne(const V& v, bool weighted);
   void sizeSolver(LevelRows* l, int rows);
   void sizeProjector(LevelRows* l, int rows);
 
@@ -100,7 +115,10 @@ class TaskPriority {
   Eigen::MatrixXd N_;  // n x n
   Eigen::MatrixXd P_;  // n x n, the weighted projector (wdls with weights)
   Eigen::VectorXd w_half_, w_half_inv_;
-  Eigen::VectorXd dzeta_;  // n
+  Eigen::VectorXd dzeta_;           // n
+  Eigen::MatrixXd Z_;               // n x n: X^{#a} X of a smooth level
+  Eigen::VectorXd tmp_n_, tmp2_n_;  // n
+  bool n_projector_ = true;         // N_ is a symmetric projector (no smooth level above)
   int solves_ = 0;
 };
 

@@ -4,6 +4,7 @@
 #include "core/solvers/solver_dls.h"
 #include "core/solvers/solver_inverse.h"
 #include "core/solvers/solver_pinv.h"
+#include "core/solvers/solver_sdls.h"
 #include "core/solvers/solver_transpose.h"
 
 namespace vmsim {
@@ -24,6 +25,7 @@ std::unique_ptr<VelocitySolver> makeSolver(SolverMethod method, const SolverOpti
     case SolverMethod::Transpose: return std::make_unique<TransposeSolver>(o);
     case SolverMethod::Dls: return std::make_unique<DlsSolver>(o, false);
     case SolverMethod::Wdls: return std::make_unique<DlsSolver>(o, true);
+    case SolverMethod::Sdls: return std::make_unique<SdlsSolver>(o);
   }
   VMSIM_EXPECTS(false, "a solver method of the name table");
 }

@@ -3,6 +3,7 @@
 // Status codes follow KDL: 0 ok, positive = degraded (near a singularity), negative = failed.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -26,8 +27,12 @@ struct SolverOptions {
   double singular_threshold = 1e-3;  // sigma_min below this -> Degraded (or Failed for inverse)
   double pinv_tolerance = 1e-6;      // pinv: singular values below this are dropped
   double damping = 0.05;             // dls: lambda
+  // dls: variable damping (Nakamura & Hanafusa; Chiaverini): lambda^2 = damping^2 (1 -
+  // (sigma_min / damping_region)^2) where sigma_min < damping_region, else 0; 0 = fixed damping.
+  double damping_region = 0;
   double transpose_gain = 1.0;       // transpose: zeta = alpha J^T x_dot
   Eigen::VectorXd weights;           // weighted dls: per-DOF weights w_i > 0 (size n), empty = 1
+  double sdls_gamma_max = M_PI / 4;  // sdls: the largest |zeta_i| of a mode and of the command [rad/s | m/s]
 };
 
 class VelocitySolver {

@@ -12,14 +12,25 @@ void DlsSolver::solveFixed(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_do
   Eigen::Matrix<double, M, M> G;
   gramOfRows(J, &G);  // J J^T
   const bool certainly_ok = SingularValues::certainlyAtLeast<M>(G, options_.singular_threshold);
-  const double lambda = options_.damping;
-  G.diagonal().array() += lambda * lambda;  // a = J J^T + lambda^2 I
+  const bool well_inside =
+      options_.damping_region > 0 && SingularValues::certainlyAtLeast<M>(G, options_.damping_region);
+  G.diagonal().array() += dampingSquared(J, well_inside);  // a = J J^T + lambda^2 I
   const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(G);
   Eigen::Matrix<double, M, 1> y = x_dot;  // a^-1 x_dot
   llt.solveInPlace(y);
   out->zeta.noalias() = J.transpose() * y;
   if (!out->zeta.allFinite()) out->zeta.setZero(J.cols());
   out->status = status(J, certainly_ok, llt.info() == Eigen::Success);
+}
+
+double DlsSolver::dampingSquared(const Eigen::MatrixXd& B, bool well_inside) {
+  const double d2 = options_.damping * options_.damping;
+  const double region = options_.damping_region;
+  if (region <= 0) return d2;  // fixed damping
+  if (well_inside) return 0;   // sigma_min >= region: the pseudo-inverse itself
+  singular_values_.compute(B, &values_);
+  const double s = values_.size() ? values_.minCoeff() : 0.0;
+  return s < region ? d2 * (1 - (s / region) * (s / region)) : 0.0;
 }
 
 SolveStatus DlsSolver::status(const Eigen::MatrixXd& J, bool certainly_ok, bool factored) {
@@ -55,9 +66,15 @@ void DlsSolver::solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& x_dot, So
   const bool certainly_ok = !weighted_ && J.rows() <= n
                                 ? singular_values_.certainlyAtLeastFromGram(a_, options_.singular_threshold)
                                 : singular_values_.certainlyAtLeast(J, options_.singular_threshold);
-  const double lambda = options_.damping;
+  // variable damping: sigma_min of J W^-1/2, whose Gram matrix is a_ (m <= n)
+  double lambda2 = options_.damping * options_.damping;
+  if (options_.damping_region > 0) {
+    const bool well_inside = J.rows() <= n && singular_values_.certainlyAtLeastFromGram(a_, options_.damping_region);
+    if (weighted_) j_w_half_.noalias() = J * options_.weights.cwiseSqrt().cwiseInverse().asDiagonal();
+    lambda2 = dampingSquared(weighted_ ? j_w_half_ : J, well_inside);
+  }
   // a = J W^-1 J^T + lambda^2 I
-  a_.diagonal().array() += lambda * lambda;
+  a_.diagonal().array() += lambda2;
   llt_.compute(a_);
   // zeta = W^-1 J^T a^-1 x_dot; a^-1 x_dot solved in place (llt_.solve(x_dot) inside the
   // product would be a heap temporary every tick; the arithmetic is the same)

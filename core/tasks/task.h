@@ -23,12 +23,21 @@
 namespace vmsim {
 
 // What a task reads at one control tick (all owned by the caller, valid during update()).
+// Distances the simulator measured for a task (vehicle_altitude, obstacle; sim/distance_sensors.h):
+// one value per row [m] (+inf where nothing is in range) and their Jacobian over zeta
+// (d_dot = J zeta, rows x n).
+struct SensedDistances {
+  Eigen::VectorXd d;
+  Eigen::MatrixXd J;
+};
+
 struct TaskInputs {
   const Matrix6Xd* ee_jacobian = nullptr;                   // 6 x n twist Jacobian at the ee (world, linear first)
   Frame ee;                                                 // measured end-effector frame (world)
   TargetState target;                                       // desired end-effector state
   const Eigen::VectorXd* q_arm = nullptr;                   // n_arm arm joint positions [rad | m]
   Eigen::Matrix3d vehicle_R = Eigen::Matrix3d::Identity();  // vehicle frame (when nnu > 0)
+  const std::vector<SensedDistances>* sensed = nullptr;     // by TaskParams::sensor
 };
 
 // The model facts a task is built against (fixed for a run).
@@ -65,6 +74,12 @@ class Task {
   // the stack gives without this task's rows; grow() adds rows that the command zeta would
   // drive the wrong way. Both return true when the active set changed (update() again).
   virtual bool setBased() const { return false; }
+  // Set-based tasks with smooth activation: the weights in (0, 1] of the rows taking part
+  // (dimension()), which the priority scheme's regularised inversion uses; else null.
+  virtual bool smooth() const { return false; }
+  virtual const Eigen::VectorXd* activation() const { return nullptr; }
+  // Set-based tasks: the largest activation of their rows, 0..1 (logged activation_<task>).
+  virtual double activationLevel() const { return 0.0; }
   virtual void deactivateAll() {}
   virtual bool activate(const Eigen::VectorXd& /*zeta_free*/) { return false; }
   virtual bool grow(const Eigen::VectorXd& /*zeta*/) { return false; }

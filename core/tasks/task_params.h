@@ -16,7 +16,15 @@ struct TaskParams {
   // Gain K [1/s]: 1 entry (scalar) or one per task row, each > 0. Unused by the ee task, whose
   // gain is the controller's (RateControllerSettings::gain).
   Eigen::VectorXd gain;
-  double margin = 0;                              // joint_limits: zone width [rad | m], > 0
+  // Set-based tasks (core/tasks/inequality_task.h): the bound (vehicle_altitude's min,
+  // obstacle's min_distance) [m], the margin above it [rad | m] (> 0), how rows enter the stack.
+  double bound = 0;
+  double margin = 0;
+  ActivationMode activation = ActivationMode::Smooth;
+  // Tasks whose distances the simulator measures (vehicle_altitude, obstacle): the index of
+  // their readings in TaskInputs::sensed, and the number of rows (obstacle: one per robot body).
+  int sensor = -1;
+  int rows = 1;
   std::vector<int> axes;                          // vehicle_attitude: distinct indices into (roll, pitch, yaw)
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  // vehicle_attitude: desired angles [rad]
   double yaw = 0;                                 // vehicle_heading: desired heading [rad]

@@ -7,6 +7,7 @@
 #include "core/tasks/joint_limits_task.h"
 #include "core/tasks/manipulability_task.h"
 #include "core/tasks/posture_task.h"
+#include "core/tasks/sensed_distance_task.h"
 #include "core/tasks/vehicle_attitude_task.h"
 #include "core/tasks/vehicle_heading_task.h"
 
@@ -18,11 +19,18 @@ std::unique_ptr<Task> makeTask(const TaskParams& p, const TaskModel& model, cons
                                const EeTaskSettings& ee) {
   switch (p.type) {
     case TaskType::Ee: return std::make_unique<EeTask>(ee, model.nzeta);
-    case TaskType::JointLimits: return std::make_unique<JointLimitsTask>(model, ranges, p.margin, p.gain);
+    case TaskType::JointLimits: return std::make_unique<JointLimitsTask>(model, ranges, p.margin, p.gain, p.activation);
     case TaskType::VehicleAttitude: return std::make_unique<VehicleAttitudeTask>(model, p.axes, p.rpy, p.gain);
     case TaskType::VehicleHeading: return std::make_unique<VehicleHeadingTask>(model, p.yaw, p.gain);
     case TaskType::Posture: return std::make_unique<PostureTask>(model, p.q, p.gain);
     case TaskType::Manipulability: return std::make_unique<ManipulabilityTask>(model, ee.space, p.gain);
+    case TaskType::VehicleAltitude:
+      VMSIM_EXPECTS(model.floating && model.nnu == 6, "vehicle_altitude: a floating vehicle that moves");
+      return std::make_unique<SensedDistanceTask>("vehicle_altitude", 1, p.sensor, p.bound, p.margin, model, p.gain,
+                                                  p.activation);
+    case TaskType::Obstacle:
+      return std::make_unique<SensedDistanceTask>("obstacle", p.rows, p.sensor, p.bound, p.margin, model, p.gain,
+                                                  p.activation);
   }
   VMSIM_EXPECTS(false, "a task type of the name table");
 }

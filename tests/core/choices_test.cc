@@ -42,7 +42,7 @@ TEST(Choices, NamesRoundTripAndAreTheSchemasChoices) {
 }
 
 TEST(Choices, ListJoinsTheNamesInTableOrder) {
-  EXPECT_EQ(choiceList<SolverMethod>(", "), "inverse, pinv, transpose, dls, wdls");
+  EXPECT_EQ(choiceList<SolverMethod>(", "), "inverse, pinv, transpose, dls, wdls, sdls");
   EXPECT_EQ(choiceList<VehicleType>("|"), "none|floating|wheeled");
   EXPECT_STREQ(toString(SimMode::Dynamic), "dynamic");
 }

@@ -132,7 +132,7 @@ TEST(Config, TaskDefaultsComeFromTheTaskTable) {
   EXPECT_EQ(c.tasks[0].params.margin, 0.1);  // not given: the table's
   EXPECT_EQ(c.tasks[0].params.gain, Eigen::VectorXd::Constant(1, 3.0));
   const std::string& text = taskListDescription();
-  EXPECT_NE(text.find("joint_limits {margin: 0.1, gain: 2}"), std::string::npos) << text;
+  EXPECT_NE(text.find("joint_limits {margin: 0.1, gain: 2, activation: smooth}"), std::string::npos) << text;
   EXPECT_NE(text.find("manipulability {gain: 0.2}"), std::string::npos) << text;
 }
 

@@ -37,6 +37,23 @@ class LinearTask final : public Task {
   void update(const TaskInputs&) override {}
 };
 
+// A set-based task with smooth activation and fixed rows: weights a in (0, 1] per row.
+class WeightedTask final : public Task {
+ public:
+  WeightedTask(const Eigen::MatrixXd& J, const Eigen::VectorXd& x, const Eigen::VectorXd& a)
+      : Task("weighted", static_cast<int>(J.rows()), static_cast<int>(J.cols()), Eigen::VectorXd::Ones(1)), a_(a) {
+    jacobian_ = J;
+    error_ = x;
+  }
+  void update(const TaskInputs&) override {}
+  bool setBased() const override { return true; }
+  bool smooth() const override { return true; }
+  const Eigen::VectorXd* activation() const override { return &a_; }
+
+ private:
+  Eigen::VectorXd a_;
+};
+
 Eigen::MatrixXd gaussianMatrix(int m, int n, unsigned seed) {
   std::mt19937 rng(seed);
   return test::gaussianVector(&rng, m * n).reshaped(m, n);
@@ -348,6 +365,55 @@ TEST(TaskPriorityClosedLoop, LowerLevelsNeverMoveTheEeAndChangeItsErrorOnlyAtSec
       "[ figures ] ee error change by the posture level: %.3g m at dt = 0.01 s, %.3g m at 0.005 s (ratio %.3f)\n",
       deviation[0], deviation[1], ratio);
   EXPECT_NEAR(ratio, 0.5, 0.1) << "deviation " << deviation[0] << " at dt = 0.01, " << deviation[1] << " at 0.005";
+}
+
+// The regularised inversion of a smooth level (docs/task_priority.md): as a row's activation
+// goes to 0 the command goes, continuously, to the command without that row; at activation 1
+// with a vanishing regularisation it is the exact equality stack's; and a lower level stays
+// in the (soft) null space: it moves the smooth level's rows in proportion to 1 - a.
+TEST(TaskPriority, ASmoothLevelIsContinuousInItsActivationAndExactAtFullActivation) {
+  const int n = 7;
+  const Eigen::MatrixXd J1 = gaussianMatrix(2, n, 51), J2 = gaussianMatrix(3, n, 52);
+  const Eigen::VectorXd x1 = gaussianMatrix(2, 1, 53), x2 = gaussianMatrix(3, 1, 54);
+  LinearTask ee(J2, x2);
+  SolverOptions o;
+  o.damping = 1e-6;
+  const Eigen::VectorXd free = solveStack(PriorityScheme::Recursive, SolverMethod::Pinv, {&ee}, n, o);
+  LinearTask hard(J1, x1);
+  const Eigen::VectorXd exact = solveStack(PriorityScheme::Recursive, SolverMethod::Pinv, {&hard, &ee}, n, o);
+  double last = 0;
+  for (double a : {1e-9, 1e-6, 1e-3, 0.1, 0.5, 1.0}) {
+    WeightedTask soft(J1, x1, Eigen::VectorXd::Constant(2, a));
+    const Eigen::VectorXd z = solveStack(PriorityScheme::Recursive, SolverMethod::Pinv, {&soft, &ee}, n, o);
+    const double from_free = (z - free).norm();
+    if (a <= 1e-3) {
+      EXPECT_LT(from_free, 10 * a * (1 + exact.norm())) << "a = " << a;  // O(a)
+    }
+    EXPECT_GE(from_free, last - 1e-9) << "a = " << a;  // moves away from the free command as a grows
+    last = from_free;
+    if (a == 1.0) {
+      EXPECT_LT((z - exact).norm(), 1e-6 * exact.norm());
+    }
+  }
+}
+
+// A smooth level at full activation above an equality level, then an equality level below:
+// the product-form projector keeps the bottom level out of both levels above (recursive pinv,
+// a vanishing regularisation), as the exact augmented projector does.
+TEST(TaskPriority, LevelsBelowASmoothOneStayInTheNullSpaceOfEveryLevelAbove) {
+  const int n = 9;
+  const Eigen::MatrixXd J1 = gaussianMatrix(2, n, 61), J2 = gaussianMatrix(3, n, 62), J3 = gaussianMatrix(2, n, 63);
+  WeightedTask soft(J1, gaussianMatrix(2, 1, 64), Eigen::VectorXd::Ones(2));
+  LinearTask middle(J2, gaussianMatrix(3, 1, 65));
+  SolverOptions o;
+  o.damping = 1e-7;
+  const Eigen::VectorXd z2 = solveStack(PriorityScheme::Recursive, SolverMethod::Pinv, {&soft, &middle}, n, o);
+  LinearTask bottom(J3, gaussianMatrix(2, 1, 66));
+  const Eigen::VectorXd z3 = solveStack(PriorityScheme::Recursive, SolverMethod::Pinv, {&soft, &middle, &bottom}, n, o);
+  const Eigen::VectorXd dz = z3 - z2;
+  EXPECT_GT(dz.norm(), 0.1);
+  EXPECT_LT((J1 * dz).norm(), 1e-6 * dz.norm());
+  EXPECT_LT((J2 * dz).norm(), 1e-6 * dz.norm());
 }
 
 }  // namespace

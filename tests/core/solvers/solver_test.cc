@@ -196,6 +196,62 @@ TEST(WeightedDlsSolver, HeavierWeightMovesLess) {
   EXPECT_NEAR(r.zeta[0] / r.zeta[1], 9.0, 1e-9);
 }
 
+// Variable damping: where sigma_min >= damping_region the solve is the exact pseudo-inverse
+// J^T (J J^T)^-1 (to 1e-12, against Eigen's COD), on the fixed and the general path; below it
+// lambda^2 = damping^2 (1 - (sigma_min / eps)^2): the Tikhonov solution with that lambda.
+TEST(DlsSolver, VariableDampingIsThePseudoInverseAboveTheRegionAndTikhonovBelow) {
+  SolverOptions o;
+  o.damping = 0.1;
+  o.damping_region = 0.2;
+  auto solver = makeSolver(SolverMethod::Dls, o);
+  for (int m : {6, 3, 4}) {
+    for (double sigma_min : {0.5, 0.2 * (1 + 1e-3), 0.1, 0.02}) {
+      const Eigen::MatrixXd J = withSingularValues(m, m + 3, static_cast<unsigned>(70 + m), sigma_min);
+      const Eigen::VectorXd x = randomMatrix(m, 1, 71);
+      SolveResult r;
+      solver->solve(J, x, &r);
+      Eigen::VectorXd expected;
+      if (sigma_min >= o.damping_region) {
+        expected = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(J).pseudoInverse() * x;
+        EXPECT_LT((r.zeta - expected).norm(), 1e-12 * expected.norm()) << m << " " << sigma_min;
+      } else {
+        const double ratio = sigma_min / o.damping_region;
+        const double lambda2 = o.damping * o.damping * (1 - ratio * ratio);
+        const Eigen::MatrixXd A = J * J.transpose() + lambda2 * Eigen::MatrixXd::Identity(m, m);
+        expected = J.transpose() * A.llt().solve(x);
+        EXPECT_LT((r.zeta - expected).norm(), 1e-9 * expected.norm()) << m << " " << sigma_min;
+      }
+    }
+  }
+}
+
+// SDLS (Buss & Kim 2005): every mode's share and the command are bounded by gamma_max through
+// a singularity (the stretched planar arm and a nearly singular 6 x 7 Jacobian), and well away
+// from singularities with a large gamma_max it is the pseudo-inverse.
+TEST(SdlsSolver, StaysWithinGammaMaxThroughASingularityAndIsThePseudoInverseAwayFromIt) {
+  SolverOptions o;
+  o.sdls_gamma_max = M_PI / 4;
+  auto sdls = makeSolver(SolverMethod::Sdls, o);
+  for (double sigma_min : {1e-9, 1e-4, 1e-2, 0.3}) {
+    const Eigen::MatrixXd J = withSingularValues(6, 7, 81, sigma_min);
+    SolveResult r;
+    sdls->solve(J, 5.0 * randomMatrix(6, 1, 82), &r);
+    EXPECT_LE(r.zeta.cwiseAbs().maxCoeff(), o.sdls_gamma_max * (1 + 1e-12)) << sigma_min;
+    EXPECT_EQ(r.status, sigma_min < o.singular_threshold ? SolveStatus::Degraded : SolveStatus::Ok);
+  }
+  SolveResult stretched;
+  sdls->solve(stretchedPlanarJacobian(), Eigen::Vector2d(1.0, 0.3), &stretched);
+  EXPECT_LE(stretched.zeta.cwiseAbs().maxCoeff(), o.sdls_gamma_max * (1 + 1e-12));
+  EXPECT_TRUE(stretched.zeta.allFinite());
+  o.sdls_gamma_max = 1e6;
+  const Eigen::MatrixXd J = withSingularValues(3, 6, 83, 0.8);
+  const Eigen::VectorXd x = randomMatrix(3, 1, 84);
+  SolveResult r;
+  makeSolver(SolverMethod::Sdls, o)->solve(J, 0.01 * x, &r);
+  const Eigen::VectorXd pinv = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(J).pseudoInverse() * (0.01 * x);
+  EXPECT_LT((r.zeta - pinv).norm(), 1e-12);
+}
+
 TEST(MakeSolver, EveryMethodOfTheNameTableHasItsSolver) {
   // Unknown names never reach makeSolver: the schema rejects them (tests/app/cli_test.cc).
   const Eigen::MatrixXd J = randomMatrix(3, 3, 11);
