@@ -57,6 +57,9 @@ void printRunReport(std::ostream& out, const Config& c, const RunResult& r, cons
   out << std::setprecision(4);
   out << "  peak speed    " << m.peak_speed << "   min sigma_min " << m.min_sigma_min << "   saturated ticks "
       << m.saturated_ticks << "   degraded ticks " << m.degraded_ticks << "\n";
+  for (const RunResult::Clearance& x : r.clearances)
+    out << "  clearance     " << x.task << ": min " << x.min_distance << " m (bound " << x.bound << " m)\n";
+  if (!r.clearances.empty()) out << "  clearance guard acted on " << r.clearance_guard_ticks << " ticks\n";
   printWarnings(out, r.warnings);
   out << "  " << m.ticks << " control ticks, " << r.physics_steps << " physics steps, " << std::setprecision(2)
       << r.sim_time << " s simulated in " << std::setprecision(3) << r.wall_time << " s\n";

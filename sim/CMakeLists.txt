@@ -4,10 +4,12 @@
 #   drives/: dynamic mode's arm drives; log/: log.csv's columns, writer and reader.
 find_package(tinyxml2 REQUIRED)
 add_library(vmsim_sim STATIC
+  clearance_guard.cc
   controller_setup.cc
   drives/arm_drive.cc
   drives/joint_velocity_controller.cc
   drives/mass_matrix_rows.cc
+  distance_sensors.cc
   experiment.cc
   log/log_matches_config.cc
   log/run_log.cc

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "sim/distance_sensors.h"
 #include "sim/model/model_joint_ranges.h"
 
 namespace vmsim {
@@ -45,8 +46,13 @@ Eigen::VectorXd weights(const Config& c, const Plant& plant) {
 }
 
 // A task of the config checked against the model, posture's q filled with q0.
-TaskParams taskFor(const TaskConfig& t, const Plant& plant, const JointRanges& ranges) {
+TaskParams taskFor(const TaskConfig& t, const Plant& plant, const JointRanges& ranges, int sensor,
+                   const DistanceSensors& sensors) {
   TaskParams p = t.params;
+  if (sensor >= 0) {  // vehicle_altitude, obstacle: their readings' index and rows
+    p.sensor = sensor;
+    p.rows = sensors.rows(sensor);
+  }
   if (p.type == TaskType::JointLimits && !ranges.anyLimited()) {
     throw ConfigError(t.where +
                       ": a joint_limits task needs limited joints; none of the controlled joints has a range "
@@ -62,7 +68,7 @@ TaskParams taskFor(const TaskConfig& t, const Plant& plant, const JointRanges& r
   const int rows = p.type == TaskType::JointLimits || p.type == TaskType::Posture || p.type == TaskType::Manipulability
                        ? plant.armDof()
                    : p.type == TaskType::VehicleAttitude ? static_cast<int>(p.axes.size())
-                                                         : 1;
+                                                         : p.rows;
   if (p.type != TaskType::Ee && p.gain.size() != 1 && p.gain.size() != rows) {
     throw ConfigError((t.gain_where.empty() ? t.where : t.gain_where) + ": " + std::to_string(p.gain.size()) +
                       " gains given, expected 1 or " + std::to_string(rows));
@@ -72,7 +78,10 @@ TaskParams taskFor(const TaskConfig& t, const Plant& plant, const JointRanges& r
 
 std::vector<TaskParams> taskStack(const Config& c, const Plant& plant, const JointRanges& ranges) {
   std::vector<TaskParams> out;
-  for (const TaskConfig& t : c.tasks) out.push_back(taskFor(t, plant, ranges));
+  const DistanceSensors sensors(c, plant);  // validates the geoms and bodies of obstacle tasks
+  for (size_t i = 0; i < c.tasks.size(); ++i) {
+    out.push_back(taskFor(c.tasks[i], plant, ranges, sensors.sensorOf(i), sensors));
+  }
   if (!out.empty()) return out;
   // the default stack
   if (c.controller.joint_limits && ranges.anyLimited() && c.controller.method != SolverMethod::Inverse) {

@@ -12,8 +12,11 @@
 #include "core/control/rate_controller.h"
 #include "core/io/atomic_file.h"
 #include "core/io/number_format.h"
+#include "core/tasks/sensed_distance_task.h"
 #include "core/version.h"
+#include "sim/clearance_guard.h"
 #include "sim/controller_setup.h"
+#include "sim/distance_sensors.h"
 #include "sim/log/run_log.h"
 #include "sim/log/run_summary.h"
 #include "sim/model/drive_plan.h"
@@ -124,12 +127,23 @@ class StackStatistics {
         result_(result) {
     result_->ranges = controller.guaranteeOn();
     result_->min_joint_margin = std::numeric_limits<double>::infinity();
+    for (const Task* t : tasks_) {
+      if (const auto* s = dynamic_cast<const SensedDistanceTask*>(t)) {
+        sensed_.push_back(s);
+        result_->clearances.push_back({t->name(), std::numeric_limits<double>::infinity(), s->bound(0)});
+      }
+    }
   }
   void add(const TickRecord& rec) {
     for (Eigen::Index i = 0; i < sq_.size(); ++i) {
       last_[i] = tasks_[static_cast<size_t>(i)]->errorNorm();
       sq_[i] += last_[i] * last_[i];
     }
+    for (size_t i = 0; i < sensed_.size(); ++i) {
+      double& m = result_->clearances[i].min_distance;
+      m = std::min(m, sensed_[i]->smallestValue());
+    }
+    result_->clearance_guard_ticks += rec.clearance_guard_acted ? 1 : 0;
     if (!result_->ranges) return;
     result_->min_joint_margin = std::min(result_->min_joint_margin, rec.joint_margin);
     result_->joint_limit_ticks += rec.range_guard_acted ? 1 : 0;
@@ -145,6 +159,7 @@ class StackStatistics {
 
  private:
   const std::vector<Task*>& tasks_;
+  std::vector<const SensedDistanceTask*> sensed_;
   Eigen::VectorXd sq_, last_;
   RunResult* result_;
 };
@@ -178,6 +193,27 @@ std::vector<RunObserver*> attachObservers(const Config& config, const RunOptions
   return observers;
 }
 
+// The vehicle_altitude and obstacle tasks' sensors and their hard guarantee (none without such
+// tasks). Dynamic mode: the guarantee looks over the low-level loops' lag (5 / low_level.kv
+// for the arm, 2 / vehicle.kv for a floating base) and keeps 2 mm clear above each bound.
+struct ClearanceTasks {
+  DistanceSensors sensors;
+  ClearanceGuard guard;
+  ClearanceTasks(const Config& c, const Plant& p)
+      : sensors(c, p), guard(p, sensors, brakingTime(c, p), c.sim.mode == SimMode::Dynamic ? 2e-3 : 0.0) {}
+  static double brakingTime(const Config& c, const Plant& p) {
+    if (c.sim.mode != SimMode::Dynamic) return 0.0;
+    const double arm = 5.0 / c.low_level.kv;
+    return p.vehicle() && p.vehicle()->turnsFreely() ? std::max(arm, 2.0 / c.vehicle.kv) : arm;
+  }
+  // Measures the sensors into the controller's inputs.
+  void sense(Plant* plant, TaskInputs* in) {
+    if (sensors.empty()) return;
+    sensors.measure(plant, plant->data());
+    in->sensed = &sensors.readings();
+  }
+};
+
 // The loop over control ticks k = 0..ticks: target -> plant state -> controller -> observers
 // -> stop conditions -> plant.step. Fills the result's status, reason, time and step counts.
 void runTicks(const Config& config, const RunOptions& options, Plant* plant, RateController* controller,
@@ -190,6 +226,7 @@ void runTicks(const Config& config, const RunOptions& options, Plant* plant, Rat
   Eigen::VectorXd zeta(plant->nzeta());
   Eigen::VectorXd q_arm(plant->armDof());
   StackStatistics stack(*controller, result);
+  ClearanceTasks clearance(config, *plant);
   const JointRanges& ranges = controller->ranges();
   plant->data()->time = 0.0;
   for (long k = 0; k <= ticks; ++k) {
@@ -198,10 +235,13 @@ void runTicks(const Config& config, const RunOptions& options, Plant* plant, Rat
     plant->beginTick(ts);
     health->sampleTick(*plant, t, k > 0 ? &zeta : nullptr);  // zeta: the command held over the last period
     plant->jacobian(&J);
-    const TaskInputs in = controllerInputs(*plant, J, ts, &q_arm);
+    TaskInputs in = controllerInputs(*plant, J, ts, &q_arm);
+    clearance.sense(plant, &in);
     const RateCommand& cmd = controller->tick(in, dt_control);
     zeta = cmd.zeta;
+    const bool clearance_acted = clearance.guard.apply(plant, clearance.sensors, dt_control, &zeta);
     TickRecord rec = tickRecord(k, t, ts, in.ee, cmd, zeta, plant->data(), controller);
+    rec.clearance_guard_acted = clearance_acted;
     rec.joint_margin = ranges.margin(q_arm);
     metrics->add(t, rec.pos_err, rec.ori_err, zeta.cwiseAbs().maxCoeff(), rec.saturated, rec.status != SolveStatus::Ok);
     stack.add(rec);

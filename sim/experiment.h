@@ -85,9 +85,17 @@ struct RunResult {
   int log_column_count = 0;  // columns of log.csv for this plant (written or not)
   VehicleSummary vehicle;
   ModelUse model;
-  std::vector<TaskErrorSummary> tasks;       // empty for a one-task stack
-  bool ranges = false;                       // the range guarantee was on (limited controlled joints)
-  long joint_limit_ticks = 0;                // ticks where it reduced the command
+  std::vector<TaskErrorSummary> tasks;  // empty for a one-task stack
+  bool ranges = false;                  // the range guarantee was on (limited controlled joints)
+  long joint_limit_ticks = 0;           // ticks where it reduced the command
+  // Per vehicle_altitude / obstacle task: its smallest distance over the run [m] (+inf: never
+  // in range), its bound [m], and the ticks where the clearance guarantee scaled the command.
+  struct Clearance {
+    std::string task;
+    double min_distance = 0, bound = 0;
+  };
+  std::vector<Clearance> clearances;
+  long clearance_guard_ticks = 0;
   double min_joint_margin = 0;               // closest approach to a range end [rad | m]; < 0: outside
   std::optional<PlanarWorkspace> workspace;  // planar revolute arm on a fixed base (at q0)
   std::vector<LogColumnInfo> log_columns;    // of log.csv (sim/log/run_log.h), for summary.json

@@ -65,6 +65,7 @@ Plant::Plant(const Config& c, const LoadedModel* compiled) {
   indexArmJoints();
   setInitialState(c);
   jacp_.resize(3, m->nv);
+  point_twist_.setZero(6, nnu());
   jacr_.resize(3, m->nv);
   qvel_tmp_.assign(static_cast<size_t>(m->nv), 0.0);
   mode_ = c.sim.mode;
@@ -291,6 +292,19 @@ void Plant::jacobian(Matrix6Xd* J) {
     const int dof = arm_dofadr_[static_cast<size_t>(i)];
     J->col(nv_veh + i) << jacp_.col(dof), jacr_.col(dof);
   }
+}
+
+void Plant::pointJacobian(const mjData* d, int body, const Eigen::Vector3d& p, Eigen::Ref<Eigen::Matrix3Xd> Jp) {
+  const mjModel* m = model_.get();
+  const mjtNum point[3] = {p.x(), p.y(), p.z()};
+  mj_jac(m, d, jacp_.data(), nullptr, point, body);
+  const int nv_veh = nnu();
+  if (nv_veh > 0) {
+    point_twist_.resize(6, nv_veh);
+    vehicle_->columns(d, p, point_twist_);
+    Jp.leftCols(nv_veh) = point_twist_.topRows<3>();
+  }
+  for (int i = 0; i < armDof(); ++i) Jp.col(nv_veh + i) = jacp_.col(arm_dofadr_[static_cast<size_t>(i)]);
 }
 
 void Plant::showTarget(const TargetState& s) {

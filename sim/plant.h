@@ -95,6 +95,10 @@ class Plant {
 
   // J (6 x nzeta) at the current state; needs kinematics up to date (refreshKinematics()).
   void jacobian(Matrix6Xd* J);
+  // The linear velocity of a point p (world) fixed to `body`, over zeta: Jp (3 x nzeta), world
+  // frame; the same state of the kinematics as jacobian(). On `d` (the plant's own, or a
+  // scratch copy with the same model).
+  void pointJacobian(const mjData* d, int body, const Eigen::Vector3d& p, Eigen::Ref<Eigen::Matrix3Xd> Jp);
 
   // Moves the target mocap body (if any) to the given pose.
   void showTarget(const TargetState& s);
@@ -152,6 +156,7 @@ class Plant {
   std::vector<mjtNum> lock_qpos_;  // 7: the free joint's qpos while locked
   // 3 x nv, row-major as mj_jacSite writes them; sized once at load.
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacp_, jacr_;
+  Matrix6Xd point_twist_;  // 6 x nnu: the vehicle's columns at a point (pointJacobian)
   std::vector<mjtNum> qvel_tmp_;
   SimMode mode_ = SimMode::Kinematic;
   StepInputRecorder* step_inputs_ = nullptr;

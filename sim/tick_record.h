@@ -24,6 +24,7 @@ struct TickRecord {
   SolveStatus status = SolveStatus::Ok;
   bool saturated = false;
   bool range_guard_acted = false;        // the joint-range guarantee reduced this tick's command
+  bool clearance_guard_acted = false;    // the altitude / clearance guarantee scaled it (sim/clearance_guard.h)
   double joint_margin = 0;               // closest arm joint to a range end [rad | m] (inf: no ranges)
   const mjData* data = nullptr;          // the simulation state at t (MuJoCo's, world frame)
   RateController* controller = nullptr;  // the controller of this tick (null: a replayed log)

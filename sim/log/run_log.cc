@@ -18,6 +18,7 @@
 #include "core/io/number_format.h"
 #include "core/io/text_file.h"
 #include "core/solvers/jacobian_measures.h"
+#include "core/tasks/sensed_distance_task.h"
 #include "sim/model/kinematic_chain.h"
 #include "sim/plant.h"
 
@@ -191,14 +192,33 @@ LogColumns stackBlock(const RateController& controller) {
   }
   for (const Task* t : controller.tasks()) {
     if (!t->setBased()) continue;
-    tasks.add("active_" + t->name(), "", "active rows of the set-based task");
+    tasks.add("activation_" + t->name(), "", "activation of the set-based task: its largest row's, 0..1");
     set_based.push_back(t);
   }
-  tasks.fill = [all = controller.tasks(), set_based](const TickRecord&, double* out) {
+  std::vector<const SensedDistanceTask*> sensed;
+  for (const Task* t : controller.tasks()) {
+    const auto* s = dynamic_cast<const SensedDistanceTask*>(t);
+    if (!s) continue;
+    const bool altitude = t->name().rfind("vehicle_altitude", 0) == 0;
+    tasks.add(altitude ? "altitude" + t->name().substr(16) : "clearance_" + t->name(), "m",
+              altitude ? "height of the vehicle origin over the nearest geom below it (inf: nothing below)"
+                       : "smallest distance between the robot's bodies and the task's obstacle geoms (inf: beyond "
+                         "the margin)");
+    sensed.push_back(s);
+  }
+  tasks.fill = [all = controller.tasks(), set_based, sensed](const TickRecord&, double* out) {
     for (const Task* t : all) *out++ = t->errorNorm();
-    for (const Task* t : set_based) *out++ = t->activeCount();
+    for (const Task* t : set_based) *out++ = t->activationLevel();
+    for (const SensedDistanceTask* s : sensed) *out++ = s->smallestValue();
   };
   return tasks;
+}
+
+LogColumns clearanceGuardBlock() {
+  LogColumns guard;
+  guard.add("clearance_guard", "", "1: the altitude / clearance guarantee scaled the command at this tick");
+  guard.fill = [](const TickRecord& k, double* out) { out[0] = k.clearance_guard_acted ? 1 : 0; };
+  return guard;
 }
 
 LogColumns rangeGuardBlock() {
@@ -225,6 +245,9 @@ std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* 
   if (!controller) return blocks;
   if (controller->tasks().size() > 1) blocks.push_back(stackBlock(*controller));
   if (controller->guaranteeOn()) blocks.push_back(rangeGuardBlock());
+  bool sensed = false;
+  for (const Task* t : controller->tasks()) sensed = sensed || dynamic_cast<const SensedDistanceTask*>(t) != nullptr;
+  if (sensed) blocks.push_back(clearanceGuardBlock());
   return blocks;
 }
 

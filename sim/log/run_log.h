@@ -16,7 +16,9 @@
 //   | zeta_<dof> (commanded, after limits; the vehicle's by their log names)
 //   | sigma_min | manipulability | condition | limit_scale
 //   | with a stack of more than one task: err_<task> per task (its error norm, task units),
-//     active_<task> per set-based task (active rows) | with the joint-range guarantee on:
+//     activation_<task> per set-based task (its largest row activation, 0..1) | altitude per
+//     vehicle_altitude task, clearance_<task> per obstacle task [m]; clearance_guard (1: the
+//     altitude / clearance guarantee scaled the command) | with the joint-range guarantee on:
 //     joint_margin [rad | m], range_guard (1: it reduced the command) (docs/task_priority.md)
 // The actuator columns (tau_, wrench_, wheel_cmd_) hold what the last physics step before t
 // applied.

@@ -13,7 +13,7 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json jsonNumber(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 // status, provenance, the controller's choices.
 void putProvenance(const Config& c, const RunResult& r, json* j) {
@@ -35,14 +35,14 @@ void putProvenance(const Config& c, const RunResult& r, json* j) {
 
 void putMetrics(const Config& c, const RunResult& r, json* j) {
   const TrackingSummary& m = r.metrics;
-  (*j)["rms_position_error_m"] = num(m.rms_position_error);
-  (*j)["max_position_error_m"] = num(m.max_position_error);
-  (*j)["final_position_error_m"] = num(m.final_position_error);
-  (*j)["rms_orientation_error_rad"] = num(m.rms_orientation_error);
-  (*j)["settle_time_s"] = num(m.settle_time);
+  (*j)["rms_position_error_m"] = jsonNumber(m.rms_position_error);
+  (*j)["max_position_error_m"] = jsonNumber(m.max_position_error);
+  (*j)["final_position_error_m"] = jsonNumber(m.final_position_error);
+  (*j)["rms_orientation_error_rad"] = jsonNumber(m.rms_orientation_error);
+  (*j)["settle_time_s"] = jsonNumber(m.settle_time);
   (*j)["settle_threshold_m"] = c.settle_threshold;
-  (*j)["peak_speed"] = num(m.peak_speed);
-  (*j)["min_sigma_min"] = num(m.min_sigma_min);
+  (*j)["peak_speed"] = jsonNumber(m.peak_speed);
+  (*j)["min_sigma_min"] = jsonNumber(m.min_sigma_min);
   (*j)["saturated_ticks"] = m.saturated_ticks;
   (*j)["degraded_ticks"] = m.degraded_ticks;
   (*j)["control_ticks"] = m.ticks;
@@ -74,15 +74,23 @@ void putTasks(const Config& c, const RunResult& r, json* j) {
     for (const TaskErrorSummary& t : r.tasks) {
       json e;
       e["name"] = t.name;
-      e["rms_error"] = num(t.rms_error);
-      e["final_error"] = num(t.final_error);
+      e["rms_error"] = jsonNumber(t.rms_error);
+      e["final_error"] = jsonNumber(t.final_error);
       tasks.push_back(e);
     }
     (*j)["tasks"] = tasks;  // priority order; error norms in each task's units (docs/task_priority.md)
   }
   if (r.ranges) {
     (*j)["joint_limit_ticks"] = r.joint_limit_ticks;
-    (*j)["min_joint_margin"] = num(r.min_joint_margin);  // rad | m
+    (*j)["min_joint_margin"] = jsonNumber(r.min_joint_margin);  // rad | m
+  }
+  if (!r.clearances.empty()) {
+    json list = json::array();
+    for (const RunResult::Clearance& x : r.clearances) {
+      list.push_back({{"task", x.task}, {"min_distance_m", jsonNumber(x.min_distance)}, {"bound_m", x.bound}});
+    }
+    (*j)["clearances"] = list;  // vehicle_altitude, obstacle tasks: the smallest distance over the run
+    (*j)["clearance_guard_ticks"] = r.clearance_guard_ticks;
   }
 }
 
@@ -94,10 +102,10 @@ void putVehicle(const Config& c, const VehicleSummary& v, json* j) {
   veh["locked"] = v.locked;
   const char* names[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
   json pose;
-  for (int a = 0; a < 6; ++a) pose[names[a]] = num(v.final_pose[a]);
+  for (int a = 0; a < 6; ++a) pose[names[a]] = jsonNumber(v.final_pose[a]);
   veh["final_pose"] = pose;  // m, rad
-  veh["distance_m"] = num(v.distance);
-  for (const auto& [name, value] : v.fields) veh[name] = num(value);  // the vehicle kind's own
+  veh["distance_m"] = jsonNumber(v.distance);
+  for (const auto& [name, value] : v.fields) veh[name] = jsonNumber(value);  // the vehicle kind's own
   (*j)["vehicle"] = veh;
 }
 
