@@ -64,6 +64,9 @@ vmsim_add_test_binary(sim
   sim/drives/arm_drive_test.cc
   sim/vehicles/buoyancy_test.cc
   sim/controller_setup_test.cc
+  sim/clearance_guard_test.cc
+  sim/distance_sensors_test.cc
+  sim/experiment_inequality_test.cc
   sim/experiment_tasks_test.cc
   sim/experiment_test.cc
   sim/vehicles/floating_base_test.cc

@@ -129,7 +129,8 @@ TEST(ExperimentTasks, DynamicModeKeepsTheSevenDofArmInsideItsRangesOnTargetsThat
 // The set-based task's activation is the inequality itself, so at a switch the active row asks
 // what the free command gives and the command is continuous: on a static target each joint's
 // row switches on and off a bounded number of times, not once per tick (no chatter). The log
-// columns are read back: err_<task> per task, active_joint_limits = rows active, range_guard.
+// columns are read back: err_<task> per task, activation_joint_limits (the largest row activation, 0..1),
+// range_guard.
 TEST(ExperimentTasks, JointLimitsActiveSetDoesNotChatterAndTheLogHasTheTaskColumns) {
   const Config c = shippedConfig("arm7_joint_limits.yaml");
   const std::string dir = ::testing::TempDir() + "/vmsim_joint_limits_chatter";
@@ -138,7 +139,7 @@ TEST(ExperimentTasks, JointLimitsActiveSetDoesNotChatterAndTheLogHasTheTaskColum
   const RunResult r = runExperiment(c, o);
   ASSERT_EQ(r.status, RunStatus::Ok) << r.reason;
   const CsvLog log = readCsvLog(dir + "/log.csv");
-  const std::vector<double>& active = log.column("active_joint_limits");
+  const std::vector<double>& active = log.column("activation_joint_limits");
   const std::vector<double>& err_ee = log.column("err_ee");
   const std::vector<double>& pos_err = log.column("pos_err");
   const std::vector<double>& guard = log.column("range_guard");
@@ -146,7 +147,9 @@ TEST(ExperimentTasks, JointLimitsActiveSetDoesNotChatterAndTheLogHasTheTaskColum
   int switches = 0;
   double guard_ticks = 0, min_margin = 1e9;
   for (size_t k = 0; k < log.rows(); ++k) {
-    if (k > 0 && active[k] != active[k - 1]) ++switches;
+    if (k > 0 && (active[k] > 0) != (active[k - 1] > 0)) ++switches;
+    EXPECT_GE(active[k], 0.0);
+    EXPECT_LE(active[k], 1.0);
     EXPECT_DOUBLE_EQ(err_ee[k], pos_err[k]);  // the ee task's error norm is the position error
     guard_ticks += guard[k];
     min_margin = std::min(min_margin, margin[k]);
