@@ -88,6 +88,116 @@ TEST(FigureScript, LegendOutsideOnePlotPerPanelLogWhereAsked) {
   EXPECT_NE(s.find("2 0.01\n"), std::string::npos);
 }
 
+// The y tick labels of an SVG gnuplot wrote: the texts right-aligned at the left axis.
+std::vector<std::string> svgYTickLabels(const std::string& svg) {
+  std::vector<std::string> labels;
+  const std::string anchor = "text-anchor=\"end\">";
+  for (std::size_t at = svg.find(anchor); at != std::string::npos; at = svg.find(anchor, at + 1)) {
+    const std::size_t open = svg.find("<text>", at), close = svg.find("</text>", at);
+    if (open == std::string::npos || close == std::string::npos || close < open) continue;
+    labels.push_back(svg.substr(open + 6, close - open - 6));
+  }
+  return labels;
+}
+
+TEST(LinearTicks, ANearConstantSeriesGetsDistinctLabelsThatCoverIt) {
+  for (const auto& [lo, hi] : std::vector<std::pair<double, double>>{
+           {1.1173900, 1.1173905}, {1.11739, 1.11739}, {0.0, 0.0}, {-3e-9, 2e-9}, {1234567.0, 1234567.4}, {0, 0.75}}) {
+    const AxisTicks t = linearTicks(lo, hi, 5);
+    EXPECT_LE(t.first, lo) << lo;
+    EXPECT_GE(t.last, hi) << hi;
+    std::set<std::string> seen;
+    int n = 0;
+    for (double v = t.first; v <= t.last + 0.5 * t.step; v += t.step, ++n) {
+      char text[48];
+      std::snprintf(text, sizeof(text), t.format.c_str(), v);
+      EXPECT_TRUE(seen.insert(text).second) << lo << " .. " << hi << ": '" << text << "' twice (" << t.format << ")";
+    }
+    EXPECT_GE(n, 2);
+    EXPECT_LE(n, 7);
+  }
+}
+
+// What gnuplot draws: the axis of a series that varies in its 7th digit reads distinct
+// labels at every tick (the old '%g' wrote 1.11739 at each).
+TEST(WriteFigure, EveryYAxisOfANearConstantSeriesHasDistinctTickLabels) {
+  VMSIM_SKIP_WITHOUT("gnuplot", "gnuplot-nox");
+  const std::string dir = makeTempDir();
+  Figure f;
+  f.title = "near constant";
+  f.xlabel = "time [s]";
+  f.panels.push_back(
+      {"sigma_min(J)", false, {curve("sigma", {0, 1, 2, 3}, {1.1173900, 1.1173902, 1.1173905, 1.1173901})}});
+  f.panels.push_back({"constant", false, {curve("c", {0, 1, 2, 3}, {2.5, 2.5, 2.5, 2.5})}});
+  f.panels.push_back({"error [m]", true, {curve("e", {0, 1, 2, 3}, {4.00001e-3, 4.00002e-3, 4.00004e-3, 4.00003e-3})}});
+  PlotOptions o;
+  o.svg_copy = true;
+  const FigureFiles files = writeFigure(f, dir + "/f.png", o);
+  ASSERT_EQ(files.vector, dir + "/f.svg");
+  const std::vector<std::string> labels = svgYTickLabels(readBytes(files.vector));
+  ASSERT_GE(labels.size(), 6u);
+  // Three axes, each with its own labels: count the repeats within one axis run.
+  std::set<std::string> seen;
+  for (const std::string& l : labels) EXPECT_TRUE(seen.insert(l).second) << "'" << l << "' twice";
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+TEST(WrapLegendTitle, BreaksAtCommasAndSpacesAndCutsLongWords) {
+  EXPECT_EQ(wrapLegendTitle("short", 20), std::vector<std::string>{"short"});
+  const std::vector<std::string> lines = wrapLegendTitle("#12 feedforward=true, gain=10, method=dls", 10);
+  ASSERT_GE(lines.size(), 3u);
+  for (const std::string& l : lines) EXPECT_LE(textWidthEm(l), 10.0) << l;
+  std::string joined;
+  for (const std::string& l : lines) joined += (joined.empty() ? "" : " ") + l;
+  EXPECT_EQ(joined, "#12 feedforward=true, gain=10, method=dls");
+  for (const std::string& l : wrapLegendTitle(std::string(60, 'W'), 10)) EXPECT_LE(textWidthEm(l), 10.0);
+  EXPECT_NEAR(textWidthEm("WWWWWWWWWW"), 9.89, 1e-9);  // DejaVu Sans' W is 0.989 em
+}
+
+// The sweep overlay's legend: 20 runs with labels longer than the canvas's share for the
+// legend stay inside the PNG (no ink in its last columns or rows).
+TEST(WriteFigure, ALegendOfTwentyLongLabelsFitsTheCanvas) {
+  VMSIM_SKIP_WITHOUT("gnuplot", "gnuplot-nox");
+  const std::string dir = makeTempDir();
+  Figure f;
+  f.title = "Position error, 20 runs";
+  f.xlabel = "time [s]";
+  f.panels.push_back({"position error [m]", false, {}});
+  for (int i = 0; i < 20; ++i) {
+    const std::string label = "#" + std::to_string(i) + " gain=[" + std::to_string(i) +
+                              ", 2, 3, 4, 5, 6, 7], feedforward=WWWWWWWW, method=dls, damping=0.0" + std::to_string(i) +
+                              ", weights=MMMMMMMMMMMMMMMMMM";
+    f.panels[0].series.push_back(curve(label, {0, 1, 2}, {1.0 * i, 0.5 * i, 0.1 * i}));
+  }
+  PlotOptions o;
+  o.width = 1200;
+  o.height = 700;
+  o.svg_copy = true;
+  const FigureFiles files = writeFigure(f, dir + "/overlay.png", o);
+  const testing::RgbImage img = readPngRgb(files.png);
+  EXPECT_EQ(img.width, 1200);
+  EXPECT_GE(img.height, 700);
+  auto ink = [&](int x, int y) {
+    const std::uint8_t* p = img.at(x, y);
+    return p[0] < 160 || p[1] < 160 || p[2] < 160;
+  };
+  long edge = 0;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = img.width - 4; x < img.width; ++x) edge += ink(x, y) ? 1 : 0;
+  }
+  for (int x = 0; x < img.width; ++x) {
+    for (int y = img.height - 3; y < img.height; ++y) edge += ink(x, y) ? 1 : 0;
+  }
+  EXPECT_EQ(edge, 0) << "legend text reaches the canvas's edge";
+  // Every entry's first characters are drawn right of the panel (the legend is there).
+  long legend_ink = 0;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = img.width / 2; x < img.width; ++x) legend_ink += ink(x, y) ? 1 : 0;
+  }
+  EXPECT_GT(legend_ink, 2000);
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
 TEST(WriteFigure, MissingGnuplotIsAClearError) {
   const std::string dir = makeTempDir();
   const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
