@@ -92,10 +92,10 @@ int runRenderCommand(const RenderArgs& a) {
   const RunResult r = runExperiment(config, options);
   output.sink->close();  // waits for ffmpeg; throws (and leaves no video.mp4) if it failed
   bar.finish();
-  if (a.plots) writePlotsFor(a.out, a.log_y);
+  const std::string plots = a.plots ? writePlotsFor(a.out, a.log_y) : "";
   if (!a.quiet || r.status != RunStatus::Ok) {
     printRunReport(std::cout, config, r, a.out);
-    printRenderReport(std::cout, observer.framesWritten(), a.video.fps, size, output.written, a.plots);
+    printRenderReport(std::cout, observer.framesWritten(), a.video.fps, size, output.written, plots);
   }
   if (r.status == RunStatus::Cancelled) return static_cast<int>(kExitInterrupted);
   if (interrupt.interrupted()) {  // after the last tick: the outputs are whole, the signal is not dropped
@@ -143,8 +143,7 @@ CommandRunner addPlotCommand(CLI::App& app) {
       if (!fs::is_regular_file(log)) {
         throw std::invalid_argument("'" + log + "' not found: DIR must be the --out of `vmsim run` or `vmsim render`");
       }
-      writePlotsFor(a->dir, a->log_y);
-      std::cout << "wrote " << a->dir << "/: " << runPlotFiles() << "\n";
+      std::cout << "wrote " << a->dir << "/: " << writePlotsFor(a->dir, a->log_y) << "\n";
       return kExitOk;
     });
   };

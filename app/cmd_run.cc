@@ -44,10 +44,10 @@ CommandRunner addRunCommand(CLI::App& app) {
       InterruptGuard interrupt("\nvmsim run: interrupted; writing the ticks so far (Ctrl-C again to abort)\n");
       options.cancel = interrupt.flag();
       const RunResult r = runExperiment(config, options);
-      if (a->plots) writePlotsFor(a->out, a->log_y);
+      const std::string plots = a->plots ? writePlotsFor(a->out, a->log_y) : "";
       if (!a->quiet || r.status != RunStatus::Ok) {
         printRunReport(std::cout, config, r, a->out);
-        if (a->plots) std::cout << "  plots: " << runPlotFiles() << "\n";
+        if (a->plots) std::cout << "  plots: " << plots << "\n";
       }
       if (r.status == RunStatus::Cancelled) return static_cast<int>(kExitInterrupted);
       if (interrupt.interrupted()) {  // after the last tick: the outputs are whole, the signal is not dropped

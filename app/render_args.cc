@@ -84,7 +84,7 @@ void requireFfmpeg(const std::string& out) {
   }
 }
 
-void writePlotsFor(const std::string& run_dir, bool log_y) {
+std::string writePlotsFor(const std::string& run_dir, bool log_y) {
   try {
     (void)readCsvLog((fs::path(run_dir) / "log.csv").string());
   } catch (const std::runtime_error& e) {
@@ -92,13 +92,19 @@ void writePlotsFor(const std::string& run_dir, bool log_y) {
   }
   render::PlotOptions po;
   po.log_y = log_y;
-  render::writeRunPlots(run_dir, po);
+  std::string list;
+  for (const std::string& name : render::writeRunPlots(run_dir, po))
+    list += (list.empty() ? "" : ", ") + name + ".png/.pdf";
+  return list;
 }
 
 std::string runPlotFiles() {
   std::string list;
-  for (const std::string& name : render::runPlotNames()) list += (list.empty() ? "" : ", ") + name + ".png/.pdf";
-  return list;
+  for (const std::string& name : render::runPlotNames()) {
+    list += (list.empty() ? "" : ", ") + name + ".png/.pdf";
+    if (name == "path") list += ", and where the run has them";
+  }
+  return list + " (a stack of more than one level, controlled joints, a moving vehicle, dynamic mode)";
 }
 
 void addPlotOptions(CLI::App* cmd, bool* plots, bool* log_y) {

@@ -54,10 +54,11 @@ long checkedFrameCount(const Config& config, double fps);
 void requireFfmpeg(const std::string& out);
 
 // The run figures (render/run_plots.h) in <run_dir> from <run_dir>/log.csv; log_y: logarithmic
-// error axis. Throws std::invalid_argument for a malformed log, std::runtime_error if gnuplot fails.
-void writePlotsFor(const std::string& run_dir, bool log_y);
+// error axis. Returns the files written ("error_norm.png/.pdf, ..."). Throws std::invalid_argument for a malformed log,
+// std::runtime_error if gnuplot fails.
+std::string writePlotsFor(const std::string& run_dir, bool log_y);
 
-// "error_norm.png/.pdf, velocities.png/.pdf, ...": what writePlotsFor writes, for messages.
+// "error_norm.png/.pdf, velocities.png/.pdf, ...": what writePlotsFor may write, for help texts.
 std::string runPlotFiles();
 
 // --plots (when `plots` is given) and --log-y (alias --log-scale) of run, render and plot.

@@ -64,10 +64,10 @@ void printRunReport(std::ostream& out, const Config& c, const RunResult& r, cons
 }
 
 void printRenderReport(std::ostream& out, long frames, double fps, FrameSize size, const std::string& written,
-                       bool plots) {
+                       const std::string& plots) {
   out << "frames        " << frames << " at " << formatNumber(fps) << " fps, " << size.width << "x" << size.height
       << " -> " << written << "\n";
-  if (plots) out << "plots         " << runPlotFiles() << "\n";
+  if (!plots.empty()) out << "plots         " << plots << "\n";
 }
 
 }  // namespace vmsim::app

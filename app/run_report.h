@@ -16,8 +16,8 @@ void printRunReport(std::ostream& out, const Config& config, const RunResult& r,
 void printWarnings(std::ostream& out, const std::vector<RunWarning>& warnings);
 
 // What `vmsim render` adds after printRunReport: the frames written (at fps, of `size`) and
-// where (`written`), and with --plots the figures.
+// where (`written`), and the figures written (`plots`: "" = none).
 void printRenderReport(std::ostream& out, long frames, double fps, FrameSize size, const std::string& written,
-                       bool plots);
+                       const std::string& plots);
 
 }  // namespace vmsim::app

@@ -25,6 +25,7 @@ add_library(vmsim_render STATIC
   render_observer.cc
   run_plots.cc
   scene_renderer.cc
+  study_plots.cc
   subprocess.cc
   video_sink.cc
 )

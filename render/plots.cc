@@ -201,6 +201,11 @@ bool panelTicks(const PlotPanel& panel, double panel_height, const Terminal& ter
   }
   if (!(lo <= hi)) return false;
   if (panel.log_y && hi >= 10.0 * lo) return false;  // a decade or more: gnuplot's decades read distinct
+  if (!panel.log_y) {
+    const double pad = panel.y_pad * (hi - lo);
+    lo -= pad;
+    hi += pad;
+  }
   const int max_ticks = std::clamp(static_cast<int>(panel_height / (2.2 * term.line)), 2, 8);
   *ticks = linearTicks(lo, hi, max_ticks);
   if (panel.log_y && ticks->first <= 0.0) return false;
@@ -481,6 +486,8 @@ int figureHeight(const Figure& f, const PlotOptions& o) {
   if (f.panels.empty() || o.width <= 0 || o.height <= 0) return o.height;
   const Terminal png = pngTerminal("", o.width, o.height);
   double needed = heightForLegends(f, png);  // [px]
+  const double n = static_cast<double>(f.panels.size());
+  needed = std::max(needed, (2.2 + 3.2 + 0.8 * (n - 1.0)) * png.line + n * f.min_panel_px);
   if (o.vector_copy) {
     const Terminal vec = vectorTerminal("", "", o.width, o.height, o.svg_copy);
     needed = std::max(needed, heightForLegends(f, vec) * png.width / vec.width);

@@ -54,6 +54,7 @@ struct PlotPanel {
   std::string ylabel;  // with the unit, e.g. "position error [m]"
   bool log_y = false;
   std::vector<PlotSeries> series;
+  double y_pad = 0;  // linear axis: room above and below the data, a fraction of its span (lines off the frame)
 };
 
 struct Figure {
@@ -61,6 +62,7 @@ struct Figure {
   std::string xlabel;             // with units, e.g. "time [s]"
   std::vector<PlotPanel> panels;  // stacked top to bottom, sharing the x range
   bool equal_axes = false;        // one metre on x = one metre on y (path figures; one panel)
+  int min_panel_px = 0;           // each panel at least this tall in the PNG (many panels): the canvas grows
 };
 
 // The style of palette entry i (i >= 0): a colour "#rrggbb" and a gnuplot dash type. The

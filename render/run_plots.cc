@@ -8,6 +8,7 @@
 
 #include "core/io/text_file.h"
 #include "render/path_plot.h"
+#include "render/study_plots.h"
 #include "sim/log/run_log.h"
 
 namespace vmsim::render {
@@ -34,10 +35,49 @@ PlotPanel errorPanel(const std::string& ylabel, bool log_y) {
   return p;
 }
 
+// The unit of a column by the naming scheme: the vehicle DOFs of zeta (floating u v w p q r,
+// wheeled v omega), other zeta_ rad/s.
+std::string schemeUnit(const std::string& column) {
+  static const std::map<std::string, std::string> vehicle = {
+      {"zeta_u", "m/s"},    {"zeta_v", "m/s"},     {"zeta_w", "m/s"},        {"zeta_p", "rad/s"},
+      {"zeta_q", "rad/s"},  {"zeta_r", "rad/s"},   {"zeta_omega", "rad/s"},  {"zeta_surge", "m/s"},
+      {"zeta_sway", "m/s"}, {"zeta_heave", "m/s"}, {"zeta_v_forward", "m/s"}};
+  const auto it = vehicle.find(column);
+  if (it != vehicle.end()) return it->second;
+  return column.rfind("zeta_", 0) == 0 ? "rad/s" : "";
+}
+
+// summary.json's "task" (the ee task's space), "" where unknown.
+std::string summaryTask(const std::string& run_dir) {
+  std::string text;
+  if (!readTextFile(runFile(run_dir, "summary.json"), &text)) return "";
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  return j.is_object() && j.contains("task") && j["task"].is_string() ? j["task"].get<std::string>() : "";
+}
+
 }  // namespace
 
+std::map<std::string, std::string> columnUnits(const std::string& run_dir, const CsvLog& log) {
+  std::map<std::string, std::string> units;
+  std::string text;
+  if (readTextFile(runFile(run_dir, "summary.json"), &text)) {
+    const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (j.is_object() && j.contains("columns") && j["columns"].is_array()) {
+      for (const auto& c : j["columns"]) {
+        if (c.is_object() && c.contains("name") && c["name"].is_string() && c.contains("unit") && c["unit"].is_string())
+          units[c["name"].get<std::string>()] = c["unit"].get<std::string>();
+      }
+    }
+  }
+  for (const std::string& n : log.names) {
+    if (units.count(n) == 0) units[n] = schemeUnit(n);
+  }
+  return units;
+}
+
 const std::vector<std::string>& runPlotNames() {
-  static const std::vector<std::string> names = {"error_norm", "velocities", "manipulability", "path"};
+  static const std::vector<std::string> names = {"error_norm", "velocities", "manipulability", "path",
+                                                 "tasks",      "joints",     "vehicle",        "effort"};
   return names;
 }
 
@@ -52,14 +92,7 @@ std::string columnUnit(const std::string& run_dir, const std::string& column) {
       }
     }
   }
-  // Naming scheme fallback: the vehicle DOFs of zeta (floating u v w p q r, wheeled v omega).
-  static const std::map<std::string, std::string> vehicle = {
-      {"zeta_u", "m/s"},    {"zeta_v", "m/s"},     {"zeta_w", "m/s"},        {"zeta_p", "rad/s"},
-      {"zeta_q", "rad/s"},  {"zeta_r", "rad/s"},   {"zeta_omega", "rad/s"},  {"zeta_surge", "m/s"},
-      {"zeta_sway", "m/s"}, {"zeta_heave", "m/s"}, {"zeta_v_forward", "m/s"}};
-  const auto it = vehicle.find(column);
-  if (it != vehicle.end()) return it->second;
-  return column.rfind("zeta_", 0) == 0 ? "rad/s" : "";
+  return schemeUnit(column);
 }
 
 std::vector<std::pair<std::string, Figure>> runFigures(const std::string& run_dir, const PlotOptions& o) {
@@ -106,14 +139,22 @@ std::vector<std::pair<std::string, Figure>> runFigures(const std::string& run_di
   manip.panels.back().series.back().palette_index = 0;
   manip.panels.push_back({"sigma_min(J)", false, {curve("smallest singular value", t, log.column("sigma_min"))}});
   manip.panels.back().series.back().palette_index = 1;
-  return {{"error_norm", error},
-          {"velocities", velocities},
-          {"manipulability", manip},
-          {"path", pathFigure({{"", run_dir}})}};
+  std::vector<std::pair<std::string, Figure>> figures = {{"error_norm", error},
+                                                         {"velocities", velocities},
+                                                         {"manipulability", manip},
+                                                         {"path", pathFigure({{"", run_dir}})}};
+  for (auto& named : studyFigures(log, runModelInfo(run_dir), summaryTask(run_dir), columnUnits(run_dir, log)))
+    figures.push_back(std::move(named));
+  return figures;
 }
 
-void writeRunPlots(const std::string& run_dir, const PlotOptions& o) {
-  for (const auto& [name, figure] : runFigures(run_dir, o)) writeFigure(figure, runFile(run_dir, name + ".png"), o);
+std::vector<std::string> writeRunPlots(const std::string& run_dir, const PlotOptions& o) {
+  std::vector<std::string> names;
+  for (const auto& [name, figure] : runFigures(run_dir, o)) {
+    writeFigure(figure, runFile(run_dir, name + ".png"), o);
+    names.push_back(name);
+  }
+  return names;
 }
 
 void writeErrorOverlayPlot(const std::vector<std::pair<std::string, std::string>>& runs, const std::string& out_png,

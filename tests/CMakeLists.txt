@@ -105,6 +105,7 @@ vmsim_add_test_binary(render
   render/render_observer_test.cc
   render/run_plots_test.cc
   render/scene_renderer_test.cc
+  render/study_plots_test.cc
   render/subprocess_test.cc
   render/video_sink_test.cc
 )

@@ -52,7 +52,7 @@ TEST(RunFigures, OnePanelPerUnitWithTheUnitsOfTheColumns) {
   PlotOptions o;
   o.log_y = true;
   const auto figures = runFigures(dir, o);
-  ASSERT_EQ(figures.size(), runPlotNames().size());
+  ASSERT_EQ(figures.size(), 4u);  // no stack, joints, vehicle or effort columns: the first four
   for (std::size_t i = 0; i < figures.size(); ++i) EXPECT_EQ(figures[i].first, runPlotNames()[i]);
   const Figure& error = figures[0].second;
   ASSERT_EQ(error.panels.size(), 2u);  // position [m], orientation [rad]
@@ -79,8 +79,9 @@ TEST(WriteRunPlots, WritesEveryFigureAsDecodablePngAndPdf) {
   PlotOptions o;
   o.width = 640;
   o.height = 400;
-  writeRunPlots(dir, o);
-  for (const std::string& name : runPlotNames()) {
+  const std::vector<std::string> written = writeRunPlots(dir, o);
+  EXPECT_EQ(written, std::vector<std::string>(runPlotNames().begin(), runPlotNames().begin() + 4));
+  for (const std::string& name : written) {
     const testing::RgbImage img = readPngRgb(dir + "/" + name + ".png");
     EXPECT_EQ(img.width, 640) << name;
     EXPECT_EQ(img.height, 400) << name;
