@@ -304,6 +304,7 @@ std::string taskErrorUnit(const std::string& task, const std::string& ee_space) 
   if (type == "ee") return ee_space == "position" || ee_space.empty() ? "m" : "";
   if (type == "joint_limits" || type == "posture" || type == "vehicle_attitude" || type == "vehicle_heading")
     return "rad";
+  if (type == "vehicle_altitude" || type == "obstacle") return "m";  // the depth into the margin
   return "";
 }
 

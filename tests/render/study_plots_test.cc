@@ -46,6 +46,8 @@ TEST(TaskErrorUnit, FromTheTaskTypeAndTheEeSpace) {
   EXPECT_EQ(taskErrorUnit("joint_limits", "position"), "rad");
   EXPECT_EQ(taskErrorUnit("vehicle_attitude_2", "position"), "rad");  // a repeated type
   EXPECT_EQ(taskErrorUnit("manipulability", "position"), "");
+  EXPECT_EQ(taskErrorUnit("obstacle_2", "position"), "m");
+  EXPECT_EQ(taskErrorUnit("vehicle_altitude", "position"), "m");
 }
 
 TEST(StudyFigures, TasksOnlyForAStackWithOnePanelPerUnitAndEitherActivationName) {
