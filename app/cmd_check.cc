@@ -11,11 +11,27 @@
 
 namespace vmsim::app {
 
-void preflightRun(const Config& c, bool allow_large) {
-  const Plant plant(c);                                            // loads the model, resolves site and joints
+void preflightRun(const Config& c, bool allow_large, ModelCache* models,
+                  const std::function<void(const Plant&)>& report) {
+  const Plant plant(c, models ? models->get(c).get() : nullptr);   // loads the model, resolves site and joints
   const RateController controller = makeRateController(c, plant);  // gains, weights and limits against zeta
   checkRunSize(c, logColumnCount(plant, &controller), allow_large);
+  if (report) report(plant);
 }
+
+namespace {
+
+// What check prints for a config that passed: the DOFs, the end effector, the model's notes.
+void printChecked(const std::string& path, const Config& c, const Plant& plant) {
+  std::cout << path << ": ok (" << plant.nzeta() << " DOFs, end effector " << plant.endEffectorSpec().describe() << ", "
+            << toString(c.sim.mode) << " mode, " << toString(c.controller.method) << ")\n";
+  for (const std::string& w : plant.modelWarnings()) std::cout << "  warning: model_rewrite: " << w << "\n";
+  if (const DrivePlan* plan = plant.drivePlan()) {
+    for (const std::string& w : plan->warnings) std::cout << "  warning: drive: " << w << "\n";
+  }
+}
+
+}  // namespace
 
 CommandRunner addCheckCommand(CLI::App& app) {
   struct Args {
@@ -32,15 +48,7 @@ CommandRunner addCheckCommand(CLI::App& app) {
   return [a] {
     return guarded("check", [a] {
       const Config c = loadConfigFile(a->config, a->sets);
-      preflightRun(c, a->allow_large);
-      const Plant plant(c);
-      std::cout << a->config << ": ok (" << plant.nzeta() << " DOFs, end effector "
-                << plant.endEffectorSpec().describe() << ", " << toString(c.sim.mode) << " mode, "
-                << toString(c.controller.method) << ")\n";
-      for (const std::string& w : plant.modelWarnings()) std::cout << "  warning: model_rewrite: " << w << "\n";
-      if (const DrivePlan* plan = plant.drivePlan()) {
-        for (const std::string& w : plan->warnings) std::cout << "  warning: drive: " << w << "\n";
-      }
+      preflightRun(c, a->allow_large, nullptr, [&](const Plant& plant) { printChecked(a->config, c, plant); });
       return kExitOk;
     });
   };

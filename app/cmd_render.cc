@@ -75,7 +75,8 @@ int runRenderCommand(const RenderArgs& a) {
   installMujocoHooks();  // before anything reaches mjr_ (also done when the model loads)
 
   // Bad input and a missing ffmpeg fail here, before anything is written (not even --out).
-  preflightRun(config, a.allow_large);
+  ModelCache models;  // compiled once: the run copies the model preflight compiled
+  preflightRun(config, a.allow_large, &models);
   if (!a.video.png) requireFfmpeg(a.out);
   const OutputLock lock(a.out);  // creates --out; a second vmsim on it is refused (exit 2)
   const FrameOutput output = openFrameOutput(a.out, a.video, size);
@@ -85,6 +86,7 @@ int runRenderCommand(const RenderArgs& a) {
   RunOptions options;
   options.out_dir = a.out;
   options.allow_large = a.allow_large;
+  options.models = &models;
   options.observers.push_back(&observer);
   InterruptGuard interrupt(
       "\nvmsim render: interrupted; finishing the video of the frames so far (Ctrl-C again to abort)\n");

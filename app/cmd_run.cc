@@ -36,9 +36,11 @@ CommandRunner addRunCommand(CLI::App& app) {
     return guarded("run", [a] {
       const std::string path = a->config.empty() ? defaultConfigPath() : a->config;
       const Config config = loadConfigFile(path, a->sets);
-      preflightRun(config, a->allow_large);  // bad input writes nothing, not even --out
-      const OutputLock lock(a->out);         // a second vmsim on the same --out is refused (exit 2)
+      ModelCache models;                              // the model preflight compiled is the run's: compiled once
+      preflightRun(config, a->allow_large, &models);  // bad input writes nothing, not even --out
+      const OutputLock lock(a->out);                  // a second vmsim on the same --out is refused (exit 2)
       RunOptions options;
+      options.models = &models;
       options.out_dir = a->out;
       options.allow_large = a->allow_large;
       InterruptGuard interrupt("\nvmsim run: interrupted; writing the ticks so far (Ctrl-C again to abort)\n");

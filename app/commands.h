@@ -9,6 +9,8 @@
 #include <CLI/CLI.hpp>
 
 #include "core/config/config.h"
+#include "sim/model/model_cache.h"
+#include "sim/plant.h"
 
 namespace vmsim::app {
 
@@ -40,8 +42,11 @@ CLI::Option* addSetOption(CLI::App* cmd, std::vector<std::string>* sets, const s
 CLI::Option* addAllowLargeFlag(CLI::App* cmd, bool* allow);
 
 // What `vmsim check` checks, before a run writes anything: the model, site and joints (the
-// plant), the controller's gains and limits against zeta, and the run-size limits.
-void preflightRun(const Config& config, bool allow_large);
+// plant), the controller's gains and limits against zeta, and the run-size limits. `models`:
+// where the compiled model is kept for the run that follows (it copies it instead of
+// compiling the file again; nullptr: not kept); `report`: shown the checked plant.
+void preflightRun(const Config& config, bool allow_large, ModelCache* models,
+                  const std::function<void(const Plant&)>& report = {});
 
 // Runs `body`, mapping ConfigError / invalid input to exit 2 and other errors to exit 1,
 // with the message on stderr prefixed "vmsim <command>: error: ".
