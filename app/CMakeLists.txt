@@ -1,5 +1,6 @@
 # app: the thin CLI. Commands parse, load, call the library, and map errors to exit codes.
 add_library(vmsim_app STATIC
+  bench_page.cc
   cmd_bench.cc
   cmd_bench_sweep.cc
   cmd_check.cc

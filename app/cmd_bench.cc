@@ -1,8 +1,10 @@
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 
+#include "app/bench_page.h"
 #include "app/commands.h"
 #include "bench/loop_bench.h"
 #include "bench/tick_bench.h"
@@ -24,6 +26,39 @@ Config arm6DhConfig() {
       "target: {path: circle, point: [0.40, 0.0, 0.35], radius: 0.12, period: 5, rpy: [3.141592653589793, 0, 0]}\n"
       "controller: {method: dls, damping: 0.02, gain: 4, speed_limit: 3.0}\n",
       "arm6_dh (vmsim bench)", configs);
+}
+
+// The closed loop of one config against bare mj_step, and its controller tick.
+void printLoopBench(const std::string& path, const Config& c, int repeats) {
+  const LoopBench b = benchmarkLoop(c, repeats);
+  const bool dynamic = c.sim.mode == SimMode::Dynamic;
+  const char* unit = dynamic ? " physics steps/s" : " control ticks/s";
+  std::cout << path << " (" << toString(c.sim.mode) << ", " << toString(c.controller.method) << ", " << b.physics_steps
+            << (dynamic ? " physics steps" : " control ticks") << ", same model compiled once, best of " << repeats
+            << ")\n"
+            << std::setprecision(0) << "  bare mj_step            " << std::setw(10) << b.bare_steps_per_s
+            << " physics steps/s";
+  if (b.replayed) {
+    std::cout << std::setprecision(1) << std::scientific
+              << "  (the run's own steps and inputs replayed; final qpos within " << b.replay_deviation << std::fixed
+              << std::setprecision(0) << ")";
+  }
+  const auto loopLine = [&](const char* what, double loop, double ratio, double run, double run_ratio,
+                            double setup_ms) {
+    std::cout << std::setprecision(0) << "\n  closed loop, " << what << std::setw(10) << loop << unit;
+    if (dynamic) std::cout << std::setprecision(2) << "  = " << ratio << " x bare";
+    std::cout << std::setprecision(0) << "  (whole run, set-up included: " << run << unit;
+    if (dynamic) std::cout << std::setprecision(2) << " = " << run_ratio << " x bare";
+    std::cout << std::setprecision(1) << "; set-up " << setup_ms << " ms)";
+  };
+  std::cout << "\n  (closed loop: from the first tick to the last step, log.csv's last row written)";
+  loopLine("no log     ", b.loop_steps_per_s, b.loop_ratio(), b.run_steps_per_s, b.run_ratio(), b.setup_ms);
+  loopLine("log.csv every tick ", b.logged_steps_per_s, b.logged_ratio(), b.logged_run_steps_per_s,
+           b.logged_run_ratio(), b.logged_setup_ms);
+  const TickCost t = benchmarkTick(c, recordTickStates(c, 200), repeats);
+  std::cout << std::setprecision(2) << "\n  per tick: controller    " << std::setw(10) << t.tick_us
+            << " us (mj_jacSite + error + law + solve + status + limits; + the measures of a logged tick "
+            << t.logged_tick_us << " us; kinematics " << t.kinematics_us << " us)\n";
 }
 
 void printTickSection(int repeats) {
@@ -64,6 +99,16 @@ void printTickSection(int repeats) {
             << " us, whole control tick " << f.tick_us << " us (" << f.tick_us / f.floor_us << "x the floor)\n";
 }
 
+// `vmsim bench --all`: the table of docs/performance.md, measured; runs shorter than 1 s
+// (a check of the table, not of the machine) shorten the sweep and RSS figures too.
+ExitCode printBenchPage(int repeats, double seconds) {
+  const bool short_runs = seconds < 1;
+  const BenchPageOptions o{repeats, seconds, std::max(2, 2 * repeats), short_runs ? 1 : 250, short_runs ? 2.0 : 1000.0};
+  const std::vector<BenchRow> rows = measureBenchPage(o, std::filesystem::read_symlink("/proc/self/exe").string());
+  std::cout << benchPageMarkdown(rows);
+  return kExitOk;
+}
+
 }  // namespace
 
 CommandRunner addBenchCommand(CLI::App& app) {
@@ -74,6 +119,7 @@ CommandRunner addBenchCommand(CLI::App& app) {
     int repeats = 3;
     bool tick = false;
     bool rss = false;
+    bool all = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd =
@@ -92,43 +138,19 @@ CommandRunner addBenchCommand(CLI::App& app) {
   cmd->add_flag("--tick", a->tick,
                 "Also the controller tick: against Orocos KDL, against DOF, against the kinematic floor");
   cmd->add_flag("--rss", a->rss, "Also the peak RSS of a 10 s and a 1000 s run of the first config (log on)");
+  cmd->add_flag("--all", a->all,
+                "Every figure of docs/performance.md's table, printed as that table (Markdown); with --repeat 10 "
+                "--seconds 20 a few minutes");
   return [a] {
     return guarded("bench", [a] {
+      if (a->all) return printBenchPage(a->repeats, a->seconds > 0 ? a->seconds : 20);
       std::vector<std::string> configs = a->configs;
       if (configs.empty()) configs.push_back(defaultConfigPath());
       std::cout << std::fixed;
       for (const std::string& path : configs) {
         Config c = loadConfigFile(path, a->sets);
         if (a->seconds > 0) c.sim.duration = a->seconds;
-        const LoopBench b = benchmarkLoop(c, a->repeats);
-        const bool dynamic = c.sim.mode == SimMode::Dynamic;
-        const char* unit = dynamic ? " physics steps/s" : " control ticks/s";
-        std::cout << path << " (" << toString(c.sim.mode) << ", " << toString(c.controller.method) << ", "
-                  << b.physics_steps << (dynamic ? " physics steps" : " control ticks")
-                  << ", same model compiled once, best of " << a->repeats << ")\n"
-                  << std::setprecision(0) << "  bare mj_step            " << std::setw(10) << b.bare_steps_per_s
-                  << " physics steps/s";
-        if (b.replayed) {
-          std::cout << std::setprecision(1) << std::scientific
-                    << "  (the run's own steps and inputs replayed; final qpos within " << b.replay_deviation
-                    << std::fixed << std::setprecision(0) << ")";
-        }
-        const auto loopLine = [&](const char* what, double loop, double ratio, double run, double run_ratio,
-                                  double setup_ms) {
-          std::cout << std::setprecision(0) << "\n  closed loop, " << what << std::setw(10) << loop << unit;
-          if (dynamic) std::cout << std::setprecision(2) << "  = " << ratio << " x bare";
-          std::cout << std::setprecision(0) << "  (whole run, set-up included: " << run << unit;
-          if (dynamic) std::cout << std::setprecision(2) << " = " << run_ratio << " x bare";
-          std::cout << std::setprecision(1) << "; set-up " << setup_ms << " ms)";
-        };
-        std::cout << "\n  (closed loop: from the first tick to the last step, log.csv's last row written)";
-        loopLine("no log     ", b.loop_steps_per_s, b.loop_ratio(), b.run_steps_per_s, b.run_ratio(), b.setup_ms);
-        loopLine("log.csv every tick ", b.logged_steps_per_s, b.logged_ratio(), b.logged_run_steps_per_s,
-                 b.logged_run_ratio(), b.logged_setup_ms);
-        const TickCost t = benchmarkTick(c, recordTickStates(c, 200), a->repeats);
-        std::cout << std::setprecision(2) << "\n  per tick: controller    " << std::setw(10) << t.tick_us
-                  << " us (mj_jacSite + error + law + solve + status + limits; + the measures of a logged tick "
-                  << t.logged_tick_us << " us; kinematics " << t.kinematics_us << " us)\n";
+        printLoopBench(path, c, a->repeats);
       }
       if (a->tick) printTickSection(a->repeats);
       if (a->rss) {

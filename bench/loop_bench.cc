@@ -62,13 +62,16 @@ long stepsOf(const RunResult& r, bool dynamic) { return dynamic ? r.physics_step
 
 // One timed runExperiment (`options` with the LoopClock added after its observers): the whole
 // call's seconds into *best_run and its loop's into *best_loop, each kept when less.
-RunResult timeRun(const Config& config, RunOptions options, double* best_run, double* best_loop) {
+// The loop's seconds are also appended to *loops (every repeat's, for percentiles).
+RunResult timeRun(const Config& config, RunOptions options, double* best_run, double* best_loop,
+                  std::vector<double>* loops) {
   LoopClock loop_clock;
   options.observers.push_back(&loop_clock);
   const auto t0 = Clock::now();
   RunResult r = runExperiment(config, options);
   *best_run = std::min(*best_run, secondsSince(t0));
   *best_loop = std::min(*best_loop, loop_clock.seconds);
+  loops->push_back(loop_clock.seconds);
   return r;
 }
 
@@ -139,7 +142,7 @@ LoopBench benchmarkLoop(const Config& config, int repeats) {
   for (int rep = 0; rep < repeats; ++rep) {
     RunOptions quiet;
     quiet.models = &models;
-    b.physics_steps = stepsOf(timeRun(config, quiet, &best.run, &best.loop), dynamic);
+    b.physics_steps = stepsOf(timeRun(config, quiet, &best.run, &best.loop, &b.loop_seconds), dynamic);
     if (dynamic && inputs.steps() != b.physics_steps) {
       throw std::runtime_error("vmsim bench: the recorded run made " + std::to_string(inputs.steps()) +
                                " steps, the timed one " + std::to_string(b.physics_steps));
@@ -154,7 +157,7 @@ LoopBench benchmarkLoop(const Config& config, int repeats) {
     // 2-4 points of the ratio; docs/performance.md).
     std::filesystem::remove(dir / "log.csv");
     files.write_summary = false;
-    const RunResult rl = timeRun(logged, files, &best.logged_run, &best.logged_loop);
+    const RunResult rl = timeRun(logged, files, &best.logged_run, &best.logged_loop, &b.logged_loop_seconds);
     if (stepsOf(rl, dynamic) != b.physics_steps) {
       throw std::runtime_error("vmsim bench: the logged run made " + std::to_string(stepsOf(rl, dynamic)) +
                                " steps, the unlogged " + std::to_string(b.physics_steps) + " (" + toString(rl.status) +
@@ -166,6 +169,14 @@ LoopBench benchmarkLoop(const Config& config, int repeats) {
   std::filesystem::remove_all(dir);
   setRates(b.physics_steps, best, &b);
   return b;
+}
+
+double quantile(std::vector<double> samples, double q) {
+  if (samples.empty()) return 0;
+  std::sort(samples.begin(), samples.end());
+  const double rank = std::ceil(q * static_cast<double>(samples.size()));
+  const size_t i = static_cast<size_t>(std::clamp(rank, 1.0, static_cast<double>(samples.size()))) - 1;
+  return samples[i];
 }
 
 long runPeakRssKib(const Config& config, double duration) {

@@ -17,6 +17,8 @@
 // processes, so earlier measurements do not set the peak.
 #pragma once
 
+#include <vector>
+
 #include "core/config/config.h"
 
 namespace vmsim {
@@ -39,7 +41,12 @@ struct LoopBench {
   // replay's final state from the run's (0 up to rounding when the replay is faithful).
   bool replayed = false;
   double replay_deviation = 0;
+  // Every repeat's loop time [s], without and with log.csv, in the order measured.
+  std::vector<double> loop_seconds, logged_loop_seconds;
 };
+
+// The q-quantile (0..1, nearest rank) of `samples`; 0 when empty.
+double quantile(std::vector<double> samples, double q);
 
 LoopBench benchmarkLoop(const Config& config, int repeats);
 

@@ -119,6 +119,7 @@ vmsim_add_test_binary(render
 )
 
 vmsim_add_test_binary(app
+  app/bench_page_test.cc
   app/cli_test.cc
   app/docs_test.cc
   app/fault_cli_test.cc

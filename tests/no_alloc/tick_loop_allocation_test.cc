@@ -192,9 +192,9 @@ TEST(TaskStackLoop, ThreeLevelStackAllocatesNothing) {
 // tick, in both modes, for a fixed base, a floating and a wheeled vehicle.
 TEST(ExperimentLoop, NoAllocationPerTick) {
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "vmsim_no_alloc_test";
-  for (const char* name :
-       {"default", "arm6_dynamic", "uvms_dynamic", "uvms_kinematic", "wheeled_dynamic", "wheeled_kinematic",
-        "tracking_k10", "arm7_joint_limits", "uvms_task_priority", "wheeled_task_priority"}) {
+  for (const char* name : {"default", "arm6_dynamic", "uvms_dynamic", "uvms_kinematic", "wheeled_dynamic",
+                           "wheeled_kinematic", "tracking_k10", "arm7_joint_limits", "uvms_task_priority",
+                           "wheeled_task_priority", "arm7_obstacle", "uvms_seabed"}) {
     auto allocationsOfRun = [&](double duration) {
       const Config c = loadConfigFile(repoPath(std::string("configs/") + name + ".yaml"),
                                       {"sim.duration=" + std::to_string(duration), "output.log_every=1",
