@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 
 #include "core/config/effective_config.h"
 #include "core/config/run_size.h"
@@ -114,7 +115,8 @@ std::string effectiveConfigHeaderAndYaml(const Config& config) {
   return effectiveConfigYaml(config, header);
 }
 
-namespace {
+// The loop's parts, in a named namespace: Experiment::Run holds them as members.
+namespace experiment_parts {
 
 // What the loop accumulates besides TrackingMetrics: each task's error norm (rms, final) and
 // the range guarantee's statistics.
@@ -214,96 +216,189 @@ struct ClearanceTasks {
   }
 };
 
-// The loop over control ticks k = 0..ticks: target -> plant state -> controller -> observers
-// -> stop conditions -> plant.step. Fills the result's status, reason, time and step counts.
-void runTicks(const Config& config, const RunOptions& options, Plant* plant, RateController* controller,
-              const std::vector<RunObserver*>& observers, TrackingMetrics* metrics, RunHealth* health,
-              RunResult* result) {
-  const Target target(config.target);
-  const double dt_control = config.sim.timestep * config.sim.control_every;
-  const long ticks = controlTicks(config.sim);
-  Matrix6Xd J(6, plant->nzeta());
-  Eigen::VectorXd zeta(plant->nzeta());
-  Eigen::VectorXd q_arm(plant->armDof());
-  StackStatistics stack(*controller, result);
-  ClearanceTasks clearance(config, *plant);
-  const JointRanges& ranges = controller->ranges();
-  plant->data()->time = 0.0;
-  for (long k = 0; k <= ticks; ++k) {
-    const double t = static_cast<double>(k) * dt_control;
-    const TargetState ts = target.at(t);
-    plant->beginTick(ts);
-    health->sampleTick(*plant, t, k > 0 ? &zeta : nullptr);  // zeta: the command held over the last period
-    plant->jacobian(&J);
-    TaskInputs in = controllerInputs(*plant, J, ts, &q_arm);
-    clearance.sense(plant, &in);
-    const RateCommand& cmd = controller->tick(in, dt_control);
-    zeta = cmd.zeta;
-    const bool clearance_acted = clearance.guard.apply(plant, clearance.sensors, dt_control, &zeta);
-    TickRecord rec = tickRecord(k, t, ts, in.ee, cmd, zeta, plant->data(), controller);
-    rec.clearance_guard_acted = clearance_acted;
-    rec.joint_margin = ranges.margin(q_arm);
-    metrics->add(t, rec.pos_err, rec.ori_err, zeta.cwiseAbs().maxCoeff(), rec.saturated, rec.status != SolveStatus::Ok);
-    stack.add(rec);
-    for (RunObserver* o : observers) o->onTick(*plant, rec);
-    result->sim_time = t;
-    result->status = stopCondition(config, *plant, rec, options.cancel, &result->reason);
-    if (result->status != RunStatus::Ok || k == ticks) break;
-    const StepReport step = plant->step(zeta, dt_control);
-    result->physics_steps += step.physics_steps;
-    if (step.unstable) {
-      // MuJoCo has reset the state to qpos0: what follows would be a different experiment.
-      result->status = RunStatus::Diverged;
-      result->reason = "MuJoCo reported an unstable simulation (NaN, Inf or huge value in qpos/qvel/qacc) at t = " +
-                       std::to_string(step.unstable_time) + " s and reset the state; try a smaller sim.timestep (now " +
-                       formatNumber(config.sim.timestep) + " s) or lower gains";
-      break;
-    }
+}  // namespace experiment_parts
+
+using namespace experiment_parts;
+
+struct Experiment::Run {
+  Run(const Config& c, const RunOptions& o)
+      : config(c),
+        options(o),
+        wall_start(std::chrono::steady_clock::now()),
+        compiled(options.models ? options.models->get(config) : nullptr),
+        plant(config, compiled.get()),
+        controller(makeRateController(config, plant)) {
+    plant.recordStepInputs(options.step_inputs);
   }
-  stack.finish(metrics->summary().ticks);
+  Config config;
+  RunOptions options;
+  std::chrono::steady_clock::time_point wall_start;
+  std::shared_ptr<const LoadedModel> compiled;
+  Plant plant;
+  RateController controller;
+  std::optional<RunLogWriter> log;
+  std::vector<RunObserver*> observers;
+  RunResult result;
+  // Built after the observers' onStart, in the order the loop has always built them.
+  std::optional<TrackingMetrics> metrics;
+  std::optional<RunHealth> health;
+  std::optional<Target> target;
+  std::optional<StackStatistics> stack;
+  std::optional<ClearanceTasks> clearance;
+  double dt_control = 0;
+  long ticks = 0;
+  Matrix6Xd J;
+  Eigen::VectorXd zeta, q_arm, builtin;  // zeta: the command held over the last period
+  // The prepared tick k.
+  long k = 0;
+  double t = 0;
+  TargetState ts;
+  TaskInputs in;
+  const RateCommand* cmd = nullptr;
+  bool clearance_acted = false;
+  bool done = false, finished = false;
+};
+
+Experiment::Experiment(const Config& config, const RunOptions& options) : run_(std::make_unique<Run>(config, options)) {
+  Run& r = *run_;
+  const int log_columns = logColumnCount(r.plant, &r.controller);
+  const bool writes_log = !r.options.out_dir.empty() && r.options.write_log;
+  checkRunSize(r.config, writes_log ? log_columns : 0, r.options.allow_large);  // before any work
+  r.ticks = controlTicks(r.config.sim);  // throws ConfigError where the count would overflow
+  r.observers = attachObservers(r.config, r.options, r.controller, &r.log);
+  r.result.dof_names = r.plant.dofNames();
+  r.result.model = describeModelUse(r.plant, r.config, r.plant.drivePlan());
+  r.result.log_column_count = log_columns;
+  r.result.log_columns = logColumnTable(runLogColumns(r.plant, &r.controller));
+  r.plant.refreshKinematics();
+  r.result.workspace = planarWorkspace(r.plant);
+  for (RunObserver* o : r.observers) o->onStart(r.plant, r.config);
+  r.metrics.emplace(r.config.settle_threshold);
+  r.health.emplace(r.plant, r.config);
+  r.target.emplace(r.config.target);
+  r.dt_control = r.config.sim.timestep * r.config.sim.control_every;
+  r.J.resize(6, r.plant.nzeta());
+  r.zeta = Eigen::VectorXd::Zero(r.plant.nzeta());
+  r.builtin = r.zeta;
+  r.q_arm.resize(r.plant.armDof());
+  r.stack.emplace(r.controller, &r.result);
+  r.clearance.emplace(r.config, r.plant);
+  r.plant.data()->time = 0.0;
+  prepareTick();
 }
 
-}  // namespace
+Experiment::~Experiment() = default;
+
+bool Experiment::done() const { return run_->done; }
+long Experiment::tickIndex() const { return run_->k; }
+double Experiment::time() const { return run_->t; }
+const Plant& Experiment::plant() const { return run_->plant; }
+const RateController& Experiment::controller() const { return run_->controller; }
+const TargetState& Experiment::target() const { return run_->ts; }
+const Eigen::VectorXd& Experiment::armPositions() const { return run_->q_arm; }
+const RateCommand& Experiment::command() const { return *run_->cmd; }
+const Eigen::VectorXd& Experiment::builtinZeta() const { return run_->builtin; }
+const Eigen::VectorXd& Experiment::lastZeta() const { return run_->zeta; }
+double Experiment::controlPeriod() const { return run_->dt_control; }
+
+// Tick k up to its command: target -> plant state -> controller -> the clearance guarantee.
+void Experiment::prepareTick() {
+  Run& r = *run_;
+  r.t = static_cast<double>(r.k) * r.dt_control;
+  r.ts = r.target->at(r.t);
+  r.plant.beginTick(r.ts);
+  r.health->sampleTick(r.plant, r.t, r.k > 0 ? &r.zeta : nullptr);  // zeta: the command held over the last period
+  r.plant.jacobian(&r.J);
+  r.in = controllerInputs(r.plant, r.J, r.ts, &r.q_arm);
+  r.clearance->sense(&r.plant, &r.in);
+  r.cmd = &r.controller.tick(r.in, r.dt_control);
+  r.builtin = r.cmd->zeta;
+  r.clearance_acted = r.clearance->guard.apply(&r.plant, r.clearance->sensors, r.dt_control, &r.builtin);
+}
+
+void Experiment::advance() {
+  if (run_->done) throw std::logic_error("Experiment::advance: the run is done");
+  run_->zeta = run_->builtin;
+  endTick(true);
+}
+
+void Experiment::advance(const Eigen::VectorXd& zeta) {
+  if (run_->done) throw std::logic_error("Experiment::advance: the run is done");
+  if (zeta.size() != run_->zeta.size()) {
+    throw std::invalid_argument("the command zeta has " + std::to_string(zeta.size()) + " entries; the plant has " +
+                                std::to_string(run_->zeta.size()) + " DOFs");
+  }
+  run_->zeta = zeta;
+  endTick(false);
+}
+
+// The rest of tick k with the command in run_->zeta: observers -> stop conditions ->
+// plant.step; then tick k + 1 is prepared. Fills the result's status, reason, time and steps.
+void Experiment::endTick(bool builtin) {
+  Run& r = *run_;
+  TickRecord rec = tickRecord(r.k, r.t, r.ts, r.in.ee, *r.cmd, r.zeta, r.plant.data(), &r.controller);
+  if (builtin) {
+    rec.clearance_guard_acted = r.clearance_acted;
+  } else {  // the caller's command, applied as given
+    rec.limit_scale = 1;
+    rec.saturated = false;
+    rec.range_guard_acted = false;
+  }
+  rec.joint_margin = r.controller.ranges().margin(r.q_arm);
+  r.metrics->add(r.t, rec.pos_err, rec.ori_err, r.zeta.cwiseAbs().maxCoeff(), rec.saturated,
+                 rec.status != SolveStatus::Ok);
+  r.stack->add(rec);
+  for (RunObserver* o : r.observers) o->onTick(r.plant, rec);
+  r.result.sim_time = r.t;
+  r.result.status = stopCondition(r.config, r.plant, rec, r.options.cancel, &r.result.reason);
+  r.done = r.result.status != RunStatus::Ok || r.k == r.ticks;
+  if (r.done) return;
+  const StepReport step = r.plant.step(r.zeta, r.dt_control);
+  r.result.physics_steps += step.physics_steps;
+  if (step.unstable) {
+    // MuJoCo has reset the state to qpos0: what follows would be a different experiment.
+    r.result.status = RunStatus::Diverged;
+    r.result.reason = "MuJoCo reported an unstable simulation (NaN, Inf or huge value in qpos/qvel/qacc) at t = " +
+                      std::to_string(step.unstable_time) + " s and reset the state; try a smaller sim.timestep (now " +
+                      formatNumber(r.config.sim.timestep) + " s) or lower gains";
+    r.done = true;
+    return;
+  }
+  ++r.k;
+  prepareTick();
+}
+
+RunResult Experiment::finish() {
+  Run& r = *run_;
+  if (r.finished) throw std::logic_error("Experiment::finish: called twice");
+  r.finished = true;
+  if (!r.done) {
+    r.result.status = RunStatus::Cancelled;
+    r.result.reason = "stopped before the end at t = " + std::to_string(r.result.sim_time) + " s";
+  }
+  r.stack->finish(r.metrics->summary().ticks);
+  r.metrics->lowerSigmaMin(r.log->drainMinSigmaMin());
+  r.result.metrics = r.metrics->summary();
+  r.result.warnings = modelWarnings(r.plant);
+  if (r.result.status == RunStatus::Ok) {
+    for (RunWarning& w : r.health->warnings(r.plant, r.result.metrics)) r.result.warnings.push_back(std::move(w));
+  }
+  if (const Vehicle* vehicle = r.plant.vehicle()) {
+    r.result.vehicle = vehicle->summary(r.plant.data(), r.plant.vehicleLocked());
+  }
+  r.result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.wall_start).count();
+  for (RunObserver* o : r.observers) o->onFinish(r.plant, r.result);
+  if (!r.options.out_dir.empty() && r.options.write_summary) {
+    writeFileAtomically((std::filesystem::path(r.options.out_dir) / "summary.json").string(),
+                        summaryJson(r.config, r.result));
+  }
+  return r.result;
+}
 
 RunResult runExperiment(const Config& config, const RunOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const std::shared_ptr<const LoadedModel> compiled = options.models ? options.models->get(config) : nullptr;
-  Plant plant(config, compiled.get());
-  plant.recordStepInputs(options.step_inputs);
-  RateController controller = makeRateController(config, plant);
-  const int log_columns = logColumnCount(plant, &controller);
-  const bool writes_log = !options.out_dir.empty() && options.write_log;
-  checkRunSize(config, writes_log ? log_columns : 0, options.allow_large);  // before any work
-  (void)controlTicks(config.sim);  // throws ConfigError where the count would overflow
-
-  std::optional<RunLogWriter> log;
-  const std::vector<RunObserver*> observers = attachObservers(config, options, controller, &log);
-  RunResult result;
-  result.dof_names = plant.dofNames();
-  result.model = describeModelUse(plant, config, plant.drivePlan());
-  result.log_column_count = log_columns;
-  result.log_columns = logColumnTable(runLogColumns(plant, &controller));
-  plant.refreshKinematics();
-  result.workspace = planarWorkspace(plant);
-  for (RunObserver* o : observers) o->onStart(plant, config);
-
-  TrackingMetrics metrics(config.settle_threshold);
-  RunHealth health(plant, config);
-  runTicks(config, options, &plant, &controller, observers, &metrics, &health, &result);
-  metrics.lowerSigmaMin(log->drainMinSigmaMin());
-  result.metrics = metrics.summary();
-  result.warnings = modelWarnings(plant);
-  if (result.status == RunStatus::Ok) {
-    for (RunWarning& w : health.warnings(plant, result.metrics)) result.warnings.push_back(std::move(w));
-  }
-  if (const Vehicle* vehicle = plant.vehicle()) result.vehicle = vehicle->summary(plant.data(), plant.vehicleLocked());
-  result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  for (RunObserver* o : observers) o->onFinish(plant, result);
-  if (!options.out_dir.empty() && options.write_summary) {
-    writeFileAtomically((std::filesystem::path(options.out_dir) / "summary.json").string(),
-                        summaryJson(config, result));
-  }
-  return result;
+  Experiment experiment(config, options);
+  while (!experiment.done()) experiment.advance();
+  return experiment.finish();
 }
 
 }  // namespace vmsim

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <atomic>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -102,6 +103,51 @@ struct RunResult {
   // What a user must know although the status is ok: the model's rewrites, the drive's notes,
   // the measured conditions of sim/run_health.h. Printed once by the CLI (not with -q).
   std::vector<RunWarning> warnings;
+};
+
+// One run, tick by tick: runExperiment is `Experiment e(config, options); while (!e.done())
+// e.advance(); return e.finish();`, and a caller that computes its own command (the Python
+// binding's Simulation) calls advance(zeta) instead. The constructor does the set-up
+// (run-size checks, outputs, observers' onStart) and prepares tick 0; each advance ends the
+// current tick (observers, metrics, stop conditions, Plant::step over one control period) and
+// prepares the next: target -> plant state -> the built-in controller's command.
+// Throws as runExperiment; `config` and `options` are copied.
+class Experiment {
+ public:
+  Experiment(const Config& config, const RunOptions& options);
+  ~Experiment();
+  Experiment(const Experiment&) = delete;
+  Experiment& operator=(const Experiment&) = delete;
+
+  // The last tick has been recorded, or a stop condition ended the run.
+  bool done() const;
+  // The prepared tick (valid until advance; meaningless once done()):
+  long tickIndex() const;  // k
+  double time() const;     // t_k [s]
+  const Plant& plant() const;
+  const RateController& controller() const;  // its tasks hold this tick's e, J and feedforward
+  const TargetState& target() const;
+  const Eigen::VectorXd& armPositions() const;  // n_arm
+  const RateCommand& command() const;           // the built-in law's command (before the clearance guarantee)
+  const Eigen::VectorXd& builtinZeta() const;   // what advance() applies: command() after the guarantee
+  const Eigen::VectorXd& lastZeta() const;      // the command held over the last period (zero at k = 0)
+  double controlPeriod() const;                 // [s]
+
+  // Ends the tick with builtinZeta().
+  void advance();
+  // Ends the tick with `zeta` (nzeta) applied as given: no velocity limits or guarantees; the
+  // log's limit_scale is 1 and its flags false; the solve status is the built-in solver's
+  // verdict on this tick's Jacobian. Throws std::invalid_argument for a wrong size.
+  void advance(const Eigen::VectorXd& zeta);
+  // Writes the outputs and returns the result. Before done(): the run ends as Cancelled at
+  // the last recorded tick. Once only (std::logic_error after).
+  RunResult finish();
+
+ private:
+  struct Run;
+  std::unique_ptr<Run> run_;
+  void prepareTick();
+  void endTick(bool builtin);
 };
 
 // Runs the experiment. Throws ConfigError / std::runtime_error for bad input (a run over the

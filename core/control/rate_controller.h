@@ -64,6 +64,8 @@ class RateController {
   int taskDim() const { return m_; }
   // The last tick's ee task Jacobian (m x n): what the singular-value measures are of.
   const Eigen::MatrixXd& eeJacobian() const { return stack_.ee->jacobian(); }
+  // The ee task: the last tick's e (error()), J and sigma_d_dot (feedforward()).
+  const Task& eeTask() const { return *stack_.ee; }
 
   // The stack, for logs: names, error norms, active rows of set-based tasks.
   const std::vector<Task*>& tasks() const { return stack_.tasks; }

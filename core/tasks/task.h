@@ -63,8 +63,9 @@ class Task {
   // Computes error, Jacobian and feedforward at the current state.
   virtual void update(const TaskInputs& in) = 0;
 
-  const Eigen::VectorXd& error() const { return error_; }        // e (dimension())
-  const Eigen::MatrixXd& jacobian() const { return jacobian_; }  // J (dimension() x n)
+  const Eigen::VectorXd& error() const { return error_; }              // e (dimension())
+  const Eigen::MatrixXd& jacobian() const { return jacobian_; }        // J (dimension() x n)
+  const Eigen::VectorXd& feedforward() const { return feedforward_; }  // sigma_d_dot (dimension())
   // x = sigma_d_dot + K e (dimension()).
   void commandedVelocity(Eigen::VectorXd* x) const;
   // The error norm that is logged (err_<name>): |e| by default.
