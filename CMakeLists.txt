@@ -10,6 +10,22 @@ endif()
 
 option(VMSIM_WERROR "Treat compiler warnings as errors" ON)
 option(VMSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+# The Python module (python/, pybind11): built into build/python/ when pybind11 and the
+# interpreter's headers are found; off, or without them, the rest builds as before.
+option(VMSIM_PYTHON "Build the Python module (pybind11) into build/python/" ON)
+set(VMSIM_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+if(VMSIM_PYTHON)
+  set(PYBIND11_FINDPYTHON ON)
+  set(Python_EXECUTABLE ${VMSIM_PYTHON_EXECUTABLE})
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(NOT pybind11_FOUND)
+    message(STATUS "vmsim: pybind11 not found, the Python module is not built (scripts/install-deps.sh)")
+    set(VMSIM_PYTHON OFF)
+  else()
+    # The static libraries are linked into the module, a shared object.
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  endif()
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)
@@ -35,6 +51,9 @@ add_subdirectory(sweep)
 add_subdirectory(render)
 add_subdirectory(bench)  # before app: app links the KDL comparison when bench defined it
 add_subdirectory(app)
+if(VMSIM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(VMSIM_BUILD_TESTS)
   enable_testing()

@@ -16,6 +16,8 @@ packages=(
   parallel                       # GNU parallel: the sharded-sweep test
   slurm-wlm munge                # a real Slurm for the sharded-sweep test (tests/slurm/)
   python3                        # the input fuzzer (tests/fuzz/fuzz.py, standard library only)
+  pybind11-dev python3-dev       # the Python module (python/, built into build/python/)
+  python3-pybind11 python3-numpy python3-pytest  # its arrays and its tests (tests/python/)
   clang-format universal-ctags   # the style tests: formatting, no function over 80 lines
   liborocos-kdl-dev              # benchmark only: vmsim bench compares the controller tick with KDL's
 )

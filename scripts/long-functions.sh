@@ -5,7 +5,7 @@
 # the name to the closing brace, both included), one per line: LINES PATH:LINE NAME (a
 # lambda's name is ctags' __anon...), sorted by path and line.
 # Usage: scripts/long-functions.sh [--limit N] [FOLDER...]
-#   default folders: app core sim sweep render bench, relative to the repository root; given
+#   default folders: app core sim sweep render bench python, relative to the repository root; given
 #   folders are relative to the current directory.
 # Exit 0 when there is none, 1 when there are (each listed), 2 on bad use, 77 when Universal
 # Ctags with JSON output is not installed (a test can skip on 77).
@@ -21,7 +21,7 @@ if ! [[ $limit =~ ^[1-9][0-9]*$ ]]; then
 fi
 if [[ $# -eq 0 ]]; then
   cd "$(dirname "$0")/.." || exit 2
-  set -- app core sim sweep render bench
+  set -- app core sim sweep render bench python
 fi
 for dir in "$@"; do
   if [[ ! -e $dir ]]; then

@@ -70,8 +70,8 @@ std::vector<std::string> checkedFiles(const fs::path& root) {
   for (const auto& e : fs::directory_iterator(root / "docs")) {
     if (e.path().extension() == ".md") files.push_back("docs/" + e.path().filename().string());
   }
-  for (const char* dir :
-       {"app", "core", "sim", "sweep", "render", "bench", "tests", "scripts", "cmake", "configs", "mjcf", ".ci"}) {
+  for (const char* dir : {"app", "core", "sim", "sweep", "render", "bench", "python", "examples", "tests", "scripts",
+                          "cmake", "configs", "mjcf", ".ci"}) {
     if (!fs::is_directory(root / dir)) continue;
     for (const auto& e : fs::recursive_directory_iterator(root / dir)) {
       if (e.is_regular_file()) files.push_back(fs::relative(e.path(), root).generic_string());
