@@ -1,0 +1,174 @@
+// vmsim._core.Simulation: an Experiment (sim/experiment.h) stepped from Python. state() reads
+// the prepared tick; step(zeta) ends it with the caller's command; result() writes the
+// outputs, as a run does.
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <pybind11/stl.h>
+
+#include "core/io/output_lock.h"
+#include "python/bindings.h"
+#include "python/run_outputs.h"
+#include "sim/experiment.h"
+
+namespace vmsim::python {
+
+namespace {
+
+// The state of the prepared tick: copies, so a state kept in a list stays what it was.
+struct TickState {
+  long k = 0;
+  double t = 0;
+  py::array_t<double> q, zeta, builtin_zeta, jacobian, error, target_velocity;
+  py::array_t<double> ee_position, ee_rotation, target_position, target_rotation;
+  py::object vehicle_position = py::none(), vehicle_rotation = py::none();
+};
+
+// One call at a time: the GIL is released while C++ runs, so a second Python thread could
+// otherwise enter the same Experiment.
+class BusyGuard {
+ public:
+  explicit BusyGuard(std::atomic<bool>* busy) : busy_(busy) {
+    if (busy_->exchange(true)) throw std::runtime_error("vmsim.Simulation is in use by another thread");
+  }
+  ~BusyGuard() { busy_->store(false); }
+  BusyGuard(const BusyGuard&) = delete;
+  BusyGuard& operator=(const BusyGuard&) = delete;
+
+ private:
+  std::atomic<bool>* busy_;
+};
+
+class Simulation {
+ public:
+  Simulation(const ConfigInput& input, const std::string& out, bool allow_large) : config_(loadConfigInput(input)) {
+    if (out.empty()) {
+      temporary_.emplace();
+    } else {
+      preflight(config_, allow_large);
+      lock_.emplace(out);
+    }
+    RunOptions options;
+    options.out_dir = out.empty() ? temporary_->path() : out;
+    options.allow_large = allow_large;
+    out_dir_ = options.out_dir;
+    experiment_ = std::make_unique<Experiment>(config_, options);
+  }
+
+  bool done() const { return finished_ || experiment_->done(); }
+  int nzeta() const { return experiment_->plant().nzeta(); }
+  std::vector<std::string> dofNames() const { return experiment_->plant().dofNames(); }
+  double controlPeriod() const { return experiment_->controlPeriod(); }
+
+  TickState state() {
+    const BusyGuard guard(&busy_);
+    requireRunning("state");
+    const Experiment& e = *experiment_;
+    const Task& ee = e.controller().eeTask();
+    TickState s;
+    s.k = e.tickIndex();
+    s.t = e.time();
+    s.q = toNumpy(e.armPositions());
+    s.zeta = toNumpy(e.lastZeta());
+    s.builtin_zeta = toNumpy(e.builtinZeta());
+    s.jacobian = toNumpy(ee.jacobian());
+    s.error = toNumpy(ee.error());
+    s.target_velocity = toNumpy(ee.feedforward());
+    const Frame f = e.plant().endEffector();
+    s.ee_position = toNumpy(Eigen::VectorXd(f.p));
+    s.ee_rotation = toNumpy(Eigen::MatrixXd(f.R));
+    s.target_position = toNumpy(Eigen::VectorXd(e.target().p));
+    s.target_rotation = toNumpy(Eigen::MatrixXd(e.target().R));
+    const Plant& p = e.plant();
+    if (p.vehicle() && !p.vehicleLocked()) {
+      s.vehicle_position = toNumpy(Eigen::VectorXd(p.vehicle()->position(p.data())));
+      s.vehicle_rotation = toNumpy(Eigen::MatrixXd(p.vehicle()->rotation(p.data())));
+    }
+    return s;
+  }
+
+  // zeta: None = the built-in law's command.
+  void step(const std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>>& zeta) {
+    const BusyGuard guard(&busy_);
+    requireRunning("step");
+    if (!zeta) {
+      const py::gil_scoped_release release;
+      experiment_->advance();
+      return;
+    }
+    if (zeta->ndim() != 1 || zeta->shape(0) != nzeta()) {
+      throw std::invalid_argument("step: zeta must be a 1-D array of " + std::to_string(nzeta()) +
+                                  " values (the DOFs " + std::to_string(nzeta()) + "), got shape " + shapeText(*zeta));
+    }
+    command_ = Eigen::Map<const Eigen::VectorXd>(zeta->data(), nzeta());
+    const py::gil_scoped_release release;
+    experiment_->advance(command_);
+  }
+
+  py::dict result() {
+    const BusyGuard guard(&busy_);
+    if (finished_) throw std::runtime_error("result: already called (the outputs are written once)");
+    RunResult r;
+    {
+      const py::gil_scoped_release release;
+      r = experiment_->finish();
+    }
+    finished_ = true;
+    return runOutputs(r, out_dir_);
+  }
+
+ private:
+  void requireRunning(const char* what) const {
+    if (finished_) throw std::runtime_error(std::string(what) + ": result() has ended the run");
+    if (experiment_->done()) throw std::runtime_error(std::string(what) + ": the run is done; call result()");
+  }
+  static std::string shapeText(const py::array& a) {
+    std::string s = "(";
+    for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+    return s + (a.ndim() == 1 ? ",)" : ")");
+  }
+
+  Config config_;
+  std::optional<TemporaryRunDir> temporary_;  // declared before the experiment: removed after it
+  std::optional<OutputLock> lock_;
+  std::string out_dir_;
+  std::unique_ptr<Experiment> experiment_;
+  Eigen::VectorXd command_;
+  std::atomic<bool> busy_{false};
+  bool finished_ = false;
+};
+
+}  // namespace
+
+void registerSimulation(py::module_& m) {
+  py::class_<TickState>(m, "State", "The prepared control tick (docs/python.md)")
+      .def_readonly("k", &TickState::k)
+      .def_readonly("t", &TickState::t)
+      .def_readonly("q", &TickState::q)
+      .def_readonly("zeta", &TickState::zeta)
+      .def_readonly("builtin_zeta", &TickState::builtin_zeta)
+      .def_readonly("jacobian", &TickState::jacobian)
+      .def_readonly("error", &TickState::error)
+      .def_readonly("target_velocity", &TickState::target_velocity)
+      .def_readonly("ee_position", &TickState::ee_position)
+      .def_readonly("ee_rotation", &TickState::ee_rotation)
+      .def_readonly("target_position", &TickState::target_position)
+      .def_readonly("target_rotation", &TickState::target_rotation)
+      .def_readonly("vehicle_position", &TickState::vehicle_position)
+      .def_readonly("vehicle_rotation", &TickState::vehicle_rotation);
+  py::class_<Simulation>(m, "Simulation")
+      .def(py::init<const ConfigInput&, const std::string&, bool>(), py::arg("config"), py::arg("out"),
+           py::arg("allow_large") = false)
+      .def_property_readonly("done", &Simulation::done)
+      .def_property_readonly("nzeta", &Simulation::nzeta)
+      .def_property_readonly("dof_names", &Simulation::dofNames)
+      .def_property_readonly("control_period", &Simulation::controlPeriod)
+      .def("state", &Simulation::state)
+      .def("step", &Simulation::step, py::arg("zeta") = py::none())
+      .def("_result", &Simulation::result);
+}
+
+}  // namespace vmsim::python
