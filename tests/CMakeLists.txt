@@ -163,3 +163,14 @@ if(VMSIM_NO_ALLOC_TESTS)
   target_compile_definitions(no_alloc_tests PRIVATE ${VMSIM_TEST_DEFS})
   gtest_discover_tests(no_alloc_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
+
+# The Python module's suite (tests/python/, pytest), against the module in build/python and
+# the CLI beside it: the README's test command and CI run it with the rest.
+if(VMSIM_PYTHON)
+  add_test(NAME Python.PytestSuite
+    COMMAND ${VMSIM_PYTHON_EXECUTABLE} -m pytest -q tests/python
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Python.PytestSuite PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VMSIM_BINARY=$<TARGET_FILE:vmsim>"
+    TIMEOUT 900 COST 500)
+endif()

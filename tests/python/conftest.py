@@ -1,4 +1,4 @@
-"""Shared helpers of the Python module's tests: the repository, the CLI binary beside the
+"""What the Python module's tests share: the repository, the CLI binary beside the
 module (build/vmsim; VMSIM_BINARY overrides it), running the CLI and comparing outputs."""
 
 import csv
