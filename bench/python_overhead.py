@@ -2,8 +2,9 @@
 the process (all threads: the loop and log.csv's writer), so that other work on the machine
 counts less than in wall time:
   - the C++ tick: vmsim.run, the whole loop in C++, log.csv written;
-  - from Python: step() of the built-in command, state() + step(zeta), and state() + a numpy
-    dls law + step(zeta), from the first tick to result().
+  - from Python: step() of the built-in command, state() (or the live view) + step(zeta),
+    and state() (or the live view) + a numpy dls law + step(zeta), from the first tick to
+    result().
 Each is the difference between a run of 10 D and one of D seconds over the difference of
 their ticks, so the set-up (model compile, files) drops out; the median of --repeat.
 
@@ -35,10 +36,11 @@ def run(config, sets):
 def stepped(config, sets, body):
     """(CPU seconds from the first tick to result(), ticks) of a Simulation stepped by body."""
     sim = vmsim.Simulation(config, set=sets)
+    live = sim.live
     ticks = 0
     start = time.process_time()
     while not sim.done:
-        body(sim)
+        body(sim, live)
         ticks += 1
     sim.result()  # waits for log.csv's writer thread and writes the files, as a run does
     return time.process_time() - start, ticks
@@ -69,9 +71,11 @@ def main():
     short = {"sim.duration": a.duration, "controller.speed_limit": 100}
     long = dict(short, **{"sim.duration": 10 * a.duration})
     bodies = {
-        "step() (built-in command)": lambda sim: sim.step(),
-        "state() + step(zeta)": lambda sim: sim.step(sim.state().builtin_zeta),
-        "state() + numpy dls + step(zeta)": lambda sim: sim.step(dls(sim.state())),
+        "step() (built-in command)": lambda sim, live: sim.step(),
+        "state() + step(zeta)": lambda sim, live: sim.step(sim.state().builtin_zeta),
+        "live + step(zeta)": lambda sim, live: sim.step(live.builtin_zeta),
+        "state() + numpy dls + step(zeta)": lambda sim, live: sim.step(dls(sim.state())),
+        "live + numpy dls + step(zeta)": lambda sim, live: sim.step(dls(live)),
     }
     times = {}
     for _ in range(a.repeat):

@@ -27,6 +27,24 @@ struct TickState {
   py::object vehicle_position = py::none(), vehicle_rotation = py::none();
 };
 
+// A read-only array over C++ memory (Eigen's column-major layout), kept alive by `base`.
+template <typename Derived>
+py::array_t<double> liveView(const Eigen::DenseBase<Derived>& m, const py::object& base) {
+  constexpr py::ssize_t d = sizeof(double);
+  py::array_t<double> a = Derived::IsVectorAtCompileTime
+                              ? py::array_t<double>({py::ssize_t(m.size())}, {d}, m.derived().data(), base)
+                              : py::array_t<double>({py::ssize_t(m.rows()), py::ssize_t(m.cols())},
+                                                    {d, d * py::ssize_t(m.rows())}, m.derived().data(), base);
+  a.attr("flags").attr("writeable") = false;
+  return a;
+}
+
+// The live view (Simulation.live): the arrays of TickState over the simulation's buffers,
+// showing the prepared tick whatever tick that is now; t and k read at access.
+struct LiveState : TickState {
+  py::object sim;
+};
+
 // One call at a time: the GIL is released while C++ runs, so a second Python thread could
 // otherwise enter the same Experiment.
 class BusyGuard {
@@ -56,6 +74,7 @@ class Simulation {
     options.allow_large = allow_large;
     out_dir_ = options.out_dir;
     experiment_ = std::make_unique<Experiment>(config_, options);
+    refreshFrames();
   }
 
   bool done() const { return finished_ || experiment_->done(); }
@@ -97,6 +116,7 @@ class Simulation {
     if (!zeta) {
       const py::gil_scoped_release release;
       experiment_->advance();
+      refreshFrames();
       return;
     }
     if (zeta->ndim() != 1 || zeta->shape(0) != nzeta()) {
@@ -106,7 +126,35 @@ class Simulation {
     command_ = Eigen::Map<const Eigen::VectorXd>(zeta->data(), nzeta());
     const py::gil_scoped_release release;
     experiment_->advance(command_);
+    refreshFrames();
   }
+
+  // The live view: read-only arrays over the simulation's own buffers (no copy per tick).
+  // `self` is the Python object of this Simulation, the arrays' base (it stays alive while
+  // they do).
+  LiveState live(const py::object& self) {
+    const Experiment& e = *experiment_;
+    const Task& ee = e.controller().eeTask();
+    LiveState s;
+    s.sim = self;
+    s.q = liveView(e.armPositions(), self);
+    s.zeta = liveView(e.lastZeta(), self);
+    s.builtin_zeta = liveView(e.builtinZeta(), self);
+    s.jacobian = liveView(ee.jacobian(), self);
+    s.error = liveView(ee.error(), self);
+    s.target_velocity = liveView(ee.feedforward(), self);
+    s.ee_position = liveView(ee_.p, self);
+    s.ee_rotation = liveView(ee_.R, self);
+    s.target_position = liveView(e.target().p, self);
+    s.target_rotation = liveView(e.target().R, self);
+    if (movingVehicle()) {
+      s.vehicle_position = liveView(vehicle_.p, self);
+      s.vehicle_rotation = liveView(vehicle_.R, self);
+    }
+    return s;
+  }
+  long tickIndex() const { return experiment_->tickIndex(); }
+  double time() const { return experiment_->time(); }
 
   py::dict result() {
     const BusyGuard guard(&busy_);
@@ -131,7 +179,19 @@ class Simulation {
     return s + (a.ndim() == 1 ? ",)" : ")");
   }
 
+  bool movingVehicle() const {
+    const Plant& p = experiment_->plant();
+    return p.vehicle() && !p.vehicleLocked();
+  }
+  // The frames the loop computes but does not keep, for the live view.
+  void refreshFrames() {
+    const Plant& p = experiment_->plant();
+    ee_ = p.endEffector();
+    if (movingVehicle()) vehicle_ = {p.vehicle()->position(p.data()), p.vehicle()->rotation(p.data())};
+  }
+
   Config config_;
+  Frame ee_, vehicle_;
   std::optional<TemporaryRunDir> temporary_;  // declared before the experiment: removed after it
   std::optional<OutputLock> lock_;
   std::string out_dir_;
@@ -141,24 +201,33 @@ class Simulation {
   bool finished_ = false;
 };
 
+// The array fields of State and LiveState.
+template <typename T>
+void arrayFields(py::class_<T>* c) {
+  c->def_readonly("q", &T::q)
+      .def_readonly("zeta", &T::zeta)
+      .def_readonly("builtin_zeta", &T::builtin_zeta)
+      .def_readonly("jacobian", &T::jacobian)
+      .def_readonly("error", &T::error)
+      .def_readonly("target_velocity", &T::target_velocity)
+      .def_readonly("ee_position", &T::ee_position)
+      .def_readonly("ee_rotation", &T::ee_rotation)
+      .def_readonly("target_position", &T::target_position)
+      .def_readonly("target_rotation", &T::target_rotation)
+      .def_readonly("vehicle_position", &T::vehicle_position)
+      .def_readonly("vehicle_rotation", &T::vehicle_rotation);
+}
+
 }  // namespace
 
 void registerSimulation(py::module_& m) {
-  py::class_<TickState>(m, "State", "The prepared control tick (docs/python.md)")
-      .def_readonly("k", &TickState::k)
-      .def_readonly("t", &TickState::t)
-      .def_readonly("q", &TickState::q)
-      .def_readonly("zeta", &TickState::zeta)
-      .def_readonly("builtin_zeta", &TickState::builtin_zeta)
-      .def_readonly("jacobian", &TickState::jacobian)
-      .def_readonly("error", &TickState::error)
-      .def_readonly("target_velocity", &TickState::target_velocity)
-      .def_readonly("ee_position", &TickState::ee_position)
-      .def_readonly("ee_rotation", &TickState::ee_rotation)
-      .def_readonly("target_position", &TickState::target_position)
-      .def_readonly("target_rotation", &TickState::target_rotation)
-      .def_readonly("vehicle_position", &TickState::vehicle_position)
-      .def_readonly("vehicle_rotation", &TickState::vehicle_rotation);
+  py::class_<TickState> state(m, "State", "The prepared control tick, copied (docs/python.md)");
+  state.def_readonly("k", &TickState::k).def_readonly("t", &TickState::t);
+  arrayFields(&state);
+  py::class_<LiveState> live(m, "LiveState", "The prepared control tick, read-only views that follow the simulation");
+  live.def_property_readonly("k", [](const LiveState& s) { return s.sim.cast<const Simulation&>().tickIndex(); })
+      .def_property_readonly("t", [](const LiveState& s) { return s.sim.cast<const Simulation&>().time(); });
+  arrayFields(&live);
   py::class_<Simulation>(m, "Simulation")
       .def(py::init<const ConfigInput&, const std::string&, bool>(), py::arg("config"), py::arg("out"),
            py::arg("allow_large") = false)
@@ -167,6 +236,7 @@ void registerSimulation(py::module_& m) {
       .def_property_readonly("dof_names", &Simulation::dofNames)
       .def_property_readonly("control_period", &Simulation::controlPeriod)
       .def("state", &Simulation::state)
+      .def_property_readonly("live", [](const py::object& self) { return self.cast<Simulation&>().live(self); })
       .def("step", &Simulation::step, py::arg("zeta") = py::none())
       .def("_result", &Simulation::result);
 }

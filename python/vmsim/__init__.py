@@ -22,12 +22,12 @@ import math
 import os
 
 from . import _core
-from ._core import ConfigError, State
+from ._core import ConfigError, LiveState, State
 
 __version__ = _core.__version__
 mujoco_version = _core.mujoco_version
 
-__all__ = ["run", "Simulation", "sweep", "Result", "Log", "State", "ConfigError", "__version__"]
+__all__ = ["run", "Simulation", "sweep", "Result", "Log", "State", "LiveState", "ConfigError", "__version__"]
 
 
 def _set_value(key, value):
@@ -149,7 +149,8 @@ class Simulation(_core.Simulation):
     frames, the vehicle's pose where one moves, builtin_zeta); step(zeta): applies zeta (the
     quasi-velocities [nu; q_dot], nzeta values) over one control period, as given, in the
     config's mode (kinematic integration, or dynamic physics with the low-level loop);
-    step() with no argument applies the built-in law's command. result(): the outputs."""
+    step() with no argument applies the built-in law's command. live: the state's fields as
+    read-only views that follow the simulation (no copies per tick). result(): the outputs."""
 
     def __init__(self, config, set=None, out=None, allow_large=False):
         super().__init__(_config_input(config, set), _out_dir(out), bool(allow_large))

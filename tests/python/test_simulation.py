@@ -144,3 +144,27 @@ def test_a_non_finite_command_diverges():
     assert r.status == "diverged"
     assert "non-finite" in r.reason
     assert len(r.log) == 1
+
+
+def test_the_live_view_follows_the_simulation_without_copies():
+    sim = vmsim.Simulation("configs/uvms_kinematic.yaml", set={"sim.duration": 0.1})
+    live = sim.live
+    arrays = {f: getattr(live, f) for f in FIELDS}
+    rng = np.random.default_rng(5)
+    while not sim.done:
+        copy = sim.state()
+        assert live.k == copy.k and live.t == copy.t
+        for f in FIELDS:
+            np.testing.assert_array_equal(getattr(live, f), getattr(copy, f), err_msg=f)
+            assert getattr(live, f) is arrays[f]  # the same array object, updated in place
+        sim.step(0.01 * rng.standard_normal(sim.nzeta))
+    with pytest.raises(ValueError):
+        live.q[0] = 1.0  # read-only
+    assert live.k == copy.k == 10  # the last tick, where the run ended
+    sim.result()
+    del sim
+    assert live.q.shape == (copy.q.size,)  # the arrays keep the simulation alive
+
+
+FIELDS = ["q", "zeta", "builtin_zeta", "jacobian", "error", "target_velocity", "ee_position", "ee_rotation",
+          "target_position", "target_rotation", "vehicle_position", "vehicle_rotation"]
