@@ -6,11 +6,20 @@ import math
 import os
 import re
 import subprocess
+import tempfile
 
 import pytest
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 VMSIM = os.environ.get("VMSIM_BINARY", os.path.join(REPO, "build", "vmsim"))
+
+
+def pytest_configure(config):
+    """Under TEST_TMPDIR (as the C++ tests), a fresh directory of its own for tmp_path."""
+    base = os.environ.get("TEST_TMPDIR")
+    if base and not config.option.basetemp:
+        os.makedirs(base, exist_ok=True)
+        config.option.basetemp = tempfile.mkdtemp(prefix="pytest-", dir=base)
 
 
 @pytest.fixture(autouse=True)
