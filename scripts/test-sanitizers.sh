@@ -16,8 +16,10 @@ seed="${2:-1}"
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -Wno-maybe-uninitialized"
 launcher=(); command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # A unity build with Ninja as in scripts/build.sh; the tests' own sources at -O0 (tests/CMakeLists.txt).
+# Without the Python module: an instrumented extension would need the sanitizers' runtime
+# preloaded into the interpreter; the pytest suite runs in the Release build (scripts/test.sh).
 source scripts/cmake-generator.sh build-asan
-cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVMSIM_WERROR=ON -DVMSIM_NO_ALLOC_TESTS=OFF "${launcher[@]}" \
+cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVMSIM_WERROR=ON -DVMSIM_NO_ALLOC_TESTS=OFF -DVMSIM_PYTHON=OFF "${launcher[@]}" \
   -DCMAKE_UNITY_BUILD=ON -DVMSIM_TEST_COMPILE_OPTIONS=-O0 \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"

@@ -87,7 +87,10 @@ def test_config_error_carries_the_cli_message(tmp_path):
         vmsim.run("configs/default.yaml", set={"controller.gain": -1}, out=tmp_path / "p")
     assert str(e.value) == expected
     assert "controller.gain" in str(e.value)
-    assert not (tmp_path / "p").exists() or not os.listdir(tmp_path / "p")  # bad input writes nothing
+    assert not (tmp_path / "p").exists()  # bad input writes nothing, not even the directory
+    with pytest.raises(vmsim.ConfigError):
+        vmsim.Simulation("configs/default.yaml", set={"controller.gain": -1}, out=tmp_path / "s")
+    assert not (tmp_path / "s").exists()
 
 
 def test_unknown_key_names_file_and_line():
