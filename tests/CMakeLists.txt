@@ -68,6 +68,7 @@ vmsim_add_test_binary(sim
   sim/distance_sensors_test.cc
   sim/experiment_inequality_test.cc
   sim/experiment_tasks_test.cc
+  sim/experiment_stepping_test.cc
   sim/experiment_test.cc
   sim/vehicles/floating_base_test.cc
   sim/drives/mass_matrix_rows_test.cc

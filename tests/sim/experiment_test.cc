@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/solvers/jacobian_measures.h"
+#include "sim/log/run_log.h"
 #include "tests/sim/sim_test_support.h"
 
 namespace vmsim {
