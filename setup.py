@@ -1,6 +1,6 @@
 """Builds the Python module with the project's CMake build (docs/python.md): configures
 build/ when it is not configured yet (VMSIM_BUILD_DIR names another directory), builds the
-vmsim_python target and packages python/vmsim with the compiled vmsim/_core."""
+vmsim and vmsim_python targets and packages python/vmsim with the compiled vmsim/_core."""
 
 import glob
 import os
@@ -21,7 +21,8 @@ class CMakeBuild(build_ext):
             subprocess.check_call(["cmake", "-S", ROOT, "-B", build_dir, "-DCMAKE_BUILD_TYPE=Release",
                                    "-DVMSIM_BUILD_TESTS=OFF", f"-DVMSIM_PYTHON_EXECUTABLE={sys.executable}"])
         jobs = str(os.cpu_count() or 1)
-        subprocess.check_call(["cmake", "--build", build_dir, "--target", "vmsim_python", "-j", jobs])
+        # the CLI too: both take the version of this build
+        subprocess.check_call(["cmake", "--build", build_dir, "--target", "vmsim", "vmsim_python", "-j", jobs])
         built = glob.glob(os.path.join(build_dir, "python", "vmsim", "_core*.so"))
         if len(built) != 1:
             raise RuntimeError(f"the CMake build left {len(built)} vmsim/_core modules in {build_dir}")

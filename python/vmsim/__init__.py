@@ -85,10 +85,16 @@ def _config_input(config, set):
     return inp
 
 
+def _path(what, value):
+    if not isinstance(value, (str, os.PathLike)):
+        raise ConfigError(f"{what} must be a path, not a {type(value).__name__}")
+    return os.fspath(value)
+
+
 def _out_dir(out):
     if out is None:
         return ""
-    out = os.fspath(out)
+    out = _path("out", out)
     if not out:
         raise ConfigError("out: an empty path (None writes nothing)")
     return out
@@ -139,7 +145,7 @@ def run(config, set=None, out=None, allow_large=False):
     {key: value} overrides; out: the directory for log.csv, summary.json and
     config.effective.yaml (None: nothing is kept). Raises ConfigError for bad input."""
     raw = _core.run(_config_input(config, set), _out_dir(out), bool(allow_large))
-    return Result(raw, None if out is None else os.fspath(out))
+    return Result(raw, None if out is None else _out_dir(out))
 
 
 class Simulation(_core.Simulation):
@@ -154,7 +160,7 @@ class Simulation(_core.Simulation):
 
     def __init__(self, config, set=None, out=None, allow_large=False):
         super().__init__(_config_input(config, set), _out_dir(out), bool(allow_large))
-        self._out = None if out is None else os.fspath(out)
+        self._out = None if out is None else _out_dir(out)
 
     def result(self):
         """Ends the run (cancelled at the last step when not done) and returns its Result."""
@@ -176,7 +182,7 @@ def sweep(path, jobs=2, set=None, out=None, keep_logs=False, allow_large=False):
     keep_logs: each run's log.csv and summary.json under out/runs/."""
     if not isinstance(jobs, int) or isinstance(jobs, bool) or not 1 <= jobs <= 4096:
         raise ConfigError(f"jobs: {jobs!r} is not a whole number in 1..4096")
-    raw = _core.sweep(os.fspath(path), _overrides(set), jobs, _out_dir(out), bool(keep_logs),
+    raw = _core.sweep(_path("the sweep file", path), _overrides(set), jobs, _out_dir(out), bool(keep_logs),
                       bool(allow_large))
     columns = raw["columns"]
     return [{c: _cell(v) for c, v in zip(columns, row)} for row in raw["rows"]]

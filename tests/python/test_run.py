@@ -120,6 +120,12 @@ def test_bad_input_raises_config_error(config, sets):
         vmsim.run(config, set=sets)
 
 
+@pytest.mark.parametrize("out", [3, "", b"\0"])
+def test_a_bad_out_raises_config_error(out):
+    with pytest.raises((vmsim.ConfigError, ValueError)):
+        vmsim.run("configs/planar_dls_inside.yaml", out=out)
+
+
 def test_a_diverging_run_is_a_result(tmp_path):
     p = cli("run", "configs/default.yaml", "--set", "sim.divergence_error=0.01", "--out", str(tmp_path), "-q",
             check=False)

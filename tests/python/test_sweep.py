@@ -66,6 +66,7 @@ def test_bad_input_raises_config_error(kwargs):
         vmsim.sweep(SWEEP, **kwargs)
 
 
-def test_a_missing_sweep_file_raises_config_error():
+@pytest.mark.parametrize("path", ["configs/sweeps/no_such_sweep.yaml", 7, "configs/default.yaml"])
+def test_a_bad_sweep_file_raises_config_error(path):
     with pytest.raises(vmsim.ConfigError):
-        vmsim.sweep("configs/sweeps/no_such_sweep.yaml")
+        vmsim.sweep(path)
