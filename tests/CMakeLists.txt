@@ -173,5 +173,5 @@ if(VMSIM_PYTHON)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(Python.PytestSuite PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VMSIM_BINARY=$<TARGET_FILE:vmsim>"
-    TIMEOUT 900 COST 500)
+    TIMEOUT 900 RUN_SERIAL TRUE)  # alone: its sweeps keep both cores busy, under the bench tests' timings
 endif()
