@@ -68,6 +68,7 @@ vmsim_add_test_binary(sim
   sim/distance_sensors_test.cc
   sim/experiment_inequality_test.cc
   sim/experiment_tasks_test.cc
+  sim/experiment_stepping_test.cc
   sim/experiment_test.cc
   sim/vehicles/floating_base_test.cc
   sim/drives/mass_matrix_rows_test.cc
@@ -163,4 +164,15 @@ if(VMSIM_NO_ALLOC_TESTS)
   # factory and reports a false -Wmismatched-new-delete; one small file, its own -O3)
   target_compile_definitions(no_alloc_tests PRIVATE ${VMSIM_TEST_DEFS})
   gtest_discover_tests(no_alloc_tests DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()
+
+# The Python module's suite (tests/python/, pytest), against the module in build/python and
+# the CLI beside it: the README's test command and CI run it with the rest.
+if(VMSIM_PYTHON)
+  add_test(NAME Python.PytestSuite
+    COMMAND ${VMSIM_PYTHON_EXECUTABLE} -m pytest -q tests/python
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Python.PytestSuite PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VMSIM_BINARY=$<TARGET_FILE:vmsim>"
+    TIMEOUT 900 RUN_SERIAL TRUE)  # alone: its sweeps keep both cores busy, under the bench tests' timings
 endif()
