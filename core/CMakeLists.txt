@@ -23,6 +23,7 @@ add_library(vmsim_control STATIC
   control/target.cc
   control/task_priority.cc
   control/tracking_metrics.cc
+  control/thrust_allocation.cc
   control/velocity_limits.cc
   kinematics/dh.cc
   kinematics/floating_base_kinematics.cc

@@ -56,6 +56,7 @@ vmsim_add_test_binary(core
   core/control/tracking_metrics_test.cc
   core/kinematics/unicycle_test.cc
   core/kinematics/vehicle_pose_test.cc
+  core/control/thrust_allocation_test.cc
   core/control/velocity_limits_test.cc
   core/config/yaml_text_test.cc
 )

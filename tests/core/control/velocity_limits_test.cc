@@ -6,9 +6,8 @@ namespace vmsim {
 namespace {
 
 TEST(VelocityLimits, ScalingKeepsDirectionAndMeetsTheTightestLimit) {
-  Eigen::VectorXd z(3);
-  z << 2.0, -6.0, 1.0;
-  const Eigen::VectorXd original = z;
+  Eigen::VectorXd z = Eigen::Vector3d(2.0, -6.0, 1.0);
+  const Eigen::Vector3d original(2.0, -6.0, 1.0);
   const double s = scaleToVelocityLimits(Eigen::Vector3d(1.0, 2.0, 5.0), &z);
   EXPECT_NEAR(s, 1.0 / 3.0, 1e-15);  // joint 2: 2 / 6
   EXPECT_NEAR(z[1], -2.0, 1e-15);
