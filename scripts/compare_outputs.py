@@ -7,7 +7,8 @@ Two numbers agree when |a - b| <= max(A, R max(|a|, |b|)) (defaults R = 1e-9, A 
 text must be equal. In a Markdown report a number printed with few digits may also differ by
 one unit of its last printed digit (a rounding flip of values that agree to R).
 --allow-added: NEW may have columns / keys OLD lacks (listed, not compared); every column /
-key of OLD must be in NEW and agree.
+key of OLD must be in NEW and agree. Lists of entries with distinct names (summary.json's
+`columns`) are then matched by name, so NEW's may hold more.
 Ignored everywhere: wall_time_s, vmsim_version (they differ between runs / builds).
 Prints each disagreement (first row, largest absolute and relative difference per column or
 key) and the largest relative difference seen; exit 0 when all agree, 1 otherwise, 2 on bad use.
@@ -92,6 +93,12 @@ def compare_csv(a, b, tol, allow_added, report):
             report(f"{name}: first at line {first[0]}: {first[1]} -> {first[2]} (max abs {worst_abs:.3g})")
 
 
+def named_items(items):
+    """A list of {name: ..., ...} entries with distinct names (matched by name, not position)."""
+    names = [v.get("name") for v in items if isinstance(v, dict)]
+    return len(names) == len(items) and None not in names and len(set(names)) == len(names)
+
+
 def compare_json(x, y, path, tol, allow_added, report):
     if isinstance(x, dict) and isinstance(y, dict):
         for k in x:
@@ -105,6 +112,14 @@ def compare_json(x, y, path, tol, allow_added, report):
         if added and not allow_added:
             report(f"{path}: keys added in new: {' '.join(added)}")
     elif isinstance(x, list) and isinstance(y, list):
+        if allow_added and named_items(x) and named_items(y):  # e.g. summary.json's columns
+            by_name = {v["name"]: v for v in y}
+            for u in x:
+                if u["name"] not in by_name:
+                    report(f"{path}[{u['name']}]: missing in new")
+                else:
+                    compare_json(u, by_name[u["name"]], f"{path}[{u['name']}]", tol, allow_added, report)
+            return
         if len(x) != len(y):
             report(f"{path}: {len(x)} items (old) vs {len(y)} (new)")
             return

@@ -39,6 +39,7 @@ add_library(vmsim_sim STATIC
   step_input_recorder.cc
   vehicles/buoyancy.cc
   vehicles/floating_base.cc
+  vehicles/thrusters.cc
   vehicles/vehicle.cc
   vehicles/vehicle_velocity_controller.cc
   vehicles/wheeled_base.cc

@@ -39,6 +39,8 @@ Plant::Plant(const Config& c, const LoadedModel* compiled) {
       c.model.mjcf_path.empty() ? "the MJCF generated from the DH table " + c.model.dh_source : c.model.mjcf_path;
   mjModel* m = model_.get();
   m->opt.timestep = c.sim.timestep;
+  environment_ = c.environment;
+  setCurrent(0.0);
   if (c.sim.mode == SimMode::Dynamic && m->opt.integrator == mjINT_RK4) {
     throw ConfigError(c.describeKey("sim.mode") +
                       ": dynamic mode needs the MJCF integrator Euler or implicit "
@@ -377,14 +379,22 @@ StepReport Plant::step(const Eigen::VectorXd& zeta, double dt) {
     step1_done_ = false;
     drive_->apply(this, arm_cmd_, h);
     if (nnu() > 0) vehicle_->applyDynamic(m, d, nu_cmd_, h);
+    if (vehicle_) vehicle_->applyEnvironment(d);
     if (step_inputs_) step_inputs_->record(m, d);
     mj_step2(m, d);
     holdVehicle();  // locked: pin the free joint (no-op otherwise)
+    setCurrent(d->time);
     if (vehicle_) vehicle_->samplePhysicsStep(d);
     ++r.physics_steps;
     r.unstable = mujocoReportedInstability(d);
   }
   return r;
+}
+
+void Plant::setCurrent(double t) {
+  if (!environment_.given) return;
+  const Eigen::Vector3d c = environment_.currentAt(t);
+  for (int k = 0; k < 3; ++k) model_->opt.wind[k] = c[k];
 }
 
 void Plant::holdVehicle() {

@@ -67,6 +67,14 @@ class Plant {
   // Dynamic mode with a locked vehicle: restores its free joint to the lock pose and zeroes
   // its velocity (an infinitely stiff clamp). No-op otherwise.
   void holdVehicle();
+  // environment.current: the water velocity at time t into mjOption.wind (the fluid model's
+  // medium velocity), for the next physics step; no-op without environment.current*.
+  void setCurrent(double t);
+  bool currentGiven() const { return environment_.given; }
+  // The current the fluid model sees now (world frame, m/s).
+  Eigen::Vector3d current() const {
+    return Eigen::Vector3d(model_->opt.wind[0], model_->opt.wind[1], model_->opt.wind[2]);
+  }
   const std::vector<int>& armJointIds() const { return arm_joint_ids_; }
   const std::vector<int>& armQposAddresses() const { return arm_qposadr_; }
   // The controlled arm joints' ranges (the model's limited joints; others unlimited).
@@ -160,6 +168,7 @@ class Plant {
   std::vector<mjtNum> qvel_tmp_;
   SimMode mode_ = SimMode::Kinematic;
   StepInputRecorder* step_inputs_ = nullptr;
+  EnvironmentConfig environment_;
   bool step1_done_ = false;           // beginTick ran the next physics step's mj_step1 on this state
   std::unique_ptr<ArmDrive> drive_;   // dynamic mode's drive of the arm joints (sim/drives/arm_drive.h)
   Eigen::VectorXd arm_cmd_, nu_cmd_;  // step(): zeta split, sized once

@@ -71,6 +71,7 @@ vmsim_add_test_binary(sim
   sim/experiment_tasks_test.cc
   sim/experiment_test.cc
   sim/vehicles/floating_base_test.cc
+  sim/vehicles/thrusters_test.cc
   sim/drives/mass_matrix_rows_test.cc
   sim/model/mjcf_from_dh_test.cc
   sim/model/actuator_inventory_test.cc

@@ -15,6 +15,11 @@
 namespace vmsim {
 namespace fs = std::filesystem;
 
+Eigen::Vector3d EnvironmentConfig::currentAt(double t) const {
+  if (amplitude.isZero()) return current;
+  return current + amplitude * std::sin(2.0 * M_PI * t / period);
+}
+
 namespace {
 
 // The node at a dotted key of the tree (with its mark); a null node when absent.
@@ -230,6 +235,26 @@ void buildSim(const YAML::Node& root, const ValueOrigins& origins, Config* out) 
   c.low_level.torque_limit = num(root, "low_level.torque_limit");
 }
 
+// vehicle.dofs: names from surge, sway, heave, roll, pitch, yaw, each once, floating only.
+void checkVehicleDofs(const Config& c) {
+  const std::vector<std::string>& dofs = c.vehicle.dofs;
+  if (dofs.empty()) return;
+  const std::string allowed = "surge, sway, heave, roll, pitch, yaw";
+  if (c.vehicle.type != VehicleType::Floating) {
+    throw ConfigError(c.describeKey("vehicle.dofs") + ": vehicle.dofs is only used with vehicle.type 'floating' (the type is '" +
+                      toString(c.vehicle.type) + "')");
+  }
+  for (size_t i = 0; i < dofs.size(); ++i) {
+    const bool known = (", " + allowed + ",").find(", " + dofs[i] + ",") != std::string::npos;
+    const bool repeated = std::find(dofs.begin(), dofs.begin() + static_cast<long>(i), dofs[i]) != dofs.begin() + static_cast<long>(i);
+    if (!known || repeated) {
+      throw ConfigError(c.describeKey("vehicle.dofs") + ": '" + clipForMessage(dofs[i]) + "' " +
+                        (known ? "is given twice" : "is not a vehicle DOF") + "; allowed: " + allowed +
+                        " (each at most once)");
+    }
+  }
+}
+
 // vehicle.
 void buildVehicle(const YAML::Node& root, const ValueOrigins&, Config* out) {
   Config& c = *out;
@@ -259,6 +284,31 @@ void buildVehicle(const YAML::Node& root, const ValueOrigins&, Config* out) {
   veh.wheel_ki = num(root, "vehicle.wheel_ki");
   veh.kv = num(root, "vehicle.kv");
   veh.ki = num(root, "vehicle.ki");
+  veh.thruster_weights = numbers(root, "vehicle.thruster_weights");
+  veh.dofs = valueOf(root, "vehicle.dofs").as<std::vector<std::string>>();
+  checkVehicleDofs(c);
+  veh.thruster_time_constant = num(root, "vehicle.thruster_time_constant");
+  veh.buoyancy_volume = num(root, "vehicle.buoyancy.volume");
+  veh.buoyancy_center = numbers(root, "vehicle.buoyancy.center");
+  if (!veh.buoyancy_center.empty() && veh.buoyancy_center.size() != 3) {
+    throw ConfigError(c.describeKey("vehicle.buoyancy.center") +
+                      ": expected 3 numbers [x, y, z] (m, vehicle body frame), got " +
+                      std::to_string(veh.buoyancy_center.size()));
+  }
+  if (veh.hydrostatics() && veh.type != VehicleType::Floating) {
+    throw ConfigError(describeKeyOr(c, "vehicle.buoyancy.volume", "vehicle.buoyancy.center") +
+                      ": vehicle.buoyancy is only used with vehicle.type 'floating' (the type is '" +
+                      toString(veh.type) + "')");
+  }
+}
+
+// environment: the water current.
+void buildEnvironment(const YAML::Node& root, const ValueOrigins&, Config* out) {
+  EnvironmentConfig& e = out->environment;
+  e.current = vec3(root, "environment.current");
+  e.amplitude = vec3(root, "environment.current_amplitude");
+  e.period = num(root, "environment.current_period");
+  e.given = out->gives("environment.current") || out->gives("environment.current_amplitude");
 }
 
 // task.space and target (the rules Target asserts, checked here with the key's line).
@@ -348,7 +398,7 @@ Config build(YAML::Node root, const ValueOrigins& origins, const std::string& ba
   c.base_dir = base_dir;
   c.tree = root;
   c.origins = origins;
-  for (auto part : {buildModel, buildSim, buildVehicle, buildTarget, buildController, buildTasks})
+  for (auto part : {buildModel, buildSim, buildVehicle, buildEnvironment, buildTarget, buildController, buildTasks})
     part(root, origins, &c);
   c.settle_threshold = num(root, "metrics.settle_threshold");
   c.log_every = whole(root, "output.log_every");

@@ -71,6 +71,23 @@ struct VehicleConfig {
   double wheel_ki = 10;                   // wheeled, dynamic: wheel speed loop integral gain [1/s]
   double kv = 10;                         // floating, dynamic: body-twist loop gain [1/s]
   double ki = 25;                         // floating, dynamic: integral gain [1/s^2]
+  std::vector<double> thruster_weights;   // floating, dynamic: allocation weights; empty = all 1
+  std::vector<std::string> dofs;          // floating: commanded DOFs (surge .. yaw); empty = those B actuates
+  double thruster_time_constant = 0;      // floating, dynamic: first-order thrust lag [s]
+  double buoyancy_volume = 0;             // floating: displaced volume [m^3]; 0 = neutral (the model's)
+  std::vector<double> buoyancy_center;    // floating: center of buoyancy, vehicle frame [m]; empty = COM
+  bool hydrostatics() const { return buoyancy_volume > 0 || !buoyancy_center.empty(); }
+};
+
+// The water around the vehicle (docs/vehicles.md, "Current"): the current's velocity (world
+// frame) c(t) = current + current_amplitude sin(2 pi t / current_period), the medium velocity
+// of MuJoCo's fluid model (mjOption.wind).
+struct EnvironmentConfig {
+  Eigen::Vector3d current = Eigen::Vector3d::Zero();    // [m/s]
+  Eigen::Vector3d amplitude = Eigen::Vector3d::Zero();  // [m/s]
+  double period = 60;                                   // [s]
+  bool given = false;                                   // environment.current* set: vmsim sets opt.wind
+  Eigen::Vector3d currentAt(double t) const;
 };
 
 struct ControllerConfig {
@@ -91,6 +108,7 @@ struct Config {
   SimConfig sim;
   LowLevelConfig low_level;
   VehicleConfig vehicle;
+  EnvironmentConfig environment;
   TaskSpace task = TaskSpace::Position;
   TargetSpec target;
   std::vector<TaskConfig> tasks;  // the `tasks:` stack, highest priority first; empty = default

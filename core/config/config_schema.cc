@@ -82,6 +82,15 @@ const std::vector<SchemaEntry> kSchema = {
   {"vehicle.wheel_ki", VT::Number, "10", "1/s", "wheeled, dynamic mode: integral gain of the wheel speed loop around each <velocity> servo: ctrl = omega_des + wheel_ki integral(omega_des - omega) dt (removes the servo's steady-state error); 0 = the servo alone.", 0, 1e6},
   {"vehicle.kv", VT::Number, "10", "1/s", "floating, dynamic mode: gain of the vehicle's body-twist loop; wrench = M_vv (kv e_nu + ki integral e_nu) through the thrusters.", 0, 1e6, true},
   {"vehicle.ki", VT::Number, "25", "1/s^2", "floating, dynamic mode: integral gain of the body-twist loop.", 0, 1e8},
+  {"vehicle.dofs", VT::StringList, "[]", "", "floating: the vehicle DOFs the controller commands, from [surge, sway, heave, roll, pitch, yaw] (nu keeps their order: u v w p q r); the others are left to the physics (e.g. a passively stable roll and pitch) and are not in zeta; the Jacobian still uses the measured vehicle pose. Empty = the DOFs the thrusters' allocation matrix B actuates (all six without thrusters; `vmsim inspect` prints them).", -kInf, kInf},
+  {"vehicle.thruster_weights", VT::NumberList, "[]", "", "floating, dynamic mode: thrust allocation weights w_j > 0, one per thruster in actuator order (a large weight spares that thruster): u minimises sum w_j u_j^2 among the commands that give the wrench; empty = all 1.", 0, kInf, true},
+  {"vehicle.buoyancy.volume", VT::Number, "0", "m^3", "floating: displaced volume V of the vehicle body; its buoyancy rho g V (rho: the MJCF's <option density>) acts at vehicle.buoyancy.center; 0 = neutral (the body's inertia-box volume, as without this key).", 0, 1e3},
+  {"vehicle.buoyancy.center", VT::NumberList, "[]", "m", "floating: center of buoyancy [x, y, z] in the vehicle body frame; above the COM it gives the righting moment rho g V (r_B - r_G) x ... of naval architecture (passively stable roll and pitch); empty = the body's COM (no righting moment).", -1e3, 1e3},
+  {"vehicle.thruster_time_constant", VT::Number, "0", "s", "floating, dynamic mode: first-order lag T of each thrust behind its allocated command, f += (u - f)(1 - exp(-h/T)) per physics step h; 0 = instantaneous thrust.", 0, 100},
+  // environment
+  {"environment.current", VT::Vector3, "[0, 0, 0]", "m/s", "Water current [vx, vy, vz] in the world frame: the velocity of the medium in MuJoCo's fluid model (mjOption.wind; drag and viscous forces act on the velocity relative to it). Given (or with a current_amplitude), it replaces the MJCF's <option wind>.", -100, 100},
+  {"environment.current_amplitude", VT::Vector3, "[0, 0, 0]", "m/s", "Slow variation of the current: c(t) = current + current_amplitude sin(2 pi t / current_period), set before every physics step.", -100, 100},
+  {"environment.current_period", VT::Number, "60", "s", "Period of the current's variation.", 0, 1e6, true},
   // metrics
   {"metrics.settle_threshold", VT::Number, "0.01", "m", "Settle time = when the position error last drops below this.", 0, kInf, true},
   // output

@@ -234,10 +234,26 @@ LogColumns rangeGuardBlock() {
 
 }  // namespace
 
+namespace {
+
+// environment.current: the water velocity the fluid model sees (mjOption.wind), world frame.
+LogColumns currentBlock(const Plant& plant) {
+  LogColumns c;
+  for (const char* a : {"x", "y", "z"}) c.add(std::string("current_") + a, "m/s", "water current, world frame");
+  c.fill = [&plant](const TickRecord&, double* out) {
+    const Eigen::Vector3d v = plant.current();
+    for (int k = 0; k < 3; ++k) out[k] = v[k];
+  };
+  return c;
+}
+
+}  // namespace
+
 std::vector<LogColumns> runLogColumns(const Plant& plant, const RateController* controller) {
   std::vector<LogColumns> blocks;
   blocks.push_back(taskBlock());
   if (const Vehicle* vehicle = plant.vehicle()) blocks.push_back(vehicle->logColumns());
+  if (plant.currentGiven()) blocks.push_back(currentBlock(plant));
   blocks.push_back(armBlock(plant));
   if (!plant.uncontrolledJoints().empty()) blocks.push_back(uncontrolledBlock(plant));
   blocks.push_back(zetaBlock(plant));

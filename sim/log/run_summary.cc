@@ -106,6 +106,17 @@ void putVehicle(const Config& c, const VehicleSummary& v, json* j) {
   veh["final_pose"] = pose;  // m, rad
   veh["distance_m"] = jsonNumber(v.distance);
   for (const auto& [name, value] : v.fields) veh[name] = jsonNumber(value);  // the vehicle kind's own
+  if (!v.thruster_names.empty()) {
+    json rows = json::array();
+    for (Eigen::Index i = 0; i < v.allocation.rows(); ++i) {
+      json row = json::array();
+      for (Eigen::Index col = 0; col < v.allocation.cols(); ++col) row.push_back(jsonNumber(v.allocation(i, col)));
+      rows.push_back(row);
+    }
+    veh["thrusters"] = v.thruster_names;
+    veh["actuated_dofs"] = v.actuated_dofs;
+    veh["allocation_matrix"] = rows;  // 6 x m: rows surge sway heave roll pitch yaw [N, N m per unit ctrl]
+  }
   (*j)["vehicle"] = veh;
 }
 

@@ -3,10 +3,12 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/config/config_error.h"
 #include "core/io/number_format.h"
 #include "sim/model/actuator_inventory.h"
 #include "sim/model/end_effector.h"
 #include "sim/model/kinematic_chain.h"
+#include "sim/vehicles/thrusters.h"
 
 namespace vmsim {
 namespace {
@@ -50,6 +52,61 @@ json defaultChain(const mjModel* m) {
   for (int j : jointsOffChain(m, joints, {})) off.push_back(jointName(m, j));
   c["not_controlled"] = off;
   return c;
+}
+
+// The thrusters of every body on a free joint in the world (a vehicle.type floating candidate):
+// the allocation matrix B (sim/vehicles/thrusters.h) and the DOFs it actuates.
+json vehicleThrusters(const mjModel* m) {
+  json out = json::array();
+  for (int b = 1; b < m->nbody; ++b) {
+    const int j = m->body_jntadr[b];
+    if (m->body_parentid[b] != 0 || m->body_jntnum[b] < 1 || m->jnt_type[j] != mjJNT_FREE) continue;
+    json v = {{"body", bodyName(m, b)}};
+    try {
+      const ThrusterLayout t = readThrusters(m, b);
+      if (t.size() == 0) continue;
+      v["thrusters"] = t.names;
+      json rows = json::array();
+      for (int i = 0; i < 6; ++i) {
+        std::vector<double> row;
+        for (Eigen::Index c = 0; c < t.B.cols(); ++c) row.push_back(t.B(i, c));
+        rows.push_back(row);
+      }
+      v["allocation_matrix"] = rows;
+      v["actuated_dofs"] = t.actuatedText();
+    } catch (const KeyError& e) {
+      v["error"] = e.what();
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+void thrustersText(const json& r, std::ostringstream& s) {
+  for (const auto& v : r["vehicle_thrusters"]) {
+    s << "thrusters on '" << v["body"].get<std::string>() << "'";
+    if (v.contains("error")) {
+      s << ": " << v["error"].get<std::string>() << "\n";
+      continue;
+    }
+    s << " (a floating vehicle.body): allocation matrix B, body wrench per unit ctrl [N, N m]\n        ";
+    char cell[32];
+    for (const auto& n : v["thrusters"]) {
+      std::snprintf(cell, sizeof(cell), " %16.16s", n.get<std::string>().c_str());
+      s << cell;
+    }
+    s << "\n";
+    for (int i = 0; i < 6; ++i) {
+      std::snprintf(cell, sizeof(cell), "  %-6s", kWrenchDofNames[i]);
+      s << cell;
+      for (const auto& x : v["allocation_matrix"][static_cast<size_t>(i)]) {
+        std::snprintf(cell, sizeof(cell), " %16.5f", x.get<double>());
+        s << cell;
+      }
+      s << "\n";
+    }
+    s << "  actuated DOFs: " << v["actuated_dofs"].get<std::string>() << "\n";
+  }
 }
 
 }  // namespace
@@ -99,6 +156,7 @@ json modelReport(const LoadedModel& lm, const std::string& path) {
   }
   r["keyframes"] = keys;
   r["chain"] = defaultChain(m);
+  r["vehicle_thrusters"] = vehicleThrusters(m);
   return r;
 }
 
@@ -150,6 +208,7 @@ std::string modelReportText(const json& r) {
   s << "\nchain    ";
   if (!c.contains("end_effector")) {
     s << "(no body to control)\n";
+    thrustersText(r, s);
     return s.str();
   }
   s << "to " << c["end_effector"].get<std::string>() << " (the default: " << c["default"].get<std::string>() << "; "
@@ -163,6 +222,7 @@ std::string modelReportText(const json& r) {
       s << (i ? ", " : "") << c["not_controlled"][i].get<std::string>();
     s << "\n";
   }
+  thrustersText(r, s);
   return s.str();
 }
 

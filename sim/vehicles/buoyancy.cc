@@ -17,6 +17,30 @@ double inertiaBoxVolume(const mjModel* m, int b) {
   return v;
 }
 
+HullBuoyancy hullBuoyancy(const mjModel* m, int body, double volume, const std::vector<double>& center) {
+  HullBuoyancy h;
+  h.body = body;
+  const Eigen::Vector3d g(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
+  const double V = volume > 0 ? volume : inertiaBoxVolume(m, body);
+  h.force = m->opt.density * g.norm() * V;
+  if (g.norm() > 0) h.up = -g / g.norm();
+  const mjtNum* ipos = m->body_ipos + 3 * body;
+  h.center = center.size() == 3 ? Eigen::Vector3d(center[0], center[1], center[2])
+                                : Eigen::Vector3d(ipos[0], ipos[1], ipos[2]);
+  return h;
+}
+
+void applyHullBuoyancy(const HullBuoyancy& h, mjData* d) {
+  const Eigen::Map<const Eigen::Vector3d> p(d->xpos + 3 * h.body), com(d->xipos + 3 * h.body);
+  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * h.body);
+  const Eigen::Vector3d f = h.force * h.up;
+  const Eigen::Vector3d torque = (p + R * h.center - com).cross(f);
+  for (int k = 0; k < 3; ++k) {
+    d->xfrc_applied[6 * h.body + k] = f[k];
+    d->xfrc_applied[6 * h.body + 3 + k] = torque[k];
+  }
+}
+
 double applyBuoyancy(const mjModel* m, mjData* d) {
   if (!(m->opt.density > 0)) return 0.0;
   double total = 0.0;

@@ -9,12 +9,35 @@
 // weight exactly (neutral buoyancy). The centre of buoyancy is the COM: no righting moment.
 #pragma once
 
+#include <vector>
+
+#include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
 namespace vmsim {
 
 // V_b [m^3] of body b (0 for massless bodies).
 double inertiaBoxVolume(const mjModel* m, int body);
+
+// The vehicle body's own buoyancy with a center of buoyancy (vehicle.buoyancy): the force
+// F = rho g V along -g/|g| (world) acts at the point r_B of the body frame, so that about
+// the COM r_G it has the moment (R (r_B - r_G)) x F: with r_B above r_G (r_B - r_G = GM e_z)
+// and the hull rolled by phi the righting moment is rho g V GM sin(phi) (naval
+// architecture's GZ = GM sin(phi)). It replaces applyBuoyancy's COM force on that body.
+struct HullBuoyancy {
+  int body = -1;
+  double force = 0;                                  // rho g V [N]
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // r_B, body frame [m]
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();     // -g / |g|
+};
+
+// volume <= 0: the body's inertia-box volume (applyBuoyancy's, neutral for a solid box of the
+// fluid's density); center empty: the COM.
+HullBuoyancy hullBuoyancy(const mjModel* m, int body, double volume, const std::vector<double>& center);
+
+// Writes the body's xfrc_applied (force and torque at its COM, world frame) for its pose in
+// d (xpos, xmat, xipos: after mj_kinematics or mj_step1).
+void applyHullBuoyancy(const HullBuoyancy& h, mjData* d);
 
 // Writes the buoyancy forces into d->xfrc_applied (force part; the torque part is left 0)
 // for every body with mass, when m->opt.density > 0. xfrc_applied persists across

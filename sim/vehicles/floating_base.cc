@@ -1,14 +1,19 @@
 #include "sim/vehicles/floating_base.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "core/config/config_error.h"
 #include "core/kinematics/floating_base_kinematics.h"
 
 namespace vmsim {
 namespace {
 
-const char* const kAxisNames[6] = {"surge (gear 1 0 0 0 0 0)", "sway (gear 0 1 0 0 0 0)",  "heave (gear 0 0 1 0 0 0)",
-                                   "roll (gear 0 0 0 1 0 0)",  "pitch (gear 0 0 0 0 1 0)", "yaw (gear 0 0 0 0 0 1)"};
+std::string namesText(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
 
 }  // namespace
 
@@ -20,56 +25,90 @@ FloatingBase::FloatingBase(const mjModel* m, const VehicleConfig& v, SimMode mod
                {"p", "roll_rate", "rad/s"},
                {"q", "pitch_rate", "rad/s"},
                {"r", "yaw_rate", "rad/s"}},
-              "measured body twist of the vehicle (body frame)") {
-  // Thrusters: site actuators on a site of the vehicle body at its origin, one unit axis each.
-  for (int a = 0; a < m->nu; ++a) {
-    if (m->actuator_trntype[a] != mjTRN_SITE) continue;
-    const int site = m->actuator_trnid[2 * a];
-    if (m->site_bodyid[site] != body_id_) continue;
-    const mjtNum* g = m->actuator_gear + 6 * a;
-    int axis = -1, nonzero = 0;
-    for (int k = 0; k < 6; ++k) {
-      if (g[k] != 0) {
-        axis = k;
-        ++nonzero;
-      }
-    }
-    const mjtNum* sp = m->site_pos + 3 * site;
-    const mjtNum* sq = m->site_quat + 4 * site;
-    const bool at_origin = std::abs(sp[0]) + std::abs(sp[1]) + std::abs(sp[2]) < 1e-9 &&
-                           std::abs(sq[0] - 1.0) + std::abs(sq[1]) + std::abs(sq[2]) + std::abs(sq[3]) < 1e-9;
-    const char* name = mj_id2name(m, mjOBJ_ACTUATOR, a);
-    if (nonzero != 1 || !at_origin || m->actuator_trnid[2 * a + 1] >= 0) {
-      throw KeyError("vehicle.body",
-                     std::string("actuator '") + (name ? name : "?") +
-                         "' drives a site of the vehicle but is not a thruster: it needs a site at the body origin "
-                         "(pos 0 0 0, no rotation), no refsite, and a gear with exactly one non-zero entry");
-    }
-    Thruster& t = thrusters_[static_cast<size_t>(axis)];
-    if (t.actuator >= 0) {
-      throw KeyError("vehicle.body", std::string("two thruster actuators for ") + kAxisNames[axis]);
-    }
-    t.actuator = a;
-    t.gear = g[axis];
-    if (m->actuator_ctrllimited[a]) {
-      t.lo = m->actuator_ctrlrange[2 * a];
-      t.hi = m->actuator_ctrlrange[2 * a + 1];
+              "measured body twist of the vehicle (body frame)"),
+      thrusters_(readThrusters(m, body_id_)) {
+  const std::array<bool, 6> commanded = commandedDofs(v, mode);
+  for (int i = 0; i < 6; ++i) {
+    if (commanded[static_cast<size_t>(i)]) dof_index_.push_back(i);
+  }
+  all_six_ = dof_index_.size() == 6;
+  keepDofs(dof_index_);
+  if (!v.thruster_weights.empty() && static_cast<int>(v.thruster_weights.size()) != thrusters_.size()) {
+    throw KeyError("vehicle.thruster_weights", "expected " + std::to_string(thrusters_.size()) +
+                                                   " weights, one per thruster (" + namesText(thrusters_.names) +
+                                                   "), got " + std::to_string(v.thruster_weights.size()));
+  }
+  hydrostatics_ = v.hydrostatics();
+  if (hydrostatics_ && !(m->opt.density > 0)) {
+    throw KeyError(v.buoyancy_volume > 0 ? "vehicle.buoyancy.volume" : "vehicle.buoyancy.center",
+                   "vehicle.buoyancy needs a fluid: the model's <option density=\"...\"> is 0");
+  }
+  if (hydrostatics_) hull_ = hullBuoyancy(m, body_id_, v.buoyancy_volume, v.buoyancy_center);
+  if (mode != SimMode::Dynamic) return;
+  VelocityLoopSettings s;
+  s.kv = v.kv;
+  s.ki = v.ki;
+  s.weights = v.thruster_weights;
+  s.time_constant = v.thruster_time_constant;
+  s.commanded = commanded;
+  controller_ = std::make_unique<VehicleVelocityController>(m, dofadr_, thrusters_, s);
+}
+
+// vehicle.dofs, or the DOFs B actuates (all six without thrusters). Dynamic mode: each
+// commanded DOF must be actuated. Throws KeyError.
+std::array<bool, 6> FloatingBase::commandedDofs(const VehicleConfig& v, SimMode mode) const {
+  std::array<bool, 6> c{};
+  c.fill(thrusters_.size() == 0);
+  if (thrusters_.size() > 0) c = thrusters_.actuated;
+  if (!v.dofs.empty()) {
+    c.fill(false);
+    for (const std::string& name : v.dofs) {
+      for (int i = 0; i < 6; ++i) c[static_cast<size_t>(i)] = c[static_cast<size_t>(i)] || name == kWrenchDofNames[i];
     }
   }
-  for (int k = 0; k < 6; ++k) {
-    if (thrusters_[static_cast<size_t>(k)].actuator < 0 && mode == SimMode::Dynamic) {
-      throw KeyError("vehicle.type", "floating base '" + v.body + "' has no thruster for " + kAxisNames[k] +
-                                         "; add <motor site=\"S\" gear=\"...\"/> with S a site at the vehicle origin");
+  if (mode != SimMode::Dynamic) return c;
+  const char* key = v.dofs.empty() ? "vehicle.type" : "vehicle.dofs";
+  if (thrusters_.size() == 0) {
+    throw KeyError(key, "floating base '" + v.body +
+                            "' has no thrusters; add <motor site=\"S\" gear=\"...\"/> actuators on sites S of the "
+                            "vehicle body");
+  }
+  for (int i = 0; i < 6; ++i) {
+    if (c[static_cast<size_t>(i)] && !thrusters_.actuated[static_cast<size_t>(i)]) {
+      throw KeyError(key, std::string("the thrusters of '") + v.body + "' cannot produce a pure " + kWrenchDofNames[i] +
+                              " wrench (B actuates " + thrusters_.actuatedText() +
+                              "); command only those with vehicle.dofs, or add thrusters");
     }
   }
-  controller_ = std::make_unique<VehicleVelocityController>(m, dofadr_, thrusters_, v.kv, v.ki);
+  if (std::none_of(c.begin(), c.end(), [](bool b) { return b; })) {
+    throw KeyError(key, "floating base '" + v.body + "': its thrusters actuate no DOF on its own (B actuates none)");
+  }
+  return c;
+}
+
+bool FloatingBase::turnsFreely() const {
+  const auto has = [this](int i) { return std::find(dof_index_.begin(), dof_index_.end(), i) != dof_index_.end(); };
+  return has(3) && has(4) && has(5);
 }
 
 void FloatingBase::columns(const mjData* d, const Eigen::Vector3d& p_ee, Eigen::Ref<Matrix6Xd> J) const {
-  J = floatingBaseColumns(rotation(d), position(d), p_ee);
+  if (all_six_) {
+    J = floatingBaseColumns(rotation(d), position(d), p_ee);
+    return;
+  }
+  const Matrix6d full = floatingBaseColumns(rotation(d), position(d), p_ee);
+  for (size_t c = 0; c < dof_index_.size(); ++c) J.col(static_cast<Eigen::Index>(c)) = full.col(dof_index_[c]);
 }
 
-void FloatingBase::measuredNu(const mjData* d, Eigen::Ref<Eigen::VectorXd> nu) const { bodyTwist(d, rotation(d), nu); }
+void FloatingBase::measuredNu(const mjData* d, Eigen::Ref<Eigen::VectorXd> nu) const {
+  if (all_six_) {
+    bodyTwist(d, rotation(d), nu);
+    return;
+  }
+  Vector6d full;
+  bodyTwist(d, rotation(d), full);
+  for (size_t c = 0; c < dof_index_.size(); ++c) nu(static_cast<Eigen::Index>(c)) = full(dof_index_[c]);
+}
 
 void FloatingBase::bodyTwist(const mjData* d, const Eigen::Matrix3d& R, Eigen::Ref<Eigen::VectorXd> nu) const {
   const mjtNum* v = d->qvel + dofadr_;
@@ -77,8 +116,10 @@ void FloatingBase::bodyTwist(const mjData* d, const Eigen::Matrix3d& R, Eigen::R
   nu.tail<3>() = Eigen::Vector3d(v[3], v[4], v[5]);                  // already body frame
 }
 
-void FloatingBase::integrateKinematic(const mjModel*, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu,
+void FloatingBase::integrateKinematic(const mjModel*, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu_dofs,
                                       double dt) {
+  Vector6d nu = Vector6d::Zero();  // the DOFs not commanded do not move
+  for (size_t c = 0; c < dof_index_.size(); ++c) nu(dof_index_[c]) = nu_dofs(static_cast<Eigen::Index>(c));
   Eigen::Matrix3d R = rotation(d);
   Eigen::Vector3d p = position(d);
   const Eigen::Vector3d v_b = nu.head<3>(), w_b = nu.tail<3>();
@@ -96,24 +137,64 @@ void FloatingBase::applyDynamic(const mjModel* /*m*/, mjData* d, const Eigen::Re
   const Eigen::Matrix3d R = rotation(d);  // once a physics step, for the twist and the thrust
   Vector6d nu;
   bodyTwist(d, R, nu);
-  controller_->apply(d, nu, nu_cmd, R, dt);
+  if (all_six_) {
+    controller_->apply(d, nu, nu_cmd, R, dt);
+    return;
+  }
+  Vector6d cmd = nu;  // no error on the DOFs not commanded: the loop leaves them to the physics
+  for (size_t c = 0; c < dof_index_.size(); ++c) cmd(dof_index_[c]) = nu_cmd(static_cast<Eigen::Index>(c));
+  controller_->apply(d, nu, cmd, R, dt);
 }
 
 LogColumns FloatingBase::logColumns() const {
   LogColumns c = Vehicle::logColumns();
   if (!dynamic_) return c;
   const std::size_t first = c.names.size();
-  const char* axes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   for (int k = 0; k < 6; ++k) {
-    c.add(std::string("wrench_") + axes[k], k < 3 ? "N" : "N m",
-          "thruster wrench on the vehicle (body frame) of the last physics step, after clipping");
+    c.add(std::string("wrench_") + kWrenchDofNames[k], k < 3 ? "N" : "N m",
+          "thruster wrench on the vehicle (body frame) of the last physics step: B times the thrusts");
+  }
+  for (const std::string& name : thrusters_.names) {
+    c.add("thrust_" + name, "N",
+          "thrust of this thruster at the last physics step, after allocation, saturation and lag (gain x ctrl; "
+          "N m for a thruster whose gear is a pure torque)");
   }
   c.fill = [this, base = std::move(c.fill), first](const TickRecord& k, double* out) {
     base(k, out);
     const Vector6d& w = controller_->lastWrench();
     for (int a = 0; a < 6; ++a) out[first + static_cast<std::size_t>(a)] = w[a];
+    const Eigen::VectorXd& f = controller_->lastThrust();
+    for (Eigen::Index j = 0; j < f.size(); ++j)
+      out[first + 6 + static_cast<std::size_t>(j)] = thrusters_.gain(j) * f(j);
   };
   return c;
+}
+
+void FloatingBase::applyEnvironment(mjData* d) const {
+  if (hydrostatics_) applyHullBuoyancy(hull_, d);
+}
+
+void FloatingBase::onStartRun() {
+  saturation_ticks_ = 0;
+  if (controller_) controller_->reset();
+}
+
+void FloatingBase::onPhysicsStep() { tick_at_bound_ = tick_at_bound_ || (controller_ && controller_->lastAtBound()); }
+
+void FloatingBase::onTick() {
+  if (tick_at_bound_) ++saturation_ticks_;
+  tick_at_bound_ = false;
+}
+
+VehicleSummary FloatingBase::summary(const mjData* d, bool locked) const {
+  VehicleSummary s = Vehicle::summary(d, locked);
+  s.thruster_names = thrusters_.names;
+  s.allocation = thrusters_.B;
+  s.actuated_dofs = thrusters_.actuatedText();
+  if (!controller_) return s;
+  s.fields.emplace_back("thruster_saturation_ticks", static_cast<double>(saturation_ticks_));
+  s.fields.emplace_back("max_thrust_fraction", controller_->maxThrustFraction());
+  return s;
 }
 
 }  // namespace vmsim

@@ -38,6 +38,18 @@ Vehicle::Vehicle(const mjModel* m, const VehicleConfig& v, SimMode mode, Vehicle
   own_joints_.push_back(joint_id_);
 }
 
+void Vehicle::keepDofs(const std::vector<int>& index) {
+  std::vector<std::string> names, log_names, units;
+  for (int i : index) {
+    names.push_back(nu_names_[static_cast<size_t>(i)]);
+    log_names.push_back(nu_log_names_[static_cast<size_t>(i)]);
+    units.push_back(nu_units_[static_cast<size_t>(i)]);
+  }
+  nu_names_ = names;
+  nu_log_names_ = log_names;
+  nu_units_ = units;
+}
+
 Eigen::Vector3d Vehicle::position(const mjData* d) const {
   const mjtNum* q = d->qpos + qposadr_;
   return Eigen::Vector3d(q[0], q[1], q[2]);
@@ -98,6 +110,7 @@ void Vehicle::startRun(const mjData* d) {
   last_ref_ = referencePoint(d);
   distance_ = 0;
   peak_slip_ = 0;
+  onStartRun();
 }
 
 void Vehicle::sampleTick(const mjData* d) {
@@ -105,9 +118,13 @@ void Vehicle::sampleTick(const mjData* d) {
   const Eigen::Vector3d ref = referencePoint(d);
   distance_ += (ref - last_ref_).norm();
   last_ref_ = ref;
+  onTick();
 }
 
-void Vehicle::samplePhysicsStep(const mjData* d) { peak_slip_ = std::max(peak_slip_, std::abs(lateralSlip(d))); }
+void Vehicle::samplePhysicsStep(const mjData* d) {
+  peak_slip_ = std::max(peak_slip_, std::abs(lateralSlip(d)));
+  onPhysicsStep();
+}
 
 VehicleSummary Vehicle::summary(const mjData* d, bool locked) const {
   VehicleSummary s;

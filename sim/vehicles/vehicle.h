@@ -30,6 +30,11 @@ struct VehicleSummary {
   double distance = 0;                     // [m] path length of the reference point, summed over control ticks
   // The vehicle kind's own fields, in summary.json order: (name with its unit, value).
   std::vector<std::pair<std::string, double>> fields;
+  // A floating base's thrusters: their names, the 6 x m allocation matrix B (rows surge ..
+  // yaw, N and N m per unit ctrl) and the DOFs B actuates; empty otherwise.
+  std::vector<std::string> thruster_names;
+  Eigen::MatrixXd allocation;
+  std::string actuated_dofs;
   // The value of a field of `fields`, NaN when absent.
   double field(const std::string& name) const;
 };
@@ -82,6 +87,9 @@ class Vehicle {
   // Dynamic mode, between mj_step1 and mj_step2: writes the actuator commands for nu_cmd.
   virtual void applyDynamic(const mjModel* m, mjData* d, const Eigen::Ref<const Eigen::VectorXd>& nu_cmd,
                             double dt) = 0;
+  // Dynamic mode, every physics step between mj_step1 and mj_step2, also when locked or not
+  // controlled: the vehicle's own environment forces (a floating base's hydrostatics).
+  virtual void applyEnvironment(mjData*) const {}
   // Clears the low-level controller state (integrators).
   virtual void reset() {}
   // Speed of the reference point across the allowed directions [m/s] (wheeled: lateral
@@ -103,6 +111,12 @@ class Vehicle {
   virtual VehicleSummary summary(const mjData* d, bool locked) const;
 
  protected:
+  // Keeps only the DOFs of nu at these indices (in order).
+  void keepDofs(const std::vector<int>& index);
+  // A kind's own run statistics: at startRun, after every physics step, at every tick.
+  virtual void onStartRun() {}
+  virtual void onPhysicsStep() {}
+  virtual void onTick() {}
   // Resolves the body and its free joint; throws KeyError (vehicle.body). nu_meaning: of the
   // nu_ log columns.
   Vehicle(const mjModel* m, const VehicleConfig& v, SimMode mode, VehicleType type, const std::vector<NuDof>& dofs,

@@ -189,12 +189,13 @@ TEST(TaskStackLoop, ThreeLevelStackAllocatesNothing) {
 }
 
 // runExperiment's allocations do not depend on the number of ticks: log.csv written every
-// tick, in both modes, for a fixed base, a floating and a wheeled vehicle.
+// tick, in both modes, for a fixed base, a floating and a wheeled vehicle (also with thrust
+// allocation on eight and five thrusters, a current and a thrust lag).
 TEST(ExperimentLoop, NoAllocationPerTick) {
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "vmsim_no_alloc_test";
-  for (const char* name :
-       {"default", "arm6_dynamic", "uvms_dynamic", "uvms_kinematic", "wheeled_dynamic", "wheeled_kinematic",
-        "tracking_k10", "arm7_joint_limits", "uvms_task_priority", "wheeled_task_priority"}) {
+  for (const char* name : {"default", "arm6_dynamic", "uvms_dynamic", "uvms_kinematic", "wheeled_dynamic",
+                           "wheeled_kinematic", "tracking_k10", "arm7_joint_limits", "uvms_task_priority",
+                           "wheeled_task_priority", "rov8_circle", "rov8_station_current", "auv5_circle"}) {
     auto allocationsOfRun = [&](double duration) {
       const Config c = loadConfigFile(repoPath(std::string("configs/") + name + ".yaml"),
                                       {"sim.duration=" + std::to_string(duration), "output.log_every=1",

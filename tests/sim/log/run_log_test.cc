@@ -193,7 +193,7 @@ TEST(RunLogColumns, QuaternionsAndMeasuredVelocitiesMatchIndependentValues) {
 
 // Dynamic mode's actuator columns against what the simulation applied: an observer reads
 // qfrc_applied + qfrc_actuator of the arm DOFs, the floating base's thruster wrench equals
-// the thrusters' ctrl times gear, and the wheel commands are the wheel servos' ctrl.
+// B times the thrusters' ctrl, and the wheel commands are the wheel servos' ctrl.
 TEST(RunLogColumns, DynamicModeActuatorColumnsAreWhatTheSimulationApplied) {
   const std::string dir = runLogTempDir();
   const Config c = vmsim::testing::shippedConfig("uvms_dynamic.yaml", {"sim.duration=0.5"});
@@ -206,10 +206,11 @@ TEST(RunLogColumns, DynamicModeActuatorColumnsAreWhatTheSimulationApplied) {
       for (int a : adr) row.push_back(k.data->qfrc_applied[a] + k.data->qfrc_actuator[a]);
       tau.push_back(row);
       row.clear();
-      for (const Thruster& t : static_cast<const FloatingBase*>(p.vehicle())->thrusters()) {
-        row.push_back(k.data->ctrl[t.actuator] * t.gear);
-      }
-      wrench.push_back(row);
+      const ThrusterLayout& t = static_cast<const FloatingBase*>(p.vehicle())->thrusters();
+      Eigen::VectorXd ctrl(t.size());
+      for (int j = 0; j < t.size(); ++j) ctrl(j) = k.data->ctrl[t.actuators[static_cast<size_t>(j)]];
+      const Vector6d w = t.B * ctrl;  // the body wrench of these ctrl values
+      wrench.emplace_back(w.data(), w.data() + 6);
     }
   } applied;
   RunOptions o;
