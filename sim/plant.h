@@ -68,7 +68,7 @@ class Plant {
   // its velocity (an infinitely stiff clamp). No-op otherwise.
   void holdVehicle();
   // environment.current: the water velocity at time t into mjOption.wind (the fluid model's
-  // medium velocity), for the next physics step; no-op without environment.current*.
+  // medium velocity), for the next physics step; no-op with a zero current and amplitude.
   void setCurrent(double t);
   bool currentGiven() const { return environment_.given; }
   // The current the fluid model sees now (world frame, m/s).

@@ -241,12 +241,14 @@ void checkVehicleDofs(const Config& c) {
   if (dofs.empty()) return;
   const std::string allowed = "surge, sway, heave, roll, pitch, yaw";
   if (c.vehicle.type != VehicleType::Floating) {
-    throw ConfigError(c.describeKey("vehicle.dofs") + ": vehicle.dofs is only used with vehicle.type 'floating' (the type is '" +
+    throw ConfigError(c.describeKey("vehicle.dofs") +
+                      ": vehicle.dofs is only used with vehicle.type 'floating' (the type is '" +
                       toString(c.vehicle.type) + "')");
   }
   for (size_t i = 0; i < dofs.size(); ++i) {
     const bool known = (", " + allowed + ",").find(", " + dofs[i] + ",") != std::string::npos;
-    const bool repeated = std::find(dofs.begin(), dofs.begin() + static_cast<long>(i), dofs[i]) != dofs.begin() + static_cast<long>(i);
+    const bool repeated =
+        std::find(dofs.begin(), dofs.begin() + static_cast<long>(i), dofs[i]) != dofs.begin() + static_cast<long>(i);
     if (!known || repeated) {
       throw ConfigError(c.describeKey("vehicle.dofs") + ": '" + clipForMessage(dofs[i]) + "' " +
                         (known ? "is given twice" : "is not a vehicle DOF") + "; allowed: " + allowed +
@@ -308,7 +310,7 @@ void buildEnvironment(const YAML::Node& root, const ValueOrigins&, Config* out) 
   e.current = vec3(root, "environment.current");
   e.amplitude = vec3(root, "environment.current_amplitude");
   e.period = num(root, "environment.current_period");
-  e.given = out->gives("environment.current") || out->gives("environment.current_amplitude");
+  e.given = !e.current.isZero() || !e.amplitude.isZero();  // zero: the MJCF's <option wind> stays
 }
 
 // task.space and target (the rules Target asserts, checked here with the key's line).

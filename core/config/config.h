@@ -86,7 +86,7 @@ struct EnvironmentConfig {
   Eigen::Vector3d current = Eigen::Vector3d::Zero();    // [m/s]
   Eigen::Vector3d amplitude = Eigen::Vector3d::Zero();  // [m/s]
   double period = 60;                                   // [s]
-  bool given = false;                                   // environment.current* set: vmsim sets opt.wind
+  bool given = false;                                   // current or amplitude non-zero: opt.wind set
   Eigen::Vector3d currentAt(double t) const;
 };
 

@@ -88,7 +88,7 @@ const std::vector<SchemaEntry> kSchema = {
   {"vehicle.buoyancy.center", VT::NumberList, "[]", "m", "floating: center of buoyancy [x, y, z] in the vehicle body frame; above the COM it gives the righting moment rho g V (r_B - r_G) x ... of naval architecture (passively stable roll and pitch); empty = the body's COM (no righting moment).", -1e3, 1e3},
   {"vehicle.thruster_time_constant", VT::Number, "0", "s", "floating, dynamic mode: first-order lag T of each thrust behind its allocated command, f += (u - f)(1 - exp(-h/T)) per physics step h; 0 = instantaneous thrust.", 0, 100},
   // environment
-  {"environment.current", VT::Vector3, "[0, 0, 0]", "m/s", "Water current [vx, vy, vz] in the world frame: the velocity of the medium in MuJoCo's fluid model (mjOption.wind; drag and viscous forces act on the velocity relative to it). Given (or with a current_amplitude), it replaces the MJCF's <option wind>.", -100, 100},
+  {"environment.current", VT::Vector3, "[0, 0, 0]", "m/s", "Water current [vx, vy, vz] in the world frame: the velocity of the medium in MuJoCo's fluid model (mjOption.wind; drag and viscous forces act on the velocity relative to it). Non-zero (or with a non-zero current_amplitude), it replaces the MJCF's <option wind>; zero leaves it.", -100, 100},
   {"environment.current_amplitude", VT::Vector3, "[0, 0, 0]", "m/s", "Slow variation of the current: c(t) = current + current_amplitude sin(2 pi t / current_period), set before every physics step.", -100, 100},
   {"environment.current_period", VT::Number, "60", "s", "Period of the current's variation.", 0, 1e6, true},
   // metrics

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <sstream>
+#include <vector>
 
 namespace vmsim {
 namespace {
@@ -34,6 +35,20 @@ bool defaultOverridden(const YAML::Node& tree, const std::string& key) {
   return key == "model.site" && lookup(tree, "model.body").IsDefined();
 }
 
+// out[a][b]...[z] = value for the key "a.b....z" (a top-level key such as tasks, a section
+// key, or a key of a subsection such as vehicle.buoyancy.volume), creating the maps.
+void setNested(YAML::Node* out, const std::string& key, const YAML::Node& value) {
+  std::vector<YAML::Node> chain{*out};
+  std::size_t start = 0;
+  for (std::size_t dot = key.find('.'); dot != std::string::npos; dot = key.find('.', start)) {
+    const std::string part = key.substr(start, dot - start);
+    if (!chain.back()[part]) chain.back()[part] = YAML::Node(YAML::NodeType::Map);
+    chain.push_back(chain.back()[part]);
+    start = dot + 1;
+  }
+  chain.back()[key.substr(start)] = value;
+}
+
 }  // namespace
 
 std::string effectiveConfigYaml(const Config& c, const std::string& header) {
@@ -54,12 +69,7 @@ std::string effectiveConfigYaml(const Config& c, const std::string& header) {
       for (const auto& p : value) paths.push_back(absolutePath(c.base_dir, p.as<std::string>()));
       value = paths;
     }
-    const std::size_t dot = key.find('.');
-    if (dot == std::string::npos) {
-      out[key] = value;  // a top-level key (tasks)
-    } else {
-      out[key.substr(0, dot)][key.substr(dot + 1)] = value;
-    }
+    setNested(&out, key, value);
   }
   YAML::Emitter em;
   em.SetSeqFormat(YAML::Flow);

@@ -28,7 +28,7 @@ class FloatingBase final : public Vehicle {
     if (controller_) controller_->reset();
   }
   void applyEnvironment(mjData* d) const override;  // vehicle.buoyancy: the hull's buoyancy at r_B
-  bool turnsFreely() const override;  // roll, pitch and yaw all commanded
+  bool turnsFreely() const override;                // roll, pitch and yaw all commanded
   bool restsOnGround() const override { return false; }
   // + dynamic mode: wrench_surge .. wrench_yaw [N, N m], thrust_<actuator> [N]
   LogColumns logColumns() const override;

@@ -43,12 +43,12 @@ class VehicleVelocityController {
   void reset();
   // nu (measured) and nu_cmd: body twists (6); R: vehicle orientation. Writes d->ctrl.
   void apply(mjData* d, const Vector6d& nu, const Vector6d& nu_cmd, const Eigen::Matrix3d& R, double dt);
-  const Vector6d& lastWrench() const { return wrench_; }         // body frame [N; N m]: B f
+  const Vector6d& lastWrench() const { return wrench_; }           // body frame [N; N m]: B f
   const Eigen::VectorXd& lastThrust() const { return thrust_; }    // f, per thruster (ctrl units)
   const Eigen::VectorXd& lastCommand() const { return command_; }  // u, the allocation before the lag
   const Vector6d& lastWanted() const { return wanted_full_; }      // the loop's wrench before allocation
-  double lastScale() const { return scale_; }                    // s of the last allocation
-  bool lastAtBound() const { return at_bound_; }                 // some thrust at a bound of its range
+  double lastScale() const { return scale_; }                      // s of the last allocation
+  bool lastAtBound() const { return at_bound_; }                   // some thrust at a bound of its range
   // The largest |f_j| / (the bound on f_j's side) since reset(), over the thrusters with a range.
   double maxThrustFraction() const { return max_fraction_; }
 

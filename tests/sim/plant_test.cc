@@ -387,5 +387,25 @@ TEST(Plant, DefaultEndEffectorIsTheOneInspectNames) {
   EXPECT_EQ(report["chain"]["joints"].size(), 7u);
 }
 
+// environment.current with a slow variation: before every physics step the fluid model's
+// medium velocity (mjOption.wind) is c(t) = current + current_amplitude sin(2 pi t / period),
+// t the time of that step; without the keys the MJCF's wind is left alone.
+TEST(Plant, CurrentIsTheMediumVelocityAndVariesAsStated) {
+  Plant plant(shippedConfig("uvms_dynamic.yaml",
+                            {"environment.current=[0.1, 0, -0.05]", "environment.current_amplitude=[0, 0.2, 0]",
+                             "environment.current_period=2"}));
+  EXPECT_EQ(plant.current(), Eigen::Vector3d(0.1, 0, -0.05));
+  for (const double t : {0.3, 0.5, 1.2}) {
+    plant.step(Eigen::VectorXd::Zero(plant.nzeta()), t - plant.data()->time);
+    EXPECT_NEAR(plant.data()->time, t, 1e-12);
+    const Eigen::Vector3d expected(0.1, 0.2 * std::sin(2 * M_PI * plant.data()->time / 2), -0.05);
+    EXPECT_NEAR((plant.current() - expected).norm(), 0.0, 1e-15) << t;
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(plant.model()->opt.wind[k], plant.current()[k]);
+  }
+  const Plant still(shippedConfig("uvms_dynamic.yaml"));
+  EXPECT_FALSE(still.currentGiven());
+  EXPECT_EQ(still.current(), Eigen::Vector3d::Zero());
+}
+
 }  // namespace
 }  // namespace vmsim

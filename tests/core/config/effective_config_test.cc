@@ -16,11 +16,21 @@ TEST(EffectiveConfig, HasEveryKeyWithDefaultsAndAbsolutePaths) {
   const std::string text = effectiveConfigYaml(c, "line one\nline two");
   EXPECT_EQ(text.rfind("# line one\n# line two\n", 0), 0u) << text;
   const YAML::Node y = YAML::Load(text);
+  // the node at a dotted key, nested at every dot (vehicle.buoyancy.volume: vehicle, buoyancy, volume)
+  auto at = [&y](const std::string& key) {
+    YAML::Node n = YAML::Clone(y);
+    for (std::size_t start = 0, dot = 0; dot != std::string::npos; start = dot + 1) {
+      dot = key.find('.', start);
+      const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      if (!n.IsMap() || !n[part]) return false;
+      n = n[part];
+    }
+    return true;
+  };
   for (const SchemaEntry& e : configSchema()) {
     const std::string key = e.key;
-    const std::string section = key.substr(0, key.find('.')), leaf = key.substr(key.find('.') + 1);
-    if (e.default_yaml[0] == '\0' && !(y[section] && y[section][leaf])) continue;  // optional, unset
-    ASSERT_TRUE(y[section] && y[section][leaf]) << key << "\n" << text;
+    if (e.default_yaml[0] == '\0' && !at(key)) continue;  // optional, unset
+    ASSERT_TRUE(at(key)) << key << "\n" << text;
   }
   EXPECT_EQ(y["controller"]["gain"].as<std::string>(), "7.25");
   const std::string mjcf = y["model"]["mjcf"].as<std::string>();
