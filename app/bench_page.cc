@@ -37,7 +37,12 @@ const std::vector<std::pair<std::string, std::string>> kDynamicConfigs = {{"arm6
                                                                           {"panda_dynamic", ""},
                                                                           {"ur5e_dynamic", ""},
                                                                           {"arm7_joint_limits", "sim.mode=dynamic"},
-                                                                          {"uvms_task_priority", "sim.mode=dynamic"}};
+                                                                          {"uvms_task_priority", "sim.mode=dynamic"},
+                                                                          {"uvms_seabed", "sim.mode=dynamic"},
+                                                                          {"arm7_obstacle", "sim.mode=dynamic"},
+                                                                          {"rov8_circle", ""},
+                                                                          {"rov8_station_current", ""},
+                                                                          {"auv5_circle", ""}};
 const std::vector<std::string> kKinematicConfigs = {"default", "arm7_joint_limits"};
 const std::vector<int> kDofs = {6, 12, 24, 48};
 
@@ -258,13 +263,16 @@ std::vector<std::string> benchPageFigures() {
 }
 
 std::vector<BenchRow> measureBenchPage(const BenchPageOptions& o, const std::string& self) {
+  // First: a child forked later would start from this process's grown heap (its peak RSS
+  // counts the parent's pages it shares).
+  BenchRow rss = rssRow(o);
   std::vector<BenchRow> rows{{kMachine, "`lscpu`", machine()}};
   for (const auto& [name, set] : kDynamicConfigs) rows.push_back(closedLoopRow(name, set, o));
   for (const std::string& name : kKinematicConfigs) rows.push_back(kinematicRow(name, o));
   for (BenchRow& r : tickRows(o)) rows.push_back(std::move(r));
   rows.push_back(startupRow(o, self));
   rows.push_back(sweepRow(o));
-  rows.push_back(rssRow(o));
+  rows.push_back(std::move(rss));
   rows.push_back(renderRow(o, self));
   return rows;
 }

@@ -56,6 +56,7 @@ vmsim_add_test_binary(core
   core/control/tracking_metrics_test.cc
   core/kinematics/unicycle_test.cc
   core/kinematics/vehicle_pose_test.cc
+  core/control/thrust_allocation_test.cc
   core/control/velocity_limits_test.cc
   core/config/yaml_text_test.cc
 )
@@ -71,6 +72,7 @@ vmsim_add_test_binary(sim
   sim/experiment_stepping_test.cc
   sim/experiment_test.cc
   sim/vehicles/floating_base_test.cc
+  sim/vehicles/thrusters_test.cc
   sim/drives/mass_matrix_rows_test.cc
   sim/model/mjcf_from_dh_test.cc
   sim/model/actuator_inventory_test.cc
