@@ -76,42 +76,42 @@ ModelPtr loadMjcfString(const std::string& xml, const std::string& name) {
   return ModelPtr(m);
 }
 
-std::string objectNames(const mjModel* m, mjtObj type) {
-  int n = 0;
+namespace {
+
+// The number of objects of `type` in m; -1 for a type the name lists do not cover.
+int objectCount(const mjModel* m, mjtObj type) {
   switch (type) {
-    case mjOBJ_SITE: n = m->nsite; break;
-    case mjOBJ_JOINT: n = m->njnt; break;
-    case mjOBJ_BODY: n = m->nbody; break;
-    case mjOBJ_CAMERA: n = m->ncam; break;
-    case mjOBJ_ACTUATOR: n = m->nu; break;
-    case mjOBJ_KEY: n = m->nkey; break;
-    default: return "";
+    case mjOBJ_SITE: return m->nsite;
+    case mjOBJ_JOINT: return m->njnt;
+    case mjOBJ_BODY: return m->nbody;
+    case mjOBJ_CAMERA: return m->ncam;
+    case mjOBJ_ACTUATOR: return m->nu;
+    case mjOBJ_KEY: return m->nkey;
+    default: return -1;
   }
-  std::string out;
-  for (int i = 0; i < n; ++i) {
+}
+
+// The non-empty names of the objects of `type`, in id order.
+std::vector<std::string> namesOf(const mjModel* m, mjtObj type) {
+  std::vector<std::string> names;
+  for (int i = 0; i < objectCount(m, type); ++i) {
     const char* s = mj_id2name(m, type, i);
-    if (s && *s) out += (out.empty() ? "" : ", ") + std::string(s);
+    if (s && *s) names.emplace_back(s);
   }
+  return names;
+}
+
+}  // namespace
+
+std::string objectNames(const mjModel* m, mjtObj type) {
+  if (objectCount(m, type) < 0) return "";
+  std::string out;
+  for (const std::string& s : namesOf(m, type)) out += (out.empty() ? "" : ", ") + s;
   return out.empty() ? "(none)" : out;
 }
 
 std::string objectNamesNear(const mjModel* m, mjtObj type, const std::string& wanted) {
-  std::vector<std::string> names;
-  int n = 0;
-  switch (type) {
-    case mjOBJ_SITE: n = m->nsite; break;
-    case mjOBJ_JOINT: n = m->njnt; break;
-    case mjOBJ_BODY: n = m->nbody; break;
-    case mjOBJ_CAMERA: n = m->ncam; break;
-    case mjOBJ_ACTUATOR: n = m->nu; break;
-    case mjOBJ_KEY: n = m->nkey; break;
-    default: break;
-  }
-  for (int i = 0; i < n; ++i) {
-    const char* s = mj_id2name(m, type, i);
-    if (s && *s) names.emplace_back(s);
-  }
-  const std::string near = nearestWord(wanted, names);
+  const std::string near = nearestWord(wanted, namesOf(m, type));
   return objectNames(m, type) + (near.empty() ? "" : " (did you mean '" + clipForMessage(near) + "'?)");
 }
 
