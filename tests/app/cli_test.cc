@@ -29,6 +29,15 @@ namespace fs = std::filesystem;
 
 std::string cliDir(const std::string& name) { return testing::freshTempDir("cli", name); }
 
+// Writes `yaml` to `path` and expects `vmsim check` to refuse it: exit 2 and `expected` in
+// its message.
+void expectCheckRefuses(const std::string& path, const std::string& yaml, const std::string& expected) {
+  std::ofstream(path) << yaml;
+  const auto r = runVmsim("check " + path);
+  EXPECT_EQ(r.exit_code, 2) << yaml << r.output;
+  EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
+}
+
 TEST(Cli, EveryShippedConfigRunsAndWritesItsOutputs) {
   std::vector<fs::path> configs;
   for (const auto& e : fs::directory_iterator(repoPath("configs"))) {
@@ -493,10 +502,7 @@ TEST(Cli, BadNumbersAreRefusedByCheckAtTheUsersLine) {
        "c.yaml:4:12: key 'model.offset': value 1e200 is out of range; allowed: >= -1000000 and <= 1000000 [m]"},
   };
   for (const auto& [yaml, expected] : cases) {
-    std::ofstream(dir + "/c.yaml") << yaml << "target:\n  path: static\n  point: [0.5, 0.2, 0.1]\n";
-    const auto r = runVmsim("check " + dir + "/c.yaml");
-    EXPECT_EQ(r.exit_code, 2) << yaml << r.output;
-    EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
+    expectCheckRefuses(dir + "/c.yaml", yaml + "target:\n  path: static\n  point: [0.5, 0.2, 0.1]\n", expected);
   }
 }
 
@@ -618,12 +624,7 @@ TEST(Cli, ErrorsFoundInTheModelNameTheLineOfTheKey) {
        "lines.yaml:3:7: key 'model': give exactly one of 'model.mjcf' (an MJCF file), 'model.urdf' (a URDF file) or "
        "'model.dh' (a DH table); more than one is given"},
   };
-  for (const auto& [yaml, expected] : cases) {
-    std::ofstream(dir + "/lines.yaml") << yaml;
-    const auto r = runVmsim("check " + dir + "/lines.yaml");
-    EXPECT_EQ(r.exit_code, 2) << yaml << r.output;
-    EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
-  }
+  for (const auto& [yaml, expected] : cases) expectCheckRefuses(dir + "/lines.yaml", yaml, expected);
 }
 
 // A DH table file's problems name the table's file and line, and the config key that named it.
@@ -662,12 +663,7 @@ TEST(Cli, AKeyGivenTwiceIsBadInputNamingBothLines) {
       {model + "tasks:\n  - type: posture\n    gain: 1\n    gain: 3\n  - type: ee\n",
        "twice.yaml:6:5: key 'tasks[0].gain': given twice, at lines 5 and 6"},
   };
-  for (const auto& [yaml, expected] : configs) {
-    std::ofstream(dir + "/twice.yaml") << yaml;
-    const auto r = runVmsim("check " + dir + "/twice.yaml");
-    EXPECT_EQ(r.exit_code, 2) << yaml << r.output;
-    EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
-  }
+  for (const auto& [yaml, expected] : configs) expectCheckRefuses(dir + "/twice.yaml", yaml, expected);
   std::ofstream(dir + "/once.yaml") << model;
   const auto set = runVmsim("check " + dir + "/once.yaml --set 'controller={gain: 1, gain: 5}'");
   EXPECT_EQ(set.exit_code, 2) << set.output;
@@ -715,12 +711,7 @@ TEST(Cli, ARuleAboutAKeyNamesTheLineOfTheKeyThatAsks) {
            "  method: inverse\ntasks:\n  - type: ee\n  - type: posture\n",
        "ask.yaml:6:11: key 'controller.method': 'inverse' solves square Jacobians only"},
   };
-  for (const auto& [yaml, expected] : cases) {
-    std::ofstream(dir + "/ask.yaml") << yaml;
-    const auto r = runVmsim("check " + dir + "/ask.yaml");
-    EXPECT_EQ(r.exit_code, 2) << yaml << r.output;
-    EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.output;
-  }
+  for (const auto& [yaml, expected] : cases) expectCheckRefuses(dir + "/ask.yaml", yaml, expected);
 }
 
 // A task's numbers are bounded: a posture q of 1e308 wrote inf into the log and exited 0.
