@@ -324,6 +324,11 @@ void Plant::showTarget(const TargetState& s) {
 }
 
 void Plant::integrateKinematic(const Eigen::VectorXd& zeta, double dt) {
+  movePositions(zeta, dt);
+  refreshKinematics();
+}
+
+void Plant::movePositions(const Eigen::VectorXd& zeta, double dt) {
   const mjModel* m = model_.get();
   std::fill(qvel_tmp_.begin(), qvel_tmp_.end(), 0.0);
   const int nv_veh = nnu();
@@ -336,7 +341,7 @@ void Plant::integrateKinematic(const Eigen::VectorXd& zeta, double dt) {
   // ... and then move by the vehicle's own exact model (a locked vehicle stays).
   if (nv_veh > 0) vehicle_->integrateKinematic(m, data_.get(), zeta.head(nv_veh), dt);
   data_->time += dt;
-  refreshKinematics();
+  step1_done_ = false;
 }
 
 void Plant::beginTick(const TargetState& target) {
@@ -363,7 +368,7 @@ bool mujocoReportedInstability(const mjData* d) {
 StepReport Plant::step(const Eigen::VectorXd& zeta, double dt) {
   StepReport r;
   if (mode_ == SimMode::Kinematic) {
-    integrateKinematic(zeta, dt);
+    movePositions(zeta, dt);  // the kinematics: by the next beginTick
     return r;
   }
   const mjModel* m = model_.get();

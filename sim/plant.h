@@ -119,7 +119,8 @@ class Plant {
   void beginTick(const TargetState& target);
 
   // Applies zeta (held constant) over one control period dt in the config's sim.mode:
-  // kinematic: integrateKinematic(zeta, dt); dynamic: dt / timestep physics steps, each
+  // kinematic: the positions of integrateKinematic(zeta, dt), leaving the kinematics to the
+  // next beginTick (one mj_kinematics + mj_comPos per tick); dynamic: dt / timestep physics steps, each
   // mj_step1 -> the arm drive (sim/drives/arm_drive.h: torque loop or the model's actuators) and the
   // vehicle's applyDynamic -> mj_step2 -> holdVehicle(). Stops early when MuJoCo reports an
   // instability (it has then reset the state to qpos0).
@@ -138,6 +139,8 @@ class Plant {
   bool stateIsFinite() const;
 
  private:
+  // integrateKinematic without the kinematics: qpos, qvel (the held zeta) and time.
+  void movePositions(const Eigen::VectorXd& zeta, double dt);
   // The constructor's steps, in order.
   void loadModel(const Config& c, const LoadedModel* compiled);
   static EndEffectorSpec endEffectorSpec(const ModelConfig& mc);
