@@ -34,6 +34,7 @@ add_library(vmsim_control STATIC
   kinematics/vehicle_pose.cc
   solvers/jacobian_measures.cc
   solvers/singular_values.cc
+  solvers/tracked_extremes.cc
   solvers/solver.cc
   solvers/solver_dls.cc
   solvers/solver_inverse.cc

@@ -42,6 +42,7 @@ vmsim_add_test_binary(core
   core/kinematics/rotation_test.cc
   core/config/run_size_test.cc
   core/solvers/singular_values_test.cc
+  core/solvers/tracked_extremes_test.cc
   core/solvers/solver_test.cc
   core/control/target_test.cc
   core/control/task_priority_test.cc

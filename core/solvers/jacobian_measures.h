@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "core/solvers/singular_values.h"
+#include "core/solvers/tracked_extremes.h"
 
 namespace vmsim {
 
@@ -21,17 +22,20 @@ struct JacobianMeasures {
 JacobianMeasures measureJacobian(const Eigen::VectorXd& singular_values);
 
 // The measures of a Jacobian from its singular values (core/solvers/singular_values.h), with
-// buffers reused: after the first call of a size, of() does not allocate.
+// buffers reused: after the first call of a size, of() does not allocate. A 6 x n Jacobian
+// (n >= 6, a pose task) seen call after call along a run: its extreme eigenvalues of J J^T
+// tracked and certified to 1e-10 (core/solvers/tracked_extremes.h), the full computation only
+// where they cannot be certified.
 class JacobianMeasurer {
  public:
-  JacobianMeasures of(const Eigen::MatrixXd& J) {
-    singular_values_.compute(J, &values_);
-    return measureJacobian(values_);
-  }
+  JacobianMeasures of(const Eigen::MatrixXd& J);
 
  private:
+  JacobianMeasures ofPoseTask(const Eigen::MatrixXd& J);  // J 6 x n, n >= 6
   SingularValues singular_values_;
   Eigen::VectorXd values_;
+  TrackedExtremes tracked_;
+  Eigen::SelfAdjointEigenSolver<TrackedExtremes::Matrix6d> seed_eig_;
 };
 
 }  // namespace vmsim
