@@ -10,6 +10,7 @@
 #include "core/control/rate_controller.h"
 #include "core/solvers/jacobian_measures.h"
 #include "sim/controller_setup.h"
+#include "sim/distance_sensors.h"
 #include "sim/experiment.h"
 #include "sim/plant.h"
 
@@ -24,6 +25,13 @@ void setArmQ(Plant* plant, const Eigen::VectorXd& q) {
   for (size_t i = 0; i < adr.size(); ++i) d->qpos[adr[i]] = q[static_cast<Eigen::Index>(i)];
 }
 
+// The distance readings of the current state into in->sensed (none without sensed tasks).
+void sense(Plant* plant, DistanceSensors* sensors, TaskInputs* in) {
+  if (sensors->empty()) return;
+  sensors->measure(plant, plant->data());
+  in->sensed = &sensors->readings();
+}
+
 }  // namespace
 
 TickStates recordTickStates(const Config& config, int ticks) {
@@ -33,6 +41,7 @@ TickStates recordTickStates(const Config& config, int ticks) {
   const double dt = config.sim.timestep * config.sim.control_every;
   Matrix6Xd J(6, plant.nzeta());
   Eigen::VectorXd q(plant.armDof());
+  DistanceSensors sensors(config, plant);  // a vehicle_altitude / obstacle task's readings, as the run has them
   TickStates s;
   for (int k = 0; k < ticks; ++k) {
     const TargetState ts = target.at(k * dt);
@@ -40,7 +49,9 @@ TickStates recordTickStates(const Config& config, int ticks) {
     plant.jacobian(&J);
     s.q.push_back(plant.armPositions());
     s.target.push_back(ts);
-    plant.integrateKinematic(controller.tick(controllerInputs(plant, J, ts, &q), dt).zeta, dt);
+    TaskInputs in = controllerInputs(plant, J, ts, &q);
+    sense(&plant, &sensors, &in);
+    plant.integrateKinematic(controller.tick(in, dt).zeta, dt);
   }
   return s;
 }
@@ -54,10 +65,17 @@ TickCost benchmarkTick(const Config& config, const TickStates& states, int repea
   std::vector<Matrix6Xd> Js(n, Matrix6Xd(6, plant.nzeta()));
   std::vector<Eigen::VectorXd> qs(n, Eigen::VectorXd(plant.armDof()));
   std::vector<TaskInputs> ins(n);
+  DistanceSensors sensors(config, plant);
+  std::vector<std::vector<SensedDistances>> sensed(n);  // measured here: the tick's cost is the controller's
   for (size_t k = 0; k < n; ++k) {
     plant.setArmPositions(states.q[k]);  // + refreshKinematics
     plant.jacobian(&Js[k]);
     ins[k] = controllerInputs(plant, Js[k], states.target[k], &qs[k]);
+    sense(&plant, &sensors, &ins[k]);
+    if (ins[k].sensed) {
+      sensed[k] = *ins[k].sensed;
+      ins[k].sensed = &sensed[k];
+    }
   }
   Matrix6Xd J(6, plant.nzeta());
   TickCost c;

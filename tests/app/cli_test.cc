@@ -236,6 +236,16 @@ TEST(Cli, EveryCommandHasHelp) {
 // The benchmark commands run on a vehicle model and a sweep and print their figures (the
 // figures themselves are measured, not asserted: see README / docs).
 // Figures are never asserted; what is: the bare baseline replays the run's own physics steps
+// A config with a vehicle_altitude or obstacle task: the controller tick is measured with the
+// sensors' readings the run gives it (without them the task's precondition stops the bench).
+TEST(Cli, BenchmarkOfSensedTaskConfigsMeasuresTheirTick) {
+  for (const char* c : {"configs/arm7_obstacle.yaml", "configs/uvms_seabed.yaml"}) {
+    const auto b = runVmsim("bench " + repoPath(c) + " --seconds 0.05 --repeat 1");
+    ASSERT_EQ(b.exit_code, 0) << c << "\n" << b.output;
+    EXPECT_NE(b.output.find("per tick: controller"), std::string::npos) << c << "\n" << b.output;
+  }
+}
+
 // and inputs to the run's final qpos (wheeled_dynamic: within 2.2e-16, one rounding), the
 // ratios are numbers, and with KDL both sides of the tick comparison agree on the Jacobian and
 // the command.
