@@ -16,6 +16,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/number_format.h"
 #include "core/io/text_file.h"
+#include "sim/model/model_cache.h"
 #include "sweep/sweep_metrics.h"
 
 namespace vmsim {
@@ -63,7 +64,8 @@ namespace {
 bool isStaleTempFile(const std::string& name) {
   static const std::regex atomic(
       R"(^(log\.csv|summary\.json|config\.effective\.yaml|results\.csv|report\.md|sweep\.json|timing\.csv|progress\.csv|progress\.json|)"
-      R"(\.vmsim-sweep|error_norm\.png|error_norm\.pdf|error_norm\.svg|path\.png|path\.pdf|path\.svg)\.tmp\.([0-9]{1,9})\.[0-9]+(\.png|\.pdf|\.svg)?$)");
+      R"(\.vmsim-sweep|error_norm\.png|error_norm\.pdf|error_norm\.svg|path\.png|path\.pdf|path\.svg|tasks\.png|tasks\.pdf|)"
+      R"(tasks\.svg)\.tmp\.([0-9]{1,9})\.[0-9]+(\.png|\.pdf|\.svg)?$)");
   std::smatch m;
   std::string pid_text;
   if (std::regex_match(name, m, atomic))
@@ -113,9 +115,10 @@ std::string progressJson(const SweepSpec& spec, const Shard& shard) {
 // not be written, a full disk) and a cancelled one are run again. A final row cut short by a
 // kill is dropped. Throws ConfigError when the progress
 // is of another sweep or shard.
-SweepTable readProgress(const Progress& p, const SweepSpec& spec, const Shard& shard) {
+SweepTable readProgress(const Progress& p, const SweepSpec& spec, const Shard& shard,
+                        const std::vector<std::string>& run_metrics) {
   SweepTable done;
-  done.columns = sweepColumns(spec.varied_keys);
+  done.columns = sweepColumns(spec.varied_keys, run_metrics);
   if (!fs::exists(p.json) || !fs::exists(p.csv)) return done;
   std::string json_text;
   readTextFile(p.json.string(), &json_text);  // unreadable: not parsed, refused below
@@ -172,11 +175,11 @@ ShardJobs loadShardJobs(const SweepSpec& spec, const Shard& shard) {
 // Resume (settings.resume with an output directory): takes out of `todo` the runs an earlier,
 // interrupted try finished, and returns their rows (else an empty table).
 SweepTable leaveOutFinished(const Progress& progress, const SweepSpec& spec, const SweepSettings& settings,
-                            ShardJobs* todo) {
+                            const std::vector<std::string>& run_metrics, ShardJobs* todo) {
   SweepTable resumed;
-  resumed.columns = sweepColumns(spec.varied_keys);
+  resumed.columns = sweepColumns(spec.varied_keys, run_metrics);
   if (!settings.resume || settings.out_dir.empty()) return resumed;
-  resumed = readProgress(progress, spec, settings.shard);
+  resumed = readProgress(progress, spec, settings.shard, run_metrics);
   std::vector<bool> finished(spec.runs.size(), false);
   for (size_t r = 0; r < resumed.rows.size(); ++r) finished[resumed.rowIndex(r)] = true;
   ShardJobs left;
@@ -187,6 +190,31 @@ SweepTable leaveOutFinished(const Progress& progress, const SweepSpec& spec, con
   }
   *todo = std::move(left);
   return resumed;
+}
+
+// The sweep's run metrics (sweep_metrics.h): the union over all its runs, of every shard (so
+// that shards and merge agree), each run probed with one control tick (sim.duration 0). A run
+// that cannot start adds none (the preflight reports it, or the run fails as it always would).
+std::vector<std::string> probeRunMetrics(const SweepSpec& spec, int threads) {
+  std::vector<std::vector<std::string>> per_run(spec.runs.size());
+  ModelCache models;
+  parallelFor(spec.runs.size(), threads, nullptr, [&](std::size_t i) {
+    try {
+      Config c = loadSweepRunConfig(spec, spec.runs[i]);
+      c.sim.duration = 0;
+      RunMetricsObserver probe;
+      RunOptions o;
+      o.models = &models;
+      o.observers.push_back(&probe);
+      runExperiment(c, o);
+      per_run[i] = probe.names();
+    } catch (const std::exception&) {
+      per_run[i].clear();
+    }
+  });
+  std::vector<std::string> all;
+  for (const std::vector<std::string>& names : per_run) uniteMetricNames(&all, names);
+  return all;
 }
 
 // Preflight: the plant, the solver and one control tick of each run (sim.duration 0), and
@@ -223,7 +251,7 @@ std::ofstream startOutputDir(const SweepSpec& spec, const SweepSettings& setting
   // sweep is killed before it writes, or writes no plot or logs).
   std::error_code ec;
   for (const char* f : {"results.csv", "report.md", "sweep.json", "timing.csv", "error_norm.png", "error_norm.pdf",
-                        "error_norm.svg", "path.png", "path.pdf", "path.svg"}) {
+                        "error_norm.svg", "path.png", "path.pdf", "path.svg", "tasks.png", "tasks.pdf", "tasks.svg"}) {
     fs::remove(fs::path(settings.out_dir) / f, ec);
   }
   if (!settings.resume) fs::remove_all(fs::path(settings.out_dir) / "runs", ec);  // resumed runs keep their logs
@@ -237,8 +265,9 @@ std::ofstream startOutputDir(const SweepSpec& spec, const SweepSettings& setting
 // Runs the jobs into out->records, out->wall_time [s], out->cancelled (and out->runs_dir with
 // settings.write_logs): each finished run's row appended to `journal` when it is open (but for
 // cancelled ones), and reported to settings.on_run_done counting the resumed runs too.
-void runJobs(const SweepSpec& spec, const SweepSettings& settings, const ShardJobs& todo, std::size_t selected,
-             std::ofstream* journal, SweepOutcome* out) {
+void runJobs(const SweepSpec& spec, const SweepSettings& settings, const ShardJobs& todo,
+             const std::vector<std::string>& run_metrics, std::size_t selected, std::ofstream* journal,
+             SweepOutcome* out) {
   std::vector<std::size_t> position(spec.runs.size(), 0);  // run index -> position in todo
   for (size_t i = 0; i < todo.jobs.size(); ++i) position[todo.jobs[i].index] = i;
   SweepRunnerOptions ro;
@@ -247,7 +276,7 @@ void runJobs(const SweepSpec& spec, const SweepSettings& settings, const ShardJo
   ro.cancel = settings.cancel;
   ro.on_run_done = [&](const SweepRunRecord& r, std::size_t done, std::size_t) {
     if (journal->is_open() && r.status != "cancelled") {
-      const std::string csv = sweepCsv(makeSweepTable(spec, {r}, {todo.varied_values[position[r.index]]}));
+      const std::string csv = sweepCsv(makeSweepTable(spec, {r}, {todo.varied_values[position[r.index]]}, run_metrics));
       *journal << csv.substr(csv.find('\n') + 1) << std::flush;  // the row without the header
     }
     if (settings.on_run_done) settings.on_run_done(r, out->resumed + done, selected);
@@ -320,10 +349,16 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
   // 1. Every run's config, validated before anything runs (all shards see the same errors).
   ShardJobs todo = loadShardJobs(spec, settings.shard);
   const std::size_t selected = todo.jobs.size();
+  // The metrics of this sweep's runs: rank_by must be one of them.
+  const std::vector<std::string> run_metrics = probeRunMetrics(spec, effectiveJobs(settings.jobs));
+  std::vector<std::string> metrics;
+  for (const SweepMetric& m : sweepMetrics()) metrics.push_back(m.name);
+  metrics.insert(metrics.end(), run_metrics.begin(), run_metrics.end());
+  checkRankBy(spec, metrics);
 
   // 2. Resume: leave out the runs an earlier, interrupted try finished.
   const Progress progress(settings.out_dir);
-  const SweepTable resumed = leaveOutFinished(progress, spec, settings, &todo);
+  const SweepTable resumed = leaveOutFinished(progress, spec, settings, run_metrics, &todo);
   SweepOutcome out;
   out.resumed = resumed.rows.size();
   out.jobs = std::max(1, std::min(effectiveJobs(settings.jobs), static_cast<int>(todo.jobs.size())));
@@ -334,10 +369,10 @@ SweepOutcome runSweep(const SweepSpec& spec, const SweepSettings& settings) {
   // 4. The runs, journaled to progress.csv as they finish.
   std::ofstream journal;
   if (!settings.out_dir.empty()) journal = startOutputDir(spec, settings, progress, resumed, &out);
-  runJobs(spec, settings, todo, selected, &journal, &out);
+  runJobs(spec, settings, todo, run_metrics, selected, &journal, &out);
 
   // 5. The deterministic outputs.
-  out.table = makeSweepTable(spec, out.records, todo.varied_values);
+  out.table = makeSweepTable(spec, out.records, todo.varied_values, run_metrics);
   if (!resumed.rows.empty()) out.table = mergeSweepTables({resumed, out.table}, {progress.csv.string(), "this run"});
   out.info = sweepInfo(spec, settings, selected, out);
   if (!settings.out_dir.empty()) finishOutputDir(settings, progress, out, &journal);

@@ -69,6 +69,37 @@ std::string mdCell(const std::string& s) {
   return out;
 }
 
+// The markdown table of `columns` for the rows in `order` (rankRows): rank, run, label,
+// status, then the columns; the best ok run in bold, its rank_by value too.
+void rankedTable(std::ostringstream* out, const SweepTable& table, const std::vector<size_t>& order,
+                 const std::vector<std::string>& columns, const std::string& rank_by) {
+  std::ostringstream& s = *out;
+  s << "| rank | run | label | status |";
+  for (const std::string& n : columns) s << " " << n << " |";
+  s << "\n|---:|---:|---|---|";
+  for (size_t i = 0; i < columns.size(); ++i) s << "---:|";
+  s << "\n";
+  size_t rank = 0;
+  for (size_t r : order) {
+    const bool ok = table.text(r, "status") == "ok";
+    const bool best = ok && rank == 0;
+    if (ok) ++rank;
+    const std::string b = best ? "**" : "";
+    s << "| " << (ok ? b + std::to_string(rank) + (best ? " (best)" : "") + b : std::string("-")) << " | "
+      << table.text(r, "index") << " | " << b << mdCell(table.text(r, "label")) << b << " | " << table.text(r, "status")
+      << " |";
+    for (const std::string& n : columns) {
+      std::string v = shortNumber(table.text(r, n));
+      if ((v.empty() || v == "nan") && n == "settle_time_s")
+        v = "not settled";  // as vmsim run prints it
+      else if (v.empty() || v == "nan")
+        v = "-";
+      s << " " << (best && n == rank_by ? "**" + v + "**" : v) << " |";
+    }
+    s << "\n";
+  }
+}
+
 }  // namespace
 
 int SweepTable::column(const std::string& name) const {
@@ -96,18 +127,32 @@ std::size_t SweepTable::rowIndex(std::size_t row) const {
   return static_cast<std::size_t>(std::stoull(text(row, "index")));
 }
 
-std::vector<std::string> sweepColumns(const std::vector<std::string>& varied_keys) {
+std::vector<std::string> sweepColumns(const std::vector<std::string>& varied_keys,
+                                      const std::vector<std::string>& run_metrics) {
   std::vector<std::string> c = kLeadColumns;
   c.insert(c.end(), varied_keys.begin(), varied_keys.end());
   for (const SweepMetric& m : sweepMetrics()) c.push_back(m.name);
+  c.insert(c.end(), run_metrics.begin(), run_metrics.end());
   c.push_back("reason");
   return c;
 }
 
+std::vector<std::string> runMetricColumns(const SweepTable& table) {
+  // After the last fixed metric, before reason.
+  const int last_fixed = table.column(sweepMetrics().back().name);
+  std::vector<std::string> out;
+  if (last_fixed < 0) return out;
+  for (size_t c = static_cast<size_t>(last_fixed) + 1; c < table.columns.size(); ++c) {
+    if (table.columns[c] != "reason") out.push_back(table.columns[c]);
+  }
+  return out;
+}
+
 SweepTable makeSweepTable(const SweepSpec& spec, const std::vector<SweepRunRecord>& records,
-                          const std::vector<std::vector<std::string>>& varied_values) {
+                          const std::vector<std::vector<std::string>>& varied_values,
+                          const std::vector<std::string>& run_metrics) {
   SweepTable t;
-  t.columns = sweepColumns(spec.varied_keys);
+  t.columns = sweepColumns(spec.varied_keys, run_metrics);
   std::vector<size_t> order(records.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return records[a].index < records[b].index; });
@@ -123,6 +168,10 @@ SweepTable makeSweepTable(const SweepSpec& spec, const std::vector<SweepRunRecor
       // No value (never settled; a run that failed before it had metrics): an empty field.
       const double v = m < r.metrics.size() ? r.metrics[m] : std::numeric_limits<double>::quiet_NaN();
       row.push_back(std::isnan(v) ? std::string() : formatNumber(v));
+    }
+    for (const std::string& name : run_metrics) {
+      const auto it = r.run_metrics.find(name);
+      row.push_back(it == r.run_metrics.end() || std::isnan(it->second) ? std::string() : formatNumber(it->second));
     }
     row.push_back(r.reason);
     t.rows.push_back(std::move(row));
@@ -226,10 +275,12 @@ SweepTable readSweepCsv(const std::string& path) {
 }
 
 std::vector<std::size_t> rankRows(const SweepTable& table, const std::string& rank_by) {
-  const int m = findSweepMetric(rank_by);
-  if (m < 0)
-    throw std::invalid_argument("rank_by '" + rank_by + "' is not a metric; metrics are: " + sweepMetricNames());
-  const bool lower = sweepMetrics()[static_cast<size_t>(m)].lower_is_better;
+  if (findSweepMetric(rank_by) < 0 && (!isRunMetricName(rank_by) || table.column(rank_by) < 0)) {
+    std::string names = sweepMetricNames();
+    for (const std::string& n : runMetricColumns(table)) names += ", " + n;
+    throw std::invalid_argument("rank_by '" + rank_by + "' is not a metric; metrics are: " + names);
+  }
+  const bool lower = sweepMetricLowerIsBetter(rank_by);
   std::vector<size_t> order(table.rows.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
   auto key = [&](size_t r) {
@@ -254,8 +305,7 @@ std::vector<std::size_t> plotRows(const SweepTable& table, const std::string& ra
 }
 
 std::string reportMarkdown(const SweepTable& table, const SweepInfo& info, bool link_plot) {
-  const int m = findSweepMetric(info.rank_by);
-  const bool lower = m >= 0 && sweepMetrics()[static_cast<size_t>(m)].lower_is_better;
+  const bool lower = sweepMetricLowerIsBetter(info.rank_by);
   std::map<std::string, size_t> by_status;
   for (size_t r = 0; r < table.rows.size(); ++r) ++by_status[table.text(r, "status")];
 
@@ -285,30 +335,13 @@ std::string reportMarkdown(const SweepTable& table, const SweepInfo& info, bool 
     const std::string n = sm.name;
     if (n != "control_ticks") metrics.push_back(n);
   }
-  s << "| rank | run | label | status |";
-  for (const std::string& n : metrics) s << " " << n << " |";
-  s << "\n|---:|---:|---|---|";
-  for (size_t i = 0; i < metrics.size(); ++i) s << "---:|";
-  s << "\n";
   const std::vector<size_t> order = rankRows(table, info.rank_by);
-  size_t rank = 0;
-  for (size_t r : order) {
-    const bool ok = table.text(r, "status") == "ok";
-    const bool best = ok && rank == 0;
-    if (ok) ++rank;
-    const std::string b = best ? "**" : "";
-    s << "| " << (ok ? b + std::to_string(rank) + (best ? " (best)" : "") + b : std::string("-")) << " | "
-      << table.text(r, "index") << " | " << b << mdCell(table.text(r, "label")) << b << " | " << table.text(r, "status")
-      << " |";
-    for (const std::string& n : metrics) {
-      std::string v = shortNumber(table.text(r, n));
-      if ((v.empty() || v == "nan") && n == "settle_time_s")
-        v = "not settled";  // as vmsim run prints it
-      else if (v.empty() || v == "nan")
-        v = "-";
-      s << " " << (best && n == info.rank_by ? "**" + v + "**" : v) << " |";
-    }
-    s << "\n";
+  rankedTable(&s, table, order, metrics, info.rank_by);
+  const std::vector<std::string> more = runMetricColumns(table);
+  if (!more.empty()) {
+    s << "\n## Task, joint, vehicle and effort metrics\n\nThe same runs in the same order (columns: see "
+         "docs/sweep.md; `-`: the run has no such value).\n\n";
+    rankedTable(&s, table, order, more, info.rank_by);
   }
   bool any_bad = false;
   for (size_t r = 0; r < table.rows.size(); ++r) {
@@ -323,6 +356,9 @@ std::string reportMarkdown(const SweepTable& table, const SweepInfo& info, bool 
   if (link_plot) {
     s << "\n![Position error norm of the runs against time](error_norm.png)\n";
     s << "\n![End-effector paths of the runs in the task plane](path.png)\n";
+    bool tasks = false;
+    for (const std::string& c : runMetricColumns(table)) tasks = tasks || c.rfind("task_", 0) == 0;
+    if (tasks) s << "\n![Error norm of each task of the stack, all runs](tasks.png)\n";
   }
   return s.str();
 }

@@ -47,12 +47,19 @@ struct SweepInfo {
   std::vector<std::string> common;  // "key=value" applied to every run
 };
 
-// The columns of results.csv for a sweep with these varied keys.
-std::vector<std::string> sweepColumns(const std::vector<std::string>& varied_keys);
+// The columns of results.csv for a sweep with these varied keys and run metrics (the sweep's
+// metrics beyond sweepMetrics(), sweep_metrics.h), after the fixed ones.
+std::vector<std::string> sweepColumns(const std::vector<std::string>& varied_keys,
+                                      const std::vector<std::string>& run_metrics = {});
 
-// One row per started record. `configs_text[i]` holds the varied keys' values of record i.
+// One row per started record. `varied_values[i]` holds the varied keys' values of record i;
+// `run_metrics` the sweep's run metric columns (a record without one: an empty cell).
 SweepTable makeSweepTable(const SweepSpec& spec, const std::vector<SweepRunRecord>& records,
-                          const std::vector<std::vector<std::string>>& varied_values);
+                          const std::vector<std::vector<std::string>>& varied_values,
+                          const std::vector<std::string>& run_metrics = {});
+
+// The table's run metric columns (those of sweepColumns' run_metrics), in column order.
+std::vector<std::string> runMetricColumns(const SweepTable& table);
 
 // CSV text (RFC 4180 quoting, '\n' line ends) and back. readSweepCsv throws std::runtime_error
 // naming path:line on malformed input.
@@ -68,7 +75,9 @@ std::vector<std::size_t> rankRows(const SweepTable& table, const std::string& ra
 // `max_curves`, else the best `max_curves` in rank order.
 std::vector<std::size_t> plotRows(const SweepTable& table, const std::string& rank_by, std::size_t max_curves);
 
-// link_plot: end with a link to error_norm.png (the caller draws it next to report.md).
+// link_plot: end with links to error_norm.png, path.png and, for a table with task metrics,
+// tasks.png (the caller draws them next to report.md). A table with run metrics gets a
+// second table of them, in the same rank order.
 std::string reportMarkdown(const SweepTable& table, const SweepInfo& info, bool link_plot = true);
 
 std::string sweepInfoJson(const SweepInfo& info);

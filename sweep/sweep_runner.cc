@@ -87,17 +87,20 @@ std::vector<SweepRunRecord> runSweepJobs(const std::vector<SweepJob>& jobs, cons
     SweepRunRecord& rec = records[i];  // each slot written by one thread only
     const auto start = std::chrono::steady_clock::now();
     MemoryObserver memory;
+    RunMetricsObserver run_metrics;
     RunOptions ro;
     ro.cancel = options.cancel;
     ro.allow_large = options.allow_large;
     if (options.share_models) ro.models = &models;
     ro.observers.push_back(&memory);
+    ro.observers.push_back(&run_metrics);
     if (!options.runs_dir.empty()) ro.out_dir = sweepRunDir(options.runs_dir, job.index);
     try {
       const RunResult r = runExperiment(job.config, ro);
       rec.status = toString(r.status);
       rec.reason = r.reason;
       rec.metrics = sweepMetricValues(r);
+      rec.run_metrics = run_metrics.values();
     } catch (const std::exception& e) {
       rec.status = "failed";
       rec.reason = e.what();

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,8 +27,10 @@ struct SweepRunRecord {
   std::string status;
   std::string reason;           // why it diverged / failed / was cancelled
   std::vector<double> metrics;  // sweepMetricValues(), in sweepMetrics() order
-  double wall_time = 0;         // [s]
-  long model_bytes = 0;         // mjModel + mjData buffers and stack of the run [bytes]
+  // The run's metrics beyond sweepMetrics() (RunMetricsObserver, sweep_metrics.h), by name.
+  std::map<std::string, double> run_metrics;
+  double wall_time = 0;  // [s]
+  long model_bytes = 0;  // mjModel + mjData buffers and stack of the run [bytes]
   bool started() const { return !status.empty(); }
 };
 

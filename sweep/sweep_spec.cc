@@ -150,7 +150,7 @@ class Parser {
     s.path = source_;
     parseBase(root, &s);
     s.name = parseName(root);
-    if (root["rank_by"]) s.rank_by = parseRankBy(root["rank_by"]);
+    if (root["rank_by"]) s.rank_by = parseRankBy(root["rank_by"], &s);
     if (root["set"]) s.common = overrides(root["set"]);
     const std::vector<Variant> variants = parseRuns(root);
     const Grid grid = parseGrid(root, variants);
@@ -217,18 +217,13 @@ class Parser {
     return name;
   }
 
-  // rank_by: one of sweepMetrics().
-  std::string parseRankBy(const YAML::Node& r) const {
-    const std::string v = r.IsScalar() ? r.Scalar() : valueText(r);
-    if (!r.IsScalar() || findSweepMetric(v) < 0) {
-      std::vector<std::string> names;
-      for (const SweepMetric& m : sweepMetrics()) names.push_back(m.name);
-      const std::string near = nearestWord(v, names);
-      fail(r, "rank_by",
-           "'" + clipForMessage(v) + "' is not a metric" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-               "; metrics are: " + sweepMetricNames());
-    }
-    return v;
+  // rank_by: a name; whether it is a metric of the sweep is known once its runs are loaded
+  // (checkRankBy), as the task, vehicle and effort metrics depend on them.
+  std::string parseRankBy(const YAML::Node& r, SweepSpec* s) const {
+    if (!r.IsScalar() || r.Scalar().empty())
+      fail(r, "rank_by", "'" + clipForMessage(valueText(r)) + "' is not a metric name; `vmsim sweep` lists them");
+    s->rank_by_where = markText(source_, r);
+    return r.Scalar();
   }
 
   // A `set:` mapping (the top level's or a run's) as overrides, keys checked, in file order.
@@ -394,6 +389,15 @@ class Parser {
 SweepSpec parseSweepString(const std::string& text, const std::string& source_name, const std::string& base_dir,
                            const std::vector<std::string>& extra) {
   return Parser(source_name, base_dir).parse(text, extra);
+}
+
+void checkRankBy(const SweepSpec& spec, const std::vector<std::string>& metrics) {
+  if (std::find(metrics.begin(), metrics.end(), spec.rank_by) != metrics.end()) return;
+  const std::string near = nearestWord(spec.rank_by, metrics);
+  throw ConfigError((spec.rank_by_where.empty() ? spec.path : spec.rank_by_where) + ": key 'rank_by': '" +
+                    clipForMessage(spec.rank_by) + "' is not a metric of this sweep" +
+                    (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                    "; its metrics are: " + join(metrics, ", "));
 }
 
 SweepSpec loadSweepFile(const std::string& path, const std::vector<std::string>& extra) {

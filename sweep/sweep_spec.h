@@ -8,7 +8,7 @@
 //   grid:                            # optional; the cartesian product of the lists
 //     controller.gain: [1, 10]
 //     controller.feedforward: [true, false]
-//   rank_by: rms_position_error_m    # optional; one of sweepMetrics()
+//   rank_by: rms_position_error_m    # optional; a metric of the sweep (checkRankBy)
 //
 // Runs = runs x grid: for each entry of `runs` (in order; one unnamed entry if absent), every
 // grid combination with the first grid key varying slowest and the last fastest. Each run is
@@ -47,7 +47,8 @@ struct SweepSpec {
   std::vector<std::string> varied_keys;  // keys that differ between runs: results.csv columns
   std::vector<SweepRun> runs;
   std::string rank_by = "rms_position_error_m";
-  std::string fingerprint;  // 16 hex digits over base text, runs and rank_by
+  std::string rank_by_where;  // "sweeps/a.yaml:12:10" where rank_by is given; "" = the default
+  std::string fingerprint;    // 16 hex digits over base text, runs and rank_by
 };
 
 // A sweep's name is a directory name, never a path: 1..100 of [A-Za-z0-9_.+-], not starting
@@ -61,6 +62,10 @@ extern const char* const kSweepNameRule;
 SweepSpec loadSweepFile(const std::string& path, const std::vector<std::string>& extra = {});
 SweepSpec parseSweepString(const std::string& text, const std::string& source_name, const std::string& base_dir,
                            const std::vector<std::string>& extra = {});
+
+// Throws ConfigError naming the file, line and column of rank_by, the key and the value unless
+// spec.rank_by is one of `metrics` (the sweep's: sweepMetrics() and its run metrics), listing them.
+void checkRankBy(const SweepSpec& spec, const std::vector<std::string>& metrics);
 
 // The run's typed config: loadConfigFile(spec.base_path, overrides). A ConfigError caused by an
 // override is re-thrown naming the sweep file's line (or the --set) and the run.

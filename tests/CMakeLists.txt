@@ -100,6 +100,7 @@ vmsim_add_test_binary(sim
 )
 
 vmsim_add_test_binary(sweep
+  sweep/sweep_metrics_test.cc
   sweep/sweep_results_test.cc
   sweep/sweep_runner_test.cc
   sweep/sweep_spec_test.cc

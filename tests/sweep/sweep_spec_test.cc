@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sweep/sweep.h"
 #include "tests/sweep/sweep_test_support.h"
 
 namespace vmsim {
@@ -142,8 +143,10 @@ TEST(SweepSpec, BadValueIsReportedAtItsSweepFileLineWithTheRun) {
 
 TEST(SweepSpec, RankByMustBeAMetric) {
   TempDir dir;
-  const std::string e = errorOf([&] { loadSweepFile(writeSweep(dir, "k.yaml", "rank_by: rms_position_error\n")); });
-  EXPECT_NE(e.find("k.yaml:2:10"), std::string::npos) << e;
+  // Which metrics a sweep has depends on its runs: checked once they are loaded, before any runs.
+  const SweepSpec spec = loadSweepFile(writeSweep(dir, "k.yaml", "rank_by: rms_position_error\n"));
+  const std::string e = errorOf([&] { runSweep(spec, SweepSettings{}); });
+  EXPECT_NE(e.find("k.yaml:2:10: key 'rank_by'"), std::string::npos) << e;
   EXPECT_NE(e.find("did you mean 'rms_position_error_m'"), std::string::npos) << e;
   EXPECT_EQ(loadSweepFile(writeSweep(dir, "k2.yaml", "rank_by: settle_time_s\n")).rank_by, "settle_time_s");
 }
