@@ -48,7 +48,7 @@ CommandRunner addMergeCommand(CLI::App& app) {
       std::cout << "merge " << m.info.name << ": " << m.table.rows.size() << " of " << m.info.total_runs
                 << " runs from " << a->dirs.size() << " directories; wrote " << a->out
                 << "/results.csv, report.md, sweep.json" << (note.empty() ? ", error_norm.png/.pdf, path.png/.pdf" : "")
-                << "\n";
+                << (note.empty() && hasTaskMetrics(m.table) ? ", tasks.png/.pdf" : "") << "\n";
       int code = kExitOk;
       if (!m.missing.empty()) {
         std::cerr << "vmsim merge: incomplete: " << m.missing.size() << " runs missing:";

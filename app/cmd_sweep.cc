@@ -99,7 +99,8 @@ CommandRunner addSweepCommand(CLI::App& app) {
       "sweep",
       "Run a parameter sweep (a base config plus a grid or list of overrides) on worker threads: writes "
       "OUT/results.csv, OUT/report.md (ranked), OUT/error_norm.png and path.png (all runs' error norms and "
-      "end-effector paths, each with a PDF copy), OUT/sweep.json, OUT/timing.csv. Exit 0 when every selected run was "
+      "end-effector paths, each with a PDF copy; for a stack sweep also tasks.png), OUT/sweep.json, OUT/timing.csv. "
+      "Exit 0 when every selected run was "
       "recorded ok or diverged, 1 when a run failed (its outputs could not be written), 130 on Ctrl-C.");
   cmd->add_option("sweep", a->sweep, "Sweep file (YAML; see docs/sweep.md)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", a->out, "Output directory (default: out/sweeps/<sweep name>)");

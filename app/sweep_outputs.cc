@@ -10,6 +10,13 @@
 namespace vmsim::app {
 namespace fs = std::filesystem;
 
+bool hasTaskMetrics(const SweepTable& table) {
+  for (const std::string& c : runMetricColumns(table)) {
+    if (c.rfind("task_", 0) == 0) return true;
+  }
+  return false;
+}
+
 std::string drawSweepPlots(const SweepTable& table, const std::string& rank_by, const std::vector<std::string>& roots,
                            const std::string& out_dir, std::size_t max_curves, bool log_y) {
   std::vector<std::pair<std::string, std::string>> logs, dirs;
@@ -43,6 +50,7 @@ std::string drawSweepPlots(const SweepTable& table, const std::string& rank_by, 
   o.height = 700;
   render::writeErrorOverlayPlot(logs, (fs::path(out_dir) / "error_norm.png").string(), o);
   render::writePathOverlayPlot(dirs, (fs::path(out_dir) / "path.png").string(), o);
+  if (hasTaskMetrics(table)) render::writeTasksOverlayPlot(dirs, (fs::path(out_dir) / "tasks.png").string(), o);
   return "";
 }
 

@@ -1,6 +1,6 @@
 // The app-side outputs of a sweep that need render/: the overlay figures of the runs' error
-// norms (error_norm.png/.pdf) and end-effector paths (path.png/.pdf) from their run directories,
-// and the run logs written only for them.
+// norms (error_norm.png/.pdf), end-effector paths (path.png/.pdf) and, for a stack sweep, task
+// errors (tasks.png/.pdf) from their run directories, and the run logs written only for them.
 #pragma once
 
 #include <cstddef>
@@ -13,8 +13,12 @@
 
 namespace vmsim::app {
 
+// Whether the table has task metrics (task_<name>_...): a sweep whose stack has more than one level.
+bool hasTaskMetrics(const SweepTable& table);
+
 // Draws pos_err vs t and the paths of plotRows(table, rank_by, max_curves) into
-// out_dir/error_norm.png and out_dir/path.png (each with its vector copy), reading each run
+// out_dir/error_norm.png and out_dir/path.png, and with task metrics each task's error into
+// out_dir/tasks.png (render::writeTasksOverlayPlot; each with its vector copy), reading each run
 // from the first of <roots>/runs/<index>/ that holds a log.csv; log_y: logarithmic error axis.
 // Returns "" on success, else why it was not drawn (e.g. missing logs); throws
 // std::runtime_error if gnuplot fails.

@@ -3,6 +3,8 @@
 #include <iomanip>
 #include <vector>
 
+#include "app/sweep_outputs.h"
+
 namespace vmsim::app {
 
 SweepStatusCounts sweepStatusCounts(const SweepOutcome& outcome) {
@@ -55,7 +57,8 @@ void printSweepReport(std::ostream& out, const SweepSpec& spec, const Shard& sha
         << " = " << t.text(ranked[0], spec.rank_by) << "\n";
   }
   out << "  wrote " << files.out_dir << "/results.csv, report.md, sweep.json, timing.csv"
-      << (files.plots ? ", error_norm.png/.pdf, path.png/.pdf" : "") << (files.run_logs ? ", runs/<index>/" : "")
+      << (files.plots ? ", error_norm.png/.pdf, path.png/.pdf" : "")
+      << (files.plots && hasTaskMetrics(t) ? ", tasks.png/.pdf" : "") << (files.run_logs ? ", runs/<index>/" : "")
       << "\n";
 }
 

@@ -1,5 +1,6 @@
 #include "render/run_plots.h"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <stdexcept>
@@ -171,6 +172,64 @@ void writeErrorOverlayPlot(const std::vector<std::pair<std::string, std::string>
     positive = positive || anyPositive(fig.panels[0].series.back().y);
   }
   fig.panels[0].log_y = o.log_y && positive;
+  writeFigure(fig, out_png, o);
+}
+
+namespace {
+
+// One panel per task of the runs (first-seen order), each run's curve in its own palette entry.
+Figure tasksOverlayFigure(const std::vector<std::pair<std::string, std::string>>& runs) {
+  Figure fig;
+  fig.title = "Task errors of the stack, " + std::to_string(runs.size()) + " runs (highest priority first)";
+  fig.xlabel = "time [s]";
+  const std::string ee_space = summaryTask(runs.front().second);
+  std::map<std::string, std::size_t> panel_of;  // task -> panel
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const CsvLog log = readCsvLog(runFile(runs[r].second, "log.csv"));
+    for (const std::string& col : log.namesWithPrefix("err_")) {
+      const std::string task = col.substr(4);
+      if (panel_of.count(task) == 0) {
+        panel_of[task] = fig.panels.size();
+        const std::string unit = taskErrorUnit(task, ee_space);
+        fig.panels.push_back({task + " error [" + (unit.empty() ? "mixed" : unit) + "]", false, {}});
+      }
+      PlotSeries c = curve("", log.column("t"), log.column(col));
+      c.palette_index = static_cast<int>(r);
+      fig.panels[panel_of[task]].series.push_back(std::move(c));
+    }
+  }
+  if (fig.panels.empty()) throw std::runtime_error("tasks overlay: the runs' logs have no err_<task> column");
+  return fig;
+}
+
+}  // namespace
+
+void writeTasksOverlayPlot(const std::vector<std::pair<std::string, std::string>>& runs, const std::string& out_png,
+                           const PlotOptions& o) {
+  if (runs.empty()) throw std::runtime_error("tasks overlay '" + out_png + "': no runs given");
+  Figure fig = tasksOverlayFigure(runs);
+  PlotPanel& first = fig.panels.front();
+  for (std::size_t r = 0; r < runs.size(); ++r) {  // the runs' legend, in the first panel
+    bool drawn = false;
+    for (PlotSeries& c : first.series) {
+      if (c.palette_index == static_cast<int>(r)) {
+        c.title = runs[r].first;
+        drawn = true;
+      }
+    }
+    if (drawn) continue;
+    PlotSeries entry = curve(runs[r].first, {}, {});  // a legend entry only: the run lacks this task
+    const CurveStyle st = paletteStyle(static_cast<int>(r));
+    entry.color = st.color;
+    entry.dash = st.dash;
+    entry.palette_index = static_cast<int>(r);
+    first.series.push_back(std::move(entry));
+  }
+  std::stable_sort(first.series.begin(), first.series.end(),  // the legend in run order
+                   [](const PlotSeries& a, const PlotSeries& b) { return a.palette_index < b.palette_index; });
+  for (PlotPanel& p : fig.panels) {
+    for (const PlotSeries& c : p.series) p.log_y = p.log_y || anyPositive(c.y);
+  }
   writeFigure(fig, out_png, o);
 }
 

@@ -36,6 +36,15 @@ std::vector<std::string> writeRunPlots(const std::string& run_dir, const PlotOpt
 void writeErrorOverlayPlot(const std::vector<std::pair<std::string, std::string>>& runs, const std::string& out_png,
                            const PlotOptions& options = {});
 
+// The tasks overlay of a stack sweep: each stack level's error norm (err_<task>) of several
+// runs = {(legend label, run directory), ...} against time, one panel per task (in first-seen
+// order over the runs; its unit from taskErrorUnit and the first run's summary.json), on a log
+// axis where a panel has a positive value, one colour per run (the runs' legend in the first
+// panel). A run without a task has no curve in its panel. Throws std::runtime_error for no run
+// or no err_ column.
+void writeTasksOverlayPlot(const std::vector<std::pair<std::string, std::string>>& runs, const std::string& out_png,
+                           const PlotOptions& options = {});
+
 // The unit of a log column: from <run_dir>/summary.json's "columns" when it lists the name,
 // else from the naming scheme (zeta_ of a vehicle's linear DOFs: m/s; other zeta_: rad/s).
 std::string columnUnit(const std::string& run_dir, const std::string& column);

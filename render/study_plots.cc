@@ -10,6 +10,7 @@
 #include "core/config/config.h"
 #include "sim/controller_setup.h"
 #include "sim/plant.h"
+#include "sim/vehicles/floating_base.h"
 
 namespace vmsim::render {
 namespace {
@@ -175,11 +176,13 @@ Figure vehicleFigure(const CsvLog& log, const std::map<std::string, std::string>
   return f;
 }
 
-// +-limit as thin dashed lines: grey "limit" where every curve of the panel has the same one,
-// else in the colour of its curve (palette entry `palette`).
-void addLimitLines(PlotPanel* p, const std::vector<double>& t, double limit, const std::string& title, int palette) {
+// +upper and -lower as thin dashed lines: grey "limit" where every curve of the panel has the
+// same ones, else in the colour of its curve (palette entry `palette`).
+void addLimitLines(PlotPanel* p, const std::vector<double>& t, std::pair<double, double> limit,
+                   const std::string& title, int palette) {
   for (const double sign : {1.0, -1.0}) {
-    p->series.push_back(curve(sign > 0 ? title : "", {t.front(), t.back()}, constant(2, sign * limit)));
+    const double at = sign > 0 ? limit.first : -limit.second;
+    p->series.push_back(curve(sign > 0 ? title : "", {t.front(), t.back()}, constant(2, at)));
     p->series.back().color = palette < 0 ? kRangeGrey : paletteStyle(palette).color;
     p->series.back().dash = 2;
     p->series.back().line_width = 1.2;
@@ -187,29 +190,38 @@ void addLimitLines(PlotPanel* p, const std::vector<double>& t, double limit, con
   p->y_pad = 0.06;  // the lines off the frame
 }
 
+// "+-80", or "+50 / -40" for a range that is not symmetric.
+std::string limitText(std::pair<double, double> limit) {
+  if (limit.first == limit.second) return "+-" + shortNumber(limit.first);
+  return "+" + shortNumber(limit.first) + " / -" + shortNumber(limit.second);
+}
+
 // Columns `prefix`* into panels "label [unit]", each with its limit where the model has one.
 void addEffortPanels(Figure* f, const CsvLog& log, const RunModelInfo& model,
                      const std::map<std::string, std::string>& units, const std::string& prefix,
                      const std::string& label) {
   const std::vector<double>& t = log.column("t");
-  std::map<std::string, std::vector<std::pair<int, double>>> limits;  // panel -> (palette, limit)
+  using Limit = std::pair<double, double>;                           // +upper, -lower magnitudes
+  std::map<std::string, std::vector<std::pair<int, Limit>>> limits;  // panel -> (palette, limit)
   for (const std::string& col : log.namesWithPrefix(prefix)) {
     const std::string ylabel = withUnit(label, unitOf(units, col));
     PlotPanel& p = panelFor(f, ylabel, false);
     const int palette = nextPalette(p);
     addCurve(&p, col.substr(prefix.size()), t, log.column(col));
     const auto lim = model.effort_limit.find(col);
-    limits[ylabel].emplace_back(palette, lim == model.effort_limit.end() ? NAN : lim->second);
+    const auto lower = model.effort_lower.find(col);
+    const double up = lim == model.effort_limit.end() ? NAN : lim->second;
+    limits[ylabel].emplace_back(palette, Limit{up, lower == model.effort_lower.end() ? up : lower->second});
   }
   for (const auto& [ylabel, list] : limits) {
     PlotPanel& p = panelFor(f, ylabel, false);
     const bool same = std::all_of(list.begin(), list.end(), [&](const auto& e) { return e.second == list[0].second; });
-    if (same && std::isfinite(list[0].second)) {
-      addLimitLines(&p, t, list[0].second, "limit +-" + shortNumber(list[0].second), -1);
+    if (same && std::isfinite(list[0].second.first)) {
+      addLimitLines(&p, t, list[0].second, "limit " + limitText(list[0].second), -1);
       continue;
     }
     for (const auto& [palette, limit] : list) {
-      if (std::isfinite(limit))
+      if (std::isfinite(limit.first))
         addLimitLines(&p, t, limit, p.series[static_cast<std::size_t>(palette)].title + " limit", palette);
     }
   }
@@ -217,9 +229,10 @@ void addEffortPanels(Figure* f, const CsvLog& log, const RunModelInfo& model,
 
 Figure effortFigure(const CsvLog& log, const RunModelInfo& model, const std::map<std::string, std::string>& units) {
   Figure f;
-  f.title = "Effort: joint torques, thrust wrench, wheel commands";
+  f.title = "Effort: joint torques, thrusts and their wrench, wheel commands";
   f.xlabel = "time [s]";
   addEffortPanels(&f, log, model, units, "tau_", "joint effort");
+  addEffortPanels(&f, log, model, units, "thrust_", "thrust");
   addEffortPanels(&f, log, model, units, "wrench_", "thrust wrench");
   addEffortPanels(&f, log, model, units, "wheel_cmd_", "wheel command");
   return f;
@@ -262,6 +275,21 @@ void addWheelLimits(const mjModel* m, const Plant& plant, RunModelInfo* info) {
   }
 }
 
+// A floating base's thrusters: thrust_<name> = gain x ctrl within gain x ctrlrange (forward
+// and reverse differ: 50 N and 40 N on mjcf/rov8_arm4.xml; an unlimited ctrl has no limit).
+void addThrustLimits(const Plant& plant, RunModelInfo* info) {
+  const auto* floating = dynamic_cast<const FloatingBase*>(plant.vehicle());
+  if (floating == nullptr) return;
+  const ThrusterLayout& t = floating->thrusters();
+  for (int j = 0; j < t.size(); ++j) {
+    const double a = t.gain[j] * t.hi[j], b = t.gain[j] * t.lo[j];  // the thrust at the ctrl bounds
+    if (!std::isfinite(a) || !std::isfinite(b)) continue;
+    const std::string col = "thrust_" + t.names[static_cast<std::size_t>(j)];
+    info->effort_limit[col] = std::max(0.0, std::max(a, b));
+    info->effort_lower[col] = std::max(0.0, -std::min(a, b));
+  }
+}
+
 }  // namespace
 
 RunModelInfo runModelInfo(const std::string& run_dir) {
@@ -289,6 +317,7 @@ RunModelInfo runModelInfo(const std::string& run_dir) {
       if (std::isfinite(lim)) info.effort_limit["tau_" + j.name] = lim;
     }
     addWheelLimits(m, plant, &info);
+    addThrustLimits(plant, &info);
   } catch (const std::exception&) {
     return {};  // no config, or a model that moved: the figures draw without bands
   }

@@ -10,10 +10,10 @@
 //            (bands only where config.effective.yaml and the model still load)
 //   vehicle  a moving base (vehicle_x .. vehicle_yaw vary): position, attitude, altitude
 //            (where the log has an `altitude` column), measured nu against commanded zeta
-//   effort   dynamic mode (tau_<joint>, wrench_<axis>, wheel_cmd_<wheel>): joint torques
-//            (forces), the thrusters' body wrench and the wheel commands, one panel per kind
-//            and unit, the model's limits (actuator force or control ranges, low_level.torque_limit)
-//            as dashed lines
+//   effort   dynamic mode (tau_<joint>, thrust_<thruster>, wrench_<axis>, wheel_cmd_<wheel>):
+//            joint torques (forces), each thruster's thrust, the thrusters' body wrench and the
+//            wheel commands, one panel per kind and unit, the model's limits (actuator force or
+//            control ranges, low_level.torque_limit, a thruster's gain x ctrlrange) as dashed lines
 #pragma once
 
 #include <map>
@@ -27,14 +27,15 @@ namespace vmsim::render {
 
 // What the figures take from the run's model: per controlled arm joint its range (lo > hi:
 // unlimited) and the joint_limits task's margin (0: no such task); per effort column the
-// magnitude of its limit.
+// magnitude of its limit (and of its negative one where they differ).
 struct RunModelInfo {
   struct Joint {
     std::string name;
     double lo = 1, hi = 0, margin = 0;
   };
   std::vector<Joint> joints;
-  std::map<std::string, double> effort_limit;  // "tau_a1" -> 87 [N m]
+  std::map<std::string, double> effort_limit;  // "tau_a1" -> 87 [N m]: drawn at +-87
+  std::map<std::string, double> effort_lower;  // where the negative limit differs: "thrust_t1" -> 40 [N]
 };
 
 // Read from <run_dir>/config.effective.yaml and the model it names; empty where either does

@@ -56,6 +56,49 @@ TEST(SweepCli, WritesResultsReportAndOverlayPlot) {
   EXPECT_TRUE(fs::exists(dir / "out/timing.csv"));
 }
 
+// A stack sweep (more than one level) gets the tasks overlay and its link; a one-task sweep neither.
+TEST(SweepCli, TasksOverlayOnlyForAStackSweep) {
+  VMSIM_SKIP_WITHOUT("gnuplot", "gnuplot-nox");
+  TempDir dir;
+  const std::string stack =
+      writeSweep(dir, "stack.yaml",
+                 "set: {sim.duration: 0.3}\n"
+                 "runs:\n"
+                 "  - {label: ee only, set: {tasks: [{type: ee}]}}\n"
+                 "  - {label: ee > attitude, set: {tasks: [{type: ee}, {type: vehicle_attitude}]}}\n"
+                 "rank_by: task_vehicle_attitude_final_error\n",
+                 "uvms_task_priority.yaml");
+  const Ran r = vmsim("sweep " + stack + " --out " + (dir / "stack"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("tasks.png/.pdf"), std::string::npos) << r.output;
+  const std::string png = readText(dir / "stack/tasks.png");
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_TRUE(fs::exists(dir / "stack/tasks.pdf"));
+  EXPECT_NE(readText(dir / "stack/report.md").find("(tasks.png)"), std::string::npos);
+  const std::string one = writeSweep(dir, "one.yaml", "set: {sim.duration: 0.3}\ngrid:\n  controller.gain: [1, 2]\n");
+  ASSERT_EQ(vmsim("sweep " + one + " -q --out " + (dir / "one")).exit_code, 0);
+  EXPECT_TRUE(fs::exists(dir / "one/error_norm.png"));
+  EXPECT_FALSE(fs::exists(dir / "one/tasks.png"));
+  EXPECT_EQ(readText(dir / "one/report.md").find("tasks.png"), std::string::npos);
+}
+
+// rank_by a name that is not a metric of this sweep: exit 2 before any run, naming the file,
+// line, column, key and value, and listing the sweep's own metrics.
+TEST(SweepCli, AnUnknownRankByIsExit2ListingTheSweepsMetrics) {
+  TempDir dir;
+  const std::string sweep =
+      writeSweep(dir, "rank.yaml", "set: {sim.duration: 0.3}\nrank_by: peak_thrust\n", "rov8_task_priority.yaml");
+  const Ran r = vmsim("sweep " + sweep + " --out " + (dir / "out"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("rank.yaml:3:10: key 'rank_by': 'peak_thrust' is not a metric of this sweep (did you mean "
+                          "'peak_thrust_N'?); its metrics are: rms_position_error_m,"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("task_joint_limits_rms_error"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 TEST(SweepCli, Jobs1AndJobs2AreByteIdentical) {
   TempDir dir;
   const std::string sweep = writeSweep(dir, "grid.yaml", kGrid);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <optional>
 
 #include <gtest/gtest.h>
@@ -148,6 +149,40 @@ TEST(StudyFigures, EffortWithTheLimitsAsLinesAtPlusMinusTheirValue) {
   ASSERT_EQ(f->panels[1].series.size(), 4u);
   EXPECT_EQ(f->panels[1].series[2].title, "limit +-40");
   EXPECT_GT(f->panels[1].y_pad, 0.0);  // the lines drawn inside the frame
+}
+
+TEST(StudyFigures, ThrustsAgainstTheirForwardAndReverseLimits) {
+  const CsvLog log = makeLog({"thrust_a", "thrust_b", "wrench_surge"}, ramp);
+  RunModelInfo model;
+  model.effort_limit = {{"thrust_a", 50.0}, {"thrust_b", 50.0}};
+  model.effort_lower = {{"thrust_a", 40.0}, {"thrust_b", 40.0}};
+  const std::optional<Figure> f = find(
+      studyFigures(log, model, "position", {{"thrust_a", "N"}, {"thrust_b", "N"}, {"wrench_surge", "N"}}), "effort");
+  ASSERT_TRUE(f);
+  ASSERT_EQ(f->panels.size(), 2u);
+  EXPECT_EQ(f->panels[0].ylabel, "thrust [N]");
+  ASSERT_EQ(f->panels[0].series.size(), 4u);
+  EXPECT_EQ(f->panels[0].series[2].title, "limit +50 / -40");
+  EXPECT_EQ(f->panels[0].series[2].y, (std::vector<double>{50.0, 50.0}));
+  EXPECT_EQ(f->panels[0].series[3].y, (std::vector<double>{-40.0, -40.0}));
+  EXPECT_EQ(f->panels[1].ylabel, "thrust wrench [N]");
+  EXPECT_EQ(f->panels[1].series.size(), 1u);  // the wrench has no limit of its own
+}
+
+TEST(RunModelInfo, ThrusterLimitsOfADynamicFloatingBaseFromItsModel) {
+  const std::string dir = testing::makeTempDir();
+  std::ifstream in(std::string(VMSIM_SOURCE_DIR) + "/configs/rov8_task_priority.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("../mjcf/"), 8, std::string(VMSIM_SOURCE_DIR) + "/mjcf/");
+  std::ofstream(dir + "/config.effective.yaml") << text;
+  const RunModelInfo info = runModelInfo(dir);
+  // mjcf/rov8_arm4.xml: eight thrusters, ctrlrange -40 .. 50 at gear 1: 50 N forward, 40 N reverse.
+  for (const char* t : {"front_right", "rear_left", "vert_front_left", "vert_rear_right"}) {
+    ASSERT_EQ(info.effort_limit.count(std::string("thrust_") + t), 1u) << t;
+    EXPECT_DOUBLE_EQ(info.effort_limit.at(std::string("thrust_") + t), 50.0);
+    EXPECT_DOUBLE_EQ(info.effort_lower.at(std::string("thrust_") + t), 40.0);
+  }
+  std::system(("rm -rf '" + dir + "'").c_str());
 }
 
 // What the figures read from a run directory's config.effective.yaml and the model it names.
