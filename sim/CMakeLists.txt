@@ -43,6 +43,8 @@ add_library(vmsim_sim STATIC
   vehicles/vehicle.cc
   vehicles/vehicle_velocity_controller.cc
   vehicles/wheeled_base.cc
+  # new files last: one added in the middle moves others into other unity batches
+  model/urdf_colors.cc
 )
 target_link_libraries(vmsim_sim PUBLIC vmsim_core mujoco::mujoco nlohmann_json::nlohmann_json tinyxml2::tinyxml2
   PRIVATE vmsim_warnings)

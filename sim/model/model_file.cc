@@ -11,6 +11,7 @@
 #include "sim/model/mjcf_compat.h"
 #include "sim/model/model_numbers.h"
 #include "sim/model/urdf_check.h"
+#include "sim/model/urdf_colors.h"
 #include "sim/model/urdf_meshes.h"
 
 namespace vmsim {
@@ -137,6 +138,7 @@ LoadedModel loadModelFile(const std::string& path, const ModelFileOptions& optio
   std::string error;
   mjModel* m = compile(path, tree.files, meshes, &error);
   if (!m) refuse(path, out.format, error, &tree.files, meshes);
+  if (out.format == ModelFormat::Urdf) applyUrdfColors(main, m);
   out.model.reset(m);
   return out;
 }

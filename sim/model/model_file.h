@@ -5,7 +5,8 @@
 //   - MJCF written for newer MuJoCo is rewritten in memory by the table of mjcf_compat.h.
 //   - URDF: checked by vmsim first (sim/model/urdf_check.h); its mesh paths resolved by vmsim
 //     (sim/model/urdf_meshes.h); fixed links stay bodies (<compiler fusestatic="false"/> is
-//     added unless the file sets it), so a tool link can be the end effector (model.body).
+//     added unless the file sets it), so a tool link can be the end effector (model.body);
+//     its <material> colours set on the compiled geoms (sim/model/urdf_colors.h).
 //   - MuJoCo's own parse and compile errors (missing mesh, zero mass, ...) become a
 //     ConfigError "<file>: MuJoCo 2.2.2 cannot load the model: <its message>", with the file
 //     and line of the element concerned where MuJoCo names none (sim/model/load_error.h); a
