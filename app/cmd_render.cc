@@ -1,9 +1,11 @@
 // vmsim render: the run of `vmsim run` with a RenderObserver attached -> OUT/video.mp4
 // (or OUT/frames/frame_NNNNNN.png), besides OUT/log.csv and OUT/summary.json.
 // vmsim plot: the run figures of a finished run.
+#include <atomic>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "app/commands.h"
@@ -13,6 +15,7 @@
 #include "core/config/config.h"
 #include "core/io/atomic_file.h"
 #include "core/io/output_lock.h"
+#include "render/framing.h"
 #include "render/png_writer.h"
 #include "render/progress_bar.h"
 #include "render/render_observer.h"
@@ -66,9 +69,25 @@ FrameOutput openFrameOutput(const std::string& out, const VideoArgs& video, Fram
   return o;
 }
 
+// The free camera frames the robot over the whole run: the run once without outputs first
+// (RunFraming collects the box), so the rendered run's camera is known at its first frame.
+std::optional<render::Box> frameTheRun(const Config& config, const RenderArgs& a, ModelCache* models,
+                                       const std::atomic<bool>* cancel) {
+  if (a.video.camera != "free") return std::nullopt;
+  render::RunFraming framing;
+  RunOptions options;
+  options.allow_large = a.allow_large;
+  options.models = models;
+  options.observers.push_back(&framing);
+  options.cancel = cancel;
+  (void)runExperiment(config, options);
+  return framing.box();
+}
+
 int runRenderCommand(const RenderArgs& a) {
   const FrameSize size = parseFrameSize(a.video.size);
   checkFps(a.video.fps);
+  render::RenderSettings settings = renderSettings(a.video, size);  // checks --overlay
   const std::string path = a.config.empty() ? defaultConfigPath() : a.config;
   const Config config = loadConfigFile(path, a.sets);
   const long frames = checkedFrameCount(config, a.video.fps);
@@ -79,17 +98,18 @@ int runRenderCommand(const RenderArgs& a) {
   preflightRun(config, a.allow_large, &models);
   if (!a.video.png) requireFfmpeg(a.out);
   const OutputLock lock(a.out);  // creates --out; a second vmsim on it is refused (exit 2)
+  InterruptGuard interrupt(
+      "\nvmsim render: interrupted; finishing the video of the frames so far (Ctrl-C again to abort)\n");
+  settings.framing = frameTheRun(config, a, &models, interrupt.flag());
   const FrameOutput output = openFrameOutput(a.out, a.video, size);
   render::ProgressBar bar(frames, "render");
-  render::RenderObserver observer(output.sink.get(), renderSettings(a.video, size), &bar);
+  render::RenderObserver observer(output.sink.get(), settings, &bar);
 
   RunOptions options;
   options.out_dir = a.out;
   options.allow_large = a.allow_large;
   options.models = &models;
   options.observers.push_back(&observer);
-  InterruptGuard interrupt(
-      "\nvmsim render: interrupted; finishing the video of the frames so far (Ctrl-C again to abort)\n");
   options.cancel = interrupt.flag();
   const RunResult r = runExperiment(config, options);
   output.sink->close();  // waits for ffmpeg; throws (and leaves no video.mp4) if it failed

@@ -2,6 +2,7 @@
 // vmsim export: the run's states as MJCF keyframes. Both read the run directory under its
 // lock, check its log against its config (render/log_replay.h), and never write over what
 // they read or over a run's outputs (app/replay_paths.h).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "app/replay_paths.h"
 #include "core/io/atomic_file.h"
 #include "core/io/number_format.h"
+#include "render/framing.h"
 #include "render/log_replay.h"
 #include "render/png_writer.h"
 #include "render/progress_bar.h"
@@ -68,6 +70,26 @@ std::unique_ptr<render::FrameSink> openReplaySink(const std::string& out, const 
   return std::make_unique<render::VideoSink>(*written, size.width, size.height, vo);
 }
 
+// The box of the robot over the logged ticks (render/framing.h) for the free camera; the
+// plant is left at the initial pose it had.
+render::Box replayFraming(render::LoggedRun& run) {
+  mjData* d = run.plant().data();
+  const mjModel* m = run.plant().model();
+  const std::vector<mjtNum> qpos(d->qpos, d->qpos + m->nq);
+  const std::vector<mjtNum> mocap_pos(d->mocap_pos, d->mocap_pos + 3 * m->nmocap);
+  const std::vector<mjtNum> mocap_quat(d->mocap_quat, d->mocap_quat + 4 * m->nmocap);
+  render::RunFraming framing;
+  framing.onStart(run.plant(), run.config());
+  for (std::size_t r = 0; r < run.rows(); ++r) {
+    run.applyRow(r);
+    framing.onTick(run.plant(), run.tick(r));
+  }
+  std::copy(qpos.begin(), qpos.end(), d->qpos);
+  std::copy(mocap_pos.begin(), mocap_pos.end(), d->mocap_pos);
+  std::copy(mocap_quat.begin(), mocap_quat.end(), d->mocap_quat);
+  return framing.box();
+}
+
 // The same calls the run made: the initial pose, then every logged tick, then the end.
 long replayFrames(render::LoggedRun& run, render::RenderObserver* observer) {
   run.plant().refreshKinematics();  // the initial pose, as the run had it at onStart
@@ -83,6 +105,7 @@ long replayFrames(render::LoggedRun& run, render::RenderObserver* observer) {
 int runReplayCommand(const ReplayArgs& a) {
   const FrameSize size = parseFrameSize(a.video.size);
   checkFps(a.video.fps);
+  render::RenderSettings settings = renderSettings(a.video, size);  // checks --overlay
   checkRunDirectory(a.dir);
   const std::string out = a.out.empty() ? a.dir : a.out;
   checkReplayOut(out, a.dir);
@@ -96,7 +119,8 @@ int runReplayCommand(const ReplayArgs& a) {
   std::string written;
   const std::unique_ptr<render::FrameSink> sink = openReplaySink(out, a.video, size, &written);
   render::ProgressBar bar(a.quiet ? 0 : frames, "replay", a.quiet ? -1 : 2);
-  render::RenderObserver observer(sink.get(), renderSettings(a.video, size), &bar);
+  if (a.video.camera == "free") settings.framing = replayFraming(run);
+  render::RenderObserver observer(sink.get(), settings, &bar);
   const long drawn = replayFrames(run, &observer);
   sink->close();
   bar.finish();

@@ -26,6 +26,10 @@ void addVideoOptions(CLI::App* cmd, VideoArgs* video) {
       ->capture_default_str();
   cmd->add_flag("--png", video->png, "Write PNG frames OUT/frames/frame_000000.png ... instead of video.mp4");
   cmd->add_flag("--no-shadows", video->no_shadows, "Render without shadows and reflections (faster)");
+  cmd->add_option("--overlay", video->overlay,
+                  "Text in the frames: full (time, errors, gains, method, feedforward; top-left), compact (time "
+                  "and position error in a small font, bottom-left corner) or none")
+      ->capture_default_str();
 }
 
 render::RenderSettings renderSettings(const VideoArgs& video, FrameSize size) {
@@ -36,6 +40,7 @@ render::RenderSettings renderSettings(const VideoArgs& video, FrameSize size) {
   rs.camera = video.camera;
   rs.shadows = !video.no_shadows;
   rs.reflections = !video.no_shadows;
+  rs.overlay = render::parseOverlayMode(video.overlay);
   return rs;
 }
 

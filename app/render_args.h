@@ -30,12 +30,14 @@ struct VideoArgs {
   std::string camera = "free";   // free, follow, follow:<body> or a camera of the model
   bool png = false;              // PNG frames OUT/frames/frame_NNNNNN.png instead of OUT/video.mp4
   bool no_shadows = false;       // no shadows and no reflections (faster)
+  std::string overlay = "full";  // full, compact or none (render::parseOverlayMode)
 };
 
-// --fps, --size, --camera, --png, --no-shadows.
+// --fps, --size, --camera, --png, --no-shadows, --overlay.
 void addVideoOptions(CLI::App* cmd, VideoArgs* video);
 
 // The RenderObserver's settings for the video options at `size` (parseFrameSize(video.size)).
+// Throws std::invalid_argument (exit 2) for a bad --overlay.
 render::RenderSettings renderSettings(const VideoArgs& video, FrameSize size);
 
 // "WIDTHxHEIGHT", both even and within the limits above; throws std::invalid_argument

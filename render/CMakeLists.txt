@@ -28,6 +28,7 @@ add_library(vmsim_render STATIC
   study_plots.cc
   subprocess.cc
   video_sink.cc
+  framing.cc  # last, as in sim/CMakeLists.txt
 )
 target_include_directories(vmsim_render PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${VMSIM_OSMESA_INCLUDE_DIR})

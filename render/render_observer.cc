@@ -11,8 +11,9 @@
 namespace vmsim::render {
 namespace {
 
-constexpr double kTimeEps = 1e-9;   // [s] tick time vs frame time comparisons
-constexpr double kFrameEps = 1e-6;  // [frames] in the frame count rule
+constexpr double kTimeEps = 1e-9;       // [s] tick time vs frame time comparisons
+constexpr double kFrameEps = 1e-6;      // [frames] in the frame count rule
+constexpr double kFramingMargin = 0.1;  // of the frame's half-width / half-height on every side
 
 std::string formatNumbers(const std::vector<double>& v) {
   std::string text;
@@ -89,101 +90,79 @@ CameraSpec resolveCamera(const std::string& text, const Plant& plant, const Conf
 
 namespace {
 
-// The distance [m] at which a sphere of `radius` fills the narrower field of view, 10% margin.
-double fitDistance(const mjModel* m, double radius, double aspect) {
-  const double half_v = 0.5 * m->vis.global.fovy * M_PI / 180.0;
-  const double half_h = std::atan(std::max(aspect, 1e-3) * std::tan(half_v));
-  return 1.1 * radius / std::sin(std::min(half_v, half_h));
-}
-
-// The arm seen from its side, riding with the vehicle: a tracking camera on the first arm
-// joint's body (lookat = the arm's centre of mass), at the distance that fits the arm's reach
-// (its geoms at the initial pose around their centre), looking across the arm's initial
-// direction (azimuth = arm heading - 60 deg) from slightly above (floating base: -8 deg, the
-// arm hangs under the hull) or from above (wheeled: -22 deg).
-mjvCamera vehicleArmCamera(const Plant& plant, double aspect) {
+// The direction to see a vehicle's arm from: across the arm's initial direction (azimuth =
+// arm heading - 60 deg) from slightly above (floating base: -8 deg, the arm hangs under the
+// hull) or from above (wheeled: -22 deg).
+void vehicleViewAngles(const Plant& plant, double* azimuth, double* elevation) {
   const mjModel* m = plant.model();
   const mjData* d = plant.data();
   const int j0 = mj_name2id(m, mjOBJ_JOINT, plant.armJointNames().front().c_str());
-  const int arm_body = m->jnt_bodyid[j0];
-  std::vector<Eigen::Vector3d> pts;
-  std::vector<double> radii;
-  for (int g = 0; g < m->ngeom; ++g) {
-    int b = m->geom_bodyid[g];
-    while (b > 0 && b != arm_body) b = m->body_parentid[b];
-    if (b != arm_body) continue;
-    pts.emplace_back(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
-    radii.push_back(std::min(static_cast<double>(m->geom_rbound[g]), 0.5));
-  }
   const int site = plant.siteId();
   const Eigen::Vector3d ee(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
   const Eigen::Vector3d anchor(d->xanchor[3 * j0], d->xanchor[3 * j0 + 1], d->xanchor[3 * j0 + 2]);
-  pts.push_back(ee);
-  radii.push_back(0.05);
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : pts) center += p;
-  center /= static_cast<double>(pts.size());
-  // The arm can swing around its first joint: frame its reach from there.
-  double reach = 0.0;
-  for (std::size_t i = 0; i < pts.size(); ++i) reach = std::max(reach, (pts[i] - anchor).norm() + radii[i]);
-  mjvCamera cam;
-  mjv_defaultFreeCamera(m, &cam);
-  cam.type = mjCAMERA_TRACKING;
-  cam.trackbodyid = arm_body;  // lookat = the arm's centre of mass, wherever the vehicle is
-  for (int a = 0; a < 3; ++a) cam.lookat[a] = center[a];
   const Eigen::Vector3d dir = ee - anchor;
   const double heading = std::hypot(dir.x(), dir.y()) > 1e-6 ? std::atan2(dir.y(), dir.x()) * 180.0 / M_PI : 0.0;
-  cam.azimuth = heading - 60.0;
-  // a hull in open water seen from nearly level, a base on the ground from above
-  cam.elevation = plant.vehicle()->restsOnGround() ? -22.0 : -8.0;
-  cam.distance = fitDistance(m, std::max(0.75 * reach, 0.2), aspect);
-  return cam;
+  *azimuth = heading - 60.0;
+  *elevation = plant.vehicle()->restsOnGround() ? -22.0 : -8.0;
 }
 
 }  // namespace
 
-mjvCamera runFreeCamera(const Plant& plant, const Config& config, double aspect) {
-  const mjModel* m = plant.model();
-  const mjData* d = plant.data();
-  if (plant.vehicle() != nullptr && !plant.armJointNames().empty()) return vehicleArmCamera(plant, aspect);
-  const int target_body =
-      plant.targetMocapId() >= 0
-          ? static_cast<int>(std::find(m->body_mocapid, m->body_mocapid + m->nbody, plant.targetMocapId()) -
-                             m->body_mocapid)
-          : -1;
-  // Points to frame, with a radius each: the moving bodies' geoms at the initial pose and
-  // the target's path over the run.
-  std::vector<std::pair<Eigen::Vector3d, double>> pts;
-  for (int g = 0; g < m->ngeom; ++g) {
-    const int b = m->geom_bodyid[g];
-    if (b == 0 || b == target_body || m->geom_type[g] == mjGEOM_PLANE) continue;
-    pts.emplace_back(Eigen::Vector3d(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]),
-                     std::min(static_cast<double>(m->geom_rbound[g]), 1.0));
-  }
-  const Target target(config.target);
-  const int samples = 200;
-  for (int i = 0; i <= samples; ++i) {
-    const double t = config.sim.duration * static_cast<double>(i) / samples;
-    pts.emplace_back(target.at(t).p, 0.05);
-  }
-  Eigen::Vector3d lo = pts.front().first, hi = pts.front().first;
-  for (const auto& [p, r] : pts) {
-    lo = lo.cwiseMin(p - Eigen::Vector3d::Constant(r));
-    hi = hi.cwiseMax(p + Eigen::Vector3d::Constant(r));
-  }
-  const Eigen::Vector3d center = 0.5 * (lo + hi);
-  double radius = 0.0;
-  for (const auto& [p, r] : pts) radius = std::max(radius, (p - center).norm() + r);
-  radius = std::max(radius, 0.2);
-
-  mjvCamera cam;
-  mjv_defaultFreeCamera(m, &cam);
-  for (int a = 0; a < 3; ++a) cam.lookat[a] = center[a];
+mjvCamera runFreeCamera(const Plant& plant, const Config& config, double aspect, const Box* run_box) {
   const bool planar = config.task == TaskSpace::Planar;
-  cam.azimuth = planar ? 90.0 : 135.0;
-  cam.elevation = planar ? -65.0 : -25.0;
-  cam.distance = fitDistance(m, radius, aspect);
-  return cam;
+  double azimuth = planar ? 90.0 : 135.0;
+  double elevation = planar ? -65.0 : -25.0;
+  if (plant.vehicle() != nullptr && !plant.armJointNames().empty()) vehicleViewAngles(plant, &azimuth, &elevation);
+  Box box;
+  if (run_box != nullptr) {
+    box = *run_box;
+  } else {
+    box = robotBox(plant.model(), plant.data(), targetBody(plant));
+    const Target target(config.target);
+    constexpr int kSamples = 200;
+    for (int i = 0; i <= kSamples; ++i) box.add(target.at(config.sim.duration * i / kSamples).p, 0.05);
+  }
+  return fitCamera(plant.model(), box, azimuth, elevation, aspect, kFramingMargin);
+}
+
+bool needsRenderFloor(const Plant& plant) {
+  const mjModel* m = plant.model();
+  if (plant.vehicle() != nullptr) return false;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_type[g] == mjGEOM_PLANE) return false;
+  }
+  return true;
+}
+
+OverlayMode parseOverlayMode(const std::string& text) {
+  if (text == "full") return OverlayMode::kFull;
+  if (text == "compact") return OverlayMode::kCompact;
+  if (text == "none") return OverlayMode::kNone;
+  throw std::invalid_argument("--overlay '" + text + "': allowed: full, compact, none");
+}
+
+const char* toString(OverlayMode mode) {
+  switch (mode) {
+    case OverlayMode::kFull: return "full";
+    case OverlayMode::kCompact: return "compact";
+    case OverlayMode::kNone: return "none";
+  }
+  return "full";
+}
+
+int compactFontScale(int height) {
+  if (height <= 500) return mjFONTSCALE_50;
+  if (height <= 900) return mjFONTSCALE_100;
+  if (height <= 1400) return mjFONTSCALE_150;
+  return mjFONTSCALE_200;
+}
+
+std::vector<std::pair<std::string, std::string>> compactOverlay(double t, double pos_err) {
+  char time_text[48];
+  char err_text[48];
+  std::snprintf(time_text, sizeof(time_text), "t %.3f s", t);
+  std::snprintf(err_text, sizeof(err_text), "error %.4f m", pos_err);
+  return {{time_text, err_text}};
 }
 
 std::vector<std::pair<std::string, std::string>> experimentOverlay(const Config& config, double t, double pos_err,
@@ -242,10 +221,16 @@ void RenderObserver::onStart(const Plant& plant, const Config& config) {
   so.reflections = settings_.reflections;
   so.camera = resolveCamera(settings_.camera, plant, config);
   so.trail_points = std::max(2, static_cast<int>(std::lround(settings_.trail_seconds * settings_.fps)));
+  const Box* run_box = settings_.framing ? &*settings_.framing : nullptr;
   const mjvCamera camera =
       so.camera.mode == CameraMode::kFree
-          ? runFreeCamera(plant, config, static_cast<double>(so.width) / static_cast<double>(so.height))
+          ? runFreeCamera(plant, config, static_cast<double>(so.width) / static_cast<double>(so.height), run_box)
           : makeCamera(model_, so.camera);
+  if (settings_.overlay == OverlayMode::kCompact) {
+    so.fontscale = compactFontScale(so.height);
+    so.overlay_grid = mjGRID_BOTTOMLEFT;
+  }
+  if (needsRenderFloor(plant)) setFloor(plant, run_box, &so);
   // Pose axes a constant share of the picture: 12% of the viewing distance (0.24 m at 2 m).
   so.axes_length = 0.12 * camera.distance;
   renderer_ = std::make_unique<SceneRenderer>(model_, so);
@@ -256,6 +241,23 @@ void RenderObserver::onStart(const Plant& plant, const Config& config) {
   mocap_pos_.assign(static_cast<std::size_t>(3 * model_->nmocap), 0.0);
   mocap_quat_.assign(static_cast<std::size_t>(4 * model_->nmocap), 0.0);
   copyState(plant);
+}
+
+void RenderObserver::setFloor(const Plant& plant, const Box* run_box, SceneOptions* so) {
+  Box box = run_box != nullptr ? *run_box : robotBox(model_, plant.data(), targetBody(plant));
+  if (box.empty()) box.add(Eigen::Vector3d::Zero());
+  const Eigen::Vector3d size = box.hi - box.lo;
+  const double extent = std::max({size.x(), size.y(), size.z(), 0.2});
+  so->floor = true;
+  so->floor_z = std::min(0.0, box.lo.z());
+  so->floor_center[0] = box.center().x();
+  so->floor_center[1] = box.center().y();
+  so->floor_half = 3.0 * extent;
+  // grid lines a round step apart: 0.1, 0.25, 0.5, 1, ... m, about 12 across the floor
+  const double raw = 2.0 * so->floor_half / 12.0;
+  const double p10 = std::pow(10.0, std::floor(std::log10(raw)));
+  so->floor_spacing =
+      raw / p10 < 2.0 ? p10 : (raw / p10 < 4.0 ? 2.5 * p10 : (raw / p10 < 7.0 ? 5.0 * p10 : 10.0 * p10));
 }
 
 void RenderObserver::copyState(const Plant& plant) {
@@ -293,7 +295,13 @@ void RenderObserver::renderOne() {
   updateDrawData();
   renderer_->setTarget(state_target_);
   if (config_->task == TaskSpace::Pose) renderer_->setFrameAxes(state_target_, state_target_R_, state_ee_, state_ee_R_);
-  renderer_->setOverlay(experimentOverlay(*config_, state_t_, state_pos_err_, state_ori_err_));
+  switch (settings_.overlay) {
+    case OverlayMode::kFull:
+      renderer_->setOverlay(experimentOverlay(*config_, state_t_, state_pos_err_, state_ori_err_));
+      break;
+    case OverlayMode::kCompact: renderer_->setOverlay(compactOverlay(state_t_, state_pos_err_)); break;
+    case OverlayMode::kNone: break;
+  }
   sink_->write(renderer_->render(data_));
   ++frames_written_;
   if (progress_ != nullptr) progress_->update(frames_written_);

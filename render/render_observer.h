@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,6 +15,7 @@
 
 #include "render/camera.h"
 #include "render/frame_sink.h"
+#include "render/framing.h"
 #include "render/progress_bar.h"
 #include "render/scene_renderer.h"
 #include "sim/experiment.h"
@@ -35,14 +37,31 @@ std::string defaultFollowBody(const mjModel* m, const Config& config, const Plan
 // model camera name. Throws std::invalid_argument naming the valid choices.
 CameraSpec resolveCamera(const std::string& text, const Plant& plant, const Config& config);
 
-// The free camera for a run: looks at the middle of the model's moving parts (at the initial
-// pose) and the target's path (sampled over the run), from a distance that fits both, from
-// azimuth 135 deg (the arm seen from its front-left) and elevation -25 deg; configs whose
-// task is planar (the arm lies in the xy plane) are seen from azimuth 90, elevation -65 deg
-// (x to the right, y up the picture). With a vehicle: a tracking camera that rides with the
-// arm's base body and frames the arm's reach from its side (see render_observer.cc), so the
-// arm fills the frame wherever the vehicle goes. Uses the model's fovy; `aspect` = width / height.
-mjvCamera runFreeCamera(const Plant& plant, const Config& config, double aspect);
+// The free camera for a run: a fixed camera (render/framing.h, fitCamera) that sees `run_box`
+// (the robot over the whole run and the target's path, RunFraming) with a 10% margin on every
+// side; without a run box, the robot at the plant's current (initial) pose and the target's
+// path sampled over the run. Seen from azimuth 135 deg (the arm from its front-left) and
+// elevation -25 deg; configs whose task is planar (the arm in the xy plane) from azimuth 90,
+// elevation -65 deg (x to the right, y up the picture); with a vehicle, across the arm's
+// initial direction (azimuth = arm heading - 60 deg) from slightly above (floating base:
+// -8 deg, the arm hangs under the hull) or from above (wheeled: -22 deg). Uses the model's
+// fovy; `aspect` = width / height.
+mjvCamera runFreeCamera(const Plant& plant, const Config& config, double aspect, const Box* run_box = nullptr);
+
+// What the frames say in text (--overlay):
+//   full     every line of experimentOverlay(), top-left, its font scaled with the frame height
+//            (150% at 480 px);
+//   compact  one line, time and position error, in the bottom-left corner in a small font
+//            (compactFontScale: about 1/30 of the frame height), so it never covers the middle of the frame;
+//   none     no text.
+enum class OverlayMode { kFull, kCompact, kNone };
+// "full", "compact" or "none"; throws std::invalid_argument "--overlay 'X': allowed: full, compact, none".
+OverlayMode parseOverlayMode(const std::string& text);
+const char* toString(OverlayMode mode);
+// mjFONTSCALE_* of the compact overlay for a frame `height` px high.
+int compactFontScale(int height);
+// The compact overlay's line: {"t 1.250 s", "error 0.0031 m"}.
+std::vector<std::pair<std::string, std::string>> compactOverlay(double t, double pos_err);
 
 // The overlay of one frame: time [s], position error [m], orientation error [rad] (pose
 // tasks), gains K [1/s], method (and damping), feedforward on/off.
@@ -58,7 +77,14 @@ struct RenderSettings {
   bool reflections = true;
   int msaa_samples = 4;
   double trail_seconds = 5.0;  // [s] of end-effector trail kept (one point per new frame state)
+  OverlayMode overlay = OverlayMode::kFull;
+  // The robot's box over the whole run (RunFraming) for the free camera; unset: the initial pose.
+  std::optional<Box> framing;
 };
+
+// Whether a render of this model gets the render-only floor (SceneOptions::floor): a fixed-base
+// model (no vehicle) without a plane geom of its own, such as a URDF arm.
+bool needsRenderFloor(const Plant& plant);
 
 // Renders each frame at the frame times into `sink` (not owned; width/height must match).
 // The scene is drawn from a private mjData holding a copy of the plant's positions (qpos,
@@ -87,6 +113,7 @@ class RenderObserver : public RunObserver {
 
  private:
   void copyState(const Plant& plant);
+  void setFloor(const Plant& plant, const Box* run_box, SceneOptions* so);
   void updateDrawData();
   void renderDueFrames(double upto_t, bool inclusive);
   void renderOne();

@@ -28,7 +28,8 @@ bool hasSkybox(const mjModel* m) {
 
 int sceneCapacity(const mjModel* m, const SceneOptions& o) {
   // model geoms + sites/decor generously, plus one geom per trail segment and the marker.
-  return 2 * (m->ngeom + m->nsite) + 100 + (o.trail_points > 0 ? o.trail_points : 0) + o.extra_geoms;
+  return 2 * (m->ngeom + m->nsite) + 100 + (o.trail_points > 0 ? o.trail_points : 0) + o.extra_geoms +
+         (o.floor ? 1 + 2 * kMaxFloorLines : 0);
 }
 
 }  // namespace
@@ -168,6 +169,39 @@ void SceneRenderer::addAxesGeoms() {
   }
 }
 
+void SceneRenderer::addFloorGeoms() {
+  if (!options_.floor) return;
+  const double half = options_.floor_half, z = options_.floor_z;
+  const double cx = options_.floor_center[0], cy = options_.floor_center[1];
+  mjvGeom* plane = nextGeom();
+  if (plane == nullptr) return;
+  const mjtNum size[3] = {half, half, options_.floor_spacing};
+  const mjtNum pos[3] = {cx, cy, z};
+  mjv_initGeom(plane, mjGEOM_PLANE, size, pos, nullptr, options_.floor_rgba);
+  plane->category = mjCAT_DECOR;
+  plane->emission = 0.5f;  // light grey under a lone headlight too (a URDF has no lights)
+  ++scene_.ngeom;
+  // Grid lines on the lines x = k * spacing and y = k * spacing (world-fixed, so the floor does
+  // not slide when the framing changes), just above the plane.
+  const double step = std::max(options_.floor_spacing, 2.0 * half / (kMaxFloorLines - 1));
+  const double lift = 1e-3 * std::max(half, 1.0);
+  for (int axis = 0; axis < 2; ++axis) {
+    const double c = axis == 0 ? cx : cy;
+    for (double u = std::ceil((c - half) / step) * step; u <= c + half; u += step) {
+      mjvGeom* g = nextGeom();
+      if (g == nullptr) return;
+      mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, options_.floor_line_rgba);
+      if (axis == 0) {
+        mjv_makeConnector(g, mjGEOM_LINE, 1.0, u, cy - half, z + lift, u, cy + half, z + lift);
+      } else {
+        mjv_makeConnector(g, mjGEOM_LINE, 1.0, cx - half, u, z + lift, cx + half, u, z + lift);
+      }
+      g->category = mjCAT_DECOR;
+      ++scene_.ngeom;
+    }
+  }
+}
+
 void SceneRenderer::fillSky() {
   // Pixels at the far plane show nothing: give them the sky gradient (row 0 is the bottom).
   const mjrRect viewport = context_.viewport();
@@ -202,6 +236,7 @@ const std::uint8_t* SceneRenderer::render(mjData* d) {
   context_.makeCurrent();
   if (!camera_snapped_) snapCamera(d);
   mjv_updateScene(model_, d, &options_vis_, &perturb_, &camera_, mjCAT_ALL, &scene_);
+  addFloorGeoms();
   addTrailGeoms();
   addTargetGeom();
   addAxesGeoms();
@@ -209,7 +244,7 @@ const std::uint8_t* SceneRenderer::render(mjData* d) {
   mjr_render(viewport, &scene_, context_.mjr());
   if (fill_sky_) fillSky();
   if (!overlay_labels_.empty()) {
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay_labels_.c_str(), overlay_values_.c_str(),
+    mjr_overlay(mjFONT_NORMAL, options_.overlay_grid, viewport, overlay_labels_.c_str(), overlay_values_.c_str(),
                 context_.mjr());
   }
   context_.readRgb(frame_.data());

@@ -35,9 +35,23 @@ struct SceneOptions {
   bool sky = true;
   float sky_top_rgb[3] = {0.42f, 0.62f, 0.85f};
   float sky_bottom_rgb[3] = {0.85f, 0.90f, 0.95f};
-  double axes_length = 0.12;  // [m] of the orientation axes drawn by setFrameAxes() (a render
-                              // run: 12% of the camera distance)
+  double axes_length = 0.12;          // [m] of the orientation axes drawn by setFrameAxes() (a render
+                                      // run: 12% of the camera distance)
+  int overlay_grid = mjGRID_TOPLEFT;  // mjGRID_*: the corner the overlay text is drawn in
+  // A floor drawn into the picture only (the model is not changed: nothing collides with it):
+  // a light plane at height floor_z [m] with grid lines every floor_spacing [m], floor_half [m]
+  // from floor_center in x and y. For models without a floor of their own (URDF arms).
+  bool floor = false;
+  double floor_z = 0.0;
+  double floor_center[2] = {0.0, 0.0};
+  double floor_half = 2.0;
+  double floor_spacing = 0.25;
+  float floor_rgba[4] = {0.80f, 0.80f, 0.78f, 1.0f};
+  float floor_line_rgba[4] = {0.55f, 0.56f, 0.58f, 1.0f};
 };
+
+// The most grid lines of the floor across each axis.
+constexpr int kMaxFloorLines = 41;
 
 // Owns its own OsmesaContext and mjvScene, allocated once in the constructor; render()
 // allocates nothing. One thread at a time.
@@ -62,7 +76,8 @@ class SceneRenderer {
   void clearFrameAxes();
   // Whether the background is filled with the sky gradient (the model has no skybox).
   bool fillsSky() const { return fill_sky_; }
-  // Text overlay, top-left: one (label, value) pair per line, e.g. {"t", "1.25 s"}.
+  // Text overlay in the options' overlay_grid corner: one (label, value) pair per line, e.g.
+  // {"t", "1.25 s"}; no lines: no overlay.
   void setOverlay(const std::vector<std::pair<std::string, std::string>>& lines);
 
   // Renders the state in `d` (positions must be current: call mj_forward/mj_step first)
@@ -88,6 +103,7 @@ class SceneRenderer {
   void addTrailGeoms();
   void addTargetGeom();
   void addAxesGeoms();
+  void addFloorGeoms();
   void fillSky();
   mjvGeom* nextGeom();
 
