@@ -119,7 +119,12 @@ vmsim_add_test_binary(render
   render/study_plots_test.cc
   render/subprocess_test.cc
   render/video_sink_test.cc
+  render/framing_test.cc
+  render/urdf_scene_test.cc
 )
+
+# Compiled on their own: their test helpers' names repeat those of other render tests.
+set_source_files_properties(render/framing_test.cc render/urdf_scene_test.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 vmsim_add_test_binary(app
   app/bench_page_test.cc

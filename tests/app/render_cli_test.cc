@@ -246,6 +246,7 @@ TEST(RenderCli, BadSizeFpsOrCameraExitTwoWithTheMessage) {
       {"--fps abc", "--fps"},
       {"--camera nosuch --size 64x48", "camera 'nosuch' not found"},
       {"--camera follow:nobody --size 64x48", "body 'nobody' not found"},
+      {"--overlay small", "--overlay 'small': allowed: full, compact, none"},
   };
   for (const auto& [args, message] : cases) {
     const auto r = runVmsim("render " + cfg + " " + args);
@@ -266,6 +267,25 @@ TEST(RenderCli, FollowAndModelCamerasRender) {
   const auto r2 = runVmsim("render " + repoPath("configs/default.yaml") +
                            " --set sim.duration=0.3 --fps 10 --size 64x48 --camera overview -q --out " + d);
   ASSERT_EQ(r2.exit_code, 0) << r2.output;
+}
+
+TEST(RenderCli, OverlayModesRenderAndReplayTakesTheSameFlag) {
+  VMSIM_SKIP_WITHOUT("ffmpeg", "ffmpeg");
+  for (const char* mode : {"full", "compact", "none"}) {
+    const std::string d = renderCliDir(std::string("overlay_") + mode);
+    const auto r =
+        runVmsim("render " + repoPath("configs/urdf_arm.yaml") +
+                 " --set sim.duration=0.3 --fps 10 --size 96x72 --no-shadows -q --overlay " + mode + " --out " + d);
+    ASSERT_EQ(r.exit_code, 0) << mode << "\n" << r.output;
+    EXPECT_EQ(probe(d + "/video.mp4")["nb_read_frames"], "3") << mode;
+    const auto replay = runVmsim("replay " + d + " --out " + renderCliDir(std::string("overlay_replay_") + mode) +
+                                 " --fps 10 --size 96x72 --no-shadows -q --overlay " + mode);
+    ASSERT_EQ(replay.exit_code, 0) << mode << "\n" << replay.output;
+  }
+  const std::string d = renderCliDir("overlay_bad_replay");
+  const auto bad = runVmsim("replay " + d + " --overlay tiny");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--overlay 'tiny': allowed: full, compact, none"), std::string::npos) << bad.output;
 }
 
 TEST(RenderCli, WithoutFfmpegOnPathItIsAClearErrorAndNoVideo) {
