@@ -125,7 +125,7 @@ void RunFraming::onStart(const Plant& plant, const Config& config) {
   data_ = mj_makeData(model_);
   skip_body_ = targetBody(plant);
   box_ = Box();
-  // The target's path as the config gives it (also where no tick comes: a run stopped early).
+  // The target's path as the config gives it (also the part no tick reaches: a run that ends early).
   const Target target(config.target);
   constexpr int kSamples = 200;
   for (int i = 0; i <= kSamples; ++i) box_.add(target.at(config.sim.duration * i / kSamples).p, target_radius_);

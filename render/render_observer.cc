@@ -253,7 +253,7 @@ void RenderObserver::setFloor(const Plant& plant, const Box* run_box, SceneOptio
   so->floor_center[0] = box.center().x();
   so->floor_center[1] = box.center().y();
   so->floor_half = 3.0 * extent;
-  // grid lines a round step apart: 0.1, 0.25, 0.5, 1, ... m, about 12 across the floor
+  // grid lines 0.1, 0.25, 0.5 or 1 m (times a power of ten) apart, about 12 across the floor
   const double raw = 2.0 * so->floor_half / 12.0;
   const double p10 = std::pow(10.0, std::floor(std::log10(raw)));
   so->floor_spacing =
