@@ -138,6 +138,20 @@ std::string keyEntry(const PlotSeries& series, const std::vector<std::string>& t
          gnuplotTitle(title);
 }
 
+// A wrapped legend title's first line, beside the series' sample.
+std::vector<std::string> firstLine(const std::vector<std::string>& title) {
+  return title.empty() ? title : std::vector<std::string>{title.front()};
+}
+
+// Its other lines, each a legend entry of its own without a sample: gnuplot gives every entry
+// one line's height, so a title of several lines ("a\\nb") would run into the next entry.
+std::string continuationLines(const std::vector<std::string>& title) {
+  std::string s;
+  for (std::size_t k = 1; k < title.size(); ++k)
+    s += ", keyentry with lines lt nodraw title " + gnuplotTitle({title[k]});
+  return s;
+}
+
 // titles[i]: series i's legend lines (empty: not in the legend).
 std::string plotCommand(const PlotPanel& panel, std::size_t p, const std::vector<int>& palette,
                         const std::vector<std::vector<std::string>>& titles) {
@@ -146,13 +160,13 @@ std::string plotCommand(const PlotPanel& panel, std::size_t p, const std::vector
     const PlotSeries& series = panel.series[i];
     if (i > 0) s += ", \\\n     ";
     if (series.x.empty()) {  // a legend entry only
-      s += keyEntry(series, titles[i]);
+      s += keyEntry(series, firstLine(titles[i])) + continuationLines(titles[i]);
       continue;
     }
     s += "$D" + std::to_string(p) + "_" + std::to_string(i) +
          (series.style == SeriesStyle::kBand ? " using 1:2:3" : " using 1:2");
     s += seriesStyle(series, palette[i]);
-    s += titles[i].empty() ? " notitle" : " title " + gnuplotTitle(titles[i]);
+    s += titles[i].empty() ? " notitle" : " title " + gnuplotTitle(firstLine(titles[i])) + continuationLines(titles[i]);
   }
   return s + "\n";
 }

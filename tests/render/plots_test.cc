@@ -154,6 +154,48 @@ TEST(WrapLegendTitle, BreaksAtCommasAndSpacesAndCutsLongWords) {
   EXPECT_NEAR(textWidthEm("WWWWWWWWWW"), 9.89, 1e-9);  // DejaVu Sans' W is 0.989 em
 }
 
+// Wrapped legend titles: each line of each entry drawn on a line of its own, none over the
+// next entry's (gnuplot spaces entries one line apart whatever their title holds). The rows
+// of ink right of the panel form one band per legend line.
+TEST(WriteFigure, WrappedLegendLinesDoNotOverlapTheNextEntry) {
+  VMSIM_SKIP_WITHOUT("gnuplot", "gnuplot-nox");
+  const std::string dir = makeTempDir();
+  Figure f;
+  f.title = "Three runs";
+  f.xlabel = "time [s]";
+  f.panels.push_back({"position error [m]", false, {}});
+  for (int i = 0; i < 3; ++i) {
+    const std::string label = "#" + std::to_string(i) + " gain=" + std::to_string(i + 1) + ", method=dls";
+    f.panels[0].series.push_back(curve(label, {0, 1, 2}, {1.0 * i, 0.5 * i, 0.1 * i}));
+  }
+  PlotOptions o;
+  o.width = 520;
+  o.height = 360;
+  const FigureFiles files = writeFigure(f, dir + "/wrapped.png", o);
+  const testing::RgbImage img = readPngRgb(files.png);
+  auto dark = [&](int x, int y) {
+    const std::uint8_t* p = img.at(x, y);
+    return p[0] < 120 && p[1] < 120 && p[2] < 120;  // the legend's black text, not the curves' colours
+  };
+  int border = img.width - 1;  // the panel's right border: the rightmost column dark over 30% of the height
+  for (; border > 0; --border) {
+    int n = 0;
+    for (int y = 0; y < img.height; ++y) n += dark(border, y) ? 1 : 0;
+    if (n > 0.3 * img.height) break;
+  }
+  ASSERT_LT(border, img.width - 40);
+  int bands = 0;
+  bool in_band = false;
+  for (int y = 0; y < img.height; ++y) {
+    bool ink = false;
+    for (int x = border + 12; x < img.width && !ink; ++x) ink = dark(x, y);  // past the last x tick label
+    if (ink && !in_band) ++bands;
+    in_band = ink;
+  }
+  EXPECT_EQ(bands, 6) << "3 entries of 2 lines each";
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
 // The sweep overlay's legend: 20 runs with labels longer than the canvas's share for the
 // legend stay inside the PNG (no ink in its last columns or rows).
 TEST(WriteFigure, ALegendOfTwentyLongLabelsFitsTheCanvas) {
