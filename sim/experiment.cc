@@ -272,6 +272,7 @@ Experiment::Experiment(const Config& config, const RunOptions& options) : run_(s
   r.result.log_columns = logColumnTable(runLogColumns(r.plant, &r.controller));
   r.plant.refreshKinematics();
   r.result.workspace = planarWorkspace(r.plant);
+  r.clearance.emplace(r.config, r.plant);  // set-up (a scratch mjData): before the loop's start
   for (RunObserver* o : r.observers) o->onStart(r.plant, r.config);
   r.metrics.emplace(r.config.settle_threshold);
   r.health.emplace(r.plant, r.config);
@@ -282,7 +283,6 @@ Experiment::Experiment(const Config& config, const RunOptions& options) : run_(s
   r.builtin = r.zeta;
   r.q_arm.resize(r.plant.armDof());
   r.stack.emplace(r.controller, &r.result);
-  r.clearance.emplace(r.config, r.plant);
   r.plant.data()->time = 0.0;
   prepareTick();
 }
