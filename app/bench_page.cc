@@ -79,7 +79,9 @@ const char* kDof = "controller tick against DOF (DH chains of 6, 12, 24, 48 join
 const char* kStartup =
     "start-up, p50 of fresh processes: vmsim --help; vmsim check configs/default.yaml; "
     "bare mj_loadXML + mj_makeData of its model";
-const char* kSweep = "sweep throughput, tracking_gain.yaml, 0.5 s runs, no files: 1 thread; 2 threads";
+const char* kSweep =
+    "sweep throughput, tracking_gain.yaml, 0.5 s runs: no files, 1 thread; 2 threads; each run's files (log.csv, "
+    "summary.json, config.effective.yaml), 1 thread (share of no files)";
 const char* kRss = "peak RSS, arm6_dynamic with log.csv: 10 s run; long run";
 const char* kRender =
     "render fps, default model, 640x480 with shadows and 4x MSAA: bare mjr_render; vmsim's "
@@ -207,11 +209,14 @@ BenchRow startupRow(const BenchPageOptions& o, const std::string& self) {
 BenchRow sweepRow(const BenchPageOptions& o) {
   const SweepSpec spec = loadSweepFile(configsDir() + "/sweeps/tracking_gain.yaml", {"sim.duration=0.5"});
   const SweepBenchFigures f = benchmarkSweep(spec, {1, 2}, o.sweep_repeat);
-  return {kSweep,
-          "`vmsim bench-sweep configs/sweeps/tracking_gain.yaml --repeat " + std::to_string(o.sweep_repeat) +
-              " --set sim.duration=0.5`",
-          fixed(f.points.at(0).runs_per_s, 0) + "; " + fixed(f.points.at(1).runs_per_s, 0) + " runs/s (" +
-              std::to_string(f.points.at(0).runs) + " runs)"};
+  const TemporaryRunsDir dir(true);
+  const SweepBenchFigures logged = benchmarkSweep(spec, {1}, o.sweep_repeat, true, dir.path);
+  const double one = f.points.at(0).runs_per_s, with_files = logged.points.at(0).runs_per_s;
+  const std::string command = "vmsim bench-sweep configs/sweeps/tracking_gain.yaml --repeat " +
+                              std::to_string(o.sweep_repeat) + " --set sim.duration=0.5";
+  return {kSweep, "`" + command + "`, `" + command + " --jobs 1 --logs`",
+          fixed(one, 0) + "; " + fixed(f.points.at(1).runs_per_s, 0) + "; " + fixed(with_files, 0) + " runs/s (" +
+              fixed(100.0 * with_files / one, 0) + "%; " + std::to_string(f.points.at(0).runs) + " runs)"};
 }
 
 BenchRow rssRow(const BenchPageOptions& o) {

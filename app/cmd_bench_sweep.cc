@@ -14,11 +14,12 @@ CommandRunner addBenchSweepCommand(CLI::App& app) {
     std::vector<std::string> sets;
     int repeat = 1;
     bool no_model_cache = false;
+    bool logs = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("bench-sweep",
                                      "Measure sweep throughput (runs/s) on 1, 2, ... worker threads and "
-                                     "memory per run; writes no files (figures in docs/sweep.md)");
+                                     "memory per run; writes no files unless --logs (figures in docs/sweep.md)");
   cmd->add_option("sweep", a->sweep, "Sweep file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--jobs", a->jobs, "Thread counts to measure, in order")
       ->delimiter(',')
@@ -30,12 +31,17 @@ CommandRunner addBenchSweepCommand(CLI::App& app) {
       ->check(CLI::Range(1, 100000));
   cmd->add_flag("--no-model-cache", a->no_model_cache,
                 "Compile the model in every run (the sweep shares one compiled model per distinct model)");
+  cmd->add_flag("--logs", a->logs,
+                "Each run writes its log.csv and summary.json (every tick), as vmsim sweep --keep-logs does, "
+                "into a temporary directory removed afterwards");
   return [a] {
     return guarded("bench-sweep", [a] {
       const SweepSpec spec = loadSweepFile(a->sweep, a->sets);
-      const SweepBenchFigures f = benchmarkSweep(spec, a->jobs, a->repeat, !a->no_model_cache);
+      const TemporaryRunsDir dir(a->logs);
+      const SweepBenchFigures f = benchmarkSweep(spec, a->jobs, a->repeat, !a->no_model_cache, dir.path);
       std::cout << a->sweep << ": " << f.runs_in_sweep << " runs x " << a->repeat
-                << (a->no_model_cache ? ", model compiled per run" : ", each model compiled once") << "\n"
+                << (a->no_model_cache ? ", model compiled per run" : ", each model compiled once")
+                << (a->logs ? ", log.csv + summary.json per run" : ", no files") << "\n"
                 << std::fixed;
       std::cout << "  jobs   runs    wall [s]    runs/s   control ticks/s   speed-up  efficiency  peak RSS [MiB]\n";
       for (const SweepBenchPoint& p : f.points) {

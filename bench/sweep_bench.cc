@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
+#include <system_error>
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -28,8 +30,21 @@ long currentRssKib() {
 
 }  // namespace
 
+TemporaryRunsDir::TemporaryRunsDir(bool on) {
+  if (!on) return;
+  const std::filesystem::path p =
+      std::filesystem::temp_directory_path() / ("vmsim_bench_sweep_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(p);
+  path = p.string();
+}
+
+TemporaryRunsDir::~TemporaryRunsDir() {
+  std::error_code ignored;
+  if (!path.empty()) std::filesystem::remove_all(path, ignored);
+}
+
 SweepBenchFigures benchmarkSweep(const SweepSpec& spec, const std::vector<int>& jobs_list, int repeat,
-                                 bool share_models) {
+                                 bool share_models, const std::string& runs_dir) {
   std::vector<SweepJob> jobs;
   for (int r = 0; r < std::max(1, repeat); ++r) {
     for (const SweepRun& run : spec.runs) jobs.push_back({run.index, loadSweepRunConfig(spec, run)});
@@ -42,6 +57,7 @@ SweepBenchFigures benchmarkSweep(const SweepSpec& spec, const std::vector<int>& 
     SweepRunnerOptions o;
     o.jobs = j;
     o.share_models = share_models;
+    o.runs_dir = runs_dir;
     const auto start = std::chrono::steady_clock::now();
     const std::vector<SweepRunRecord> records = runSweepJobs(jobs, o);
     SweepBenchPoint p;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "sweep/sweep_spec.h"
@@ -30,7 +31,19 @@ struct SweepBenchFigures {
 
 // Loads every run of `spec`, then for each entry of `jobs_list` runs them all `repeat` times;
 // share_models: each distinct model compiled once per measurement (as vmsim sweep), else per run.
+// A directory for a logged measurement's run files (<tmp>/vmsim_bench_sweep_<pid>), removed
+// with it; path "" when off.
+struct TemporaryRunsDir {
+  explicit TemporaryRunsDir(bool on);
+  ~TemporaryRunsDir();
+  TemporaryRunsDir(const TemporaryRunsDir&) = delete;
+  TemporaryRunsDir& operator=(const TemporaryRunsDir&) = delete;
+  std::string path;
+};
+
+// runs_dir "": no files; else each run writes its log.csv and summary.json under it, as
+// `vmsim sweep --keep-logs` does (the caller removes it).
 SweepBenchFigures benchmarkSweep(const SweepSpec& spec, const std::vector<int>& jobs_list, int repeat,
-                                 bool share_models = true);
+                                 bool share_models = true, const std::string& runs_dir = "");
 
 }  // namespace vmsim

@@ -9,18 +9,34 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The node at a dotted key of `root`, or an undefined node.
+// The node at a dotted key of `node` from `start` on, read through const nodes (a non-const
+// yaml-cpp Node assigned to another rebinds the tree's node itself).
+YAML::Node find(const YAML::Node& node, const std::string& key, std::size_t start) {
+  const std::size_t dot = key.find('.', start);
+  const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+  if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node child = node[part];
+  if (!child) return YAML::Node(YAML::NodeType::Undefined);
+  return dot == std::string::npos ? child : find(child, key, dot + 1);
+}
+
+// A copy of the node at a dotted key of `root` (changing it leaves the tree alone), or an
+// undefined node.
 YAML::Node lookup(const YAML::Node& root, const std::string& key) {
-  YAML::Node node = YAML::Clone(root);
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t dot = key.find('.', start);
-    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (!node.IsMap() || !node[part]) return YAML::Node(YAML::NodeType::Undefined);
-    node = node[part];
-    if (dot == std::string::npos) return node;
-    start = dot + 1;
-  }
+  const YAML::Node found = find(root, key, 0);
+  return found.IsDefined() ? YAML::Clone(found) : found;
+}
+
+// The schema's default of entry `index`, parsed once per thread (sweep workers share no
+// yaml-cpp node); a copy of it.
+YAML::Node schemaDefault(std::size_t index) {
+  static thread_local const std::vector<YAML::Node> parsed = [] {
+    std::vector<YAML::Node> d;
+    for (const SchemaEntry& e : configSchema())
+      d.push_back(e.default_yaml[0] == '\0' ? YAML::Node() : YAML::Load(e.default_yaml));
+    return d;
+  }();
+  return YAML::Clone(parsed[index]);
 }
 
 std::string absolutePath(const std::string& base_dir, const std::string& path) {
@@ -53,13 +69,15 @@ void setNested(YAML::Node* out, const std::string& key, const YAML::Node& value)
 
 std::string effectiveConfigYaml(const Config& c, const std::string& header) {
   YAML::Node out(YAML::NodeType::Map);
-  for (const SchemaEntry& e : configSchema()) {
+  const std::vector<SchemaEntry>& schema = configSchema();
+  for (std::size_t i = 0; i < schema.size(); ++i) {
+    const SchemaEntry& e = schema[i];
     const std::string key = e.key;
     YAML::Node value = lookup(c.tree, key);
     if (!value.IsDefined()) {
       if (e.default_yaml[0] == '\0') continue;  // optional without a default (e.g. model.dh)
       if (defaultOverridden(c.tree, key)) continue;
-      value = YAML::Load(e.default_yaml);
+      value = schemaDefault(i);
     }
     if ((e.type == ValueType::Path || e.type == ValueType::DhTable) && value.IsScalar()) {
       value = YAML::Node(absolutePath(c.base_dir, value.as<std::string>()));
