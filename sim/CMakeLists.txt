@@ -4,6 +4,7 @@
 #   drives/: dynamic mode's arm drives; log/: log.csv's columns, writer and reader.
 find_package(tinyxml2 REQUIRED)
 add_library(vmsim_sim STATIC
+  arm_reach.cc
   clearance_guard.cc
   controller_setup.cc
   drives/arm_drive.cc

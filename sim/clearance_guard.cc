@@ -3,14 +3,33 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/arm_reach.h"
+
 namespace vmsim {
 
-ClearanceGuard::ClearanceGuard(const Plant& plant, const DistanceSensors& sensors, double braking_time, double band)
+ClearanceGuard::ClearanceGuard(const Plant& plant, const DistanceSensors& sensors, double braking_time, double band,
+                               bool may_skip)
     : active_(!sensors.empty()), braking_time_(braking_time), band_(band), predicted_(sensors) {
   if (!active_) return;
   scratch_.reset(mj_makeData(plant.model()));
   nu_.setZero(plant.nnu());
   qdot_.setZero(plant.armDof());
+  if (may_skip && plant.nnu() == 0 && sensors.exactClearancesOnly(plant.model()))
+    reach_ = armJointReach(plant.model(), plant.armJointIds());
+}
+
+bool ClearanceGuard::certainlyClear(const DistanceSensors& now, double T, const Eigen::VectorXd& zeta) const {
+  if (reach_.empty()) return false;
+  double moved = 0;  // [m]: the farthest any robot point moves
+  for (size_t i = 0; i < reach_.size(); ++i) moved += std::abs(zeta[static_cast<Eigen::Index>(i)]) * T * reach_[i];
+  for (size_t k = 0; k < now.readings().size(); ++k) {
+    const int sensor = static_cast<int>(k);
+    const double floor = now.bound(sensor) + band_ + moved;
+    for (Eigen::Index r = 0; r < now.readings()[k].d.size(); ++r) {
+      if (!(std::min(now.readings()[k].d[r], now.range(sensor)) >= floor)) return false;
+    }
+  }
+  return true;
 }
 
 bool ClearanceGuard::clearAt(Plant* plant, const DistanceSensors& now, double s, double T,
@@ -46,6 +65,10 @@ bool ClearanceGuard::clearAt(Plant* plant, const DistanceSensors& now, double s,
 bool ClearanceGuard::apply(Plant* plant, const DistanceSensors& now, double dt, Eigen::VectorXd* zeta) {
   if (!active_) return false;
   const double T = dt + braking_time_;
+  if (certainlyClear(now, T, *zeta)) {
+    ++skipped_;
+    return false;
+  }
   if (clearAt(plant, now, 1.0, T, *zeta)) return false;
   double lo = 0.0, hi = 1.0;  // clear at lo (s = 0 keeps every reading where it is), not at hi
   for (int i = 0; i < kBisections; ++i) {

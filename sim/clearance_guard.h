@@ -7,6 +7,9 @@
 // linearly, the vehicle by its own model) on a scratch copy of the state; s is found by
 // bisection (kBisections halvings). Where the robot is already inside a bound (dynamic mode's
 // overshoot) the command may keep every reading from getting smaller, nothing more.
+// The prediction is skipped where it cannot fail: a fixed-base arm whose obstacle sensors
+// measure exact sphere / capsule distances, every reading (at most its range) at least the
+// farthest any robot point can move over T (sim/arm_reach.h) above its bound + band.
 // Allocates at construction only.
 #pragma once
 
@@ -22,19 +25,28 @@ class ClearanceGuard {
  public:
   static constexpr int kBisections = 12;
 
-  // braking_time, band: dynamic mode's extra horizon [s] and margin [m] (0 in kinematic mode).
-  ClearanceGuard(const Plant& plant, const DistanceSensors& sensors, double braking_time, double band);
+  // braking_time, band: dynamic mode's extra horizon [s] and margin [m] (0 in kinematic mode);
+  // may_skip false: always predict (for tests of the skipping).
+  ClearanceGuard(const Plant& plant, const DistanceSensors& sensors, double braking_time, double band,
+                 bool may_skip = true);
   bool active() const { return active_; }
   // Scales zeta in place (a copy of it is kept to scale from); returns true when it did.
   // `now`: the sensors' readings at the current state.
   bool apply(Plant* plant, const DistanceSensors& now, double dt, Eigen::VectorXd* zeta);
+  // How many apply() calls found the command clear without predicting the state.
+  long predictionsSkipped() const { return skipped_; }
 
  private:
   // Whether the state reached by s zeta over T is clear (every reading >= bound + band, or no
   // smaller than now where now is inside).
   bool clearAt(Plant* plant, const DistanceSensors& now, double s, double T, const Eigen::VectorXd& zeta);
 
+  // Whether every reading stays above its floor whatever the arm does within s = 1 over T.
+  bool certainlyClear(const DistanceSensors& now, double T, const Eigen::VectorXd& zeta) const;
+
   bool active_ = false;
+  std::vector<double> reach_;  // per arm joint (sim/arm_reach.h); empty: no skipping
+  long skipped_ = 0;
   double braking_time_, band_;
   DistanceSensors predicted_;
   DataPtr scratch_;

@@ -95,6 +95,16 @@ double DistanceSensors::smallest(int sensor) const {
   return d.size() ? d.minCoeff() : kInf;
 }
 
+bool DistanceSensors::exactClearancesOnly(const mjModel* m) const {
+  const auto exact = [m](int g) { return m->geom_type[g] == mjGEOM_SPHERE || m->geom_type[g] == mjGEOM_CAPSULE; };
+  for (const Sensor& s : sensors_) {
+    if (s.altitude || !std::all_of(s.obstacles.begin(), s.obstacles.end(), exact)) return false;
+    for (const std::vector<int>& geoms : s.body_geoms)
+      if (!std::all_of(geoms.begin(), geoms.end(), exact)) return false;
+  }
+  return true;
+}
+
 void DistanceSensors::measure(Plant* plant, const mjData* d, bool jacobians) {
   for (size_t i = 0; i < sensors_.size(); ++i) {
     if (sensors_[i].altitude)

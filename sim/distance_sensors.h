@@ -44,6 +44,11 @@ class DistanceSensors {
   bool isAltitude(int sensor) const { return sensors_[static_cast<size_t>(sensor)].altitude; }
   double bound(int sensor) const { return sensors_[static_cast<size_t>(sensor)].bound; }
   double smallest(int sensor) const;
+  // Readings beyond this are +inf (bound + margin) [m].
+  double range(int sensor) const { return sensors_[static_cast<size_t>(sensor)].range; }
+  // Whether every sensor is an obstacle clearance between spheres and capsules only: readings
+  // that are exact distances between the sets (which move by at most what their points move).
+  bool exactClearancesOnly(const mjModel* m) const;
 
  private:
   struct Sensor {

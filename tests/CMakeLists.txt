@@ -66,6 +66,7 @@ vmsim_add_test_binary(sim
   sim/drives/arm_drive_test.cc
   sim/vehicles/buoyancy_test.cc
   sim/controller_setup_test.cc
+  sim/arm_reach_test.cc
   sim/clearance_guard_test.cc
   sim/distance_sensors_test.cc
   sim/experiment_inequality_test.cc

@@ -7,17 +7,13 @@
 #include <Eigen/SVD>
 
 #include "core/config/config_error.h"
+#include "sim/model/kinematic_chain.h"
 
 namespace vmsim {
 
 const char* const kWrenchDofNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
 namespace {
-
-std::string actuatorName(const mjModel* m, int a) {
-  const char* n = mj_id2name(m, mjOBJ_ACTUATOR, a);
-  return n && *n ? n : "actuator" + std::to_string(a);
-}
 
 // Why actuator a on a site of the vehicle cannot be a thruster ("" when it can).
 std::string notAThruster(const mjModel* m, int a) {

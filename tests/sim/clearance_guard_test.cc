@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include "sim/distance_sensors.h"
 #include "sim/experiment.h"
 #include "sim/log/run_log.h"
 #include "tests/sim/sim_test_support.h"
@@ -155,6 +156,41 @@ TEST(ClearanceGuard, NoArmGeomComesCloserToTheObstacleThanItsMinimumInKinematicM
       worst_with, worst_without);
   EXPECT_GE(worst_with, 0.05 - 1e-9);
   EXPECT_LT(worst_without, 0.0);  // without the task the arm passes through the pillar
+}
+
+// The skipped prediction (sim/arm_reach.h's bound) never changes the guard's answer: over
+// random arm poses near and far from the pillar and random commands, a guard that may skip
+// and one that always predicts return the same scaling, and the first skips where the arm is
+// far enough.
+TEST(ClearanceGuard, SkippingThePredictionNeverChangesTheCommand) {
+  const Config c = inlineConfig(
+      "model:\n  mjcf: ../mjcf/arm7_obstacle.xml\n  site: ee\n  q0: [0, 0.5, 0, -1.2, 0, 0.8, 0]\n"
+      "sim:\n  mode: kinematic\ntarget:\n  path: static\n"
+      "tasks: [{type: obstacle, geoms: [pillar], min_distance: 0.05, margin: 0.3}, {type: ee}]\n");
+  Plant plant(c);
+  DistanceSensors sensors(c, plant);
+  ClearanceGuard skipping(plant, sensors, 0.0, 0.0), predicting(plant, sensors, 0.0, 0.0, false);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> q(-1.5, 1.5), speed(-1.0, 1.0);
+  int scaled = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Eigen::VectorXd pose(7), zeta(7);
+    for (int i = 0; i < 7; ++i) {
+      pose[i] = q(rng);
+      zeta[i] = speed(rng);
+    }
+    plant.setArmPositions(pose);
+    sensors.measure(&plant, plant.data());
+    Eigen::VectorXd a = zeta, b = zeta;
+    const bool acted_a = skipping.apply(&plant, sensors, 0.05, &a);
+    const bool acted_b = predicting.apply(&plant, sensors, 0.05, &b);
+    ASSERT_EQ(acted_a, acted_b) << trial;
+    ASSERT_EQ(a, b) << trial;
+    scaled += acted_b ? 1 : 0;
+  }
+  EXPECT_GT(skipping.predictionsSkipped(), 500);
+  EXPECT_EQ(predicting.predictionsSkipped(), 0);
+  EXPECT_GT(scaled, 10);  // the trials include commands the guard must scale
 }
 
 }  // namespace

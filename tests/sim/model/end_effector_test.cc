@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/config/config_error.h"
 #include "sim/model/model_file.h"
 #include "tests/sim/model/model_test_support.h"
 
