@@ -148,7 +148,7 @@ def test_the_gil_is_released_during_a_run():
     box = {}
 
     def work():
-        box["r"] = vmsim.run("configs/default.yaml", set={"sim.duration": 8})
+        box["r"] = vmsim.run("configs/default.yaml", set={"sim.duration": 100})
 
     t = threading.Thread(target=work)
     start = time.perf_counter()
