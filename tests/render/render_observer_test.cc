@@ -12,6 +12,7 @@
 #include "core/control/target.h"
 #include "sim/experiment.h"
 #include "sim/plant.h"
+#include "tests/render/capture_sink.h"
 #include "tests/render/render_test_support.h"
 #include "tests/repo_path.h"
 
@@ -20,21 +21,7 @@ namespace {
 
 using vmsim::testing::repoPath;
 
-// Keeps every frame in memory.
-class CaptureSink : public FrameSink {
- public:
-  CaptureSink(int w, int h) : w_(w), h_(h) {}
-  void write(const std::uint8_t* rgb) override {
-    frames.emplace_back(rgb, rgb + static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_) * 3);
-  }
-  void close() override {}
-  int width() const override { return w_; }
-  int height() const override { return h_; }
-  std::vector<std::vector<std::uint8_t>> frames;
-
- private:
-  int w_, h_;
-};
+using testing::CaptureSink;
 
 // Records the model's field of view at the start of the run.
 class FovyProbe : public RunObserver {

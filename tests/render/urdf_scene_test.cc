@@ -16,6 +16,7 @@
 #include "sim/experiment.h"
 #include "sim/model/model_file.h"
 #include "sim/plant.h"
+#include "tests/render/capture_sink.h"
 #include "tests/render/render_test_support.h"
 #include "tests/repo_path.h"
 
@@ -98,21 +99,7 @@ TEST(UrdfColors, TheShippedUrdfArmIsColoured) {
   }
 }
 
-// Keeps every frame in memory.
-class CaptureSink : public FrameSink {
- public:
-  CaptureSink(int w, int h) : w_(w), h_(h) {}
-  void write(const std::uint8_t* rgb) override {
-    frames.emplace_back(rgb, rgb + static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_) * 3);
-  }
-  void close() override {}
-  int width() const override { return w_; }
-  int height() const override { return h_; }
-  std::vector<std::vector<std::uint8_t>> frames;
-
- private:
-  int w_, h_;
-};
+using testing::CaptureSink;
 
 // The model's geom count and the contacts at every tick.
 class PhysicsProbe : public RunObserver {

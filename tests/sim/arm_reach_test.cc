@@ -65,6 +65,17 @@ double worstRatio(mjModel* m, int trials) {
   return worst;
 }
 
+// A model compiled from MJCF text (through MuJoCo's virtual file system); nullptr with *err set.
+mjModel* modelFromText(const char* name, const char* xml, char* err, int err_size) {
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  if (mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(std::strlen(xml))) != 0) return nullptr;
+  std::memcpy(vfs.filedata[vfs.nfile - 1], xml, std::strlen(xml));
+  mjModel* m = mj_loadXML(name, &vfs, err, err_size);
+  mj_deleteVFS(&vfs);
+  return m;
+}
+
 TEST(ArmReach, BoundsTheMotionOfTheShippedSevenJointArm) {
   char err[512] = "";
   mjModel* m = mj_loadXML(testing::repoPath("mjcf/arm7.xml").c_str(), nullptr, err, sizeof err);
@@ -104,12 +115,7 @@ TEST(ArmReach, BoundsTheMotionOfAUserArmWithOffsetAnchorsAndASlide) {
   </worldbody>
 </mujoco>)";
   char err[512] = "";
-  mjVFS vfs;
-  mj_defaultVFS(&vfs);
-  ASSERT_EQ(mj_makeEmptyFileVFS(&vfs, "user_arm.xml", static_cast<int>(std::strlen(xml))), 0);
-  std::memcpy(vfs.filedata[vfs.nfile - 1], xml, std::strlen(xml));
-  mjModel* m = mj_loadXML("user_arm.xml", &vfs, err, sizeof err);
-  mj_deleteVFS(&vfs);
+  mjModel* m = modelFromText("user_arm.xml", xml, err, sizeof err);
   ASSERT_NE(m, nullptr) << err;
   EXPECT_LE(worstRatio(m, 500), 1.0);
   mj_deleteModel(m);
@@ -119,12 +125,7 @@ TEST(ArmReach, NoBoundForAFreeJoint) {
   const char* xml = R"(<mujoco><worldbody><body><freejoint/><geom size="0.1"/><body pos="0.2 0 0"><joint name="h"/>)"
                     R"(<geom size="0.05"/></body></body></worldbody></mujoco>)";
   char err[512] = "";
-  mjVFS vfs;
-  mj_defaultVFS(&vfs);
-  ASSERT_EQ(mj_makeEmptyFileVFS(&vfs, "free.xml", static_cast<int>(std::strlen(xml))), 0);
-  std::memcpy(vfs.filedata[vfs.nfile - 1], xml, std::strlen(xml));
-  mjModel* m = mj_loadXML("free.xml", &vfs, err, sizeof err);
-  mj_deleteVFS(&vfs);
+  mjModel* m = modelFromText("free.xml", xml, err, sizeof err);
   ASSERT_NE(m, nullptr) << err;
   EXPECT_TRUE(armJointReach(m, {1}).empty() == false);  // the hinge alone: its subtree has no free joint
   EXPECT_TRUE(armJointReach(m, {0, 1}).empty());        // the free joint itself is no arm joint
