@@ -152,8 +152,12 @@ Rendered runConfig(const std::string& config_rel, const std::vector<std::string>
 TEST(RenderFloor, IsInThePictureOnlyNeverInThePhysicsOrTheLog) {
   const std::string dir = testing::makeTempDir();
   const std::vector<std::string> sets = {"sim.duration=0.5"};
-  const Rendered plain = runConfig("configs/urdf_arm.yaml", sets, false, OverlayMode::kFull, dir + "/run");
+  // The rendered run first: in the sanitizer build, a plain run before the first render (the
+  // OSMesa library opened after the log writer's thread came and went) makes LeakSanitizer's
+  // exit-time scan crash on a bogus dynamic-TLS range of the main thread (a libsanitizer
+  // fault, not a leak: the test passes, the process then dies in the tracer).
   const Rendered drawn = runConfig("configs/urdf_arm.yaml", sets, true, OverlayMode::kFull, dir + "/render");
+  const Rendered plain = runConfig("configs/urdf_arm.yaml", sets, false, OverlayMode::kFull, dir + "/run");
   EXPECT_TRUE(drawn.floor);
   EXPECT_EQ(plain.ngeom, drawn.ngeom);
   EXPECT_EQ(plain.contacts, drawn.contacts);
