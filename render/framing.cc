@@ -106,6 +106,14 @@ mjvCamera fitCamera(const mjModel* m, const Box& box, double azimuth, double ele
   return cam;
 }
 
+Box targetPathBox(const Config& config, double radius) {
+  Box box;
+  const Target target(config.target);
+  constexpr int kSamples = 200;
+  for (int i = 0; i <= kSamples; ++i) box.add(target.at(config.sim.duration * i / kSamples).p, radius);
+  return box;
+}
+
 int targetBody(const Plant& plant) {
   const mjModel* m = plant.model();
   if (plant.targetMocapId() < 0) return -1;
@@ -124,11 +132,7 @@ void RunFraming::onStart(const Plant& plant, const Config& config) {
   if (data_ != nullptr) mj_deleteData(data_);
   data_ = mj_makeData(model_);
   skip_body_ = targetBody(plant);
-  box_ = Box();
-  // The target's path as the config gives it (also the part no tick reaches: a run that ends early).
-  const Target target(config.target);
-  constexpr int kSamples = 200;
-  for (int i = 0; i <= kSamples; ++i) box_.add(target.at(config.sim.duration * i / kSamples).p, target_radius_);
+  box_ = targetPathBox(config, target_radius_);  // also the part no tick reaches: a run that ends early
   addState(plant);
 }
 

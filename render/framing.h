@@ -35,6 +35,12 @@ Box geomBox(const mjModel* m, const mjData* d, int g);
 // The union of the geoms' boxes of every body but the world and `skip_body` (-1: none), planes left out.
 Box robotBox(const mjModel* m, const mjData* d, int skip_body);
 
+// The target marker's radius in the box [m].
+constexpr double kTargetMarkerRadius = 0.05;
+
+// The target's path as the config gives it over sim.duration (201 samples), balls of `radius`.
+Box targetPathBox(const Config& config, double radius = kTargetMarkerRadius);
+
 // The free camera described above; margin in [0, 0.45].
 mjvCamera fitCamera(const mjModel* m, const Box& box, double azimuth, double elevation, double aspect,
                     double margin = 0.1);
@@ -48,7 +54,7 @@ int targetBody(const Plant& plant);
 // before the rendered one and by `vmsim replay` over the logged ticks.
 class RunFraming : public RunObserver {
  public:
-  explicit RunFraming(double target_radius = 0.05) : target_radius_(target_radius) {}
+  explicit RunFraming(double target_radius = kTargetMarkerRadius) : target_radius_(target_radius) {}
   ~RunFraming() override;
   RunFraming(const RunFraming&) = delete;
   RunFraming& operator=(const RunFraming&) = delete;

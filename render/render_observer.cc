@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "core/control/target.h"
 #include "sim/model/mujoco_model.h"
 
 namespace vmsim::render {
@@ -117,10 +116,8 @@ mjvCamera runFreeCamera(const Plant& plant, const Config& config, double aspect,
   if (run_box != nullptr) {
     box = *run_box;
   } else {
-    box = robotBox(plant.model(), plant.data(), targetBody(plant));
-    const Target target(config.target);
-    constexpr int kSamples = 200;
-    for (int i = 0; i <= kSamples; ++i) box.add(target.at(config.sim.duration * i / kSamples).p, 0.05);
+    box = targetPathBox(config);
+    box.add(robotBox(plant.model(), plant.data(), targetBody(plant)));
   }
   return fitCamera(plant.model(), box, azimuth, elevation, aspect, kFramingMargin);
 }

@@ -178,9 +178,9 @@ void RunMetricsObserver::prepare(const Plant& plant, const TickRecord& tick) {
     if (m == kFinalOrientation) sources_.push_back({Kind::FinalOrientation, m, {column("ori_err")}});
     if (startsWith(m, "task_") && m.size() > 10 && m.compare(m.size() - 10, 10, "_rms_error") == 0) {
       const std::string task = m.substr(5, m.size() - 15);
-      sources_.push_back({Kind::Task, task, {column("err_" + task)}});
+      sources_.push_back({Kind::Task, task, {}});
     }
-    if (m == kMinMargin) sources_.push_back({Kind::Margin, m, {column("joint_margin")}});
+    if (m == kMinMargin) sources_.push_back({Kind::Margin, m, {}});
     if (m == kRmsAttitude) sources_.push_back({Kind::Attitude, m, {column("vehicle_roll"), column("vehicle_pitch")}});
     if (m == kPeakTorque) sources_.push_back({Kind::PeakTorque, m, columnsWith("tau_")});
     if (m == kPeakThrust) sources_.push_back({Kind::PeakThrust, m, columnsWith("thrust_")});
@@ -190,9 +190,6 @@ void RunMetricsObserver::prepare(const Plant& plant, const TickRecord& tick) {
   sum_sq_.assign(sources_.size(), 0.0);
   last_.assign(sources_.size(), 0.0);
   extreme_.assign(sources_.size(), 0.0);
-  for (std::size_t s = 0; s < sources_.size(); ++s) {
-    if (sources_[s].kind == Kind::Margin) extreme_[s] = INFINITY;
-  }
   blocks_ = std::move(kept);
 }
 
@@ -206,18 +203,18 @@ void RunMetricsObserver::onTick(const Plant& plant, const TickRecord& tick) {
   ++ticks_;
   for (std::size_t s = 0; s < sources_.size(); ++s) {
     const Source& src = sources_[s];
+    if (src.columns.empty()) continue;  // the run's own (values())
     double v = row_[src.columns[0]];
     if (src.kind == Kind::Attitude) v = tilt(row_[src.columns[0]], row_[src.columns[1]]);
     last_[s] = v;
     sum_sq_[s] += v * v;
-    if (src.kind == Kind::Margin) extreme_[s] = std::min(extreme_[s], v);
     if (src.kind == Kind::PeakTorque || src.kind == Kind::PeakThrust || src.kind == Kind::PeakWheel) {
       for (std::size_t c : src.columns) extreme_[s] = std::max(extreme_[s], std::abs(row_[c]));
     }
   }
 }
 
-std::map<std::string, double> RunMetricsObserver::values() const {
+std::map<std::string, double> RunMetricsObserver::values(const RunResult& result) const {
   std::map<std::string, double> out;
   const double n = static_cast<double>(std::max(1L, ticks_));
   for (std::size_t s = 0; s < sources_.size(); ++s) {
@@ -225,14 +222,17 @@ std::map<std::string, double> RunMetricsObserver::values() const {
     switch (src.kind) {
       case Kind::FinalOrientation: out[kFinalOrientation] = last_[s]; break;
       case Kind::Task:
-        out["task_" + src.name + "_rms_error"] = std::sqrt(sum_sq_[s] / n);
-        out["task_" + src.name + "_final_error"] = last_[s];
+        for (const TaskErrorSummary& t : result.tasks) {
+          if (t.name != src.name) continue;
+          out["task_" + src.name + "_rms_error"] = t.rms_error;
+          out["task_" + src.name + "_final_error"] = t.final_error;
+        }
         break;
+      case Kind::Margin: out[src.name] = result.min_joint_margin; break;
       case Kind::Attitude:
         out[kRmsAttitude] = std::sqrt(sum_sq_[s] / n);
         out[kFinalAttitude] = last_[s];
         break;
-      case Kind::Margin:
       case Kind::PeakTorque:
       case Kind::PeakThrust:
       case Kind::PeakWheel: out[src.name] = extreme_[s]; break;

@@ -62,8 +62,10 @@ class RunMetricsObserver : public RunObserver {
  public:
   void onStart(const Plant& plant, const Config& config) override;
   void onTick(const Plant& plant, const TickRecord& tick) override;
-  // Name -> value of the run's metrics (empty before the first tick).
-  std::map<std::string, double> values() const;
+  // Name -> value of the run's metrics (empty before the first tick). The tasks' errors and
+  // the smallest joint margin are the run's own (RunResult::tasks, min_joint_margin); the
+  // rest is accumulated here, tick by tick.
+  std::map<std::string, double> values(const RunResult& result) const;
   // Their names, in runMetricNames() order (empty before the first tick).
   const std::vector<std::string>& names() const { return names_; }
 
@@ -71,8 +73,8 @@ class RunMetricsObserver : public RunObserver {
   enum class Kind { FinalOrientation, Task, Margin, Attitude, PeakTorque, PeakThrust, PeakWheel };
   struct Source {
     Kind kind;
-    std::string name;  // task name for Kind::Task
-    std::vector<std::size_t> columns;
+    std::string name;                  // task name for Kind::Task
+    std::vector<std::size_t> columns;  // empty for Kind::Task and Kind::Margin (from the RunResult)
   };
   void prepare(const Plant& plant, const TickRecord& tick);
   bool pose_ = false, floating_moves_ = false, prepared_ = false;

@@ -100,7 +100,7 @@ std::vector<SweepRunRecord> runSweepJobs(const std::vector<SweepJob>& jobs, cons
       rec.status = toString(r.status);
       rec.reason = r.reason;
       rec.metrics = sweepMetricValues(r);
-      rec.run_metrics = run_metrics.values();
+      rec.run_metrics = run_metrics.values(r);
     } catch (const std::exception& e) {
       rec.status = "failed";
       rec.reason = e.what();
