@@ -45,9 +45,11 @@ TemporaryRunsDir::~TemporaryRunsDir() {
 
 SweepBenchFigures benchmarkSweep(const SweepSpec& spec, const std::vector<int>& jobs_list, int repeat,
                                  bool share_models, const std::string& runs_dir) {
+  // Each job its own index, so each logged run writes into a new directory, as every run of
+  // `vmsim sweep --keep-logs` does (replacing a repeat's files would time ext4's deletes).
   std::vector<SweepJob> jobs;
   for (int r = 0; r < std::max(1, repeat); ++r) {
-    for (const SweepRun& run : spec.runs) jobs.push_back({run.index, loadSweepRunConfig(spec, run)});
+    for (const SweepRun& run : spec.runs) jobs.push_back({jobs.size(), loadSweepRunConfig(spec, run)});
   }
   SweepBenchFigures f;
   f.runs_in_sweep = spec.runs.size();
@@ -57,7 +59,8 @@ SweepBenchFigures benchmarkSweep(const SweepSpec& spec, const std::vector<int>& 
     SweepRunnerOptions o;
     o.jobs = j;
     o.share_models = share_models;
-    o.runs_dir = runs_dir;
+    // One directory per measurement: no measurement replaces another's files.
+    if (!runs_dir.empty()) o.runs_dir = runs_dir + "/jobs_" + std::to_string(f.points.size());
     const auto start = std::chrono::steady_clock::now();
     const std::vector<SweepRunRecord> records = runSweepJobs(jobs, o);
     SweepBenchPoint p;
