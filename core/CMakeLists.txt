@@ -74,6 +74,7 @@ add_library(vmsim_config STATIC
   config/config_schema.cc
   config/dh_table_file.cc
   config/effective_config.cc
+  config/yaml_emit.cc
   config/run_size.cc
   config/task_config.cc
   config/yaml_text.cc

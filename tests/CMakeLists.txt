@@ -60,6 +60,7 @@ vmsim_add_test_binary(core
   core/control/thrust_allocation_test.cc
   core/control/velocity_limits_test.cc
   core/config/yaml_text_test.cc
+  core/config/yaml_emit_test.cc
 )
 
 vmsim_add_test_binary(sim

@@ -4,39 +4,23 @@
 #include <sstream>
 #include <vector>
 
+#include "core/config/yaml_emit.h"
+
 namespace vmsim {
 namespace {
 
 namespace fs = std::filesystem;
 
-// The node at a dotted key of `node` from `start` on, read through const nodes (a non-const
-// yaml-cpp Node assigned to another rebinds the tree's node itself).
-YAML::Node find(const YAML::Node& node, const std::string& key, std::size_t start) {
-  const std::size_t dot = key.find('.', start);
-  const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-  if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-  const YAML::Node child = node[part];
-  if (!child) return YAML::Node(YAML::NodeType::Undefined);
-  return dot == std::string::npos ? child : find(child, key, dot + 1);
-}
-
-// A copy of the node at a dotted key of `root` (changing it leaves the tree alone), or an
-// undefined node.
-YAML::Node lookup(const YAML::Node& root, const std::string& key) {
-  const YAML::Node found = find(root, key, 0);
-  return found.IsDefined() ? YAML::Clone(found) : found;
-}
-
 // The schema's default of entry `index`, parsed once per thread (sweep workers share no
-// yaml-cpp node); a copy of it.
-YAML::Node schemaDefault(std::size_t index) {
+// yaml-cpp node).
+const YAML::Node& schemaDefault(std::size_t index) {
   static thread_local const std::vector<YAML::Node> parsed = [] {
     std::vector<YAML::Node> d;
     for (const SchemaEntry& e : configSchema())
       d.push_back(e.default_yaml[0] == '\0' ? YAML::Node() : YAML::Load(e.default_yaml));
     return d;
   }();
-  return YAML::Clone(parsed[index]);
+  return parsed[index];
 }
 
 std::string absolutePath(const std::string& base_dir, const std::string& path) {
@@ -45,58 +29,105 @@ std::string absolutePath(const std::string& base_dir, const std::string& path) {
   return fs::absolute(p).lexically_normal().string();
 }
 
-// Defaults that do not apply when another key is given: the end effector is a site (model.site,
-// default "ee") or a body (model.body), never both.
-bool defaultOverridden(const YAML::Node& tree, const std::string& key) {
-  return key == "model.site" && lookup(tree, "model.body").IsDefined();
+// The schema's keys as nested sections, in schema order (a section where its first key is):
+// each item a key of its section, either a schema entry or a subsection.
+struct Section {
+  struct Item {
+    std::string name;
+    int entry = -1;    // index into configSchema(), or -1 for a subsection
+    int section = -1;  // index into the layout's sections
+  };
+  std::vector<Item> items;
+};
+
+int childSection(std::vector<Section>* layout, int parent, const std::string& name) {
+  for (const Section::Item& it : (*layout)[static_cast<size_t>(parent)].items)
+    if (it.entry < 0 && it.name == name) return it.section;
+  layout->emplace_back();
+  const int child = static_cast<int>(layout->size()) - 1;
+  (*layout)[static_cast<size_t>(parent)].items.push_back({name, -1, child});
+  return child;
 }
 
-// out[a][b]...[z] = value for the key "a.b....z" (a top-level key such as tasks, a section
-// key, or a key of a subsection such as vehicle.buoyancy.volume), creating the maps.
-void setNested(YAML::Node* out, const std::string& key, const YAML::Node& value) {
-  std::vector<YAML::Node> chain{*out};
-  std::size_t start = 0;
-  for (std::size_t dot = key.find('.'); dot != std::string::npos; dot = key.find('.', start)) {
-    const std::string part = key.substr(start, dot - start);
-    if (!chain.back()[part]) chain.back()[part] = YAML::Node(YAML::NodeType::Map);
-    chain.push_back(chain.back()[part]);
-    start = dot + 1;
+// Section 0 is the document.
+const std::vector<Section>& schemaLayout() {
+  static const std::vector<Section> layout = [] {
+    std::vector<Section> l(1);
+    const std::vector<SchemaEntry>& schema = configSchema();
+    for (std::size_t i = 0; i < schema.size(); ++i) {
+      const std::string key = schema[i].key;
+      int section = 0;
+      std::size_t start = 0;
+      for (std::size_t dot = key.find('.'); dot != std::string::npos; dot = key.find('.', start)) {
+        section = childSection(&l, section, key.substr(start, dot - start));
+        start = dot + 1;
+      }
+      l[static_cast<size_t>(section)].items.push_back({key.substr(start), static_cast<int>(i), -1});
+    }
+    return l;
+  }();
+  return layout;
+}
+
+// The child of a config map, or an undefined node (read through a const node: a lookup
+// never inserts).
+YAML::Node childOf(const YAML::Node& map, const std::string& name) {
+  if (!map.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node child = map[name];
+  return child ? child : YAML::Node(YAML::NodeType::Undefined);
+}
+
+// The value the run used for schema entry `index` (`given` the file's node or undefined):
+// the file's, else the default; paths absolute. Undefined where the key has no value. (No
+// Node is assigned to another here: yaml-cpp's assignment merges the two nodes' memory, which
+// would tie every run's tree to the thread's parsed defaults.)
+YAML::Node usedValue(const Config& c, std::size_t index, const YAML::Node& given) {
+  const SchemaEntry& e = configSchema()[index];
+  if (!given.IsDefined()) {
+    if (e.default_yaml[0] == '\0') return given;  // optional without a default (e.g. model.dh)
+    // model.site's default "ee" does not apply with model.body: both would be refused.
+    if (std::string(e.key) == "model.site" && childOf(childOf(c.tree, "model"), "body").IsDefined()) {
+      return given;
+    }
   }
-  chain.back()[key.substr(start)] = value;
+  const YAML::Node value = given.IsDefined() ? given : schemaDefault(index);
+  if ((e.type == ValueType::Path || e.type == ValueType::DhTable) && value.IsScalar()) {
+    return YAML::Node(absolutePath(c.base_dir, value.as<std::string>()));
+  }
+  if (e.type == ValueType::PathList && value.IsSequence()) {
+    YAML::Node paths(YAML::NodeType::Sequence);
+    for (const auto& p : value) paths.push_back(absolutePath(c.base_dir, p.as<std::string>()));
+    return paths;
+  }
+  return value;
+}
+
+// Appends the entries of layout section `s` (its config map `given`) at `indent`; a section
+// with no value at all is left out.
+void appendSection(std::string* out, const Config& c, int s, const YAML::Node& given, int indent) {
+  for (const Section::Item& it : schemaLayout()[static_cast<size_t>(s)].items) {
+    const YAML::Node child = childOf(given, it.name);
+    if (it.entry >= 0) {
+      const YAML::Node value = usedValue(c, static_cast<size_t>(it.entry), child);
+      if (value.IsDefined()) appendYamlEntry(out, it.name, value, indent);
+      continue;
+    }
+    std::string body;
+    appendSection(&body, c, it.section, child, indent + 2);
+    if (body.empty()) continue;
+    out->append(static_cast<size_t>(indent), ' ');
+    *out += it.name + ":\n" + body;
+  }
 }
 
 }  // namespace
 
 std::string effectiveConfigYaml(const Config& c, const std::string& header) {
-  YAML::Node out(YAML::NodeType::Map);
-  const std::vector<SchemaEntry>& schema = configSchema();
-  for (std::size_t i = 0; i < schema.size(); ++i) {
-    const SchemaEntry& e = schema[i];
-    const std::string key = e.key;
-    YAML::Node value = lookup(c.tree, key);
-    if (!value.IsDefined()) {
-      if (e.default_yaml[0] == '\0') continue;  // optional without a default (e.g. model.dh)
-      if (defaultOverridden(c.tree, key)) continue;
-      value = schemaDefault(i);
-    }
-    if ((e.type == ValueType::Path || e.type == ValueType::DhTable) && value.IsScalar()) {
-      value = YAML::Node(absolutePath(c.base_dir, value.as<std::string>()));
-    }
-    if (e.type == ValueType::PathList && value.IsSequence()) {
-      YAML::Node paths(YAML::NodeType::Sequence);
-      for (const auto& p : value) paths.push_back(absolutePath(c.base_dir, p.as<std::string>()));
-      value = paths;
-    }
-    setNested(&out, key, value);
-  }
-  YAML::Emitter em;
-  em.SetSeqFormat(YAML::Flow);
-  em << out;
-  std::ostringstream text;
+  std::string text;
   std::istringstream lines(header);
-  for (std::string line; std::getline(lines, line);) text << "# " << line << "\n";
-  text << em.c_str() << "\n";
-  return text.str();
+  for (std::string line; std::getline(lines, line);) text += "# " + line + "\n";
+  appendSection(&text, c, 0, c.tree, 0);
+  return text;
 }
 
 }  // namespace vmsim

@@ -92,5 +92,44 @@ TEST(EffectiveConfig, InlineDhTableStaysInline) {
   }
 }
 
+TEST(EffectiveConfig, EveryShippedConfigIsTheTextYamlCppEmitsForIt) {
+  // The text is written without yaml-cpp's emitter (core/config/yaml_emit.h): re-emitting its
+  // parse with yaml-cpp (sequences in flow style) must give the same bytes, on every shipped
+  // config and on a user-style file with block sequences, a flow map and a quoted name.
+  std::vector<Config> configs;
+  for (const auto& f : std::filesystem::directory_iterator(repo("configs"))) {
+    if (f.path().extension() == ".yaml") configs.push_back(loadConfigFile(f.path().string()));
+  }
+  ASSERT_GE(configs.size(), 20u);
+  configs.push_back(loadConfigString(R"(
+model:
+  mjcf: mjcf/arm6.xml
+  q0:
+    - 0
+    - 0.4
+    - -0.8
+    - 0
+    - 0.6
+    - 0
+target: {path: circle, radius: 0.1}
+controller:
+  speed_limit: [2, 2, 2, 2, 2, 2]
+tasks:
+  - type: ee
+  - type: posture
+    gain: 0.5
+output:
+  log_every: 1
+)",
+                                     "user.yaml", VMSIM_SOURCE_DIR));
+  for (const Config& c : configs) {
+    const std::string text = effectiveConfigYaml(c);
+    YAML::Emitter em;
+    em.SetSeqFormat(YAML::Flow);
+    em << YAML::Load(text);
+    EXPECT_EQ(std::string(em.c_str()) + "\n", text);
+  }
+}
+
 }  // namespace
 }  // namespace vmsim
