@@ -78,7 +78,7 @@ const char* kTick = "controller tick, 6-joint DH chain (pose, dls): vmsim; + its
 const char* kDof = "controller tick against DOF (DH chains of 6, 12, 24, 48 joints): vmsim; KDL";
 const char* kStartup =
     "start-up, p50 of fresh processes: vmsim --help; vmsim check configs/default.yaml; "
-    "bare mj_loadXML + mj_makeData of its model";
+    "a bare C++ program's mj_loadXML + mj_makeData of its model (check / bare)";
 const char* kSweep =
     "sweep throughput, tracking_gain.yaml, 0.5 s runs: no files, 1 thread; 2 threads; each run's files (log.csv, "
     "summary.json, config.effective.yaml), 1 thread (share of no files)";
@@ -169,41 +169,24 @@ double spawnSeconds(const std::string& self, const std::vector<std::string>& arg
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// A bare MuJoCo load of the default experiment's model, in a forked child (a fresh heap).
-double bareLoadSeconds(const std::string& model) {
-  int fds[2];
-  if (pipe(fds) != 0) return 0;
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const auto t0 = Clock::now();
-    char error[1000] = "";
-    mjModel* m = mj_loadXML(model.c_str(), nullptr, error, sizeof error);
-    mjData* d = m ? mj_makeData(m) : nullptr;
-    const double s = d ? std::chrono::duration<double>(Clock::now() - t0).count() : 0;
-    if (::write(fds[1], &s, sizeof s) != static_cast<ssize_t>(sizeof s)) _exit(1);
-    _exit(0);
-  }
-  double s = 0;
-  close(fds[1]);
-  if (pid < 0 || ::read(fds[0], &s, sizeof s) != static_cast<ssize_t>(sizeof s)) s = 0;
-  close(fds[0]);
-  if (pid > 0) waitpid(pid, nullptr, 0);
-  return s;
-}
-
+// The start-up figures against a bare C++ program that loads the same model with MuJoCo
+// (vmsim_bare_load, beside the vmsim binary in bench/), each a fresh process.
 BenchRow startupRow(const BenchPageOptions& o, const std::string& self) {
-  std::vector<double> help, check, bare;
-  const std::string config = defaultConfigPath();
+  const std::string bare_tool = (std::filesystem::path(self).parent_path() / "bench" / "vmsim_bare_load").string();
   const std::string model = configsDir() + "/../mjcf/arm6.xml";
+  const bool have_bare = std::filesystem::exists(bare_tool);
+  std::vector<double> help, check, bare;
   for (int i = 0; i < o.startup_runs; ++i) {
     help.push_back(spawnSeconds(self, {"--help"}));
-    check.push_back(spawnSeconds(self, {"check", config}));
-    bare.push_back(bareLoadSeconds(model));
+    check.push_back(spawnSeconds(self, {"check", defaultConfigPath()}));
+    if (have_bare) bare.push_back(spawnSeconds(bare_tool, {model}));
   }
   const double c50 = quantile(check, 0.5), h50 = quantile(help, 0.5), b50 = quantile(bare, 0.5);
-  return {kStartup, "`time vmsim --help`, `time vmsim check configs/default.yaml`",
-          fixed(1e3 * h50, 1) + " ms; " + fixed(1e3 * c50, 1) + " ms; " + fixed(1e3 * b50, 1) +
-              " ms (check - help = " + fixed((c50 - h50) / b50, 2) + "x the bare load)"};
+  const std::string tail = have_bare ? fixed(1e3 * b50, 1) + " ms (check / bare = " + fixed(c50 / b50, 2) + "x)"
+                                     : std::string("vmsim_bare_load not built");
+  return {kStartup,
+          "`time vmsim --help`, `time vmsim check configs/default.yaml`, `time vmsim_bare_load mjcf/arm6.xml`",
+          fixed(1e3 * h50, 1) + " ms; " + fixed(1e3 * c50, 1) + " ms; " + tail};
 }
 
 BenchRow sweepRow(const BenchPageOptions& o) {

@@ -23,3 +23,7 @@ endif()
 # Render/encode throughput benchmark (figures in docs/render.md).
 add_executable(vmsim_render_bench render_bench_main.cc)
 target_link_libraries(vmsim_render_bench PRIVATE vmsim_render vmsim_warnings)
+
+# The start-up baseline of vmsim bench --all: a bare program that loads a model with MuJoCo.
+add_executable(vmsim_bare_load bare_load_main.cc)
+target_link_libraries(vmsim_bare_load PRIVATE mujoco::mujoco vmsim_warnings)
