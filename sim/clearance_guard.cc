@@ -16,14 +16,25 @@ ClearanceGuard::ClearanceGuard(const Plant& plant, const DistanceSensors& sensor
   qdot_.setZero(plant.armDof());
   if (may_skip && plant.nnu() == 0 && sensors.exactClearancesOnly(plant.model()))
     reach_ = armJointReach(plant.model(), plant.armJointIds());
+  // A floating base's nu is (part of) its body twist at the origin: the origin moves at most
+  // |nu| T. The arm does not move it.
+  altitude_skips_ = may_skip && plant.vehicle() && !plant.vehicle()->restsOnGround();
 }
 
-bool ClearanceGuard::certainlyClear(const DistanceSensors& now, double T, const Eigen::VectorXd& zeta) const {
-  if (reach_.empty()) return false;
-  double moved = 0;  // [m]: the farthest any robot point moves
+bool ClearanceGuard::certainlyClear(const Plant& plant, const DistanceSensors& now, double T,
+                                    const Eigen::VectorXd& zeta) const {
+  double moved = 0;  // [m]: the farthest any arm point moves
   for (size_t i = 0; i < reach_.size(); ++i) moved += std::abs(zeta[static_cast<Eigen::Index>(i)]) * T * reach_[i];
+  const double origin_moved = T * zeta.head(plant.nnu()).norm();  // [m]: the vehicle origin
   for (size_t k = 0; k < now.readings().size(); ++k) {
     const int sensor = static_cast<int>(k);
+    if (now.isAltitude(sensor)) {
+      if (!altitude_skips_) return false;
+      const double lowest = now.altitudeLowerBound(plant.model(), plant.data(), origin_moved);
+      if (!(lowest >= now.bound(sensor) + band_)) return false;
+      continue;
+    }
+    if (reach_.empty()) return false;
     const double floor = now.bound(sensor) + band_ + moved;
     for (Eigen::Index r = 0; r < now.readings()[k].d.size(); ++r) {
       if (!(std::min(now.readings()[k].d[r], now.range(sensor)) >= floor)) return false;
@@ -65,7 +76,7 @@ bool ClearanceGuard::clearAt(Plant* plant, const DistanceSensors& now, double s,
 bool ClearanceGuard::apply(Plant* plant, const DistanceSensors& now, double dt, Eigen::VectorXd* zeta) {
   if (!active_) return false;
   const double T = dt + braking_time_;
-  if (certainlyClear(now, T, *zeta)) {
+  if (certainlyClear(*plant, now, T, *zeta)) {
     ++skipped_;
     return false;
   }

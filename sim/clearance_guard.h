@@ -41,11 +41,13 @@ class ClearanceGuard {
   // smaller than now where now is inside).
   bool clearAt(Plant* plant, const DistanceSensors& now, double s, double T, const Eigen::VectorXd& zeta);
 
-  // Whether every reading stays above its floor whatever the arm does within s = 1 over T.
-  bool certainlyClear(const DistanceSensors& now, double T, const Eigen::VectorXd& zeta) const;
+  // Whether every reading stays above its floor whatever the command does within s = 1 over
+  // T: obstacle clearances by the arm's reach, altitudes by how far the vehicle origin moves.
+  bool certainlyClear(const Plant& plant, const DistanceSensors& now, double T, const Eigen::VectorXd& zeta) const;
 
   bool active_ = false;
-  std::vector<double> reach_;  // per arm joint (sim/arm_reach.h); empty: no skipping
+  std::vector<double> reach_;    // per arm joint (sim/arm_reach.h); empty: clearances not skipped
+  bool altitude_skips_ = false;  // a floating base: its origin moves at most |nu| T
   long skipped_ = 0;
   double braking_time_, band_;
   DistanceSensors predicted_;

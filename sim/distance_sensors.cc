@@ -105,6 +105,24 @@ bool DistanceSensors::exactClearancesOnly(const mjModel* m) const {
   return true;
 }
 
+double DistanceSensors::altitudeLowerBound(const mjModel* m, const mjData* d, double moved) const {
+  const Eigen::Map<const Eigen::Vector3d> origin(d->xpos + 3 * vehicle_body_);
+  double nearest = kInf;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (robot_body_[static_cast<size_t>(m->geom_bodyid[g])]) continue;
+    const Eigen::Map<const Eigen::Vector3d> centre(d->geom_xpos + 3 * g);
+    double dist = 0;
+    if (m->geom_type[g] == mjGEOM_PLANE) {  // its normal: the frame's z axis (column 2 of xmat)
+      const Eigen::Vector3d normal(d->geom_xmat[9 * g + 2], d->geom_xmat[9 * g + 5], d->geom_xmat[9 * g + 8]);
+      dist = std::abs(normal.dot(origin - centre));
+    } else {
+      dist = (origin - centre).norm() - m->geom_rbound[g];
+    }
+    nearest = std::min(nearest, dist);
+  }
+  return nearest - moved;
+}
+
 void DistanceSensors::measure(Plant* plant, const mjData* d, bool jacobians) {
   for (size_t i = 0; i < sensors_.size(); ++i) {
     if (sensors_[i].altitude)

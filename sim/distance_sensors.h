@@ -49,6 +49,12 @@ class DistanceSensors {
   // Whether every sensor is an obstacle clearance between spheres and capsules only: readings
   // that are exact distances between the sets (which move by at most what their points move).
   bool exactClearancesOnly(const mjModel* m) const;
+  // A lower bound [m] of the altitude reading at any state where the vehicle origin lies
+  // within `moved` [m] of where it is on `d` (the rest of the scene where it is on `d`): the
+  // smallest distance from the origin to a geom outside the robot, less `moved`. A plane
+  // counts its distance from the origin, any other geom its bounding sphere (geom_rbound), so
+  // no ray from the origin meets a geom sooner. +inf with no geom outside the robot.
+  double altitudeLowerBound(const mjModel* m, const mjData* d, double moved) const;
 
  private:
   struct Sensor {

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -189,6 +190,81 @@ TEST(ClearanceGuard, SkippingThePredictionNeverChangesTheCommand) {
     scaled += acted_b ? 1 : 0;
   }
   EXPECT_GT(skipping.predictionsSkipped(), 500);
+  EXPECT_EQ(predicting.predictionsSkipped(), 0);
+  EXPECT_GT(scaled, 10);  // the trials include commands the guard must scale
+}
+
+// A UVMS over uneven ground, written as a user writes a model (default classes, a tilted
+// seabed plane, a box rock and an ellipsoid boulder, a mocap target): the skipped altitude
+// prediction (the vehicle origin's distance bound, DistanceSensors::altitudeLowerBound) never
+// changes the guard's answer over random vehicle poses and commands, and the bound is never
+// above the measured altitude.
+TEST(ClearanceGuard, SkippingTheAltitudePredictionNeverChangesTheCommand) {
+  const std::string mjcf = ::testing::TempDir() + "/vmsim_rocky_uvms.xml";
+  {
+    std::ofstream f(mjcf);
+    f << R"(<mujoco model="rocky_uvms">
+  <default>
+    <default class="rov"><geom type="box" contype="0" conaffinity="0" density="1000" rgba=".9 .7 .1 1"/></default>
+    <default class="rock"><geom rgba=".4 .4 .4 1"/></default>
+  </default>
+  <worldbody>
+    <geom name="seabed" type="plane" pos="0 0 -2.5" euler="0.15 -0.1 0" size="20 20 .1"/>
+    <geom name="rock" class="rock" type="box" pos="0.8 0.3 -2.2" euler="0 0 0.6" size=".4 .3 .35"/>
+    <geom name="boulder" class="rock" type="ellipsoid" pos="-0.7 -0.5 -2.3" size=".6 .4 .5"/>
+    <body name="target" mocap="true" pos="1 0 -1"><geom type="sphere" size=".04" contype="0" conaffinity="0"/></body>
+    <body name="rov">
+      <freejoint/>
+      <geom class="rov" size=".5 .3 .2"/>
+      <body name="link1" pos=".4 0 -.2">
+        <joint name="j1" type="hinge" axis="0 0 1" range="-2 2"/>
+        <geom class="rov" pos=".15 0 0" size=".15 .03 .03"/>
+        <body name="link2" pos=".3 0 0">
+          <joint name="j2" type="hinge" axis="0 1 0" range="-2 2"/>
+          <geom class="rov" pos=".15 0 0" size=".15 .03 .03"/>
+          <site name="tool" pos=".3 0 0"/>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>
+)";
+  }
+  const Config c = inlineConfig("model:\n  mjcf: " + mjcf +
+                                "\n  site: tool\nvehicle:\n  type: floating\n  body: rov\n"
+                                "sim:\n  mode: kinematic\ntask:\n  space: position\ntarget:\n  path: static\n"
+                                "tasks: [{type: vehicle_altitude, min: 0.9, margin: 0.3}, {type: ee}]\n");
+  Plant plant(c);
+  DistanceSensors sensors(c, plant);
+  ClearanceGuard skipping(plant, sensors, 0.0, 0.0), predicting(plant, sensors, 0.0, 0.0, false);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> xy(-1.5, 1.5), z(-1.8, 0.5), angle(-0.4, 0.4), speed(-1.0, 1.0);
+  int scaled = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    mjData* d = plant.data();
+    const int adr = plant.vehicle()->freeQposAdr();
+    const Eigen::Vector3d p(xy(rng), xy(rng), z(rng));
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(angle(rng), Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(3 * angle(rng), Eigen::Vector3d::UnitZ()))
+                                  .toRotationMatrix();
+    plant.vehicle()->setPose(d, p, R);
+    d->qpos[adr + 7] = angle(rng), d->qpos[adr + 8] = angle(rng);
+    mj_kinematics(plant.model(), d);
+    sensors.measure(&plant, d);
+    ASSERT_LE(sensors.altitudeLowerBound(plant.model(), d, 0.0), sensors.readings()[0].d[0] + 1e-12) << trial;
+    Eigen::VectorXd zeta(8);
+    for (int i = 0; i < 8; ++i) zeta[i] = speed(rng);
+    Eigen::VectorXd a = zeta, b = zeta;
+    const bool acted_a = skipping.apply(&plant, sensors, 0.05, &a);
+    const bool acted_b = predicting.apply(&plant, sensors, 0.05, &b);
+    ASSERT_EQ(acted_a, acted_b) << trial;
+    ASSERT_EQ(a, b) << trial;
+    scaled += acted_b ? 1 : 0;
+  }
+  std::printf("[ figures ] altitude predictions skipped: %ld of 2000; commands scaled: %d\n",
+              skipping.predictionsSkipped(), scaled);
+  EXPECT_GT(skipping.predictionsSkipped(), 300);
   EXPECT_EQ(predicting.predictionsSkipped(), 0);
   EXPECT_GT(scaled, 10);  // the trials include commands the guard must scale
 }
