@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -17,6 +16,7 @@
 #include "sim/distance_sensors.h"
 #include "sim/experiment.h"
 #include "sim/log/run_log.h"
+#include "tests/sim/model/model_test_support.h"
 #include "tests/sim/sim_test_support.h"
 
 namespace vmsim {
@@ -159,6 +159,24 @@ TEST(ClearanceGuard, NoArmGeomComesCloserToTheObstacleThanItsMinimumInKinematicM
   EXPECT_LT(worst_without, 0.0);  // without the task the arm passes through the pillar
 }
 
+// A guard that may skip its prediction and one that always predicts, given the same commands:
+// compare() checks that both answer every command the same way.
+struct SkippingAndPredicting {
+  SkippingAndPredicting(const Plant& plant, const DistanceSensors& sensors)
+      : skipping(plant, sensors, 0.0, 0.0), predicting(plant, sensors, 0.0, 0.0, false) {}
+  // Applies both to zeta (dt 0.05 s) on the sensors' readings now; counts the scaled commands.
+  void compare(Plant* plant, const DistanceSensors& sensors, const Eigen::VectorXd& zeta, int trial) {
+    Eigen::VectorXd a = zeta, b = zeta;
+    const bool acted_a = skipping.apply(plant, sensors, 0.05, &a);
+    const bool acted_b = predicting.apply(plant, sensors, 0.05, &b);
+    ASSERT_EQ(acted_a, acted_b) << trial;
+    ASSERT_EQ(a, b) << trial;
+    scaled += acted_b ? 1 : 0;
+  }
+  ClearanceGuard skipping, predicting;
+  int scaled = 0;
+};
+
 // The skipped prediction (sim/arm_reach.h's bound) never changes the guard's answer: over
 // random arm poses near and far from the pillar and random commands, a guard that may skip
 // and one that always predicts return the same scaling, and the first skips where the arm is
@@ -170,10 +188,9 @@ TEST(ClearanceGuard, SkippingThePredictionNeverChangesTheCommand) {
       "tasks: [{type: obstacle, geoms: [pillar], min_distance: 0.05, margin: 0.3}, {type: ee}]\n");
   Plant plant(c);
   DistanceSensors sensors(c, plant);
-  ClearanceGuard skipping(plant, sensors, 0.0, 0.0), predicting(plant, sensors, 0.0, 0.0, false);
+  SkippingAndPredicting guards(plant, sensors);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> q(-1.5, 1.5), speed(-1.0, 1.0);
-  int scaled = 0;
   for (int trial = 0; trial < 2000; ++trial) {
     Eigen::VectorXd pose(7), zeta(7);
     for (int i = 0; i < 7; ++i) {
@@ -182,16 +199,12 @@ TEST(ClearanceGuard, SkippingThePredictionNeverChangesTheCommand) {
     }
     plant.setArmPositions(pose);
     sensors.measure(&plant, plant.data());
-    Eigen::VectorXd a = zeta, b = zeta;
-    const bool acted_a = skipping.apply(&plant, sensors, 0.05, &a);
-    const bool acted_b = predicting.apply(&plant, sensors, 0.05, &b);
-    ASSERT_EQ(acted_a, acted_b) << trial;
-    ASSERT_EQ(a, b) << trial;
-    scaled += acted_b ? 1 : 0;
+    guards.compare(&plant, sensors, zeta, trial);
+    if (HasFatalFailure()) return;
   }
-  EXPECT_GT(skipping.predictionsSkipped(), 500);
-  EXPECT_EQ(predicting.predictionsSkipped(), 0);
-  EXPECT_GT(scaled, 10);  // the trials include commands the guard must scale
+  EXPECT_GT(guards.skipping.predictionsSkipped(), 500);
+  EXPECT_EQ(guards.predicting.predictionsSkipped(), 0);
+  EXPECT_GT(guards.scaled, 10);  // the trials include commands the guard must scale
 }
 
 // A UVMS over uneven ground, written as a user writes a model (default classes, a tilted
@@ -200,10 +213,7 @@ TEST(ClearanceGuard, SkippingThePredictionNeverChangesTheCommand) {
 // changes the guard's answer over random vehicle poses and commands, and the bound is never
 // above the measured altitude.
 TEST(ClearanceGuard, SkippingTheAltitudePredictionNeverChangesTheCommand) {
-  const std::string mjcf = ::testing::TempDir() + "/vmsim_rocky_uvms.xml";
-  {
-    std::ofstream f(mjcf);
-    f << R"(<mujoco model="rocky_uvms">
+  const std::string mjcf = testing::writeModelFile("rocky_uvms.xml", R"(<mujoco model="rocky_uvms">
   <default>
     <default class="rov"><geom type="box" contype="0" conaffinity="0" density="1000" rgba=".9 .7 .1 1"/></default>
     <default class="rock"><geom rgba=".4 .4 .4 1"/></default>
@@ -228,18 +238,16 @@ TEST(ClearanceGuard, SkippingTheAltitudePredictionNeverChangesTheCommand) {
     </body>
   </worldbody>
 </mujoco>
-)";
-  }
+)");
   const Config c = inlineConfig("model:\n  mjcf: " + mjcf +
                                 "\n  site: tool\nvehicle:\n  type: floating\n  body: rov\n"
                                 "sim:\n  mode: kinematic\ntask:\n  space: position\ntarget:\n  path: static\n"
                                 "tasks: [{type: vehicle_altitude, min: 0.9, margin: 0.3}, {type: ee}]\n");
   Plant plant(c);
   DistanceSensors sensors(c, plant);
-  ClearanceGuard skipping(plant, sensors, 0.0, 0.0), predicting(plant, sensors, 0.0, 0.0, false);
+  SkippingAndPredicting guards(plant, sensors);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> xy(-1.5, 1.5), z(-1.8, 0.5), angle(-0.4, 0.4), speed(-1.0, 1.0);
-  int scaled = 0;
   for (int trial = 0; trial < 2000; ++trial) {
     mjData* d = plant.data();
     const int adr = plant.vehicle()->freeQposAdr();
@@ -255,18 +263,14 @@ TEST(ClearanceGuard, SkippingTheAltitudePredictionNeverChangesTheCommand) {
     ASSERT_LE(sensors.altitudeLowerBound(plant.model(), d, 0.0), sensors.readings()[0].d[0] + 1e-12) << trial;
     Eigen::VectorXd zeta(8);
     for (int i = 0; i < 8; ++i) zeta[i] = speed(rng);
-    Eigen::VectorXd a = zeta, b = zeta;
-    const bool acted_a = skipping.apply(&plant, sensors, 0.05, &a);
-    const bool acted_b = predicting.apply(&plant, sensors, 0.05, &b);
-    ASSERT_EQ(acted_a, acted_b) << trial;
-    ASSERT_EQ(a, b) << trial;
-    scaled += acted_b ? 1 : 0;
+    guards.compare(&plant, sensors, zeta, trial);
+    if (HasFatalFailure()) return;
   }
   std::printf("[ figures ] altitude predictions skipped: %ld of 2000; commands scaled: %d\n",
-              skipping.predictionsSkipped(), scaled);
-  EXPECT_GT(skipping.predictionsSkipped(), 300);
-  EXPECT_EQ(predicting.predictionsSkipped(), 0);
-  EXPECT_GT(scaled, 10);  // the trials include commands the guard must scale
+              guards.skipping.predictionsSkipped(), guards.scaled);
+  EXPECT_GT(guards.skipping.predictionsSkipped(), 300);
+  EXPECT_EQ(guards.predicting.predictionsSkipped(), 0);
+  EXPECT_GT(guards.scaled, 10);  // the trials include commands the guard must scale
 }
 
 }  // namespace
