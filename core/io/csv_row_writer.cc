@@ -9,6 +9,8 @@ namespace vmsim {
 
 namespace {
 constexpr size_t kRowsPerWrite = 64;
+// How long an idle writer sleeps before it looks for rows again (finish() wakes it at once).
+constexpr auto kIdleWait = std::chrono::microseconds(200);
 }  // namespace
 
 CsvRowWriter::CsvRowWriter(std::ostream* out, size_t columns, size_t payload, RowDeriver* deriver)
@@ -34,6 +36,11 @@ void CsvRowWriter::push(const double* values, bool write) {
   produced_.store(row + 1, std::memory_order_release);
 }
 
+void CsvRowWriter::waitForRows() {
+  std::unique_lock<std::mutex> lock(wake_mutex_);
+  wake_.wait_for(lock, kIdleWait, [&] { return stop_.load(std::memory_order_relaxed); });
+}
+
 void CsvRowWriter::writerLoop() {
   size_t row = 0;
   for (;;) {
@@ -42,7 +49,7 @@ void CsvRowWriter::writerLoop() {
     const size_t available = produced_.load(std::memory_order_acquire);
     if (row == available) {
       if (stopping) return;
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      waitForRows();
       continue;
     }
     const size_t end = std::min(available, row + kRowsPerWrite);
@@ -64,7 +71,11 @@ void CsvRowWriter::writerLoop() {
 
 void CsvRowWriter::finish() {
   if (writer_.joinable()) {
-    stop_.store(true, std::memory_order_release);
+    {
+      const std::lock_guard<std::mutex> lock(wake_mutex_);
+      stop_.store(true, std::memory_order_release);
+    }
+    wake_.notify_one();
     writer_.join();
   }
 }

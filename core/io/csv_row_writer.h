@@ -15,7 +15,9 @@
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
 #include <cstddef>
+#include <mutex>
 #include <ostream>
 #include <string>
 #include <thread>
@@ -47,16 +49,21 @@ class CsvRowWriter {
 
  private:
   void writerLoop();
+  void waitForRows();  // the writer, idle: one polling interval, or until finish()
 
   std::ostream* out_;
   size_t columns_;
-  size_t width_;                     // columns_ + payload
-  RowDeriver* deriver_;              // may be null; used by the writer thread only
-  std::vector<double> ring_;         // kRingRows x width_
-  std::vector<char> write_;          // kRingRows: whether the row in that slot is written
-  std::atomic<size_t> produced_{0};  // rows pushed
-  std::atomic<size_t> consumed_{0};  // rows written by the writer
-  std::atomic<bool> stop_{false};
+  size_t width_;              // columns_ + payload
+  RowDeriver* deriver_;       // may be null; used by the writer thread only
+  std::vector<double> ring_;  // kRingRows x width_
+  std::vector<char> write_;   // kRingRows: whether the row in that slot is written
+  // Each thread's counter on a cache line of its own: the other thread's stores to it do not
+  // invalidate the line the fields above (read by both on every row) are on.
+  alignas(64) std::atomic<size_t> produced_{0};  // rows pushed (the control thread's)
+  alignas(64) std::atomic<size_t> consumed_{0};  // rows written (the writer's)
+  alignas(64) std::atomic<bool> stop_{false};
+  std::mutex wake_mutex_;
+  std::condition_variable wake_;
   std::string text_;  // the writer's buffer
   std::thread writer_;
 };
