@@ -13,8 +13,8 @@ namespace vmsim::app {
 
 void preflightRun(const Config& c, bool allow_large, ModelCache* models,
                   const std::function<void(const Plant&)>& report) {
-  const Plant plant(c, models ? models->get(c).get() : nullptr);   // loads the model, resolves site and joints
-  const RateController controller = makeRateController(c, plant);  // gains, weights and limits against zeta
+  const Plant plant(c, models ? models->get(c).get() : nullptr, models);  // loads the model, resolves site and joints
+  const RateController controller = makeRateController(c, plant);         // gains, weights and limits against zeta
   checkRunSize(c, logColumnCount(plant, &controller), allow_large);
   if (report) report(plant);
 }

@@ -226,7 +226,7 @@ struct Experiment::Run {
         options(o),
         wall_start(std::chrono::steady_clock::now()),
         compiled(options.models ? options.models->get(config) : nullptr),
-        plant(config, compiled.get()),
+        plant(config, compiled.get(), options.models),
         controller(makeRateController(config, plant)) {
     plant.recordStepInputs(options.step_inputs);
   }

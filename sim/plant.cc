@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/config/config_where.h"
 #include "core/io/number_format.h"
@@ -33,8 +34,14 @@ auto withKeyLines(const Config& c, const std::string& model_name, const char* fa
 
 }  // namespace
 
-Plant::Plant(const Config& c, const LoadedModel* compiled) {
-  loadModel(c, compiled);
+Plant::Plant(const Config& c, const LoadedModel* compiled, ModelCache* recycle) {
+  RunBuffers recycled;
+  if (recycle && compiled) {
+    recycled = recycle->takeBuffers(compiled);
+    recycle_ = recycle;
+    compiled_ = compiled;
+  }
+  loadModel(c, compiled, &recycled);
   const std::string model_name =
       c.model.mjcf_path.empty() ? "the MJCF generated from the DH table " + c.model.dh_source : c.model.mjcf_path;
   mjModel* m = model_.get();
@@ -47,7 +54,7 @@ Plant::Plant(const Config& c, const LoadedModel* compiled) {
                       "(it splits mj_step into mj_step1/mj_step2); " +
                       model_name + " uses RK4");
   }
-  data_.reset(mj_makeData(m));
+  makeData(&recycled);
   keyframe_ = withKeyLines(c, model_name, modelKey(c),
                            [&] { return chooseKeyframe(m, c.model.keyframe, !c.model.q0.empty()); });
   applyKeyframe(m, data_.get(), keyframe_);  // before buoyancy: a reset clears xfrc_applied
@@ -83,9 +90,14 @@ Plant::Plant(const Config& c, const LoadedModel* compiled) {
   if (vehicle_) vehicle_->startRun(data_.get());
 }
 
-void Plant::loadModel(const Config& c, const LoadedModel* compiled) {
+void Plant::loadModel(const Config& c, const LoadedModel* compiled, RunBuffers* recycled) {
   if (compiled) {
-    model_ = copyModel(compiled->model.get());
+    if (recycled->model) {  // a copy of the same compiled model: the same sizes
+      mj_copyModel(recycled->model.get(), compiled->model.get());
+      model_ = std::move(recycled->model);
+    } else {
+      model_ = copyModel(compiled->model.get());
+    }
     model_warnings_ = compiled->warnings;
     return;
   }
@@ -250,7 +262,25 @@ void Plant::checkInitialState(const Config& c) const {
   }
 }
 
-Plant::~Plant() = default;
+void Plant::makeData(RunBuffers* recycled) {
+  if (!recycled->data) {
+    data_.reset(mj_makeData(model_.get()));
+    if (!data_) throw std::runtime_error("mj_makeData failed (out of memory?)");
+    return;
+  }
+  // mj_makeData is the allocation and then mj_resetData: every field as new; the stack is
+  // scratch MuJoCo writes before it reads (tests/sim/model/model_cache_test.cc).
+  data_ = std::move(recycled->data);
+  mj_resetData(model_.get(), data_.get());
+}
+
+Plant::~Plant() {
+  if (!recycle_) return;
+  try {
+    recycle_->giveBack(compiled_, {std::move(model_), std::move(data_)});
+  } catch (...) {  // out of memory for the list: the buffers are freed instead
+  }
+}
 
 const DrivePlan* Plant::drivePlan() const { return drive_ ? &drive_->plan() : nullptr; }
 

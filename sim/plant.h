@@ -27,8 +27,10 @@
 namespace vmsim {
 
 class ArmDrive;
+class ModelCache;
 struct DrivePlan;
 struct LoadedModel;
+struct RunBuffers;
 
 // What Plant::step did.
 struct StepReport {
@@ -44,8 +46,10 @@ class Plant {
   // (model.joints, else the chain from the world or vehicle body to the end effector), sets
   // the time step and the initial state (keyframe, then vehicle.eta0, then model.q0).
   // `compiled`: that model already loaded (sim/model/model_cache.h); the plant works on a copy of it.
-  // Throws ConfigError / std::runtime_error.
-  explicit Plant(const Config& config, const LoadedModel* compiled = nullptr);
+  // `recycle`: the cache `compiled` came from; the plant starts from a model copy and data an
+  // earlier plant of that model handed back (copied into and reset: the same state as new
+  // ones) and hands its own back when destroyed. Throws ConfigError / std::runtime_error.
+  explicit Plant(const Config& config, const LoadedModel* compiled = nullptr, ModelCache* recycle = nullptr);
   ~Plant();
 
   const mjModel* model() const { return model_.get(); }
@@ -142,7 +146,8 @@ class Plant {
   // integrateKinematic without the kinematics: qpos, qvel (the held zeta) and time.
   void movePositions(const Eigen::VectorXd& zeta, double dt);
   // The constructor's steps, in order.
-  void loadModel(const Config& c, const LoadedModel* compiled);
+  void loadModel(const Config& c, const LoadedModel* compiled, RunBuffers* recycled);
+  void makeData(RunBuffers* recycled);  // a fresh data, or the recycled one reset
   static EndEffectorSpec endEffectorSpec(const ModelConfig& mc);
   void chainArmJoints(const Config& c, const std::string& model_name);  // model.joints empty
   void namedArmJoints(const Config& c, const std::string& model_name);  // model.joints given
@@ -154,6 +159,8 @@ class Plant {
 
   ModelPtr model_;
   DataPtr data_;
+  ModelCache* recycle_ = nullptr;          // hands model_ and data_ back to it when destroyed
+  const LoadedModel* compiled_ = nullptr;  // the model model_ is a copy of (with recycle_)
   int site_id_ = -1;
   std::unique_ptr<EndEffector> ee_;
   InitialKeyframe keyframe_;

@@ -222,12 +222,15 @@ std::vector<std::string> probeRunMetrics(const SweepSpec& spec, int threads) {
 // would fail the same way). Throws ConfigError or std::runtime_error naming the run.
 void preflightJobs(const SweepSpec& spec, const std::vector<SweepJob>& jobs, const SweepSettings& settings,
                    int threads) {
+  ModelCache models;  // each distinct model compiled once, as the runs do
   parallelFor(jobs.size(), threads, settings.cancel, [&](std::size_t i) {
     Config c = jobs[i].config;
     c.sim.duration = 0;
     const SweepRun& run = spec.runs[jobs[i].index];
     try {
-      const RunResult probe = runExperiment(c, RunOptions{});
+      RunOptions o;
+      o.models = &models;
+      const RunResult probe = runExperiment(c, o);
       checkRunSize(jobs[i].config, settings.write_logs ? probe.log_column_count : 0, settings.allow_large);
     } catch (const ConfigError& e) {
       throw ConfigError(spec.path + ": run " + std::to_string(run.index) + " (" + run.label + "): " + e.what());

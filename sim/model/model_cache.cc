@@ -48,4 +48,26 @@ std::size_t ModelCache::size() const {
   return models_.size();
 }
 
+RunBuffers ModelCache::takeBuffers(const LoadedModel* compiled) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto it = idle_.rbegin(); it != idle_.rend(); ++it) {  // the most recent first
+    if (it->compiled != compiled) continue;
+    RunBuffers b = std::move(it->buffers);
+    idle_.erase(std::next(it).base());
+    return b;
+  }
+  return {};
+}
+
+void ModelCache::giveBack(const LoadedModel* compiled, RunBuffers buffers) {
+  if (!buffers.model || !buffers.data) return;
+  std::deque<IdleBuffers> evicted;  // freed after the lock is released
+  std::lock_guard<std::mutex> lock(mutex_);
+  idle_.push_back({compiled, std::move(buffers)});
+  while (idle_.size() > kIdleBuffers) {
+    evicted.push_back(std::move(idle_.front()));
+    idle_.pop_front();
+  }
+}
+
 }  // namespace vmsim

@@ -5,9 +5,14 @@
 // compiled models. The key is the model file's path (with model.package_path), or the MJCF
 // text generated from the DH table. The file's rewrite warnings are kept with the model (the
 // command reports them; nothing here prints).
+// A run that ends hands its model copy and mjData back to the cache (Plant's destructor), and
+// the next run of the same model starts from them: mj_copyModel into the copy and
+// mj_resetData, the state of a fresh copy and mj_makeData, without allocating the data's ~1-6 MB
+// buffer and ~10 MB stack and faulting their pages in again (the larger part of a short run's cost).
 #pragma once
 
 #include <cstddef>
+#include <deque>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -26,6 +31,12 @@ LoadedModel loadConfigModel(const Config& config);
 // A private, writable copy of a compiled model. Throws std::runtime_error when out of memory.
 ModelPtr copyModel(const mjModel* m);
 
+// A run's private model copy and its data (both null: none to reuse).
+struct RunBuffers {
+  ModelPtr model;
+  DataPtr data;
+};
+
 class ModelCache {
  public:
   // The compiled model of `config.model`, compiled on the first request for its key.
@@ -33,9 +44,21 @@ class ModelCache {
   std::shared_ptr<const LoadedModel> get(const Config& config);
   std::size_t size() const;  // distinct models compiled so far
 
+  // The buffers a run of `compiled` (one of this cache's models) handed back, or null ones.
+  // Their contents are the last run's: the taker copies the model and resets the data.
+  RunBuffers takeBuffers(const LoadedModel* compiled);
+  // Keeps a run's buffers for the next run of `compiled`; the oldest beyond kIdleBuffers are freed.
+  void giveBack(const LoadedModel* compiled, RunBuffers buffers);
+  static constexpr std::size_t kIdleBuffers = 4;
+
  private:
+  struct IdleBuffers {
+    const LoadedModel* compiled;
+    RunBuffers buffers;
+  };
   mutable std::mutex mutex_;
   std::map<std::string, std::shared_ptr<const LoadedModel>> models_;
+  std::deque<IdleBuffers> idle_;  // oldest first
 };
 
 }  // namespace vmsim
