@@ -69,12 +69,14 @@ const std::vector<Section>& schemaLayout() {
   return layout;
 }
 
-// The child of a config map, or an undefined node (read through a const node: a lookup
-// never inserts).
+// The child of a config map under a scalar key `name`, or an undefined node. The keys are
+// compared as text: yaml-cpp's map[name] converts every key it passes to a string first.
 YAML::Node childOf(const YAML::Node& map, const std::string& name) {
   if (!map.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-  const YAML::Node child = map[name];
-  return child ? child : YAML::Node(YAML::NodeType::Undefined);
+  for (const auto& kv : map) {
+    if (kv.first.IsScalar() && kv.first.Scalar() == name) return kv.second;
+  }
+  return YAML::Node(YAML::NodeType::Undefined);
 }
 
 // The value the run used for schema entry `index` (`given` the file's node or undefined):

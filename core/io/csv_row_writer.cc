@@ -18,7 +18,7 @@ CsvRowWriter::CsvRowWriter(std::ostream* out, size_t columns, size_t payload, Ro
       columns_(columns),
       width_(columns + payload),
       deriver_(deriver),
-      ring_(kRingRows * width_),
+      ring_(new double[kRingRows * width_]),  // not zeroed: a short run touches only its rows' pages
       write_(kRingRows, 0) {
   text_.reserve(kRowsPerWrite * 32 * std::max<size_t>(columns_, 1));
   writer_ = std::thread([this] { writerLoop(); });
@@ -31,7 +31,7 @@ void CsvRowWriter::push(const double* values, bool write) {
   while (row - consumed_.load(std::memory_order_acquire) >= kRingRows) {
     std::this_thread::sleep_for(std::chrono::microseconds(50));  // ring full: the writer is behind
   }
-  std::copy(values, values + width_, ring_.begin() + static_cast<std::ptrdiff_t>((row % kRingRows) * width_));
+  std::copy(values, values + width_, ring_.get() + (row % kRingRows) * width_);
   write_[row % kRingRows] = write && out_ != nullptr;
   produced_.store(row + 1, std::memory_order_release);
 }
@@ -55,7 +55,7 @@ void CsvRowWriter::writerLoop() {
     const size_t end = std::min(available, row + kRowsPerWrite);
     text_.clear();
     for (; row < end; ++row) {
-      double* v = ring_.data() + (row % kRingRows) * width_;
+      double* v = ring_.get() + (row % kRingRows) * width_;
       if (deriver_) deriver_->derive(v);  // the slot is the writer's until consumed_ passes it
       if (!write_[row % kRingRows]) continue;
       for (size_t i = 0; i < columns_; ++i) {

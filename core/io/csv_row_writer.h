@@ -17,6 +17,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
+#include <memory>
 #include <mutex>
 #include <ostream>
 #include <string>
@@ -53,10 +54,10 @@ class CsvRowWriter {
 
   std::ostream* out_;
   size_t columns_;
-  size_t width_;              // columns_ + payload
-  RowDeriver* deriver_;       // may be null; used by the writer thread only
-  std::vector<double> ring_;  // kRingRows x width_
-  std::vector<char> write_;   // kRingRows: whether the row in that slot is written
+  size_t width_;                    // columns_ + payload
+  RowDeriver* deriver_;             // may be null; used by the writer thread only
+  std::unique_ptr<double[]> ring_;  // kRingRows x width_, each row written by push() before it is read
+  std::vector<char> write_;         // kRingRows: whether the row in that slot is written
   // Each thread's counter on a cache line of its own: the other thread's stores to it do not
   // invalidate the line the fields above (read by both on every row) are on.
   alignas(64) std::atomic<size_t> produced_{0};  // rows pushed (the control thread's)

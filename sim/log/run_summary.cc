@@ -128,10 +128,13 @@ void putWarnings(const RunResult& r, json* j) {
 }
 
 void putColumnsAndWorkspace(const RunResult& r, json* j) {
-  json cols = json::array();
-  for (const LogColumnInfo& col : r.log_columns)
-    cols.push_back({{"name", col.name}, {"unit", col.unit}, {"meaning", col.meaning}});
-  (*j)["columns"] = cols;  // of log.csv, in file order
+  json& cols = (*j)["columns"] = json::array();  // of log.csv, in file order
+  for (const LogColumnInfo& col : r.log_columns) {
+    json& entry = cols.emplace_back(json::object());  // built in place: an initializer list copies each value twice
+    entry["name"] = col.name;
+    entry["unit"] = col.unit;
+    entry["meaning"] = col.meaning;
+  }
   if (!r.workspace) return;
   const PlanarWorkspace& w = *r.workspace;
   (*j)["workspace"] = {{"center", {w.center.x(), w.center.y(), w.center.z()}},
