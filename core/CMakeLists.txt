@@ -61,6 +61,7 @@ add_library(vmsim_io STATIC
   io/atomic_file.cc
   io/csv_row_writer.cc
   io/number_format.cc
+  io/pooled_thread.cc
   io/output_lock.cc
   io/text_file.cc
   ${VMSIM_VERSION_CC}

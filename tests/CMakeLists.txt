@@ -29,6 +29,7 @@ vmsim_add_test_binary(core
   core/choices_test.cc
   core/config/config_test.cc
   core/io/csv_row_writer_test.cc
+  core/io/pooled_thread_test.cc
   core/kinematics/dh_test.cc
   core/config/effective_config_test.cc
   core/kinematics/floating_base_kinematics_test.cc

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <thread>
 
 #include "core/io/number_format.h"
 
@@ -21,7 +22,7 @@ CsvRowWriter::CsvRowWriter(std::ostream* out, size_t columns, size_t payload, Ro
       ring_(new double[kRingRows * width_]),  // not zeroed: a short run touches only its rows' pages
       write_(kRingRows, 0) {
   text_.reserve(kRowsPerWrite * 32 * std::max<size_t>(columns_, 1));
-  writer_ = std::thread([this] { writerLoop(); });
+  writer_ = PooledThread([this] { writerLoop(); });
 }
 
 CsvRowWriter::~CsvRowWriter() { finish(); }

@@ -21,8 +21,9 @@
 #include <mutex>
 #include <ostream>
 #include <string>
-#include <thread>
 #include <vector>
+
+#include "core/io/pooled_thread.h"
 
 namespace vmsim {
 
@@ -65,8 +66,8 @@ class CsvRowWriter {
   alignas(64) std::atomic<bool> stop_{false};
   std::mutex wake_mutex_;
   std::condition_variable wake_;
-  std::string text_;  // the writer's buffer
-  std::thread writer_;
+  std::string text_;     // the writer's buffer
+  PooledThread writer_;  // a pooled thread: a short run does not start one (core/io/pooled_thread.h)
 };
 
 }  // namespace vmsim
