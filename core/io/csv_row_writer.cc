@@ -57,8 +57,9 @@ void CsvRowWriter::writerLoop() {
     text_.clear();
     for (; row < end; ++row) {
       double* v = ring_.get() + (row % kRingRows) * width_;
-      if (deriver_) deriver_->derive(v);  // the slot is the writer's until consumed_ passes it
-      if (!write_[row % kRingRows]) continue;
+      const bool written = write_[row % kRingRows] != 0;
+      if (deriver_) deriver_->derive(v, written);  // the slot is the writer's until consumed_ passes it
+      if (!written) continue;
       for (size_t i = 0; i < columns_; ++i) {
         if (i) text_ += ',';
         appendNumber(&text_, v[i]);

@@ -31,8 +31,9 @@ namespace vmsim {
 class RowDeriver {
  public:
   virtual ~RowDeriver() = default;
-  // row: the pushed columns (some to fill) followed by the payload.
-  virtual void derive(double* row) = 0;
+  // row: the pushed columns (some to fill) followed by the payload; written: whether the row
+  // goes to the stream (false: a row pushed only to be derived).
+  virtual void derive(double* row, bool written) = 0;
 };
 
 class CsvRowWriter {

@@ -23,10 +23,12 @@ struct LogColumns {
   // Optional, for values too costly for the control thread: capture() copies `payload`
   // doubles of the tick (control thread, no allocation), and derive() computes the values of
   // the columns fill() left from them, on log.csv's writer thread (one row at a time, in
-  // order; it may keep buffers). Both or neither.
+  // order; it may keep buffers). Both or neither. `written`: whether the row goes to log.csv;
+  // a row that does not counts only in the run's smallest sigma_min, `min_sigma_min` so far,
+  // and derive may write that value where it shows the row's sigma_min is not below it.
   std::size_t payload = 0;
   std::function<void(const TickRecord& tick, double* payload)> capture;
-  std::function<void(const double* payload, double* out)> derive;
+  std::function<void(const double* payload, bool written, double min_sigma_min, double* out)> derive;
 
   void add(std::string name, std::string unit, std::string meaning) {
     units.resize(names.size());

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -18,6 +19,7 @@
 #include "core/io/number_format.h"
 #include "core/io/text_file.h"
 #include "core/solvers/jacobian_measures.h"
+#include "core/solvers/singular_values.h"
 #include "core/tasks/sensed_distance_task.h"
 #include "sim/model/kinematic_chain.h"
 #include "sim/plant.h"
@@ -52,12 +54,22 @@ void addMeasuresOnTheWriterThread(LogColumns* block, int m, int n) {
   struct Buffers {  // the writer thread's, sized here: derive() does not allocate
     Eigen::MatrixXd J;
     JacobianMeasurer measurer;
+    SingularValues certificate;
   };
   auto b = std::make_shared<Buffers>();
   b->J = Eigen::MatrixXd::Zero(m, n);
   b->measurer.of(b->J);
-  block->derive = [b](const double* payload, double* out) {
+  b->certificate.certainlyAtLeast(b->J, 1.0);
+  block->derive = [b](const double* payload, bool written, double min_sigma_min, double* out) {
     b->J = Eigen::Map<const Eigen::MatrixXd>(payload, b->J.rows(), b->J.cols());
+    // A row not written counts only if its sigma_min is below the run's smallest so far; one
+    // Cholesky factorisation shows most rows' is not (the measures would cost ~1 us a row).
+    // Where it shows that, the measures compute() gives are >= min_sigma_min too.
+    if (!written && b->certificate.certainlyAtLeast(b->J, min_sigma_min)) {
+      out[0] = min_sigma_min;
+      out[1] = out[2] = std::numeric_limits<double>::quiet_NaN();
+      return;
+    }
     const JacobianMeasures jm = b->measurer.of(b->J);
     out[0] = jm.sigma_min;
     out[1] = jm.manipulability;
@@ -327,12 +339,12 @@ void RunLogWriter::onTick(const Plant&, const TickRecord& tick) {
   rows_->push(row_.data(), logged);  // derived, then formatted and written on the writer thread
 }
 
-void RunLogWriter::derive(double* row) {  // the writer thread
+void RunLogWriter::derive(double* row, bool written) {  // the writer thread
   double* out = row;
   const double* payload = row + columns_;
   for (const LogColumns& b : blocks_) {
     if (b.payload) {
-      b.derive(payload, out);
+      b.derive(payload, written, min_sigma_min_, out);
       payload += b.payload;
     }
     out += b.names.size();

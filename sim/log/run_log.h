@@ -82,10 +82,10 @@ class RunLogWriter : public RunObserver, private RowDeriver {
   std::unique_ptr<AtomicFile> file_;
   std::vector<LogColumns> blocks_;
   size_t columns_ = 0;
-  std::vector<double> row_;             // columns_ values, then the blocks' payloads
-  void derive(double* row) override;    // the blocks' derive(), on the writer thread
-  std::unique_ptr<CsvRowWriter> rows_;  // formats and writes the rows on its own thread
-  long sigma_column_ = -1;              // the derived sigma_min column, -1 where there is none
+  std::vector<double> row_;                         // columns_ values, then the blocks' payloads
+  void derive(double* row, bool written) override;  // the blocks' derive(), on the writer thread
+  std::unique_ptr<CsvRowWriter> rows_;              // formats and writes the rows on its own thread
+  long sigma_column_ = -1;                          // the derived sigma_min column, -1 where there is none
   double min_sigma_min_ = std::numeric_limits<double>::infinity();  // of every tick; the writer thread's until drained
   bool logs(long index) const { return file_ && index % log_every_ == 0; }  // tick `index` has a row
 };

@@ -193,6 +193,7 @@ void runFile(const std::string& rel, bool quick = false) {
 }
 
 TEST(Docs, ShellBlocksAreFoundWithTheirDirectives) {
+  fs::create_directories(::testing::TempDir());  // TEST_TMPDIR may name one not made yet
   const std::string path = ::testing::TempDir() + "/vmsim_docs_parse.md";
   std::ofstream(path)
       << "text\n\n<!-- docs-test: set sim.duration=1 -->\n\n    ./build/vmsim run a.yaml \\\n"

@@ -58,7 +58,8 @@ TEST(CsvRowWriter, APayloadDerivesColumnsOnTheWriterThreadAndIsNotWritten) {
   struct Doubler : RowDeriver {
     std::thread::id thread;
     long rows = 0;
-    void derive(double* row) override {  // columns [a, _], payload [b, c]: column 1 = b * c
+    void derive(double* row, bool written) override {  // columns [a, _], payload [b, c]: column 1 = b * c
+      EXPECT_TRUE(written);
       row[1] = row[2] * row[3];
       thread = std::this_thread::get_id();
       ++rows;

@@ -245,6 +245,7 @@ TEST(RunLogColumns, DynamicModeActuatorColumnsAreWhatTheSimulationApplied) {
 // the control thread (read back exactly: the shortest round-trip form): dls on the 6-DOF arm,
 // pinv, a projected ee level (task priority), and a planar arm at its singularity (degraded
 // ticks). With output.log_every > 1 the run's min_sigma_min is still that of every tick.
+// (EXPECT_NEAR with a tolerance 0 is exact equality.)
 TEST(RunLogWriter, MeasureColumnsFromTheWriterThreadAreThoseOfEveryTicksEeJacobian) {
   struct Measures : RunObserver {
     JacobianMeasurer measurer;
@@ -273,11 +274,18 @@ TEST(RunLogWriter, MeasureColumnsFromTheWriterThreadAreThoseOfEveryTicksEeJacobi
       double min = std::numeric_limits<double>::infinity();
       for (const JacobianMeasures& t : m.ticks) min = std::min(min, t.sigma_min);
       EXPECT_EQ(r.metrics.min_sigma_min, min) << c.source << " every " << every;
+      // Every row written: the writer measures the ticks this test measures, to the bit. Every
+      // 7th: the ticks between are only certified not to lower the run's smallest sigma_min,
+      // so a pose task's tracked extremes start from older vectors: the same values to their
+      // certificate, 1e-10 relative (core/solvers/tracked_extremes.h).
+      const double tol = every == 1 ? 0.0 : 1e-10;
       for (size_t row = 0; row < log.rows(); ++row) {
         const size_t k = row * static_cast<size_t>(every);
-        EXPECT_EQ(log.column("sigma_min")[row], m.ticks[k].sigma_min) << c.source << " tick " << k;
-        EXPECT_EQ(log.column("manipulability")[row], m.ticks[k].manipulability) << c.source << " tick " << k;
-        EXPECT_EQ(log.column("condition")[row], m.ticks[k].condition) << c.source << " tick " << k;
+        const JacobianMeasures& t = m.ticks[k];
+        EXPECT_NEAR(log.column("sigma_min")[row], t.sigma_min, tol * t.sigma_min) << c.source << " tick " << k;
+        EXPECT_NEAR(log.column("manipulability")[row], t.manipulability, tol * t.manipulability)
+            << c.source << " tick " << k;
+        EXPECT_NEAR(log.column("condition")[row], t.condition, tol * t.condition) << c.source << " tick " << k;
       }
     }
   }
